@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.22)
+project(pfdrive VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PFDRIVE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PFDRIVE_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
+
+# --- dependencies, each found the way its Debian package intends -----------------------------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SUMO CONFIG REQUIRED PATHS /usr/share/sumo/cmake)
+find_package(ompl REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# OMPL ships no imported target; wrap its variables once so baselines/ links a target like the rest.
+add_library(pfdrive_ompl_dep INTERFACE)
+target_include_directories(pfdrive_ompl_dep SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(pfdrive_ompl_dep INTERFACE ${OMPL_LIBRARIES})
+
+set(PFDRIVE_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+set(SUMO_HOME_DIR /usr/share/sumo)
+
+add_subdirectory(src)
+add_subdirectory(baselines)
+
+if(PFDRIVE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(PFDRIVE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+# The committed nets must be what their plain-XML sources generate: `cmake --build build --target nets`
+# regenerates them in place.
+add_custom_target(nets
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sumo_nets/build_nets.sh
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/sumo_nets
+  COMMENT "netconvert: sumo_nets/*.nod.xml + *.edg.xml -> *.net.xml")

@@ -1,0 +1,1 @@
+# OMPL baselines live here (OMPL is included nowhere else).

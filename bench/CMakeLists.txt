@@ -1,0 +1,5 @@
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(BENCH_SOURCES)
+  add_executable(pfdrive_bench_kernels ${BENCH_SOURCES})
+  target_link_libraries(pfdrive_bench_kernels PRIVATE pfdrive_core benchmark::benchmark benchmark::benchmark_main)
+endif()

@@ -1,0 +1,58 @@
+# Traffic-jam assist (paper, Sec. V-B): two OVs, one per lane, ahead of the ego and much slower; they
+# change speed at times the ego does not know. Eight minutes on the two-lane circuit.
+name: traffic_jam
+net: ../sumo_nets/circuit2.net.xml
+route: [bottom, east, top, west]
+preferred_lane: 1          # the inner lane
+duration_s: 480
+step_s: 0.025
+seed: 1
+
+ego:
+  lane: 1
+  s_m: 0
+  speed_mps: 10
+  vehicle:
+    length_m: 4.5
+    width_m: 1.8
+    wheelbase_m: 2.7
+    rear_overhang_m: 0.9
+    max_steer_deg: 15
+    max_steer_rate_deg_s: 10.5
+    max_accel_mps2: 3.6
+    max_decel_mps2: 3.6
+    max_speed_mps: 20
+  driver:
+    name: lanekeep
+    lanekeep:
+      desired_speed_mps: 14
+      time_headway_s: 1.5
+      min_gap_m: 2.0
+      comfort_decel_mps2: 2.0
+
+ovs:
+  - id: ov_inner
+    lane: 1
+    s_m: 45
+    speed_mps: 6
+    events:
+      - {t_s: 70, action: set_speed, speed_mps: 4}
+      - {t_s: 150, action: set_speed, speed_mps: 11}
+      - {t_s: 240, action: set_speed, speed_mps: 5}
+      - {t_s: 330, action: set_speed, speed_mps: 9}
+      - {t_s: 410, action: set_speed, speed_mps: 6}
+  - id: ov_outer
+    lane: 0
+    s_m: 80
+    speed_mps: 5
+    events:
+      - {t_s: 40, action: set_speed, speed_mps: 10}
+      - {t_s: 120, action: set_speed, speed_mps: 7}
+      - {t_s: 200, action: set_speed, speed_mps: 12}
+      - {t_s: 290, action: set_speed, speed_mps: 4}
+      - {t_s: 380, action: set_speed, speed_mps: 10}
+
+expectations:
+  no_collision: true
+  no_road_departure: true
+  min_mean_speed_mps: 3

@@ -1,0 +1,55 @@
+set(PFDRIVE_WARNINGS -Wall -Wextra -Wpedantic)
+
+# Eigen-only core: model, geometry, road, prediction. No SUMO, no Ipopt, no YAML.
+add_library(pfdrive_core
+  model/vehicle_model.cpp
+  geometry/box.cpp
+  road/road.cpp
+  prediction/prediction.cpp)
+target_include_directories(pfdrive_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pfdrive_core PUBLIC Eigen3::Eigen)
+target_compile_options(pfdrive_core PRIVATE ${PFDRIVE_WARNINGS})
+
+# Scenario loading and validation (yaml-cpp only here).
+add_library(pfdrive_scenario scenario/loader.cpp)
+target_link_libraries(pfdrive_scenario PUBLIC pfdrive_core PRIVATE yaml-cpp)
+target_compile_options(pfdrive_scenario PRIVATE ${PFDRIVE_WARNINGS})
+
+# Ego drivers that act every step (lanekeep).
+add_library(pfdrive_driver driver/lanekeep.cpp)
+target_link_libraries(pfdrive_driver PUBLIC pfdrive_core pfdrive_scenario)
+target_compile_options(pfdrive_driver PRIVATE ${PFDRIVE_WARNINGS})
+
+# Metrics and run outputs.
+add_library(pfdrive_eval eval/metrics.cpp eval/trace_writer.cpp)
+target_link_libraries(pfdrive_eval PUBLIC pfdrive_core pfdrive_scenario PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(pfdrive_eval PRIVATE ${PFDRIVE_WARNINGS})
+
+# The SUMO bridge: the only code that includes libsumo.
+add_library(pfdrive_sim sim/sumo_bridge.cpp)
+target_link_libraries(pfdrive_sim PUBLIC pfdrive_core pfdrive_scenario PRIVATE SUMO::libsumocpp)
+target_compile_options(pfdrive_sim PRIVATE ${PFDRIVE_WARNINGS})
+target_compile_definitions(pfdrive_sim PRIVATE PFDRIVE_SUMO_HOME="${SUMO_HOME_DIR}")
+
+# Embedded default scenario (scenarios/traffic_jam.yaml and the net it names), compiled into the binary.
+set(EMBED_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_default.cpp)
+add_custom_command(OUTPUT ${EMBED_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${EMBED_CPP}
+          -DSCENARIO=${PFDRIVE_SOURCE_ROOT}/scenarios/traffic_jam.yaml
+          -DNET=${PFDRIVE_SOURCE_ROOT}/sumo_nets/circuit2.net.xml
+          -P ${PFDRIVE_SOURCE_ROOT}/scripts/embed.cmake
+  DEPENDS ${PFDRIVE_SOURCE_ROOT}/scenarios/traffic_jam.yaml ${PFDRIVE_SOURCE_ROOT}/sumo_nets/circuit2.net.xml
+          ${PFDRIVE_SOURCE_ROOT}/scripts/embed.cmake
+  COMMENT "Embedding the default scenario")
+
+# The closed loop and the command line.
+add_library(pfdrive_app app/runner.cpp ${EMBED_CPP})
+target_link_libraries(pfdrive_app PUBLIC pfdrive_core pfdrive_scenario pfdrive_driver pfdrive_eval pfdrive_sim
+  PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)
+target_compile_options(pfdrive_app PRIVATE ${PFDRIVE_WARNINGS})
+
+add_executable(pfdrive app/main.cpp)
+target_link_libraries(pfdrive PRIVATE pfdrive_app CLI11::CLI11 spdlog::spdlog
+  # Linked now so the set-up proves every dependency; used by the tracker and the baselines.
+  PkgConfig::IPOPT pfdrive_ompl_dep)
+target_compile_options(pfdrive PRIVATE ${PFDRIVE_WARNINGS})

@@ -1,0 +1,84 @@
+// pfdrive: the command line.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "app/runner.hpp"
+#include "common/errors.hpp"
+
+namespace {
+
+void printSummary(const pfdrive::app::RunResult& r) {
+  const auto& m = r.metrics;
+  const double speedup = m.wall_time_s > 0.0 ? m.sim_time_s / m.wall_time_s : 0.0;
+  std::printf("%s | planner %s | seed %llu | %s\n", m.scenario.c_str(), m.planner.c_str(),
+              static_cast<unsigned long long>(m.seed), m.status.c_str());
+  std::printf("  simulated %.1f s in %.2f s wall (%.0fx real time)\n", m.sim_time_s, m.wall_time_s, speedup);
+  std::printf("  distance %.1f m, mean speed %.2f m/s, lane changes %d\n", m.distance_m, m.mean_speed_mps,
+              m.lane_changes);
+  std::printf("  collisions %d, road departures %d, min gap %s m\n", m.collisions, m.road_departures,
+              std::isfinite(m.min_gap_m) ? std::to_string(m.min_gap_m).c_str() : "-");
+  if (m.expectations_met) {
+    std::printf("  expectations met\n");
+  } else {
+    for (const auto& f : m.expectations_failed) std::printf("  expectation missed: %s\n", f.c_str());
+  }
+  std::printf("  outputs: %s/{metrics.json,trace.csv,fcd.xml}\n", r.out_dir.string().c_str());
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"pfdrive: particle-filter motion planning in closed loop with SUMO"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "pfdrive 0.1.0");
+
+  pfdrive::app::RunOptions ro;
+  std::string scenario, planner, out;
+  std::uint64_t seed = 0;
+  double duration = 0.0;
+  CLI::App* run = app.add_subcommand("run", "Run one scenario in closed loop with headless SUMO");
+  run->add_option("scenario", scenario,
+                  "Scenario YAML file (default: the embedded scenarios/traffic_jam.yaml)");
+  std::string planners;
+  for (const auto& p : pfdrive::app::availablePlanners()) planners += (planners.empty() ? "" : ", ") + p;
+  run->add_option("--planner", planner, "Ego planner/driver: " + planners + " (default: the scenario's ego.driver.name)");
+  run->add_option("--seed", seed, "Random seed for SUMO and the planner (default: the scenario's seed)");
+  run->add_option("--out", out, "Run directory for metrics.json, trace.csv, fcd.xml, sumo.log "
+                                "(default: runs/<scenario>-<planner>-seed<N>)");
+  run->add_option("--duration", duration, "Simulated seconds (default: the scenario's duration_s)");
+  run->add_flag("--quiet,-q", ro.quiet, "Print no summary");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : pfdrive::app::kExitBadInput;
+  }
+
+  spdlog::set_pattern("pfdrive: %l: %v");
+  try {
+    if (!scenario.empty()) ro.scenario = scenario;
+    if (!planner.empty()) ro.planner = planner;
+    if (run->count("--seed") > 0) ro.seed = seed;
+    if (run->count("--duration") > 0) ro.duration_s = duration;
+    if (!out.empty()) ro.out_dir = out;
+    const pfdrive::app::RunResult r = pfdrive::app::runScenario(ro);
+    if (!ro.quiet) printSummary(r);
+    return r.exit_code;
+  } catch (const pfdrive::InputError& e) {
+    std::fprintf(stderr, "pfdrive: error: %s\n", e.what());
+    return pfdrive::app::kExitBadInput;
+  } catch (const pfdrive::SimulatorError& e) {
+    std::fprintf(stderr, "pfdrive: simulator error: %s\n", e.what());
+    return pfdrive::app::kExitSimulatorFailure;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pfdrive: internal error: %s\n", e.what());
+    return pfdrive::app::kExitSimulatorFailure;
+  }
+}

@@ -1,0 +1,248 @@
+#include "app/runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <memory>
+
+#include <spdlog/spdlog.h>
+
+#include "app/embedded.hpp"
+#include "common/errors.hpp"
+#include "driver/lanekeep.hpp"
+#include "eval/trace_writer.hpp"
+#include "scenario/loader.hpp"
+#include "sim/sumo_bridge.hpp"
+
+namespace pfdrive::app {
+
+namespace {
+
+constexpr double kTimeEps = 1e-9;
+
+// Loads the scenario named by the options, or the embedded default (whose net is written to the run
+// directory once that is known).
+scenario::Scenario loadRequested(const RunOptions& options) {
+  if (options.scenario) {
+    return scenario::loadScenario(*options.scenario);
+  }
+  const EmbeddedScenario& e = embeddedDefault();
+  return scenario::parseScenario(e.scenario_yaml, "<embedded>/scenarios/" + e.scenario_name, ".");
+}
+
+std::unique_ptr<driver::Driver> makeDriver(const std::string& name, const scenario::Scenario& s,
+                                           const road::Road& road) {
+  if (name == "lanekeep") {
+    return std::make_unique<driver::LaneKeep>(road, s.ego.vehicle, s.ego.driver.lanekeep, s.preferred_lane);
+  }
+  throw InputError("--planner: \"" + name + "\" is not available yet");
+}
+
+// The ego's start: body centre on the lane centre at s, heading along the lane, steering on its curvature.
+model::State startState(const scenario::Scenario& s, const road::Road& road) {
+  const model::VehicleGeometry& g = s.ego.vehicle.geometry;
+  const double d = road.laneOffset(s.ego.start.lane);
+  const road::Pose centre = road.toWorld(road.wrap(s.ego.start.s_m), d);
+  const double kappa_ref = road.curvatureAt(road.wrap(s.ego.start.s_m));
+  const double kappa_lane = kappa_ref / std::max(1e-3, 1.0 - kappa_ref * d);
+  model::State x;
+  x[model::kPX] = centre.position.x() - g.centreOffset() * std::cos(centre.heading_rad);
+  x[model::kPY] = centre.position.y() - g.centreOffset() * std::sin(centre.heading_rad);
+  x[model::kPsi] = centre.heading_rad;
+  x[model::kVx] = s.ego.start.speed_mps;
+  x[model::kDelta] = std::clamp(std::atan(g.wheelbase_m * kappa_lane), -s.ego.vehicle.limits.max_steer_rad,
+                                s.ego.vehicle.limits.max_steer_rad);
+  return x;
+}
+
+geometry::OrientedBox egoBox(const model::State& x, const model::VehicleGeometry& g) {
+  const double psi = x[model::kPsi];
+  const geometry::Vec2 c = x.head<2>() + g.centreOffset() * geometry::Vec2(std::cos(psi), std::sin(psi));
+  return {c, psi, 0.5 * g.length_m, 0.5 * g.width_m};
+}
+
+void writeText(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file);
+  out << text;
+}
+
+}  // namespace
+
+const std::vector<std::string>& availablePlanners() {
+  static const std::vector<std::string> names = {"lanekeep"};
+  return names;
+}
+
+RunResult runScenario(const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  if (options.duration_s && !(std::isfinite(*options.duration_s) && *options.duration_s > 0.0)) {
+    throw InputError("--duration: must be a finite number > 0");
+  }
+  scenario::Scenario s = loadRequested(options);
+  if (options.seed) s.seed = *options.seed;
+  if (options.duration_s) s.duration_s = *options.duration_s;
+  const std::string planner = options.planner.value_or(s.ego.driver.name);
+  if (std::find(availablePlanners().begin(), availablePlanners().end(), planner) == availablePlanners().end()) {
+    std::string list;
+    for (const auto& p : availablePlanners()) list += (list.empty() ? "" : ", ") + p;
+    throw InputError("--planner: unknown planner \"" + planner + "\" (available: " + list + ")");
+  }
+  const std::filesystem::path out_dir = options.out_dir.value_or(
+      std::filesystem::path("runs") / (s.name + "-" + planner + "-seed" + std::to_string(s.seed)));
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    throw InputError(out_dir.string() + ": cannot create the run directory: " + ec.message());
+  }
+  if (!options.scenario) {
+    const EmbeddedScenario& e = embeddedDefault();
+    s.net = out_dir / e.net_name;
+    writeText(s.net, e.net_xml);
+  }
+  const std::string file = s.file.string();
+
+  sim::SumoOptions so;
+  so.net = s.net;
+  so.net_display = file + ": net";
+  so.step_s = s.step_s;
+  so.seed = s.seed;
+  so.fcd_output = out_dir / "fcd.xml";
+  so.log_file = out_dir / "sumo.log";
+  sim::SumoBridge bridge(so);
+
+  const std::vector<std::string> edges = bridge.circuitEdges(s.route, file + ": route");
+  const road::Road road = bridge.buildRoad(edges);
+  if (road.laneCount() < 2) {
+    throw InputError(file + ": net: the circuit needs at least two lanes; " + s.net.string() + " has " +
+                     std::to_string(road.laneCount()));
+  }
+  scenario::validateAgainstRoad(s, road.laneCount(), road.length());
+
+  const model::VehicleParams& vp = s.ego.vehicle;
+  const model::VehicleGeometry& g = vp.geometry;
+  model::State x = startState(s, road);
+  std::unique_ptr<driver::Driver> drv = makeDriver(planner, s, road);
+
+  bridge.addOvs(road, s.ovs, s.duration_s);
+  bridge.addEgo(road, x, g);
+  bridge.step();  // inserts everything
+  const double t0 = bridge.time();
+  for (const auto& ov : s.ovs) {
+    bool present = false;
+    for (const auto& o : bridge.readOvs()) present = present || o.id == ov.id;
+    if (!present) {
+      throw InputError(file + ": ovs: \"" + ov.id + "\" could not be inserted (its start is blocked)");
+    }
+  }
+
+  eval::TraceWriter trace(out_dir / "trace.csv", static_cast<int>(std::ceil(1.0 / s.step_s)));
+  eval::MetricsRecorder recorder(s.name, planner, s.seed);
+  std::vector<std::size_t> next_event(s.ovs.size(), 0);
+  const double dt = s.step_s;
+  int hint = -1;
+  double last_s = road.toFrenet(egoBox(x, g).centre).s;
+  RunResult result;
+  result.out_dir = out_dir;
+
+  try {
+    for (;;) {
+      const double t = bridge.time() - t0;
+      if (!bridge.egoPresent()) {
+        throw SimulatorError("SUMO no longer has the ego at t = " + std::to_string(t) + " s");
+      }
+      const std::vector<sim::OvObservation> ovs = bridge.readOvs();
+
+      // Measure at t.
+      const geometry::OrientedBox ego_box = egoBox(x, g);
+      const road::FrenetPoint f = road.toFrenet(ego_box.centre, &hint);
+      eval::StepSample sample;
+      sample.t_s = t;
+      sample.speed_mps = x[model::kVx];
+      sample.ds_m = road.deltaS(f.s, last_s);
+      last_s = f.s;
+      sample.lane = road.laneAt(f.d);
+      for (const geometry::Vec2& c : ego_box.corners()) {
+        sample.off_road = sample.off_road || road.boundary(c) > 0.0;
+      }
+      sample.min_gap_m = std::numeric_limits<double>::infinity();
+      std::string nearest;
+      for (const sim::OvObservation& o : ovs) {
+        const double gap = geometry::distance(ego_box, o.box());
+        if (gap < sample.min_gap_m) {
+          sample.min_gap_m = gap;
+          nearest = o.id;
+        }
+        if (geometry::overlaps(ego_box, o.box())) {
+          sample.colliding.insert(o.id);
+        }
+      }
+      for (const std::string& id : bridge.egoCollisions()) {
+        sample.colliding.insert(id);
+        sample.sumo_colliding.insert(id);
+      }
+      recorder.add(sample);
+
+      // Act.
+      driver::Observation obs;
+      obs.t_s = t;
+      obs.ego = x;
+      for (const sim::OvObservation& o : ovs) {
+        obs.ovs.push_back({o.id, o.centre, o.heading_rad, o.speed_mps, o.length_m, o.width_m});
+      }
+      const model::Input u = model::clampInput(x, drv->act(obs), dt, vp.limits);
+
+      eval::TraceRow row;
+      row.t_s = t;
+      row.x = x;
+      row.u = u;
+      row.lane = sample.lane;
+      row.s_m = f.s;
+      row.d_m = f.d;
+      row.distance_m = recorder.current().distance_m;
+      row.nearest_ov = nearest;
+      row.gap_m = sample.min_gap_m;
+      row.collision = !sample.colliding.empty();
+      row.off_road = sample.off_road;
+      trace.write(row);
+
+      if (t >= s.duration_s - 0.5 * dt) {
+        break;
+      }
+      // Scheduled OV events due now take effect in this step.
+      for (std::size_t i = 0; i < s.ovs.size(); ++i) {
+        const auto& events = s.ovs[i].events;
+        while (next_event[i] < events.size() && events[next_event[i]].t_s <= t + kTimeEps) {
+          if (!bridge.applyEvent(s.ovs[i], events[next_event[i]])) {
+            spdlog::warn("t = {:.3f} s: {} is not in the simulation; its event is skipped", t, s.ovs[i].id);
+          }
+          ++next_event[i];
+        }
+      }
+      // The plant: the ego's own model moves it; SUMO only shows it to the others.
+      x = model::step(x, u, dt, vp);
+      bridge.placeEgo(road, x, g);
+      bridge.step();
+    }
+  } catch (const SimulatorError& e) {
+    spdlog::error("{}", e.what());
+    result.exit_code = kExitSimulatorFailure;
+    trace.flush();
+    eval::RunMetrics m = recorder.finish(s.expectations, 0.0);
+    m.status = std::string("simulator_error: ") + e.what();
+    m.expectations_met = false;
+    m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    writeText(out_dir / "metrics.json", eval::toJson(m));
+    result.metrics = m;
+    return result;
+  }
+  trace.flush();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.metrics = recorder.finish(s.expectations, wall);
+  writeText(out_dir / "metrics.json", eval::toJson(result.metrics));
+  result.exit_code = result.metrics.expectations_met ? kExitOk : kExitExpectationMissed;
+  return result;
+}
+
+}  // namespace pfdrive::app

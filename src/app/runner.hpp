@@ -1,0 +1,37 @@
+#pragma once
+// The closed loop: scenario -> SUMO -> observation -> ego driver -> plant -> SUMO, step after step,
+// with trace.csv, fcd.xml and metrics.json written to the run directory.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "eval/metrics.hpp"
+
+namespace pfdrive::app {
+
+struct RunOptions {
+  std::optional<std::filesystem::path> scenario;  // empty: the embedded default
+  std::optional<std::string> planner;             // overrides ego.driver.name
+  std::optional<std::uint64_t> seed;              // overrides seed
+  std::optional<double> duration_s;               // overrides duration_s
+  std::optional<std::filesystem::path> out_dir;   // default runs/<scenario>-<planner>-seed<N>
+  bool quiet = false;
+};
+
+// Exit codes of `pfdrive run`.
+enum ExitCode : int { kExitOk = 0, kExitExpectationMissed = 1, kExitBadInput = 2, kExitSimulatorFailure = 3 };
+
+struct RunResult {
+  int exit_code = kExitOk;
+  std::filesystem::path out_dir;
+  eval::RunMetrics metrics;
+};
+
+// Runs one scenario. Throws InputError for bad input found before the loop starts; a failure of the
+// simulator during the run ends it with kExitSimulatorFailure after writing what was measured.
+RunResult runScenario(const RunOptions& options);
+
+// The planners `--planner` accepts.
+const std::vector<std::string>& availablePlanners();
+
+}  // namespace pfdrive::app

@@ -1,0 +1,35 @@
+#pragma once
+// lanekeep: follows the centre of the preferred lane and the vehicle ahead in it, never overtakes.
+// The "never overtakes" reference in benchmarks.
+//
+// Lateral: pure pursuit on the lane centre, look-ahead L_d = lookahead_min + lookahead_time * v from the
+// rear axle; delta_target = atan(2 L sin(alpha) / L_d), delta_dot = gain (delta_target - delta).
+// Longitudinal: the Intelligent Driver Model,
+//   a = a_max [1 - (v / v0)^exp - (s* / gap)^2],  s* = s0 + v T + v (v - v_lead) / (2 sqrt(a_max b)),
+// on the nearest OV ahead whose box reaches into the ego's lane or the lane it drives to.
+#include "driver/driver.hpp"
+#include "scenario/scenario.hpp"
+
+namespace pfdrive::driver {
+
+class LaneKeep final : public Driver {
+ public:
+  LaneKeep(const road::Road& road, const model::VehicleParams& vehicle, const scenario::LanekeepParams& params,
+           int preferred_lane);
+  std::string name() const override { return "lanekeep"; }
+  model::Input act(const Observation& obs) override;
+
+  // IDM acceleration for speed v, gap to the leader [m] (bumper to bumper) and its speed.
+  double idmAccel(double v, double gap_m, double lead_speed_mps) const;
+  // IDM acceleration on an empty road.
+  double freeRoadAccel(double v) const;
+
+ private:
+  const road::Road& road_;
+  model::VehicleParams vehicle_;
+  scenario::LanekeepParams params_;
+  int lane_;
+  int hint_ = -1;
+};
+
+}  // namespace pfdrive::driver

@@ -1,0 +1,67 @@
+#pragma once
+// Run metrics, accumulated step by step, and the expectations that turn them into the exit code.
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.hpp"
+
+namespace pfdrive::eval {
+
+// What the loop measured at one step, after the simulator moved.
+struct StepSample {
+  double t_s = 0.0;
+  double speed_mps = 0.0;
+  double ds_m = 0.0;                      // progress along the road since the previous sample
+  int lane = -1;                          // lane of the ego's body centre, -1 off the road
+  bool off_road = false;                  // some corner of the ego's box is outside the road (eq. (3))
+  double min_gap_m = 0.0;                 // smallest box-to-box distance to any OV (inf with none)
+  std::set<std::string> colliding;        // OVs in contact: SUMO's report or our box overlap
+  std::set<std::string> sumo_colliding;   // SUMO's report alone
+};
+
+struct RunMetrics {
+  std::string scenario;
+  std::string planner;
+  std::uint64_t seed = 0;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  long steps = 0;
+  int collisions = 0;          // contact episodes with an OV (either detector)
+  int sumo_collisions = 0;     // the episodes SUMO itself reported
+  int road_departures = 0;     // episodes of the ego's box leaving the road
+  double min_gap_m = 0.0;
+  double distance_m = 0.0;
+  double mean_speed_mps = 0.0;
+  int lane_changes = 0;
+  bool expectations_met = true;
+  std::vector<std::string> expectations_failed;
+  std::string status = "ok";   // ok, or why the run stopped early
+};
+
+class MetricsRecorder {
+ public:
+  MetricsRecorder(std::string scenario, std::string planner, std::uint64_t seed);
+  void add(const StepSample& s);
+  // Fills the derived fields and checks the expectations.
+  RunMetrics finish(const scenario::Expectations& e, double wall_time_s);
+  const RunMetrics& current() const { return m_; }
+
+ private:
+  RunMetrics m_;
+  std::set<std::string> in_contact_;
+  bool was_off_road_ = false;
+  int last_lane_ = -1;
+  double speed_sum_ = 0.0;
+  bool any_ov_ = false;
+};
+
+// Checks e against m; returns the descriptions of the expectations that failed.
+std::vector<std::string> checkExpectations(const scenario::Expectations& e, const RunMetrics& m);
+
+// metrics.json
+std::string toJson(const RunMetrics& m);
+
+}  // namespace pfdrive::eval

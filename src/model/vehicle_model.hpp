@@ -1,0 +1,112 @@
+#pragma once
+// Kinematic single-track model, referenced at the rear-axle centre (Rajamani, ch. 2; paper eq. (1)).
+//
+//   state  x = [pX, pY, psi, vx, delta]   (m, m, rad, m/s, rad)
+//   input  u = [a, delta_dot]             (m/s^2, rad/s)
+//
+//   pX'    = vx cos(psi)
+//   pY'    = vx sin(psi)
+//   psi'   = vx tan(delta) / wheelbase
+//   vx'    = a
+//   delta' = delta_dot
+//
+// Discretised with the inputs held over dt: vx and delta are integrated exactly (they are linear in t),
+// and the position moves along the circular arc of the mid-step curvature, so a straight or a constant-
+// curvature step is exact. One function `step` serves the plant, the planner rollouts, the NMPC constraints
+// and the OMPL propagator; it is templated on the scalar so Eigen's AutoDiff can differentiate it.
+#include <cmath>
+
+#include <Eigen/Core>
+
+namespace pfdrive::model {
+
+inline constexpr int kStateDim = 5;
+inline constexpr int kInputDim = 2;
+
+template <typename T>
+using StateT = Eigen::Matrix<T, kStateDim, 1>;
+template <typename T>
+using InputT = Eigen::Matrix<T, kInputDim, 1>;
+using State = StateT<double>;
+using Input = InputT<double>;
+
+enum StateIndex : int { kPX = 0, kPY = 1, kPsi = 2, kVx = 3, kDelta = 4 };
+enum InputIndex : int { kAccel = 0, kSteerRate = 1 };
+
+// Geometry of the ego vehicle. The model's reference point is the rear-axle centre.
+struct VehicleGeometry {
+  double length_m = 4.5;         // bumper to bumper
+  double width_m = 1.8;
+  double wheelbase_m = 2.7;      // rear axle to front axle
+  double rear_overhang_m = 0.9;  // rear bumper to rear axle
+
+  // Distance from the reference point forward to the centre of the body box [m].
+  double centreOffset() const { return 0.5 * length_m - rear_overhang_m; }
+  // Distance from the reference point forward to the front bumper [m].
+  double frontOffset() const { return length_m - rear_overhang_m; }
+};
+
+// Box limits of eq. (2) plus the state limits on delta and vx.
+struct VehicleLimits {
+  double max_steer_rad = 15.0 * M_PI / 180.0;       // |delta|
+  double max_steer_rate_rad_s = 10.5 * M_PI / 180.0;  // |delta_dot|
+  double max_accel_mps2 = 3.6;                       // a <= max_accel
+  double max_decel_mps2 = 3.6;                       // a >= -max_decel
+  double max_speed_mps = 20.0;                       // 0 <= vx <= max_speed
+};
+
+struct VehicleParams {
+  VehicleGeometry geometry;
+  VehicleLimits limits;
+};
+
+// sin(x)/x, smooth at 0.
+template <typename T>
+T sinc(const T& x) {
+  using std::abs;
+  using std::sin;
+  if (abs(x) < T(1e-4)) {
+    return T(1) - x * x / T(6);
+  }
+  return sin(x) / x;
+}
+
+// One step of the model with u held over dt [s]. Pure; does not apply limits (see clampInput).
+template <typename T>
+StateT<T> step(const StateT<T>& x, const InputT<T>& u, double dt, double wheelbase_m) {
+  using std::cos;
+  using std::sin;
+  using std::tan;
+  const T h(dt);
+  const T v_mid = x[kVx] + T(0.5) * h * u[kAccel];
+  const T delta_mid = x[kDelta] + T(0.5) * h * u[kSteerRate];
+  const T ds = v_mid * h;  // exact distance for linear vx
+  const T dpsi = ds * tan(delta_mid) / T(wheelbase_m);
+  const T chord = ds * sinc(T(0.5) * dpsi);
+  const T heading = x[kPsi] + T(0.5) * dpsi;
+  StateT<T> next;
+  next[kPX] = x[kPX] + chord * cos(heading);
+  next[kPY] = x[kPY] + chord * sin(heading);
+  next[kPsi] = x[kPsi] + dpsi;
+  next[kVx] = x[kVx] + h * u[kAccel];
+  next[kDelta] = x[kDelta] + h * u[kSteerRate];
+  return next;
+}
+
+inline State step(const State& x, const Input& u, double dt, const VehicleParams& p) {
+  return step<double>(x, u, dt, p.geometry.wheelbase_m);
+}
+
+// Projects u onto the admissible set over one step from x: the box (2), and the rates that keep
+// |delta| <= max_steer and 0 <= vx <= max_speed at the end of the step. Non-finite entries become 0.
+Input clampInput(const State& x, const Input& u, double dt, const VehicleLimits& limits);
+
+// True when every entry of x is finite and x is within the state limits (with a small tolerance).
+bool isAdmissible(const State& x, const VehicleLimits& limits);
+
+// Yaw rate [rad/s] of state x.
+inline double yawRate(const State& x, const VehicleGeometry& g) {
+  return x[kVx] * std::tan(x[kDelta]) / g.wheelbase_m;
+}
+
+}  // namespace pfdrive::model

@@ -1,0 +1,59 @@
+#pragma once
+// Prediction of the other vehicles (OVs) over a horizon, the obstacle sets S_k of eqs. (4)-(5).
+//
+// Each OV is dead-reckoned from its state at one instant: constant speed along the road, and a
+// lane-keeping lateral model that pulls its offset to the centre of its current lane with a first-order
+// response, d(t) = d_lane + (d0 - d_lane) exp(-t / tau). The predicted footprint at step k is an oriented
+// rectangle aligned with the predicted direction of travel. We check the ego at t_k against the boxes at
+// t_k (the planner knows when, not only where).
+#include <string>
+#include <vector>
+
+#include "geometry/box.hpp"
+#include "road/road.hpp"
+
+namespace pfdrive::prediction {
+
+// What is known of one OV at the prediction instant.
+struct ObstacleState {
+  std::string id;
+  geometry::Vec2 centre = geometry::Vec2::Zero();  // centre of the body box, world frame [m]
+  double heading_rad = 0.0;
+  double speed_mps = 0.0;
+  double length_m = 4.5;
+  double width_m = 1.8;
+};
+
+struct PredictionParams {
+  double lateral_time_constant_s = 1.0;  // tau of the lane-keeping lateral model
+  double growth_mps = 0.0;               // box inflation per second of look-ahead (uncertainty) [m/s]
+};
+
+// S_k for k = 0..steps: boxes(k, o) is OV o at time t0 + k * dt.
+class ObstacleSets {
+ public:
+  ObstacleSets() = default;
+  ObstacleSets(int steps, int count, double dt_s);
+
+  int steps() const { return steps_; }        // number of time steps held (k = 0 .. steps-1)
+  int count() const { return count_; }        // number of OVs M
+  double dt() const { return dt_s_; }
+  const geometry::OrientedBox& at(int k, int o) const { return boxes_[k * count_ + o]; }
+  geometry::OrientedBox& at(int k, int o) { return boxes_[k * count_ + o]; }
+  // Speed of OV o at step k [m/s].
+  double speedAt(int k, int o) const { return speeds_[k * count_ + o]; }
+  double& speedAt(int k, int o) { return speeds_[k * count_ + o]; }
+
+ private:
+  int steps_ = 0;
+  int count_ = 0;
+  double dt_s_ = 0.0;
+  std::vector<geometry::OrientedBox> boxes_;
+  std::vector<double> speeds_;
+};
+
+// Predicts `steps` time steps (k = 0 .. steps-1, k = 0 being the given states) `dt_s` apart.
+ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& obstacles, double dt_s,
+                     int steps, const PredictionParams& params = {});
+
+}  // namespace pfdrive::prediction

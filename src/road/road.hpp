@@ -1,0 +1,126 @@
+#pragma once
+// The road: lane centre lines from a SUMO net (any net whose lanes are polylines), a road-aligned (Frenet)
+// frame with arc length s and lateral offset d, the lane index at a point, and the road-boundary
+// test Gamma(pX, pY) <= 0 of eq. (3).
+//
+// The road is a chain of edges in driving order (closed when the last one leads into the first), every
+// edge with the same number of lanes; lane 0 is the rightmost, as in SUMO. The reference line of the
+// frame is the centre line of lane 0 concatenated over the chain; d is positive to the left of it.
+// Nothing here knows SUMO: src/sim fills EdgeShape from libsumo.
+#include <string>
+#include <vector>
+
+#include "geometry/box.hpp"
+
+namespace pfdrive::road {
+
+using geometry::Vec2;
+
+struct LaneShape {
+  double width_m = 3.5;
+  std::vector<Vec2> centre;  // polyline in driving direction, >= 2 points
+};
+
+struct EdgeShape {
+  std::string id;
+  double length_m = 0.0;         // the simulator's own edge length (positions along the edge use it)
+  std::vector<LaneShape> lanes;  // index 0 = rightmost
+};
+
+struct FrenetPoint {
+  double s = 0.0;  // arc length along the reference line, in [0, length) on a closed road [m]
+  double d = 0.0;  // signed lateral offset, left positive [m]
+};
+
+struct Pose {
+  Vec2 position = Vec2::Zero();
+  double heading_rad = 0.0;
+};
+
+struct EdgePosition {
+  int edge = 0;            // index into edges()
+  double pos_m = 0.0;      // position along the edge in the simulator's units (EdgeShape::length_m)
+};
+
+class Road {
+ public:
+  // Throws std::invalid_argument when the chain is empty, an edge has no lane, the lane counts differ
+  // or a lane has fewer than two points.
+  Road(std::vector<EdgeShape> edges, bool closed);
+
+  int laneCount() const;
+  bool closed() const;
+  double length() const;  // of the reference line [m]
+  const std::vector<EdgeShape>& edges() const;
+
+  // Projection onto the reference line. `hint` (optional, in/out) is a segment index to start a local
+  // search from; pass the value returned last time for a moving point.
+  FrenetPoint toFrenet(const Vec2& p, int* hint = nullptr) const;
+  // Inverse of toFrenet: the point at (s, d) and the heading of the reference line there.
+  Pose toWorld(double s, double d) const;
+  // Heading of the reference line at s [rad] and its curvature [1/m] (left turns positive).
+  double headingAt(double s) const;
+  double curvatureAt(double s) const;
+
+  // Lateral offset of the centre of `lane` from the reference line [m] (0 for lane 0).
+  double laneOffset(int lane) const;
+  double laneWidth(int lane) const;
+  // The lane whose strip contains offset d, or -1 when d is off the road.
+  int laneAt(double d) const;
+  // Lane index of the lane centre closest to d (clamped to the road).
+  int nearestLane(double d) const;
+
+  // Eq. (3): Gamma <= 0 on the road; Gamma is the signed lateral distance outside the paved strip [m].
+  double boundary(const Vec2& p) const;
+  double boundaryAtOffset(double d) const;
+  // Offsets of the right and left road edges [m].
+  double rightEdge() const;
+  double leftEdge() const;
+
+  // s wrapped into [0, length) on a closed road (clamped on an open one).
+  double wrap(double s) const;
+  // Signed s_to - s_from, taking the shortest way round on a closed road.
+  double deltaS(double s_to, double s_from) const;
+
+  // The simulator's (edge, position) of reference arc length s, and back.
+  EdgePosition edgePositionAt(double s) const;
+  double sAt(const EdgePosition& ep) const;
+  // The edge index holding s.
+  int edgeAt(double s) const;
+
+ private:
+  struct Segment {
+    Vec2 a, b;
+    double s0 = 0.0;     // arc length at a
+    double len = 0.0;
+    double heading = 0.0;
+    int edge = 0;
+    // Added: the frame between the vertices. na/nb are the unit normals at a and b (bisectors of the
+    // neighbouring segments' left normals); the normal at fraction t is normalise((1-t) na + t nb).
+    Vec2 dir = Vec2::UnitX();  // unit (b - a)
+    Vec2 na = Vec2::UnitY();
+    Vec2 nb = Vec2::UnitY();
+    double kappa_a = 0.0;      // smoothed curvature at a and at b [1/m]
+    double kappa_b = 0.0;
+  };
+  std::vector<EdgeShape> edges_;
+  bool closed_ = false;
+  std::vector<Segment> ref_;           // reference polyline segments
+  std::vector<double> edge_s0_;        // reference s where each edge starts (size edges+1)
+  std::vector<double> lane_offset_;
+  std::vector<double> lane_width_;
+  double length_ = 0.0;
+  double right_edge_ = 0.0;  // added: cached rightEdge() / leftEdge()
+  double left_edge_ = 0.0;
+
+  int segmentAt(double s) const;
+  // Added helpers. Index of the segment nearest to p (plain point-segment distance) among `count`
+  // segments starting at `first` (wrapping on a closed road); squared distance in *dist2.
+  int nearestSegment(const Vec2& p, int first, int count, double* dist2) const;
+  // Projection of p in the frame of segment i, after walking to the neighbour whose cell holds p.
+  FrenetPoint project(const Vec2& p, int* seg) const;
+  // Point on the reference and unit left normal of segment i at arc length s (clamped to the segment).
+  void frameAt(int i, double s, Vec2* point, Vec2* normal) const;
+};
+
+}  // namespace pfdrive::road

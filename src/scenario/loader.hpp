@@ -1,0 +1,23 @@
+#pragma once
+// Loading and strict validation of scenario YAML. Every error is an InputError whose message names the
+// file and the key path ("scenarios/x.yaml: ovs[1].events[0].decel_mps2: must be > 0"), or the line for
+// malformed YAML ("scenarios/x.yaml:12:3: ..."). Unknown keys are errors.
+#include <filesystem>
+#include <string>
+
+#include "scenario/scenario.hpp"
+
+namespace pfdrive::scenario {
+
+// Reads and validates `file`; a relative `net` is resolved against the file's folder.
+Scenario loadScenario(const std::filesystem::path& file);
+
+// Parses YAML text; `display_name` is used in messages, `base_dir` to resolve a relative net path.
+Scenario parseScenario(const std::string& yaml_text, const std::string& display_name,
+                       const std::filesystem::path& base_dir);
+
+// Checks that need the net: lane indices within `lane_count`, starts within the circuit length, etc.
+// Called once the road is known.
+void validateAgainstRoad(const Scenario& s, int lane_count, double circuit_length_m);
+
+}  // namespace pfdrive::scenario

@@ -1,0 +1,105 @@
+#pragma once
+// A scenario: the net, the timing, the ego, the other vehicles (OVs) with their scheduled events, the ego
+// driver and the expectations that decide the exit code. Plain data with units in the names; loaded and
+// validated in one place (loader.hpp). Algorithm code never reads YAML.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/vehicle_model.hpp"
+
+namespace pfdrive::scenario {
+
+// Where a vehicle starts: a lane index of the circuit (0 = rightmost / outer) and the arc length along
+// the circuit's reference line, measured from the start of the first edge of the route.
+struct Placement {
+  int lane = 0;
+  double s_m = 0.0;
+  double speed_mps = 0.0;
+};
+
+// Parameters of the lanekeep driver: pure-pursuit lane following on the preferred lane and IDM car following.
+struct LanekeepParams {
+  double desired_speed_mps = 15.0;   // IDM v0
+  double time_headway_s = 1.5;       // IDM T
+  double min_gap_m = 2.0;            // IDM s0 (bumper to bumper at standstill)
+  double comfort_decel_mps2 = 2.0;   // IDM b
+  double accel_exponent = 4.0;       // IDM delta
+  double lookahead_min_m = 6.0;      // pure-pursuit look-ahead at standstill
+  double lookahead_time_s = 0.8;     // look-ahead grows with speed by this time
+  double steer_gain_1_s = 4.0;       // delta_dot = gain * (delta_target - delta), then limited
+};
+
+struct DriverParams {
+  std::string name = "lanekeep";  // the default planner when --planner is not given
+  LanekeepParams lanekeep;
+};
+
+struct EgoSpec {
+  Placement start;
+  model::VehicleParams vehicle;
+  DriverParams driver;
+};
+
+enum class EventAction {
+  kSetSpeed,    // cruise at speed_mps from now on (its car-following model still keeps it safe)
+  kStop,        // brake to standstill at decel_mps2 and hold
+  kResume,      // release a stop: back to the last cruise speed
+  kChangeLane,  // change to lane `lane`
+};
+
+struct OvEvent {
+  double t_s = 0.0;
+  EventAction action = EventAction::kSetSpeed;
+  double speed_mps = 0.0;   // kSetSpeed
+  double decel_mps2 = 0.0;  // kStop
+  int lane = 0;             // kChangeLane
+  double duration_s = 3.0;  // kChangeLane: how long SUMO holds the requested lane
+};
+
+struct OvType {
+  double length_m = 4.5;
+  double width_m = 1.8;
+  double max_speed_mps = 20.0;
+  double accel_mps2 = 2.6;
+  double decel_mps2 = 4.5;
+  double min_gap_m = 2.5;
+  double sigma = 0.0;              // SUMO driver imperfection (Krauss sigma), 0 = deterministic
+  bool sumo_lane_changes = false;  // let SUMO's own lane-change model act (else only scheduled changes)
+};
+
+struct OvSpec {
+  std::string id;
+  OvType type;
+  Placement start;
+  std::vector<OvEvent> events;  // sorted by t_s
+};
+
+struct Expectations {
+  std::optional<bool> no_collision;
+  std::optional<bool> no_road_departure;
+  std::optional<double> min_distance_m;    // ego progress along the road at the end
+  std::optional<double> min_gap_m;         // smallest box-to-box distance ego-OV over the run
+  std::optional<double> min_mean_speed_mps;
+  std::optional<int> min_lane_changes;
+  std::optional<int> max_lane_changes;
+};
+
+struct Scenario {
+  std::string name;
+  std::filesystem::path file;        // where it was loaded from ("<embedded>/..." for the built-in one)
+  std::filesystem::path net;         // resolved path of the .net.xml
+  std::vector<std::string> route;    // edges of the circuit in driving order; empty = follow the links
+  int preferred_lane = 1;            // lane index the ego prefers (the inner lane of the circuit)
+  double duration_s = 60.0;
+  double step_s = 0.025;
+  std::uint64_t seed = 1;
+  EgoSpec ego;
+  std::vector<OvSpec> ovs;
+  Expectations expectations;
+};
+
+}  // namespace pfdrive::scenario

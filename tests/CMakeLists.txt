@@ -1,0 +1,21 @@
+include(GoogleTest)
+
+# Unit tests: one file per unit under tests/unit, Eigen/yaml libraries only.
+file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(pfdrive_unit_tests ${UNIT_TEST_SOURCES})
+target_link_libraries(pfdrive_unit_tests PRIVATE pfdrive_core pfdrive_scenario pfdrive_driver pfdrive_eval
+  GTest::gtest GTest::gtest_main)
+target_compile_definitions(pfdrive_unit_tests PRIVATE
+  PFDRIVE_SOURCE_ROOT="${PFDRIVE_SOURCE_ROOT}" PFDRIVE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(pfdrive_unit_tests DISCOVERY_TIMEOUT 60)
+
+# Integration tests: the real pfdrive binary on real headless SUMO.
+file(GLOB INTEGRATION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp)
+add_executable(pfdrive_integration_tests ${INTEGRATION_TEST_SOURCES})
+target_link_libraries(pfdrive_integration_tests PRIVATE pfdrive_core pfdrive_scenario
+  nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(pfdrive_integration_tests PRIVATE
+  PFDRIVE_SOURCE_ROOT="${PFDRIVE_SOURCE_ROOT}" PFDRIVE_BINARY="$<TARGET_FILE:pfdrive>"
+  PFDRIVE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(pfdrive_integration_tests pfdrive)
+gtest_discover_tests(pfdrive_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)

@@ -1,0 +1,71 @@
+// Exit codes and messages of the command line on bad input, with real SUMO behind it.
+#include <gtest/gtest.h>
+
+#include "run_helpers.hpp"
+
+namespace pfdrive::test {
+namespace {
+
+std::string data(const std::string& rel) { return (kTestData / rel).string(); }
+
+TEST(Cli, HelpExplainsEveryRunOption) {
+  const Run r = runPfdrive("run --help", "help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* opt : {"--planner", "--seed", "--out", "--duration", "SCENARIO"}) {
+    EXPECT_NE(r.output.find(opt), std::string::npos) << opt;
+  }
+}
+
+TEST(Cli, MissingNetIsBadInputNamingTheFileAndKey) {
+  const Run r = runPfdrive("run " + data("scenarios/no_such_net.yaml"), "no_net");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no_such_net.yaml: net"), std::string::npos) << r.output;
+}
+
+TEST(Cli, CorruptNetIsBadInput) {
+  const Run r = runPfdrive("run " + data("scenarios/corrupt_net.yaml"), "corrupt_net");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("corrupt_net.yaml: net"), std::string::npos) << r.output;
+}
+
+TEST(Cli, NetWithOneLaneIsBadInput) {
+  const Run r = runPfdrive("run " + data("scenarios/one_lane_net.yaml"), "one_lane");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("at least two lanes"), std::string::npos) << r.output;
+}
+
+TEST(Cli, LaneTheNetLacksIsBadInput) {
+  const Run r = runPfdrive("run " + data("scenarios/lane_missing.yaml"), "lane_missing");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("lane_missing.yaml: ovs[0].lane"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnknownPlannerIsBadInput) {
+  const Run r = runPfdrive("run --planner teleport --duration 1", "bad_planner");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--planner"), std::string::npos) << r.output;
+}
+
+TEST(Cli, NonPositiveDurationIsBadInput) {
+  const Run r = runPfdrive("run --duration -3", "bad_duration");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--duration"), std::string::npos) << r.output;
+}
+
+TEST(Cli, MissedExpectationExitsOne) {
+  // The stop_behind scenario cannot reach a mean speed of 30 m/s: expectation missed, exit 1.
+  const auto dir = freshDir("expect_fail");
+  const auto file = dir / "fast.yaml";
+  std::ifstream in(data("scenarios/stop_behind.yaml"));
+  std::string text(std::istreambuf_iterator<char>(in), {});
+  text.replace(text.find("net: ../../../sumo_nets"), std::string("net: ../../../sumo_nets").size(),
+               "net: " + (kSourceRoot / "sumo_nets").string());
+  text += "  min_mean_speed_mps: 30\n";
+  std::ofstream(file) << text;
+  const Run r = runPfdrive("run " + file.string() + " --duration 5", "expect_fail_run");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_EQ(readMetrics(r)["expectations_met"], false);
+}
+
+}  // namespace
+}  // namespace pfdrive::test

@@ -1,0 +1,122 @@
+// The closed loop with the lanekeep driver on real headless SUMO.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "run_helpers.hpp"
+
+namespace pfdrive::test {
+namespace {
+
+constexpr double kLaneWidth = 3.5;  // lane 1 centre sits 3.5 m left of the reference (lane 0 centre)
+
+std::string scenarioPath(const std::string& rel) { return (kSourceRoot / rel).string(); }
+
+// 60 s of a scenario with lanekeep: no collision, no departure, the ego holds the inner lane's centre.
+void expectLaneKeptWithoutCollision(const std::string& scenario, const std::string& name) {
+  const Run r = runPfdrive("run " + scenarioPath(scenario) + " --planner lanekeep --duration 60", name);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto m = readMetrics(r);
+  EXPECT_EQ(m["collisions"], 0);
+  EXPECT_EQ(m["road_departures"], 0);
+  EXPECT_EQ(m["lane_changes"], 0);
+  EXPECT_NEAR(m["sim_time_s"].get<double>(), 60.0, 0.03);
+  EXPECT_GT(m["distance_m"].get<double>(), 100.0);
+  const Trace t = readTrace(r);
+  // 60 s at 0.025 s: 2400 steps plus the row at t = 0.
+  EXPECT_EQ(t.rows, 2401u);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < t.rows; ++i) {
+    EXPECT_EQ(t["lane"][i], 1.0) << "row " << i;
+    worst = std::max(worst, std::abs(t["d_m"][i] - kLaneWidth));
+  }
+  // Pure pursuit cuts curves a little; 0.35 m keeps a 1.8 m car inside its 3.5 m lane.
+  EXPECT_LT(worst, 0.35);
+}
+
+TEST(ClosedLoop, TrafficJamLanekeepStaysInLaneWithoutCollision) {
+  expectLaneKeptWithoutCollision("scenarios/traffic_jam.yaml", "traffic_jam");
+}
+
+TEST(ClosedLoop, OvertakingStandstillLanekeepStaysInLaneWithoutCollision) {
+  expectLaneKeptWithoutCollision("scenarios/overtaking_standstill.yaml", "overtaking");
+}
+
+TEST(ClosedLoop, StopsBehindAnOvThatBrakesToStandstill) {
+  const Run r = runPfdrive("run " + (kTestData / "scenarios/stop_behind.yaml").string(), "stop_behind");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto m = readMetrics(r);
+  EXPECT_EQ(m["collisions"], 0);
+  EXPECT_GT(m["min_gap_m"].get<double>(), 1.0);
+  const Trace t = readTrace(r);
+  // The leader stops from 10 m/s at 3 m/s^2 from t = 10 s (standstill by ~13.3 s) and waits until 30 s;
+  // the ego must be standing (< 0.2 m/s) behind it by t = 25 s and stay there until 30 s.
+  for (std::size_t i = 0; i < t.rows; ++i) {
+    if (t["t_s"][i] >= 25.0 && t["t_s"][i] <= 30.0) {
+      EXPECT_LT(t["v_mps"][i], 0.2) << "t = " << t["t_s"][i];
+      EXPECT_GT(t["gap_m"][i], 1.0) << "t = " << t["t_s"][i];
+    }
+  }
+  // And it moves on after the leader resumes.
+  EXPECT_GT(t["v_mps"][t.rows - 1], 3.0);
+}
+
+TEST(ClosedLoop, OvEventHappensAtItsScheduledTime) {
+  const Run r = runPfdrive("run " + (kTestData / "scenarios/stop_behind.yaml").string(), "event_time");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Run time t is SUMO time minus one step (the insertion step). The stop is scheduled at t = 10 s:
+  // before it the leader cruises at 10 m/s; one step after it has slowed by 3 m/s^2 * 0.025 s.
+  const double t0 = 0.025;
+  double before = -1.0, after = -1.0, at_13_5 = -1.0;
+  for (const auto& [time, v] : fcdSpeeds(r, "leader")) {
+    if (std::abs(time - (t0 + 9.975)) < 1e-6) before = v;
+    if (std::abs(time - (t0 + 10.025)) < 1e-6) after = v;
+    if (std::abs(time - (t0 + 13.5)) < 1e-6) at_13_5 = v;
+  }
+  EXPECT_NEAR(before, 10.0, 0.05);
+  EXPECT_NEAR(after, 10.0 - 3.0 * 0.025, 0.02);
+  // 10 m/s at 3 m/s^2: standing after 3.33 s.
+  EXPECT_NEAR(at_13_5, 0.0, 1e-6);
+}
+
+TEST(ClosedLoop, EmbeddedDefaultScenarioRunsAndWritesEveryOutput) {
+  const Run r = runPfdrive("run --duration 5", "embedded");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("traffic_jam"), std::string::npos);
+  for (const char* f : {"metrics.json", "trace.csv", "fcd.xml", "circuit2.net.xml"}) {
+    EXPECT_TRUE(std::filesystem::exists(r.out_dir / f)) << f;
+  }
+  const auto m = readMetrics(r);
+  for (const char* key : {"scenario", "planner", "seed", "sim_time_s", "wall_time_s", "collisions",
+                          "road_departures", "min_gap_m", "distance_m", "mean_speed_mps", "lane_changes",
+                          "expectations_met"}) {
+    EXPECT_TRUE(m.contains(key)) << key;
+  }
+  EXPECT_EQ(m["scenario"], "traffic_jam");
+  EXPECT_EQ(m["planner"], "lanekeep");
+}
+
+TEST(ClosedLoop, NetSurvivesEightMinutesOfLaneChangingTraffic) {
+  const Run r = runPfdrive("run " + (kTestData / "scenarios/lane_changing_traffic.yaml").string(), "survival");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto m = readMetrics(r);
+  EXPECT_EQ(m["status"], "ok");
+  EXPECT_NEAR(m["sim_time_s"].get<double>(), 480.0, 0.03);
+}
+
+TEST(ClosedLoop, SameSeedGivesTheSameTrace) {
+  const std::string args = "run " + (kTestData / "scenarios/stop_behind.yaml").string() + " --duration 15";
+  const Run a = runPfdrive(args, "det_a");
+  const Run b = runPfdrive(args, "det_b");
+  ASSERT_EQ(a.exit_code, 0);
+  ASSERT_EQ(b.exit_code, 0);
+  auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(slurp(a.out_dir / "trace.csv"), slurp(b.out_dir / "trace.csv"));
+}
+
+}  // namespace
+}  // namespace pfdrive::test
