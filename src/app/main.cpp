@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 0;
   double duration = 0.0;
   CLI::App* run = app.add_subcommand("run", "Run one scenario in closed loop with headless SUMO");
-  run->add_option("scenario", scenario,
+  run->add_option("SCENARIO", scenario,
                   "Scenario YAML file (default: the embedded scenarios/traffic_jam.yaml)");
   std::string planners;
   for (const auto& p : pfdrive::app::availablePlanners()) planners += (planners.empty() ? "" : ", ") + p;

@@ -19,7 +19,7 @@ namespace pfdrive::test {
 inline const std::filesystem::path kSourceRoot = PFDRIVE_SOURCE_ROOT;
 inline const std::filesystem::path kTestData = PFDRIVE_TEST_DATA;
 
-struct Run {
+struct RunOutput {
   int exit_code = -1;
   std::string output;  // stdout and stderr
   std::filesystem::path out_dir;
@@ -34,8 +34,8 @@ inline std::filesystem::path freshDir(const std::string& name) {
 }
 
 // Runs `pfdrive ARGS` with the output directory `name`.
-inline Run runPfdrive(const std::string& args, const std::string& name) {
-  Run r;
+inline RunOutput runPfdrive(const std::string& args, const std::string& name) {
+  RunOutput r;
   r.out_dir = freshDir(name) / "run";
   const std::string cmd = std::string(PFDRIVE_BINARY) + " " + args + " --out " + r.out_dir.string() + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
@@ -46,7 +46,7 @@ inline Run runPfdrive(const std::string& args, const std::string& name) {
   return r;
 }
 
-inline nlohmann::json readMetrics(const Run& r) {
+inline nlohmann::json readMetrics(const RunOutput& r) {
   std::ifstream in(r.out_dir / "metrics.json");
   return nlohmann::json::parse(in);
 }
@@ -58,7 +58,7 @@ struct Trace {
   const std::vector<double>& operator[](const std::string& c) const { return col.at(c); }
 };
 
-inline Trace readTrace(const Run& r) {
+inline Trace readTrace(const RunOutput& r) {
   Trace t;
   std::ifstream in(r.out_dir / "trace.csv");
   std::string line;
@@ -79,7 +79,7 @@ inline Trace readTrace(const Run& r) {
 }
 
 // Speed of vehicle `id` at each SUMO time step of fcd.xml: (time, speed).
-inline std::vector<std::pair<double, double>> fcdSpeeds(const Run& r, const std::string& id) {
+inline std::vector<std::pair<double, double>> fcdSpeeds(const RunOutput& r, const std::string& id) {
   std::ifstream in(r.out_dir / "fcd.xml");
   std::vector<std::pair<double, double>> out;
   const std::regex ts(R"(<timestep time="([0-9.]+)\")");

@@ -9,7 +9,7 @@ namespace {
 std::string data(const std::string& rel) { return (kTestData / rel).string(); }
 
 TEST(Cli, HelpExplainsEveryRunOption) {
-  const Run r = runPfdrive("run --help", "help");
+  const RunOutput r = runPfdrive("run --help", "help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* opt : {"--planner", "--seed", "--out", "--duration", "SCENARIO"}) {
     EXPECT_NE(r.output.find(opt), std::string::npos) << opt;
@@ -17,37 +17,37 @@ TEST(Cli, HelpExplainsEveryRunOption) {
 }
 
 TEST(Cli, MissingNetIsBadInputNamingTheFileAndKey) {
-  const Run r = runPfdrive("run " + data("scenarios/no_such_net.yaml"), "no_net");
+  const RunOutput r = runPfdrive("run " + data("scenarios/no_such_net.yaml"), "no_net");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("no_such_net.yaml: net"), std::string::npos) << r.output;
 }
 
 TEST(Cli, CorruptNetIsBadInput) {
-  const Run r = runPfdrive("run " + data("scenarios/corrupt_net.yaml"), "corrupt_net");
+  const RunOutput r = runPfdrive("run " + data("scenarios/corrupt_net.yaml"), "corrupt_net");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("corrupt_net.yaml: net"), std::string::npos) << r.output;
 }
 
 TEST(Cli, NetWithOneLaneIsBadInput) {
-  const Run r = runPfdrive("run " + data("scenarios/one_lane_net.yaml"), "one_lane");
+  const RunOutput r = runPfdrive("run " + data("scenarios/one_lane_net.yaml"), "one_lane");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("at least two lanes"), std::string::npos) << r.output;
 }
 
 TEST(Cli, LaneTheNetLacksIsBadInput) {
-  const Run r = runPfdrive("run " + data("scenarios/lane_missing.yaml"), "lane_missing");
+  const RunOutput r = runPfdrive("run " + data("scenarios/lane_missing.yaml"), "lane_missing");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("lane_missing.yaml: ovs[0].lane"), std::string::npos) << r.output;
 }
 
 TEST(Cli, UnknownPlannerIsBadInput) {
-  const Run r = runPfdrive("run --planner teleport --duration 1", "bad_planner");
+  const RunOutput r = runPfdrive("run --planner teleport --duration 1", "bad_planner");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--planner"), std::string::npos) << r.output;
 }
 
 TEST(Cli, NonPositiveDurationIsBadInput) {
-  const Run r = runPfdrive("run --duration -3", "bad_duration");
+  const RunOutput r = runPfdrive("run --duration -3", "bad_duration");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--duration"), std::string::npos) << r.output;
 }
@@ -62,7 +62,7 @@ TEST(Cli, MissedExpectationExitsOne) {
                "net: " + (kSourceRoot / "sumo_nets").string());
   text += "  min_mean_speed_mps: 30\n";
   std::ofstream(file) << text;
-  const Run r = runPfdrive("run " + file.string() + " --duration 5", "expect_fail_run");
+  const RunOutput r = runPfdrive("run " + file.string() + " --duration 5", "expect_fail_run");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_EQ(readMetrics(r)["expectations_met"], false);
 }

@@ -15,7 +15,7 @@ std::string scenarioPath(const std::string& rel) { return (kSourceRoot / rel).st
 
 // 60 s of a scenario with lanekeep: no collision, no departure, the ego holds the inner lane's centre.
 void expectLaneKeptWithoutCollision(const std::string& scenario, const std::string& name) {
-  const Run r = runPfdrive("run " + scenarioPath(scenario) + " --planner lanekeep --duration 60", name);
+  const RunOutput r = runPfdrive("run " + scenarioPath(scenario) + " --planner lanekeep --duration 60", name);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto m = readMetrics(r);
   EXPECT_EQ(m["collisions"], 0);
@@ -44,7 +44,7 @@ TEST(ClosedLoop, OvertakingStandstillLanekeepStaysInLaneWithoutCollision) {
 }
 
 TEST(ClosedLoop, StopsBehindAnOvThatBrakesToStandstill) {
-  const Run r = runPfdrive("run " + (kTestData / "scenarios/stop_behind.yaml").string(), "stop_behind");
+  const RunOutput r = runPfdrive("run " + (kTestData / "scenarios/stop_behind.yaml").string(), "stop_behind");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto m = readMetrics(r);
   EXPECT_EQ(m["collisions"], 0);
@@ -63,16 +63,15 @@ TEST(ClosedLoop, StopsBehindAnOvThatBrakesToStandstill) {
 }
 
 TEST(ClosedLoop, OvEventHappensAtItsScheduledTime) {
-  const Run r = runPfdrive("run " + (kTestData / "scenarios/stop_behind.yaml").string(), "event_time");
+  const RunOutput r = runPfdrive("run " + (kTestData / "scenarios/stop_behind.yaml").string(), "event_time");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  // Run time t is SUMO time minus one step (the insertion step). The stop is scheduled at t = 10 s:
-  // before it the leader cruises at 10 m/s; one step after it has slowed by 3 m/s^2 * 0.025 s.
-  const double t0 = 0.025;
+  // fcd.xml's time stamps are the run's times. The stop is scheduled at t = 10 s: until then the leader
+  // cruises at 10 m/s; one step later it has slowed by 3 m/s^2 * 0.025 s.
   double before = -1.0, after = -1.0, at_13_5 = -1.0;
   for (const auto& [time, v] : fcdSpeeds(r, "leader")) {
-    if (std::abs(time - (t0 + 9.975)) < 1e-6) before = v;
-    if (std::abs(time - (t0 + 10.025)) < 1e-6) after = v;
-    if (std::abs(time - (t0 + 13.5)) < 1e-6) at_13_5 = v;
+    if (std::abs(time - 10.0) < 1e-6) before = v;
+    if (std::abs(time - 10.025) < 1e-6) after = v;
+    if (std::abs(time - 13.5) < 1e-6) at_13_5 = v;
   }
   EXPECT_NEAR(before, 10.0, 0.05);
   EXPECT_NEAR(after, 10.0 - 3.0 * 0.025, 0.02);
@@ -81,7 +80,7 @@ TEST(ClosedLoop, OvEventHappensAtItsScheduledTime) {
 }
 
 TEST(ClosedLoop, EmbeddedDefaultScenarioRunsAndWritesEveryOutput) {
-  const Run r = runPfdrive("run --duration 5", "embedded");
+  const RunOutput r = runPfdrive("run --duration 5", "embedded");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("traffic_jam"), std::string::npos);
   for (const char* f : {"metrics.json", "trace.csv", "fcd.xml", "circuit2.net.xml"}) {
@@ -98,7 +97,7 @@ TEST(ClosedLoop, EmbeddedDefaultScenarioRunsAndWritesEveryOutput) {
 }
 
 TEST(ClosedLoop, NetSurvivesEightMinutesOfLaneChangingTraffic) {
-  const Run r = runPfdrive("run " + (kTestData / "scenarios/lane_changing_traffic.yaml").string(), "survival");
+  const RunOutput r = runPfdrive("run " + (kTestData / "scenarios/lane_changing_traffic.yaml").string(), "survival");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto m = readMetrics(r);
   EXPECT_EQ(m["status"], "ok");
@@ -107,8 +106,8 @@ TEST(ClosedLoop, NetSurvivesEightMinutesOfLaneChangingTraffic) {
 
 TEST(ClosedLoop, SameSeedGivesTheSameTrace) {
   const std::string args = "run " + (kTestData / "scenarios/stop_behind.yaml").string() + " --duration 15";
-  const Run a = runPfdrive(args, "det_a");
-  const Run b = runPfdrive(args, "det_b");
+  const RunOutput a = runPfdrive(args, "det_a");
+  const RunOutput b = runPfdrive(args, "det_b");
   ASSERT_EQ(a.exit_code, 0);
   ASSERT_EQ(b.exit_code, 0);
   auto slurp = [](const std::filesystem::path& p) {
