@@ -15,10 +15,11 @@ Input clampInput(const State& x, const Input& u, double dt, const VehicleLimits&
   double rate_hi = limits.max_steer_rate_rad_s;
   if (dt > 0.0) {
     // Keep vx in [0, max_speed] and delta in [-max_steer, max_steer] at the end of the step. A state
-    // already outside a limit is steered back as fast as the box allows.
-    a_lo = std::max(a_lo, -x[kVx] / dt);
+    // already outside a limit is steered back as fast as the box allows: the raised lower bounds are
+    // capped at the box's upper limits (else v < 0 or delta < -max would demand more than the box).
+    a_lo = std::min(std::max(a_lo, -x[kVx] / dt), a_hi);
     a_hi = std::max(a_lo, std::min(a_hi, (limits.max_speed_mps - x[kVx]) / dt));
-    rate_lo = std::max(rate_lo, (-limits.max_steer_rad - x[kDelta]) / dt);
+    rate_lo = std::min(std::max(rate_lo, (-limits.max_steer_rad - x[kDelta]) / dt), rate_hi);
     rate_hi = std::max(rate_lo, std::min(rate_hi, (limits.max_steer_rad - x[kDelta]) / dt));
     a_lo = std::min(a_lo, a_hi);
     rate_lo = std::min(rate_lo, rate_hi);

@@ -52,8 +52,10 @@ class ObstacleSets {
   std::vector<double> speeds_;
 };
 
-// Predicts `steps` time steps (k = 0 .. steps-1, k = 0 being the given states) `dt_s` apart.
+// Predicts `steps` time steps k = 0 .. steps-1 at t_offset_s + k dt_s after the observation (with the
+// default offset 0, k = 0 is the observed state itself). The OV's speed is kept along its lane: on a
+// curve the reference arc length advances by v dt / (1 - kappa d).
 ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& obstacles, double dt_s,
-                     int steps, const PredictionParams& params = {});
+                     int steps, const PredictionParams& params = {}, double t_offset_s = 0.0);
 
 }  // namespace pfdrive::prediction

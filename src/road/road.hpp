@@ -54,15 +54,22 @@ class Road {
   const std::vector<EdgeShape>& edges() const;
 
   // Projection onto the reference line. `hint` (optional, in/out) is a segment index to start a local
-  // search from; pass the value returned last time for a moving point.
+  // search from; pass the value returned last time for a moving point. The hinted result equals the
+  // unhinted one (unless two stretches of road lie within ~10 m of p); it costs a few neighbour steps
+  // instead of a scan of every segment. Normals at the
+  // vertices are the bisectors of the neighbouring segments' normals, blended linearly in between
+  // (see road.cpp), so toWorld(toFrenet(p)) == p within |d| < the radius of curvature.
   FrenetPoint toFrenet(const Vec2& p, int* hint = nullptr) const;
-  // Inverse of toFrenet: the point at (s, d) and the heading of the reference line there.
+  // Inverse of toFrenet: the point at (s, d) and the heading of the reference line there. The heading
+  // is continuous in s: the mean of the two segment headings at a vertex, interpolated in between.
   Pose toWorld(double s, double d) const;
-  // Heading of the reference line at s [rad] and its curvature [1/m] (left turns positive).
+  // Heading of the reference line at s [rad] and its curvature [1/m] (left turns positive; the heading
+  // change over a 5 m window of s, so the 5-degree chords of an arc give a constant value).
   double headingAt(double s) const;
   double curvatureAt(double s) const;
 
-  // Lateral offset of the centre of `lane` from the reference line [m] (0 for lane 0).
+  // Lateral offset of the centre of `lane` from the reference line [m] (0 for lane 0): the mean d of
+  // the lane's centre-line points. `lane` is clamped to [0, laneCount()) here and in laneWidth.
   double laneOffset(int lane) const;
   double laneWidth(int lane) const;
   // The lane whose strip contains offset d, or -1 when d is off the road.
@@ -100,8 +107,6 @@ class Road {
     Vec2 dir = Vec2::UnitX();  // unit (b - a)
     Vec2 na = Vec2::UnitY();
     Vec2 nb = Vec2::UnitY();
-    double kappa_a = 0.0;      // smoothed curvature at a and at b [1/m]
-    double kappa_b = 0.0;
   };
   std::vector<EdgeShape> edges_;
   bool closed_ = false;
@@ -112,13 +117,18 @@ class Road {
   double length_ = 0.0;
   double right_edge_ = 0.0;  // added: cached rightEdge() / leftEdge()
   double left_edge_ = 0.0;
+  std::vector<double> kappa_grid_;  // added: smoothed curvature sampled every kappa_ds_ of s [1/m]
+  double kappa_ds_ = 1.0;
 
   int segmentAt(double s) const;
   // Added helpers. Index of the segment nearest to p (plain point-segment distance) among `count`
   // segments starting at `first` (wrapping on a closed road); squared distance in *dist2.
   int nearestSegment(const Vec2& p, int first, int count, double* dist2) const;
-  // Projection of p in the frame of segment i, after walking to the neighbour whose cell holds p.
-  FrenetPoint project(const Vec2& p, int* seg) const;
+  // From segment i, walk to the neighbour whose cell (the strip between its vertex normals) holds p;
+  // *inside tells whether the walk ended in such a cell.
+  int walkToCell(const Vec2& p, int i, bool* inside) const;
+  // (s, d) of p in the frame of segment i.
+  FrenetPoint solveInCell(const Vec2& p, int i) const;
   // Point on the reference and unit left normal of segment i at arc length s (clamped to the segment).
   void frameAt(int i, double s, Vec2* point, Vec2* normal) const;
 };

@@ -1,0 +1,83 @@
+#include "geometry/box.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pfdrive::geometry {
+
+namespace {
+
+Vec2 forward(const OrientedBox& b) { return {std::cos(b.heading_rad), std::sin(b.heading_rad)}; }
+
+// Half the extent of `b` projected on the unit axis `u`, given its unit axes f (forward) and l (left).
+double projectedRadius(const OrientedBox& b, const Vec2& f, const Vec2& l, const Vec2& u) {
+  return b.half_length_m * std::abs(f.dot(u)) + b.half_width_m * std::abs(l.dot(u));
+}
+
+}  // namespace
+
+double wrapAngle(double a) {
+  // std::remainder gives [-pi, pi]; the half-open interval keeps +pi and maps -pi onto it.
+  double r = std::remainder(a, 2.0 * M_PI);
+  if (r <= -M_PI) {
+    r += 2.0 * M_PI;
+  }
+  return r;
+}
+
+std::array<Vec2, 4> OrientedBox::corners() const {
+  const Vec2 f = forward(*this) * half_length_m;
+  const Vec2 l = Vec2(-std::sin(heading_rad), std::cos(heading_rad)) * half_width_m;
+  return {centre + f + l, centre - f + l, centre - f - l, centre + f - l};
+}
+
+OrientedBox OrientedBox::inflated(double margin_m) const {
+  OrientedBox b = *this;
+  b.half_length_m = std::max(0.0, half_length_m + margin_m);
+  b.half_width_m = std::max(0.0, half_width_m + margin_m);
+  return b;
+}
+
+bool overlaps(const OrientedBox& a, const OrientedBox& b) {
+  // Separating-axis theorem: two convex polygons are disjoint iff their projections are disjoint on one
+  // of the edge normals; for two rectangles those are the four box axes. Touching (equal) counts as overlap.
+  const Vec2 fa = forward(a);
+  const Vec2 la(-fa.y(), fa.x());
+  const Vec2 fb = forward(b);
+  const Vec2 lb(-fb.y(), fb.x());
+  const Vec2 c = b.centre - a.centre;
+  for (const Vec2* u : {&fa, &la, &fb, &lb}) {
+    const double gap = std::abs(c.dot(*u)) - projectedRadius(a, fa, la, *u) - projectedRadius(b, fb, lb, *u);
+    if (gap > 0.0) {
+      return false;
+    }
+  }
+  return true;
+}
+
+double distance(const OrientedBox& a, const OrientedBox& b) {
+  if (overlaps(a, b)) {
+    return 0.0;
+  }
+  // For disjoint convex polygons the closest pair always involves a vertex of one of them.
+  const auto ca = a.corners();
+  const auto cb = b.corners();
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      best = std::min(best, pointSegmentDistance(ca[i], cb[j], cb[(j + 1) % 4]));
+      best = std::min(best, pointSegmentDistance(cb[i], ca[j], ca[(j + 1) % 4]));
+    }
+  }
+  return best;
+}
+
+double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 e = b - a;
+  const double len2 = e.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(e) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * e)).norm();
+}
+
+}  // namespace pfdrive::geometry

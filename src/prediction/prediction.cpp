@@ -1,0 +1,72 @@
+#include "prediction/prediction.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pfdrive::prediction {
+
+ObstacleSets::ObstacleSets(int steps, int count, double dt_s)
+    : steps_(std::max(0, steps)), count_(std::max(0, count)), dt_s_(dt_s) {
+  boxes_.resize(static_cast<std::size_t>(steps_) * static_cast<std::size_t>(count_));
+  speeds_.resize(boxes_.size(), 0.0);
+}
+
+namespace {
+
+// Arc length of the reference line an OV covers in `duration` at speed v while at offset d: on a curve a
+// lane left of the reference is shorter by (1 - kappa d). Integrated in sub-steps of at most 0.1 s.
+double advance(const road::Road& road, double s, double d_of_t0, double d_lane, double tau, double t0,
+               double duration, double v) {
+  const int n = std::max(1, static_cast<int>(std::ceil(duration / 0.1)));
+  const double h = duration / n;
+  for (int i = 0; i < n; ++i) {
+    const double t_mid = t0 + (i + 0.5) * h;
+    const double d = tau > 0.0 ? d_lane + (d_of_t0 - d_lane) * std::exp(-t_mid / tau) : d_lane;
+    const double scale = 1.0 - road.curvatureAt(road.wrap(s)) * d;
+    s += v * h / std::max(scale, 0.1);
+  }
+  return s;
+}
+
+}  // namespace
+
+ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& obstacles, double dt_s,
+                     int steps, const PredictionParams& params, double t_offset_s) {
+  ObstacleSets sets(steps, static_cast<int>(obstacles.size()), dt_s);
+  const double tau = params.lateral_time_constant_s;
+  for (int o = 0; o < sets.count(); ++o) {
+    const ObstacleState& ov = obstacles[o];
+    const road::FrenetPoint f0 = road.toFrenet(ov.centre);
+    const double d_lane = road.laneOffset(road.nearestLane(f0.d));
+    const double v = ov.speed_mps;
+    double s = f0.s;
+    double t_prev = 0.0;
+    for (int k = 0; k < sets.steps(); ++k) {
+      const double t = t_offset_s + k * dt_s;
+      s = advance(road, s, f0.d, d_lane, tau, t_prev, t - t_prev, v);
+      t_prev = t;
+      // Lane keeping: d(t) = d_lane + (d0 - d_lane) exp(-t / tau); tau <= 0 means "already centred".
+      const double decay = tau > 0.0 ? std::exp(-t / tau) : (t <= 0.0 ? 1.0 : 0.0);
+      const double d = d_lane + (f0.d - d_lane) * decay;
+      const double d_dot = tau > 0.0 ? -(f0.d - d_lane) * decay / tau : 0.0;
+      geometry::OrientedBox& box = sets.at(k, o);
+      if (t <= 0.0) {
+        // The measured state itself, not its projection.
+        box.centre = ov.centre;
+        box.heading_rad = ov.heading_rad;
+      } else {
+        const road::Pose pose = road.toWorld(road.wrap(s), d);
+        box.centre = pose.position;
+        // Direction of travel: the road's heading plus the drift angle of the lateral motion.
+        box.heading_rad = geometry::wrapAngle(pose.heading_rad + std::atan2(d_dot, std::max(v, 0.1)));
+      }
+      const double grow = params.growth_mps * t;
+      box.half_length_m = 0.5 * ov.length_m + grow;
+      box.half_width_m = 0.5 * ov.width_m + grow;
+      sets.speedAt(k, o) = v;
+    }
+  }
+  return sets;
+}
+
+}  // namespace pfdrive::prediction

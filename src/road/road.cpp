@@ -1,0 +1,418 @@
+#include "road/road.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+namespace pfdrive::road {
+
+// The frame. The reference line is a polyline; a plain nearest-segment frame is not invertible on the
+// outside of a bend (every point of the wedge beyond a vertex projects onto the vertex). Instead each
+// vertex carries the bisector of its two segments' left normals, and the normal inside a segment is the
+// normalised linear blend of its two vertex normals (a "miter" frame). Then:
+//  - toWorld(s, d) = foot(s) + d n(s) is continuous in s and d, and toFrenet inverts it exactly in the
+//    tube where the normals do not cross (|d| below the radius of curvature);
+//  - the cell of segment i is the strip between the bisector lines at its two vertices, so s is
+//    continuous across vertices and at a vertex it is the vertex's own s;
+//  - the heading (the direction perpendicular to n) is interpolated between the vertex bisector
+//    headings: equal to the mean of the two segment headings at a vertex, continuous along s.
+// On a chord polygon of an arc, d is the true radial offset at the vertices and is short by
+// r (1 - cos(half the vertex angle)) at mid-chord (6 cm for 5-degree chords at r = 62 m).
+
+namespace {
+
+constexpr double kMinSegment = 1e-6;    // points closer than this are merged [m]
+constexpr int kHintWindow = 8;          // segments searched either side of a hint
+constexpr double kHintFarSq = 10.0 * 10.0;  // hinted result farther than 10 m: search globally [m^2]
+constexpr int kMaxCellWalk = 8;         // neighbour steps from the nearest segment to the cell holding p
+constexpr double kCurvatureWindow = 5.0;  // s window the curvature is averaged over [m]
+constexpr double kCurvatureGrid = 0.5;    // spacing of the curvature samples [m]
+
+double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
+Vec2 leftOf(const Vec2& u) { return {-u.y(), u.x()}; }
+
+}  // namespace
+
+Road::Road(std::vector<EdgeShape> edges, bool closed) : edges_(std::move(edges)), closed_(closed) {
+  if (edges_.empty()) {
+    throw std::invalid_argument("road: the edge chain is empty");
+  }
+  const std::size_t lanes = edges_.front().lanes.size();
+  for (const EdgeShape& e : edges_) {
+    if (e.lanes.empty()) {
+      throw std::invalid_argument("road: edge '" + e.id + "' has no lane");
+    }
+    if (e.lanes.size() != lanes) {
+      throw std::invalid_argument("road: edge '" + e.id + "' has " + std::to_string(e.lanes.size()) +
+                                  " lanes, the first edge has " + std::to_string(lanes));
+    }
+    for (std::size_t l = 0; l < e.lanes.size(); ++l) {
+      if (e.lanes[l].centre.size() < 2) {
+        throw std::invalid_argument("road: lane " + std::to_string(l) + " of edge '" + e.id +
+                                    "' has fewer than two points");
+      }
+    }
+  }
+
+  // Reference polyline: lane 0 of every edge in order. Each edge's range opens with the straight bridge
+  // from the previous edge's last point (SUMO leaves the junction gap between lane shapes); on a closed
+  // road edge 0 bridges from the last edge, so s = 0 sits at the end of the last edge's lane shape.
+  const int n_edges = static_cast<int>(edges_.size());
+  std::vector<Vec2> pts;
+  std::vector<int> owner;  // edge of the segment ending at pts[k] (k >= 1)
+  if (closed_) {
+    pts.push_back(edges_.back().lanes[0].centre.back());
+  }
+  edge_s0_.assign(n_edges + 1, 0.0);
+  double s = 0.0;
+  for (int e = 0; e < n_edges; ++e) {
+    edge_s0_[e] = s;
+    for (const Vec2& q : edges_[e].lanes[0].centre) {
+      if (pts.empty()) {
+        pts.push_back(q);
+        continue;
+      }
+      const double len = (q - pts.back()).norm();
+      if (len > kMinSegment) {
+        s += len;
+        pts.push_back(q);
+        owner.push_back(e);
+      }
+    }
+  }
+  if (closed_ && pts.size() >= 2) {
+    pts.back() = pts.front();  // the closing point is the start point, bit for bit
+  }
+  if (owner.empty() || s <= 0.0) {
+    throw std::invalid_argument("road: the reference line has zero length");
+  }
+  length_ = s;
+  edge_s0_[n_edges] = length_;
+
+  const int n = static_cast<int>(owner.size());
+  ref_.resize(n);
+  double s0 = 0.0;
+  for (int i = 0; i < n; ++i) {
+    Segment& g = ref_[i];
+    g.a = pts[i];
+    g.b = pts[i + 1];
+    g.len = (g.b - g.a).norm();
+    g.dir = (g.b - g.a) / g.len;
+    g.heading = std::atan2(g.dir.y(), g.dir.x());
+    g.s0 = s0;
+    g.edge = owner[i];
+    s0 += g.len;
+  }
+
+  // Vertex v joins segment v-1 and segment v; on an open road the end vertices have a single segment.
+  std::vector<Vec2> vnormal(n + 1);
+  for (int v = 0; v <= n; ++v) {
+    const int before = v > 0 ? v - 1 : (closed_ ? n - 1 : -1);
+    const int after = v < n ? v : (closed_ ? 0 : -1);
+    if (before >= 0 && after >= 0) {
+      const Vec2 sum = leftOf(ref_[before].dir) + leftOf(ref_[after].dir);
+      vnormal[v] = sum.norm() > 1e-9 ? Vec2(sum.normalized()) : leftOf(ref_[after].dir);
+    } else {
+      vnormal[v] = leftOf(ref_[before >= 0 ? before : after].dir);
+    }
+  }
+  if (closed_) {
+    vnormal[n] = vnormal[0];
+  }
+  for (int i = 0; i < n; ++i) {
+    ref_[i].na = vnormal[i];
+    ref_[i].nb = vnormal[i + 1];
+  }
+
+  // Curvature: the change of the (continuous) frame heading across a window of kCurvatureWindow of s,
+  // divided by the window, sampled on a grid and interpolated. The raw derivative of the frame heading
+  // spikes on short segments (a 0.2 m junction bridge carries half a vertex's turn); the window spreads
+  // it over a car length. On a regular chord polygon it is the turn per chord length (to 1e-4
+  // relative), on a straight farther than half a window plus a grid step from a bend exactly 0.
+  const int n_grid = std::max(1, static_cast<int>(std::ceil(length_ / kCurvatureGrid)));
+  kappa_ds_ = length_ / n_grid;
+  kappa_grid_.assign(n_grid + 1, 0.0);
+  for (int j = 0; j <= n_grid; ++j) {
+    const double sj = j * kappa_ds_;
+    double lo = sj - 0.5 * kCurvatureWindow;
+    double hi = sj + 0.5 * kCurvatureWindow;
+    if (!closed_) {
+      lo = std::max(lo, 0.0);
+      hi = std::min(hi, length_);
+    }
+    kappa_grid_[j] = hi > lo ? geometry::wrapAngle(headingAt(hi) - headingAt(lo)) / (hi - lo) : 0.0;
+  }
+  if (closed_) {
+    kappa_grid_[n_grid] = kappa_grid_[0];
+  }
+
+  // Lanes: each lane's offset is the mean d of its centre points (lanes are parallel); widths averaged.
+  lane_offset_.assign(lanes, 0.0);
+  lane_width_.assign(lanes, 0.0);
+  for (std::size_t l = 0; l < lanes; ++l) {
+    double sum_d = 0.0;
+    int count = 0;
+    for (const EdgeShape& e : edges_) {
+      lane_width_[l] += e.lanes[l].width_m / static_cast<double>(n_edges);
+      if (l == 0) {
+        continue;
+      }
+      for (const Vec2& q : e.lanes[l].centre) {
+        sum_d += toFrenet(q).d;
+        ++count;
+      }
+    }
+    lane_offset_[l] = count > 0 ? sum_d / count : 0.0;
+  }
+  right_edge_ = std::numeric_limits<double>::infinity();
+  left_edge_ = -std::numeric_limits<double>::infinity();
+  for (std::size_t l = 0; l < lanes; ++l) {
+    right_edge_ = std::min(right_edge_, lane_offset_[l] - 0.5 * lane_width_[l]);
+    left_edge_ = std::max(left_edge_, lane_offset_[l] + 0.5 * lane_width_[l]);
+  }
+}
+
+int Road::laneCount() const { return static_cast<int>(lane_offset_.size()); }
+bool Road::closed() const { return closed_; }
+double Road::length() const { return length_; }
+const std::vector<EdgeShape>& Road::edges() const { return edges_; }
+
+int Road::nearestSegment(const Vec2& p, int first, int count, double* dist2) const {
+  const int n = static_cast<int>(ref_.size());
+  int best = first;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  int i = first;
+  for (int k = 0; k < count; ++k, ++i) {
+    if (i >= n) {
+      i -= n;
+    }
+    const Segment& g = ref_[i];
+    const Vec2 q = p - g.a;
+    const double t = std::clamp(q.dot(g.dir), 0.0, g.len);
+    const double d2 = (q - t * g.dir).squaredNorm();
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = i;
+    }
+  }
+  *dist2 = best_d2;
+  return best;
+}
+
+int Road::walkToCell(const Vec2& p, int i, bool* inside) const {
+  const int n = static_cast<int>(ref_.size());
+  // The cell of segment i is where cross(p - a, na) >= 0 (ahead of the normal line at a) and
+  // cross(p - b, nb) <= 0 (behind the one at b). Walk one way only, so it cannot cycle.
+  int walked = 0;
+  for (int iter = 0; iter <= kMaxCellWalk; ++iter) {
+    const Segment& g = ref_[i];
+    const bool behind = cross(p - g.a, g.na) < 0.0;
+    const bool ahead = cross(p - g.b, g.nb) > 0.0;
+    if (!behind && !ahead) {
+      *inside = true;
+      return i;
+    }
+    if (iter == kMaxCellWalk) {
+      break;
+    }
+    if (behind && walked <= 0 && (closed_ || i > 0)) {
+      i = i > 0 ? i - 1 : n - 1;
+      walked = -1;
+    } else if (ahead && walked >= 0 && (closed_ || i < n - 1)) {
+      i = i < n - 1 ? i + 1 : 0;
+      walked = 1;
+    } else {
+      break;
+    }
+  }
+  *inside = false;
+  return i;
+}
+
+FrenetPoint Road::solveInCell(const Vec2& p, int i) const {
+  // Solve p = a + t e + d n(t), n(t) ~ na + t dn, for t: cross(q - t e, na + t dn) = 0 is the quadratic
+  // A t^2 + B t + C = 0 below, with f(0) = C >= 0 >= f(1) inside the cell: one root in [0, 1]. Outside
+  // (beyond the ends of an open road) t is clamped.
+  const Segment& g = ref_[i];
+  const Vec2 e = g.b - g.a;
+  const Vec2 q = p - g.a;
+  const Vec2 dn = g.nb - g.na;
+  const double qa = -cross(e, dn);
+  const double qb = cross(q, dn) - cross(e, g.na);
+  const double qc = cross(q, g.na);
+  double t = 0.0;
+  // Numerically stable roots: r1 = h / A, r2 = C / h with h = -(B + sign(B) sqrt(disc)) / 2. On a
+  // straight segment A = 0 and r2 = -C / B is the plain projection.
+  const double disc = std::max(0.0, qb * qb - 4.0 * qa * qc);
+  const double h = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
+  if (h != 0.0) {
+    const double r2 = qc / h;
+    const double r1 = qa != 0.0 ? h / qa : r2;
+    auto outside = [](double r) { return r < 0.0 ? -r : (r > 1.0 ? r - 1.0 : 0.0); };
+    t = outside(r1) < outside(r2) ? r1 : r2;
+  }
+  t = std::clamp(t, 0.0, 1.0);
+  const Vec2 foot = g.a + t * e;
+  const Vec2 normal = (g.na + t * dn).normalized();
+  FrenetPoint f;
+  f.s = g.s0 + t * g.len;
+  if (closed_ && f.s >= length_) {
+    f.s -= length_;
+  }
+  f.d = (p - foot).dot(normal);
+  return f;
+}
+
+FrenetPoint Road::toFrenet(const Vec2& p, int* hint) const {
+  const int n = static_cast<int>(ref_.size());
+  bool inside = false;
+  int i = -1;
+  if (hint != nullptr && *hint >= 0 && *hint < n) {
+    // Fast path for a moving point: walk from the hinted segment to the cell holding p. The cell is a
+    // strip, unbounded across the road, so accept it only when p is within kHintFar of the segment.
+    i = walkToCell(p, *hint, &inside);
+    const Segment& g = ref_[i];
+    const Vec2 q = p - g.a;
+    const double t = std::clamp(q.dot(g.dir), 0.0, g.len);
+    if (!inside || (q - t * g.dir).squaredNorm() > kHintFarSq) {
+      // Local search either side of the hint, then the global one if the local best is far.
+      int first = 0;
+      int count = n;
+      if (closed_) {
+        if (2 * kHintWindow + 1 < n) {
+          first = *hint - kHintWindow;
+          first = first < 0 ? first + n : first;
+          count = 2 * kHintWindow + 1;
+        }
+      } else {
+        first = std::max(0, *hint - kHintWindow);
+        count = std::min(n, *hint + kHintWindow + 1) - first;
+      }
+      double d2 = 0.0;
+      i = nearestSegment(p, first, count, &d2);
+      i = d2 > kHintFarSq && count < n ? -1 : walkToCell(p, i, &inside);
+    }
+  }
+  if (i < 0) {
+    double d2 = 0.0;
+    i = walkToCell(p, nearestSegment(p, 0, n, &d2), &inside);
+  }
+  if (hint != nullptr) {
+    *hint = i;
+  }
+  return solveInCell(p, i);
+}
+
+void Road::frameAt(int i, double s, Vec2* point, Vec2* normal) const {
+  const Segment& g = ref_[i];
+  const double t = std::clamp((s - g.s0) / g.len, 0.0, 1.0);
+  *point = g.a + t * (g.b - g.a);
+  *normal = ((1.0 - t) * g.na + t * g.nb).normalized();
+}
+
+Pose Road::toWorld(double s, double d) const {
+  const double sw = wrap(s);
+  Vec2 foot;
+  Vec2 normal;
+  frameAt(segmentAt(sw), sw, &foot, &normal);
+  Pose pose;
+  pose.position = foot + d * normal;
+  pose.heading_rad = std::atan2(-normal.x(), normal.y());  // the tangent is the normal turned right
+  return pose;
+}
+
+double Road::headingAt(double s) const { return toWorld(s, 0.0).heading_rad; }
+
+double Road::curvatureAt(double s) const {
+  const double x = wrap(s) / kappa_ds_;
+  const int last = static_cast<int>(kappa_grid_.size()) - 2;
+  const int j = std::clamp(static_cast<int>(x), 0, last);
+  const double f = std::clamp(x - j, 0.0, 1.0);
+  return (1.0 - f) * kappa_grid_[j] + f * kappa_grid_[j + 1];
+}
+
+double Road::laneOffset(int lane) const {
+  return lane_offset_[std::clamp(lane, 0, laneCount() - 1)];
+}
+
+double Road::laneWidth(int lane) const { return lane_width_[std::clamp(lane, 0, laneCount() - 1)]; }
+
+int Road::laneAt(double d) const {
+  for (int l = 0; l < laneCount(); ++l) {
+    if (std::abs(d - lane_offset_[l]) <= 0.5 * lane_width_[l]) {
+      return l;  // on a shared strip edge the lower (right) lane wins
+    }
+  }
+  return -1;
+}
+
+int Road::nearestLane(double d) const {
+  int best = 0;
+  for (int l = 1; l < laneCount(); ++l) {
+    if (std::abs(d - lane_offset_[l]) < std::abs(d - lane_offset_[best])) {
+      best = l;
+    }
+  }
+  return best;
+}
+
+double Road::boundary(const Vec2& p) const { return boundaryAtOffset(toFrenet(p).d); }
+
+double Road::boundaryAtOffset(double d) const { return std::max(right_edge_ - d, d - left_edge_); }
+
+double Road::rightEdge() const { return right_edge_; }
+double Road::leftEdge() const { return left_edge_; }
+
+double Road::wrap(double s) const {
+  if (!closed_) {
+    return std::clamp(s, 0.0, length_);
+  }
+  double r = std::fmod(s, length_);
+  if (r < 0.0) {
+    r += length_;
+  }
+  return r >= length_ ? 0.0 : r;  // -tiny + length rounds to length
+}
+
+double Road::deltaS(double s_to, double s_from) const {
+  if (!closed_) {
+    return s_to - s_from;
+  }
+  return std::remainder(s_to - s_from, length_);
+}
+
+int Road::segmentAt(double s) const {
+  // Last segment starting at or before s.
+  const auto it = std::upper_bound(ref_.begin(), ref_.end(), s,
+                                   [](double v, const Segment& g) { return v < g.s0; });
+  const int i = static_cast<int>(it - ref_.begin()) - 1;
+  return std::clamp(i, 0, static_cast<int>(ref_.size()) - 1);
+}
+
+int Road::edgeAt(double s) const {
+  const double sw = wrap(s);
+  const auto it = std::upper_bound(edge_s0_.begin(), edge_s0_.end() - 1, sw);
+  const int e = static_cast<int>(it - edge_s0_.begin()) - 1;
+  return std::clamp(e, 0, static_cast<int>(edges_.size()) - 1);
+}
+
+EdgePosition Road::edgePositionAt(double s) const {
+  const double sw = wrap(s);
+  EdgePosition ep;
+  ep.edge = edgeAt(sw);
+  const double range = edge_s0_[ep.edge + 1] - edge_s0_[ep.edge];
+  const double sim_len = edges_[ep.edge].length_m > 0.0 ? edges_[ep.edge].length_m : range;
+  ep.pos_m = range > 0.0 ? (sw - edge_s0_[ep.edge]) / range * sim_len : 0.0;
+  return ep;
+}
+
+double Road::sAt(const EdgePosition& ep) const {
+  const int e = std::clamp(ep.edge, 0, static_cast<int>(edges_.size()) - 1);
+  const double range = edge_s0_[e + 1] - edge_s0_[e];
+  const double sim_len = edges_[e].length_m > 0.0 ? edges_[e].length_m : range;
+  return wrap(edge_s0_[e] + (sim_len > 0.0 ? ep.pos_m / sim_len * range : 0.0));
+}
+
+}  // namespace pfdrive::road
