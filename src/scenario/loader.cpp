@@ -1,0 +1,694 @@
+// Scenario YAML -> Scenario. Two helpers do all the checking: Field (one value and its key path; reads it
+// as a number, integer, boolean, string, list or map, or throws) and MapField (a map already checked
+// against its key list). Below them, one short function per map of the schema. The first error ends the
+// load: a scenario is fixed by hand one message at a time, and later messages often follow from the first.
+#include "scenario/loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <iomanip>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "common/errors.hpp"
+
+namespace pfdrive::scenario {
+namespace {
+
+constexpr double kRadPerDeg = M_PI / 180.0;
+// Sums of lengths read from decimal text (0.9 + 2.7 vs 3.6) must not fail on rounding.
+constexpr double kLengthTolerance_m = 1e-9;
+
+std::string formatNumber(double v) {
+  std::ostringstream out;
+  out << std::setprecision(15) << v;
+  return out.str();
+}
+
+std::string joined(const std::vector<std::string_view>& words) {
+  std::string out;
+  for (const std::string_view w : words) {
+    out += out.empty() ? "" : ", ";
+    out += w;
+  }
+  return out;
+}
+
+bool contains(const std::vector<std::string_view>& words, std::string_view w) {
+  return std::find(words.begin(), words.end(), w) != words.end();
+}
+
+// "<file>: <key path>: <what>", the one format of every error about a value.
+std::string message(const std::string& display_name, const std::string& path, const std::string& what) {
+  return display_name + ": " + (path.empty() ? "" : path + ": ") + what;
+}
+
+// The admissible values of a number, and what to say about one outside them. Built by chaining bounds:
+// `Range::positive().atMost(20)`. A bound taken from another field carries its name, so the message reads
+// "must be <= type.max_speed_mps (10)".
+class Range {
+ public:
+  static Range any() { return Range{}; }
+  static Range positive() { return any().above(0.0); }
+  static Range nonNegative() { return any().atLeast(0.0); }
+
+  Range above(double v, std::string name = {}) const { return with({v, ">", std::move(name)}); }
+  Range atLeast(double v, std::string name = {}) const { return with({v, ">=", std::move(name)}); }
+  Range below(double v, std::string name = {}) const { return with({v, "<", std::move(name)}); }
+  Range atMost(double v, std::string name = {}) const { return with({v, "<=", std::move(name)}); }
+
+  // What is wrong with `v` ("must be > 0"), or nothing when it is admissible.
+  std::optional<std::string> violation(double v) const {
+    for (const Bound& b : bounds_) {
+      if (!b.admits(v)) {
+        return "must be " + b.op + " " + (b.name.empty() ? "" : b.name + " (") + formatNumber(b.value) +
+               (b.name.empty() ? "" : ")");
+      }
+    }
+    return std::nullopt;
+  }
+
+ private:
+  struct Bound {
+    double value;
+    std::string op;
+    std::string name;
+
+    bool admits(double v) const {
+      if (op == ">") return v > value;
+      if (op == ">=") return v >= value;
+      if (op == "<") return v < value;
+      return v <= value;
+    }
+  };
+
+  Range with(Bound b) const {
+    Range r = *this;
+    r.bounds_.push_back(std::move(b));
+    return r;
+  }
+
+  std::vector<Bound> bounds_;
+};
+
+class MapField;
+
+// One YAML value and the key path that led to it ("ovs[1].events[0]"). Reading it as a number, an
+// integer, ... either returns the value or throws an InputError naming the file and the path: the first
+// error ends the load.
+class Field {
+ public:
+  Field(YAML::Node node, std::string path, std::string display_name)
+      : node_(std::move(node)), path_(std::move(path)), display_name_(std::move(display_name)) {}
+
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(message(display_name_, path_, what)); }
+
+  Field child(std::string_view key, YAML::Node node) const {
+    return Field(std::move(node), path_.empty() ? std::string(key) : path_ + "." + std::string(key), display_name_);
+  }
+
+  double number(const Range& range) const {
+    double v = 0.0;
+    if (!node_.IsScalar() || !YAML::convert<double>::decode(node_, v)) {
+      fail("expected a number, got " + describe());
+    }
+    if (!std::isfinite(v)) fail("must be finite");
+    check(v, range);
+    return v;
+  }
+
+  // A whole number that fits in a long long; "1.5" and "1e3" are not integers.
+  long long integer(const Range& range) const {
+    const std::optional<long long> v = node_.IsScalar() ? parseInteger(node_.Scalar()) : std::nullopt;
+    if (!v) fail("expected an integer, got " + describe());
+    check(static_cast<double>(*v), range);
+    return *v;
+  }
+
+  int smallInteger(const Range& range) const {
+    return static_cast<int>(integer(range.atMost(std::numeric_limits<int>::max())
+                                        .atLeast(std::numeric_limits<int>::min())));
+  }
+
+  // Only true and false: YAML 1.1's yes/no/on/off are too easy to write by accident.
+  bool boolean() const {
+    if (node_.IsScalar()) {
+      const std::string& t = node_.Scalar();
+      if (t == "true" || t == "True" || t == "TRUE") return true;
+      if (t == "false" || t == "False" || t == "FALSE") return false;
+    }
+    fail("expected a boolean (true or false), got " + describe());
+  }
+
+  // A non-empty string.
+  std::string text() const {
+    if (!node_.IsScalar()) fail("expected a string, got " + describe());
+    if (node_.Scalar().empty()) fail("must not be empty");
+    return node_.Scalar();
+  }
+
+  std::string choice(const std::vector<std::string_view>& names) const {
+    std::string t = text();
+    if (!contains(names, t)) fail("must be one of: " + joined(names) + " (got \"" + t + "\")");
+    return t;
+  }
+
+  std::vector<Field> list() const {
+    if (!node_.IsSequence()) fail("expected a list, got " + describe());
+    std::vector<Field> items;
+    for (std::size_t i = 0; i < node_.size(); ++i) {
+      items.emplace_back(node_[i], path_ + "[" + std::to_string(i) + "]", display_name_);
+    }
+    return items;
+  }
+
+  // A map whose keys are all in `keys` (the schema of this map), each once.
+  MapField map(std::initializer_list<std::string_view> keys) const;
+
+ private:
+  void check(double v, const Range& range) const {
+    if (const auto what = range.violation(v)) fail(*what);
+  }
+
+  static std::optional<long long> parseInteger(std::string_view t) {
+    if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+    long long v = 0;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (t.empty() || ec != std::errc() || end != t.data() + t.size()) return std::nullopt;
+    return v;
+  }
+
+  // How the value looks, for "expected a number, got ...".
+  std::string describe() const {
+    if (node_.IsMap()) return "a map";
+    if (node_.IsSequence()) return "a list";
+    if (node_.IsScalar()) {
+      double v = 0.0;
+      const bool is_number = YAML::convert<double>::decode(node_, v);
+      return is_number ? node_.Scalar() : "\"" + node_.Scalar() + "\"";
+    }
+    return "nothing";
+  }
+
+  YAML::Node node_;
+  std::string path_;
+  std::string display_name_;
+};
+
+// The entries of a map, checked against its schema when built (unknown and duplicate keys are errors
+// there, before any value is read, so a misspelt key is reported as such and not as a missing one).
+// The optional readers leave `value`, which holds the default, untouched when the key is absent.
+class MapField {
+ public:
+  MapField(Field self, std::vector<std::pair<std::string, YAML::Node>> entries,
+           std::vector<std::string_view> schema)
+      : self_(std::move(self)), entries_(std::move(entries)), schema_(std::move(schema)) {}
+
+  std::optional<Field> optional(std::string_view key) const {
+    if (!contains(schema_, key)) throw std::logic_error("scenario loader: key not in the schema: " + std::string(key));
+    for (const auto& [k, node] : entries_) {
+      if (k == key) return self_.child(key, node);
+    }
+    return std::nullopt;
+  }
+
+  Field required(std::string_view key) const {
+    std::optional<Field> f = optional(key);
+    if (!f) fail(key, "required key is missing");
+    return *f;
+  }
+
+  [[noreturn]] void fail(std::string_view key, const std::string& what) const {
+    self_.child(key, YAML::Node()).fail(what);
+  }
+
+  // Keys present that are not in `keys` are errors: "speed_mps: <why>".
+  void onlyKeys(const std::vector<std::string_view>& keys, const std::string& why) const {
+    for (const auto& entry : entries_) {
+      if (!contains(keys, entry.first)) fail(entry.first, why);
+    }
+  }
+
+  double requiredNumber(std::string_view key, const Range& r) const { return required(key).number(r); }
+  int requiredInt(std::string_view key, const Range& r) const { return required(key).smallInteger(r); }
+  std::string requiredText(std::string_view key) const { return required(key).text(); }
+
+  void optionalNumber(std::string_view key, const Range& r, double& value) const {
+    if (const auto f = optional(key)) value = f->number(r);
+  }
+  void optionalNumber(std::string_view key, const Range& r, std::optional<double>& value) const {
+    if (const auto f = optional(key)) value = f->number(r);
+  }
+  void optionalInt(std::string_view key, const Range& r, int& value) const {
+    if (const auto f = optional(key)) value = f->smallInteger(r);
+  }
+  void optionalInt(std::string_view key, const Range& r, std::optional<int>& value) const {
+    if (const auto f = optional(key)) value = f->smallInteger(r);
+  }
+  void optionalBool(std::string_view key, bool& value) const {
+    if (const auto f = optional(key)) value = f->boolean();
+  }
+  void optionalBool(std::string_view key, std::optional<bool>& value) const {
+    if (const auto f = optional(key)) value = f->boolean();
+  }
+
+ private:
+  Field self_;
+  std::vector<std::pair<std::string, YAML::Node>> entries_;  // in file order
+  std::vector<std::string_view> schema_;
+};
+
+MapField Field::map(std::initializer_list<std::string_view> keys) const {
+  if (!node_.IsMap()) fail("expected a map, got " + describe());
+  const std::vector<std::string_view> schema(keys);
+  std::vector<std::pair<std::string, YAML::Node>> entries;
+  for (const auto& entry : node_) {
+    if (!entry.first.IsScalar()) fail("map keys must be strings");
+    const std::string key = entry.first.Scalar();
+    if (!contains(schema, key)) child(key, entry.second).fail("unknown key (allowed: " + joined(schema) + ")");
+    // yaml-cpp keeps both entries of a duplicated key and finds the first; the second would be ignored.
+    for (const auto& seen : entries) {
+      if (seen.first == key) child(key, entry.second).fail("duplicate key");
+    }
+    entries.emplace_back(key, entry.second);
+  }
+  return MapField(*this, std::move(entries), schema);
+}
+
+// --- the schema, one function per map ------------------------------------------------------------------
+
+const Range kLane = Range::nonNegative();
+
+// The actions an OV event can take and the keys each one takes besides t_s and action.
+struct ActionSchema {
+  std::string_view name;
+  EventAction action;
+  std::vector<std::string_view> keys;
+};
+
+const std::array<ActionSchema, 4>& actionSchemas() {
+  static const std::array<ActionSchema, 4> schemas = {{
+      {"set_speed", EventAction::kSetSpeed, {"speed_mps"}},
+      {"stop", EventAction::kStop, {"decel_mps2"}},
+      {"resume", EventAction::kResume, {}},
+      {"change_lane", EventAction::kChangeLane, {"lane", "duration_s"}},
+  }};
+  return schemas;
+}
+
+model::VehicleParams parseVehicle(const Field& f) {
+  const MapField m = f.map({"length_m", "width_m", "wheelbase_m", "rear_overhang_m", "max_steer_deg",
+                            "max_steer_rate_deg_s", "max_accel_mps2", "max_decel_mps2", "max_speed_mps"});
+  model::VehicleParams p;
+  model::VehicleGeometry& g = p.geometry;
+  model::VehicleLimits& l = p.limits;
+  m.optionalNumber("length_m", Range::positive().atMost(20.0), g.length_m);
+  m.optionalNumber("width_m", Range::positive().atMost(5.0), g.width_m);
+  m.optionalNumber("wheelbase_m", Range::positive(), g.wheelbase_m);
+  m.optionalNumber("rear_overhang_m", Range::nonNegative(), g.rear_overhang_m);
+  if (const auto deg = m.optional("max_steer_deg")) {
+    l.max_steer_rad = deg->number(Range::positive().below(90.0)) * kRadPerDeg;
+  }
+  if (const auto deg_s = m.optional("max_steer_rate_deg_s")) {
+    l.max_steer_rate_rad_s = deg_s->number(Range::positive().atMost(360.0)) * kRadPerDeg;
+  }
+  m.optionalNumber("max_accel_mps2", Range::positive().atMost(20.0), l.max_accel_mps2);
+  m.optionalNumber("max_decel_mps2", Range::positive().atMost(20.0), l.max_decel_mps2);
+  m.optionalNumber("max_speed_mps", Range::positive().atMost(100.0), l.max_speed_mps);
+
+  // Checked after all keys are read: a default can conflict with a given value (a 2.5 m car keeps the
+  // default 2.7 m wheelbase).
+  if (!(g.wheelbase_m < g.length_m)) {
+    m.fail("wheelbase_m", "must be < length_m (wheelbase_m = " + formatNumber(g.wheelbase_m) +
+                              ", length_m = " + formatNumber(g.length_m) + ")");
+  }
+  if (g.rear_overhang_m + g.wheelbase_m > g.length_m + kLengthTolerance_m) {
+    m.fail("rear_overhang_m", "rear_overhang_m + wheelbase_m must be <= length_m (" +
+                                  formatNumber(g.rear_overhang_m) + " + " + formatNumber(g.wheelbase_m) + " > " +
+                                  formatNumber(g.length_m) + ")");
+  }
+  return p;
+}
+
+LanekeepParams parseLanekeep(const Field& f) {
+  const MapField m = f.map({"desired_speed_mps", "time_headway_s", "min_gap_m", "comfort_decel_mps2",
+                            "accel_exponent", "lookahead_min_m", "lookahead_time_s", "steer_gain_1_s"});
+  LanekeepParams p;
+  m.optionalNumber("desired_speed_mps", Range::positive(), p.desired_speed_mps);
+  m.optionalNumber("time_headway_s", Range::positive(), p.time_headway_s);
+  m.optionalNumber("min_gap_m", Range::positive(), p.min_gap_m);
+  m.optionalNumber("comfort_decel_mps2", Range::positive(), p.comfort_decel_mps2);
+  m.optionalNumber("accel_exponent", Range::any().atLeast(1.0).atMost(10.0), p.accel_exponent);
+  m.optionalNumber("lookahead_min_m", Range::positive(), p.lookahead_min_m);
+  m.optionalNumber("lookahead_time_s", Range::positive(), p.lookahead_time_s);
+  m.optionalNumber("steer_gain_1_s", Range::positive(), p.steer_gain_1_s);
+  return p;
+}
+
+planner::SafetyMargins parseMargins(const Field& f, planner::SafetyMargins margins) {
+  const MapField m = f.map({"road_m", "obstacle_m"});
+  m.optionalNumber("road_m", Range::nonNegative().atMost(5.0), margins.road_m);
+  m.optionalNumber("obstacle_m", Range::nonNegative().atMost(10.0), margins.obstacle_m);
+  return margins;
+}
+
+planner::Budget parseBudget(const Field& f, planner::Budget budget) {
+  const MapField m = f.map({"mode", "calls", "wall_s"});
+  if (const auto mode = m.optional("mode")) {
+    budget.kind = mode->choice({"deterministic", "real_time"}) == "real_time" ? planner::Budget::Kind::kRealTime
+                                                                               : planner::Budget::Kind::kDeterministic;
+  }
+  m.optionalInt("calls", Range::any().atLeast(1.0).atMost(100000.0), budget.calls);
+  m.optionalNumber("wall_s", Range::positive().atMost(10.0), budget.wall_s);
+  return budget;
+}
+
+// The preset gives every value; the other keys override single fields, whatever their order in the file.
+// A bound between two fields is checked on the key the file gave; when the other side of the bound still
+// holds the preset's value, the message says so (exec_s: 0.05 under the preset's compute_s 0.1).
+planner::PfParams parsePf(const Field& f, const model::VehicleLimits& vehicle) {
+  const MapField m = f.map({"preset", "particles", "exec_s", "compute_s", "step_s", "horizon_s",
+                            "resample_threshold", "budget", "nominal_speed_mps", "sigma_speed_mps",
+                            "sigma_lateral_m", "sigma_gap_m", "safety_distance_m", "safety_headway_s",
+                            "sigma_accel_mps2", "sigma_steer_rate_deg_s", "lookahead_min_m", "lookahead_time_s",
+                            "steer_gain_1_s", "speed_gain_1_s", "cost_sigma_preferred_lane_m", "cost_mode_change",
+                            "mode_keep_prob", "margins", "max_tree_nodes"});
+  std::string preset = "full_scale";
+  if (const auto name = m.optional("preset")) preset = name->choice({"full_scale", "paper"});
+  planner::PfParams p = preset == "paper" ? planner::paperPreset() : planner::fullScalePreset();
+  const auto fromPreset = [&](double v) { return " (" + formatNumber(v) + ", the " + preset + " preset's value)"; };
+
+  m.optionalInt("particles", Range::any().atLeast(1.0).atMost(100000.0), p.particles);
+  m.optionalNumber("exec_s", Range::positive().atMost(10.0), p.exec_s);
+  if (!m.optional("compute_s") && !(p.compute_s <= p.exec_s)) {
+    m.fail("exec_s", "must be >= compute_s" + fromPreset(p.compute_s));
+  }
+  m.optionalNumber("compute_s", Range::positive().atMost(p.exec_s, "exec_s"), p.compute_s);
+  m.optionalNumber("step_s", Range::positive().atMost(2.0), p.step_s);
+  if (!m.optional("horizon_s") && !(p.horizon_s >= p.step_s)) {
+    m.fail("step_s", "must be <= horizon_s" + fromPreset(p.horizon_s));
+  }
+  m.optionalNumber("horizon_s", Range::any().atLeast(p.step_s, "step_s").atMost(60.0), p.horizon_s);
+  m.optionalNumber("resample_threshold", Range::nonNegative().atMost(1.0), p.resample_threshold);
+  if (const auto budget = m.optional("budget")) p.budget = parseBudget(*budget, p.budget);
+
+  const Range below_max_speed = Range::positive().atMost(vehicle.max_speed_mps, "ego.vehicle.max_speed_mps");
+  if (const auto nominal = m.optional("nominal_speed_mps")) {
+    p.nominal_speed_mps = nominal->number(below_max_speed);
+  } else if (const auto what = below_max_speed.violation(p.nominal_speed_mps)) {
+    m.fail("nominal_speed_mps", *what + ", but it is " + formatNumber(p.nominal_speed_mps) + " from the " + preset +
+                                    " preset: set it");
+  }
+  m.optionalNumber("sigma_speed_mps", Range::positive(), p.sigma_speed_mps);
+  m.optionalNumber("sigma_lateral_m", Range::positive(), p.sigma_lateral_m);
+  m.optionalNumber("sigma_gap_m", Range::positive(), p.sigma_gap_m);
+  m.optionalNumber("safety_distance_m", Range::nonNegative().atMost(200.0), p.safety_distance_m);
+  m.optionalNumber("safety_headway_s", Range::nonNegative().atMost(10.0), p.safety_headway_s);
+
+  m.optionalNumber("sigma_accel_mps2", Range::nonNegative().atMost(20.0), p.sigma_accel_mps2);
+  if (const auto deg_s = m.optional("sigma_steer_rate_deg_s")) {
+    p.sigma_steer_rate_rad_s = deg_s->number(Range::nonNegative().atMost(360.0)) * kRadPerDeg;
+  }
+  m.optionalNumber("lookahead_min_m", Range::positive(), p.lookahead_min_m);
+  m.optionalNumber("lookahead_time_s", Range::nonNegative(), p.lookahead_time_s);
+  m.optionalNumber("steer_gain_1_s", Range::positive(), p.steer_gain_1_s);
+  m.optionalNumber("speed_gain_1_s", Range::positive(), p.speed_gain_1_s);
+
+  m.optionalNumber("cost_sigma_preferred_lane_m", Range::positive(), p.cost_sigma_preferred_lane_m);
+  m.optionalNumber("cost_mode_change", Range::nonNegative(), p.cost_mode_change);
+  // A weight, not a probability: the current mode's weight is multiplied by 1 + mode_keep_prob.
+  m.optionalNumber("mode_keep_prob", Range::nonNegative().atMost(10.0), p.mode_keep_prob);
+  if (const auto margins = m.optional("margins")) p.margins = parseMargins(*margins, p.margins);
+  m.optionalInt("max_tree_nodes", Range::any().atLeast(10.0).atMost(1000000.0), p.max_tree_nodes);
+  return p;
+}
+
+prediction::PredictionParams parsePrediction(const Field& f) {
+  const MapField m = f.map({"lateral_time_constant_s", "growth_mps"});
+  prediction::PredictionParams p;
+  m.optionalNumber("lateral_time_constant_s", Range::positive().atMost(60.0), p.lateral_time_constant_s);
+  m.optionalNumber("growth_mps", Range::nonNegative().atMost(10.0), p.growth_mps);
+  return p;
+}
+
+DriverParams parseDriver(const Field& f, const model::VehicleLimits& vehicle) {
+  const MapField m = f.map({"name", "lanekeep", "pf", "prediction"});
+  DriverParams d;
+  if (const auto name = m.optional("name")) d.name = name->choice({"lanekeep", "pf", "rrt", "sst", "rrtstar"});
+  if (const auto lanekeep = m.optional("lanekeep")) d.lanekeep = parseLanekeep(*lanekeep);
+  if (const auto pf = m.optional("pf")) d.pf = parsePf(*pf, vehicle);
+  if (const auto prediction = m.optional("prediction")) d.prediction = parsePrediction(*prediction);
+  return d;
+}
+
+EgoSpec parseEgo(const Field& f) {
+  const MapField m = f.map({"lane", "s_m", "speed_mps", "vehicle", "driver"});
+  EgoSpec ego;
+  ego.start.lane = m.requiredInt("lane", kLane);
+  m.optionalNumber("s_m", Range::nonNegative(), ego.start.s_m);
+  m.optionalNumber("speed_mps", Range::nonNegative(), ego.start.speed_mps);
+  if (const auto vehicle = m.optional("vehicle")) ego.vehicle = parseVehicle(*vehicle);
+  // After the vehicle, whatever the order in the file: the driver's speeds are bounded by the vehicle's.
+  if (const auto driver = m.optional("driver")) ego.driver = parseDriver(*driver, ego.vehicle.limits);
+  return ego;
+}
+
+OvType parseOvType(const Field& f) {
+  const MapField m = f.map({"length_m", "width_m", "max_speed_mps", "accel_mps2", "decel_mps2", "min_gap_m",
+                            "sigma", "sumo_lane_changes"});
+  OvType t;
+  m.optionalNumber("length_m", Range::positive().atMost(20.0), t.length_m);
+  m.optionalNumber("width_m", Range::positive().atMost(5.0), t.width_m);
+  m.optionalNumber("max_speed_mps", Range::positive().atMost(100.0), t.max_speed_mps);
+  m.optionalNumber("accel_mps2", Range::positive().atMost(20.0), t.accel_mps2);
+  m.optionalNumber("decel_mps2", Range::positive().atMost(20.0), t.decel_mps2);
+  m.optionalNumber("min_gap_m", Range::nonNegative().atMost(50.0), t.min_gap_m);
+  m.optionalNumber("sigma", Range::nonNegative().atMost(1.0), t.sigma);
+  m.optionalBool("sumo_lane_changes", t.sumo_lane_changes);
+  return t;
+}
+
+// `previous_t_s` is the time of the OV's event before this one, if any: events are sorted by time.
+OvEvent parseEvent(const Field& f, const OvType& type, double duration_s, std::optional<double> previous_t_s) {
+  const MapField m = f.map({"t_s", "action", "speed_mps", "decel_mps2", "lane", "duration_s"});
+  OvEvent ev;
+  ev.t_s = m.requiredNumber("t_s", Range::nonNegative());
+  if (ev.t_s > duration_s) {
+    m.fail("t_s", "after the end of the scenario (duration_s = " + formatNumber(duration_s) + ")");
+  }
+  if (previous_t_s && ev.t_s < *previous_t_s) {
+    m.fail("t_s", "events must be sorted by t_s (" + formatNumber(ev.t_s) + " comes after " +
+                      formatNumber(*previous_t_s) + ")");
+  }
+
+  std::vector<std::string_view> names;
+  for (const ActionSchema& a : actionSchemas()) names.push_back(a.name);
+  const std::string name = m.required("action").choice(names);
+  const ActionSchema& schema = *std::find_if(actionSchemas().begin(), actionSchemas().end(),
+                                             [&](const ActionSchema& a) { return a.name == name; });
+  std::vector<std::string_view> keys = {"t_s", "action"};
+  keys.insert(keys.end(), schema.keys.begin(), schema.keys.end());
+  m.onlyKeys(keys, "does not apply to action " + name + " (it takes: " + joined(keys) + ")");
+
+  ev.action = schema.action;
+  switch (ev.action) {
+    case EventAction::kSetSpeed:
+      ev.speed_mps = m.requiredNumber("speed_mps", Range::nonNegative().atMost(type.max_speed_mps, "type.max_speed_mps"));
+      break;
+    case EventAction::kStop:
+      ev.decel_mps2 = m.requiredNumber("decel_mps2", Range::positive().atMost(20.0));
+      break;
+    case EventAction::kResume:
+      break;
+    case EventAction::kChangeLane:
+      ev.lane = m.requiredInt("lane", kLane);
+      m.optionalNumber("duration_s", Range::positive(), ev.duration_s);
+      break;
+  }
+  return ev;
+}
+
+bool isValidIdChar(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.' ||
+         c == '-';
+}
+
+// `earlier` are the OVs listed before this one: ids are unique.
+OvSpec parseOv(const Field& f, double duration_s, const std::vector<OvSpec>& earlier) {
+  const MapField m = f.map({"id", "type", "lane", "s_m", "speed_mps", "events"});
+  OvSpec ov;
+  ov.id = m.requiredText("id");
+  if (ov.id == "ego") m.fail("id", "must not be \"ego\" (the name of the ego vehicle)");
+  if (!std::all_of(ov.id.begin(), ov.id.end(), isValidIdChar)) {
+    m.fail("id", "may contain only letters, digits, '_', '.' and '-' (got \"" + ov.id + "\")");
+  }
+  for (std::size_t k = 0; k < earlier.size(); ++k) {
+    if (earlier[k].id == ov.id) m.fail("id", "duplicate id \"" + ov.id + "\" (also ovs[" + std::to_string(k) + "].id)");
+  }
+  if (const auto type = m.optional("type")) ov.type = parseOvType(*type);
+  ov.start.lane = m.requiredInt("lane", kLane);
+  ov.start.s_m = m.requiredNumber("s_m", Range::nonNegative());
+  m.optionalNumber("speed_mps", Range::nonNegative().atMost(ov.type.max_speed_mps, "type.max_speed_mps"),
+                   ov.start.speed_mps);
+  if (const auto events = m.optional("events")) {
+    std::optional<double> previous_t_s;
+    for (const Field& e : events->list()) {
+      ov.events.push_back(parseEvent(e, ov.type, duration_s, previous_t_s));
+      previous_t_s = ov.events.back().t_s;
+    }
+  }
+  return ov;
+}
+
+std::vector<OvSpec> parseOvs(const Field& f, double duration_s) {
+  std::vector<OvSpec> ovs;
+  for (const Field& item : f.list()) ovs.push_back(parseOv(item, duration_s, ovs));
+  return ovs;
+}
+
+std::vector<std::string> parseRoute(const Field& f) {
+  std::vector<std::string> route;
+  for (const Field& item : f.list()) {
+    std::string edge = item.text();
+    if (std::find(route.begin(), route.end(), edge) != route.end()) item.fail("duplicate edge \"" + edge + "\"");
+    route.push_back(std::move(edge));
+  }
+  return route;
+}
+
+Expectations parseExpectations(const Field& f) {
+  const MapField m = f.map({"no_collision", "no_road_departure", "min_distance_m", "min_gap_m",
+                            "min_mean_speed_mps", "min_lane_changes", "max_lane_changes"});
+  Expectations e;
+  m.optionalBool("no_collision", e.no_collision);
+  m.optionalBool("no_road_departure", e.no_road_departure);
+  m.optionalNumber("min_distance_m", Range::nonNegative(), e.min_distance_m);
+  m.optionalNumber("min_gap_m", Range::nonNegative(), e.min_gap_m);
+  m.optionalNumber("min_mean_speed_mps", Range::nonNegative(), e.min_mean_speed_mps);
+  m.optionalInt("min_lane_changes", Range::nonNegative(), e.min_lane_changes);
+  const Range max_range = e.min_lane_changes ? Range::nonNegative().atLeast(*e.min_lane_changes, "min_lane_changes")
+                                             : Range::nonNegative();
+  m.optionalInt("max_lane_changes", max_range, e.max_lane_changes);
+  return e;
+}
+
+Scenario parseRoot(const Field& root, const std::string& display_name, const std::filesystem::path& base_dir) {
+  const MapField m = root.map({"name", "net", "route", "preferred_lane", "duration_s", "step_s", "seed", "ego",
+                               "ovs", "expectations"});
+  Scenario s;
+  s.file = display_name;
+  s.name = m.requiredText("name");
+  // Existence is the runner's to check: it knows whether the net comes from disk or is embedded.
+  const std::filesystem::path net = m.requiredText("net");
+  s.net = net.is_relative() && !base_dir.empty() ? (base_dir / net).lexically_normal() : net;
+  if (const auto route = m.optional("route")) s.route = parseRoute(*route);
+  m.optionalInt("preferred_lane", kLane, s.preferred_lane);
+  m.optionalNumber("step_s", Range::positive().atMost(1.0), s.step_s);
+  s.duration_s = m.requiredNumber("duration_s", Range::positive().atMost(86400.0).atLeast(s.step_s, "step_s"));
+  if (const auto seed = m.optional("seed")) s.seed = static_cast<std::uint64_t>(seed->integer(Range::nonNegative()));
+  s.ego = parseEgo(m.required("ego"));
+  if (const auto ovs = m.optional("ovs")) s.ovs = parseOvs(*ovs, s.duration_s);
+  if (const auto expectations = m.optional("expectations")) s.expectations = parseExpectations(*expectations);
+  return s;
+}
+
+// Distance along a closed circuit of length `circuit_m` between arc lengths a and b, the short way round.
+double circuitDistance(double a, double b, double circuit_m) {
+  const double d = std::fmod(std::abs(a - b), circuit_m);
+  return std::min(d, circuit_m - d);
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& yaml_text, const std::string& display_name,
+                       const std::filesystem::path& base_dir) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(yaml_text);
+  } catch (const YAML::Exception& e) {
+    const std::string where = e.mark.is_null() ? std::string()
+                                               : ":" + std::to_string(e.mark.line + 1) + ":" +
+                                                     std::to_string(e.mark.column + 1);
+    throw InputError(display_name + where + ": invalid YAML: " + e.msg);
+  }
+  if (documents.size() > 1) {
+    throw InputError(display_name + ": expected one YAML document, got " + std::to_string(documents.size()));
+  }
+  if (documents.empty() || !documents.front().IsMap()) {
+    throw InputError(display_name + ": expected a map at the top level");
+  }
+  return parseRoot(Field(documents.front(), "", display_name), display_name, base_dir);
+}
+
+Scenario loadScenario(const std::filesystem::path& file) {
+  std::error_code ec;
+  std::ifstream in(file, std::ios::binary);
+  if (!in || std::filesystem::is_directory(file, ec)) throw InputError(file.string() + ": cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseScenario(text.str(), file.string(), file.parent_path());
+}
+
+void validateAgainstRoad(const Scenario& s, int lane_count, double circuit_length_m) {
+  if (lane_count < 1 || !(circuit_length_m > 0.0)) {
+    throw std::invalid_argument("validateAgainstRoad: the road needs at least one lane and a positive length");
+  }
+  const std::string display_name = s.file.string();
+  const auto fail = [&](const std::string& path, const std::string& what) {
+    throw InputError(message(display_name, path, what));
+  };
+  const auto checkLane = [&](const std::string& path, int lane) {
+    if (lane >= lane_count) {
+      fail(path, "lane " + std::to_string(lane) + " does not exist (the net has " + std::to_string(lane_count) +
+                     (lane_count == 1 ? " lane)" : " lanes)"));
+    }
+  };
+  const auto checkArcLength = [&](const std::string& path, double s_m) {
+    if (s_m >= circuit_length_m) {
+      fail(path, "must be < the circuit length (" + formatNumber(circuit_length_m) + " m), got " + formatNumber(s_m));
+    }
+  };
+  // Two vehicles on one lane need their half lengths plus 1 m between their arc lengths.
+  const auto checkClear = [&](const std::string& path, const Placement& a, double a_length_m, const Placement& b,
+                              double b_length_m, const std::string& other) {
+    const double need_m = 0.5 * (a_length_m + b_length_m) + 1.0;
+    const double apart_m = circuitDistance(a.s_m, b.s_m, circuit_length_m);
+    if (a.lane == b.lane && apart_m < need_m) {
+      fail(path, "overlaps " + other + " (" + formatNumber(apart_m) + " m apart on lane " + std::to_string(a.lane) +
+                     ", at least " + formatNumber(need_m) + " m needed)");
+    }
+  };
+
+  checkLane("preferred_lane", s.preferred_lane);
+  checkLane("ego.lane", s.ego.start.lane);
+  checkArcLength("ego.s_m", s.ego.start.s_m);
+  for (std::size_t i = 0; i < s.ovs.size(); ++i) {
+    const OvSpec& ov = s.ovs[i];
+    const std::string path = "ovs[" + std::to_string(i) + "]";
+    checkLane(path + ".lane", ov.start.lane);
+    checkArcLength(path + ".s_m", ov.start.s_m);
+    for (std::size_t j = 0; j < ov.events.size(); ++j) {
+      if (ov.events[j].action == EventAction::kChangeLane) {
+        checkLane(path + ".events[" + std::to_string(j) + "].lane", ov.events[j].lane);
+      }
+    }
+    checkClear(path + ".s_m", ov.start, ov.type.length_m, s.ego.start, s.ego.vehicle.geometry.length_m, "the ego");
+    for (std::size_t k = 0; k < i; ++k) {
+      checkClear(path + ".s_m", ov.start, ov.type.length_m, s.ovs[k].start, s.ovs[k].type.length_m,
+                 "ovs[" + std::to_string(k) + "] (\"" + s.ovs[k].id + "\")");
+    }
+  }
+}
+
+}  // namespace pfdrive::scenario

@@ -1,0 +1,1 @@
+# expect: expected a map at the top level

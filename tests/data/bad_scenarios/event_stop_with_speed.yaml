@@ -1,0 +1,11 @@
+# expect: ovs[0].events[0].speed_mps: does not apply to action stop
+name: t
+net: c.net.xml
+duration_s: 60
+ego: {lane: 1}
+ovs:
+  - id: a
+    lane: 0
+    s_m: 10
+    events:
+      - {t_s: 5, action: stop, decel_mps2: 3, speed_mps: 0}

@@ -1,0 +1,3 @@
+# expect: expected a map at the top level
+- name: t
+- net: c.net.xml

@@ -1,0 +1,10 @@
+# expect: expected one YAML document, got 2
+name: t
+net: c.net.xml
+duration_s: 60
+ego: {lane: 1}
+---
+name: t
+net: c.net.xml
+duration_s: 60
+ego: {lane: 1}

@@ -1,0 +1,514 @@
+// Specification of the scenario loader (src/scenario/loader.hpp): what a valid file yields, the exact form of
+// an error message, the checks against the road, and that every file of tests/data/bad_scenarios/ is
+// rejected with an InputError naming the file and the problem its first line announces.
+#include "scenario/loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "common/errors.hpp"
+
+namespace pfdrive::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kRadPerDeg = M_PI / 180.0;
+
+// The message of the InputError that `fn` throws; an empty string (and a test failure) if it throws none.
+template <typename Fn>
+std::string inputErrorOf(Fn&& fn) {
+  try {
+    fn();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return {};
+}
+
+constexpr const char* kMinimal = R"(
+name: minimal
+net: nets/circuit2.net.xml
+duration_s: 60
+ego: {lane: 0}
+)";
+
+// Every key of the schema, none at its default.
+constexpr const char* kFull = R"(
+name: full
+net: /abs/circuit3.net.xml
+route: [bottom, east, top, west]
+preferred_lane: 2
+duration_s: 480
+step_s: 0.05
+seed: 42
+ego:
+  lane: 2
+  s_m: 10.5
+  speed_mps: 12
+  vehicle:
+    length_m: 5
+    width_m: 2
+    wheelbase_m: 3
+    rear_overhang_m: 1
+    max_steer_deg: 20
+    max_steer_rate_deg_s: 30
+    max_accel_mps2: 3
+    max_decel_mps2: 6
+    max_speed_mps: 30
+  driver:
+    name: pf
+    lanekeep:
+      desired_speed_mps: 14
+      time_headway_s: 1.2
+      min_gap_m: 3
+      comfort_decel_mps2: 1.5
+      accel_exponent: 2
+      lookahead_min_m: 7
+      lookahead_time_s: 0.9
+      steer_gain_1_s: 5
+    pf:
+      preset: paper
+      particles: 250
+      exec_s: 0.8
+      compute_s: 0.2
+      step_s: 0.25
+      horizon_s: 6
+      resample_threshold: 0.7
+      budget: {mode: real_time, calls: 20, wall_s: 0.15}
+      nominal_speed_mps: 16
+      sigma_speed_mps: 2
+      sigma_lateral_m: 0.5
+      sigma_gap_m: 2.5
+      safety_distance_m: 10
+      safety_headway_s: 1.5
+      sigma_accel_mps2: 1.2
+      sigma_steer_rate_deg_s: 6
+      lookahead_min_m: 9
+      lookahead_time_s: 1.2
+      steer_gain_1_s: 3
+      speed_gain_1_s: 0.8
+      cost_sigma_preferred_lane_m: 2.5
+      cost_mode_change: 3
+      mode_keep_prob: 0.6
+      margins: {road_m: 0.2, obstacle_m: 0.5}
+      max_tree_nodes: 8000
+    prediction: {lateral_time_constant_s: 1.5, growth_mps: 0.2}
+ovs:
+  - id: ov_inner
+    type: {length_m: 6, width_m: 2.2, max_speed_mps: 15, accel_mps2: 2, decel_mps2: 5, min_gap_m: 3,
+           sigma: 0.5, sumo_lane_changes: true}
+    lane: 1
+    s_m: 60
+    speed_mps: 8
+    events:
+      - {t_s: 30, action: set_speed, speed_mps: 12}
+      - {t_s: 90, action: stop, decel_mps2: 3}
+      - {t_s: 100, action: resume}
+      - {t_s: 120, action: change_lane, lane: 0, duration_s: 4}
+      - {t_s: 120, action: change_lane, lane: 1}
+  - {id: ov.2-b, lane: 0, s_m: 200}
+expectations:
+  no_collision: true
+  no_road_departure: false
+  min_distance_m: 1000
+  min_gap_m: 1.0
+  min_mean_speed_mps: 5
+  min_lane_changes: 1
+  max_lane_changes: 10
+)";
+
+// Field by field, so a failure names the field.
+void expectSamePf(const planner::PfParams& a, const planner::PfParams& b) {
+  EXPECT_EQ(a.particles, b.particles);
+  EXPECT_DOUBLE_EQ(a.exec_s, b.exec_s);
+  EXPECT_DOUBLE_EQ(a.compute_s, b.compute_s);
+  EXPECT_DOUBLE_EQ(a.step_s, b.step_s);
+  EXPECT_DOUBLE_EQ(a.horizon_s, b.horizon_s);
+  EXPECT_DOUBLE_EQ(a.resample_threshold, b.resample_threshold);
+  EXPECT_EQ(a.budget.kind, b.budget.kind);
+  EXPECT_EQ(a.budget.calls, b.budget.calls);
+  EXPECT_DOUBLE_EQ(a.budget.wall_s, b.budget.wall_s);
+  EXPECT_DOUBLE_EQ(a.nominal_speed_mps, b.nominal_speed_mps);
+  EXPECT_DOUBLE_EQ(a.sigma_speed_mps, b.sigma_speed_mps);
+  EXPECT_DOUBLE_EQ(a.sigma_lateral_m, b.sigma_lateral_m);
+  EXPECT_DOUBLE_EQ(a.sigma_gap_m, b.sigma_gap_m);
+  EXPECT_DOUBLE_EQ(a.safety_distance_m, b.safety_distance_m);
+  EXPECT_DOUBLE_EQ(a.safety_headway_s, b.safety_headway_s);
+  EXPECT_DOUBLE_EQ(a.sigma_accel_mps2, b.sigma_accel_mps2);
+  EXPECT_DOUBLE_EQ(a.sigma_steer_rate_rad_s, b.sigma_steer_rate_rad_s);
+  EXPECT_DOUBLE_EQ(a.lookahead_min_m, b.lookahead_min_m);
+  EXPECT_DOUBLE_EQ(a.lookahead_time_s, b.lookahead_time_s);
+  EXPECT_DOUBLE_EQ(a.steer_gain_1_s, b.steer_gain_1_s);
+  EXPECT_DOUBLE_EQ(a.speed_gain_1_s, b.speed_gain_1_s);
+  EXPECT_DOUBLE_EQ(a.cost_sigma_preferred_lane_m, b.cost_sigma_preferred_lane_m);
+  EXPECT_DOUBLE_EQ(a.cost_mode_change, b.cost_mode_change);
+  EXPECT_DOUBLE_EQ(a.mode_keep_prob, b.mode_keep_prob);
+  EXPECT_DOUBLE_EQ(a.margins.road_m, b.margins.road_m);
+  EXPECT_DOUBLE_EQ(a.margins.obstacle_m, b.margins.obstacle_m);
+  EXPECT_EQ(a.max_tree_nodes, b.max_tree_nodes);
+}
+
+TEST(ParseScenario, MinimalScenarioTakesTheDefaults) {
+  const Scenario s = parseScenario(kMinimal, "minimal.yaml", "/data/scenarios");
+  EXPECT_EQ(s.name, "minimal");
+  EXPECT_EQ(s.file, fs::path("minimal.yaml"));
+  EXPECT_EQ(s.net, fs::path("/data/scenarios/nets/circuit2.net.xml"));  // resolved against base_dir
+  EXPECT_TRUE(s.route.empty());
+  EXPECT_EQ(s.preferred_lane, 1);
+  EXPECT_DOUBLE_EQ(s.duration_s, 60.0);
+  EXPECT_DOUBLE_EQ(s.step_s, 0.025);
+  EXPECT_EQ(s.seed, 1u);
+  EXPECT_EQ(s.ego.start.lane, 0);
+  EXPECT_DOUBLE_EQ(s.ego.start.s_m, 0.0);
+  EXPECT_DOUBLE_EQ(s.ego.start.speed_mps, 0.0);
+
+  const model::VehicleParams vehicle;
+  EXPECT_DOUBLE_EQ(s.ego.vehicle.geometry.length_m, vehicle.geometry.length_m);
+  EXPECT_DOUBLE_EQ(s.ego.vehicle.geometry.wheelbase_m, vehicle.geometry.wheelbase_m);
+  EXPECT_DOUBLE_EQ(s.ego.vehicle.limits.max_steer_rad, vehicle.limits.max_steer_rad);
+  EXPECT_DOUBLE_EQ(s.ego.vehicle.limits.max_steer_rate_rad_s, vehicle.limits.max_steer_rate_rad_s);
+  EXPECT_EQ(s.ego.driver.name, "lanekeep");
+  EXPECT_DOUBLE_EQ(s.ego.driver.lanekeep.desired_speed_mps, LanekeepParams{}.desired_speed_mps);
+  expectSamePf(s.ego.driver.pf, planner::fullScalePreset());
+  EXPECT_DOUBLE_EQ(s.ego.driver.prediction.lateral_time_constant_s, prediction::PredictionParams{}.lateral_time_constant_s);
+  EXPECT_DOUBLE_EQ(s.ego.driver.prediction.growth_mps, prediction::PredictionParams{}.growth_mps);
+  EXPECT_TRUE(s.ovs.empty());
+  EXPECT_FALSE(s.expectations.no_collision);
+  EXPECT_FALSE(s.expectations.no_road_departure);
+  EXPECT_FALSE(s.expectations.min_distance_m);
+  EXPECT_FALSE(s.expectations.min_gap_m);
+  EXPECT_FALSE(s.expectations.min_mean_speed_mps);
+  EXPECT_FALSE(s.expectations.min_lane_changes);
+  EXPECT_FALSE(s.expectations.max_lane_changes);
+}
+
+TEST(ParseScenario, FullScenarioSetsEveryField) {
+  const Scenario s = parseScenario(kFull, "full.yaml", "/data/scenarios");
+  EXPECT_EQ(s.name, "full");
+  EXPECT_EQ(s.net, fs::path("/abs/circuit3.net.xml"));  // absolute: kept as written
+  EXPECT_EQ(s.route, (std::vector<std::string>{"bottom", "east", "top", "west"}));
+  EXPECT_EQ(s.preferred_lane, 2);
+  EXPECT_DOUBLE_EQ(s.duration_s, 480.0);
+  EXPECT_DOUBLE_EQ(s.step_s, 0.05);
+  EXPECT_EQ(s.seed, 42u);
+
+  EXPECT_EQ(s.ego.start.lane, 2);
+  EXPECT_DOUBLE_EQ(s.ego.start.s_m, 10.5);
+  EXPECT_DOUBLE_EQ(s.ego.start.speed_mps, 12.0);
+  const model::VehicleGeometry& g = s.ego.vehicle.geometry;
+  EXPECT_DOUBLE_EQ(g.length_m, 5.0);
+  EXPECT_DOUBLE_EQ(g.width_m, 2.0);
+  EXPECT_DOUBLE_EQ(g.wheelbase_m, 3.0);
+  EXPECT_DOUBLE_EQ(g.rear_overhang_m, 1.0);
+  const model::VehicleLimits& l = s.ego.vehicle.limits;
+  EXPECT_DOUBLE_EQ(l.max_steer_rad, 20.0 * kRadPerDeg);  // degrees in the file, radians in the struct
+  EXPECT_DOUBLE_EQ(l.max_steer_rate_rad_s, 30.0 * kRadPerDeg);
+  EXPECT_DOUBLE_EQ(l.max_accel_mps2, 3.0);
+  EXPECT_DOUBLE_EQ(l.max_decel_mps2, 6.0);
+  EXPECT_DOUBLE_EQ(l.max_speed_mps, 30.0);
+
+  EXPECT_EQ(s.ego.driver.name, "pf");
+  const LanekeepParams& k = s.ego.driver.lanekeep;
+  EXPECT_DOUBLE_EQ(k.desired_speed_mps, 14.0);
+  EXPECT_DOUBLE_EQ(k.time_headway_s, 1.2);
+  EXPECT_DOUBLE_EQ(k.min_gap_m, 3.0);
+  EXPECT_DOUBLE_EQ(k.comfort_decel_mps2, 1.5);
+  EXPECT_DOUBLE_EQ(k.accel_exponent, 2.0);
+  EXPECT_DOUBLE_EQ(k.lookahead_min_m, 7.0);
+  EXPECT_DOUBLE_EQ(k.lookahead_time_s, 0.9);
+  EXPECT_DOUBLE_EQ(k.steer_gain_1_s, 5.0);
+
+  ASSERT_EQ(s.ovs.size(), 2u);
+  const OvSpec& ov = s.ovs[0];
+  EXPECT_EQ(ov.id, "ov_inner");
+  EXPECT_DOUBLE_EQ(ov.type.length_m, 6.0);
+  EXPECT_DOUBLE_EQ(ov.type.width_m, 2.2);
+  EXPECT_DOUBLE_EQ(ov.type.max_speed_mps, 15.0);
+  EXPECT_DOUBLE_EQ(ov.type.accel_mps2, 2.0);
+  EXPECT_DOUBLE_EQ(ov.type.decel_mps2, 5.0);
+  EXPECT_DOUBLE_EQ(ov.type.min_gap_m, 3.0);
+  EXPECT_DOUBLE_EQ(ov.type.sigma, 0.5);
+  EXPECT_TRUE(ov.type.sumo_lane_changes);
+  EXPECT_EQ(ov.start.lane, 1);
+  EXPECT_DOUBLE_EQ(ov.start.s_m, 60.0);
+  EXPECT_DOUBLE_EQ(ov.start.speed_mps, 8.0);
+  ASSERT_EQ(ov.events.size(), 5u);
+  EXPECT_DOUBLE_EQ(ov.events[0].t_s, 30.0);
+  EXPECT_EQ(ov.events[0].action, EventAction::kSetSpeed);
+  EXPECT_DOUBLE_EQ(ov.events[0].speed_mps, 12.0);
+  EXPECT_EQ(ov.events[1].action, EventAction::kStop);
+  EXPECT_DOUBLE_EQ(ov.events[1].decel_mps2, 3.0);
+  EXPECT_EQ(ov.events[2].action, EventAction::kResume);
+  EXPECT_DOUBLE_EQ(ov.events[2].t_s, 100.0);
+  EXPECT_EQ(ov.events[3].action, EventAction::kChangeLane);
+  EXPECT_EQ(ov.events[3].lane, 0);
+  EXPECT_DOUBLE_EQ(ov.events[3].duration_s, 4.0);
+  EXPECT_DOUBLE_EQ(ov.events[4].t_s, 120.0);  // equal times are in order
+  EXPECT_DOUBLE_EQ(ov.events[4].duration_s, OvEvent{}.duration_s);
+  EXPECT_EQ(s.ovs[1].id, "ov.2-b");
+  EXPECT_DOUBLE_EQ(s.ovs[1].type.length_m, OvType{}.length_m);
+
+  EXPECT_EQ(s.expectations.no_collision, true);
+  EXPECT_EQ(s.expectations.no_road_departure, false);
+  EXPECT_EQ(s.expectations.min_distance_m, 1000.0);
+  EXPECT_EQ(s.expectations.min_gap_m, 1.0);
+  EXPECT_EQ(s.expectations.min_mean_speed_mps, 5.0);
+  EXPECT_EQ(s.expectations.min_lane_changes, 1);
+  EXPECT_EQ(s.expectations.max_lane_changes, 10);
+}
+
+TEST(ParseScenario, FullScenarioSetsEveryPfAndPredictionField) {
+  // kFull starts from the paper preset and overrides every field, so nothing of the preset is left.
+  const Scenario s = parseScenario(kFull, "full.yaml", "/data/scenarios");
+  planner::PfParams expected;
+  expected.particles = 250;
+  expected.exec_s = 0.8;
+  expected.compute_s = 0.2;
+  expected.step_s = 0.25;
+  expected.horizon_s = 6.0;
+  expected.resample_threshold = 0.7;
+  expected.budget.kind = planner::Budget::Kind::kRealTime;
+  expected.budget.calls = 20;
+  expected.budget.wall_s = 0.15;
+  expected.nominal_speed_mps = 16.0;
+  expected.sigma_speed_mps = 2.0;
+  expected.sigma_lateral_m = 0.5;
+  expected.sigma_gap_m = 2.5;
+  expected.safety_distance_m = 10.0;
+  expected.safety_headway_s = 1.5;
+  expected.sigma_accel_mps2 = 1.2;
+  expected.sigma_steer_rate_rad_s = 6.0 * kRadPerDeg;  // sigma_steer_rate_deg_s: 6
+  expected.lookahead_min_m = 9.0;
+  expected.lookahead_time_s = 1.2;
+  expected.steer_gain_1_s = 3.0;
+  expected.speed_gain_1_s = 0.8;
+  expected.cost_sigma_preferred_lane_m = 2.5;
+  expected.cost_mode_change = 3.0;
+  expected.mode_keep_prob = 0.6;
+  expected.margins.road_m = 0.2;
+  expected.margins.obstacle_m = 0.5;
+  expected.max_tree_nodes = 8000;
+  expectSamePf(s.ego.driver.pf, expected);
+  EXPECT_DOUBLE_EQ(s.ego.driver.prediction.lateral_time_constant_s, 1.5);
+  EXPECT_DOUBLE_EQ(s.ego.driver.prediction.growth_mps, 0.2);
+}
+
+Scenario withDriver(const std::string& driver_yaml) {
+  return parseScenario("name: t\nnet: n.xml\nduration_s: 60\nego:\n  lane: 0\n  driver:\n" + driver_yaml,
+                       "pf.yaml", ".");
+}
+
+TEST(ParsePf, PaperPresetGivesThePaperValues) {
+  expectSamePf(withDriver("    pf: {preset: paper}\n").ego.driver.pf, planner::paperPreset());
+  expectSamePf(withDriver("    pf: {preset: full_scale}\n").ego.driver.pf, planner::fullScalePreset());
+  expectSamePf(withDriver("    pf: {}\n").ego.driver.pf, planner::fullScalePreset());
+}
+
+TEST(ParsePf, AKeyOverridesOneFieldOfThePresetWhateverTheOrder) {
+  // particles comes before preset in the file; the preset still applies first.
+  planner::PfParams expected = planner::paperPreset();
+  expected.particles = 300;
+  expectSamePf(withDriver("    pf: {particles: 300, preset: paper}\n").ego.driver.pf, expected);
+  // A nested map overrides its own keys only: the other margin keeps the paper value.
+  expected = planner::paperPreset();
+  expected.margins.obstacle_m = 0.05;
+  expected.budget.calls = 3;
+  expectSamePf(withDriver("    pf: {margins: {obstacle_m: 0.05}, budget: {calls: 3}, preset: paper}\n").ego.driver.pf,
+               expected);
+}
+
+TEST(ParsePf, SteerRateSpreadIsGivenInDegreesAndStoredInRadians) {
+  // 18 deg/s = 18 * pi / 180 = pi / 10 rad/s.
+  EXPECT_DOUBLE_EQ(withDriver("    pf: {sigma_steer_rate_deg_s: 18}\n").ego.driver.pf.sigma_steer_rate_rad_s,
+                   M_PI / 10.0);
+}
+
+TEST(ParsePf, BudgetModeNamesTheKind) {
+  EXPECT_EQ(withDriver("    pf: {budget: {mode: real_time}}\n").ego.driver.pf.budget.kind,
+            planner::Budget::Kind::kRealTime);
+  EXPECT_EQ(withDriver("    pf: {budget: {mode: deterministic}}\n").ego.driver.pf.budget.kind,
+            planner::Budget::Kind::kDeterministic);
+}
+
+TEST(ParsePf, NominalSpeedIsBoundedByTheVehicle) {
+  const std::string yaml = "name: t\nnet: n.xml\nduration_s: 60\nego:\n  lane: 0\n"
+                           "  driver: {pf: {nominal_speed_mps: 12}}\n  vehicle: {max_speed_mps: 10}\n";
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(yaml, "pf.yaml", "."); }),
+            "pf.yaml: ego.driver.pf.nominal_speed_mps: must be <= ego.vehicle.max_speed_mps (10)");
+  // The full-scale preset's 14 m/s is too fast for that vehicle too: the message says where it came from.
+  const std::string preset_yaml = "name: t\nnet: n.xml\nduration_s: 60\nego:\n  lane: 0\n"
+                                  "  vehicle: {max_speed_mps: 10}\n  driver: {pf: {particles: 50}}\n";
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(preset_yaml, "pf.yaml", "."); }),
+            "pf.yaml: ego.driver.pf.nominal_speed_mps: must be <= ego.vehicle.max_speed_mps (10), but it is 14 "
+            "from the full_scale preset: set it");
+}
+
+TEST(ParsePf, TimesAreBoundedByEachOther) {
+  EXPECT_EQ(inputErrorOf([] { withDriver("    pf: {horizon_s: 0.2}\n"); }),
+            "pf.yaml: ego.driver.pf.horizon_s: must be >= step_s (0.3)");
+  EXPECT_EQ(inputErrorOf([] { withDriver("    pf: {compute_s: 0.7}\n"); }),
+            "pf.yaml: ego.driver.pf.compute_s: must be <= exec_s (0.6)");
+  // exec_s alone, shorter than the preset's compute_s 0.1.
+  EXPECT_EQ(inputErrorOf([] { withDriver("    pf: {exec_s: 0.05}\n"); }),
+            "pf.yaml: ego.driver.pf.exec_s: must be >= compute_s (0.1, the full_scale preset's value)");
+  // Both given and consistent: fine, whatever the order.
+  EXPECT_DOUBLE_EQ(withDriver("    pf: {compute_s: 0.04, exec_s: 0.05}\n").ego.driver.pf.compute_s, 0.04);
+}
+
+TEST(ParseScenario, ErrorNamesTheFileAndTheKeyPath) {
+  const std::string yaml = std::string(kMinimal) + R"(
+ovs:
+  - {id: a, lane: 1, s_m: 10}
+  - id: b
+    lane: 1
+    s_m: 60
+    events:
+      - {t_s: 30, action: stop, decel_mps2: 0}
+)";
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(yaml, "scenarios/x.yaml", "scenarios"); }),
+            "scenarios/x.yaml: ovs[1].events[0].decel_mps2: must be > 0");
+}
+
+TEST(ParseScenario, MalformedYamlNamesTheLineAndColumn) {
+  // The list opened on line 2 is not closed; yaml-cpp notices at the ':' of line 3, column 11 (1-based).
+  EXPECT_EQ(inputErrorOf([] { parseScenario("name: t\nroute: [a, b\nduration_s: 60\n", "x.yaml", "."); }),
+            "x.yaml:3:11: invalid YAML: end of sequence flow not found");
+}
+
+TEST(ParseScenario, TopLevelMustBeAMap) {
+  EXPECT_EQ(inputErrorOf([] { parseScenario("", "x.yaml", "."); }), "x.yaml: expected a map at the top level");
+  EXPECT_EQ(inputErrorOf([] { parseScenario("[1, 2]", "x.yaml", "."); }),
+            "x.yaml: expected a map at the top level");
+}
+
+TEST(ParseScenario, NumbersMayBeWrittenAsIntegersOrQuoted) {
+  const Scenario s = parseScenario("name: t\nnet: n.xml\nduration_s: '90'\nstep_s: 1\nego: {lane: 0, s_m: 1e2}\n",
+                                   "x.yaml", ".");
+  EXPECT_DOUBLE_EQ(s.duration_s, 90.0);
+  EXPECT_DOUBLE_EQ(s.step_s, 1.0);
+  EXPECT_DOUBLE_EQ(s.ego.start.s_m, 100.0);
+}
+
+TEST(ParseScenario, RelativeNetWithoutBaseDirStaysRelative) {
+  EXPECT_EQ(parseScenario(kMinimal, "<embedded>/minimal.yaml", "").net, fs::path("nets/circuit2.net.xml"));
+}
+
+TEST(LoadScenario, ResolvesTheNetAgainstTheFilesFolder) {
+  const fs::path dir = fs::path(testing::TempDir()) / "pfdrive_loader_test";
+  fs::create_directories(dir);
+  const fs::path file = dir / "minimal.yaml";
+  std::ofstream(file) << kMinimal;
+  const Scenario s = loadScenario(file);
+  EXPECT_EQ(s.file, file);
+  EXPECT_EQ(s.net, (dir / "nets/circuit2.net.xml").lexically_normal());
+  fs::remove_all(dir);
+}
+
+TEST(LoadScenario, MissingFileCannotBeOpened) {
+  const fs::path file = fs::path(PFDRIVE_TEST_DATA) / "no_such_scenario.yaml";
+  EXPECT_EQ(inputErrorOf([&] { loadScenario(file); }), file.string() + ": cannot open file");
+}
+
+// --- validateAgainstRoad: a 2-lane circuit of 400 m ---------------------------------------------------------
+
+constexpr int kLanes = 2;
+constexpr double kCircuit_m = 400.0;
+
+Scenario withOvs(const std::string& ovs_yaml) {
+  return parseScenario(std::string(kMinimal) + "ovs:\n" + ovs_yaml, "road.yaml", ".");
+}
+
+TEST(ValidateAgainstRoad, AcceptsAScenarioThatFitsTheRoad) {
+  // Ego (4.5 m) at 0 and a 4.5 m OV at 5.6 on lane 0: 5.6 >= (4.5 + 4.5) / 2 + 1 = 5.5.
+  EXPECT_NO_THROW(validateAgainstRoad(withOvs("  - {id: a, lane: 0, s_m: 5.6}\n"), kLanes, kCircuit_m));
+}
+
+TEST(ValidateAgainstRoad, LaneIndicesMustExist) {
+  EXPECT_EQ(inputErrorOf([] { validateAgainstRoad(withOvs("  - {id: a, lane: 3, s_m: 50}\n"), kLanes, kCircuit_m); }),
+            "road.yaml: ovs[0].lane: lane 3 does not exist (the net has 2 lanes)");
+  // kMinimal leaves preferred_lane at its default 1, which a 1-lane net lacks.
+  EXPECT_EQ(inputErrorOf([] { validateAgainstRoad(parseScenario(kMinimal, "road.yaml", "."), 1, kCircuit_m); }),
+            "road.yaml: preferred_lane: lane 1 does not exist (the net has 1 lane)");
+  const Scenario s = withOvs("  - id: a\n    lane: 0\n    s_m: 50\n    events: [{t_s: 1, action: change_lane, lane: 2}]\n");
+  EXPECT_EQ(inputErrorOf([&] { validateAgainstRoad(s, kLanes, kCircuit_m); }),
+            "road.yaml: ovs[0].events[0].lane: lane 2 does not exist (the net has 2 lanes)");
+}
+
+TEST(ValidateAgainstRoad, StartsMustLieOnTheCircuit) {
+  const std::string message =
+      inputErrorOf([] { validateAgainstRoad(withOvs("  - {id: a, lane: 1, s_m: 400}\n"), kLanes, kCircuit_m); });
+  EXPECT_EQ(message.rfind("road.yaml: ovs[0].s_m: must be < the circuit length (400 m)", 0), 0u) << message;
+}
+
+TEST(ValidateAgainstRoad, OvMustNotOverlapTheEgoAcrossTheWrapAround) {
+  // Ego at s = 0, OV at 397: 3 m apart the short way round, < 5.5 m.
+  const std::string message =
+      inputErrorOf([] { validateAgainstRoad(withOvs("  - {id: a, lane: 0, s_m: 397}\n"), kLanes, kCircuit_m); });
+  EXPECT_EQ(message.rfind("road.yaml: ovs[0].s_m: overlaps the ego", 0), 0u) << message;
+  // The same spot on the other lane is fine.
+  EXPECT_NO_THROW(validateAgainstRoad(withOvs("  - {id: a, lane: 1, s_m: 397}\n"), kLanes, kCircuit_m));
+}
+
+TEST(ValidateAgainstRoad, OvsMustNotOverlapEachOther) {
+  // 10 m OV at 100 and 4.5 m OV at 107: 7 m apart, < (10 + 4.5) / 2 + 1 = 8.25 m.
+  const Scenario s = withOvs("  - {id: truck, type: {length_m: 10}, lane: 1, s_m: 100}\n"
+                             "  - {id: car, lane: 1, s_m: 107}\n");
+  const std::string message = inputErrorOf([&] { validateAgainstRoad(s, kLanes, kCircuit_m); });
+  EXPECT_EQ(message.rfind("road.yaml: ovs[1].s_m: overlaps ovs[0] (\"truck\")", 0), 0u) << message;
+}
+
+// --- the corpus of broken files -------------------------------------------------------------------------
+
+const fs::path kBadScenarios = fs::path(PFDRIVE_TEST_DATA) / "bad_scenarios";
+
+std::vector<fs::path> badScenarioFiles() {
+  std::vector<fs::path> files;
+  if (fs::is_directory(kBadScenarios)) {
+    for (const fs::directory_entry& e : fs::directory_iterator(kBadScenarios)) {
+      if (e.path().extension() == ".yaml") files.push_back(e.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// The substring announced by the file's first line, "# expect: <substring>"; empty if there is none.
+std::string expectedSubstring(const fs::path& file) {
+  std::ifstream in(file);
+  std::string first_line;
+  std::getline(in, first_line);
+  const std::string prefix = "# expect: ";
+  return first_line.rfind(prefix, 0) == 0 ? first_line.substr(prefix.size()) : std::string();
+}
+
+TEST(BadScenarioCorpus, HasAtLeastFortyFiles) { EXPECT_GE(badScenarioFiles().size(), 40u); }
+
+class BadScenario : public testing::TestWithParam<fs::path> {};
+
+TEST_P(BadScenario, IsRejectedNamingTheFileAndTheProblem) {
+  const fs::path& file = GetParam();
+  const std::string expected = expectedSubstring(file);
+  ASSERT_FALSE(expected.empty()) << file << " must start with \"# expect: <substring of the error>\"";
+  const std::string message = inputErrorOf([&] { loadScenario(file); });
+  EXPECT_NE(message.find(file.filename().string()), std::string::npos) << message;
+  EXPECT_NE(message.find(expected), std::string::npos) << "expected \"" << expected << "\" in: " << message;
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadScenario, testing::ValuesIn(badScenarioFiles()),
+                         [](const testing::TestParamInfo<fs::path>& info) {
+                           std::string name = info.param.stem().string();
+                           std::replace_if(name.begin(), name.end(), [](unsigned char c) { return !std::isalnum(c); }, '_');
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace pfdrive::scenario
