@@ -12,17 +12,27 @@ target_compile_options(pfdrive_core PRIVATE ${PFDRIVE_WARNINGS})
 
 # Scenario loading and validation (yaml-cpp only here).
 add_library(pfdrive_scenario scenario/loader.cpp)
-target_link_libraries(pfdrive_scenario PUBLIC pfdrive_core PRIVATE yaml-cpp)
+target_link_libraries(pfdrive_scenario PUBLIC pfdrive_core pfdrive_planner PRIVATE yaml-cpp)
 target_compile_options(pfdrive_scenario PRIVATE ${PFDRIVE_WARNINGS})
 
-# Ego drivers that act every step (lanekeep).
-add_library(pfdrive_driver driver/lanekeep.cpp)
-target_link_libraries(pfdrive_driver PUBLIC pfdrive_core pfdrive_scenario)
+# The particle-filter planner (Algorithms 1 and 2) and what every planner shares. Eigen only.
+add_library(pfdrive_planner
+  planner/safety.cpp
+  planner/pf_params.cpp
+  planner/pf_kernel.cpp
+  planner/tree.cpp
+  planner/pf_planner.cpp)
+target_link_libraries(pfdrive_planner PUBLIC pfdrive_core)
+target_compile_options(pfdrive_planner PRIVATE ${PFDRIVE_WARNINGS})
+
+# Ego drivers that act every step: lanekeep, and the plan follower that runs a planner.
+add_library(pfdrive_driver driver/lanekeep.cpp driver/plan_follower.cpp)
+target_link_libraries(pfdrive_driver PUBLIC pfdrive_core pfdrive_scenario pfdrive_planner)
 target_compile_options(pfdrive_driver PRIVATE ${PFDRIVE_WARNINGS})
 
 # Metrics and run outputs.
-add_library(pfdrive_eval eval/metrics.cpp eval/trace_writer.cpp)
-target_link_libraries(pfdrive_eval PUBLIC pfdrive_core pfdrive_scenario PRIVATE nlohmann_json::nlohmann_json)
+add_library(pfdrive_eval eval/metrics.cpp eval/trace_writer.cpp eval/plan_writer.cpp)
+target_link_libraries(pfdrive_eval PUBLIC pfdrive_core pfdrive_scenario pfdrive_planner PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(pfdrive_eval PRIVATE ${PFDRIVE_WARNINGS})
 
 # The SUMO bridge: the only code that includes libsumo.

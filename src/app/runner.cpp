@@ -12,6 +12,9 @@
 #include "app/embedded.hpp"
 #include "common/errors.hpp"
 #include "driver/lanekeep.hpp"
+#include "driver/plan_follower.hpp"
+#include "eval/plan_writer.hpp"
+#include "planner/pf_planner.hpp"
 #include "eval/trace_writer.hpp"
 #include "scenario/loader.hpp"
 #include "sim/sumo_bridge.hpp"
@@ -32,12 +35,49 @@ scenario::Scenario loadRequested(const RunOptions& options) {
   return scenario::parseScenario(e.scenario_yaml, "<embedded>/scenarios/" + e.scenario_name, ".");
 }
 
-std::unique_ptr<driver::Driver> makeDriver(const std::string& name, const scenario::Scenario& s,
-                                           const road::Road& road) {
+struct DriverSetup {
+  std::unique_ptr<driver::Driver> driver;
+  driver::PlanFollower* follower = nullptr;  // set when the driver runs a planner
+};
+
+DriverSetup makeDriver(const std::string& name, const scenario::Scenario& s, const road::Road& road) {
+  DriverSetup out;
   if (name == "lanekeep") {
-    return std::make_unique<driver::LaneKeep>(road, s.ego.vehicle, s.ego.driver.lanekeep, s.preferred_lane);
+    out.driver = std::make_unique<driver::LaneKeep>(road, s.ego.vehicle, s.ego.driver.lanekeep, s.preferred_lane);
+    return out;
   }
-  throw InputError("--planner: \"" + name + "\" is not available yet");
+  const planner::PfParams& pf = s.ego.driver.pf;
+  std::unique_ptr<planner::Planner> p;
+  if (name == "pf") {
+    p = std::make_unique<planner::PfPlanner>(pf, s.ego.vehicle, s.seed);
+  } else {
+    throw InputError("--planner: \"" + name + "\" is not available");
+  }
+  driver::PlanSchedule schedule;
+  schedule.exec_s = pf.exec_s;
+  schedule.compute_s = pf.compute_s;
+  schedule.step_s = pf.step_s;
+  schedule.horizon_s = pf.horizon_s;
+  schedule.sim_step_s = s.step_s;
+  auto follower = std::make_unique<driver::PlanFollower>(road, s.ego.vehicle, std::move(p), schedule, pf.budget,
+                                                         s.preferred_lane, pf.nominal_speed_mps,
+                                                         s.ego.driver.prediction);
+  out.follower = follower.get();
+  out.driver = std::move(follower);
+  return out;
+}
+
+eval::PlannerSummary summarize(const driver::PlannerStats& st) {
+  eval::PlannerSummary p;
+  p.planner_cycles = st.cycles;
+  p.fallbacks = st.fallbacks;
+  p.kept_committed = st.kept_committed;
+  p.brake_fallbacks = st.brake_fallbacks;
+  p.plan_time_p50_ms = eval::percentile(st.plan_time_ms, 0.5);
+  p.plan_time_p99_ms = eval::percentile(st.plan_time_ms, 0.99);
+  p.plan_time_max_ms = eval::percentile(st.plan_time_ms, 1.0);
+  p.calls_per_cycle_mean = st.cycles > 0 ? static_cast<double>(st.calls) / st.cycles : 0.0;
+  return p;
 }
 
 // The ego's start: body centre on the lane centre at s, heading along the lane, steering on its curvature.
@@ -71,7 +111,7 @@ void writeText(const std::filesystem::path& file, const std::string& text) {
 }  // namespace
 
 const std::vector<std::string>& availablePlanners() {
-  static const std::vector<std::string> names = {"lanekeep"};
+  static const std::vector<std::string> names = {"lanekeep", "pf"};
   return names;
 }
 
@@ -123,7 +163,13 @@ RunResult runScenario(const RunOptions& options) {
   const model::VehicleParams& vp = s.ego.vehicle;
   const model::VehicleGeometry& g = vp.geometry;
   model::State x = startState(s, road);
-  std::unique_ptr<driver::Driver> drv = makeDriver(planner, s, road);
+  DriverSetup setup = makeDriver(planner, s, road);
+  driver::Driver* drv = setup.driver.get();
+  std::optional<eval::PlanWriter> plans;
+  if (setup.follower) {
+    plans.emplace(out_dir / "plans.csv");
+    setup.follower->onPlan([&plans](double t, const planner::PlanResult& r) { plans->write(t, r); });
+  }
 
   bridge.addOvs(road, s.ovs, s.duration_s);
   bridge.addEgo(road, x, g);
@@ -230,6 +276,7 @@ RunResult runScenario(const RunOptions& options) {
     result.exit_code = kExitSimulatorFailure;
     trace.flush();
     eval::RunMetrics m = recorder.finish(s.expectations, 0.0);
+    if (setup.follower) m.planner_summary = summarize(setup.follower->stats());
     m.status = std::string("simulator_error: ") + e.what();
     m.expectations_met = false;
     m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -240,6 +287,7 @@ RunResult runScenario(const RunOptions& options) {
   trace.flush();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.metrics = recorder.finish(s.expectations, wall);
+  if (setup.follower) result.metrics.planner_summary = summarize(setup.follower->stats());
   writeText(out_dir / "metrics.json", eval::toJson(result.metrics));
   result.exit_code = result.metrics.expectations_met ? kExitOk : kExitExpectationMissed;
   return result;

@@ -108,6 +108,15 @@ std::string toJson(const RunMetrics& m) {
   j["lane_changes"] = m.lane_changes;
   j["expectations_met"] = m.expectations_met;
   j["expectations_failed"] = m.expectations_failed;
+  if (m.planner_summary) {
+    const PlannerSummary& p = *m.planner_summary;
+    j["planner_cycles"] = p.planner_cycles;
+    j["fallbacks"] = p.fallbacks;
+    j["fallbacks_kept_committed"] = p.kept_committed;
+    j["fallbacks_brake"] = p.brake_fallbacks;
+    j["plan_time_ms"] = {{"p50", p.plan_time_p50_ms}, {"p99", p.plan_time_p99_ms}, {"max", p.plan_time_max_ms}};
+    j["pf_calls_per_cycle"] = {{"mean", p.calls_per_cycle_mean}};
+  }
   return j.dump(2) + "\n";
 }
 

@@ -22,6 +22,18 @@ struct StepSample {
   std::set<std::string> sumo_colliding;   // SUMO's report alone
 };
 
+// What a planner-driven run adds to the metrics.
+struct PlannerSummary {
+  int planner_cycles = 0;
+  int fallbacks = 0;          // cycles without a new safe trajectory
+  int kept_committed = 0;     // of which kept the previous plan
+  int brake_fallbacks = 0;    // of which braked in lane
+  double plan_time_p50_ms = 0.0;
+  double plan_time_p99_ms = 0.0;
+  double plan_time_max_ms = 0.0;
+  double calls_per_cycle_mean = 0.0;
+};
+
 struct RunMetrics {
   std::string scenario;
   std::string planner;
@@ -39,6 +51,7 @@ struct RunMetrics {
   bool expectations_met = true;
   std::vector<std::string> expectations_failed;
   std::string status = "ok";   // ok, or why the run stopped early
+  std::optional<PlannerSummary> planner_summary;
 };
 
 class MetricsRecorder {

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "model/vehicle_model.hpp"
+#include "planner/pf_params.hpp"
+#include "prediction/prediction.hpp"
 
 namespace pfdrive::scenario {
 
@@ -36,6 +38,8 @@ struct LanekeepParams {
 struct DriverParams {
   std::string name = "lanekeep";  // the default planner when --planner is not given
   LanekeepParams lanekeep;
+  planner::PfParams pf;                   // the PF planner (ego.driver.pf); default = fullScalePreset()
+  prediction::PredictionParams prediction;  // how the planner predicts the OVs (ego.driver.prediction)
 };
 
 struct EgoSpec {

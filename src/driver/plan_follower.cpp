@@ -1,0 +1,71 @@
+#include "driver/plan_follower.hpp"
+
+#include <cmath>
+
+namespace pfdrive::driver {
+
+namespace {
+constexpr double kEps = 1e-9;
+}
+
+PlanFollower::PlanFollower(const road::Road& road, const model::VehicleParams& vehicle,
+                           std::unique_ptr<planner::Planner> planner, const PlanSchedule& schedule,
+                           const planner::Budget& budget, int preferred_lane, double nominal_speed_mps,
+                           const prediction::PredictionParams& prediction)
+    : road_(road),
+      vehicle_(vehicle),
+      planner_(std::move(planner)),
+      schedule_(schedule),
+      budget_(budget),
+      preferred_lane_(preferred_lane),
+      nominal_speed_(nominal_speed_mps),
+      prediction_(prediction) {}
+
+void PlanFollower::cycle(const Observation& obs) {
+  // Algorithm 1, line 2: where the ego will be when the plan starts.
+  const double t0 = obs.t_s + schedule_.compute_s;
+  model::State x = obs.ego;
+  for (double t = obs.t_s; t + kEps < t0; t += schedule_.sim_step_s) {
+    const double h = std::min(schedule_.sim_step_s, t0 - t);
+    const model::Input u = model::clampInput(x, active_.empty() ? model::Input::Zero() : active_.inputAt(t), h,
+                                             vehicle_.limits);
+    x = model::step(x, u, h, vehicle_);
+  }
+  // The obstacle sets S_k at t0 + k T_s, from what is seen now.
+  const int steps = static_cast<int>(std::lround(schedule_.horizon_s / schedule_.step_s)) + 1;
+  const prediction::ObstacleSets sets =
+      prediction::predict(road_, obs.ovs, schedule_.step_s, steps, prediction_, schedule_.compute_s);
+
+  planner::PlanningProblem problem;
+  problem.t0_s = t0;
+  problem.start = x;
+  problem.road = &road_;
+  problem.obstacles = &sets;
+  problem.preferred_lane = preferred_lane_;
+  problem.nominal_speed_mps = nominal_speed_;
+  problem.budget = budget_;
+  const planner::PlanResult r = planner_->plan(problem);
+
+  ++stats_.cycles;
+  stats_.calls += r.diag.calls;
+  stats_.plan_time_ms.push_back(r.diag.plan_time_ms);
+  if (r.status != planner::PlanStatus::kOk) ++stats_.fallbacks;
+  if (r.status == planner::PlanStatus::kKeptCommitted) ++stats_.kept_committed;
+  if (r.status == planner::PlanStatus::kFallbackBrake) ++stats_.brake_fallbacks;
+  if (on_plan_) on_plan_(obs.t_s, r);
+  pending_ = r.trajectory;
+  next_cycle_s_ = obs.t_s + schedule_.exec_s;
+}
+
+model::Input PlanFollower::act(const Observation& obs) {
+  if (obs.t_s + kEps >= next_cycle_s_) {
+    cycle(obs);
+  }
+  if (pending_ && obs.t_s + kEps >= pending_->t0_s) {
+    active_ = std::move(*pending_);
+    pending_.reset();
+  }
+  return active_.empty() ? model::Input::Zero() : active_.inputAt(obs.t_s);
+}
+
+}  // namespace pfdrive::driver

@@ -1,0 +1,67 @@
+#pragma once
+// Runs a planner on the receding-horizon schedule of the paper (Sec. IV-B) and executes its plans.
+//
+// Every exec_s (Delta-t) of simulated time, at t_c, the follower predicts the ego state at t_c + compute_s
+// (delta-t) by running the current plan's inputs through the model, predicts the OVs' obstacle sets from
+// what it sees at t_c, and asks the planner for a plan starting at t_c + delta-t. Until then the previous
+// plan goes on. The inputs of the active plan are applied as they are (feed-forward).
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "driver/driver.hpp"
+#include "planner/planner.hpp"
+
+namespace pfdrive::driver {
+
+struct PlanSchedule {
+  double exec_s = 0.6;     // Delta-t
+  double compute_s = 0.1;  // delta-t
+  double step_s = 0.3;     // T_s of the plan and of the obstacle sets
+  double horizon_s = 5.0;  // T_f
+  double sim_step_s = 0.025;
+};
+
+struct PlannerStats {
+  int cycles = 0;
+  int fallbacks = 0;          // cycles whose status was not kOk
+  int kept_committed = 0;
+  int brake_fallbacks = 0;
+  long calls = 0;             // Algorithm-2 calls (or planner iterations), summed over cycles
+  std::vector<double> plan_time_ms;
+};
+
+class PlanFollower final : public Driver {
+ public:
+  using PlanCallback = std::function<void(double t_cycle_s, const planner::PlanResult&)>;
+
+  PlanFollower(const road::Road& road, const model::VehicleParams& vehicle, std::unique_ptr<planner::Planner> planner,
+               const PlanSchedule& schedule, const planner::Budget& budget, int preferred_lane,
+               double nominal_speed_mps, const prediction::PredictionParams& prediction);
+  std::string name() const override { return planner_->name(); }
+  model::Input act(const Observation& obs) override;
+
+  void onPlan(PlanCallback cb) { on_plan_ = std::move(cb); }
+  const PlannerStats& stats() const { return stats_; }
+  // The plan being executed (empty before the first one starts).
+  const planner::Trajectory& activePlan() const { return active_; }
+
+ private:
+  const road::Road& road_;
+  model::VehicleParams vehicle_;
+  std::unique_ptr<planner::Planner> planner_;
+  PlanSchedule schedule_;
+  planner::Budget budget_;
+  int preferred_lane_;
+  double nominal_speed_;
+  prediction::PredictionParams prediction_;
+  planner::Trajectory active_;
+  std::optional<planner::Trajectory> pending_;
+  double next_cycle_s_ = 0.0;
+  PlannerStats stats_;
+  PlanCallback on_plan_;
+
+  void cycle(const Observation& obs);
+};
+
+}  // namespace pfdrive::driver

@@ -1,0 +1,25 @@
+#pragma once
+// plans.csv: every planning cycle's chosen trajectory, one row per state, with the cycle's mode, status
+// and diagnostics. Flushed after every cycle.
+#include <filesystem>
+#include <fstream>
+
+#include "planner/planner.hpp"
+
+namespace pfdrive::eval {
+
+class PlanWriter {
+ public:
+  // Throws InputError when the file cannot be created.
+  explicit PlanWriter(const std::filesystem::path& file);
+  void write(double t_cycle_s, const planner::PlanResult& r);
+
+ private:
+  std::ofstream out_;
+  int cycle_ = 0;
+};
+
+// Percentile q in [0, 1] of the values (nearest rank); 0 for none.
+double percentile(std::vector<double> values, double q);
+
+}  // namespace pfdrive::eval

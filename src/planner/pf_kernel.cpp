@@ -1,0 +1,301 @@
+#include "planner/pf_kernel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pfdrive::planner {
+
+namespace {
+constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+}  // namespace
+
+void ObstacleFrenet::build(const road::Road& road, const prediction::ObstacleSets& sets) {
+  steps = sets.steps();
+  count = sets.count();
+  const std::size_t n = static_cast<std::size_t>(steps) * count;
+  s.assign(n, 0.0);
+  d.assign(n, 0.0);
+  speed.assign(n, 0.0);
+  half_length.assign(n, 0.0);
+  half_width.assign(n, 0.0);
+  reach_m = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    for (int o = 0; o < count; ++o) {
+      const geometry::OrientedBox& b = sets.at(k, o);
+      const road::FrenetPoint f = road.toFrenet(b.centre);
+      const std::size_t i = static_cast<std::size_t>(k) * count + o;
+      s[i] = f.s;
+      d[i] = f.d;
+      speed[i] = sets.speedAt(k, o);
+      half_length[i] = b.half_length_m;
+      half_width[i] = b.half_width_m;
+      reach_m = std::max(reach_m, std::hypot(b.half_length_m, b.half_width_m));
+    }
+  }
+}
+
+PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle)
+    : p_(params), vehicle_(vehicle), n_(std::max(1, params.particles)) {
+  px_.resize(n_);
+  py_.resize(n_);
+  psi_.resize(n_);
+  v_.resize(n_);
+  delta_.resize(n_);
+  w_.resize(n_);
+  logw_.resize(n_);
+  hint_.resize(n_);
+  scratch_idx_.resize(n_);
+  for (auto& s : scratch_) s.resize(n_);
+  lineage_.resize(n_);
+  ensureCapacity(static_cast<int>(std::ceil(params.horizon_s / params.step_s)) + 1, 8);
+}
+
+void PfKernel::ensureCapacity(int steps, int m) {
+  if (steps > cap_steps_) {
+    cap_steps_ = steps;
+    const std::size_t n = static_cast<std::size_t>(steps + 1) * n_;
+    for (auto* h : {&hx_, &hy_, &hpsi_, &hv_, &hdelta_, &ha_, &hdd_}) h->resize(n);
+    anc_.resize(n);
+  }
+  if (static_cast<int>(gbuf_.size()) < m) gbuf_.resize(m);
+}
+
+double PfKernel::safetyTerm(double distance_m, double d_min_m) {
+  // Eq. (9) with f the identity: zero beyond d_min, growing linearly as the gap closes.
+  return distance_m > d_min_m ? 0.0 : d_min_m - distance_m;
+}
+
+double PfKernel::requirementDistance(double speed_error, double lateral_error, const double* g, int m) const {
+  const double ev = speed_error / p_.sigma_speed_mps;
+  const double ed = lateral_error / p_.sigma_lateral_m;
+  double sum = ev * ev + ed * ed;
+  for (int o = 0; o < m; ++o) {
+    const double eg = g[o] / p_.sigma_gap_m;
+    sum += eg * eg;
+  }
+  return sum;
+}
+
+void PfKernel::resample(std::mt19937_64& rng) {
+  // Systematic resampling: one uniform draw, N evenly spaced pointers into the cumulative weights.
+  std::uniform_real_distribution<double> uni(0.0, 1.0 / n_);
+  double u = uni(rng);
+  double cum = w_[0];
+  int j = 0;
+  for (int i = 0; i < n_; ++i) {
+    while (u > cum && j < n_ - 1) {
+      ++j;
+      cum += w_[j];
+    }
+    scratch_idx_[i] = j;
+    u += 1.0 / n_;
+  }
+  double* arrays[5] = {px_.data(), py_.data(), psi_.data(), v_.data(), delta_.data()};
+  for (int a = 0; a < 5; ++a) {
+    for (int i = 0; i < n_; ++i) scratch_[a][i] = arrays[a][scratch_idx_[i]];
+    std::copy(scratch_[a].begin(), scratch_[a].end(), arrays[a]);
+  }
+  for (int i = 0; i < n_; ++i) lineage_[i] = hint_[scratch_idx_[i]];
+  std::copy(lineage_.begin(), lineage_.end(), hint_.begin());
+  std::fill(w_.begin(), w_.end(), 1.0 / n_);
+}
+
+PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
+                           const prediction::ObstacleSets& obstacles, const ObstacleFrenet& of,
+                           std::mt19937_64& rng) {
+  PfCallResult out;
+  const int steps = std::max(0, in.steps);
+  const int m = obstacles.count();
+  ensureCapacity(steps, m);
+  last_steps_ = 0;
+  const model::VehicleGeometry& g = vehicle_.geometry;
+  const model::VehicleLimits& lim = vehicle_.limits;
+  const double dt = p_.step_s;
+  const double c_off = g.centreOffset();
+  const double half_l = 0.5 * g.length_m;
+  const double half_w = 0.5 * g.width_m;
+  const double d_target = road.laneOffset(in.target_lane);
+  const double right_limit = road.rightEdge() + p_.margins.road_m;
+  const double left_limit = road.leftEdge() - p_.margins.road_m;
+  const double a_comfort = std::sqrt(lim.max_accel_mps2 * lim.max_decel_mps2);
+  const double lane_half = 0.5 * road.laneWidth(in.target_lane);
+  std::normal_distribution<double> noise(0.0, 1.0);
+
+  for (int i = 0; i < n_; ++i) {
+    px_[i] = in.x0[model::kPX];
+    py_[i] = in.x0[model::kPY];
+    psi_[i] = in.x0[model::kPsi];
+    v_[i] = in.x0[model::kVx];
+    delta_[i] = in.x0[model::kDelta];
+    w_[i] = 1.0 / n_;
+    hint_[i] = -1;
+    hx_[idx(0, i)] = px_[i];
+    hy_[idx(0, i)] = py_[i];
+    hpsi_[idx(0, i)] = psi_[i];
+    hv_[idx(0, i)] = v_[i];
+    hdelta_[idx(0, i)] = delta_[i];
+    anc_[idx(0, i)] = i;
+  }
+  out.min_ess = n_;
+
+  for (int k = 0; k < steps; ++k) {
+    const int k_now = std::min(in.k0 + k, obstacles.steps() - 1);
+    const int k_next = std::min(in.k0 + k + 1, obstacles.steps() - 1);
+    double max_logw = kNegInf;
+    for (int i = 0; i < n_; ++i) {
+      const double cpsi = std::cos(psi_[i]);
+      const double spsi = std::sin(psi_[i]);
+      const geometry::Vec2 centre(px_[i] + c_off * cpsi, py_[i] + c_off * spsi);
+      const road::FrenetPoint f = road.toFrenet(centre, &hint_[i]);
+      const double v = v_[i];
+
+      // Longitudinal feedback: IDM towards v_target behind the nearest OV reaching into the target lane.
+      double a_fb;
+      if (in.mode == Mode::kStop) {
+        a_fb = -std::min(lim.max_decel_mps2, std::max(p_.speed_gain_1_s * v, 0.5 * v));
+      } else {
+        const double v0 = std::max(in.v_target_mps, 0.1);
+        double a = lim.max_accel_mps2 * (1.0 - std::pow(std::max(v, 0.0) / v0, 4));
+        double best_gap = std::numeric_limits<double>::infinity();
+        double lead_v = 0.0;
+        for (int o = 0; o < m; ++o) {
+          const std::size_t oi = static_cast<std::size_t>(k_now) * m + o;
+          const double lat = std::abs(of.d[oi] - d_target);
+          const double lat_self = std::abs(of.d[oi] - f.d);
+          if (lat > lane_half + of.half_width[oi] && lat_self > half_w + of.half_width[oi] + 0.3) continue;
+          const double ahead = road.deltaS(of.s[oi], f.s);
+          if (ahead <= 0.0) continue;
+          const double gap = ahead - half_l - of.half_length[oi];
+          if (gap < best_gap) {
+            best_gap = gap;
+            lead_v = of.speed[oi];
+          }
+        }
+        if (std::isfinite(best_gap)) {
+          const double s_star = p_.safety_distance_m +
+                                std::max(0.0, v * p_.safety_headway_s + v * (v - lead_v) / (2.0 * a_comfort));
+          const double ratio = s_star / std::max(best_gap, 0.1);
+          a -= lim.max_accel_mps2 * ratio * ratio;
+        }
+        a_fb = a;
+      }
+      // Lateral feedback: curvature feed-forward plus pure pursuit to the target lane's centre.
+      const double lookahead = p_.lookahead_min_m + p_.lookahead_time_s * v;
+      const double heading_err = geometry::wrapAngle(psi_[i] - road.headingAt(f.s));
+      const double alpha = std::atan2(d_target - f.d, lookahead) - heading_err;
+      const double kappa = road.curvatureAt(f.s);
+      const double delta_target = std::atan(g.wheelbase_m * kappa) +
+                                  std::atan(2.0 * g.wheelbase_m * std::sin(alpha) / lookahead);
+      const double dd_fb = p_.steer_gain_1_s * (delta_target - delta_[i]);
+
+      model::State x;
+      x << px_[i], py_[i], psi_[i], v, delta_[i];
+      model::Input u_raw;
+      u_raw << a_fb + p_.sigma_accel_mps2 * noise(rng), dd_fb + p_.sigma_steer_rate_rad_s * noise(rng);
+      const model::Input u = model::clampInput(x, u_raw, dt, lim);
+      const model::State xn = model::step(x, u, dt, vehicle_);
+      px_[i] = xn[model::kPX];
+      py_[i] = xn[model::kPY];
+      psi_[i] = xn[model::kPsi];
+      v_[i] = xn[model::kVx];
+      delta_[i] = xn[model::kDelta];
+      const std::size_t h = idx(k + 1, i);
+      hx_[h] = px_[i];
+      hy_[h] = py_[i];
+      hpsi_[h] = psi_[i];
+      hv_[h] = v_[i];
+      hdelta_[h] = delta_[i];
+      ha_[h] = u[model::kAccel];
+      hdd_[h] = u[model::kSteerRate];
+
+      if (w_[i] <= 0.0) {
+        logw_[i] = kNegInf;
+        continue;
+      }
+      // Eq. (16): zero weight off the road (3) or inside the obstacle set (5).
+      const double c2 = std::cos(psi_[i]);
+      const double s2 = std::sin(psi_[i]);
+      const geometry::OrientedBox body{geometry::Vec2(px_[i] + c_off * c2, py_[i] + c_off * s2), psi_[i], half_l,
+                                       half_w};
+      const road::FrenetPoint f2 = road.toFrenet(body.centre, &hint_[i]);
+      const double rel = geometry::wrapAngle(psi_[i] - road.headingAt(f2.s));
+      const double extent = half_w * std::abs(std::cos(rel)) + half_l * std::abs(std::sin(rel));
+      bool violated = f2.d - extent < right_limit || f2.d + extent > left_limit;
+      for (int o = 0; o < m && !violated; ++o) {
+        const std::size_t oi = static_cast<std::size_t>(k_next) * m + o;
+        const double ds = road.deltaS(of.s[oi], f2.s);
+        const double dd = of.d[oi] - f2.d;
+        // Along-road separation of the two boxes, for eq. (9).
+        const double gs = std::abs(ds) - half_l - of.half_length[oi];
+        const double gd = std::abs(dd) - half_w - of.half_width[oi];
+        const double dist = (gs > 0.0 && gd > 0.0) ? std::hypot(gs, gd) : std::max(gs, gd);
+        const double d_min = p_.safety_distance_m + p_.safety_headway_s * std::max(v_[i], 0.0);
+        gbuf_[o] = safetyTerm(dist, d_min);
+        if (std::abs(ds) < half_l + of.reach_m + p_.margins.obstacle_m + 1.0 &&
+            std::abs(dd) < half_l + of.reach_m + p_.margins.obstacle_m) {
+          violated = geometry::overlaps(body.inflated(p_.margins.obstacle_m), obstacles.at(k_next, o));
+        }
+      }
+      if (violated) {
+        w_[i] = 0.0;
+        logw_[i] = kNegInf;
+        continue;
+      }
+      // Eq. (15) with the proposal equal to the transition density: q_k = p(y_k | x_k) q_k-1.
+      const double v_err = v_[i] - in.v_target_mps;
+      logw_[i] = std::log(w_[i]) - 0.5 * requirementDistance(v_err, f2.d - d_target, gbuf_.data(), m);
+      max_logw = std::max(max_logw, logw_[i]);
+    }
+    last_steps_ = k + 1;
+    // Algorithm 2, lines 8-11: terminate when every weight is zero, else normalise.
+    if (max_logw == kNegInf) {
+      out.steps_done = k;
+      return out;
+    }
+    double sum = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      w_[i] = logw_[i] == kNegInf ? 0.0 : std::exp(logw_[i] - max_logw);
+      sum += w_[i];
+    }
+    double sum_sq = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      w_[i] /= sum;
+      sum_sq += w_[i] * w_[i];
+    }
+    // Lines 12-16: resample when the effective sample size drops to gamma N.
+    const double ess = 1.0 / sum_sq;
+    out.min_ess = std::min(out.min_ess, ess);
+    if (ess <= p_.resample_threshold * n_) {
+      resample(rng);
+      for (int i = 0; i < n_; ++i) anc_[idx(k + 1, i)] = scratch_idx_[i];
+      ++out.resamples;
+    } else {
+      for (int i = 0; i < n_; ++i) anc_[idx(k + 1, i)] = i;
+    }
+  }
+
+  // Eq. (17): MMSE of the input sequences, each particle's traced back through its ancestors.
+  out.u.assign(steps, model::Input::Zero());
+  for (int j = 0; j < n_; ++j) {
+    if (w_[j] <= 0.0) continue;
+    int i = j;
+    for (int k = steps; k >= 1; --k) {
+      const int pre = anc_[idx(k, i)];
+      out.u[k - 1][model::kAccel] += w_[j] * ha_[idx(k, pre)];
+      out.u[k - 1][model::kSteerRate] += w_[j] * hdd_[idx(k, pre)];
+      i = pre;
+    }
+  }
+  out.x.resize(steps + 1);
+  out.x[0] = in.x0;
+  for (int k = 0; k < steps; ++k) {
+    out.u[k] = model::clampInput(out.x[k], out.u[k], dt, lim);
+    out.x[k + 1] = model::step(out.x[k], out.u[k], dt, vehicle_);
+  }
+  out.steps_done = steps;
+  out.ok = true;
+  return out;
+}
+
+}  // namespace pfdrive::planner

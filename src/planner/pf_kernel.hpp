@@ -1,0 +1,102 @@
+#pragma once
+// Algorithm 2: particle filter for trajectory generation, for one driving mode.
+//
+// Particles start at one tree node; at every step k each draws its input from the proposal (14), moves by
+// the model (1), and is weighed by eq. (15) with the driving requirements of eqs. (8)-(11) as
+// measurements; a particle that leaves the road (3) or enters the obstacle set (5) gets weight zero
+// (eq. (16)). When every weight is zero the call fails. Resampling when N_eff = 1/sum(q^2) <= gamma N.
+// The result is the MMSE input sequence of eq. (17), simulated through the model so that states and
+// inputs agree (the paper does the same).
+//
+// Proposal. The process noise of the planning model sits on the inputs around a feedback law that
+// tracks the requirements: a_fb from the Intelligent Driver Model towards v_target behind the nearest
+// predicted OV in the target lane (safety distance), delta_dot_fb from pure pursuit towards the centre of
+// the mode's lane. u = clamp(u_fb + w), w ~ N(0, diag(sigma_a^2, sigma_delta_dot^2)). Because the
+// proposal is this transition density itself, p(x_k | x_k-1) / pi(x_k | ...) = 1 and eq. (15) reduces to
+// q_k = p(y_k | x_k) q_k-1: the weights stay the likelihood of the requirements. Sampling the inputs
+// blindly in the box (2) wastes almost every particle on a road 7 m wide.
+//
+// Memory: particles are struct-of-arrays over N, histories are (T+1) x N, all sized once in Workspace
+// and reused; a call allocates nothing.
+#include <random>
+#include <vector>
+
+#include "model/vehicle_model.hpp"
+#include "planner/pf_params.hpp"
+#include "planner/planner.hpp"
+#include "prediction/prediction.hpp"
+#include "road/road.hpp"
+
+namespace pfdrive::planner {
+
+// Per-OV quantities along the road at each step of the obstacle sets, computed once per cycle.
+struct ObstacleFrenet {
+  int steps = 0;
+  int count = 0;
+  std::vector<double> s, d, speed, half_length, half_width;  // [k * count + o]
+  double reach_m = 0.0;  // largest OV half-diagonal: beyond ego + this no box test is needed
+  void build(const road::Road& road, const prediction::ObstacleSets& sets);
+};
+
+// What one call needs to know.
+struct PfCallInput {
+  model::State x0 = model::State::Zero();
+  int k0 = 0;                 // step index of x0 in the obstacle sets
+  int steps = 0;              // T: steps to generate
+  Mode mode = Mode::kStayLane;
+  int target_lane = 0;        // the lane the mode drives to
+  double v_target_mps = 0.0;  // v_nom, or 0 for the stop mode
+};
+
+struct PfCallResult {
+  bool ok = false;               // false when every weight became zero (Algorithm 2, line 9)
+  int steps_done = 0;
+  std::vector<model::State> x;   // MMSE trajectory, steps + 1 states (x[0] = x0)
+  std::vector<model::Input> u;   // MMSE inputs, steps
+  double min_ess = 0.0;          // smallest N_eff seen
+  int resamples = 0;
+};
+
+class PfKernel {
+ public:
+  PfKernel(const PfParams& params, const model::VehicleParams& vehicle);
+
+  // Runs Algorithm 2. `obstacles` and `frenet` describe the same S_k.
+  PfCallResult run(const PfCallInput& in, const road::Road& road, const prediction::ObstacleSets& obstacles,
+                   const ObstacleFrenet& frenet, std::mt19937_64& rng);
+
+  // The particles of the last call at step k (for plots): positions of the rear axle.
+  int lastSteps() const { return last_steps_; }
+  double particleX(int k, int i) const { return hx_[idx(k, i)]; }
+  double particleY(int k, int i) const { return hy_[idx(k, i)]; }
+  int particles() const { return n_; }
+
+  // The likelihood terms, exposed for tests. g of eq. (9): 0 beyond d_min, d_min - d inside.
+  static double safetyTerm(double distance_m, double d_min_m);
+  // Squared Mahalanobis distance of h(x) from y (eq. (10)); the likelihood is exp(-0.5 * this).
+  // speed_error = v_x - v_nom, lateral_error = p_e, g = g_1..g_M.
+  double requirementDistance(double speed_error, double lateral_error, const double* g, int m) const;
+
+ private:
+  PfParams p_;
+  model::VehicleParams vehicle_;
+  int n_ = 0;
+  int cap_steps_ = 0;
+  int last_steps_ = 0;
+  // Current particles (struct-of-arrays).
+  std::vector<double> px_, py_, psi_, v_, delta_, w_, logw_;
+  std::vector<int> hint_;
+  // Histories [k * n + i] and ancestors.
+  std::vector<double> hx_, hy_, hpsi_, hv_, hdelta_, ha_, hdd_;
+  std::vector<int> anc_;
+  std::vector<int> scratch_idx_;
+  std::vector<double> scratch_[5];
+  std::vector<int> lineage_;
+  std::vector<double> gbuf_;
+
+  std::size_t idx(int k, int i) const { return static_cast<std::size_t>(k) * n_ + i; }
+  void ensureCapacity(int steps, int m);
+  void resample(std::mt19937_64& rng);
+};
+
+}  // namespace pfdrive::planner

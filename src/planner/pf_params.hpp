@@ -1,0 +1,55 @@
+#pragma once
+// Parameters of the particle-filter planner (paper, Table I and Sec. II-B), plain data with units.
+// Loaded and validated from the scenario (ego.driver.pf); presets below.
+#include "planner/planner.hpp"
+#include "planner/safety.hpp"
+
+namespace pfdrive::planner {
+
+struct PfParams {
+  // Table I
+  int particles = 100;                 // N
+  double exec_s = 0.6;                 // Delta-t: how long a plan is executed before the next cycle
+  double compute_s = 0.1;              // delta-t: allocated computation time; the plan starts this far ahead
+  double step_s = 0.3;                 // T_s: sampling period of the planner
+  double horizon_s = 5.0;              // T_f: planning horizon (T = T_f / T_s steps)
+  double resample_threshold = 0.5;     // gamma: resample when N_eff <= gamma N
+  Budget budget;                       // deterministic calls per cycle, or wall-clock delta-t
+
+  // Driving requirements y_k = [v_nom, 0, g_1..g_M] (eq. (8)) and the slack covariance R (eq. (10)):
+  double nominal_speed_mps = 14.0;     // v_nom
+  double sigma_speed_mps = 1.5;        // sqrt(R) on v_x - v_nom
+  double sigma_lateral_m = 0.4;        // sqrt(R) on p_e, deviation from the centre of the mode's lane
+  double sigma_gap_m = 1.5;            // sqrt(R) on g_o (eq. (9))
+  double safety_distance_m = 8.0;      // d_min of eq. (9), bumper to bumper along the road
+  double safety_headway_s = 1.0;       // d_min grows by this time times the ego speed
+
+  // Proposal (14): inputs drawn around a feedback law that tracks the requirements (see pf_kernel.hpp).
+  double sigma_accel_mps2 = 0.8;       // spread of a around the feedback
+  double sigma_steer_rate_rad_s = 0.05;  // spread of delta_dot around the feedback
+  double lookahead_min_m = 8.0;        // pure-pursuit look-ahead of the lateral feedback
+  double lookahead_time_s = 1.0;
+  double steer_gain_1_s = 2.5;
+  double speed_gain_1_s = 0.6;         // a = gain (v_target - v) on a free road
+
+  // Trajectory cost C, summed over the steps (the tree keeps the lowest):
+  double cost_sigma_preferred_lane_m = 2.0;  // deviation from the preferred lane's centre
+  double cost_mode_change = 2.0;             // added once per change of mode along a branch
+
+  // Mode transitions (7): probability of keeping the current mode when the context says nothing.
+  double mode_keep_prob = 0.4;
+
+  SafetyMargins margins;
+  int max_tree_nodes = 6000;
+};
+
+// Table I of the paper at the Hamster's scale (1/18 of a car): N = 100, Delta-t = 0.6 s, delta-t = 0.1 s,
+// T_s = 0.3 s, T_f = 5 s, delta_max = 15 deg, delta_dot_max = 10.5 deg/s, a_max = 0.2 m/s^2.
+PfParams paperPreset();
+// The same at full scale for our circuit: lengths scaled by k = 18, times kept, so speeds and
+// accelerations scale by k and angles and angular rates stay.
+PfParams fullScalePreset();
+// Scales every length, speed and acceleration of p by k (times and angles stay).
+PfParams scaled(const PfParams& p, double k);
+
+}  // namespace pfdrive::planner

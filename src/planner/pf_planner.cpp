@@ -1,0 +1,299 @@
+#include "planner/pf_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pfdrive::planner {
+
+namespace {
+constexpr double kEps = 1e-6;
+// A tree node matches the predicted state when it is this close (position, speed) at the same time.
+constexpr double kRerootDistanceM = 1.0;
+constexpr double kRerootSpeedMps = 1.0;
+
+int laneOfState(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) {
+  return road.nearestLane(road.toFrenet(egoBox(x, g).centre).d);
+}
+}  // namespace
+
+PfPlanner::PfPlanner(const PfParams& params, const model::VehicleParams& vehicle, std::uint64_t seed)
+    : p_(params), vehicle_(vehicle), kernel_(params, vehicle), rng_(seed) {}
+
+void PfPlanner::clear() {
+  tree_ = Tree();
+  committed_ = Trajectory();
+}
+
+int PfPlanner::horizonSteps() const { return static_cast<int>(std::lround(p_.horizon_s / p_.step_s)); }
+
+std::array<double, kModeCount> PfPlanner::modeProbabilities(Mode current, int lane, int lane_count, bool blocked,
+                                                            int preferred_lane) const {
+  std::array<double, kModeCount> w{};
+  w[static_cast<int>(Mode::kStop)] = 1.0;
+  w[static_cast<int>(Mode::kStayLane)] = 1.0;
+  w[static_cast<int>(Mode::kChangeLeft)] = lane + 1 < lane_count ? 1.0 : 0.0;
+  w[static_cast<int>(Mode::kChangeRight)] = lane - 1 >= 0 ? 1.0 : 0.0;
+  // Context from the obstacle sets and the route: a slow OV ahead favours changing lane (or stopping);
+  // being out of the preferred lane favours changing back; a free preferred lane favours staying.
+  if (blocked) {
+    w[static_cast<int>(Mode::kChangeLeft)] *= 2.0;
+    w[static_cast<int>(Mode::kChangeRight)] *= 2.0;
+  } else if (lane == preferred_lane) {
+    w[static_cast<int>(Mode::kStayLane)] *= 2.0;
+    w[static_cast<int>(Mode::kStop)] *= 0.5;
+  }
+  if (lane < preferred_lane) w[static_cast<int>(Mode::kChangeLeft)] *= 2.0;
+  if (lane > preferred_lane) w[static_cast<int>(Mode::kChangeRight)] *= 2.0;
+  // Persistence of the current mode.
+  w[static_cast<int>(current)] *= 1.0 + p_.mode_keep_prob;
+  double sum = 0.0;
+  for (double v : w) sum += v;
+  for (double& v : w) v /= sum;
+  return w;
+}
+
+double PfPlanner::stageCost(const model::State& x, int k, const road::Road& road, int preferred_lane,
+                            double v_nom) const {
+  const model::VehicleGeometry& g = vehicle_.geometry;
+  const road::FrenetPoint f = road.toFrenet(egoBox(x, g).centre);
+  const double ev = (x[model::kVx] - v_nom) / p_.sigma_speed_mps;
+  const double ed = (f.d - road.laneOffset(preferred_lane)) / p_.cost_sigma_preferred_lane_m;
+  double c = ev * ev + ed * ed;
+  if (frenet_.steps > 0) {
+    const int kk = std::clamp(k, 0, frenet_.steps - 1);
+    const double d_min = p_.safety_distance_m + p_.safety_headway_s * std::max(x[model::kVx], 0.0);
+    for (int o = 0; o < frenet_.count; ++o) {
+      const std::size_t oi = static_cast<std::size_t>(kk) * frenet_.count + o;
+      const double gs = std::abs(road.deltaS(frenet_.s[oi], f.s)) - 0.5 * g.length_m - frenet_.half_length[oi];
+      const double gd = std::abs(frenet_.d[oi] - f.d) - 0.5 * g.width_m - frenet_.half_width[oi];
+      const double dist = (gs > 0.0 && gd > 0.0) ? std::hypot(gs, gd) : std::max(gs, gd);
+      const double eg = PfKernel::safetyTerm(dist, d_min) / p_.sigma_gap_m;
+      c += eg * eg;
+    }
+  }
+  return p_.step_s * c;
+}
+
+bool PfPlanner::blockedAhead(const model::State& x, int lane, const road::Road& road) const {
+  // An OV ahead in the lane within the distance covered in 3 s, slower than the nominal speed.
+  if (frenet_.steps == 0) return false;
+  const road::FrenetPoint f = road.toFrenet(egoBox(x, vehicle_.geometry).centre);
+  const double reach = p_.safety_distance_m + 3.0 * std::max(x[model::kVx], p_.nominal_speed_mps);
+  for (int o = 0; o < frenet_.count; ++o) {
+    const double ahead = road.deltaS(frenet_.s[o], f.s);
+    if (road.nearestLane(frenet_.d[o]) == lane && ahead > 0.0 && ahead < reach &&
+        frenet_.speed[o] < p_.nominal_speed_mps - 1.0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+void PfPlanner::rerootAt(const PlanningProblem& problem) {
+  const model::State& x = problem.start;
+  int best = -1;
+  double best_dist = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < tree_.size(); ++i) {
+    const TreeNode& n = tree_.node(i);
+    if (std::abs(n.t_s - problem.t0_s) > 0.5 * p_.step_s + kEps) continue;
+    const double dist = (n.x.head<2>() - x.head<2>()).norm();
+    if (dist < best_dist && std::abs(n.x[model::kVx] - x[model::kVx]) < kRerootSpeedMps) {
+      best = i;
+      best_dist = dist;
+    }
+  }
+  TreeNode root;
+  root.x = x;
+  root.t_s = problem.t0_s;
+  if (best >= 0 && best_dist < kRerootDistanceM) {
+    const Mode mode = tree_.node(best).mode;
+    const int target = tree_.node(best).target_lane;
+    tree_.reroot(best);
+    TreeNode& r = tree_.node(Tree::kRoot);
+    // The measured state replaces the node's: the plan starts from where the ego really is.
+    r.x = x;
+    r.t_s = problem.t0_s;
+    r.mode = mode;
+    r.target_lane = target;
+    return;
+  }
+  root.mode = tree_.empty() ? Mode::kStayLane : tree_.node(Tree::kRoot).mode;
+  root.target_lane = laneOfState(*problem.road, x, vehicle_.geometry);
+  if (root.mode == Mode::kChangeLeft || root.mode == Mode::kChangeRight) root.mode = Mode::kStayLane;
+  tree_.reset(root);
+}
+
+void PfPlanner::revalidate(const PlanningProblem& problem) {
+  const road::Road& road = *problem.road;
+  const prediction::ObstacleSets& s = *problem.obstacles;
+  tree_.node(Tree::kRoot).cost = 0.0;
+  tree_.prune([&](int i) {
+    const TreeNode& n = tree_.node(i);
+    const int k = static_cast<int>(std::lround((n.t_s - problem.t0_s) / p_.step_s));
+    return onRoad(road, n.x, vehicle_.geometry, p_.margins.road_m) &&
+           obstacleFree(s, k, n.x, vehicle_.geometry, p_.margins.obstacle_m);
+  });
+  // Re-price what was kept against the new obstacle sets: parents first.
+  for (int i = 1; i < tree_.size(); ++i) {
+    TreeNode& n = tree_.node(i);
+    const TreeNode& parent = tree_.node(n.parent);
+    const int k = static_cast<int>(std::lround((n.t_s - problem.t0_s) / p_.step_s));
+    n.cost = parent.cost + stageCost(n.x, k, road, problem.preferred_lane, problem.nominal_speed_mps) +
+             (n.mode != parent.mode ? p_.cost_mode_change : 0.0);
+  }
+}
+
+bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& candidates) {
+  const road::Road& road = *problem.road;
+  const TreeNode& root = tree_.node(Tree::kRoot);
+  const int root_lane = laneOfState(road, root.x, vehicle_.geometry);
+  // Line 8: a mode from (7).
+  const auto probs = modeProbabilities(root.mode, root_lane, road.laneCount(),
+                                       blockedAhead(root.x, root_lane, road), problem.preferred_lane);
+  std::discrete_distribution<int> pick_mode(probs.begin(), probs.end());
+  const Mode mode = static_cast<Mode>(pick_mode(rng_));
+  // Algorithm 2, line 1: a node consistent with the mode (the root, or a node of the same mode) with
+  // at least two steps of horizon left.
+  const double horizon_end = problem.t0_s + p_.horizon_s;
+  candidates.clear();
+  for (int i = 1; i < tree_.size(); ++i) {
+    const TreeNode& n = tree_.node(i);
+    if (n.mode == mode && horizon_end - n.t_s >= 2.0 * p_.step_s - kEps) candidates.push_back(i);
+  }
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  int from = Tree::kRoot;
+  if (!candidates.empty() && uni(rng_) >= 0.5) {
+    from = candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng_)];
+  }
+  const TreeNode start = tree_.node(from);
+  const int lane = laneOfState(road, start.x, vehicle_.geometry);
+  int target = lane;
+  if (mode == start.mode && (mode == Mode::kChangeLeft || mode == Mode::kChangeRight)) {
+    target = start.target_lane;
+  } else if (mode == Mode::kChangeLeft) {
+    target = lane + 1;
+  } else if (mode == Mode::kChangeRight) {
+    target = lane - 1;
+  }
+  if (target < 0 || target >= road.laneCount()) return false;
+
+  PfCallInput in;
+  in.x0 = start.x;
+  in.k0 = static_cast<int>(std::lround((start.t_s - problem.t0_s) / p_.step_s));
+  in.steps = std::min(horizonSteps(), static_cast<int>(std::floor((horizon_end - start.t_s) / p_.step_s + kEps)));
+  in.mode = mode;
+  in.target_lane = target;
+  in.v_target_mps = mode == Mode::kStop ? 0.0 : problem.nominal_speed_mps;
+  if (in.steps < 1) return false;
+  const PfCallResult r = kernel_.run(in, road, *problem.obstacles, frenet_, rng_);
+  if (!r.ok) return false;
+  // Line 10: only an obstacle-free trajectory enters the tree.
+  Trajectory t;
+  t.t0_s = start.t_s;
+  t.dt_s = p_.step_s;
+  t.x = r.x;
+  t.u = r.u;
+  if (!trajectoryIsSafe(t, road, *problem.obstacles, problem.t0_s, vehicle_, p_.margins)) return false;
+  if (tree_.size() + in.steps > p_.max_tree_nodes) return false;
+  // Lines 11-12: vertices and edges.
+  int parent = from;
+  for (int k = 0; k < in.steps; ++k) {
+    TreeNode n;
+    n.x = r.x[static_cast<std::size_t>(k + 1)];
+    n.t_s = start.t_s + p_.step_s * (k + 1);
+    n.parent = parent;
+    n.u_in = r.u[static_cast<std::size_t>(k)];
+    n.mode = mode;
+    n.target_lane = target;
+    const TreeNode& pn = tree_.node(parent);
+    n.cost = pn.cost + stageCost(n.x, in.k0 + k + 1, road, problem.preferred_lane, problem.nominal_speed_mps) +
+             (n.mode != pn.mode ? p_.cost_mode_change : 0.0);
+    parent = tree_.add(n);
+  }
+  return true;
+}
+
+int PfPlanner::bestLeaf(double horizon_end) const {
+  // The branches that reach furthest (the horizon's end when any does), and of those the cheapest.
+  double latest = -std::numeric_limits<double>::infinity();
+  for (int i = 1; i < tree_.size(); ++i) latest = std::max(latest, tree_.node(i).t_s);
+  const double reach = std::min(latest, horizon_end) - 0.5 * p_.step_s;
+  int best = -1;
+  for (int i = 1; i < tree_.size(); ++i) {
+    const TreeNode& n = tree_.node(i);
+    if (n.t_s >= reach && (best < 0 || n.cost < tree_.node(best).cost)) best = i;
+  }
+  return best;
+}
+
+PlanResult PfPlanner::plan(const PlanningProblem& problem) {
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  PlanResult result;
+  const road::Road& road = *problem.road;
+  frenet_.build(road, *problem.obstacles);
+
+  rerootAt(problem);  // lines 2-4
+  revalidate(problem);  // line 5
+
+  // Lines 7-14: expand until the budget ends.
+  std::vector<int> candidates;
+  candidates.reserve(static_cast<std::size_t>(p_.max_tree_nodes));
+  for (;;) {
+    if (problem.budget.kind == Budget::Kind::kDeterministic) {
+      if (result.diag.calls >= problem.budget.calls) break;
+    } else if (elapsed() > problem.budget.wall_s) {
+      break;
+    }
+    ++result.diag.calls;
+    if (expandOnce(problem, candidates)) ++result.diag.calls_added;
+  }
+
+  // Line 15: the lowest-cost safe branch.
+  const int best = bestLeaf(problem.t0_s + p_.horizon_s);
+  if (best > 0) {
+    const std::vector<int> path = tree_.pathTo(best);
+    Trajectory& t = result.trajectory;
+    t.t0_s = problem.t0_s;
+    t.dt_s = p_.step_s;
+    for (std::size_t j = 0; j < path.size(); ++j) {
+      const TreeNode& n = tree_.node(path[j]);
+      t.x.push_back(n.x);
+      if (j > 0) t.u.push_back(n.u_in);
+    }
+    t.cost = tree_.node(best).cost;
+    result.mode = tree_.node(path.size() > 1 ? path[1] : best).mode;
+    result.status = PlanStatus::kOk;
+    // The executed branch's mode becomes the root's for the next cycle's transition model.
+    tree_.node(Tree::kRoot).mode = result.mode;
+    tree_.node(Tree::kRoot).target_lane = tree_.node(path.back()).target_lane;
+  } else {
+    // No safe branch: keep the previous plan from t0 when it is still safe, else brake in lane.
+    Trajectory kept;
+    if (!committed_.empty() && committed_.endTime() > problem.t0_s + p_.step_s) {
+      kept.t0_s = problem.t0_s;
+      kept.dt_s = p_.step_s;
+      kept.x.push_back(problem.start);
+      for (double t = problem.t0_s; t + kEps < committed_.endTime(); t += p_.step_s) {
+        const model::Input u = model::clampInput(kept.x.back(), committed_.inputAt(t), p_.step_s, vehicle_.limits);
+        kept.u.push_back(u);
+        kept.x.push_back(model::step(kept.x.back(), u, p_.step_s, vehicle_));
+      }
+    }
+    if (!kept.empty() && trajectoryIsSafe(kept, road, *problem.obstacles, problem.t0_s, vehicle_, p_.margins)) {
+      result.trajectory = kept;
+      result.status = PlanStatus::kKeptCommitted;
+    } else {
+      result.trajectory = brakeInLane(road, problem.start, problem.t0_s, p_.step_s, horizonSteps(), vehicle_);
+      result.status = PlanStatus::kFallbackBrake;
+    }
+    result.mode = Mode::kStop;
+  }
+  committed_ = result.trajectory;
+  result.diag.tree_nodes = tree_.size();
+  result.diag.plan_time_ms = 1e3 * elapsed();
+  return result;
+}
+
+}  // namespace pfdrive::planner

@@ -1,0 +1,58 @@
+#pragma once
+// Algorithm 1: the particle-filter planner.
+//
+// Each cycle: re-root the tree at the node closest to the state predicted delta-t ahead and delete what
+// does not descend from it (lines 2-4); re-check what was kept against the new obstacle sets and re-price
+// it (line 5: the OVs may have changed speed since the tree was grown); then, until the budget ends, draw
+// a mode from the Markov model (7), run Algorithm 2 from a node of that mode, and add the MMSE trajectory
+// when it is obstacle-free (lines 7-14); finally return the lowest-cost safe branch (line 15). With no safe
+// branch it keeps the previous plan if that is still safe, else brakes in lane — counted in the status.
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <random>
+
+#include "planner/pf_kernel.hpp"
+#include "planner/pf_params.hpp"
+#include "planner/planner.hpp"
+#include "planner/tree.hpp"
+
+namespace pfdrive::planner {
+
+class PfPlanner final : public Planner {
+ public:
+  PfPlanner(const PfParams& params, const model::VehicleParams& vehicle, std::uint64_t seed);
+  std::string name() const override { return "pf"; }
+  PlanResult plan(const PlanningProblem& problem) override;
+  void clear() override;
+
+  const Tree& tree() const { return tree_; }
+  const PfKernel& kernel() const { return kernel_; }
+  const PfParams& params() const { return p_; }
+
+  // Eq. (7): transition probabilities from `current` given the context; zero for modes that make no
+  // sense here (no lane on that side). Uniform over the feasible modes when the context says nothing.
+  std::array<double, kModeCount> modeProbabilities(Mode current, int lane, int lane_count, bool blocked,
+                                                   int preferred_lane) const;
+  // The cost C of being at x at obstacle step k (one step of the sum), for the preferred lane.
+  double stageCost(const model::State& x, int k, const road::Road& road, int preferred_lane,
+                   double v_nom) const;
+
+ private:
+  PfParams p_;
+  model::VehicleParams vehicle_;
+  PfKernel kernel_;
+  Tree tree_;
+  ObstacleFrenet frenet_;
+  std::mt19937_64 rng_;
+  Trajectory committed_;  // the last plan handed out
+
+  int horizonSteps() const;
+  bool blockedAhead(const model::State& x, int lane, const road::Road& road) const;
+  void rerootAt(const PlanningProblem& problem);
+  void revalidate(const PlanningProblem& problem);
+  bool expandOnce(const PlanningProblem& problem, std::vector<int>& candidates);
+  int bestLeaf(double horizon_end) const;
+};
+
+}  // namespace pfdrive::planner

@@ -1,0 +1,115 @@
+#include "planner/safety.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pfdrive::planner {
+
+const char* modeName(Mode m) {
+  switch (m) {
+    case Mode::kStop: return "S";
+    case Mode::kStayLane: return "SL";
+    case Mode::kChangeLeft: return "CLL";
+    case Mode::kChangeRight: return "CLR";
+  }
+  return "?";
+}
+
+const char* statusName(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::kOk: return "ok";
+    case PlanStatus::kKeptCommitted: return "kept_committed";
+    case PlanStatus::kFallbackBrake: return "fallback_brake";
+  }
+  return "?";
+}
+
+model::Input Trajectory::inputAt(double t) const {
+  if (u.empty()) return model::Input::Zero();
+  const double k = std::floor((t - t0_s) / dt_s + 1e-9);
+  const auto i = static_cast<std::size_t>(std::clamp(k, 0.0, static_cast<double>(u.size() - 1)));
+  return u[i];
+}
+
+model::State Trajectory::stateAt(double t) const {
+  if (x.empty()) return model::State::Zero();
+  const double r = std::clamp((t - t0_s) / dt_s, 0.0, static_cast<double>(x.size() - 1));
+  const auto i = static_cast<std::size_t>(std::floor(r));
+  if (i + 1 >= x.size()) return x.back();
+  const double a = r - static_cast<double>(i);
+  model::State out = (1.0 - a) * x[i] + a * x[i + 1];
+  out[model::kPsi] = x[i][model::kPsi] + a * geometry::wrapAngle(x[i + 1][model::kPsi] - x[i][model::kPsi]);
+  return out;
+}
+
+geometry::OrientedBox egoBox(const model::State& x, const model::VehicleGeometry& g) {
+  const double psi = x[model::kPsi];
+  const geometry::Vec2 c = x.head<2>() + g.centreOffset() * geometry::Vec2(std::cos(psi), std::sin(psi));
+  return {c, psi, 0.5 * g.length_m, 0.5 * g.width_m};
+}
+
+bool onRoad(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, double margin_m) {
+  const geometry::OrientedBox box = egoBox(x, g);
+  for (const geometry::Vec2& c : box.corners()) {
+    if (road.boundary(c) > -margin_m) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& x,
+                  const model::VehicleGeometry& g, double margin_m) {
+  if (s.steps() == 0) return true;
+  const int kk = std::clamp(k, 0, s.steps() - 1);
+  const geometry::OrientedBox box = egoBox(x, g).inflated(margin_m);
+  for (int o = 0; o < s.count(); ++o) {
+    if (geometry::overlaps(box, s.at(kk, o))) return false;
+  }
+  return true;
+}
+
+bool trajectoryIsSafe(const Trajectory& t, const road::Road& road, const prediction::ObstacleSets& s,
+                      double obstacles_t0_s, const model::VehicleParams& p, const SafetyMargins& m) {
+  for (std::size_t i = 0; i < t.x.size(); ++i) {
+    const model::State& x = t.x[i];
+    if (!model::isAdmissible(x, p.limits) || !onRoad(road, x, p.geometry, m.road_m)) return false;
+    const double ti = t.t0_s + t.dt_s * static_cast<double>(i);
+    const int k = static_cast<int>(std::lround((ti - obstacles_t0_s) / s.dt()));
+    if (s.steps() > 0 && !obstacleFree(s, k, x, p.geometry, m.obstacle_m)) return false;
+  }
+  for (const model::Input& u : t.u) {
+    if (!u.allFinite()) return false;
+  }
+  return true;
+}
+
+Trajectory brakeInLane(const road::Road& road, const model::State& start, double t0_s, double dt_s, int steps,
+                       const model::VehicleParams& p) {
+  Trajectory t;
+  t.t0_s = t0_s;
+  t.dt_s = dt_s;
+  t.x.push_back(start);
+  const model::VehicleGeometry& g = p.geometry;
+  int hint = -1;
+  for (int k = 0; k < steps; ++k) {
+    const model::State& x = t.x.back();
+    // Steer to the nearest lane centre: curvature feed-forward plus a heading/offset correction.
+    const geometry::Vec2 c = egoBox(x, g).centre;
+    const road::FrenetPoint f = road.toFrenet(c, &hint);
+    const double d_lane = road.laneOffset(road.nearestLane(f.d));
+    const double lookahead = std::max(6.0, x[model::kVx] * 1.0);
+    const double alpha = std::atan2(d_lane - f.d, lookahead) -
+                         geometry::wrapAngle(x[model::kPsi] - road.headingAt(f.s));
+    const double delta_target =
+        std::atan(g.wheelbase_m * road.curvatureAt(f.s)) + std::atan(2.0 * g.wheelbase_m * std::sin(alpha) / lookahead);
+    model::Input u;
+    u << -p.limits.max_decel_mps2, (delta_target - x[model::kDelta]) / dt_s;
+    u = model::clampInput(x, u, dt_s, p.limits);
+    t.u.push_back(u);
+    t.x.push_back(model::step(x, u, dt_s, p));
+  }
+  return t;
+}
+
+}  // namespace pfdrive::planner

@@ -1,0 +1,37 @@
+#pragma once
+// Checks shared by every planner: the road constraint (3) and the obstacle set (5) for one ego state at
+// one step, a whole trajectory, and the safe fallback (brake in lane).
+#include "geometry/box.hpp"
+#include "model/vehicle_model.hpp"
+#include "planner/planner.hpp"
+#include "prediction/prediction.hpp"
+#include "road/road.hpp"
+
+namespace pfdrive::planner {
+
+struct SafetyMargins {
+  double road_m = 0.1;      // the body must stay this far inside the road edge
+  double obstacle_m = 0.3;  // the body must stay this far from every predicted OV box
+};
+
+// The ego's body box at state x.
+geometry::OrientedBox egoBox(const model::State& x, const model::VehicleGeometry& g);
+
+// Eq. (3) for the whole body: every corner at least margin inside the road.
+bool onRoad(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, double margin_m);
+
+// Eq. (5) at step k: the body (grown by margin) overlaps no OV box of S_k. Steps past the prediction use
+// its last step.
+bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& x,
+                  const model::VehicleGeometry& g, double margin_m);
+
+// True when every state of the trajectory is admissible, on the road and obstacle-free at its own time.
+// The obstacle sets start at `obstacles_t0_s`.
+bool trajectoryIsSafe(const Trajectory& t, const road::Road& road, const prediction::ObstacleSets& s,
+                      double obstacles_t0_s, const model::VehicleParams& p, const SafetyMargins& m);
+
+// Brake in lane at full deceleration, steering to the centre of the nearest lane; `steps` steps of dt.
+Trajectory brakeInLane(const road::Road& road, const model::State& start, double t0_s, double dt_s, int steps,
+                       const model::VehicleParams& p);
+
+}  // namespace pfdrive::planner
