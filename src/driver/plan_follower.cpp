@@ -31,10 +31,15 @@ void PlanFollower::cycle(const Observation& obs) {
                                              vehicle_.limits);
     x = model::step(x, u, h, vehicle_);
   }
-  // The obstacle sets S_k at t0 + k T_s, from what is seen now.
+  // The obstacle sets S_k at t0 + k T_s, from what is seen now (and the accelerations estimated so far).
+  std::vector<prediction::ObstacleState> ovs = obs.ovs;
+  for (prediction::ObstacleState& ov : ovs) {
+    const auto it = tracks_.find(ov.id);
+    ov.accel_mps2 = prediction_.use_acceleration && it != tracks_.end() ? it->second.accel_mps2 : 0.0;
+  }
   const int steps = static_cast<int>(std::lround(schedule_.horizon_s / schedule_.step_s)) + 1;
   const prediction::ObstacleSets sets =
-      prediction::predict(road_, obs.ovs, schedule_.step_s, steps, prediction_, schedule_.compute_s);
+      prediction::predict(road_, ovs, schedule_.step_s, steps, prediction_, schedule_.compute_s);
 
   planner::PlanningProblem problem;
   problem.t0_s = t0;
@@ -57,7 +62,23 @@ void PlanFollower::cycle(const Observation& obs) {
   next_cycle_s_ = obs.t_s + schedule_.exec_s;
 }
 
+void PlanFollower::track(const Observation& obs) {
+  // First-order filter on the finite differences of each OV's observed speed.
+  for (const prediction::ObstacleState& ov : obs.ovs) {
+    auto [it, fresh] = tracks_.try_emplace(ov.id, SpeedTrack{obs.t_s, ov.speed_mps, 0.0});
+    SpeedTrack& tr = it->second;
+    const double dt = obs.t_s - tr.t_s;
+    if (!fresh && dt > kEps) {
+      const double alpha = dt / (prediction_.accel_filter_s + dt);
+      tr.accel_mps2 += alpha * ((ov.speed_mps - tr.speed_mps) / dt - tr.accel_mps2);
+      tr.t_s = obs.t_s;
+      tr.speed_mps = ov.speed_mps;
+    }
+  }
+}
+
 model::Input PlanFollower::act(const Observation& obs) {
+  track(obs);
   if (obs.t_s + kEps >= next_cycle_s_) {
     cycle(obs);
   }

@@ -6,6 +6,7 @@
 // what it sees at t_c, and asks the planner for a plan starting at t_c + delta-t. Until then the previous
 // plan goes on. The inputs of the active plan are applied as they are (feed-forward).
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -60,6 +61,14 @@ class PlanFollower final : public Driver {
   double next_cycle_s_ = 0.0;
   PlannerStats stats_;
   PlanCallback on_plan_;
+  struct SpeedTrack {
+    double t_s = 0.0;
+    double speed_mps = 0.0;
+    double accel_mps2 = 0.0;
+  };
+  std::map<std::string, SpeedTrack> tracks_;  // per OV: the acceleration estimated from its speeds
+
+  void track(const Observation& obs);
 
   void cycle(const Observation& obs);
 };

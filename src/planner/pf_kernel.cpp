@@ -66,6 +66,12 @@ double PfKernel::safetyTerm(double distance_m, double d_min_m) {
   return distance_m > d_min_m ? 0.0 : d_min_m - distance_m;
 }
 
+double PfKernel::safetyTermFrenet(double gs_m, double gd_m, double d_min_long_m, double d_min_lat_m) {
+  const double longitudinal = gd_m < d_min_lat_m ? safetyTerm(gs_m, d_min_long_m) : 0.0;
+  const double lateral = gs_m < 0.0 ? safetyTerm(gd_m, d_min_lat_m) : 0.0;
+  return std::max(longitudinal, lateral);
+}
+
 double PfKernel::requirementDistance(double speed_error, double lateral_error, const double* g, int m) const {
   const double ev = speed_error / p_.sigma_speed_mps;
   const double ed = lateral_error / p_.sigma_lateral_m;
@@ -77,20 +83,23 @@ double PfKernel::requirementDistance(double speed_error, double lateral_error, c
   return sum;
 }
 
-void PfKernel::resample(std::mt19937_64& rng) {
-  // Systematic resampling: one uniform draw, N evenly spaced pointers into the cumulative weights.
-  std::uniform_real_distribution<double> uni(0.0, 1.0 / n_);
-  double u = uni(rng);
-  double cum = w_[0];
+void systematicResample(const double* weights, int n, double u0, int* out_indices) {
+  double u = u0;
+  double cum = weights[0];
   int j = 0;
-  for (int i = 0; i < n_; ++i) {
-    while (u > cum && j < n_ - 1) {
+  for (int i = 0; i < n; ++i) {
+    while (u > cum && j < n - 1) {
       ++j;
-      cum += w_[j];
+      cum += weights[j];
     }
-    scratch_idx_[i] = j;
-    u += 1.0 / n_;
+    out_indices[i] = j;
+    u += 1.0 / n;
   }
+}
+
+void PfKernel::resample(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> uni(0.0, 1.0 / n_);
+  systematicResample(w_.data(), n_, uni(rng), scratch_idx_.data());
   double* arrays[5] = {px_.data(), py_.data(), psi_.data(), v_.data(), delta_.data()};
   for (int a = 0; a < 5; ++a) {
     for (int i = 0; i < n_; ++i) scratch_[a][i] = arrays[a][scratch_idx_[i]];
@@ -157,25 +166,24 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
       } else {
         const double v0 = std::max(in.v_target_mps, 0.1);
         double a = lim.max_accel_mps2 * (1.0 - std::pow(std::max(v, 0.0) / v0, 4));
-        double best_gap = std::numeric_limits<double>::infinity();
-        double lead_v = 0.0;
+        // The leader is the nearest OV ahead in the target lane. While changing lanes an OV still ahead in
+        // the ego's own strip only counts at close range (no headway): the particle is meant to steer
+        // round it, and eq. (16) removes those that cannot.
+        const bool changing = in.mode == Mode::kChangeLeft || in.mode == Mode::kChangeRight;
         for (int o = 0; o < m; ++o) {
           const std::size_t oi = static_cast<std::size_t>(k_now) * m + o;
-          const double lat = std::abs(of.d[oi] - d_target);
-          const double lat_self = std::abs(of.d[oi] - f.d);
-          if (lat > lane_half + of.half_width[oi] && lat_self > half_w + of.half_width[oi] + 0.3) continue;
+          const bool in_target = std::abs(of.d[oi] - d_target) < lane_half + of.half_width[oi];
+          const bool in_own = std::abs(of.d[oi] - f.d) < half_w + of.half_width[oi] + 0.3;
+          if (!in_target && !in_own) continue;
           const double ahead = road.deltaS(of.s[oi], f.s);
           if (ahead <= 0.0) continue;
           const double gap = ahead - half_l - of.half_length[oi];
-          if (gap < best_gap) {
-            best_gap = gap;
-            lead_v = of.speed[oi];
-          }
-        }
-        if (std::isfinite(best_gap)) {
-          const double s_star = p_.safety_distance_m +
-                                std::max(0.0, v * p_.safety_headway_s + v * (v - lead_v) / (2.0 * a_comfort));
-          const double ratio = s_star / std::max(best_gap, 0.1);
+          const bool close_only = changing && !in_target;
+          const double s_star =
+              close_only ? 2.0
+                         : p_.safety_distance_m +
+                               std::max(0.0, v * p_.safety_headway_s + v * (v - of.speed[oi]) / (2.0 * a_comfort));
+          const double ratio = s_star / std::max(gap, 0.1);
           a -= lim.max_accel_mps2 * ratio * ratio;
         }
         a_fb = a;
@@ -229,9 +237,8 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
         // Along-road separation of the two boxes, for eq. (9).
         const double gs = std::abs(ds) - half_l - of.half_length[oi];
         const double gd = std::abs(dd) - half_w - of.half_width[oi];
-        const double dist = (gs > 0.0 && gd > 0.0) ? std::hypot(gs, gd) : std::max(gs, gd);
         const double d_min = p_.safety_distance_m + p_.safety_headway_s * std::max(v_[i], 0.0);
-        gbuf_[o] = safetyTerm(dist, d_min);
+        gbuf_[o] = safetyTermFrenet(gs, gd, d_min, p_.safety_lateral_m);
         if (std::abs(ds) < half_l + of.reach_m + p_.margins.obstacle_m + 1.0 &&
             std::abs(dd) < half_l + of.reach_m + p_.margins.obstacle_m) {
           violated = geometry::overlaps(body.inflated(p_.margins.obstacle_m), obstacles.at(k_next, o));

@@ -57,6 +57,10 @@ struct PfCallResult {
   int resamples = 0;
 };
 
+// Systematic resampling (Algorithm 2, line 14): N pointers u0 + i/N, u0 in [0, 1/N), into the cumulative
+// normalised weights. Each index j is drawn floor(N q_j) or ceil(N q_j) times.
+void systematicResample(const double* weights, int n, double u0, int* out_indices);
+
 class PfKernel {
  public:
   PfKernel(const PfParams& params, const model::VehicleParams& vehicle);
@@ -73,6 +77,10 @@ class PfKernel {
 
   // The likelihood terms, exposed for tests. g of eq. (9): 0 beyond d_min, d_min - d inside.
   static double safetyTerm(double distance_m, double d_min_m);
+  // g for one OV from the separations of the two boxes along the road (gs) and across it (gd), both
+  // bumper to bumper (negative when they overlap in that direction): an OV in the ego's strip must be
+  // d_min_long away along the road, one beside it (overlapping along the road) d_min_lat across it.
+  static double safetyTermFrenet(double gs_m, double gd_m, double d_min_long_m, double d_min_lat_m);
   // Squared Mahalanobis distance of h(x) from y (eq. (10)); the likelihood is exp(-0.5 * this).
   // speed_error = v_x - v_nom, lateral_error = p_e, g = g_1..g_M.
   double requirementDistance(double speed_error, double lateral_error, const double* g, int m) const;

@@ -9,6 +9,7 @@ PfParams scaled(const PfParams& p, double k) {
   s.sigma_lateral_m *= k;
   s.sigma_gap_m *= k;
   s.safety_distance_m *= k;
+  s.safety_lateral_m *= k;
   s.sigma_accel_mps2 *= k;
   s.lookahead_min_m *= k;
   s.cost_sigma_preferred_lane_m *= k;

@@ -23,6 +23,7 @@ struct PfParams {
   double sigma_gap_m = 1.5;            // sqrt(R) on g_o (eq. (9))
   double safety_distance_m = 8.0;      // d_min of eq. (9), bumper to bumper along the road
   double safety_headway_s = 1.0;       // d_min grows by this time times the ego speed
+  double safety_lateral_m = 1.0;       // d_min across the road, for an OV beside the ego
 
   // Proposal (14): inputs drawn around a feedback law that tracks the requirements (see pf_kernel.hpp).
   double sigma_accel_mps2 = 0.8;       // spread of a around the feedback

@@ -67,8 +67,7 @@ double PfPlanner::stageCost(const model::State& x, int k, const road::Road& road
       const std::size_t oi = static_cast<std::size_t>(kk) * frenet_.count + o;
       const double gs = std::abs(road.deltaS(frenet_.s[oi], f.s)) - 0.5 * g.length_m - frenet_.half_length[oi];
       const double gd = std::abs(frenet_.d[oi] - f.d) - 0.5 * g.width_m - frenet_.half_width[oi];
-      const double dist = (gs > 0.0 && gd > 0.0) ? std::hypot(gs, gd) : std::max(gs, gd);
-      const double eg = PfKernel::safetyTerm(dist, d_min) / p_.sigma_gap_m;
+      const double eg = PfKernel::safetyTermFrenet(gs, gd, d_min, p_.safety_lateral_m) / p_.sigma_gap_m;
       c += eg * eg;
     }
   }
@@ -111,11 +110,19 @@ void PfPlanner::rerootAt(const PlanningProblem& problem) {
     const int target = tree_.node(best).target_lane;
     tree_.reroot(best);
     TreeNode& r = tree_.node(Tree::kRoot);
-    // The measured state replaces the node's: the plan starts from where the ego really is.
+    // The measured state replaces the node's: the plan starts from where the ego really is, and what
+    // was kept is re-simulated from there with its own inputs (parents come before children), so every
+    // state in the tree is what its inputs produce.
     r.x = x;
     r.t_s = problem.t0_s;
     r.mode = mode;
     r.target_lane = target;
+    for (int i = 1; i < tree_.size(); ++i) {
+      TreeNode& n = tree_.node(i);
+      const model::State& px = tree_.node(n.parent).x;
+      n.u_in = model::clampInput(px, n.u_in, p_.step_s, vehicle_.limits);
+      n.x = model::step(px, n.u_in, p_.step_s, vehicle_);
+    }
     return;
   }
   root.mode = tree_.empty() ? Mode::kStayLane : tree_.node(Tree::kRoot).mode;

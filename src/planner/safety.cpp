@@ -69,17 +69,48 @@ bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& 
   return true;
 }
 
+bool obstacleFreeAt(const prediction::ObstacleSets& s, double t_rel_s, const model::State& x,
+                    const model::VehicleGeometry& g, double margin_m) {
+  if (s.steps() == 0 || s.count() == 0) return true;
+  const double kf = std::clamp(t_rel_s / s.dt(), 0.0, static_cast<double>(s.steps() - 1));
+  const int k0 = static_cast<int>(std::floor(kf));
+  const int k1 = std::min(k0 + 1, s.steps() - 1);
+  const double a = kf - k0;
+  const geometry::OrientedBox box = egoBox(x, g).inflated(margin_m);
+  for (int o = 0; o < s.count(); ++o) {
+    const geometry::OrientedBox& b0 = s.at(k0, o);
+    const geometry::OrientedBox& b1 = s.at(k1, o);
+    geometry::OrientedBox b = b0;
+    b.centre = (1.0 - a) * b0.centre + a * b1.centre;
+    b.heading_rad = b0.heading_rad + a * geometry::wrapAngle(b1.heading_rad - b0.heading_rad);
+    b.half_length_m = std::max(b0.half_length_m, b1.half_length_m);
+    b.half_width_m = std::max(b0.half_width_m, b1.half_width_m);
+    if (geometry::overlaps(box, b)) return false;
+  }
+  return true;
+}
+
 bool trajectoryIsSafe(const Trajectory& t, const road::Road& road, const prediction::ObstacleSets& s,
                       double obstacles_t0_s, const model::VehicleParams& p, const SafetyMargins& m) {
+  for (const model::Input& u : t.u) {
+    if (!u.allFinite()) return false;
+  }
+  const int sub = std::max(1, m.substeps);
   for (std::size_t i = 0; i < t.x.size(); ++i) {
     const model::State& x = t.x[i];
     if (!model::isAdmissible(x, p.limits) || !onRoad(road, x, p.geometry, m.road_m)) return false;
     const double ti = t.t0_s + t.dt_s * static_cast<double>(i);
-    const int k = static_cast<int>(std::lround((ti - obstacles_t0_s) / s.dt()));
-    if (s.steps() > 0 && !obstacleFree(s, k, x, p.geometry, m.obstacle_m)) return false;
-  }
-  for (const model::Input& u : t.u) {
-    if (!u.allFinite()) return false;
+    if (!obstacleFreeAt(s, ti - obstacles_t0_s, x, p.geometry, m.obstacle_m)) return false;
+    if (i + 1 == t.x.size() || i >= t.u.size()) continue;
+    // Points inside the step, on the model's own path.
+    for (int j = 1; j < sub; ++j) {
+      const double h = t.dt_s * j / sub;
+      const model::State xj = model::step(x, t.u[i], h, p);
+      if (!onRoad(road, xj, p.geometry, m.road_m) ||
+          !obstacleFreeAt(s, ti + h - obstacles_t0_s, xj, p.geometry, m.obstacle_m)) {
+        return false;
+      }
+    }
   }
   return true;
 }

@@ -10,8 +10,9 @@
 namespace pfdrive::planner {
 
 struct SafetyMargins {
-  double road_m = 0.1;      // the body must stay this far inside the road edge
-  double obstacle_m = 0.3;  // the body must stay this far from every predicted OV box
+  double road_m = 0.25;     // the body must stay this far inside the road edge
+  double obstacle_m = 0.5;  // the body must stay this far from every predicted OV box
+  int substeps = 3;         // a trajectory is also checked at this many points inside each step
 };
 
 // The ego's body box at state x.
@@ -25,8 +26,13 @@ bool onRoad(const road::Road& road, const model::State& x, const model::VehicleG
 bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& x,
                   const model::VehicleGeometry& g, double margin_m);
 
-// True when every state of the trajectory is admissible, on the road and obstacle-free at its own time.
-// The obstacle sets start at `obstacles_t0_s`.
+// The same at any time t_rel after the first obstacle step, with the OV boxes interpolated in time.
+bool obstacleFreeAt(const prediction::ObstacleSets& s, double t_rel_s, const model::State& x,
+                    const model::VehicleGeometry& g, double margin_m);
+
+// True when every state of the trajectory is admissible, on the road and obstacle-free at its own time,
+// and so is every interpolated point between them (SafetyMargins::substeps per step). The obstacle sets
+// start at `obstacles_t0_s`.
 bool trajectoryIsSafe(const Trajectory& t, const road::Road& road, const prediction::ObstacleSets& s,
                       double obstacles_t0_s, const model::VehicleParams& p, const SafetyMargins& m);
 

@@ -13,17 +13,20 @@ ObstacleSets::ObstacleSets(int steps, int count, double dt_s)
 
 namespace {
 
+// Speed at t under constant acceleration a from v0, never below zero.
+double speedAt(double v0, double a, double t) { return std::max(0.0, v0 + a * t); }
+
 // Arc length of the reference line an OV covers in `duration` at speed v while at offset d: on a curve a
 // lane left of the reference is shorter by (1 - kappa d). Integrated in sub-steps of at most 0.1 s.
 double advance(const road::Road& road, double s, double d_of_t0, double d_lane, double tau, double t0,
-               double duration, double v) {
+               double duration, double v0, double a) {
   const int n = std::max(1, static_cast<int>(std::ceil(duration / 0.1)));
   const double h = duration / n;
   for (int i = 0; i < n; ++i) {
     const double t_mid = t0 + (i + 0.5) * h;
     const double d = tau > 0.0 ? d_lane + (d_of_t0 - d_lane) * std::exp(-t_mid / tau) : d_lane;
     const double scale = 1.0 - road.curvatureAt(road.wrap(s)) * d;
-    s += v * h / std::max(scale, 0.1);
+    s += speedAt(v0, a, t_mid) * h / std::max(scale, 0.1);
   }
   return s;
 }
@@ -43,7 +46,7 @@ ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& o
     double t_prev = 0.0;
     for (int k = 0; k < sets.steps(); ++k) {
       const double t = t_offset_s + k * dt_s;
-      s = advance(road, s, f0.d, d_lane, tau, t_prev, t - t_prev, v);
+      s = advance(road, s, f0.d, d_lane, tau, t_prev, t - t_prev, v, ov.accel_mps2);
       t_prev = t;
       // Lane keeping: d(t) = d_lane + (d0 - d_lane) exp(-t / tau); tau <= 0 means "already centred".
       const double decay = tau > 0.0 ? std::exp(-t / tau) : (t <= 0.0 ? 1.0 : 0.0);
@@ -58,12 +61,13 @@ ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& o
         const road::Pose pose = road.toWorld(road.wrap(s), d);
         box.centre = pose.position;
         // Direction of travel: the road's heading plus the drift angle of the lateral motion.
-        box.heading_rad = geometry::wrapAngle(pose.heading_rad + std::atan2(d_dot, std::max(v, 0.1)));
+        box.heading_rad =
+            geometry::wrapAngle(pose.heading_rad + std::atan2(d_dot, std::max(speedAt(v, ov.accel_mps2, t), 0.1)));
       }
       const double grow = params.growth_mps * t;
       box.half_length_m = 0.5 * ov.length_m + grow;
       box.half_width_m = 0.5 * ov.width_m + grow;
-      sets.speedAt(k, o) = v;
+      sets.speedAt(k, o) = speedAt(v, ov.accel_mps2, t);
     }
   }
   return sets;

@@ -1,7 +1,8 @@
 #pragma once
 // Prediction of the other vehicles (OVs) over a horizon, the obstacle sets S_k of eqs. (4)-(5).
 //
-// Each OV is dead-reckoned from its state at one instant: constant speed along the road, and a
+// Each OV is dead-reckoned from its state at one instant: constant acceleration along the road (the
+// estimated one, 0 when unknown; a braking OV stops and stays), and a
 // lane-keeping lateral model that pulls its offset to the centre of its current lane with a first-order
 // response, d(t) = d_lane + (d0 - d_lane) exp(-t / tau). The predicted footprint at step k is an oriented
 // rectangle aligned with the predicted direction of travel. We check the ego at t_k against the boxes at
@@ -22,11 +23,14 @@ struct ObstacleState {
   double speed_mps = 0.0;
   double length_m = 4.5;
   double width_m = 1.8;
+  double accel_mps2 = 0.0;  // estimated longitudinal acceleration; braking is predicted down to standstill
 };
 
 struct PredictionParams {
   double lateral_time_constant_s = 1.0;  // tau of the lane-keeping lateral model
   double growth_mps = 0.0;               // box inflation per second of look-ahead (uncertainty) [m/s]
+  bool use_acceleration = true;          // dead-reckon with the estimated acceleration (else constant speed)
+  double accel_filter_s = 0.2;           // time constant of the acceleration estimate from observed speeds
 };
 
 // S_k for k = 0..steps: boxes(k, o) is OV o at time t0 + k * dt.

@@ -1,0 +1,229 @@
+// The particle-filter planner: Algorithm 2 (kernel) and Algorithm 1 (planner) on the synthetic stadium.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "planner/pf_kernel.hpp"
+#include "planner/pf_planner.hpp"
+#include "planner/tree.hpp"
+#include "stadium.hpp"
+
+namespace pfdrive::planner {
+namespace {
+
+using geometry::Vec2;
+using prediction::ObstacleState;
+
+// Lane 0 centre is the reference (d = 0); lane 1 (inner, preferred) is at d = 3.5. The bottom straight
+// runs east along y = -1.75 (lane 0) and y = +1.75 (lane 1).
+class PfPlannerTest : public ::testing::Test {
+ protected:
+  road::Road road = test::stadiumRoad();
+  model::VehicleParams vehicle;
+  PfParams params = fullScalePreset();
+
+  // Ego with its body centre at x on the bottom straight in `lane`, heading east.
+  model::State egoAt(double x, int lane, double v) const {
+    model::State s;
+    s << x - vehicle.geometry.centreOffset(), (lane == 0 ? -1.75 : 1.75), 0.0, v, 0.0;
+    return s;
+  }
+  static ObstacleState ov(const std::string& id, double x, int lane, double v) {
+    return {id, Vec2(x, lane == 0 ? -1.75 : 1.75), 0.0, v, 4.5, 1.8};
+  }
+  prediction::ObstacleSets sets(const std::vector<ObstacleState>& ovs) const {
+    return prediction::predict(road, ovs, params.step_s, static_cast<int>(params.horizon_s / params.step_s) + 1);
+  }
+  PlanningProblem problem(const model::State& x, const prediction::ObstacleSets& s) const {
+    PlanningProblem p;
+    p.t0_s = 0.0;
+    p.start = x;
+    p.road = &road;
+    p.obstacles = &s;
+    p.preferred_lane = 1;
+    p.nominal_speed_mps = params.nominal_speed_mps;
+    p.budget = params.budget;
+    return p;
+  }
+  double finalOffset(const Trajectory& t) const {
+    return road.toFrenet(egoBox(t.x.back(), vehicle.geometry).centre).d;
+  }
+};
+
+TEST(PfKernelTerms, SafetyTermIsZeroBeyondDminAndGrowsInside) {
+  // eq. (9) with f = identity: g = 0 for d > d_min, d_min - d inside.
+  EXPECT_DOUBLE_EQ(PfKernel::safetyTerm(12.0, 8.0), 0.0);
+  EXPECT_DOUBLE_EQ(PfKernel::safetyTerm(8.0, 8.0), 0.0);
+  EXPECT_DOUBLE_EQ(PfKernel::safetyTerm(3.0, 8.0), 5.0);
+  EXPECT_GT(PfKernel::safetyTerm(1.0, 8.0), PfKernel::safetyTerm(2.0, 8.0));
+}
+
+TEST(PfKernelTerms, RequirementDistanceIsTheMahalanobisDistanceOfEq10) {
+  PfParams p;
+  p.sigma_speed_mps = 2.0;
+  p.sigma_lateral_m = 0.5;
+  p.sigma_gap_m = 1.0;
+  const PfKernel k(p, model::VehicleParams{});
+  const double g[2] = {0.0, 3.0};
+  // (4 / 2)^2 + (0.5 / 0.5)^2 + 0 + (3 / 1)^2 = 4 + 1 + 9 = 14
+  EXPECT_DOUBLE_EQ(k.requirementDistance(4.0, 0.5, g, 2), 14.0);
+}
+
+TEST(PfKernelTerms, SystematicResamplingKeepsTheDistribution) {
+  // Each index is drawn floor(N q) or ceil(N q) times, whatever the offset u0.
+  const std::vector<double> q = {0.1, 0.2, 0.3, 0.4};
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> uni(0.0, 1.0 / 1000);
+  std::vector<int> idx(1000);
+  for (int trial = 0; trial < 20; ++trial) {
+    systematicResample(q.data(), 1000, uni(rng), idx.data());
+    std::vector<int> count(4, 0);
+    for (int i : idx) ++count[i];
+    for (int j = 0; j < 4; ++j) EXPECT_NEAR(count[j], 1000 * q[j], 1.0) << "j = " << j;
+  }
+}
+
+TEST_F(PfPlannerTest, MmseOfIdenticalParticlesIsThatParticle) {
+  // Without input noise every particle follows the same feedback law: the MMSE trajectory (17) is the
+  // deterministic rollout of that law.
+  params.sigma_accel_mps2 = 0.0;
+  params.sigma_steer_rate_rad_s = 0.0;
+  params.particles = 50;
+  PfKernel kernel(params, vehicle);
+  const auto s = sets({});
+  ObstacleFrenet of;
+  of.build(road, s);
+  PfCallInput in;
+  in.x0 = egoAt(50, 1, 12.0);
+  in.steps = 10;
+  in.target_lane = 1;
+  in.v_target_mps = 14.0;
+  std::mt19937_64 rng(1);
+  const PfCallResult r = kernel.run(in, road, s, of, rng);
+  ASSERT_TRUE(r.ok);
+  for (int k = 0; k <= 10; ++k) {
+    EXPECT_NEAR(r.x[k][0], kernel.particleX(k, 0), 1e-9) << k;
+    EXPECT_NEAR(r.x[k][1], kernel.particleY(k, 37), 1e-9) << k;
+  }
+  // Identical particles never lose effective size.
+  EXPECT_NEAR(r.min_ess, 50.0, 1e-6);
+}
+
+TEST_F(PfPlannerTest, ZeroWeightWhenEveryParticleMustHitTheObstacleSet) {
+  // A wall of standing OVs across both lanes 6 m ahead of an ego at 14 m/s: braking at 3.6 m/s^2 needs
+  // 27 m, so every particle enters S_k and Algorithm 2 terminates (line 9).
+  PfKernel kernel(params, vehicle);
+  const auto s = sets({ov("a", 57, 0, 0.0), ov("b", 57, 1, 0.0)});
+  ObstacleFrenet of;
+  of.build(road, s);
+  PfCallInput in;
+  in.x0 = egoAt(46, 1, 14.0);
+  in.steps = 16;
+  in.target_lane = 1;
+  in.v_target_mps = 14.0;
+  std::mt19937_64 rng(2);
+  EXPECT_FALSE(kernel.run(in, road, s, of, rng).ok);
+}
+
+TEST_F(PfPlannerTest, FreeRoadPlanKeepsTheLaneAndApproachesNominalSpeed) {
+  PfPlanner planner(params, vehicle, 1);
+  const auto s = sets({});
+  const PlanResult r = planner.plan(problem(egoAt(20, 1, 12.0), s));
+  EXPECT_EQ(r.status, PlanStatus::kOk);
+  EXPECT_EQ(r.trajectory.u.size(), 16u);  // T = T_f / T_s = 5 / 0.3 -> 16 full steps
+  EXPECT_NEAR(finalOffset(r.trajectory), 3.5, 0.3);
+  EXPECT_GT(r.trajectory.x.back()[model::kVx], 13.0);
+  for (std::size_t k = 0; k < r.trajectory.u.size(); ++k) {
+    EXPECT_LE(std::abs(r.trajectory.u[k][0]), vehicle.limits.max_accel_mps2 + 1e-9);
+    EXPECT_LE(std::abs(r.trajectory.u[k][1]), vehicle.limits.max_steer_rate_rad_s + 1e-9);
+  }
+}
+
+TEST_F(PfPlannerTest, ChangeLeftModeTargetsTheLeftLane) {
+  // From lane 0 the CLL particles aim at lane 1's centre (d = 3.5).
+  PfKernel kernel(params, vehicle);
+  const auto s = sets({});
+  ObstacleFrenet of;
+  of.build(road, s);
+  PfCallInput in;
+  in.x0 = egoAt(20, 0, 12.0);
+  in.steps = 16;
+  in.mode = Mode::kChangeLeft;
+  in.target_lane = 1;
+  in.v_target_mps = 12.0;
+  std::mt19937_64 rng(3);
+  const PfCallResult r = kernel.run(in, road, s, of, rng);
+  ASSERT_TRUE(r.ok);
+  const double d_end = road.toFrenet(egoBox(r.x.back(), vehicle.geometry).centre).d;
+  EXPECT_NEAR(d_end, 3.5, 0.5);
+}
+
+TEST_F(PfPlannerTest, SlowOvAheadInThePreferredLaneIsOvertakenInTheOtherLane) {
+  // Inner OV at 4 m/s 15 m ahead, outer lane free: staying costs (14 - 4)^2 / 1.5^2 per step in speed,
+  // the outer lane (3.5 / 2)^2 in lane preference; the plan changes right.
+  PfPlanner planner(params, vehicle, 4);
+  const auto s = sets({ov("slow", 45 + 15, 1, 4.0)});
+  const PlanResult r = planner.plan(problem(egoAt(45, 1, 8.0), s));
+  EXPECT_EQ(r.status, PlanStatus::kOk);
+  EXPECT_EQ(r.mode, Mode::kChangeRight);
+  EXPECT_LT(finalOffset(r.trajectory), 1.5);
+}
+
+TEST_F(PfPlannerTest, BlockedRoadInBothLanesFallsBack) {
+  // Standing OVs in both lanes 8 m ahead of an ego at 14 m/s: nothing safe can be planned; the plan is
+  // the brake-in-lane fallback, finite and full length.
+  PfPlanner planner(params, vehicle, 5);
+  const auto s = sets({ov("a", 70, 0, 0.0), ov("b", 70, 1, 0.0)});
+  const PlanResult r = planner.plan(problem(egoAt(57.5, 1, 14.0), s));
+  EXPECT_EQ(r.status, PlanStatus::kFallbackBrake);
+  ASSERT_FALSE(r.trajectory.empty());
+  for (const auto& x : r.trajectory.x) EXPECT_TRUE(x.allFinite());
+  EXPECT_LT(r.trajectory.x.back()[model::kVx], 1e-9);
+}
+
+TEST_F(PfPlannerTest, SameSeedSamePlan) {
+  const auto s = sets({ov("slow", 70, 1, 6.0)});
+  PfPlanner a(params, vehicle, 9), b(params, vehicle, 9);
+  const PlanResult ra = a.plan(problem(egoAt(45, 1, 10.0), s));
+  const PlanResult rb = b.plan(problem(egoAt(45, 1, 10.0), s));
+  ASSERT_EQ(ra.trajectory.x.size(), rb.trajectory.x.size());
+  for (std::size_t k = 0; k < ra.trajectory.x.size(); ++k) EXPECT_EQ(ra.trajectory.x[k], rb.trajectory.x[k]);
+}
+
+TEST(Tree, RerootDeletesExactlyTheNonDescendants) {
+  //        0
+  //      /   \
+  //     1     2
+  //    / \     \
+  //   3   4     5
+  //   |
+  //   6
+  Tree t;
+  TreeNode n;
+  n.t_s = 0;
+  t.reset(n);
+  auto add = [&](int parent, double time) {
+    TreeNode c;
+    c.parent = parent;
+    c.t_s = time;
+    return t.add(c);
+  };
+  const int n1 = add(0, 1), n2 = add(0, 2);
+  const int n3 = add(n1, 3), n4 = add(n1, 4);
+  add(n2, 5);
+  add(n3, 6);
+  EXPECT_EQ(t.reroot(n1), 3);  // 0, 2 and 5 go
+  ASSERT_EQ(t.size(), 4);
+  EXPECT_EQ(t.node(0).t_s, 1);
+  EXPECT_EQ(t.node(0).parent, -1);
+  std::vector<double> times;
+  for (int i = 1; i < t.size(); ++i) times.push_back(t.node(i).t_s);
+  EXPECT_EQ(times, (std::vector<double>{3, 4, 6}));
+  // 6 still hangs below 3.
+  EXPECT_EQ(t.node(t.node(3).parent).t_s, 3);
+  (void)n4;
+}
+
+}  // namespace
+}  // namespace pfdrive::planner
