@@ -10,33 +10,8 @@ namespace {
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 }  // namespace
 
-void ObstacleFrenet::build(const road::Road& road, const prediction::ObstacleSets& sets) {
-  steps = sets.steps();
-  count = sets.count();
-  const std::size_t n = static_cast<std::size_t>(steps) * count;
-  s.assign(n, 0.0);
-  d.assign(n, 0.0);
-  speed.assign(n, 0.0);
-  half_length.assign(n, 0.0);
-  half_width.assign(n, 0.0);
-  reach_m = 0.0;
-  for (int k = 0; k < steps; ++k) {
-    for (int o = 0; o < count; ++o) {
-      const geometry::OrientedBox& b = sets.at(k, o);
-      const road::FrenetPoint f = road.toFrenet(b.centre);
-      const std::size_t i = static_cast<std::size_t>(k) * count + o;
-      s[i] = f.s;
-      d[i] = f.d;
-      speed[i] = sets.speedAt(k, o);
-      half_length[i] = b.half_length_m;
-      half_width[i] = b.half_width_m;
-      reach_m = std::max(reach_m, std::hypot(b.half_length_m, b.half_width_m));
-    }
-  }
-}
-
 PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle)
-    : p_(params), vehicle_(vehicle), n_(std::max(1, params.particles)) {
+    : p_(params), vehicle_(vehicle), cost_(params, vehicle), n_(std::max(1, params.particles)) {
   px_.resize(n_);
   py_.resize(n_);
   psi_.resize(n_);
@@ -59,17 +34,6 @@ void PfKernel::ensureCapacity(int steps, int m) {
     anc_.resize(n);
   }
   if (static_cast<int>(gbuf_.size()) < m) gbuf_.resize(m);
-}
-
-double PfKernel::safetyTerm(double distance_m, double d_min_m) {
-  // Eq. (9) with f the identity: zero beyond d_min, growing linearly as the gap closes.
-  return distance_m > d_min_m ? 0.0 : d_min_m - distance_m;
-}
-
-double PfKernel::safetyTermFrenet(double gs_m, double gd_m, double d_min_long_m, double d_min_lat_m) {
-  const double longitudinal = gd_m < d_min_lat_m ? safetyTerm(gs_m, d_min_long_m) : 0.0;
-  const double lateral = gs_m < 0.0 ? safetyTerm(gd_m, d_min_lat_m) : 0.0;
-  return std::max(longitudinal, lateral);
 }
 
 double PfKernel::requirementDistance(double speed_error, double lateral_error, const double* g, int m) const {
@@ -237,7 +201,7 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
         // Along-road separation of the two boxes, for eq. (9).
         const double gs = std::abs(ds) - half_l - of.half_length[oi];
         const double gd = std::abs(dd) - half_w - of.half_width[oi];
-        const double d_min = p_.safety_distance_m + p_.safety_headway_s * std::max(v_[i], 0.0);
+        const double d_min = cost_.safetyDistance(v_[i]);
         gbuf_[o] = safetyTermFrenet(gs, gd, d_min, p_.safety_lateral_m);
         if (std::abs(ds) < half_l + of.reach_m + p_.margins.obstacle_m + 1.0 &&
             std::abs(dd) < half_l + of.reach_m + p_.margins.obstacle_m) {

@@ -22,21 +22,13 @@
 #include <vector>
 
 #include "model/vehicle_model.hpp"
+#include "planner/cost.hpp"
 #include "planner/pf_params.hpp"
 #include "planner/planner.hpp"
 #include "prediction/prediction.hpp"
 #include "road/road.hpp"
 
 namespace pfdrive::planner {
-
-// Per-OV quantities along the road at each step of the obstacle sets, computed once per cycle.
-struct ObstacleFrenet {
-  int steps = 0;
-  int count = 0;
-  std::vector<double> s, d, speed, half_length, half_width;  // [k * count + o]
-  double reach_m = 0.0;  // largest OV half-diagonal: beyond ego + this no box test is needed
-  void build(const road::Road& road, const prediction::ObstacleSets& sets);
-};
 
 // What one call needs to know.
 struct PfCallInput {
@@ -75,19 +67,14 @@ class PfKernel {
   double particleY(int k, int i) const { return hy_[idx(k, i)]; }
   int particles() const { return n_; }
 
-  // The likelihood terms, exposed for tests. g of eq. (9): 0 beyond d_min, d_min - d inside.
-  static double safetyTerm(double distance_m, double d_min_m);
-  // g for one OV from the separations of the two boxes along the road (gs) and across it (gd), both
-  // bumper to bumper (negative when they overlap in that direction): an OV in the ego's strip must be
-  // d_min_long away along the road, one beside it (overlapping along the road) d_min_lat across it.
-  static double safetyTermFrenet(double gs_m, double gd_m, double d_min_long_m, double d_min_lat_m);
-  // Squared Mahalanobis distance of h(x) from y (eq. (10)); the likelihood is exp(-0.5 * this).
+  // The likelihood of the requirements (eqs. (10)-(11)), exposed for tests.
   // speed_error = v_x - v_nom, lateral_error = p_e, g = g_1..g_M.
   double requirementDistance(double speed_error, double lateral_error, const double* g, int m) const;
 
  private:
   PfParams p_;
   model::VehicleParams vehicle_;
+  TrajectoryCost cost_;
   int n_ = 0;
   int cap_steps_ = 0;
   int last_steps_ = 0;

@@ -18,7 +18,7 @@ int laneOfState(const road::Road& road, const model::State& x, const model::Vehi
 }  // namespace
 
 PfPlanner::PfPlanner(const PfParams& params, const model::VehicleParams& vehicle, std::uint64_t seed)
-    : p_(params), vehicle_(vehicle), kernel_(params, vehicle), rng_(seed) {}
+    : p_(params), vehicle_(vehicle), kernel_(params, vehicle), cost_(params, vehicle), rng_(seed) {}
 
 void PfPlanner::clear() {
   tree_ = Tree();
@@ -51,27 +51,6 @@ std::array<double, kModeCount> PfPlanner::modeProbabilities(Mode current, int la
   for (double v : w) sum += v;
   for (double& v : w) v /= sum;
   return w;
-}
-
-double PfPlanner::stageCost(const model::State& x, int k, const road::Road& road, int preferred_lane,
-                            double v_nom) const {
-  const model::VehicleGeometry& g = vehicle_.geometry;
-  const road::FrenetPoint f = road.toFrenet(egoBox(x, g).centre);
-  const double ev = (x[model::kVx] - v_nom) / p_.sigma_speed_mps;
-  const double ed = (f.d - road.laneOffset(preferred_lane)) / p_.cost_sigma_preferred_lane_m;
-  double c = ev * ev + ed * ed;
-  if (frenet_.steps > 0) {
-    const int kk = std::clamp(k, 0, frenet_.steps - 1);
-    const double d_min = p_.safety_distance_m + p_.safety_headway_s * std::max(x[model::kVx], 0.0);
-    for (int o = 0; o < frenet_.count; ++o) {
-      const std::size_t oi = static_cast<std::size_t>(kk) * frenet_.count + o;
-      const double gs = std::abs(road.deltaS(frenet_.s[oi], f.s)) - 0.5 * g.length_m - frenet_.half_length[oi];
-      const double gd = std::abs(frenet_.d[oi] - f.d) - 0.5 * g.width_m - frenet_.half_width[oi];
-      const double eg = PfKernel::safetyTermFrenet(gs, gd, d_min, p_.safety_lateral_m) / p_.sigma_gap_m;
-      c += eg * eg;
-    }
-  }
-  return p_.step_s * c;
 }
 
 bool PfPlanner::blockedAhead(const model::State& x, int lane, const road::Road& road) const {
@@ -146,8 +125,8 @@ void PfPlanner::revalidate(const PlanningProblem& problem) {
     TreeNode& n = tree_.node(i);
     const TreeNode& parent = tree_.node(n.parent);
     const int k = static_cast<int>(std::lround((n.t_s - problem.t0_s) / p_.step_s));
-    n.cost = parent.cost + stageCost(n.x, k, road, problem.preferred_lane, problem.nominal_speed_mps) +
-             (n.mode != parent.mode ? p_.cost_mode_change : 0.0);
+    n.cost = parent.cost + cost_.stage(n.x, k, road, frenet_, problem.preferred_lane, problem.nominal_speed_mps) +
+             (n.mode != parent.mode ? cost_.modeChangeCost() : 0.0);
   }
 }
 
@@ -214,8 +193,9 @@ bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& can
     n.mode = mode;
     n.target_lane = target;
     const TreeNode& pn = tree_.node(parent);
-    n.cost = pn.cost + stageCost(n.x, in.k0 + k + 1, road, problem.preferred_lane, problem.nominal_speed_mps) +
-             (n.mode != pn.mode ? p_.cost_mode_change : 0.0);
+    n.cost = pn.cost + cost_.stage(n.x, in.k0 + k + 1, road, frenet_, problem.preferred_lane,
+                                       problem.nominal_speed_mps) +
+             (n.mode != pn.mode ? cost_.modeChangeCost() : 0.0);
     parent = tree_.add(n);
   }
   return true;

@@ -34,14 +34,12 @@ class PfPlanner final : public Planner {
   // sense here (no lane on that side). Uniform over the feasible modes when the context says nothing.
   std::array<double, kModeCount> modeProbabilities(Mode current, int lane, int lane_count, bool blocked,
                                                    int preferred_lane) const;
-  // The cost C of being at x at obstacle step k (one step of the sum), for the preferred lane.
-  double stageCost(const model::State& x, int k, const road::Road& road, int preferred_lane,
-                   double v_nom) const;
 
  private:
   PfParams p_;
   model::VehicleParams vehicle_;
   PfKernel kernel_;
+  TrajectoryCost cost_;
   Tree tree_;
   ObstacleFrenet frenet_;
   std::mt19937_64 rng_;

@@ -53,10 +53,10 @@ class PfPlannerTest : public ::testing::Test {
 
 TEST(PfKernelTerms, SafetyTermIsZeroBeyondDminAndGrowsInside) {
   // eq. (9) with f = identity: g = 0 for d > d_min, d_min - d inside.
-  EXPECT_DOUBLE_EQ(PfKernel::safetyTerm(12.0, 8.0), 0.0);
-  EXPECT_DOUBLE_EQ(PfKernel::safetyTerm(8.0, 8.0), 0.0);
-  EXPECT_DOUBLE_EQ(PfKernel::safetyTerm(3.0, 8.0), 5.0);
-  EXPECT_GT(PfKernel::safetyTerm(1.0, 8.0), PfKernel::safetyTerm(2.0, 8.0));
+  EXPECT_DOUBLE_EQ(safetyTerm(12.0, 8.0), 0.0);
+  EXPECT_DOUBLE_EQ(safetyTerm(8.0, 8.0), 0.0);
+  EXPECT_DOUBLE_EQ(safetyTerm(3.0, 8.0), 5.0);
+  EXPECT_GT(safetyTerm(1.0, 8.0), safetyTerm(2.0, 8.0));
 }
 
 TEST(PfKernelTerms, RequirementDistanceIsTheMahalanobisDistanceOfEq10) {

@@ -1,0 +1,82 @@
+#include "planner/cost.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/safety.hpp"
+
+namespace pfdrive::planner {
+
+void ObstacleFrenet::build(const road::Road& road, const prediction::ObstacleSets& sets) {
+  steps = sets.steps();
+  count = sets.count();
+  const std::size_t n = static_cast<std::size_t>(steps) * count;
+  s.assign(n, 0.0);
+  d.assign(n, 0.0);
+  speed.assign(n, 0.0);
+  half_length.assign(n, 0.0);
+  half_width.assign(n, 0.0);
+  reach_m = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    for (int o = 0; o < count; ++o) {
+      const geometry::OrientedBox& b = sets.at(k, o);
+      const road::FrenetPoint f = road.toFrenet(b.centre);
+      const std::size_t i = static_cast<std::size_t>(k) * count + o;
+      s[i] = f.s;
+      d[i] = f.d;
+      speed[i] = sets.speedAt(k, o);
+      half_length[i] = b.half_length_m;
+      half_width[i] = b.half_width_m;
+      reach_m = std::max(reach_m, std::hypot(b.half_length_m, b.half_width_m));
+    }
+  }
+}
+
+double safetyTerm(double distance_m, double d_min_m) {
+  // Eq. (9) with f the identity: zero beyond d_min, growing linearly as the gap closes.
+  return distance_m > d_min_m ? 0.0 : d_min_m - distance_m;
+}
+
+double safetyTermFrenet(double gs_m, double gd_m, double d_min_long_m, double d_min_lat_m) {
+  const double longitudinal = gd_m < d_min_lat_m ? safetyTerm(gs_m, d_min_long_m) : 0.0;
+  const double lateral = gs_m < 0.0 ? safetyTerm(gd_m, d_min_lat_m) : 0.0;
+  return std::max(longitudinal, lateral);
+}
+
+TrajectoryCost::TrajectoryCost(const PfParams& params, const model::VehicleParams& vehicle)
+    : p_(params), g_(vehicle.geometry) {}
+
+double TrajectoryCost::safetyDistance(double v) const {
+  return p_.safety_distance_m + p_.safety_headway_s * std::max(v, 0.0);
+}
+
+double TrajectoryCost::stage(const model::State& x, int k, const road::Road& road, const ObstacleFrenet& of,
+                             int preferred_lane, double v_nom) const {
+  const road::FrenetPoint f = road.toFrenet(egoBox(x, g_).centre);
+  const double ev = (x[model::kVx] - v_nom) / p_.sigma_speed_mps;
+  const double ed = (f.d - road.laneOffset(preferred_lane)) / p_.cost_sigma_preferred_lane_m;
+  double c = ev * ev + ed * ed;
+  if (of.steps > 0) {
+    const int kk = std::clamp(k, 0, of.steps - 1);
+    const double d_min = safetyDistance(x[model::kVx]);
+    for (int o = 0; o < of.count; ++o) {
+      const std::size_t oi = static_cast<std::size_t>(kk) * of.count + o;
+      const double gs = std::abs(road.deltaS(of.s[oi], f.s)) - 0.5 * g_.length_m - of.half_length[oi];
+      const double gd = std::abs(of.d[oi] - f.d) - 0.5 * g_.width_m - of.half_width[oi];
+      const double eg = safetyTermFrenet(gs, gd, d_min, p_.safety_lateral_m) / p_.sigma_gap_m;
+      c += eg * eg;
+    }
+  }
+  return p_.step_s * c;
+}
+
+double TrajectoryCost::total(const Trajectory& t, int k0, const road::Road& road, const ObstacleFrenet& of,
+                             int preferred_lane, double v_nom) const {
+  double c = 0.0;
+  for (std::size_t i = 1; i < t.x.size(); ++i) {
+    c += stage(t.x[i], k0 + static_cast<int>(i), road, of, preferred_lane, v_nom);
+  }
+  return c;
+}
+
+}  // namespace pfdrive::planner

@@ -1,0 +1,52 @@
+#pragma once
+// The trajectory cost C that every planner minimises, so that costs are comparable across planners,
+// and the per-OV road-frame quantities it (and the PF kernel) reads.
+//
+// C = sum over the steps k of T_s * [ ((v_k - v_nom) / sigma_v)^2 + ((d_k - d_pref) / sigma_pref)^2
+//                                    + sum_o (g_o,k / sigma_g)^2 ]  + cost_mode_change per change of mode,
+// with g of eq. (9) (PfKernel::safetyTermFrenet) and d_pref the preferred lane's centre.
+#include <vector>
+
+#include "model/vehicle_model.hpp"
+#include "planner/pf_params.hpp"
+#include "planner/planner.hpp"
+#include "prediction/prediction.hpp"
+#include "road/road.hpp"
+
+namespace pfdrive::planner {
+
+// Per-OV quantities along the road at each step of the obstacle sets, computed once per cycle.
+struct ObstacleFrenet {
+  int steps = 0;
+  int count = 0;
+  std::vector<double> s, d, speed, half_length, half_width;  // [k * count + o]
+  double reach_m = 0.0;  // largest OV half-diagonal: beyond ego + this no box test is needed
+  void build(const road::Road& road, const prediction::ObstacleSets& sets);
+};
+
+// g of eq. (9): 0 beyond d_min, d_min - d inside.
+double safetyTerm(double distance_m, double d_min_m);
+// g for one OV from the separations of the two boxes along the road (gs) and across it (gd), both
+// bumper to bumper (negative when they overlap in that direction): an OV in the ego's strip must be
+// d_min_long away along the road, one beside it (overlapping along the road) d_min_lat across it.
+double safetyTermFrenet(double gs_m, double gd_m, double d_min_long_m, double d_min_lat_m);
+
+class TrajectoryCost {
+ public:
+  TrajectoryCost(const PfParams& params, const model::VehicleParams& vehicle);
+  // The term of step k: the ego at x, the OVs at step k of `of` (clamped to the last step).
+  double stage(const model::State& x, int k, const road::Road& road, const ObstacleFrenet& of,
+               int preferred_lane, double v_nom) const;
+  // C of a whole trajectory whose state i is at obstacle step i + k0 (mode changes are not counted).
+  double total(const Trajectory& t, int k0, const road::Road& road, const ObstacleFrenet& of, int preferred_lane,
+               double v_nom) const;
+  // d_min of eq. (9) at speed v: safety_distance + safety_headway * v.
+  double safetyDistance(double v) const;
+  double modeChangeCost() const { return p_.cost_mode_change; }
+
+ private:
+  PfParams p_;
+  model::VehicleGeometry g_;
+};
+
+}  // namespace pfdrive::planner
