@@ -18,6 +18,10 @@ double projectedRadius(const OrientedBox& b, const Vec2& f, const Vec2& l, const
 }  // namespace
 
 double wrapAngle(double a) {
+  // The common case, a within one turn of the interval, without a division.
+  if (a > -M_PI && a <= M_PI) return a;
+  if (a > M_PI && a <= 3.0 * M_PI) return a - 2.0 * M_PI;
+  if (a > -3.0 * M_PI && a <= -M_PI) return a + 2.0 * M_PI;
   // std::remainder gives [-pi, pi]; the half-open interval keeps +pi and maps -pi onto it.
   double r = std::remainder(a, 2.0 * M_PI);
   if (r <= -M_PI) {

@@ -1,5 +1,7 @@
 #include "planner/pf_kernel.hpp"
 
+#include "planner/fast_noise.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,7 +9,7 @@
 namespace pfdrive::planner {
 
 namespace {
-constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle)
@@ -18,7 +20,7 @@ PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle)
   v_.resize(n_);
   delta_.resize(n_);
   w_.resize(n_);
-  logw_.resize(n_);
+  for (auto* a : {&cos_, &sin_, &fs_, &fd_, &fnx_, &fny_, &dist_}) a->resize(n_);
   hint_.resize(n_);
   scratch_idx_.resize(n_);
   for (auto& s : scratch_) s.resize(n_);
@@ -64,8 +66,9 @@ void systematicResample(const double* weights, int n, double u0, int* out_indice
 void PfKernel::resample(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> uni(0.0, 1.0 / n_);
   systematicResample(w_.data(), n_, uni(rng), scratch_idx_.data());
-  double* arrays[5] = {px_.data(), py_.data(), psi_.data(), v_.data(), delta_.data()};
-  for (int a = 0; a < 5; ++a) {
+  double* arrays[kCarried] = {px_.data(),  py_.data(),  psi_.data(), v_.data(),   delta_.data(),
+                              cos_.data(), sin_.data(), fs_.data(),  fd_.data(),  fnx_.data(), fny_.data()};
+  for (int a = 0; a < kCarried; ++a) {
     for (int i = 0; i < n_; ++i) scratch_[a][i] = arrays[a][scratch_idx_[i]];
     std::copy(scratch_[a].begin(), scratch_[a].end(), arrays[a]);
   }
@@ -93,16 +96,28 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
   const double left_limit = road.leftEdge() - p_.margins.road_m;
   const double a_comfort = std::sqrt(lim.max_accel_mps2 * lim.max_decel_mps2);
   const double lane_half = 0.5 * road.laneWidth(in.target_lane);
-  std::normal_distribution<double> noise(0.0, 1.0);
+  FastNoise noise(rng());
 
+  // The body centre's road frame at the start, shared by every particle.
+  const double c0 = std::cos(in.x0[model::kPsi]);
+  const double s0 = std::sin(in.x0[model::kPsi]);
+  int hint0 = -1;
+  const road::FrenetPoint f0 =
+      road.toFrenet(geometry::Vec2(in.x0[model::kPX] + c_off * c0, in.x0[model::kPY] + c_off * s0), &hint0);
   for (int i = 0; i < n_; ++i) {
     px_[i] = in.x0[model::kPX];
     py_[i] = in.x0[model::kPY];
     psi_[i] = in.x0[model::kPsi];
     v_[i] = in.x0[model::kVx];
     delta_[i] = in.x0[model::kDelta];
+    cos_[i] = c0;
+    sin_[i] = s0;
+    fs_[i] = f0.s;
+    fd_[i] = f0.d;
+    fnx_[i] = f0.nx;
+    fny_[i] = f0.ny;
     w_[i] = 1.0 / n_;
-    hint_[i] = -1;
+    hint_[i] = hint0;
     hx_[idx(0, i)] = px_[i];
     hy_[idx(0, i)] = py_[i];
     hpsi_[idx(0, i)] = psi_[i];
@@ -111,35 +126,35 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
     anc_[idx(0, i)] = i;
   }
   out.min_ess = n_;
+  const bool changing = in.mode == Mode::kChangeLeft || in.mode == Mode::kChangeRight;
+  const double v0 = std::max(in.v_target_mps, 0.1);
+  const double inv_v0 = 1.0 / v0;
 
   for (int k = 0; k < steps; ++k) {
     const int k_now = std::min(in.k0 + k, obstacles.steps() - 1);
     const int k_next = std::min(in.k0 + k + 1, obstacles.steps() - 1);
-    double max_logw = kNegInf;
+    double min_dist = std::numeric_limits<double>::infinity();
     for (int i = 0; i < n_; ++i) {
-      const double cpsi = std::cos(psi_[i]);
-      const double spsi = std::sin(psi_[i]);
-      const geometry::Vec2 centre(px_[i] + c_off * cpsi, py_[i] + c_off * spsi);
-      const road::FrenetPoint f = road.toFrenet(centre, &hint_[i]);
       const double v = v_[i];
+      const double fs = fs_[i];
+      const double fd = fd_[i];
 
       // Longitudinal feedback: IDM towards v_target behind the nearest OV reaching into the target lane.
       double a_fb;
       if (in.mode == Mode::kStop) {
         a_fb = -std::min(lim.max_decel_mps2, std::max(p_.speed_gain_1_s * v, 0.5 * v));
       } else {
-        const double v0 = std::max(in.v_target_mps, 0.1);
-        double a = lim.max_accel_mps2 * (1.0 - std::pow(std::max(v, 0.0) / v0, 4));
+        const double r = std::max(v, 0.0) * inv_v0;
+        double a = lim.max_accel_mps2 * (1.0 - (r * r) * (r * r));
         // The leader is the nearest OV ahead in the target lane. While changing lanes an OV still ahead in
         // the ego's own strip only counts at close range (no headway): the particle is meant to steer
         // round it, and eq. (16) removes those that cannot.
-        const bool changing = in.mode == Mode::kChangeLeft || in.mode == Mode::kChangeRight;
         for (int o = 0; o < m; ++o) {
           const std::size_t oi = static_cast<std::size_t>(k_now) * m + o;
           const bool in_target = std::abs(of.d[oi] - d_target) < lane_half + of.half_width[oi];
-          const bool in_own = std::abs(of.d[oi] - f.d) < half_w + of.half_width[oi] + 0.3;
+          const bool in_own = std::abs(of.d[oi] - fd) < half_w + of.half_width[oi] + 0.3;
           if (!in_target && !in_own) continue;
-          const double ahead = road.deltaS(of.s[oi], f.s);
+          const double ahead = road.deltaS(of.s[oi], fs);
           if (ahead <= 0.0) continue;
           const double gap = ahead - half_l - of.half_length[oi];
           const bool close_only = changing && !in_target;
@@ -152,19 +167,24 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
         }
         a_fb = a;
       }
-      // Lateral feedback: curvature feed-forward plus pure pursuit to the target lane's centre.
+      // Lateral feedback: curvature feed-forward plus pure pursuit to the target lane's centre. The
+      // heading error comes from the road frame's normal at the body centre (no trigonometry of s).
       const double lookahead = p_.lookahead_min_m + p_.lookahead_time_s * v;
-      const double heading_err = geometry::wrapAngle(psi_[i] - road.headingAt(f.s));
-      const double alpha = std::atan2(d_target - f.d, lookahead) - heading_err;
-      const double kappa = road.curvatureAt(f.s);
-      const double delta_target = std::atan(g.wheelbase_m * kappa) +
-                                  std::atan(2.0 * g.wheelbase_m * std::sin(alpha) / lookahead);
+      const double cos_rel = cos_[i] * fny_[i] - sin_[i] * fnx_[i];
+      const double sin_rel = sin_[i] * fny_[i] + cos_[i] * fnx_[i];
+      // alpha = atan2(d_target - d, L_d) - heading error; sin(alpha) by the angle-difference identity.
+      const double to_lane = d_target - fd;
+      const double inv_hyp = 1.0 / std::sqrt(to_lane * to_lane + lookahead * lookahead);
+      const double sin_alpha = (to_lane * cos_rel - lookahead * sin_rel) * inv_hyp;
+      const double kappa = road.curvatureAt(fs);
+      const double delta_target =
+          std::atan(g.wheelbase_m * kappa) + std::atan(2.0 * g.wheelbase_m * sin_alpha / lookahead);
       const double dd_fb = p_.steer_gain_1_s * (delta_target - delta_[i]);
 
       model::State x;
       x << px_[i], py_[i], psi_[i], v, delta_[i];
       model::Input u_raw;
-      u_raw << a_fb + p_.sigma_accel_mps2 * noise(rng), dd_fb + p_.sigma_steer_rate_rad_s * noise(rng);
+      u_raw << a_fb + p_.sigma_accel_mps2 * noise.normal(), dd_fb + p_.sigma_steer_rate_rad_s * noise.normal();
       const model::Input u = model::clampInput(x, u_raw, dt, lim);
       const model::State xn = model::step(x, u, dt, vehicle_);
       px_[i] = xn[model::kPX];
@@ -172,6 +192,10 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
       psi_[i] = xn[model::kPsi];
       v_[i] = xn[model::kVx];
       delta_[i] = xn[model::kDelta];
+      const double c2 = std::cos(psi_[i]);
+      const double s2 = std::sin(psi_[i]);
+      cos_[i] = c2;
+      sin_[i] = s2;
       const std::size_t h = idx(k + 1, i);
       hx_[h] = px_[i];
       hy_[h] = py_[i];
@@ -181,19 +205,24 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
       ha_[h] = u[model::kAccel];
       hdd_[h] = u[model::kSteerRate];
 
-      if (w_[i] <= 0.0) {
-        logw_[i] = kNegInf;
-        continue;
-      }
-      // Eq. (16): zero weight off the road (3) or inside the obstacle set (5).
-      const double c2 = std::cos(psi_[i]);
-      const double s2 = std::sin(psi_[i]);
+      // The body centre's road frame, kept for the next step's feedback.
       const geometry::OrientedBox body{geometry::Vec2(px_[i] + c_off * c2, py_[i] + c_off * s2), psi_[i], half_l,
                                        half_w};
       const road::FrenetPoint f2 = road.toFrenet(body.centre, &hint_[i]);
-      const double rel = geometry::wrapAngle(psi_[i] - road.headingAt(f2.s));
-      const double extent = half_w * std::abs(std::cos(rel)) + half_l * std::abs(std::sin(rel));
+      fs_[i] = f2.s;
+      fd_[i] = f2.d;
+      fnx_[i] = f2.nx;
+      fny_[i] = f2.ny;
+      if (w_[i] <= 0.0) {
+        dist_[i] = kInf;
+        continue;
+      }
+      // Eq. (16): zero weight off the road (3) or inside the obstacle set (5).
+      const double rel_c = std::abs(c2 * f2.ny - s2 * f2.nx);
+      const double rel_s = std::abs(s2 * f2.ny + c2 * f2.nx);
+      const double extent = half_w * rel_c + half_l * rel_s;
       bool violated = f2.d - extent < right_limit || f2.d + extent > left_limit;
+      const double d_min = cost_.safetyDistance(v_[i]);
       for (int o = 0; o < m && !violated; ++o) {
         const std::size_t oi = static_cast<std::size_t>(k_next) * m + o;
         const double ds = road.deltaS(of.s[oi], f2.s);
@@ -201,7 +230,6 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
         // Along-road separation of the two boxes, for eq. (9).
         const double gs = std::abs(ds) - half_l - of.half_length[oi];
         const double gd = std::abs(dd) - half_w - of.half_width[oi];
-        const double d_min = cost_.safetyDistance(v_[i]);
         gbuf_[o] = safetyTermFrenet(gs, gd, d_min, p_.safety_lateral_m);
         if (std::abs(ds) < half_l + of.reach_m + p_.margins.obstacle_m + 1.0 &&
             std::abs(dd) < half_l + of.reach_m + p_.margins.obstacle_m) {
@@ -210,24 +238,28 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
       }
       if (violated) {
         w_[i] = 0.0;
-        logw_[i] = kNegInf;
+        dist_[i] = kInf;
         continue;
       }
       // Eq. (15) with the proposal equal to the transition density: q_k = p(y_k | x_k) q_k-1.
-      const double v_err = v_[i] - in.v_target_mps;
-      logw_[i] = std::log(w_[i]) - 0.5 * requirementDistance(v_err, f2.d - d_target, gbuf_.data(), m);
-      max_logw = std::max(max_logw, logw_[i]);
+      dist_[i] = requirementDistance(v_[i] - in.v_target_mps, f2.d - d_target, gbuf_.data(), m);
+      min_dist = std::min(min_dist, dist_[i]);
     }
     last_steps_ = k + 1;
-    // Algorithm 2, lines 8-11: terminate when every weight is zero, else normalise.
-    if (max_logw == kNegInf) {
+    // Algorithm 2, lines 8-11: terminate when every weight is zero, else normalise. The likelihoods are
+    // taken relative to the best one so that exp() cannot underflow for all of them at once.
+    if (min_dist == kInf) {
       out.steps_done = k;
       return out;
     }
     double sum = 0.0;
     for (int i = 0; i < n_; ++i) {
-      w_[i] = logw_[i] == kNegInf ? 0.0 : std::exp(logw_[i] - max_logw);
+      w_[i] = dist_[i] == kInf ? 0.0 : w_[i] * std::exp(-0.5 * (dist_[i] - min_dist));
       sum += w_[i];
+    }
+    if (!(sum > 0.0)) {
+      out.steps_done = k;
+      return out;
     }
     double sum_sq = 0.0;
     for (int i = 0; i < n_; ++i) {

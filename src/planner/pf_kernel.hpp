@@ -78,14 +78,16 @@ class PfKernel {
   int n_ = 0;
   int cap_steps_ = 0;
   int last_steps_ = 0;
-  // Current particles (struct-of-arrays).
-  std::vector<double> px_, py_, psi_, v_, delta_, w_, logw_;
+  // Current particles (struct-of-arrays): state, cos/sin of the heading, the body centre's road frame
+  // (s, d, normal), weight, and the last step's requirement distance.
+  std::vector<double> px_, py_, psi_, v_, delta_, cos_, sin_, fs_, fd_, fnx_, fny_, w_, dist_;
+  static constexpr int kCarried = 11;  // arrays that resampling copies
   std::vector<int> hint_;
   // Histories [k * n + i] and ancestors.
   std::vector<double> hx_, hy_, hpsi_, hv_, hdelta_, ha_, hdd_;
   std::vector<int> anc_;
   std::vector<int> scratch_idx_;
-  std::vector<double> scratch_[5];
+  std::vector<double> scratch_[kCarried];
   std::vector<int> lineage_;
   std::vector<double> gbuf_;
 

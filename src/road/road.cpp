@@ -262,6 +262,8 @@ FrenetPoint Road::solveInCell(const Vec2& p, int i) const {
     f.s -= length_;
   }
   f.d = (p - foot).dot(normal);
+  f.nx = normal.x();
+  f.ny = normal.y();
   return f;
 }
 
@@ -377,10 +379,16 @@ double Road::wrap(double s) const {
 }
 
 double Road::deltaS(double s_to, double s_from) const {
+  const double ds = s_to - s_from;
   if (!closed_) {
-    return s_to - s_from;
+    return ds;
   }
-  return std::remainder(s_to - s_from, length_);
+  // Both are usually within [0, length): one correction at most, no division.
+  const double half = 0.5 * length_;
+  if (ds > -half && ds <= half) return ds;
+  if (ds > half && ds <= length_ + half) return ds - length_;
+  if (ds > -length_ - half && ds <= -half) return ds + length_;
+  return std::remainder(ds, length_);
 }
 
 int Road::segmentAt(double s) const {

@@ -30,6 +30,8 @@ struct EdgeShape {
 struct FrenetPoint {
   double s = 0.0;  // arc length along the reference line, in [0, length) on a closed road [m]
   double d = 0.0;  // signed lateral offset, left positive [m]
+  double nx = 0.0;  // unit left normal of the reference line at the foot point; its tangent is (ny, -nx)
+  double ny = 1.0;
 };
 
 struct Pose {
