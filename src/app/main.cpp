@@ -52,6 +52,10 @@ int main(int argc, char** argv) {
   run->add_option("--out", out, "Run directory for metrics.json, trace.csv, fcd.xml, sumo.log "
                                 "(default: runs/<scenario>-<planner>-seed<N>)");
   run->add_option("--duration", duration, "Simulated seconds (default: the scenario's duration_s)");
+  std::string budget;
+  run->add_option("--budget", budget,
+                  "Planner budget: deterministic (a fixed number of calls per cycle; repeatable) or realtime "
+                  "(wall-clock delta-t per cycle) (default: the scenario's ego.driver.pf.budget.mode)");
   run->add_flag("--quiet,-q", ro.quiet, "Print no summary");
 
   try {
@@ -68,6 +72,7 @@ int main(int argc, char** argv) {
     if (run->count("--seed") > 0) ro.seed = seed;
     if (run->count("--duration") > 0) ro.duration_s = duration;
     if (!out.empty()) ro.out_dir = out;
+    if (!budget.empty()) ro.budget = budget;
     const pfdrive::app::RunResult r = pfdrive::app::runScenario(ro);
     if (!ro.quiet) printSummary(r);
     return r.exit_code;

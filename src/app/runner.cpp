@@ -123,6 +123,15 @@ RunResult runScenario(const RunOptions& options) {
   scenario::Scenario s = loadRequested(options);
   if (options.seed) s.seed = *options.seed;
   if (options.duration_s) s.duration_s = *options.duration_s;
+  if (options.budget) {
+    if (*options.budget == "deterministic") {
+      s.ego.driver.pf.budget.kind = planner::Budget::Kind::kDeterministic;
+    } else if (*options.budget == "realtime") {
+      s.ego.driver.pf.budget.kind = planner::Budget::Kind::kRealTime;
+    } else {
+      throw InputError("--budget: must be deterministic or realtime, got \"" + *options.budget + "\"");
+    }
+  }
   const std::string planner = options.planner.value_or(s.ego.driver.name);
   if (std::find(availablePlanners().begin(), availablePlanners().end(), planner) == availablePlanners().end()) {
     std::string list;

@@ -227,3 +227,32 @@ TEST(Tree, RerootDeletesExactlyTheNonDescendants) {
 
 }  // namespace
 }  // namespace pfdrive::planner
+
+namespace pfdrive::planner {
+namespace {
+
+TEST(PfPresets, PaperPresetHasTableOneValues) {
+  // Table I: N = 100, Delta-t = 0.6 s, delta-t = 0.1 s, T_s = 0.3 s, T_f = 5 s (T = 16.7 steps).
+  const PfParams p = paperPreset();
+  EXPECT_EQ(p.particles, 100);
+  EXPECT_DOUBLE_EQ(p.exec_s, 0.6);
+  EXPECT_DOUBLE_EQ(p.compute_s, 0.1);
+  EXPECT_DOUBLE_EQ(p.step_s, 0.3);
+  EXPECT_DOUBLE_EQ(p.horizon_s, 5.0);
+  EXPECT_DOUBLE_EQ(p.budget.wall_s, 0.1);
+}
+
+TEST(PfPresets, FullScaleIsThePaperScaledByEighteen) {
+  // Lengths x18, times kept, so speeds and accelerations x18 and angles stay.
+  const PfParams paper = paperPreset();
+  const PfParams full = fullScalePreset();
+  EXPECT_NEAR(full.nominal_speed_mps, 18.0 * paper.nominal_speed_mps, 1e-12);
+  EXPECT_NEAR(full.safety_distance_m, 18.0 * paper.safety_distance_m, 1e-12);
+  EXPECT_NEAR(full.sigma_accel_mps2, 18.0 * paper.sigma_accel_mps2, 1e-12);
+  EXPECT_DOUBLE_EQ(full.sigma_steer_rate_rad_s, paper.sigma_steer_rate_rad_s);
+  EXPECT_DOUBLE_EQ(full.step_s, paper.step_s);
+  EXPECT_DOUBLE_EQ(full.safety_headway_s, paper.safety_headway_s);
+}
+
+}  // namespace
+}  // namespace pfdrive::planner

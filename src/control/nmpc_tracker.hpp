@@ -1,0 +1,80 @@
+#pragma once
+// NMPC tracker of the planner's trajectory (paper Sec. IV: an NMPC tracks the plan with the plan's
+// steering angle and speed as feed-forward). Every control period (25 ms) `track` solves, with Ipopt,
+//
+//   min over x_0..x_N, u_0..u_{N-1}   sum_j  w_position |p_j - p_ref(t_j)|^2 + w_heading (psi_j - psi_ref)^2
+//                                          + w_speed (v_j - v_ref)^2 + w_steer (delta_j - delta_ref)^2
+//                                          + w_accel (a_j - a_ref)^2 + w_steer_rate (ddot_j - ddot_ref)^2
+//   s.t. x_0 = measured,  x_{j+1} = model::step(x_j, u_j, step_s),  input box (2),  |delta| <= max_steer,
+//        0 <= v <= max_speed
+//
+// with t_j = t + j step_s and the references from plan.stateAt(t_j) / plan.inputAt(t_j), and returns u_0.
+// The solve is warm-started from the previous solution shifted to the new time, primal and dual. When
+// Ipopt fails or runs out of time the tracker applies the previous solution's input at the new time (or,
+// without one, the plan's feed-forward input) and counts a failure. Ipopt is included only in the .cpp.
+#include <memory>
+#include <vector>
+
+#include "model/vehicle_model.hpp"
+#include "planner/planner.hpp"
+
+namespace pfdrive::control {
+
+struct NmpcParams {
+  int horizon_steps = 15;         // N: shooting intervals over the horizon
+  double step_s = 0.1;            // length of one interval [s] (horizon N * step_s = 1.5 s)
+  double control_period_s = 0.025;  // how long the returned input is applied [s] (warm-start shift, clamp)
+  // Cost weights, per squared residual in SI units.
+  double w_position = 1.0;        // [1/m^2]
+  double w_heading = 1.0;         // [1/rad^2]
+  double w_speed = 1.0;           // [1/(m/s)^2]
+  double w_steer = 1.0;           // [1/rad^2] delta against the plan's steering angle
+  double w_accel = 0.1;           // [1/(m/s^2)^2]
+  double w_steer_rate = 1.0;      // [1/(rad/s)^2]
+  int max_iterations = 30;        // Ipopt max_iter; 0 makes every solve fail (test hook for the fallback)
+  double max_cpu_s = 0.01;        // Ipopt max_cpu_time [s] (process CPU time, checked between iterations)
+  double tolerance = 1e-6;        // Ipopt tol
+  bool warm_start = true;         // shift the previous primal-dual solution into the next solve
+};
+
+enum class TrackStatus {
+  kSolved,              // Ipopt converged; u is the NMPC's first input
+  kFallbackShifted,     // Ipopt failed: the previous solution's input at this time
+  kFallbackFeedforward  // Ipopt failed and no usable previous solution: the plan's input at this time
+};
+const char* trackStatusName(TrackStatus s);
+
+struct TrackResult {
+  model::Input u = model::Input::Zero();  // to apply now; always finite and within limits (model::clampInput)
+  TrackStatus status = TrackStatus::kFallbackFeedforward;
+  bool warm_started = false;              // the solve started from the shifted previous solution
+  int iterations = 0;                     // Ipopt iterations of this call
+  double solve_ms = 0.0;                  // wall-clock time of this call
+  std::vector<model::State> predicted_x;  // x_0..x_N at t + j step_s (empty on a fallback)
+  std::vector<model::Input> predicted_u;  // u_0..u_{N-1}
+};
+
+class NmpcTracker {
+ public:
+  // Throws std::invalid_argument on bad parameters, std::runtime_error if Ipopt cannot be set up.
+  NmpcTracker(const NmpcParams& params, const model::VehicleParams& vehicle);
+  ~NmpcTracker();
+  NmpcTracker(const NmpcTracker&) = delete;
+  NmpcTracker& operator=(const NmpcTracker&) = delete;
+  NmpcTracker(NmpcTracker&&) noexcept;
+  NmpcTracker& operator=(NmpcTracker&&) noexcept;
+
+  // One control period at time t_s [s] (the plan's clock) from the measured ego state.
+  TrackResult track(double t_s, const model::State& measured, const planner::Trajectory& plan);
+  // Forgets the warm start (the next solve is cold, and no shifted fallback is available).
+  void reset();
+  // Number of track() calls that fell back.
+  long failures() const;
+  const NmpcParams& params() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pfdrive::control
