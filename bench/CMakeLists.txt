@@ -1,6 +1,6 @@
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(BENCH_SOURCES)
   add_executable(pfdrive_bench_kernels ${BENCH_SOURCES})
-  target_link_libraries(pfdrive_bench_kernels PRIVATE pfdrive_core pfdrive_planner benchmark::benchmark benchmark::benchmark_main)
+  target_link_libraries(pfdrive_bench_kernels PRIVATE pfdrive_core pfdrive_planner pfdrive_control benchmark::benchmark benchmark::benchmark_main)
   target_include_directories(pfdrive_bench_kernels PRIVATE ${PFDRIVE_SOURCE_ROOT}/tests/unit)
 endif()

@@ -3,6 +3,7 @@ set(PFDRIVE_WARNINGS -Wall -Wextra -Wpedantic)
 # Eigen-only core: model, geometry, road, prediction. No SUMO, no Ipopt, no YAML.
 add_library(pfdrive_core
   model/vehicle_model.cpp
+  model/plant.cpp
   geometry/box.cpp
   road/road.cpp
   prediction/prediction.cpp)
@@ -25,6 +26,11 @@ add_library(pfdrive_planner
   planner/pf_planner.cpp)
 target_link_libraries(pfdrive_planner PUBLIC pfdrive_core)
 target_compile_options(pfdrive_planner PRIVATE ${PFDRIVE_WARNINGS})
+
+# The NMPC tracker: the only code that includes Ipopt.
+add_library(pfdrive_control control/nmpc_tracker.cpp control/nmpc_transcription.cpp)
+target_link_libraries(pfdrive_control PUBLIC pfdrive_core pfdrive_planner PRIVATE PkgConfig::IPOPT)
+target_compile_options(pfdrive_control PRIVATE ${PFDRIVE_WARNINGS})
 
 # Ego drivers that act every step: lanekeep, and the plan follower that runs a planner.
 add_library(pfdrive_driver driver/lanekeep.cpp driver/plan_follower.cpp)
@@ -54,8 +60,9 @@ add_custom_command(OUTPUT ${EMBED_CPP}
   COMMENT "Embedding the default scenario")
 
 # The closed loop and the command line.
-add_library(pfdrive_app app/runner.cpp ${EMBED_CPP})
+add_library(pfdrive_app app/runner.cpp app/bench.cpp ${EMBED_CPP})
 target_link_libraries(pfdrive_app PUBLIC pfdrive_core pfdrive_scenario pfdrive_driver pfdrive_eval pfdrive_sim
+  pfdrive_baselines
   PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)
 target_compile_options(pfdrive_app PRIVATE ${PFDRIVE_WARNINGS})
 

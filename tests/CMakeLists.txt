@@ -3,7 +3,7 @@ include(GoogleTest)
 # Unit tests: one file per unit under tests/unit, Eigen/yaml libraries only.
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(pfdrive_unit_tests ${UNIT_TEST_SOURCES})
-target_link_libraries(pfdrive_unit_tests PRIVATE pfdrive_core pfdrive_scenario pfdrive_planner pfdrive_driver pfdrive_eval
+target_link_libraries(pfdrive_unit_tests PRIVATE pfdrive_core pfdrive_scenario pfdrive_planner pfdrive_control pfdrive_baselines pfdrive_driver pfdrive_eval
   GTest::gtest GTest::gtest_main)
 target_compile_definitions(pfdrive_unit_tests PRIVATE
   PFDRIVE_SOURCE_ROOT="${PFDRIVE_SOURCE_ROOT}" PFDRIVE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

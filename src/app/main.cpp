@@ -1,5 +1,10 @@
 // pfdrive: the command line.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -7,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "app/bench.hpp"
 #include "app/runner.hpp"
 #include "common/errors.hpp"
 
@@ -58,6 +64,28 @@ int main(int argc, char** argv) {
                   "(wall-clock delta-t per cycle) (default: the scenario's ego.driver.pf.budget.mode)");
   run->add_flag("--quiet,-q", ro.quiet, "Print no summary");
 
+  pfdrive::app::BenchOptions bo;
+  std::vector<std::string> bench_scenarios, merge_dirs;
+  std::string bench_planners = "pf,lanekeep", bench_seeds = "1", shard, bench_budget;
+  double bench_duration = 0.0;
+  bo.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
+  std::string bench_out = "bench";
+  CLI::App* bench = app.add_subcommand("bench", "Run scenarios x planners x seeds, one process per run, and "
+                                                "summarise (results.csv, summary.md)");
+  bench->add_option("SCENARIOS", bench_scenarios, "Scenario YAML files");
+  bench->add_option("--planners", bench_planners, "Comma-separated planners (default: pf,lanekeep)");
+  bench->add_option("--seeds", bench_seeds, "Seeds: a list and ranges, e.g. 1-20 or 1,3,5-7 (default: 1)");
+  bench->add_option("--jobs,-j", bo.jobs, "Runs at a time (default: the number of cores)");
+  bench->add_option("--out", bench_out, "Bench directory (default: bench); finished runs in it are not redone");
+  bench->add_option("--duration", bench_duration, "Simulated seconds of every run (default: each scenario's)");
+  bench->add_option("--budget", bench_budget, "deterministic or realtime, for every run");
+  bench->add_option("--shard", shard, "K/N: run only the K-th of N slices of the sweep (cluster array jobs)");
+  bench->add_option("--merge", merge_dirs, "Combine these bench directories into --out instead of running");
+  std::string runner;
+  bench->add_option("--runner", runner, "A wrapper each run is started under, given this pfdrive's path and "
+                                        "the run's arguments (like nice or valgrind)");
+  bench->add_flag("--quiet,-q", bo.quiet, "No progress lines");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -66,6 +94,43 @@ int main(int argc, char** argv) {
   }
 
   spdlog::set_pattern("pfdrive: %l: %v");
+  if (bench->parsed()) {
+    try {
+      bo.out_dir = bench_out;
+      if (!merge_dirs.empty()) {
+        std::vector<std::filesystem::path> dirs(merge_dirs.begin(), merge_dirs.end());
+        return pfdrive::app::mergeBench(dirs, bo.out_dir);
+      }
+      if (bench_scenarios.empty()) throw pfdrive::InputError("bench: name at least one scenario file");
+      for (const auto& sc : bench_scenarios) {
+        if (!std::filesystem::is_regular_file(sc)) throw pfdrive::InputError(sc + ": cannot open file");
+        bo.scenarios.push_back(std::filesystem::absolute(sc));
+      }
+      std::stringstream ps(bench_planners);
+      const auto& known = pfdrive::app::availablePlanners();
+      for (std::string p; std::getline(ps, p, ',');) {
+        if (std::find(known.begin(), known.end(), p) == known.end()) {
+          throw pfdrive::InputError("--planners: unknown planner \"" + p + "\"");
+        }
+        bo.planners.push_back(p);
+      }
+      bo.seeds = pfdrive::app::parseSeeds(bench_seeds);
+      if (!shard.empty()) std::tie(bo.shard_index, bo.shard_count) = pfdrive::app::parseShard(shard);
+      if (bench->count("--duration") > 0) {
+        if (!(std::isfinite(bench_duration) && bench_duration > 0.0)) {
+          throw pfdrive::InputError("--duration: must be a finite number > 0");
+        }
+        bo.duration_s = bench_duration;
+      }
+      if (!bench_budget.empty()) bo.budget = bench_budget;
+      bo.self = std::filesystem::read_symlink("/proc/self/exe");
+      bo.runner = runner;
+      return pfdrive::app::runBench(bo);
+    } catch (const pfdrive::InputError& e) {
+      std::fprintf(stderr, "pfdrive: error: %s\n", e.what());
+      return pfdrive::app::kExitBadInput;
+    }
+  }
   try {
     if (!scenario.empty()) ro.scenario = scenario;
     if (!planner.empty()) ro.planner = planner;

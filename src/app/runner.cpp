@@ -10,6 +10,8 @@
 #include <spdlog/spdlog.h>
 
 #include "app/embedded.hpp"
+#include "baselines/ompl_planners.hpp"
+#include "model/plant.hpp"
 #include "common/errors.hpp"
 #include "driver/lanekeep.hpp"
 #include "driver/plan_follower.hpp"
@@ -50,6 +52,9 @@ DriverSetup makeDriver(const std::string& name, const scenario::Scenario& s, con
   std::unique_ptr<planner::Planner> p;
   if (name == "pf") {
     p = std::make_unique<planner::PfPlanner>(pf, s.ego.vehicle, s.seed);
+  } else if (name == "rrt" || name == "sst" || name == "rrtstar") {
+    // The baselines plan the same problem on the same schedule under the same budget.
+    p = baselines::makeOmplPlanner(name, pf, s.ego.vehicle, s.seed);
   } else {
     throw InputError("--planner: \"" + name + "\" is not available");
   }
@@ -111,7 +116,7 @@ void writeText(const std::filesystem::path& file, const std::string& text) {
 }  // namespace
 
 const std::vector<std::string>& availablePlanners() {
-  static const std::vector<std::string> names = {"lanekeep", "pf"};
+  static const std::vector<std::string> names = {"lanekeep", "pf", "rrt", "sst", "rrtstar"};
   return names;
 }
 
@@ -180,6 +185,7 @@ RunResult runScenario(const RunOptions& options) {
     setup.follower->onPlan([&plans](double t, const planner::PlanResult& r) { plans->write(t, r); });
   }
 
+  model::Plant plant(vp, s.ego.plant, x, s.seed ^ 0x5eed0f9a1a47ULL);
   bridge.addOvs(road, s.ovs, s.duration_s);
   bridge.addEgo(road, x, g);
   bridge.step();  // inserts everything
@@ -242,11 +248,11 @@ RunResult runScenario(const RunOptions& options) {
       // Act.
       driver::Observation obs;
       obs.t_s = t;
-      obs.ego = x;
+      obs.ego = plant.measured();
       for (const sim::OvObservation& o : ovs) {
         obs.ovs.push_back({o.id, o.centre, o.heading_rad, o.speed_mps, o.length_m, o.width_m});
       }
-      const model::Input u = model::clampInput(x, drv->act(obs), dt, vp.limits);
+      const model::Input u = model::clampInput(obs.ego, drv->act(obs), dt, vp.limits);
 
       eval::TraceRow row;
       row.t_s = t;
@@ -276,7 +282,8 @@ RunResult runScenario(const RunOptions& options) {
         }
       }
       // The plant: the ego's own model moves it; SUMO only shows it to the others.
-      x = model::step(x, u, dt, vp);
+      plant.step(u, dt);
+      x = plant.state();
       bridge.placeEgo(road, x, g);
       bridge.step();
     }

@@ -21,8 +21,8 @@
 namespace pfdrive::control {
 
 struct NmpcParams {
-  int horizon_steps = 15;         // N: shooting intervals over the horizon
-  double step_s = 0.1;            // length of one interval [s] (horizon N * step_s = 1.5 s)
+  int horizon_steps = 20;         // N: shooting intervals over the horizon
+  double step_s = 0.1;            // length of one interval [s] (horizon N * step_s = 2 s)
   double control_period_s = 0.025;  // how long the returned input is applied [s] (warm-start shift, clamp)
   // Cost weights, per squared residual in SI units.
   double w_position = 1.0;        // [1/m^2]
@@ -33,7 +33,7 @@ struct NmpcParams {
   double w_steer_rate = 1.0;      // [1/(rad/s)^2]
   int max_iterations = 30;        // Ipopt max_iter; 0 makes every solve fail (test hook for the fallback)
   double max_cpu_s = 0.01;        // Ipopt max_cpu_time [s] (process CPU time, checked between iterations)
-  double tolerance = 1e-6;        // Ipopt tol
+  double tolerance = 1e-4;        // Ipopt tol (unscaled KKT error; constraint violation <= 1e-4 as well)
   bool warm_start = true;         // shift the previous primal-dual solution into the next solve
 };
 
@@ -70,6 +70,9 @@ class NmpcTracker {
   void reset();
   // Number of track() calls that fell back.
   long failures() const;
+  // Test hook: the next `calls` solves run Ipopt with max_iter 0, so Ipopt really fails and the fallback
+  // path is taken exactly as on a genuine failure.
+  void forceFailures(int calls);
   const NmpcParams& params() const;
 
  private:

@@ -452,8 +452,30 @@ DriverParams parseDriver(const Field& f, const model::VehicleLimits& vehicle) {
   return d;
 }
 
+model::PlantMismatch parsePlant(const Field& f) {
+  const MapField m = f.map({"steer_time_constant_s", "speed_time_constant_s", "steer_offset_deg", "noise"});
+  model::PlantMismatch p;
+  m.optionalNumber("steer_time_constant_s", Range::nonNegative().atMost(10.0), p.steer_time_constant_s);
+  m.optionalNumber("speed_time_constant_s", Range::nonNegative().atMost(10.0), p.speed_time_constant_s);
+  if (const auto deg = m.optional("steer_offset_deg")) {
+    p.steer_offset_rad = deg->number(Range::any().atLeast(-5.0).atMost(5.0)) * kRadPerDeg;
+  }
+  if (const auto noise = m.optional("noise")) {
+    const MapField n = noise->map({"position_m", "heading_deg", "speed_mps", "steer_deg"});
+    n.optionalNumber("position_m", Range::nonNegative().atMost(5.0), p.noise_position_m);
+    n.optionalNumber("speed_mps", Range::nonNegative().atMost(5.0), p.noise_speed_mps);
+    if (const auto deg = n.optional("heading_deg")) {
+      p.noise_heading_rad = deg->number(Range::nonNegative().atMost(30.0)) * kRadPerDeg;
+    }
+    if (const auto deg = n.optional("steer_deg")) {
+      p.noise_steer_rad = deg->number(Range::nonNegative().atMost(10.0)) * kRadPerDeg;
+    }
+  }
+  return p;
+}
+
 EgoSpec parseEgo(const Field& f) {
-  const MapField m = f.map({"lane", "s_m", "speed_mps", "vehicle", "driver"});
+  const MapField m = f.map({"lane", "s_m", "speed_mps", "vehicle", "driver", "plant"});
   EgoSpec ego;
   ego.start.lane = m.requiredInt("lane", kLane);
   m.optionalNumber("s_m", Range::nonNegative(), ego.start.s_m);
@@ -461,6 +483,7 @@ EgoSpec parseEgo(const Field& f) {
   if (const auto vehicle = m.optional("vehicle")) ego.vehicle = parseVehicle(*vehicle);
   // After the vehicle, whatever the order in the file: the driver's speeds are bounded by the vehicle's.
   if (const auto driver = m.optional("driver")) ego.driver = parseDriver(*driver, ego.vehicle.limits);
+  if (const auto plant = m.optional("plant")) ego.plant = parsePlant(*plant);
   return ego;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "model/plant.hpp"
 #include "model/vehicle_model.hpp"
 #include "planner/pf_params.hpp"
 #include "prediction/prediction.hpp"
@@ -46,6 +47,7 @@ struct EgoSpec {
   Placement start;
   model::VehicleParams vehicle;
   DriverParams driver;
+  model::PlantMismatch plant;  // the real vehicle vs the planner's model; none by default
 };
 
 enum class EventAction {

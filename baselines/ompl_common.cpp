@@ -1,0 +1,360 @@
+#include "baselines/ompl_common.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pfdrive::baselines::detail {
+
+using planner::PlanResult;
+using planner::PlanStatus;
+using planner::Trajectory;
+
+namespace {
+constexpr double kEps = 1e-9;
+// Spacing of the lane-centre reference of the tracker [m].
+constexpr double kLaneRefSpacingM = 1.0;
+// The tracker looks for the nearest reference point this many points ahead of the last one.
+constexpr std::size_t kNearestWindow = 60;
+// Body-box clearance across the road below which an OV beside the lane still counts as ahead [m].
+constexpr double kGapLateralSlackM = 0.5;
+}  // namespace
+
+double goalDistance(const Context& c, const GoalStretch& g, const road::FrenetPoint& f) {
+  const double rel = c.road->deltaS(f.s, c.s0);
+  const double es = std::max({0.0, g.s_lo - rel, rel - g.s_hi});
+  const double ed = std::max(0.0, std::abs(f.d - g.d_centre) - g.half_width);
+  return es + ed;
+}
+
+road::FrenetPoint bodyFrenet(const Context& c, const model::VehicleGeometry& geo, double x, double y, double psi) {
+  const road::Vec2 centre(x + geo.centreOffset() * std::cos(psi), y + geo.centreOffset() * std::sin(psi));
+  return c.road->toFrenet(centre);
+}
+
+std::array<double, 4> localBox(const Context& c, double s_from, double s_to, double pad_m) {
+  std::array<double, 4> b = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                             std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  const road::Road& road = *c.road;
+  for (double s = s_from; s <= s_to + kEps; s += 2.0) {
+    for (double d : {road.rightEdge(), road.leftEdge()}) {
+      const road::Vec2 q = road.toWorld(road.wrap(c.s0 + s), d).position;
+      b[0] = std::min(b[0], q.x());
+      b[1] = std::max(b[1], q.x());
+      b[2] = std::min(b[2], q.y());
+      b[3] = std::max(b[3], q.y());
+    }
+  }
+  b[0] -= pad_m;
+  b[1] += pad_m;
+  b[2] -= pad_m;
+  b[3] += pad_m;
+  return b;
+}
+
+BudgetMeter::BudgetMeter(const planner::Budget& b, int total_iterations)
+    : budget_(b), total_(std::max(1, total_iterations)), count_(std::make_shared<int>(0)),
+      start_(std::chrono::steady_clock::now()) {}
+
+bool BudgetMeter::spent(double fraction) const {
+  if (budget_.kind == planner::Budget::Kind::kDeterministic) {
+    return *count_ >= static_cast<int>(std::lround(fraction * total_));
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >= fraction * budget_.wall_s;
+}
+
+ompl::base::PlannerTerminationCondition BudgetMeter::until(double fraction) const {
+  std::shared_ptr<int> count = count_;
+  if (budget_.kind == planner::Budget::Kind::kDeterministic) {
+    // Repeatable: OMPL's planners evaluate the condition once per loop, so this caps the iterations.
+    const int limit = static_cast<int>(std::lround(fraction * total_));
+    return ompl::base::PlannerTerminationCondition([count, limit] {
+      if (*count >= limit) return true;
+      ++*count;
+      return false;
+    });
+  }
+  const auto deadline = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                     std::chrono::duration<double>(fraction * budget_.wall_s));
+  return ompl::base::PlannerTerminationCondition([count, deadline] {
+    ++*count;
+    return std::chrono::steady_clock::now() >= deadline;
+  });
+}
+
+void Reference::push(const road::Vec2& q, double speed) {
+  s.push_back(p.empty() ? 0.0 : s.back() + (q - p.back()).norm());
+  p.push_back(q);
+  v.push_back(speed);
+}
+
+LaneGoal::LaneGoal(const ompl::base::SpaceInformationPtr& si, DistanceFn distance, SampleFn sample, std::uint32_t seed)
+    : ompl::base::GoalSampleableRegion(si), distance_(std::move(distance)), sample_(std::move(sample)) {
+  setThreshold(1e-9);  // distance 0 inside; OMPL tests distance < threshold
+  rng_.setLocalSeed(seed);
+}
+
+std::uint32_t mixSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
+  auto split = [](std::uint64_t z) {
+    z += 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  };
+  const std::uint64_t z = split(split(split(seed) ^ a) ^ (b * 0x632be59bd9b4e019ULL));
+  const auto out = static_cast<std::uint32_t>(z ^ (z >> 32));
+  return out == 0 ? 1u : out;
+}
+
+OmplPlannerBase::OmplPlannerBase(std::string name, const planner::PfParams& params,
+                                 const model::VehicleParams& vehicle, const OmplParams& ompl, std::uint64_t seed,
+                                 int iterations_per_call)
+    : p_(params), vehicle_(vehicle), op_(ompl), cost_(params, vehicle), seed_(seed), name_(std::move(name)),
+      iterations_per_call_(iterations_per_call) {}
+
+void OmplPlannerBase::clear() { committed_ = Trajectory(); }
+
+double OmplPlannerBase::profileTime(double v0, double v_nom, double dist) const {
+  // Constant acceleration a towards v_nom, then v_nom.
+  const double a = std::max(op_.profile_accel_mps2, 1e-3);
+  const double vn = std::max(v_nom, 0.5);
+  dist = std::max(dist, 0.0);
+  v0 = std::max(v0, 0.0);
+  if (std::abs(v0 - vn) < 1e-6) return dist / vn;
+  const double d1 = std::abs(vn * vn - v0 * v0) / (2.0 * a);
+  if (v0 < vn) {
+    if (dist <= d1) return (-v0 + std::sqrt(v0 * v0 + 2.0 * a * dist)) / a;
+    return (vn - v0) / a + (dist - d1) / vn;
+  }
+  if (dist <= d1) return (v0 - std::sqrt(std::max(0.0, v0 * v0 - 2.0 * a * dist))) / a;
+  return (v0 - vn) / a + (dist - d1) / vn;
+}
+
+Reference OmplPlannerBase::laneReference(const Context& c, int lane, double s_from, double length, double v) const {
+  Reference ref;
+  const road::Road& road = *c.road;
+  const double co = vehicle_.geometry.centreOffset();
+  for (double s = s_from; s <= s_from + length + kEps; s += kLaneRefSpacingM) {
+    // The lane centre is where the body centre should be; the rear axle sits centreOffset behind it.
+    const road::Pose pose = road.toWorld(road.wrap(c.s0 + s), road.laneOffset(lane));
+    ref.push(pose.position - co * road::Vec2(std::cos(pose.heading_rad), std::sin(pose.heading_rad)), v);
+  }
+  return ref;
+}
+
+void OmplPlannerBase::track(const Context& c, const Reference& ref, int steps, Trajectory& t) const {
+  if (ref.p.size() < 2 || steps <= 0) return;
+  const road::Road& road = *c.road;
+  const model::VehicleGeometry& geo = vehicle_.geometry;
+  const double T = c.step_s;
+  const planner::ObstacleFrenet& of = c.frenet;
+  const double obs_dt = c.obstacles->dt() > 0.0 ? c.obstacles->dt() : T;
+  std::size_t idx = 0;
+  bool first = true;
+  int hint = -1;
+  for (int j = 0; j < steps; ++j) {
+    const model::State x = t.x.back();
+    const road::Vec2 q = x.head<2>();
+    // Nearest reference point: everywhere the first time, then in a window ahead of the last one.
+    const std::size_t lo = first ? 0 : idx;
+    const std::size_t hi = first ? ref.p.size() : std::min(ref.p.size(), idx + kNearestWindow);
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = lo; i < hi; ++i) {
+      const double dd = (ref.p[i] - q).squaredNorm();
+      if (dd < best) {
+        best = dd;
+        idx = i;
+      }
+    }
+    first = false;
+    const double v = x[model::kVx];
+    // Pure pursuit on the rear axle: the arc through the look-ahead point.
+    const double ld = std::max(p_.lookahead_min_m, p_.lookahead_time_s * v);
+    std::size_t k = idx;
+    while (k + 1 < ref.p.size() && ref.s[k] - ref.s[idx] < ld) ++k;
+    const road::Vec2 rel = ref.p[k] - q;
+    const double alpha = geometry::wrapAngle(std::atan2(rel.y(), rel.x()) - x[model::kPsi]);
+    const double dist = std::max(rel.norm(), 1.0);
+    const double delta_target =
+        std::clamp(std::atan(2.0 * geo.wheelbase_m * std::sin(alpha) / dist), -vehicle_.limits.max_steer_rad,
+                   vehicle_.limits.max_steer_rad);
+    // Speed tracking with the profile's slope as feed-forward.
+    std::size_t kn = idx;
+    while (kn + 1 < ref.p.size() && ref.s[kn] - ref.s[idx] < std::max(v, 0.5) * T) ++kn;
+    double a = op_.speed_gain_1_s * (ref.v[idx] - v) + (ref.v[kn] - ref.v[idx]) / T;
+    // The predicted leader: keep d_min(v) of eq. (9) to the nearest OV ahead in the ego's strip or in the
+    // lane of the look-ahead point.
+    if (of.steps > 0 && of.count > 0) {
+      const double t_rel = t.t0_s + T * static_cast<double>(t.u.size()) - c.problem->t0_s;
+      const int kk = std::clamp(static_cast<int>(std::lround(t_rel / obs_dt)), 0, of.steps - 1);
+      const road::FrenetPoint fe = road.toFrenet(planner::egoBox(x, geo).centre, &hint);
+      const int lane_target = road.nearestLane(road.toFrenet(ref.p[k]).d);
+      for (int o = 0; o < of.count; ++o) {
+        const std::size_t i = static_cast<std::size_t>(kk) * of.count + o;
+        const bool in_strip = std::abs(of.d[i] - fe.d) < 0.5 * geo.width_m + of.half_width[i] + kGapLateralSlackM;
+        if (!in_strip && road.nearestLane(of.d[i]) != lane_target) continue;
+        const double ahead = road.deltaS(of.s[i], fe.s);
+        if (ahead <= 0.0) continue;
+        const double gap = ahead - 0.5 * geo.length_m - of.half_length[i];
+        a = std::min(a, op_.gap_gain_1_s2 * (gap - cost_.safetyDistance(v)) + op_.rel_speed_gain_1_s * (of.speed[i] - v));
+      }
+    }
+    model::Input u;
+    u << a, (delta_target - x[model::kDelta]) / T;
+    u = model::clampInput(x, u, T, vehicle_.limits);
+    t.u.push_back(u);
+    t.x.push_back(model::step(x, u, T, vehicle_));
+  }
+}
+
+bool OmplPlannerBase::goalBlocked(const Context& c, const GoalStretch& g) const {
+  const planner::ObstacleFrenet& of = c.frenet;
+  if (of.steps == 0 || of.count == 0) return false;
+  const road::Road& road = *c.road;
+  const double dt = c.obstacles->dt() > 0.0 ? c.obstacles->dt() : c.step_s;
+  const int k_end = std::clamp(static_cast<int>(std::floor(c.horizon_s / dt + 1e-6)), 0, of.steps - 1);
+  for (int o = 0; o < of.count; ++o) {
+    const std::size_t i = static_cast<std::size_t>(k_end) * of.count + o;
+    if (road.nearestLane(of.d[i]) != g.lane) continue;
+    const double ahead = road.deltaS(of.s[i], c.s0);
+    // Ahead of the ego's rear bumper and not past the stretch: the ego would have to pass it in the lane.
+    if (ahead + of.half_length[i] > -0.5 * vehicle_.geometry.length_m && ahead < g.s_hi + of.half_length[i]) {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<GoalStretch> OmplPlannerBase::goalOrder(const Context& c) const {
+  const road::Road& road = *c.road;
+  const int n = road.laneCount();
+  const int pref = std::clamp(c.problem->preferred_lane, 0, n - 1);
+  const double v_nom = c.problem->nominal_speed_mps;
+  auto stretch = [&](int lane) {
+    GoalStretch g;
+    g.lane = lane;
+    g.s_lo = op_.goal_near_fraction * v_nom * c.horizon_s;
+    g.s_hi = v_nom * c.horizon_s;
+    g.d_centre = road.laneOffset(lane);
+    g.half_width = op_.goal_half_width_m;
+    return g;
+  };
+  std::vector<GoalStretch> out = {stretch(pref)};
+  // The other lane: the preferred lane's neighbour on the ego's side (either on a two-lane road).
+  int other = c.start_lane > pref ? pref + 1 : pref - 1;
+  if (other < 0 || other >= n) other = c.start_lane >= pref ? pref - 1 : pref + 1;
+  if (other >= 0 && other < n && other != pref) {
+    out.push_back(stretch(other));
+    if (goalBlocked(c, out[0]) && !goalBlocked(c, out[1])) std::swap(out[0], out[1]);
+  }
+  return out;
+}
+
+std::optional<Trajectory> OmplPlannerBase::finish(const Context& c, const GoalStretch& g, const Attempt& a) const {
+  Trajectory t = a.raw;
+  if (t.u.size() > static_cast<std::size_t>(c.steps)) {
+    t.u.resize(static_cast<std::size_t>(c.steps));
+    t.x.resize(static_cast<std::size_t>(c.steps) + 1);
+  }
+  if (t.u.empty() || t.x.size() != t.u.size() + 1) return std::nullopt;
+  const road::Road& road = *c.road;
+  const planner::PlanningProblem& pb = *c.problem;
+  if (t.u.size() < static_cast<std::size_t>(c.steps)) {
+    // Continue to the horizon on the goal lane so that C sums over the same steps as the PF planner's.
+    const model::State& xe = t.x.back();
+    const double s_end = road.deltaS(bodyFrenet(c, vehicle_.geometry, xe[0], xe[1], xe[2]).s, c.s0);
+    const Reference ref = laneReference(c, g.lane, s_end - 5.0, 3.0 * pb.nominal_speed_mps * c.horizon_s + 20.0,
+                                        pb.nominal_speed_mps);
+    Trajectory ext = t;
+    track(c, ref, c.steps - static_cast<int>(t.u.size()), ext);
+    if (planner::trajectoryIsSafe(ext, road, *c.obstacles, pb.t0_s, vehicle_, p_.margins)) return ext;
+  }
+  if (planner::trajectoryIsSafe(t, road, *c.obstacles, pb.t0_s, vehicle_, p_.margins)) return t;
+  return std::nullopt;
+}
+
+PlanResult OmplPlannerBase::plan(const planner::PlanningProblem& problem) {
+  const auto t_start = std::chrono::steady_clock::now();
+  PlanResult result;
+  const road::Road& road = *problem.road;
+  Context c;
+  c.problem = &problem;
+  c.road = &road;
+  c.obstacles = problem.obstacles != nullptr ? problem.obstacles : &no_obstacles_;
+  c.frenet.build(road, *c.obstacles);
+  const road::FrenetPoint f0 = road.toFrenet(planner::egoBox(problem.start, vehicle_.geometry).centre);
+  c.s0 = road.wrap(f0.s);
+  c.start_lane = road.nearestLane(f0.d);
+  c.step_s = p_.step_s;
+  c.horizon_s = p_.horizon_s;
+  c.steps = static_cast<int>(std::floor(p_.horizon_s / p_.step_s + 1e-6));
+
+  const BudgetMeter meter(problem.budget, problem.budget.calls * iterations_per_call_);
+  const std::vector<GoalStretch> goals = goalOrder(c);
+  std::optional<Trajectory> best;
+  int tree_nodes = 0;
+  int reached = 0;
+  for (std::size_t i = 0; i < goals.size(); ++i) {
+    if (i > 0 && meter.spent(1.0)) break;
+    const double first = (i == 0 && goals.size() > 1) ? 0.5 : 1.0;
+    const Attempt a = solve(c, goals[i], meter.until(first), meter.until(1.0),
+                            mixSeed(seed_, cycle_, static_cast<std::uint64_t>(i)));
+    tree_nodes += a.tree_nodes;
+    if (!a.found) continue;
+    std::optional<Trajectory> t = finish(c, goals[i], a);
+    if (!t) continue;
+    t->cost = cost_.total(*t, 0, road, c.frenet, problem.preferred_lane, problem.nominal_speed_mps);
+    if (a.exact) {
+      best = std::move(t);
+      ++reached;
+      break;
+    }
+    // Approximate: keep the one that lasts longest, then the cheapest, and try the next lane.
+    if (!best || t->u.size() > best->u.size() || (t->u.size() == best->u.size() && t->cost < best->cost)) {
+      best = std::move(t);
+    }
+  }
+  ++cycle_;
+
+  if (best) {
+    result.trajectory = std::move(*best);
+    const model::State& xe = result.trajectory.x.back();
+    const int end_lane = road.nearestLane(bodyFrenet(c, vehicle_.geometry, xe[0], xe[1], xe[2]).d);
+    result.mode = end_lane > c.start_lane   ? planner::Mode::kChangeLeft
+                  : end_lane < c.start_lane ? planner::Mode::kChangeRight
+                                            : planner::Mode::kStayLane;
+    result.status = PlanStatus::kOk;
+  } else {
+    // The PF planner's fallback: keep the previous plan from t0 when it is still safe, else brake in lane.
+    Trajectory kept;
+    if (!committed_.empty() && committed_.endTime() > problem.t0_s + p_.step_s) {
+      kept.t0_s = problem.t0_s;
+      kept.dt_s = p_.step_s;
+      kept.x.push_back(problem.start);
+      for (double t = problem.t0_s; t + 1e-6 < committed_.endTime(); t += p_.step_s) {
+        const model::Input u = model::clampInput(kept.x.back(), committed_.inputAt(t), p_.step_s, vehicle_.limits);
+        kept.u.push_back(u);
+        kept.x.push_back(model::step(kept.x.back(), u, p_.step_s, vehicle_));
+      }
+    }
+    if (!kept.empty() && planner::trajectoryIsSafe(kept, road, *c.obstacles, problem.t0_s, vehicle_, p_.margins)) {
+      result.trajectory = kept;
+      result.status = PlanStatus::kKeptCommitted;
+    } else {
+      result.trajectory = planner::brakeInLane(road, problem.start, problem.t0_s, p_.step_s, c.steps, vehicle_);
+      result.status = PlanStatus::kFallbackBrake;
+    }
+    result.trajectory.cost =
+        cost_.total(result.trajectory, 0, road, c.frenet, problem.preferred_lane, problem.nominal_speed_mps);
+    result.mode = planner::Mode::kStop;
+  }
+  committed_ = result.trajectory;
+  result.diag.calls = meter.iterations();
+  result.diag.calls_added = reached;
+  result.diag.tree_nodes = tree_nodes;
+  result.diag.plan_time_ms =
+      1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return result;
+}
+
+}  // namespace pfdrive::baselines::detail

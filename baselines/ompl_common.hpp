@@ -1,0 +1,155 @@
+#pragma once
+// Internal to baselines/: what the three OMPL planners share — the per-cycle context, the goal stretch
+// and the lane rule, the iteration/time budget as OMPL termination conditions, a road-frame sampler
+// range, the tracker (pure pursuit + speed + gap keeping) and the plan() flow with the PF fallback.
+// See ompl_planners.hpp for the rules.
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <functional>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "baselines/ompl_planners.hpp"
+#include "planner/cost.hpp"
+#include "planner/safety.hpp"
+
+namespace pfdrive::baselines::detail {
+
+// Everything one cycle needs, computed once.
+struct Context {
+  const planner::PlanningProblem* problem = nullptr;
+  const road::Road* road = nullptr;
+  const prediction::ObstacleSets* obstacles = nullptr;  // never null (an empty set when the problem has none)
+  planner::ObstacleFrenet frenet;
+  double s0 = 0.0;       // Frenet s of the ego's body centre at t0
+  int start_lane = 0;
+  int steps = 0;         // K = floor(T_f / T_s)
+  double horizon_s = 0;  // T_f
+  double step_s = 0;     // T_s
+};
+
+// A stretch of a lane: the goal region (body centre), s relative to Context::s0.
+struct GoalStretch {
+  int lane = 0;
+  double s_lo = 0.0, s_hi = 0.0;
+  double d_centre = 0.0;
+  double half_width = 1.0;
+};
+
+// 0 inside the stretch, else the Frenet distance to it [m].
+double goalDistance(const Context& c, const GoalStretch& g, const road::FrenetPoint& f);
+// Frenet point of the body centre of the ego at rear-axle pose (x, y, psi).
+road::FrenetPoint bodyFrenet(const Context& c, const model::VehicleGeometry& geo, double x, double y, double psi);
+
+// Axis-aligned box {xmin, xmax, ymin, ymax} around the road between s_from and s_to (relative to s0), padded.
+std::array<double, 4> localBox(const Context& c, double s_from, double s_to, double pad_m);
+
+// The deterministic iteration count or the wall clock, as cumulative OMPL termination conditions.
+class BudgetMeter {
+ public:
+  BudgetMeter(const planner::Budget& b, int total_iterations);
+  // True once `fraction` of the whole budget is spent; each evaluation counts one iteration.
+  ompl::base::PlannerTerminationCondition until(double fraction) const;
+  int iterations() const { return *count_; }
+  // The same test without counting.
+  bool spent(double fraction) const;
+
+ private:
+  planner::Budget budget_;
+  int total_ = 0;
+  std::shared_ptr<int> count_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// A dense reference for the tracker: rear-axle path points, cumulative length, speed.
+struct Reference {
+  std::vector<road::Vec2> p;
+  std::vector<double> s;
+  std::vector<double> v;
+  void push(const road::Vec2& q, double speed);
+};
+
+// A goal region given by a distance (0 inside; OMPL's test is strict, so the threshold is tiny) and a
+// sampler of states inside it, with its own seeded generator.
+class LaneGoal : public ompl::base::GoalSampleableRegion {
+ public:
+  using DistanceFn = std::function<double(const ompl::base::State*)>;
+  using SampleFn = std::function<void(ompl::RNG&, ompl::base::State*)>;
+  LaneGoal(const ompl::base::SpaceInformationPtr& si, DistanceFn distance, SampleFn sample, std::uint32_t seed);
+  double distanceGoal(const ompl::base::State* st) const override { return distance_(st); }
+  void sampleGoal(ompl::base::State* st) const override { sample_(rng_, st); }
+  unsigned int maxSampleCount() const override { return 1u << 30; }
+
+ private:
+  DistanceFn distance_;
+  SampleFn sample_;
+  mutable ompl::RNG rng_;
+};
+
+// splitmix64 of (seed, a, b) folded to a non-zero 32-bit seed.
+std::uint32_t mixSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b);
+
+class OmplPlannerBase : public planner::Planner {
+ public:
+  OmplPlannerBase(std::string name, const planner::PfParams& params, const model::VehicleParams& vehicle,
+                  const OmplParams& ompl, std::uint64_t seed, int iterations_per_call);
+  std::string name() const override { return name_; }
+  planner::PlanResult plan(const planner::PlanningProblem& problem) override;
+  void clear() override;
+
+ protected:
+  struct Attempt {
+    bool found = false;  // some path (exact or approximate) with at least one step
+    bool exact = false;  // it reaches the goal
+    planner::Trajectory raw;  // from problem.start at T_s, re-simulated with model::step
+    int tree_nodes = 0;
+  };
+  // One lane's goal: grow until `first` (no exact solution -> return), and, for an anytime planner,
+  // improve until `all`. `seed` is the attempt's local seed for every RNG the planner owns.
+  virtual Attempt solve(const Context& c, const GoalStretch& g, const ompl::base::PlannerTerminationCondition& first,
+                        const ompl::base::PlannerTerminationCondition& all, std::uint32_t seed) = 0;
+
+  // Appends `steps` steps to t (from t.x.back()) tracking `ref`, with the gap law on the OVs.
+  void track(const Context& c, const Reference& ref, int steps, planner::Trajectory& t) const;
+  // The centre line of `lane` (rear-axle points) from s_from to s_from + length (relative to s0), at v.
+  Reference laneReference(const Context& c, int lane, double s_from, double length, double v) const;
+  // Distance covered in time t under the speed profile's constant acceleration towards v_nom from v0, and
+  // its inverse (the time to cover a distance).
+  double profileTime(double v0, double v_nom, double dist) const;
+
+  planner::PfParams p_;
+  model::VehicleParams vehicle_;
+  OmplParams op_;
+  planner::TrajectoryCost cost_;
+  std::uint64_t seed_;
+
+ private:
+  std::string name_;
+  int iterations_per_call_;
+  std::uint64_t cycle_ = 0;
+  planner::Trajectory committed_;
+  prediction::ObstacleSets no_obstacles_;
+
+  std::vector<GoalStretch> goalOrder(const Context& c) const;
+  bool goalBlocked(const Context& c, const GoalStretch& g) const;
+  // The raw attempt continued to K steps (or cut to K) and checked; nullopt when nothing safe.
+  std::optional<planner::Trajectory> finish(const Context& c, const GoalStretch& g, const Attempt& a) const;
+};
+
+// The planners (ompl_control.cpp, ompl_rrtstar.cpp).
+std::unique_ptr<planner::Planner> makeControlPlanner(bool sst, const planner::PfParams& params,
+                                                     const model::VehicleParams& vehicle, const OmplParams& ompl,
+                                                     std::uint64_t seed);
+std::unique_ptr<planner::Planner> makeRrtStarPlanner(const planner::PfParams& params,
+                                                     const model::VehicleParams& vehicle, const OmplParams& ompl,
+                                                     std::uint64_t seed);
+
+}  // namespace pfdrive::baselines::detail

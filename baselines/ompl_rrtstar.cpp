@@ -1,0 +1,295 @@
+// ompl::geometric::RRTstar on a symmetric Dubins space, then a speed profile and a tracking re-simulation.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+
+#include "baselines/ompl_common.hpp"
+
+namespace pfdrive::baselines::detail {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+using Pose2 = ob::SE2StateSpace::StateType;
+
+// Rear-axle poses on the road ahead, in road coordinates, headings near the road's.
+class RoadPoseSampler : public ob::StateSampler {
+ public:
+  RoadPoseSampler(const ob::StateSpace* space, const Context& c, const model::VehicleGeometry& g, double s_lo,
+                  double s_hi, double spread, std::uint32_t seed)
+      : ob::StateSampler(space), c_(c), g_(g), s_lo_(s_lo), s_hi_(s_hi), spread_(spread) {
+    rng_.setLocalSeed(seed);
+  }
+  void sampleUniform(ob::State* s) override {
+    const road::Road& road = *c_.road;
+    const double sr = rng_.uniformReal(s_lo_, s_hi_);
+    const double d = rng_.uniformReal(road.rightEdge() + 0.5 * g_.width_m, road.leftEdge() - 0.5 * g_.width_m);
+    const road::Pose pose = road.toWorld(road.wrap(c_.s0 + sr), d);
+    const double yaw = pose.heading_rad + rng_.uniformReal(-spread_, spread_);
+    const road::Vec2 rear = pose.position - g_.centreOffset() * road::Vec2(std::cos(yaw), std::sin(yaw));
+    auto* p = s->as<Pose2>();
+    p->setXY(rear.x(), rear.y());
+    p->setYaw(std::remainder(yaw, 2.0 * M_PI));
+  }
+  void sampleUniformNear(ob::State* s, const ob::State* near, double distance) override {
+    const auto* n = near->as<Pose2>();
+    auto* p = s->as<Pose2>();
+    p->setXY(n->getX() + rng_.uniformReal(-distance, distance), n->getY() + rng_.uniformReal(-distance, distance));
+    p->setYaw(n->getYaw());
+    space_->enforceBounds(s);
+  }
+  void sampleGaussian(ob::State* s, const ob::State* mean, double std_dev) override {
+    const auto* n = mean->as<Pose2>();
+    auto* p = s->as<Pose2>();
+    p->setXY(n->getX() + rng_.gaussian(0.0, std_dev), n->getY() + rng_.gaussian(0.0, std_dev));
+    p->setYaw(n->getYaw());
+    space_->enforceBounds(s);
+  }
+
+ private:
+  const Context& c_;
+  model::VehicleGeometry g_;
+  double s_lo_, s_hi_, spread_;
+};
+
+// Valid interpolated states every `resolution` metres, and driving forwards: a symmetric Dubins edge
+// a -> b can be the b -> a curve run backwards, which our forward-only car cannot follow.
+class ForwardMotionValidator : public ob::MotionValidator {
+ public:
+  ForwardMotionValidator(ob::SpaceInformation* si, double resolution_m)
+      : ob::MotionValidator(si), resolution_(resolution_m) {}
+  bool checkMotion(const ob::State* a, const ob::State* b) const override {
+    return check(a, b, nullptr);
+  }
+  bool checkMotion(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>& last_valid) const override {
+    return check(a, b, &last_valid);
+  }
+
+ private:
+  double resolution_;
+
+  bool check(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>* last_valid) const {
+    const int n = std::max(1, static_cast<int>(std::ceil(si_->distance(a, b) / resolution_)));
+    ob::State* prev = si_->allocState();
+    ob::State* cur = si_->allocState();
+    si_->copyState(prev, a);
+    bool ok = true;
+    int i = 1;
+    for (; i <= n; ++i) {
+      si_->getStateSpace()->interpolate(a, b, static_cast<double>(i) / n, cur);
+      const auto* p0 = prev->as<Pose2>();
+      const auto* p1 = cur->as<Pose2>();
+      const double dx = p1->getX() - p0->getX(), dy = p1->getY() - p0->getY();
+      const bool forward = dx * std::cos(p0->getYaw()) + dy * std::sin(p0->getYaw()) > -1e-9;
+      if (!forward || !si_->isValid(cur)) {
+        ok = false;
+        break;
+      }
+      si_->copyState(prev, cur);
+    }
+    if (!ok && last_valid != nullptr) {
+      last_valid->second = static_cast<double>(i - 1) / n;
+      if (last_valid->first != nullptr) si_->copyState(last_valid->first, prev);
+    }
+    ok ? ++valid_ : ++invalid_;
+    si_->freeState(prev);
+    si_->freeState(cur);
+    return ok;
+  }
+};
+
+class SeededRRTstar : public og::RRTstar {
+ public:
+  SeededRRTstar(const ob::SpaceInformationPtr& si, std::uint32_t seed) : og::RRTstar(si) { rng_.setLocalSeed(seed); }
+};
+
+class RrtStarPlanner final : public OmplPlannerBase {
+ public:
+  RrtStarPlanner(const planner::PfParams& params, const model::VehicleParams& vehicle, const OmplParams& ompl,
+                 std::uint64_t seed)
+      : OmplPlannerBase("rrtstar", params, vehicle, ompl, seed, ompl.iterations_per_call_rrtstar) {}
+
+ protected:
+  Attempt solve(const Context& c, const GoalStretch& g, const ob::PlannerTerminationCondition& first,
+                const ob::PlannerTerminationCondition& all, std::uint32_t seed) override;
+
+ private:
+  // The speed profile along a dense path (see ompl_planners.hpp); yaw[i] is the path heading at ref.p[i].
+  void speedProfile(const Context& c, const std::vector<double>& yaw, Reference& ref) const;
+};
+
+void RrtStarPlanner::speedProfile(const Context& c, const std::vector<double>& yaw, Reference& ref) const {
+  const std::size_t n = ref.p.size();
+  const double a = op_.profile_accel_mps2;
+  const double v_nom = std::clamp(c.problem->nominal_speed_mps, 0.0, vehicle_.limits.max_speed_mps);
+  // Curvature over a pure-pursuit look-ahead window: what the tracker drives, not the Dubins arcs' 1/r_min.
+  const double half_window = 0.5 * std::max(p_.lookahead_min_m, p_.lookahead_time_s * v_nom);
+  std::vector<double> cap(n, v_nom);
+  std::size_t lo = 0, hi = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (ref.s[i] - ref.s[lo] > half_window) ++lo;
+    while (hi + 1 < n && ref.s[hi] - ref.s[i] < half_window) ++hi;
+    const double len = ref.s[hi] - ref.s[lo];
+    if (len > 1e-3) {
+      const double kappa = std::abs(geometry::wrapAngle(yaw[hi] - yaw[lo])) / len;
+      if (kappa > 1e-6) cap[i] = std::min(cap[i], std::sqrt(op_.lateral_accel_max_mps2 / kappa));
+    }
+  }
+  // Forward pass: constant acceleration towards v_nom from the start speed, below the caps.
+  ref.v[0] = std::max(0.0, c.problem->start[model::kVx]);
+  for (std::size_t i = 1; i < n; ++i) {
+    const double ds = ref.s[i] - ref.s[i - 1];
+    const double vp = ref.v[i - 1];
+    const double up = std::sqrt(vp * vp + 2.0 * a * ds);
+    const double down = std::sqrt(std::max(0.0, vp * vp - 2.0 * a * ds));
+    ref.v[i] = std::min(vp < v_nom ? std::min(up, v_nom) : std::max(down, v_nom), cap[i]);
+  }
+  // Backward pass: slow down in time for what comes.
+  for (std::size_t i = n - 1; i-- > 0;) {
+    const double ds = ref.s[i + 1] - ref.s[i];
+    ref.v[i] = std::min(ref.v[i], std::sqrt(ref.v[i + 1] * ref.v[i + 1] + 2.0 * a * ds));
+  }
+}
+
+RrtStarPlanner::Attempt RrtStarPlanner::solve(const Context& c, const GoalStretch& g,
+                                              const ob::PlannerTerminationCondition& first,
+                                              const ob::PlannerTerminationCondition& all, std::uint32_t seed) {
+  const model::VehicleParams& vp = vehicle_;
+  const model::VehicleGeometry& geo = vp.geometry;
+  const road::Road& road = *c.road;
+  const double r_min = geo.wheelbase_m / std::tan(vp.limits.max_steer_rad);
+  auto space = std::make_shared<ob::DubinsStateSpace>(r_min, /*isSymmetric=*/true);
+  const std::array<double, 4> box = localBox(c, -10.0, g.s_hi + 30.0, 10.0);
+  ob::RealVectorBounds b(2);
+  b.setLow(0, box[0]);
+  b.setHigh(0, box[1]);
+  b.setLow(1, box[2]);
+  b.setHigh(1, box[3]);
+  space->setBounds(b);
+  const double sample_hi = g.s_hi + 15.0;
+  space->setStateSamplerAllocator([&c, &geo, sample_hi, this, seed](const ob::StateSpace* sp) {
+    return std::make_shared<RoadPoseSampler>(sp, c, geo, 0.0, sample_hi, op_.sample_heading_spread_rad,
+                                             mixSeed(seed, 1, 0));
+  });
+
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  const prediction::ObstacleSets& obs = *c.obstacles;
+  const planner::SafetyMargins& m = p_.margins;
+  const double v0 = c.problem->start[model::kVx];
+  const double v_nom = c.problem->nominal_speed_mps;
+  // A pose has no time: the ego passes it when the speed profile has covered the arc length to it.
+  si->setStateValidityChecker([&, v0, v_nom](const ob::State* s) {
+    const auto* p = s->as<Pose2>();
+    model::State x;
+    x << p->getX(), p->getY(), p->getYaw(), std::max(v0, 0.0), 0.0;
+    if (!planner::onRoad(road, x, geo, m.road_m)) return false;
+    const double rel = road.deltaS(bodyFrenet(c, geo, x[0], x[1], x[2]).s, c.s0);
+    const double t_est = profileTime(v0, v_nom, rel);
+    for (double dt : {-op_.time_slack_s, 0.0, op_.time_slack_s}) {
+      if (!planner::obstacleFreeAt(obs, std::max(0.0, t_est + dt), x, geo, m.obstacle_m)) return false;
+    }
+    return true;
+  });
+  si->setMotionValidator(std::make_shared<ForwardMotionValidator>(si.get(), op_.motion_resolution_m));
+  si->setup();
+
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<ob::DubinsStateSpace> start(space);
+  start->setXY(c.problem->start[model::kPX], c.problem->start[model::kPY]);
+  start->setYaw(std::remainder(c.problem->start[model::kPsi], 2.0 * M_PI));
+  pdef->addStartState(start);
+  const double yaw_tol = op_.goal_yaw_tol_rad;
+  auto goal = std::make_shared<LaneGoal>(
+      si,
+      [&c, &g, &geo, &road, yaw_tol](const ob::State* s) {
+        const auto* p = s->as<Pose2>();
+        const road::FrenetPoint f = bodyFrenet(c, geo, p->getX(), p->getY(), p->getYaw());
+        const double e_yaw = std::abs(geometry::wrapAngle(p->getYaw() - road.headingAt(f.s)));
+        return goalDistance(c, g, f) + 10.0 * std::max(0.0, e_yaw - yaw_tol);
+      },
+      [&c, &g, &geo, &road](ompl::RNG& rng, ob::State* s) {
+        const double sr = rng.uniformReal(g.s_lo, g.s_hi);
+        const road::Pose pose =
+            road.toWorld(road.wrap(c.s0 + sr), g.d_centre + rng.uniformReal(-0.8, 0.8) * g.half_width);
+        const double yaw = pose.heading_rad;
+        const road::Vec2 rear = pose.position - geo.centreOffset() * road::Vec2(std::cos(yaw), std::sin(yaw));
+        auto* p = s->as<Pose2>();
+        p->setXY(rear.x(), rear.y());
+        p->setYaw(std::remainder(yaw, 2.0 * M_PI));
+      },
+      mixSeed(seed, 3, 0));
+  pdef->setGoal(goal);
+  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+
+  auto planner = std::make_shared<SeededRRTstar>(si, mixSeed(seed, 4, 0));
+  planner->setRange(op_.rrtstar_range_m);
+  planner->setGoalBias(op_.goal_bias);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  planner->solve(first);
+  // RRT* is anytime: with the goal reached it keeps shortening the path until the whole budget is spent.
+  if (pdef->hasExactSolution()) planner->solve(all);
+
+  Attempt a;
+  {
+    ob::PlannerData pd(si);
+    planner->getPlannerData(pd);
+    a.tree_nodes = static_cast<int>(pd.numVertices());
+  }
+  a.exact = pdef->hasExactSolution();
+  if (pdef->hasSolution()) {
+    og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
+    if (path.getStateCount() >= 2 && path.length() > 1e-3) {
+      path.interpolate(std::max(2u, static_cast<unsigned>(std::ceil(path.length() / op_.motion_resolution_m))));
+      Reference ref;
+      std::vector<double> yaw;
+      for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+        const auto* p = path.getState(i)->as<Pose2>();
+        const road::Vec2 q(p->getX(), p->getY());
+        if (!ref.p.empty() && (q - ref.p.back()).norm() < 1e-6) continue;
+        ref.push(q, 0.0);
+        yaw.push_back(p->getYaw());
+      }
+      // Then on along the end lane, so that the tracker always has a look-ahead point.
+      const road::Vec2 qe = ref.p.back();
+      const double s_end = road.deltaS(bodyFrenet(c, geo, qe.x(), qe.y(), yaw.back()).s, c.s0);
+      const int end_lane = road.nearestLane(bodyFrenet(c, geo, qe.x(), qe.y(), yaw.back()).d);
+      const Reference tail = laneReference(c, end_lane, s_end + 1.0, 2.0 * v_nom * c.horizon_s + 30.0, 0.0);
+      for (const road::Vec2& q : tail.p) {
+        const road::FrenetPoint f = road.toFrenet(q);
+        yaw.push_back(yaw.back() + geometry::wrapAngle(road.headingAt(f.s) - yaw.back()));
+        ref.push(q, 0.0);
+      }
+      // Keep the yaws continuous for the curvature windows.
+      for (std::size_t i = 1; i < yaw.size(); ++i) yaw[i] = yaw[i - 1] + geometry::wrapAngle(yaw[i] - yaw[i - 1]);
+      speedProfile(c, yaw, ref);
+      planner::Trajectory& t = a.raw;
+      t.t0_s = c.problem->t0_s;
+      t.dt_s = c.step_s;
+      t.x.push_back(c.problem->start);
+      track(c, ref, c.steps, t);
+      a.found = !t.u.empty();
+    }
+  }
+  planner->clear();  // the tree goes with the cycle (see ompl_planners.hpp)
+  return a;
+}
+
+}  // namespace
+
+std::unique_ptr<planner::Planner> makeRrtStarPlanner(const planner::PfParams& params,
+                                                     const model::VehicleParams& vehicle, const OmplParams& ompl,
+                                                     std::uint64_t seed) {
+  return std::make_unique<RrtStarPlanner>(params, vehicle, ompl, seed);
+}
+
+}  // namespace pfdrive::baselines::detail

@@ -1,0 +1,395 @@
+#include "control/nmpc_tracker.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include "control/nmpc_transcription.hpp"
+
+namespace pfdrive::control {
+
+const char* trackStatusName(TrackStatus s) {
+  switch (s) {
+    case TrackStatus::kSolved: return "solved";
+    case TrackStatus::kFallbackShifted: return "fallback_shifted";
+    case TrackStatus::kFallbackFeedforward: return "fallback_feedforward";
+  }
+  return "?";
+}
+
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+constexpr int kNx = model::kStateDim;
+constexpr int kNu = model::kInputDim;
+constexpr int kNz = NmpcTranscription::kNodeDim;
+constexpr double kInf = 1e20;  // beyond Ipopt's nlp_{lower,upper}_bound_inf (1e19): no bound
+
+// A primal-dual point of the NLP, in Ipopt's layout.
+struct PrimalDual {
+  std::vector<double> z, z_lo, z_hi, lambda;
+  void resize(int n, int m) {
+    z.assign(static_cast<std::size_t>(n), 0.0);
+    z_lo.assign(static_cast<std::size_t>(n), 0.0);
+    z_hi.assign(static_cast<std::size_t>(n), 0.0);
+    lambda.assign(static_cast<std::size_t>(m), 0.0);
+  }
+  bool allFinite() const {
+    auto finite = [](const std::vector<double>& v) {
+      return std::all_of(v.begin(), v.end(), [](double d) { return std::isfinite(d); });
+    };
+    return finite(z) && finite(z_lo) && finite(z_hi) && finite(lambda);
+  }
+};
+
+// The Ipopt view of the transcription: forwards every callback, takes its start point from `start` and
+// writes the final iterate to `solution`.
+class TrackingNlp final : public Ipopt::TNLP {
+ public:
+  TrackingNlp(const NmpcTranscription& tr, const PrimalDual& start, PrimalDual& solution)
+      : tr_(tr), start_(start), solution_(solution) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& index_style) override {
+    n = tr_.variableCount();
+    m = tr_.constraintCount();
+    nnz_jac_g = tr_.jacobianNnz();
+    nnz_h_lag = tr_.hessianNnz();
+    index_style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l, Number* g_u) override {
+    tr_.bounds(x_l, x_u, g_l, g_u, kInf);
+    return true;
+  }
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U, Index m,
+                          bool init_lambda, Number* lambda) override {
+    if (init_x) std::copy_n(start_.z.begin(), n, x);
+    if (init_z) {
+      std::copy_n(start_.z_lo.begin(), n, z_L);
+      std::copy_n(start_.z_hi.begin(), n, z_U);
+    }
+    if (init_lambda) std::copy_n(start_.lambda.begin(), m, lambda);
+    return true;
+  }
+  bool eval_f(Index, const Number* x, bool, Number& obj_value) override {
+    obj_value = tr_.objective(x);
+    return true;
+  }
+  bool eval_grad_f(Index, const Number* x, bool, Number* grad_f) override {
+    tr_.objectiveGradient(x, grad_f);
+    return true;
+  }
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    tr_.constraints(x, g);
+    return true;
+  }
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* iRow, Index* jCol, Number* values) override {
+    if (values == nullptr) {
+      tr_.jacobianStructure(iRow, jCol);
+    } else {
+      tr_.jacobianValues(x, values);
+    }
+    return true;
+  }
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool, Index,
+              Index* iRow, Index* jCol, Number* values) override {
+    if (values == nullptr) {
+      tr_.hessianStructure(iRow, jCol);
+    } else {
+      tr_.hessianValues(x, obj_factor, lambda, values);
+    }
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L, const Number* z_U,
+                         Index m, const Number*, const Number* lambda, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    std::copy_n(x, n, solution_.z.begin());
+    std::copy_n(z_L, n, solution_.z_lo.begin());
+    std::copy_n(z_U, n, solution_.z_hi.begin());
+    std::copy_n(lambda, m, solution_.lambda.begin());
+    has_solution_ = true;
+  }
+
+  void clearSolution() { has_solution_ = false; }
+  bool hasSolution() const { return has_solution_; }
+
+ private:
+  const NmpcTranscription& tr_;
+  const PrimalDual& start_;
+  PrimalDual& solution_;
+  bool has_solution_ = false;
+};
+
+// Linear interpolation of a per-node quantity at fractional node r in [0, last], clamped at both ends.
+template <typename Get>
+auto interpolateNodes(double r, int last, Get get) {
+  const double rc = std::clamp(r, 0.0, static_cast<double>(last));
+  const int i = std::min(static_cast<int>(std::floor(rc)), std::max(0, last - 1));
+  const double a = std::clamp(rc - i, 0.0, 1.0);
+  if (last == 0) return decltype(get(0))(get(0));
+  return decltype(get(0))((1.0 - a) * get(i) + a * get(i + 1));
+}
+
+void check(bool ok, const std::string& what) {
+  if (!ok) throw std::runtime_error("NmpcTracker: Ipopt rejected option " + what);
+}
+
+}  // namespace
+
+struct NmpcTracker::Impl {
+  NmpcParams params;
+  model::VehicleParams vehicle;
+  NmpcTranscription tr;
+  PrimalDual start;     // the point the next solve starts from
+  PrimalDual solution;  // Ipopt's final iterate
+  PrimalDual previous;  // the last converged solution, at time previous_t_s
+  double previous_t_s = 0.0;
+  bool have_previous = false;
+  bool warm_ok = false;  // false after a failure: the next solve starts cold
+  long failures = 0;
+  int forced_failures = 0;  // test hook: solves still to run with max_iter 0
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  Ipopt::SmartPtr<TrackingNlp> nlp;
+  std::vector<model::State> x_ref;
+  std::vector<model::Input> u_ref;
+
+  Impl(const NmpcParams& p, const model::VehicleParams& v)
+      : params(p),
+        vehicle(v),
+        tr(p.horizon_steps, p.step_s, v.geometry.wheelbase_m, v.limits,
+           NmpcWeights{p.w_position, p.w_heading, p.w_speed, p.w_steer, p.w_accel, p.w_steer_rate}) {
+    const int n = tr.variableCount();
+    const int m = tr.constraintCount();
+    start.resize(n, m);
+    solution.resize(n, m);
+    previous.resize(n, m);
+    x_ref.resize(static_cast<std::size_t>(p.horizon_steps + 1));
+    u_ref.resize(static_cast<std::size_t>(p.horizon_steps));
+
+    app = IpoptApplicationFactory();
+    Ipopt::OptionsList& o = *app->Options();
+    check(o.SetIntegerValue("print_level", 0), "print_level");
+    check(o.SetStringValue("sb", "yes"), "sb");
+    check(o.SetStringValue("linear_solver", "mumps"), "linear_solver");
+    check(o.SetStringValue("hessian_approximation", "exact"), "hessian_approximation");
+    check(o.SetIntegerValue("max_iter", p.max_iterations), "max_iter");
+    check(o.SetNumericValue("max_cpu_time", p.max_cpu_s), "max_cpu_time");
+    check(o.SetNumericValue("tol", p.tolerance), "tol");
+    // Measured on the lane-change bench (bench_nmpc.cpp): the problem is already well scaled (unit-order
+    // weights, SI units), and Ipopt's gradient scaling and MUMPS's own scaling/permutation cost ~20% of a
+    // one-iteration solve without changing the iteration counts. Each MUMPS call has a large fixed cost
+    // here, so the one mandatory refinement solve per step goes too (refinement still runs when the
+    // residual asks for it: max_refinement_steps stays 10), another ~14%.
+    check(o.SetStringValue("nlp_scaling_method", "none"), "nlp_scaling_method");
+    check(o.SetIntegerValue("mumps_scaling", 0), "mumps_scaling");
+    check(o.SetIntegerValue("mumps_permuting_scaling", 0), "mumps_permuting_scaling");
+    check(o.SetIntegerValue("min_refinement_steps", 0), "min_refinement_steps");
+    // The warm-start pushes: the shifted point is already close to optimal and its active bounds are
+    // real; the default pushes (1e-2) would throw it back into the interior.
+    check(o.SetNumericValue("warm_start_bound_push", 1e-6), "warm_start_bound_push");
+    check(o.SetNumericValue("warm_start_bound_frac", 1e-6), "warm_start_bound_frac");
+    check(o.SetNumericValue("warm_start_slack_bound_push", 1e-6), "warm_start_slack_bound_push");
+    check(o.SetNumericValue("warm_start_slack_bound_frac", 1e-6), "warm_start_slack_bound_frac");
+    check(o.SetNumericValue("warm_start_mult_bound_push", 1e-6), "warm_start_mult_bound_push");
+    // An empty stream: never read an ipopt.opt lying in the working directory.
+    std::istringstream no_options_file;
+    const Ipopt::ApplicationReturnStatus init = app->Initialize(no_options_file);
+    if (init != Ipopt::Solve_Succeeded) {
+      throw std::runtime_error("NmpcTracker: Ipopt Initialize failed with status " + std::to_string(init));
+    }
+    nlp = new TrackingNlp(tr, start, solution);
+  }
+
+  void setStartMode(bool warm) {
+    Ipopt::OptionsList& o = *app->Options();
+    o.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
+    // A small barrier parameter keeps the warm start near the (shifted) central path of the last solve.
+    o.SetNumericValue("mu_init", warm ? 1e-5 : 0.1);
+  }
+
+  // The cold start: the plan's inputs rolled out from the measured state, clamped to the limits, so the
+  // guess is dynamically feasible. Duals are left to Ipopt's least-squares estimate.
+  void coldStart(const model::State& measured) {
+    const int n_steps = tr.horizonSteps();
+    model::State x = measured;
+    for (int j = 0; j < n_steps; ++j) {
+      const model::Input u = model::clampInput(x, u_ref[static_cast<std::size_t>(j)], params.step_s, vehicle.limits);
+      std::copy_n(x.data(), kNx, start.z.begin() + NmpcTranscription::stateOffset(j));
+      std::copy_n(u.data(), kNu, start.z.begin() + NmpcTranscription::inputOffset(j));
+      x = model::step(x, u, params.step_s, vehicle);
+    }
+    std::copy_n(x.data(), kNx, start.z.begin() + NmpcTranscription::stateOffset(n_steps));
+  }
+
+  // The previous solution's input at time previous_t_s + shift_s (u_j is held over [t_j, t_j + h]).
+  model::Input previousInputAt(double shift_s) const {
+    const int n_steps = tr.horizonSteps();
+    return interpolateNodes(shift_s / params.step_s, n_steps - 1, [&](int i) {
+      return model::Input(Eigen::Map<const model::Input>(previous.z.data() + NmpcTranscription::inputOffset(i)));
+    });
+  }
+
+  // The warm start: the previous primal-dual solution moved shift_s later along its own time grid, by
+  // linear interpolation between its nodes (shift_s is usually control_period_s, a fraction of step_s).
+  // Nodes past its horizon are propagated with the model; x_0 is the measured state, and the headings
+  // are moved by the multiple of 2 pi that puts them next to the measured one.
+  void warmStart(double shift_s, const model::State& measured) {
+    const int n_steps = tr.horizonSteps();
+    const double r0 = shift_s / params.step_s;
+    const auto& p = previous;
+    for (int j = 0; j <= n_steps; ++j) {
+      const double r = r0 + j;
+      const int o = NmpcTranscription::stateOffset(j);
+      for (int i = 0; i < kNx; ++i) {
+        auto node_val = [&](const std::vector<double>& v) {
+          return interpolateNodes(r, n_steps, [&](int k) { return v[static_cast<std::size_t>(NmpcTranscription::stateOffset(k) + i)]; });
+        };
+        start.z[o + i] = node_val(p.z);
+        start.z_lo[o + i] = node_val(p.z_lo);
+        start.z_hi[o + i] = node_val(p.z_hi);
+      }
+      if (j < n_steps) {
+        const int q = NmpcTranscription::inputOffset(j);
+        for (int i = 0; i < kNu; ++i) {
+          auto input_val = [&](const std::vector<double>& v) {
+            return interpolateNodes(r, n_steps - 1, [&](int k) { return v[static_cast<std::size_t>(NmpcTranscription::inputOffset(k) + i)]; });
+          };
+          start.z[q + i] = input_val(p.z);
+          start.z_lo[q + i] = input_val(p.z_lo);
+          start.z_hi[q + i] = input_val(p.z_hi);
+        }
+        // The multipliers of x_{j+1} = step(x_j, u_j) belong to interval j.
+        for (int i = 0; i < kNx; ++i) {
+          start.lambda[kNx * j + i] = interpolateNodes(r, n_steps - 1, [&](int k) { return p.lambda[static_cast<std::size_t>(kNx * k + i)]; });
+        }
+      }
+      if (r > n_steps && j > 0) {
+        // Past the previous horizon: continue with the (held) last input.
+        const model::State xp = Eigen::Map<const model::State>(start.z.data() + NmpcTranscription::stateOffset(j - 1));
+        const model::Input up = Eigen::Map<const model::Input>(start.z.data() + NmpcTranscription::inputOffset(j - 1));
+        const model::State xn = model::step(xp, up, params.step_s, vehicle);
+        std::copy_n(xn.data(), kNx, start.z.begin() + o);
+      }
+    }
+    const double turns = std::round((measured[model::kPsi] - start.z[model::kPsi]) / (2.0 * M_PI));
+    for (int j = 0; j <= n_steps; ++j) start.z[NmpcTranscription::stateOffset(j) + model::kPsi] += 2.0 * M_PI * turns;
+    std::copy_n(measured.data(), kNx, start.z.begin());
+  }
+
+  TrackResult track(double t_s, const model::State& measured, const planner::Trajectory& plan) {
+    const auto t_start = std::chrono::steady_clock::now();
+    TrackResult res;
+    const int n_steps = tr.horizonSteps();
+    const double shift_s = t_s - previous_t_s;
+    // A previous solution is usable while the new time lies within its horizon (not in its past).
+    const bool previous_usable = have_previous && shift_s >= 0.0 && shift_s < n_steps * params.step_s;
+    const model::Input u_ff = plan.inputAt(t_s);
+
+    bool solved = false;
+    if (measured.allFinite() && !plan.x.empty()) {
+      for (int j = 0; j <= n_steps; ++j) {
+        const double tj = t_s + j * params.step_s;
+        x_ref[static_cast<std::size_t>(j)] = plan.stateAt(tj);
+        if (j < n_steps) u_ref[static_cast<std::size_t>(j)] = plan.inputAt(tj);
+      }
+      tr.setReference(measured, x_ref, u_ref);
+      res.warm_started = params.warm_start && warm_ok && previous_usable;
+      if (res.warm_started) {
+        warmStart(shift_s, measured);
+      } else {
+        coldStart(measured);
+      }
+      setStartMode(res.warm_started);
+      app->Options()->SetIntegerValue("max_iter", forced_failures > 0 ? 0 : params.max_iterations);
+      forced_failures = std::max(0, forced_failures - 1);
+      nlp->clearSolution();
+      Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+      try {
+        status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+      } catch (...) {
+        // Ipopt converts its own exceptions into a status; anything else is a failed cycle, not a crash.
+        status = Ipopt::NonIpopt_Exception_Thrown;
+      }
+      const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
+      res.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
+      solved = (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) &&
+               nlp->hasSolution() && solution.allFinite();
+    }
+
+    if (solved) {
+      res.status = TrackStatus::kSolved;
+      std::swap(previous, solution);
+      previous_t_s = t_s;
+      have_previous = true;
+      warm_ok = true;
+      res.predicted_x.resize(static_cast<std::size_t>(n_steps + 1));
+      res.predicted_u.resize(static_cast<std::size_t>(n_steps));
+      for (int j = 0; j <= n_steps; ++j) {
+        res.predicted_x[static_cast<std::size_t>(j)] =
+            Eigen::Map<const model::State>(previous.z.data() + NmpcTranscription::stateOffset(j));
+        if (j < n_steps) {
+          res.predicted_u[static_cast<std::size_t>(j)] =
+              Eigen::Map<const model::Input>(previous.z.data() + NmpcTranscription::inputOffset(j));
+        }
+      }
+      res.u = res.predicted_u.front();
+    } else {
+      ++failures;
+      warm_ok = false;  // the shifted point may be what failed: start the next solve cold
+      if (previous_usable) {
+        res.status = TrackStatus::kFallbackShifted;
+        res.u = previousInputAt(shift_s);
+      } else {
+        res.status = TrackStatus::kFallbackFeedforward;
+        res.u = u_ff;
+      }
+    }
+    // Ipopt's bounds are relaxed by ~1e-8 and the measured state may sit on a limit: clamp (also maps a
+    // non-finite entry to 0).
+    const model::State x_now = measured.allFinite() ? measured : model::State::Zero();
+    res.u = model::clampInput(x_now, res.u, params.control_period_s, vehicle.limits);
+    res.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
+    return res;
+  }
+};
+
+NmpcTracker::NmpcTracker(const NmpcParams& params, const model::VehicleParams& vehicle) {
+  if (params.horizon_steps < 1) throw std::invalid_argument("NmpcParams::horizon_steps must be >= 1");
+  if (!(params.step_s > 0.0)) throw std::invalid_argument("NmpcParams::step_s must be > 0");
+  if (!(params.control_period_s > 0.0)) throw std::invalid_argument("NmpcParams::control_period_s must be > 0");
+  if (params.max_iterations < 0) throw std::invalid_argument("NmpcParams::max_iterations must be >= 0");
+  if (!(params.max_cpu_s > 0.0)) throw std::invalid_argument("NmpcParams::max_cpu_s must be > 0");
+  if (!(params.tolerance > 0.0)) throw std::invalid_argument("NmpcParams::tolerance must be > 0");
+  for (double w : {params.w_position, params.w_heading, params.w_speed, params.w_steer, params.w_accel,
+                   params.w_steer_rate}) {
+    if (!(w >= 0.0)) throw std::invalid_argument("NmpcParams: cost weights must be >= 0");
+  }
+  impl_ = std::make_unique<Impl>(params, vehicle);
+}
+
+NmpcTracker::~NmpcTracker() = default;
+NmpcTracker::NmpcTracker(NmpcTracker&&) noexcept = default;
+NmpcTracker& NmpcTracker::operator=(NmpcTracker&&) noexcept = default;
+
+TrackResult NmpcTracker::track(double t_s, const model::State& measured, const planner::Trajectory& plan) {
+  return impl_->track(t_s, measured, plan);
+}
+
+void NmpcTracker::reset() {
+  impl_->have_previous = false;
+  impl_->warm_ok = false;
+}
+
+long NmpcTracker::failures() const { return impl_->failures; }
+void NmpcTracker::forceFailures(int calls) { impl_->forced_failures = std::max(0, calls); }
+const NmpcParams& NmpcTracker::params() const { return impl_->params; }
+
+}  // namespace pfdrive::control

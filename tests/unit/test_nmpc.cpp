@@ -1,0 +1,346 @@
+// NMPC tracker: exact derivatives of the transcription, closed-loop tracking, limits, fallback, warm start.
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include "control/nmpc_tracker.hpp"
+#include "control/nmpc_transcription.hpp"
+#include "model/vehicle_model.hpp"
+#include "planner/planner.hpp"
+
+namespace pfdrive::control {
+namespace {
+
+using model::Input;
+using model::State;
+
+constexpr double kPeriod = 0.025;  // control period [s]
+
+State makeState(double x, double y, double psi, double v, double delta) {
+  State s;
+  s << x, y, psi, v, delta;
+  return s;
+}
+
+// A plan along +x at constant speed: x[k] = (v k dt, 0, 0, v, 0), zero inputs, 40 steps of 0.3 s (12 s).
+planner::Trajectory straightPlan(double speed_mps) {
+  planner::Trajectory plan;
+  plan.t0_s = 0.0;
+  plan.dt_s = 0.3;
+  for (int k = 0; k <= 40; ++k) plan.x.push_back(makeState(speed_mps * plan.dt_s * k, 0.0, 0.0, speed_mps, 0.0));
+  plan.u.assign(40, Input::Zero());
+  return plan;
+}
+
+// A random transcription point: states near a 10 m/s drive, steering off zero, inputs inside the box.
+struct RandomPoint {
+  std::vector<double> z, lambda;
+};
+RandomPoint randomPoint(const NmpcTranscription& tr, std::mt19937& rng, bool straight) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  RandomPoint p;
+  p.z.resize(static_cast<std::size_t>(tr.variableCount()));
+  p.lambda.resize(static_cast<std::size_t>(tr.constraintCount()));
+  for (int j = 0; j <= tr.horizonSteps(); ++j) {
+    const int o = NmpcTranscription::stateOffset(j);
+    p.z[o + model::kPX] = 10.0 * j + u(rng);
+    p.z[o + model::kPY] = u(rng);
+    p.z[o + model::kPsi] = 0.5 * u(rng);
+    p.z[o + model::kVx] = 10.0 + 3.0 * u(rng);
+    p.z[o + model::kDelta] = straight ? 0.0 : 0.2 * u(rng);
+    if (j < tr.horizonSteps()) {
+      const int q = NmpcTranscription::inputOffset(j);
+      p.z[q + model::kAccel] = 2.0 * u(rng);
+      p.z[q + model::kSteerRate] = straight ? 0.0 : 0.15 * u(rng);
+    }
+  }
+  for (double& l : p.lambda) l = 5.0 * u(rng);
+  return p;
+}
+
+NmpcTranscription randomTranscription(std::mt19937& rng) {
+  const int n_steps = 4;
+  NmpcTranscription tr(n_steps, 0.1, 2.7, model::VehicleLimits{}, NmpcWeights{1.3, 0.7, 0.9, 2.1, 0.3, 1.7});
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<State> x_ref;
+  std::vector<Input> u_ref;
+  for (int j = 0; j <= n_steps; ++j) x_ref.push_back(makeState(10.0 * j, u(rng), 0.3 * u(rng), 10.0, 0.1 * u(rng)));
+  for (int j = 0; j < n_steps; ++j) u_ref.push_back(Input(u(rng), 0.1 * u(rng)));
+  tr.setReference(x_ref.front(), x_ref, u_ref);
+  return tr;
+}
+
+Eigen::MatrixXd denseJacobian(const NmpcTranscription& tr, const std::vector<double>& z) {
+  const int nnz = tr.jacobianNnz();
+  std::vector<int> rows(nnz), cols(nnz);
+  std::vector<double> vals(nnz);
+  tr.jacobianStructure(rows.data(), cols.data());
+  tr.jacobianValues(z.data(), vals.data());
+  Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(tr.constraintCount(), tr.variableCount());
+  for (int k = 0; k < nnz; ++k) jac(rows[k], cols[k]) += vals[k];
+  return jac;
+}
+
+// The full symmetric Hessian from the lower-triangle triplets.
+Eigen::MatrixXd denseHessian(const NmpcTranscription& tr, const std::vector<double>& z, double obj_factor,
+                             const std::vector<double>& lambda) {
+  const int nnz = tr.hessianNnz();
+  std::vector<int> rows(nnz), cols(nnz);
+  std::vector<double> vals(nnz);
+  tr.hessianStructure(rows.data(), cols.data());
+  tr.hessianValues(z.data(), obj_factor, lambda.data(), vals.data());
+  Eigen::MatrixXd hess = Eigen::MatrixXd::Zero(tr.variableCount(), tr.variableCount());
+  for (int k = 0; k < nnz; ++k) {
+    EXPECT_GE(rows[k], cols[k]) << "Ipopt wants the lower triangle";
+    hess(rows[k], cols[k]) += vals[k];
+    if (rows[k] != cols[k]) hess(cols[k], rows[k]) += vals[k];
+  }
+  return hess;
+}
+
+void expectDerivativesMatchFiniteDifferences(bool straight, unsigned seed) {
+  std::mt19937 rng(seed);
+  const NmpcTranscription tr = randomTranscription(rng);
+  const RandomPoint p = randomPoint(tr, rng, straight);
+  const int n = tr.variableCount();
+  const int m = tr.constraintCount();
+  const double obj_factor = 0.8;
+
+  // Constraint Jacobian against central differences of g: error O(h^2) ~ 1e-12 plus roundoff ~ 1e-10.
+  const Eigen::MatrixXd jac = denseJacobian(tr, p.z);
+  Eigen::MatrixXd jac_fd(m, n);
+  const double h1 = 1e-6;
+  std::vector<double> gp(m), gm(m);
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> zp = p.z, zm = p.z;
+    zp[i] += h1;
+    zm[i] -= h1;
+    tr.constraints(zp.data(), gp.data());
+    tr.constraints(zm.data(), gm.data());
+    for (int r = 0; r < m; ++r) jac_fd(r, i) = (gp[r] - gm[r]) / (2.0 * h1);
+  }
+  EXPECT_LT((jac - jac_fd).cwiseAbs().maxCoeff(), 1e-6);
+
+  // Objective gradient against central differences of f.
+  std::vector<double> grad(n);
+  tr.objectiveGradient(p.z.data(), grad.data());
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> zp = p.z, zm = p.z;
+    zp[i] += h1;
+    zm[i] -= h1;
+    EXPECT_NEAR(grad[i], (tr.objective(zp.data()) - tr.objective(zm.data())) / (2.0 * h1), 1e-4) << "i=" << i;
+  }
+
+  // Lagrangian Hessian against second central differences of L = obj_factor f + lambda^T g, computed in
+  // plain doubles: truncation O(h^2) ~ 1e-8, roundoff ~ eps |L| / h^2 ~ 1e-6 for h = 1e-4.
+  auto lagrangian = [&](const std::vector<double>& z) {
+    std::vector<double> g(m);
+    tr.constraints(z.data(), g.data());
+    double l = obj_factor * tr.objective(z.data());
+    for (int r = 0; r < m; ++r) l += p.lambda[r] * g[r];
+    return l;
+  };
+  const Eigen::MatrixXd hess = denseHessian(tr, p.z, obj_factor, p.lambda);
+  const double h2 = 1e-4;
+  double max_err = 0.0;
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k <= i; ++k) {
+      auto at = [&](double si, double sk) {
+        std::vector<double> z = p.z;
+        z[i] += si * h2;
+        z[k] += sk * h2;
+        return lagrangian(z);
+      };
+      const double fd = (at(1, 1) - at(1, -1) - at(-1, 1) + at(-1, -1)) / (4.0 * h2 * h2);
+      max_err = std::max(max_err, std::abs(fd - hess(i, k)));
+    }
+  }
+  EXPECT_LT(max_err, 1e-3);
+  // And the exact Hessian is not trivially zero in the dynamics part.
+  EXPECT_GT(hess.cwiseAbs().maxCoeff(), 1.0);
+}
+
+TEST(NmpcTranscription, DerivativesMatchFiniteDifferencesAtARandomPoint) {
+  expectDerivativesMatchFiniteDifferences(/*straight=*/false, 7u);
+  expectDerivativesMatchFiniteDifferences(/*straight=*/false, 12345u);
+}
+
+TEST(NmpcTranscription, DerivativesMatchFiniteDifferencesWhenDrivingStraight) {
+  // delta = 0 and delta_dot = 0: the model's sinc takes its small-argument branch.
+  expectDerivativesMatchFiniteDifferences(/*straight=*/true, 99u);
+}
+
+TEST(NmpcTranscription, FixesTheMeasuredStateAndBoundsInputsAndStates) {
+  const model::VehicleLimits lim;
+  NmpcTranscription tr(3, 0.1, 2.7, lim, NmpcWeights{});
+  const State x0 = makeState(1, 2, 3, 4, 0.1);
+  tr.setReference(x0, std::vector<State>(4, x0), std::vector<Input>(3, Input::Zero()));
+  std::vector<double> lo(tr.variableCount()), hi(tr.variableCount()), glo(tr.constraintCount()), ghi(tr.constraintCount());
+  tr.bounds(lo.data(), hi.data(), glo.data(), ghi.data(), 1e20);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(lo[i], x0[i]);
+    EXPECT_EQ(hi[i], x0[i]);
+  }
+  EXPECT_EQ(lo[NmpcTranscription::inputOffset(1) + model::kAccel], -lim.max_decel_mps2);
+  EXPECT_EQ(hi[NmpcTranscription::inputOffset(1) + model::kSteerRate], lim.max_steer_rate_rad_s);
+  EXPECT_EQ(hi[NmpcTranscription::stateOffset(2) + model::kDelta], lim.max_steer_rad);
+  EXPECT_EQ(lo[NmpcTranscription::stateOffset(2) + model::kVx], 0.0);
+  EXPECT_EQ(hi[NmpcTranscription::stateOffset(2) + model::kVx], lim.max_speed_mps);
+}
+
+struct LoopSummary {
+  State final_state;
+  long solved = 0;
+  bool inputs_within_limits = true;
+  bool states_admissible = true;
+};
+
+// Closed loop: the tracker's input applied for one control period with the model, `steps` times.
+LoopSummary runClosedLoop(NmpcTracker& tracker, State x, const planner::Trajectory& plan, int steps,
+                          const model::VehicleParams& vp) {
+  LoopSummary s;
+  const auto& lim = vp.limits;
+  constexpr double kTol = 1e-12;
+  for (int k = 0; k < steps; ++k) {
+    const TrackResult r = tracker.track(k * kPeriod, x, plan);
+    s.solved += r.status == TrackStatus::kSolved;
+    const Input& u = r.u;
+    if (!u.allFinite() || u[model::kAccel] > lim.max_accel_mps2 + kTol ||
+        u[model::kAccel] < -lim.max_decel_mps2 - kTol || std::abs(u[model::kSteerRate]) > lim.max_steer_rate_rad_s + kTol) {
+      s.inputs_within_limits = false;
+    }
+    x = model::step(x, u, kPeriod, vp);
+    if (!model::isAdmissible(x, lim)) s.states_admissible = false;
+  }
+  s.final_state = x;
+  return s;
+}
+
+TEST(NmpcTracker, ConvergesToAStraightLineFromALateralOffset) {
+  // Plan along +x at 10 m/s; start 0.5 m to the left of it. After 200 periods (5 s) |y| < 5 cm and
+  // v = 10 m/s, with every solve converged.
+  const model::VehicleParams vp;
+  NmpcTracker tracker(NmpcParams{}, vp);
+  const LoopSummary s = runClosedLoop(tracker, makeState(0, 0.5, 0, 10, 0), straightPlan(10.0), 200, vp);
+  EXPECT_LT(std::abs(s.final_state[model::kPY]), 0.05);
+  EXPECT_NEAR(s.final_state[model::kVx], 10.0, 0.05);
+  EXPECT_NEAR(s.final_state[model::kPsi], 0.0, 0.01);
+  EXPECT_EQ(s.solved, 200);
+  EXPECT_EQ(tracker.failures(), 0);
+}
+
+TEST(NmpcTracker, AppliedInputsStayWithinTheLimits) {
+  const model::VehicleParams vp;
+  const auto& lim = vp.limits;
+  {
+    NmpcTracker tracker(NmpcParams{}, vp);
+    const LoopSummary s = runClosedLoop(tracker, makeState(0, 0.5, 0, 10, 0), straightPlan(10.0), 200, vp);
+    EXPECT_TRUE(s.inputs_within_limits);
+    EXPECT_TRUE(s.states_admissible);
+  }
+  {
+    // A plan that demands more than the limits: 3x the acceleration and steering rate, from a start 2 m
+    // off the plan; its states are the unconstrained rollout (so they leave the speed and steer limits).
+    planner::Trajectory plan;
+    plan.dt_s = 0.3;
+    State x = makeState(0, 0, 0, 12, 0);
+    plan.x.push_back(x);
+    for (int k = 0; k < 20; ++k) {
+      const Input u(3.0 * lim.max_accel_mps2, (k < 10 ? 3.0 : -3.0) * lim.max_steer_rate_rad_s);
+      plan.u.push_back(u);
+      x = model::step<double>(x, u, plan.dt_s, vp.geometry.wheelbase_m);
+      plan.x.push_back(x);
+    }
+    NmpcTracker tracker(NmpcParams{}, vp);
+    const LoopSummary s = runClosedLoop(tracker, makeState(0, -2.0, 0.1, 12, 0), plan, 200, vp);
+    EXPECT_TRUE(s.inputs_within_limits);
+    EXPECT_TRUE(s.states_admissible);
+    EXPECT_TRUE(s.final_state.allFinite());
+  }
+}
+
+TEST(NmpcTracker, ForcedIpoptFailureFallsBackAndIsCounted) {
+  const model::VehicleParams vp;
+  const planner::Trajectory plan = straightPlan(10.0);
+  const State x0 = makeState(0, 0.5, 0, 10, 0);
+  {
+    // max_iterations = 0: Ipopt stops before its first iteration. Without a previous solution the plan's
+    // feed-forward input is applied (here zero).
+    NmpcParams p;
+    p.max_iterations = 0;
+    NmpcTracker tracker(p, vp);
+    const TrackResult r = tracker.track(0.0, x0, plan);
+    EXPECT_EQ(r.status, TrackStatus::kFallbackFeedforward);
+    EXPECT_TRUE(r.u.allFinite());
+    EXPECT_EQ(r.u, model::clampInput(x0, plan.inputAt(0.0), kPeriod, vp.limits));
+    EXPECT_EQ(tracker.failures(), 1);
+    tracker.track(kPeriod, x0, plan);
+    EXPECT_EQ(tracker.failures(), 2);
+  }
+  {
+    // After a converged solve, a forced failure applies that solution's input one period later.
+    NmpcTracker tracker(NmpcParams{}, vp);
+    const TrackResult first = tracker.track(0.0, x0, plan);
+    ASSERT_EQ(first.status, TrackStatus::kSolved);
+    tracker.forceFailures(1);
+    const State x1 = model::step(x0, first.u, kPeriod, vp);
+    const TrackResult r = tracker.track(kPeriod, x1, plan);
+    EXPECT_EQ(r.status, TrackStatus::kFallbackShifted);
+    EXPECT_TRUE(r.u.allFinite());
+    // u_0 is held over the first 0.1 s interval, so 25 ms later the shifted input is 3/4 u_0 + 1/4 u_1.
+    const Input expected = 0.75 * first.predicted_u[0] + 0.25 * first.predicted_u[1];
+    EXPECT_NEAR((r.u - model::clampInput(x1, expected, kPeriod, vp.limits)).norm(), 0.0, 1e-12);
+    EXPECT_EQ(tracker.failures(), 1);
+    // The next solve (cold, as the warm start is dropped after a failure) converges again.
+    EXPECT_EQ(tracker.track(2 * kPeriod, model::step(x1, r.u, kPeriod, vp), plan).status, TrackStatus::kSolved);
+    EXPECT_EQ(tracker.failures(), 1);
+  }
+  {
+    // A non-finite measurement is a failure as well, and still gives finite inputs.
+    NmpcTracker tracker(NmpcParams{}, vp);
+    State bad = x0;
+    bad[model::kPY] = std::nan("");
+    const TrackResult r = tracker.track(0.0, bad, plan);
+    EXPECT_NE(r.status, TrackStatus::kSolved);
+    EXPECT_TRUE(r.u.allFinite());
+    EXPECT_EQ(tracker.failures(), 1);
+  }
+}
+
+TEST(NmpcTracker, WarmStartNeedsFewerIterationsThanCold) {
+  const model::VehicleParams vp;
+  const planner::Trajectory plan = straightPlan(10.0);
+  const State x0 = makeState(0, 0.5, 0, 10, 0);
+  auto secondCall = [&](bool warm) {
+    NmpcParams p;
+    p.warm_start = warm;
+    NmpcTracker tracker(p, vp);
+    const TrackResult first = tracker.track(0.0, x0, plan);
+    EXPECT_EQ(first.status, TrackStatus::kSolved);
+    EXPECT_FALSE(first.warm_started);
+    const TrackResult second = tracker.track(kPeriod, model::step(x0, first.u, kPeriod, vp), plan);
+    EXPECT_EQ(second.status, TrackStatus::kSolved);
+    EXPECT_EQ(second.warm_started, warm);
+    return second.iterations;
+  };
+  const int warm = secondCall(true);
+  const int cold = secondCall(false);
+  EXPECT_LT(warm, cold) << "warm " << warm << " cold " << cold;
+}
+
+TEST(NmpcTracker, ResetForgetsTheWarmStart) {
+  const model::VehicleParams vp;
+  NmpcTracker tracker(NmpcParams{}, vp);
+  const planner::Trajectory plan = straightPlan(10.0);
+  const State x0 = makeState(0, 0.5, 0, 10, 0);
+  tracker.track(0.0, x0, plan);
+  EXPECT_TRUE(tracker.track(kPeriod, x0, plan).warm_started);
+  tracker.reset();
+  EXPECT_FALSE(tracker.track(2 * kPeriod, x0, plan).warm_started);
+}
+
+}  // namespace
+}  // namespace pfdrive::control
