@@ -12,6 +12,13 @@ ego:
   lane: 1
   s_m: 0
   speed_mps: 11
+  # The real vehicle is not the planner's model (paper, Sec. V-B): actuator lags, a steering offset and
+  # measurement noise.
+  plant:
+    steer_time_constant_s: 0.1
+    speed_time_constant_s: 0.3
+    steer_offset_deg: 0.3
+    noise: {position_m: 0.02, heading_deg: 0.1, speed_mps: 0.02, steer_deg: 0.05}
   driver:
     name: lanekeep
     lanekeep:

@@ -22,6 +22,13 @@ ego:
     max_accel_mps2: 3.6
     max_decel_mps2: 3.6
     max_speed_mps: 20
+  # The real vehicle is not the planner's model (paper, Sec. V-B): actuator lags, a steering offset and
+  # measurement noise.
+  plant:
+    steer_time_constant_s: 0.1
+    speed_time_constant_s: 0.3
+    steer_offset_deg: 0.3
+    noise: {position_m: 0.02, heading_deg: 0.1, speed_mps: 0.02, steer_deg: 0.05}
   driver:
     name: lanekeep
     lanekeep:

@@ -13,7 +13,7 @@ target_compile_options(pfdrive_core PRIVATE ${PFDRIVE_WARNINGS})
 
 # Scenario loading and validation (yaml-cpp only here).
 add_library(pfdrive_scenario scenario/loader.cpp)
-target_link_libraries(pfdrive_scenario PUBLIC pfdrive_core pfdrive_planner PRIVATE yaml-cpp)
+target_link_libraries(pfdrive_scenario PUBLIC pfdrive_core pfdrive_planner pfdrive_control PRIVATE yaml-cpp)
 target_compile_options(pfdrive_scenario PRIVATE ${PFDRIVE_WARNINGS})
 
 # The particle-filter planner (Algorithms 1 and 2) and what every planner shares. Eigen only.
@@ -62,7 +62,7 @@ add_custom_command(OUTPUT ${EMBED_CPP}
 # The closed loop and the command line.
 add_library(pfdrive_app app/runner.cpp app/bench.cpp ${EMBED_CPP})
 target_link_libraries(pfdrive_app PUBLIC pfdrive_core pfdrive_scenario pfdrive_driver pfdrive_eval pfdrive_sim
-  pfdrive_baselines
+  pfdrive_baselines pfdrive_control
   PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)
 target_compile_options(pfdrive_app PRIVATE ${PFDRIVE_WARNINGS})
 

@@ -58,6 +58,10 @@ int main(int argc, char** argv) {
   run->add_option("--out", out, "Run directory for metrics.json, trace.csv, fcd.xml, sumo.log "
                                 "(default: runs/<scenario>-<planner>-seed<N>)");
   run->add_option("--duration", duration, "Simulated seconds (default: the scenario's duration_s)");
+  std::string controller;
+  run->add_option("--controller", controller,
+                  "What tracks a planner's plan: nmpc (Ipopt, every step) or feedforward (the plan's own "
+                  "inputs) (default: the scenario's ego.driver.controller, nmpc)");
   std::string budget;
   run->add_option("--budget", budget,
                   "Planner budget: deterministic (a fixed number of calls per cycle; repeatable) or realtime "
@@ -138,6 +142,7 @@ int main(int argc, char** argv) {
     if (run->count("--duration") > 0) ro.duration_s = duration;
     if (!out.empty()) ro.out_dir = out;
     if (!budget.empty()) ro.budget = budget;
+    if (!controller.empty()) ro.controller = controller;
     const pfdrive::app::RunResult r = pfdrive::app::runScenario(ro);
     if (!ro.quiet) printSummary(r);
     return r.exit_code;

@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/embedded.hpp"
+#include "control/nmpc_tracker.hpp"
 #include "baselines/ompl_planners.hpp"
 #include "model/plant.hpp"
 #include "common/errors.hpp"
@@ -37,12 +38,36 @@ scenario::Scenario loadRequested(const RunOptions& options) {
   return scenario::parseScenario(e.scenario_yaml, "<embedded>/scenarios/" + e.scenario_name, ".");
 }
 
+// The NMPC of src/control as the plan follower's tracker.
+class NmpcAdapter final : public driver::Tracker {
+ public:
+  NmpcAdapter(const control::NmpcParams& p, const model::VehicleParams& v) : nmpc_(p, v) {}
+  std::string name() const override { return "nmpc"; }
+  driver::TrackOutput track(double t_s, const model::State& x, const planner::Trajectory& plan) override {
+    const control::TrackResult r = nmpc_.track(t_s, x, plan);
+    driver::TrackOutput out;
+    out.u = r.u;
+    out.solved = r.status == control::TrackStatus::kSolved;
+    out.solve_ms = r.solve_ms;
+    if (r.predicted_x.size() > 1) {
+      out.has_prediction = true;
+      out.predicted_steer_rad = r.predicted_x[1][model::kDelta];
+      out.predicted_speed_mps = r.predicted_x[1][model::kVx];
+    }
+    return out;
+  }
+
+ private:
+  control::NmpcTracker nmpc_;
+};
+
 struct DriverSetup {
   std::unique_ptr<driver::Driver> driver;
   driver::PlanFollower* follower = nullptr;  // set when the driver runs a planner
 };
 
-DriverSetup makeDriver(const std::string& name, const scenario::Scenario& s, const road::Road& road) {
+DriverSetup makeDriver(const std::string& name, const std::string& controller, const scenario::Scenario& s,
+                       const road::Road& road) {
   DriverSetup out;
   if (name == "lanekeep") {
     out.driver = std::make_unique<driver::LaneKeep>(road, s.ego.vehicle, s.ego.driver.lanekeep, s.preferred_lane);
@@ -64,9 +89,17 @@ DriverSetup makeDriver(const std::string& name, const scenario::Scenario& s, con
   schedule.step_s = pf.step_s;
   schedule.horizon_s = pf.horizon_s;
   schedule.sim_step_s = s.step_s;
+  std::unique_ptr<driver::Tracker> tracker;
+  if (controller == "nmpc") {
+    control::NmpcParams np = s.ego.driver.nmpc;
+    np.control_period_s = s.step_s;
+    tracker = std::make_unique<NmpcAdapter>(np, s.ego.vehicle);
+  } else {
+    tracker = std::make_unique<driver::FeedforwardTracker>();
+  }
   auto follower = std::make_unique<driver::PlanFollower>(road, s.ego.vehicle, std::move(p), schedule, pf.budget,
                                                          s.preferred_lane, pf.nominal_speed_mps,
-                                                         s.ego.driver.prediction);
+                                                         s.ego.driver.prediction, std::move(tracker));
   out.follower = follower.get();
   out.driver = std::move(follower);
   return out;
@@ -82,6 +115,13 @@ eval::PlannerSummary summarize(const driver::PlannerStats& st) {
   p.plan_time_p99_ms = eval::percentile(st.plan_time_ms, 0.99);
   p.plan_time_max_ms = eval::percentile(st.plan_time_ms, 1.0);
   p.calls_per_cycle_mean = st.cycles > 0 ? static_cast<double>(st.calls) / st.cycles : 0.0;
+  double cost = 0.0;
+  for (double c : st.plan_cost) cost += c;
+  p.plan_cost_mean = st.plan_cost.empty() ? 0.0 : cost / static_cast<double>(st.plan_cost.size());
+  p.tracker_failures = st.tracker_failures;
+  p.track_time_p50_ms = eval::percentile(st.track_time_ms, 0.5);
+  p.track_time_p99_ms = eval::percentile(st.track_time_ms, 0.99);
+  p.track_time_max_ms = eval::percentile(st.track_time_ms, 1.0);
   return p;
 }
 
@@ -177,7 +217,11 @@ RunResult runScenario(const RunOptions& options) {
   const model::VehicleParams& vp = s.ego.vehicle;
   const model::VehicleGeometry& g = vp.geometry;
   model::State x = startState(s, road);
-  DriverSetup setup = makeDriver(planner, s, road);
+  const std::string controller = options.controller.value_or(s.ego.driver.controller);
+  if (controller != "nmpc" && controller != "feedforward") {
+    throw InputError("--controller: must be nmpc or feedforward, got \"" + controller + "\"");
+  }
+  DriverSetup setup = makeDriver(planner, controller, s, road);
   driver::Driver* drv = setup.driver.get();
   std::optional<eval::PlanWriter> plans;
   if (setup.follower) {
@@ -266,6 +310,20 @@ RunResult runScenario(const RunOptions& options) {
       row.gap_m = sample.min_gap_m;
       row.collision = !sample.colliding.empty();
       row.off_road = sample.off_road;
+      if (setup.follower && setup.follower->lastStep().has_plan) {
+        // Plan vs executed motion: steering, speed, and the lateral offset from the plan's position.
+        const driver::StepTracking& st = setup.follower->lastStep();
+        const model::State& ref = st.reference;
+        row.has_reference = true;
+        row.ref_delta_rad = ref[model::kDelta];
+        row.ref_v_mps = ref[model::kVx];
+        row.has_prediction = st.output.has_prediction;
+        row.pred_delta_rad = st.output.predicted_steer_rad;
+        row.pred_v_mps = st.output.predicted_speed_mps;
+        const double lateral = -(x[model::kPX] - ref[model::kPX]) * std::sin(ref[model::kPsi]) +
+                               (x[model::kPY] - ref[model::kPY]) * std::cos(ref[model::kPsi]);
+        recorder.addTracking(x[model::kDelta] - ref[model::kDelta], x[model::kVx] - ref[model::kVx], lateral);
+      }
       trace.write(row);
 
       if (t >= s.duration_s - 0.5 * dt) {
@@ -292,7 +350,10 @@ RunResult runScenario(const RunOptions& options) {
     result.exit_code = kExitSimulatorFailure;
     trace.flush();
     eval::RunMetrics m = recorder.finish(s.expectations, 0.0);
-    if (setup.follower) m.planner_summary = summarize(setup.follower->stats());
+    if (setup.follower) {
+      m.planner_summary = summarize(setup.follower->stats());
+      m.planner_summary->controller = setup.follower->trackerName();
+    }
     m.status = std::string("simulator_error: ") + e.what();
     m.expectations_met = false;
     m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -303,7 +364,10 @@ RunResult runScenario(const RunOptions& options) {
   trace.flush();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.metrics = recorder.finish(s.expectations, wall);
-  if (setup.follower) result.metrics.planner_summary = summarize(setup.follower->stats());
+  if (setup.follower) {
+    result.metrics.planner_summary = summarize(setup.follower->stats());
+    result.metrics.planner_summary->controller = setup.follower->trackerName();
+  }
   writeText(out_dir / "metrics.json", eval::toJson(result.metrics));
   result.exit_code = result.metrics.expectations_met ? kExitOk : kExitExpectationMissed;
   return result;

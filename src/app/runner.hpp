@@ -15,6 +15,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;              // overrides seed
   std::optional<double> duration_s;               // overrides duration_s
   std::optional<std::filesystem::path> out_dir;   // default runs/<scenario>-<planner>-seed<N>
+  std::optional<std::string> controller;          // "nmpc" or "feedforward": overrides ego.driver.controller
   std::optional<std::string> budget;              // "deterministic" or "realtime": overrides ego.driver.pf.budget.mode
   bool quiet = false;
 };

@@ -10,13 +10,9 @@
 
 #include "geometry/box.hpp"
 
-// model::step<T> calls `sinc(T(0.5) * dpsi)`. For an AutoDiffScalar T the argument is an expression type
-// (AutoDiffScalar<CwiseBinaryOp<...>>), so `sinc<Expr>` gets deduced and does not compile. This overload,
-// found by argument-dependent lookup in namespace Eigen and more specialised than model::sinc<T>,
-// evaluates the argument to a plain AutoDiffScalar first and then runs the model's own sinc, unchanged.
-// (The lasting fix is in the model: `sinc<T>(T(0.5) * dpsi)`; this shim is then unused and harmless.)
 // Eigen 3.4's abs() of a nested AutoDiffScalar (second derivatives) multiplies the derivative vector by an
-// int and does not compile; sinc's small-argument test needs it. Same lookup trick, value-based sign.
+// int and does not compile; model::sinc's small-argument test needs it. This overload, found by
+// argument-dependent lookup in namespace Eigen, takes the sign from the value instead.
 namespace Eigen {
 template <typename Inner, int Rows>
 AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1>> abs(
@@ -25,11 +21,6 @@ AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, Rows, 1>> abs(
   return x.value().value() < 0.0 ? Nested(-x) : x;
 }
 
-template <typename Der>
-AutoDiffScalar<typename internal::remove_all<Der>::type::PlainObject> sinc(const AutoDiffScalar<Der>& x) {
-  using Plain = AutoDiffScalar<typename internal::remove_all<Der>::type::PlainObject>;
-  return pfdrive::model::sinc<Plain>(Plain(x));
-}
 }  // namespace Eigen
 
 namespace pfdrive::control {

@@ -6,6 +6,11 @@
 
 namespace pfdrive::driver {
 
+namespace {
+// How far ahead the curvature feed-forward looks, in seconds of travel.
+constexpr double kPreviewS = 0.0;
+}  // namespace
+
 LaneKeep::LaneKeep(const road::Road& road, const model::VehicleParams& vehicle,
                    const scenario::LanekeepParams& params, int preferred_lane)
     : road_(road),
@@ -33,17 +38,25 @@ model::Input LaneKeep::act(const Observation& obs) {
   const double psi = x[model::kPsi];
   const double v = x[model::kVx];
   const geometry::Vec2 heading(std::cos(psi), std::sin(psi));
-  const geometry::Vec2 rear = x.head<2>();
-  const road::FrenetPoint f_rear = road_.toFrenet(rear, &hint_);
-  const road::FrenetPoint f_centre = road_.toFrenet(rear + g.centreOffset() * heading);
+  const road::FrenetPoint f_centre = road_.toFrenet(x.head<2>() + g.centreOffset() * heading, &hint_);
 
-  // Pure pursuit towards the lane centre.
+  // Curvature feed-forward (taken a little ahead, since the steering angle moves at a bounded rate)
+  // plus pure pursuit towards the lane centre.
   const double lookahead = params_.lookahead_min_m + params_.lookahead_time_s * v;
-  const road::Pose target = road_.toWorld(road_.wrap(f_rear.s + lookahead), road_.laneOffset(lane_));
-  const geometry::Vec2 to_target = target.position - rear;
-  const double alpha = geometry::wrapAngle(std::atan2(to_target.y(), to_target.x()) - psi);
-  const double delta_target =
-      std::atan(2.0 * g.wheelbase_m * std::sin(alpha) / std::max(to_target.norm(), 1e-3));
+  const double d_lane = road_.laneOffset(lane_);
+  const double heading_err = geometry::wrapAngle(psi - road_.headingAt(f_centre.s));
+  const double alpha = std::atan2(d_lane - f_centre.d, lookahead) - heading_err;
+  const double kappa_ref = road_.curvatureAt(road_.wrap(f_centre.s + kPreviewS * v));
+  const double kappa_lane = kappa_ref / std::max(0.1, 1.0 - kappa_ref * d_lane);
+  if (last_t_s_ >= 0.0 && obs.t_s > last_t_s_) {
+    // Integral action with a clamp against wind-up (1 degree covers any plausible offset).
+    constexpr double kIntegralLimitRad = M_PI / 180.0;
+    integral_rad_ = std::clamp(integral_rad_ + params_.steer_integral_gain * (d_lane - f_centre.d) * (obs.t_s - last_t_s_),
+                               -kIntegralLimitRad, kIntegralLimitRad);
+  }
+  last_t_s_ = obs.t_s;
+  const double delta_target = std::atan(g.wheelbase_m * kappa_lane) +
+                              std::atan(2.0 * g.wheelbase_m * std::sin(alpha) / lookahead) + integral_rad_;
   const double steer_rate = params_.steer_gain_1_s * (delta_target - x[model::kDelta]);
 
   // IDM on the nearest OV ahead that reaches into the ego's current or target lane strip.

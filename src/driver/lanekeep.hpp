@@ -2,8 +2,10 @@
 // lanekeep: follows the centre of the preferred lane and the vehicle ahead in it, never overtakes.
 // The "never overtakes" reference in benchmarks.
 //
-// Lateral: pure pursuit on the lane centre, look-ahead L_d = lookahead_min + lookahead_time * v from the
-// rear axle; delta_target = atan(2 L sin(alpha) / L_d), delta_dot = gain (delta_target - delta).
+// Lateral: the lane's curvature as feed-forward plus pure pursuit on the lane centre from the body centre,
+// look-ahead L_d = lookahead_min + lookahead_time * v: delta_target = atan(L kappa) + atan(2 L sin(alpha) /
+// L_d), alpha = atan2(d_lane - d, L_d) - heading error, plus the integral of the lateral error (a steering
+// offset of the real vehicle leaves none); delta_dot = gain (delta_target - delta).
 // Longitudinal: the Intelligent Driver Model,
 //   a = a_max [1 - (v / v0)^exp - (s* / gap)^2],  s* = s0 + v T + v (v - v_lead) / (2 sqrt(a_max b)),
 // on the nearest OV ahead whose box reaches into the ego's lane or the lane it drives to.
@@ -30,6 +32,8 @@ class LaneKeep final : public Driver {
   scenario::LanekeepParams params_;
   int lane_;
   int hint_ = -1;
+  double integral_rad_ = 0.0;  // integral term of the steering target
+  double last_t_s_ = -1.0;
 };
 
 }  // namespace pfdrive::driver

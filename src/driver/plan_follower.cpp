@@ -11,7 +11,7 @@ constexpr double kEps = 1e-9;
 PlanFollower::PlanFollower(const road::Road& road, const model::VehicleParams& vehicle,
                            std::unique_ptr<planner::Planner> planner, const PlanSchedule& schedule,
                            const planner::Budget& budget, int preferred_lane, double nominal_speed_mps,
-                           const prediction::PredictionParams& prediction)
+                           const prediction::PredictionParams& prediction, std::unique_ptr<Tracker> tracker)
     : road_(road),
       vehicle_(vehicle),
       planner_(std::move(planner)),
@@ -19,7 +19,8 @@ PlanFollower::PlanFollower(const road::Road& road, const model::VehicleParams& v
       budget_(budget),
       preferred_lane_(preferred_lane),
       nominal_speed_(nominal_speed_mps),
-      prediction_(prediction) {}
+      prediction_(prediction),
+      tracker_(std::move(tracker)) {}
 
 void PlanFollower::cycle(const Observation& obs) {
   // Algorithm 1, line 2: where the ego will be when the plan starts.
@@ -54,6 +55,7 @@ void PlanFollower::cycle(const Observation& obs) {
   ++stats_.cycles;
   stats_.calls += r.diag.calls;
   stats_.plan_time_ms.push_back(r.diag.plan_time_ms);
+  stats_.plan_cost.push_back(r.trajectory.cost);
   if (r.status != planner::PlanStatus::kOk) ++stats_.fallbacks;
   if (r.status == planner::PlanStatus::kKeptCommitted) ++stats_.kept_committed;
   if (r.status == planner::PlanStatus::kFallbackBrake) ++stats_.brake_fallbacks;
@@ -86,7 +88,14 @@ model::Input PlanFollower::act(const Observation& obs) {
     active_ = std::move(*pending_);
     pending_.reset();
   }
-  return active_.empty() ? model::Input::Zero() : active_.inputAt(obs.t_s);
+  last_ = StepTracking{};
+  if (active_.empty()) return model::Input::Zero();
+  last_.has_plan = true;
+  last_.reference = active_.stateAt(obs.t_s);
+  last_.output = tracker_->track(obs.t_s, obs.ego, active_);
+  if (!last_.output.solved) ++stats_.tracker_failures;
+  if (tracker_->name() != "feedforward") stats_.track_time_ms.push_back(last_.output.solve_ms);
+  return last_.output.u;
 }
 
 }  // namespace pfdrive::driver

@@ -4,13 +4,15 @@
 // Every exec_s (Delta-t) of simulated time, at t_c, the follower predicts the ego state at t_c + compute_s
 // (delta-t) by running the current plan's inputs through the model, predicts the OVs' obstacle sets from
 // what it sees at t_c, and asks the planner for a plan starting at t_c + delta-t. Until then the previous
-// plan goes on. The inputs of the active plan are applied as they are (feed-forward).
+// plan goes on. A Tracker turns the active plan into the inputs of every control period: the plan's own
+// inputs (feed-forward, the default) or a tracking controller (the NMPC).
 #include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 
 #include "driver/driver.hpp"
+#include "driver/tracker.hpp"
 #include "planner/planner.hpp"
 
 namespace pfdrive::driver {
@@ -23,6 +25,13 @@ struct PlanSchedule {
   double sim_step_s = 0.025;
 };
 
+// What the last act() did, for the trace: the plan's reference at t and the tracker's output.
+struct StepTracking {
+  bool has_plan = false;
+  model::State reference = model::State::Zero();
+  TrackOutput output;
+};
+
 struct PlannerStats {
   int cycles = 0;
   int fallbacks = 0;          // cycles whose status was not kOk
@@ -30,6 +39,9 @@ struct PlannerStats {
   int brake_fallbacks = 0;
   long calls = 0;             // Algorithm-2 calls (or planner iterations), summed over cycles
   std::vector<double> plan_time_ms;
+  std::vector<double> plan_cost;  // the chosen trajectory's cost C, per cycle
+  long tracker_failures = 0;
+  std::vector<double> track_time_ms;
 };
 
 class PlanFollower final : public Driver {
@@ -38,7 +50,8 @@ class PlanFollower final : public Driver {
 
   PlanFollower(const road::Road& road, const model::VehicleParams& vehicle, std::unique_ptr<planner::Planner> planner,
                const PlanSchedule& schedule, const planner::Budget& budget, int preferred_lane,
-               double nominal_speed_mps, const prediction::PredictionParams& prediction);
+               double nominal_speed_mps, const prediction::PredictionParams& prediction,
+               std::unique_ptr<Tracker> tracker = std::make_unique<FeedforwardTracker>());
   std::string name() const override { return planner_->name(); }
   model::Input act(const Observation& obs) override;
 
@@ -46,6 +59,8 @@ class PlanFollower final : public Driver {
   const PlannerStats& stats() const { return stats_; }
   // The plan being executed (empty before the first one starts).
   const planner::Trajectory& activePlan() const { return active_; }
+  const StepTracking& lastStep() const { return last_; }
+  std::string trackerName() const { return tracker_->name(); }
 
  private:
   const road::Road& road_;
@@ -61,6 +76,8 @@ class PlanFollower final : public Driver {
   double next_cycle_s_ = 0.0;
   PlannerStats stats_;
   PlanCallback on_plan_;
+  std::unique_ptr<Tracker> tracker_;
+  StepTracking last_;
   struct SpeedTrack {
     double t_s = 0.0;
     double speed_mps = 0.0;

@@ -116,6 +116,17 @@ std::string toJson(const RunMetrics& m) {
     j["fallbacks_brake"] = p.brake_fallbacks;
     j["plan_time_ms"] = {{"p50", p.plan_time_p50_ms}, {"p99", p.plan_time_p99_ms}, {"max", p.plan_time_max_ms}};
     j["pf_calls_per_cycle"] = {{"mean", p.calls_per_cycle_mean}};
+    j["plan_cost"] = {{"mean", p.plan_cost_mean}};
+    j["controller"] = p.controller;
+    if (p.controller == "nmpc") {
+      j["nmpc_time_ms"] = {{"p50", p.track_time_p50_ms}, {"p99", p.track_time_p99_ms}, {"max", p.track_time_max_ms}};
+      j["nmpc_failures"] = p.tracker_failures;
+    }
+    const TrackingErrors& t = m.tracking;
+    const double n = std::max<long>(1, t.samples);
+    j["tracking"] = {{"steer_rmse_deg", std::sqrt(t.steer_sq / n) * 180.0 / M_PI},
+                     {"speed_rmse_mps", std::sqrt(t.speed_sq / n)},
+                     {"lateral_rmse_m", std::sqrt(t.lateral_sq / n)}};
   }
   return j.dump(2) + "\n";
 }

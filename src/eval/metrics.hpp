@@ -32,6 +32,26 @@ struct PlannerSummary {
   double plan_time_p99_ms = 0.0;
   double plan_time_max_ms = 0.0;
   double calls_per_cycle_mean = 0.0;
+  double plan_cost_mean = 0.0;     // mean over cycles of the chosen trajectory's cost C
+  std::string controller;          // feedforward or nmpc
+  long tracker_failures = 0;       // control periods where the NMPC fell back
+  double track_time_p50_ms = 0.0;  // NMPC solve time per control period
+  double track_time_p99_ms = 0.0;
+  double track_time_max_ms = 0.0;
+};
+
+// Plan vs executed motion, root mean square over the steps with a plan.
+struct TrackingErrors {
+  long samples = 0;
+  double steer_sq = 0.0;    // [rad^2]
+  double speed_sq = 0.0;    // [(m/s)^2]
+  double lateral_sq = 0.0;  // [m^2]
+  void add(double steer_rad, double speed_mps, double lateral_m) {
+    ++samples;
+    steer_sq += steer_rad * steer_rad;
+    speed_sq += speed_mps * speed_mps;
+    lateral_sq += lateral_m * lateral_m;
+  }
 };
 
 struct RunMetrics {
@@ -52,12 +72,15 @@ struct RunMetrics {
   std::vector<std::string> expectations_failed;
   std::string status = "ok";   // ok, or why the run stopped early
   std::optional<PlannerSummary> planner_summary;
+  TrackingErrors tracking;
 };
 
 class MetricsRecorder {
  public:
   MetricsRecorder(std::string scenario, std::string planner, std::uint64_t seed);
   void add(const StepSample& s);
+  // Plan vs executed motion at one step (steering [rad], speed [m/s], lateral [m]).
+  void addTracking(double steer_rad, double speed_mps, double lateral_m) { m_.tracking.add(steer_rad, speed_mps, lateral_m); }
   // Fills the derived fields and checks the expectations.
   RunMetrics finish(const scenario::Expectations& e, double wall_time_s);
   const RunMetrics& current() const { return m_; }

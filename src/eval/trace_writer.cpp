@@ -13,7 +13,7 @@ TraceWriter::TraceWriter(const std::filesystem::path& file, int flush_every_rows
     throw InputError(file.string() + ": cannot create file");
   }
   out_ << "t_s,x_m,y_m,psi_rad,v_mps,delta_rad,a_mps2,delta_dot_rad_s,lane,s_m,d_m,distance_m,"
-          "nearest_ov,gap_m,collision,off_road\n";
+          "nearest_ov,gap_m,collision,off_road,ref_delta_rad,ref_v_mps,nmpc_delta_rad,nmpc_v_mps\n";
 }
 
 void TraceWriter::write(const TraceRow& r) {
@@ -25,7 +25,21 @@ void TraceWriter::write(const TraceRow& r) {
     std::snprintf(buf, sizeof(buf), "%.4f", r.gap_m);
     out_ << buf;
   }
-  out_ << ',' << (r.collision ? 1 : 0) << ',' << (r.off_road ? 1 : 0) << '\n';
+  out_ << ',' << (r.collision ? 1 : 0) << ',' << (r.off_road ? 1 : 0) << ',';
+  if (r.has_reference) {
+    std::snprintf(buf, sizeof(buf), "%.6f,%.4f", r.ref_delta_rad, r.ref_v_mps);
+    out_ << buf;
+  } else {
+    out_ << ',';
+  }
+  out_ << ',';
+  if (r.has_prediction) {
+    std::snprintf(buf, sizeof(buf), "%.6f,%.4f", r.pred_delta_rad, r.pred_v_mps);
+    out_ << buf;
+  } else {
+    out_ << ',';
+  }
+  out_ << '\n';
   if (++since_flush_ >= flush_every_) {
     flush();
   }

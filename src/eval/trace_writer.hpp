@@ -20,6 +20,14 @@ struct TraceRow {
   double gap_m = 0.0;  // to nearest_ov; empty cell when there is none
   bool collision = false;
   bool off_road = false;
+  // With a planner: the plan's reference steering and speed at t_s, and the tracker's predicted ones
+  // (empty cells when absent).
+  bool has_reference = false;
+  double ref_delta_rad = 0.0;
+  double ref_v_mps = 0.0;
+  bool has_prediction = false;
+  double pred_delta_rad = 0.0;
+  double pred_v_mps = 0.0;
 };
 
 class TraceWriter {

@@ -82,7 +82,7 @@ StateT<T> step(const StateT<T>& x, const InputT<T>& u, double dt, double wheelba
   const T delta_mid = x[kDelta] + T(0.5) * h * u[kSteerRate];
   const T ds = v_mid * h;  // exact distance for linear vx
   const T dpsi = ds * tan(delta_mid) / T(wheelbase_m);
-  const T chord = ds * sinc(T(0.5) * dpsi);
+  const T chord = ds * sinc<T>(T(0.5) * dpsi);
   const T heading = x[kPsi] + T(0.5) * dpsi;
   StateT<T> next;
   next[kPX] = x[kPX] + chord * cos(heading);

@@ -343,8 +343,10 @@ model::VehicleParams parseVehicle(const Field& f) {
 
 LanekeepParams parseLanekeep(const Field& f) {
   const MapField m = f.map({"desired_speed_mps", "time_headway_s", "min_gap_m", "comfort_decel_mps2",
-                            "accel_exponent", "lookahead_min_m", "lookahead_time_s", "steer_gain_1_s"});
+                            "accel_exponent", "lookahead_min_m", "lookahead_time_s", "steer_gain_1_s",
+                            "steer_integral_gain"});
   LanekeepParams p;
+  m.optionalNumber("steer_integral_gain", Range::nonNegative().atMost(1.0), p.steer_integral_gain);
   m.optionalNumber("desired_speed_mps", Range::positive(), p.desired_speed_mps);
   m.optionalNumber("time_headway_s", Range::positive(), p.time_headway_s);
   m.optionalNumber("min_gap_m", Range::positive(), p.min_gap_m);
@@ -442,10 +444,32 @@ prediction::PredictionParams parsePrediction(const Field& f) {
   return p;
 }
 
+control::NmpcParams parseNmpc(const Field& f) {
+  const MapField m = f.map({"horizon_steps", "step_s", "w_position", "w_heading", "w_speed", "w_steer", "w_accel",
+                            "w_steer_rate", "max_iterations", "max_cpu_s", "tolerance", "warm_start"});
+  control::NmpcParams p;
+  m.optionalInt("horizon_steps", Range::any().atLeast(1).atMost(200), p.horizon_steps);
+  m.optionalNumber("step_s", Range::positive().atMost(1.0), p.step_s);
+  const Range weight = Range::nonNegative().atMost(1e6);
+  m.optionalNumber("w_position", weight, p.w_position);
+  m.optionalNumber("w_heading", weight, p.w_heading);
+  m.optionalNumber("w_speed", weight, p.w_speed);
+  m.optionalNumber("w_steer", weight, p.w_steer);
+  m.optionalNumber("w_accel", weight, p.w_accel);
+  m.optionalNumber("w_steer_rate", weight, p.w_steer_rate);
+  m.optionalInt("max_iterations", Range::any().atLeast(1).atMost(1000), p.max_iterations);
+  m.optionalNumber("max_cpu_s", Range::positive().atMost(10.0), p.max_cpu_s);
+  m.optionalNumber("tolerance", Range::positive().atMost(1.0), p.tolerance);
+  m.optionalBool("warm_start", p.warm_start);
+  return p;
+}
+
 DriverParams parseDriver(const Field& f, const model::VehicleLimits& vehicle) {
-  const MapField m = f.map({"name", "lanekeep", "pf", "prediction"});
+  const MapField m = f.map({"name", "controller", "nmpc", "lanekeep", "pf", "prediction"});
   DriverParams d;
   if (const auto name = m.optional("name")) d.name = name->choice({"lanekeep", "pf", "rrt", "sst", "rrtstar"});
+  if (const auto c = m.optional("controller")) d.controller = c->choice({"nmpc", "feedforward"});
+  if (const auto nmpc = m.optional("nmpc")) d.nmpc = parseNmpc(*nmpc);
   if (const auto lanekeep = m.optional("lanekeep")) d.lanekeep = parseLanekeep(*lanekeep);
   if (const auto pf = m.optional("pf")) d.pf = parsePf(*pf, vehicle);
   if (const auto prediction = m.optional("prediction")) d.prediction = parsePrediction(*prediction);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "control/nmpc_tracker.hpp"
 #include "model/plant.hpp"
 #include "model/vehicle_model.hpp"
 #include "planner/pf_params.hpp"
@@ -34,11 +35,14 @@ struct LanekeepParams {
   double lookahead_min_m = 6.0;      // pure-pursuit look-ahead at standstill
   double lookahead_time_s = 0.8;     // look-ahead grows with speed by this time
   double steer_gain_1_s = 4.0;       // delta_dot = gain * (delta_target - delta), then limited
+  double steer_integral_gain = 0.01;  // [rad/(m s)] integral of the lateral error: removes a steering offset
 };
 
 struct DriverParams {
   std::string name = "lanekeep";  // the default planner when --planner is not given
   LanekeepParams lanekeep;
+  std::string controller = "nmpc";         // what tracks a planner's plan: nmpc or feedforward
+  control::NmpcParams nmpc;               // the NMPC tracker (ego.driver.nmpc)
   planner::PfParams pf;                   // the PF planner (ego.driver.pf); default = fullScalePreset()
   prediction::PredictionParams prediction;  // how the planner predicts the OVs (ego.driver.prediction)
 };

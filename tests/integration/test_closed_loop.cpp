@@ -31,8 +31,10 @@ void expectLaneKeptWithoutCollision(const std::string& scenario, const std::stri
     EXPECT_EQ(t["lane"][i], 1.0) << "row " << i;
     worst = std::max(worst, std::abs(t["d_m"][i] - kLaneWidth));
   }
-  // Pure pursuit cuts curves a little; 0.35 m keeps a 1.8 m car inside its 3.5 m lane.
-  EXPECT_LT(worst, 0.35);
+  // The scenarios' plant lags the steering by 0.1 s and offsets it by 0.3 deg, and the stadium's curvature
+  // jumps where the straights meet the arcs; steering at 10.5 deg/s the car swings out by up to ~0.4 m
+  // there. Within 0.5 m a 1.8 m car keeps 0.35 m inside its 3.5 m lane.
+  EXPECT_LT(worst, 0.5);
 }
 
 TEST(ClosedLoop, TrafficJamLanekeepStaysInLaneWithoutCollision) {
