@@ -326,27 +326,11 @@ PlanResult OmplPlannerBase::plan(const planner::PlanningProblem& problem) {
     result.status = PlanStatus::kOk;
   } else {
     // The PF planner's fallback: keep the previous plan from t0 when it is still safe, else brake in lane.
-    Trajectory kept;
-    if (!committed_.empty() && committed_.endTime() > problem.t0_s + p_.step_s) {
-      kept.t0_s = problem.t0_s;
-      kept.dt_s = p_.step_s;
-      kept.x.push_back(problem.start);
-      for (double t = problem.t0_s; t + 1e-6 < committed_.endTime(); t += p_.step_s) {
-        const model::Input u = model::clampInput(kept.x.back(), committed_.inputAt(t), p_.step_s, vehicle_.limits);
-        kept.u.push_back(u);
-        kept.x.push_back(model::step(kept.x.back(), u, p_.step_s, vehicle_));
-      }
-    }
-    if (!kept.empty() && planner::trajectoryIsSafe(kept, road, *c.obstacles, problem.t0_s, vehicle_, p_.margins)) {
-      result.trajectory = kept;
-      result.status = PlanStatus::kKeptCommitted;
-    } else {
-      result.trajectory = planner::brakeInLane(road, problem.start, problem.t0_s, p_.step_s, c.steps, vehicle_);
-      result.status = PlanStatus::kFallbackBrake;
-    }
+    const planner::PlanDiagnostics diag = result.diag;
+    result = planner::fallbackPlan(committed_, problem, vehicle_, p_.margins, p_.step_s, c.steps);
+    result.diag = diag;
     result.trajectory.cost =
         cost_.total(result.trajectory, 0, road, c.frenet, problem.preferred_lane, problem.nominal_speed_mps);
-    result.mode = planner::Mode::kStop;
   }
   committed_ = result.trajectory;
   result.diag.calls = meter.iterations();

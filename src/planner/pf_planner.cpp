@@ -257,25 +257,9 @@ PlanResult PfPlanner::plan(const PlanningProblem& problem) {
     tree_.node(Tree::kRoot).target_lane = tree_.node(path.back()).target_lane;
   } else {
     // No safe branch: keep the previous plan from t0 when it is still safe, else brake in lane.
-    Trajectory kept;
-    if (!committed_.empty() && committed_.endTime() > problem.t0_s + p_.step_s) {
-      kept.t0_s = problem.t0_s;
-      kept.dt_s = p_.step_s;
-      kept.x.push_back(problem.start);
-      for (double t = problem.t0_s; t + kEps < committed_.endTime(); t += p_.step_s) {
-        const model::Input u = model::clampInput(kept.x.back(), committed_.inputAt(t), p_.step_s, vehicle_.limits);
-        kept.u.push_back(u);
-        kept.x.push_back(model::step(kept.x.back(), u, p_.step_s, vehicle_));
-      }
-    }
-    if (!kept.empty() && trajectoryIsSafe(kept, road, *problem.obstacles, problem.t0_s, vehicle_, p_.margins)) {
-      result.trajectory = kept;
-      result.status = PlanStatus::kKeptCommitted;
-    } else {
-      result.trajectory = brakeInLane(road, problem.start, problem.t0_s, p_.step_s, horizonSteps(), vehicle_);
-      result.status = PlanStatus::kFallbackBrake;
-    }
-    result.mode = Mode::kStop;
+    const PlanDiagnostics diag = result.diag;
+    result = fallbackPlan(committed_, problem, vehicle_, p_.margins, p_.step_s, horizonSteps());
+    result.diag = diag;
   }
   committed_ = result.trajectory;
   result.diag.tree_nodes = tree_.size();

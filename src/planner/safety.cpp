@@ -143,4 +143,30 @@ Trajectory brakeInLane(const road::Road& road, const model::State& start, double
   return t;
 }
 
+PlanResult fallbackPlan(const Trajectory& committed, const PlanningProblem& problem, const model::VehicleParams& p,
+                        const SafetyMargins& m, double dt_s, int steps) {
+  constexpr double kEps = 1e-6;
+  PlanResult result;
+  result.mode = Mode::kStop;
+  Trajectory kept;
+  if (!committed.empty() && committed.endTime() > problem.t0_s + dt_s) {
+    kept.t0_s = problem.t0_s;
+    kept.dt_s = dt_s;
+    kept.x.push_back(problem.start);
+    for (double t = problem.t0_s; t + kEps < committed.endTime(); t += dt_s) {
+      const model::Input u = model::clampInput(kept.x.back(), committed.inputAt(t), dt_s, p.limits);
+      kept.u.push_back(u);
+      kept.x.push_back(model::step(kept.x.back(), u, dt_s, p));
+    }
+  }
+  if (!kept.empty() && trajectoryIsSafe(kept, *problem.road, *problem.obstacles, problem.t0_s, p, m)) {
+    result.trajectory = std::move(kept);
+    result.status = PlanStatus::kKeptCommitted;
+  } else {
+    result.trajectory = brakeInLane(*problem.road, problem.start, problem.t0_s, dt_s, steps, p);
+    result.status = PlanStatus::kFallbackBrake;
+  }
+  return result;
+}
+
 }  // namespace pfdrive::planner

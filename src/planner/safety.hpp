@@ -40,4 +40,10 @@ bool trajectoryIsSafe(const Trajectory& t, const road::Road& road, const predict
 Trajectory brakeInLane(const road::Road& road, const model::State& start, double t0_s, double dt_s, int steps,
                        const model::VehicleParams& p);
 
+// The shared fallback of every planner that found nothing safe this cycle: the previous plan's inputs
+// re-simulated from the new start when that is still safe (kKeptCommitted), else brake in lane for
+// `steps` steps of dt (kFallbackBrake). Mode kStop; the cost is left to the caller.
+PlanResult fallbackPlan(const Trajectory& committed, const PlanningProblem& problem, const model::VehicleParams& p,
+                        const SafetyMargins& m, double dt_s, int steps);
+
 }  // namespace pfdrive::planner

@@ -46,6 +46,12 @@ inline RunOutput runPfdrive(const std::string& args, const std::string& name) {
   return r;
 }
 
+// The whole file as a string.
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 inline nlohmann::json readMetrics(const RunOutput& r) {
   std::ifstream in(r.out_dir / "metrics.json");
   return nlohmann::json::parse(in);

@@ -51,10 +51,6 @@ TEST(PfLoop, SameSeedSameBytesInDeterministicMode) {
   const RunOutput b = runPfdrive(args, "pf_det_b");
   ASSERT_EQ(a.exit_code, 0);
   ASSERT_EQ(b.exit_code, 0);
-  auto slurp = [](const std::filesystem::path& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
   EXPECT_EQ(slurp(a.out_dir / "trace.csv"), slurp(b.out_dir / "trace.csv"));
   EXPECT_EQ(slurp(a.out_dir / "plans.csv"), slurp(b.out_dir / "plans.csv"));
 }

@@ -6,7 +6,7 @@
 #include "baselines/ompl_planners.hpp"
 #include "planner/pf_params.hpp"
 #include "planner/safety.hpp"
-#include "stadium.hpp"
+#include "planning_scene.hpp"
 
 namespace pfdrive::baselines {
 namespace {
@@ -18,36 +18,8 @@ using prediction::ObstacleState;
 
 // Lane 0 centre is the reference (d = 0, y = -1.75 on the bottom straight); lane 1 (preferred) is at
 // d = 3.5 (y = +1.75); the bottom straight runs east.
-class BaselineTest : public ::testing::TestWithParam<std::string> {
+class BaselineTest : public ::testing::TestWithParam<std::string>, protected test::PlanningScene {
  protected:
-  road::Road road = test::stadiumRoad();
-  model::VehicleParams vehicle;
-  planner::PfParams params = planner::fullScalePreset();
-
-  model::State egoAt(double x, int lane, double v) const {
-    model::State s;
-    s << x - vehicle.geometry.centreOffset(), (lane == 0 ? -1.75 : 1.75), 0.0, v, 0.0;
-    return s;
-  }
-  static ObstacleState ov(const std::string& id, double x, int lane, double v) {
-    return {id, Vec2(x, lane == 0 ? -1.75 : 1.75), 0.0, v, 4.5, 1.8};
-  }
-  prediction::ObstacleSets sets(const std::vector<ObstacleState>& ovs) const {
-    return prediction::predict(road, ovs, params.step_s, static_cast<int>(params.horizon_s / params.step_s) + 1);
-  }
-  planner::PlanningProblem problem(const model::State& x, const prediction::ObstacleSets& s) const {
-    planner::PlanningProblem p;
-    p.start = x;
-    p.road = &road;
-    p.obstacles = &s;
-    p.preferred_lane = 1;
-    p.nominal_speed_mps = params.nominal_speed_mps;
-    p.budget = params.budget;  // deterministic, 12 calls
-    return p;
-  }
-  double finalOffset(const planner::Trajectory& t) const {
-    return road.toFrenet(planner::egoBox(t.x.back(), vehicle.geometry).centre).d;
-  }
   // What every result must satisfy: non-empty, finite, x and u agree with model::step, inputs within
   // the box (2), safe against S_k, horizon <= T_f.
   void expectWellFormed(const PlanResult& r, const planner::PlanningProblem& pb) const {

@@ -7,7 +7,7 @@
 #include "planner/pf_kernel.hpp"
 #include "planner/pf_planner.hpp"
 #include "planner/tree.hpp"
-#include "stadium.hpp"
+#include "planning_scene.hpp"
 
 namespace pfdrive::planner {
 namespace {
@@ -17,38 +17,8 @@ using prediction::ObstacleState;
 
 // Lane 0 centre is the reference (d = 0); lane 1 (inner, preferred) is at d = 3.5. The bottom straight
 // runs east along y = -1.75 (lane 0) and y = +1.75 (lane 1).
-class PfPlannerTest : public ::testing::Test {
+class PfPlannerTest : public ::testing::Test, protected test::PlanningScene {
  protected:
-  road::Road road = test::stadiumRoad();
-  model::VehicleParams vehicle;
-  PfParams params = fullScalePreset();
-
-  // Ego with its body centre at x on the bottom straight in `lane`, heading east.
-  model::State egoAt(double x, int lane, double v) const {
-    model::State s;
-    s << x - vehicle.geometry.centreOffset(), (lane == 0 ? -1.75 : 1.75), 0.0, v, 0.0;
-    return s;
-  }
-  static ObstacleState ov(const std::string& id, double x, int lane, double v) {
-    return {id, Vec2(x, lane == 0 ? -1.75 : 1.75), 0.0, v, 4.5, 1.8};
-  }
-  prediction::ObstacleSets sets(const std::vector<ObstacleState>& ovs) const {
-    return prediction::predict(road, ovs, params.step_s, static_cast<int>(params.horizon_s / params.step_s) + 1);
-  }
-  PlanningProblem problem(const model::State& x, const prediction::ObstacleSets& s) const {
-    PlanningProblem p;
-    p.t0_s = 0.0;
-    p.start = x;
-    p.road = &road;
-    p.obstacles = &s;
-    p.preferred_lane = 1;
-    p.nominal_speed_mps = params.nominal_speed_mps;
-    p.budget = params.budget;
-    return p;
-  }
-  double finalOffset(const Trajectory& t) const {
-    return road.toFrenet(egoBox(t.x.back(), vehicle.geometry).centre).d;
-  }
 };
 
 TEST(PfKernelTerms, SafetyTermIsZeroBeyondDminAndGrowsInside) {
