@@ -20,7 +20,7 @@ ego:
     steer_offset_deg: 0.3
     noise: {position_m: 0.02, heading_deg: 0.1, speed_mps: 0.02, steer_deg: 0.05}
   driver:
-    name: lanekeep
+    name: pf
     lanekeep:
       desired_speed_mps: 13
 

@@ -30,7 +30,7 @@ ego:
     steer_offset_deg: 0.3
     noise: {position_m: 0.02, heading_deg: 0.1, speed_mps: 0.02, steer_deg: 0.05}
   driver:
-    name: lanekeep
+    name: pf
     lanekeep:
       desired_speed_mps: 14
       time_headway_s: 1.5

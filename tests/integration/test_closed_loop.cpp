@@ -85,7 +85,7 @@ TEST(ClosedLoop, EmbeddedDefaultScenarioRunsAndWritesEveryOutput) {
   const RunOutput r = runPfdrive("run --duration 5", "embedded");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("traffic_jam"), std::string::npos);
-  for (const char* f : {"metrics.json", "trace.csv", "fcd.xml", "circuit2.net.xml"}) {
+  for (const char* f : {"metrics.json", "trace.csv", "fcd.xml", "plans.csv", "circuit2.net.xml"}) {
     EXPECT_TRUE(std::filesystem::exists(r.out_dir / f)) << f;
   }
   const auto m = readMetrics(r);
@@ -95,7 +95,8 @@ TEST(ClosedLoop, EmbeddedDefaultScenarioRunsAndWritesEveryOutput) {
     EXPECT_TRUE(m.contains(key)) << key;
   }
   EXPECT_EQ(m["scenario"], "traffic_jam");
-  EXPECT_EQ(m["planner"], "lanekeep");
+  EXPECT_EQ(m["planner"], "pf");
+  EXPECT_EQ(m["controller"], "nmpc");
 }
 
 TEST(ClosedLoop, NetSurvivesEightMinutesOfLaneChangingTraffic) {
