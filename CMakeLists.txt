@@ -11,6 +11,11 @@ endif()
 
 option(PFDRIVE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PFDRIVE_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
+option(PFDRIVE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(PFDRIVE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # --- dependencies, each found the way its Debian package intends -----------------------------------
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -221,6 +221,7 @@ pid_t launch(const BenchOptions& o, const BenchRun& r, const fs::path& run_dir) 
     args.insert(args.end(), {"--duration", buf});
   }
   if (o.budget) args.insert(args.end(), {"--budget", *o.budget});
+  if (o.controller) args.insert(args.end(), {"--controller", *o.controller});
   if (!o.runner.empty()) args.insert(args.begin(), o.runner.string());
   const pid_t pid = fork();
   if (pid == 0) {

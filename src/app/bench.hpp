@@ -18,6 +18,7 @@ struct BenchOptions {
   std::filesystem::path out_dir = "bench";
   std::optional<double> duration_s;
   std::optional<std::string> budget;
+  std::optional<std::string> controller;
   int shard_index = 0;  // 0-based K-1 of --shard K/N
   int shard_count = 1;
   bool quiet = false;

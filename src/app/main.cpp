@@ -83,6 +83,8 @@ int main(int argc, char** argv) {
   bench->add_option("--out", bench_out, "Bench directory (default: bench); finished runs in it are not redone");
   bench->add_option("--duration", bench_duration, "Simulated seconds of every run (default: each scenario's)");
   bench->add_option("--budget", bench_budget, "deterministic or realtime, for every run");
+  std::string bench_controller;
+  bench->add_option("--controller", bench_controller, "nmpc or feedforward, for every run");
   bench->add_option("--shard", shard, "K/N: run only the K-th of N slices of the sweep (cluster array jobs)");
   bench->add_option("--merge", merge_dirs, "Combine these bench directories into --out instead of running");
   std::string runner;
@@ -127,6 +129,7 @@ int main(int argc, char** argv) {
         bo.duration_s = bench_duration;
       }
       if (!bench_budget.empty()) bo.budget = bench_budget;
+      if (!bench_controller.empty()) bo.controller = bench_controller;
       bo.self = std::filesystem::read_symlink("/proc/self/exe");
       bo.runner = runner;
       return pfdrive::app::runBench(bo);
