@@ -155,12 +155,12 @@ void writeResults(const std::vector<RunRecord>& records, const fs::path& out_dir
   }
   std::ofstream md(out_dir / "summary.md");
   md << "| scenario | planner | runs | success | failed | collisions | min gap [m] | mean speed [m/s] | "
-        "progress [m] | lane changes | fallbacks | plan time p50 [ms] | plan time p99 [ms] |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "progress [m] | lane changes | fallbacks | plan time p50 [ms] | plan time p99 [ms] | trajectory cost C |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& key : order) {
     const auto& rs = groups[key];
     int success = 0, failed = 0;
-    std::vector<double> coll, gap, speed, dist, lc, fb, p50, p99;
+    std::vector<double> coll, gap, speed, dist, lc, fb, p50, p99, cost;
     for (const RunRecord* r : rs) {
       if (r->outcome == "failed") {
         ++failed;
@@ -178,6 +178,7 @@ void writeResults(const std::vector<RunRecord>& records, const fs::path& out_dir
       fb.push_back(num(m, "fallbacks"));
       p50.push_back(numPath(m, "plan_time_ms", "p50"));
       p99.push_back(numPath(m, "plan_time_ms", "p99"));
+      cost.push_back(numPath(m, "plan_cost", "mean"));
     }
     const int ran = static_cast<int>(rs.size()) - failed;
     char rate[32];
@@ -185,11 +186,12 @@ void writeResults(const std::vector<RunRecord>& records, const fs::path& out_dir
     md << "| " << key.first << " | " << key.second << " | " << rs.size() << " | " << rate << " | " << failed
        << " | " << meanStd(coll, 2) << " | " << meanStd(gap, 2) << " | " << meanStd(speed, 2) << " | "
        << meanStd(dist, 0) << " | " << meanStd(lc, 1) << " | " << meanStd(fb, 1) << " | " << meanStd(p50, 2)
-       << " | " << meanStd(p99, 2) << " |\n";
+       << " | " << meanStd(p99, 2) << " | " << meanStd(cost, 1) << " |\n";
   }
   md << "\nsuccess: exit 0 (expectations met), no collision, no road departure; failed: the run's process "
         "crashed or could not run (its stderr is kept in runs/<id>/stderr.txt). Mean ± standard deviation "
-        "over seeds.\n";
+        "over seeds. Trajectory cost: the mean over cycles of the chosen plan's cost C (planner/cost.hpp), the "
+        "same for every planner.\n";
 }
 
 std::vector<RunRecord> collect(const std::vector<fs::path>& dirs) {

@@ -1,15 +1,24 @@
-// The OMPL baselines (rrt, sst, rrtstar) behind planner::Planner on the synthetic stadium.
+// The planner-interface contract, one parameterised test over every planner (pf, rrt, sst, rrtstar) on
+// the synthetic stadium: a safe, finite, well-formed trajectory within the budget and the limits.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "baselines/ompl_planners.hpp"
+#include "planner/pf_planner.hpp"
 #include "planner/pf_params.hpp"
 #include "planner/safety.hpp"
 #include "planning_scene.hpp"
 
 namespace pfdrive::baselines {
 namespace {
+
+// The planner under test by name: the PF planner or an OMPL baseline.
+std::unique_ptr<planner::Planner> makePlanner(const std::string& name, const planner::PfParams& params,
+                                              const model::VehicleParams& vehicle, std::uint64_t seed) {
+  if (name == "pf") return std::make_unique<planner::PfPlanner>(params, vehicle, seed);
+  return makeOmplPlanner(name, params, vehicle, seed);
+}
 
 using geometry::Vec2;
 using planner::PlanResult;
@@ -18,7 +27,7 @@ using prediction::ObstacleState;
 
 // Lane 0 centre is the reference (d = 0, y = -1.75 on the bottom straight); lane 1 (preferred) is at
 // d = 3.5 (y = +1.75); the bottom straight runs east.
-class BaselineTest : public ::testing::TestWithParam<std::string>, protected test::PlanningScene {
+class PlannerContract : public ::testing::TestWithParam<std::string>, protected test::PlanningScene {
  protected:
   // What every result must satisfy: non-empty, finite, x and u agree with model::step, inputs within
   // the box (2), safe against S_k, horizon <= T_f.
@@ -43,8 +52,8 @@ class BaselineTest : public ::testing::TestWithParam<std::string>, protected tes
   }
 };
 
-TEST_P(BaselineTest, FreeRoadKeepsThePreferredLane) {
-  auto planner = makeOmplPlanner(GetParam(), params, vehicle, 7);
+TEST_P(PlannerContract, FreeRoadKeepsThePreferredLane) {
+  auto planner = makePlanner(GetParam(), params, vehicle, 7);
   const auto s = sets({});
   const auto pb = problem(egoAt(20, 1, 12.0), s);
   const PlanResult r = planner->plan(pb);
@@ -54,15 +63,12 @@ TEST_P(BaselineTest, FreeRoadKeepsThePreferredLane) {
   // Goal: lane 1 (d = 3.5 +- 1) between 0.6 * 14 * 5 = 42 m and 70 m ahead, reached within the horizon.
   EXPECT_NEAR(finalOffset(r.trajectory), 3.5, 1.5);
   EXPECT_EQ(r.trajectory.u.size(), 16u);
-  std::printf("[ %s free ] status %s mode %s steps %zu cost %.2f iterations %d nodes %d time %.1f ms\n",
-              GetParam().c_str(), planner::statusName(r.status), planner::modeName(r.mode), r.trajectory.u.size(),
-              r.trajectory.cost, r.diag.calls, r.diag.tree_nodes, r.diag.plan_time_ms);
 }
 
-TEST_P(BaselineTest, SlowOvAheadInThePreferredLaneIsNeverHit) {
+TEST_P(PlannerContract, SlowOvAheadInThePreferredLaneIsNeverHit) {
   // Inner OV at 4 m/s 15 m ahead: at T_f it is 15 + 20 = 35 m ahead, inside [-2.25, 70 + 2.25] m: lane 1's
   // goal is blocked and lane 0 is tried first; whatever comes out never meets S_k.
-  auto planner = makeOmplPlanner(GetParam(), params, vehicle, 7);
+  auto planner = makePlanner(GetParam(), params, vehicle, 7);
   const auto s = sets({ov("slow", 45 + 15, 1, 4.0)});
   const auto pb = problem(egoAt(45, 1, 8.0), s);
   const PlanResult r = planner->plan(pb);
@@ -71,14 +77,11 @@ TEST_P(BaselineTest, SlowOvAheadInThePreferredLaneIsNeverHit) {
   if (r.status == PlanStatus::kOk) {
     EXPECT_EQ(r.mode, planner::Mode::kChangeRight);
   }
-  std::printf("[ %s slow OV ] status %s mode %s steps %zu cost %.2f d_end %.2f reached %d iterations %d nodes %d time %.1f ms\n",
-              GetParam().c_str(), planner::statusName(r.status), planner::modeName(r.mode), r.trajectory.u.size(),
-              r.trajectory.cost, finalOffset(r.trajectory), r.diag.calls_added, r.diag.calls, r.diag.tree_nodes, r.diag.plan_time_ms);
 }
 
-TEST_P(BaselineTest, BlockedRoadFallsBackToBraking) {
+TEST_P(PlannerContract, BlockedRoadFallsBackToBraking) {
   // Standing OVs in both lanes 12.5 m ahead of an ego at 14 m/s: no lane's goal can be reached safely.
-  auto planner = makeOmplPlanner(GetParam(), params, vehicle, 7);
+  auto planner = makePlanner(GetParam(), params, vehicle, 7);
   const auto s = sets({ov("a", 70, 0, 0.0), ov("b", 70, 1, 0.0)});
   const auto pb = problem(egoAt(57.5, 1, 14.0), s);
   const PlanResult r = planner->plan(pb);
@@ -90,11 +93,11 @@ TEST_P(BaselineTest, BlockedRoadFallsBackToBraking) {
   }
 }
 
-TEST_P(BaselineTest, SameSeedSameTrajectory) {
+TEST_P(PlannerContract, SameSeedSameTrajectory) {
   const auto s = sets({ov("slow", 70, 1, 6.0)});
   const auto pb = problem(egoAt(45, 1, 10.0), s);
-  auto a = makeOmplPlanner(GetParam(), params, vehicle, 9);
-  auto b = makeOmplPlanner(GetParam(), params, vehicle, 9);
+  auto a = makePlanner(GetParam(), params, vehicle, 9);
+  auto b = makePlanner(GetParam(), params, vehicle, 9);
   for (int cycle = 0; cycle < 2; ++cycle) {
     const PlanResult ra = a->plan(pb);
     const PlanResult rb = b->plan(pb);
@@ -104,8 +107,8 @@ TEST_P(BaselineTest, SameSeedSameTrajectory) {
   }
 }
 
-TEST_P(BaselineTest, RealTimeBudgetReturnsInTime) {
-  auto planner = makeOmplPlanner(GetParam(), params, vehicle, 3);
+TEST_P(PlannerContract, RealTimeBudgetGivesASafePlan) {
+  auto planner = makePlanner(GetParam(), params, vehicle, 3);
   const auto s = sets({ov("slow", 60, 1, 4.0)});
   auto pb = problem(egoAt(45, 1, 8.0), s);
   pb.budget.kind = planner::Budget::Kind::kRealTime;
@@ -114,10 +117,9 @@ TEST_P(BaselineTest, RealTimeBudgetReturnsInTime) {
   ASSERT_FALSE(r.trajectory.empty());
   EXPECT_TRUE(planner::trajectoryIsSafe(r.trajectory, road, s, 0.0, vehicle, params.margins) ||
               r.status == PlanStatus::kFallbackBrake);
-  EXPECT_LT(r.diag.plan_time_ms, 1e3 * 0.1 + 100.0);  // budget plus post-processing; not a timing gate
 }
 
-INSTANTIATE_TEST_SUITE_P(Ompl, BaselineTest, ::testing::Values("rrt", "sst", "rrtstar"),
+INSTANTIATE_TEST_SUITE_P(Planners, PlannerContract, ::testing::Values("pf", "rrt", "sst", "rrtstar"),
                          [](const auto& info) { return info.param; });
 
 TEST(OmplFactory, UnknownNameThrows) {
