@@ -57,3 +57,36 @@ TEST(PfLoop, SameSeedSameBytesInDeterministicMode) {
 
 }  // namespace
 }  // namespace pfdrive::test
+
+namespace pfdrive::test {
+namespace {
+
+TEST(PfLoop, NmpcTracksThePlanBetterThanFeedForwardUnderPlantMismatch) {
+  // traffic_jam's plant lags steering (0.1 s) and speed (0.3 s), offsets the steering by 0.3 deg and
+  // adds measurement noise; the NMPC closes the loop every 25 ms, feed-forward does not.
+  const std::string args = "run " + (kSourceRoot / "scenarios/traffic_jam.yaml").string() + " --planner pf --duration 60";
+  const RunOutput nmpc = runPfdrive(args + " --controller nmpc", "pf_nmpc");
+  const RunOutput ff = runPfdrive(args + " --controller feedforward", "pf_ff");
+  ASSERT_EQ(nmpc.exit_code, 0) << nmpc.output;
+  // Feed-forward may miss the scenario's expectations here (it drifts off the road): exit 1, not 2 or 3.
+  ASSERT_TRUE(ff.exit_code == 0 || ff.exit_code == 1) << ff.output;
+  const auto m = readMetrics(nmpc);
+  const auto f = readMetrics(ff);
+  EXPECT_EQ(m["controller"], "nmpc");
+  EXPECT_EQ(m["collisions"], 0);
+  EXPECT_EQ(m["road_departures"], 0);
+  // Done-when bounds of the tracker: 0.5 deg of steering, 2 % of the 14 m/s nominal speed.
+  EXPECT_LT(m["tracking"]["steer_rmse_deg"].get<double>(), 0.5);
+  EXPECT_LT(m["tracking"]["speed_rmse_mps"].get<double>(), 0.02 * 14.0);
+  EXPECT_LT(m["tracking"]["steer_rmse_deg"].get<double>(), f["tracking"]["steer_rmse_deg"].get<double>());
+  EXPECT_LT(m["tracking"]["speed_rmse_mps"].get<double>(), f["tracking"]["speed_rmse_mps"].get<double>());
+  EXPECT_TRUE(m.contains("nmpc_time_ms"));
+  EXPECT_TRUE(m.contains("nmpc_failures"));
+  // trace.csv carries the plan's reference and the NMPC's prediction.
+  const Trace t = readTrace(nmpc);
+  EXPECT_TRUE(std::isfinite(t["ref_delta_rad"][t.rows / 2]));
+  EXPECT_TRUE(std::isfinite(t["nmpc_v_mps"][t.rows / 2]));
+}
+
+}  // namespace
+}  // namespace pfdrive::test
