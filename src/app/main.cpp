@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
   run->add_option("--budget", budget,
                   "Planner budget: deterministic (a fixed number of calls per cycle; repeatable) or realtime "
                   "(wall-clock delta-t per cycle) (default: the scenario's ego.driver.pf.budget.mode)");
+  run->add_flag("--particles", ro.particles,
+                "Also write particles.csv: each cycle's particles of the PF call behind the chosen plan (large)");
   run->add_flag("--quiet,-q", ro.quiet, "Print no summary");
 
   pfdrive::app::BenchOptions bo;

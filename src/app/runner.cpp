@@ -67,7 +67,7 @@ struct DriverSetup {
 };
 
 DriverSetup makeDriver(const std::string& name, const std::string& controller, const scenario::Scenario& s,
-                       const road::Road& road) {
+                       const road::Road& road, bool record_particles) {
   DriverSetup out;
   if (name == "lanekeep") {
     out.driver = std::make_unique<driver::LaneKeep>(road, s.ego.vehicle, s.ego.driver.lanekeep, s.preferred_lane);
@@ -76,7 +76,9 @@ DriverSetup makeDriver(const std::string& name, const std::string& controller, c
   const planner::PfParams& pf = s.ego.driver.pf;
   std::unique_ptr<planner::Planner> p;
   if (name == "pf") {
-    p = std::make_unique<planner::PfPlanner>(pf, s.ego.vehicle, s.seed);
+    auto pfp = std::make_unique<planner::PfPlanner>(pf, s.ego.vehicle, s.seed);
+    pfp->recordParticles(record_particles);
+    p = std::move(pfp);
   } else if (name == "rrt" || name == "sst" || name == "rrtstar") {
     // The baselines plan the same problem on the same schedule under the same budget.
     p = baselines::makeOmplPlanner(name, pf, s.ego.vehicle, s.seed);
@@ -221,11 +223,11 @@ RunResult runScenario(const RunOptions& options) {
   if (controller != "nmpc" && controller != "feedforward") {
     throw InputError("--controller: must be nmpc or feedforward, got \"" + controller + "\"");
   }
-  DriverSetup setup = makeDriver(planner, controller, s, road);
+  DriverSetup setup = makeDriver(planner, controller, s, road, options.particles);
   driver::Driver* drv = setup.driver.get();
   std::optional<eval::PlanWriter> plans;
   if (setup.follower) {
-    plans.emplace(out_dir / "plans.csv");
+    plans.emplace(out_dir / "plans.csv", options.particles ? out_dir / "particles.csv" : std::filesystem::path());
     setup.follower->onPlan([&plans](double t, const planner::PlanResult& r) { plans->write(t, r); });
   }
 

@@ -17,6 +17,7 @@ struct RunOptions {
   std::optional<std::filesystem::path> out_dir;   // default runs/<scenario>-<planner>-seed<N>
   std::optional<std::string> controller;          // "nmpc" or "feedforward": overrides ego.driver.controller
   std::optional<std::string> budget;              // "deterministic" or "realtime": overrides ego.driver.pf.budget.mode
+  bool particles = false;  // write particles.csv (the PF planner's particles of every cycle)
   bool quiet = false;
 };
 

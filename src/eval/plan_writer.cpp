@@ -8,9 +8,15 @@
 
 namespace pfdrive::eval {
 
-PlanWriter::PlanWriter(const std::filesystem::path& file) : out_(file) {
+PlanWriter::PlanWriter(const std::filesystem::path& file, const std::filesystem::path& particles_file)
+    : out_(file) {
   if (!out_) {
     throw InputError(file.string() + ": cannot create file");
+  }
+  if (!particles_file.empty()) {
+    particles_.open(particles_file);
+    if (!particles_) throw InputError(particles_file.string() + ": cannot create file");
+    particles_ << "cycle,t_cycle_s,k,t_s,x_m,y_m\n";
   }
   out_ << "cycle,t_cycle_s,status,mode,calls,calls_added,tree_nodes,cost,k,t_s,x_m,y_m,psi_rad,v_mps,delta_rad,"
           "a_mps2,delta_dot_rad_s\n";
@@ -29,6 +35,13 @@ void PlanWriter::write(double t_cycle_s, const planner::PlanResult& r) {
     out_ << buf;
   }
   out_.flush();
+  if (particles_.is_open()) {
+    for (const planner::ParticlePoint& p : r.particles) {
+      std::snprintf(buf, sizeof(buf), "%d,%.3f,%d,%.3f,%.3f,%.3f\n", cycle_, t_cycle_s, p.k, p.t_s, p.x_m, p.y_m);
+      particles_ << buf;
+    }
+    particles_.flush();
+  }
   ++cycle_;
 }
 

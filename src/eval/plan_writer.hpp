@@ -11,11 +11,13 @@ namespace pfdrive::eval {
 class PlanWriter {
  public:
   // Throws InputError when the file cannot be created.
-  explicit PlanWriter(const std::filesystem::path& file);
+  // `particles_file` (optional) receives each cycle's particles: particles.csv.
+  explicit PlanWriter(const std::filesystem::path& file, const std::filesystem::path& particles_file = {});
   void write(double t_cycle_s, const planner::PlanResult& r);
 
  private:
   std::ofstream out_;
+  std::ofstream particles_;
   int cycle_ = 0;
 };
 

@@ -183,6 +183,17 @@ bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& can
   if (!trajectoryIsSafe(t, road, *problem.obstacles, problem.t0_s, vehicle_, p_.margins)) return false;
   if (tree_.size() + in.steps > p_.max_tree_nodes) return false;
   // Lines 11-12: vertices and edges.
+  const int call = static_cast<int>(call_particles_.size());
+  if (record_particles_) {
+    std::vector<ParticlePoint> pts;
+    pts.reserve(static_cast<std::size_t>((kernel_.lastSteps() + 1) * kernel_.particles()));
+    for (int k = 0; k <= kernel_.lastSteps(); ++k) {
+      for (int i = 0; i < kernel_.particles(); ++i) {
+        pts.push_back({k, start.t_s + p_.step_s * k, kernel_.particleX(k, i), kernel_.particleY(k, i)});
+      }
+    }
+    call_particles_.push_back(std::move(pts));
+  }
   int parent = from;
   for (int k = 0; k < in.steps; ++k) {
     TreeNode n;
@@ -192,6 +203,7 @@ bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& can
     n.u_in = r.u[static_cast<std::size_t>(k)];
     n.mode = mode;
     n.target_lane = target;
+    n.call = record_particles_ ? call : -1;
     const TreeNode& pn = tree_.node(parent);
     n.cost = pn.cost + cost_.stage(n.x, in.k0 + k + 1, road, frenet_, problem.preferred_lane,
                                        problem.nominal_speed_mps) +
@@ -223,6 +235,8 @@ PlanResult PfPlanner::plan(const PlanningProblem& problem) {
 
   rerootAt(problem);  // lines 2-4
   revalidate(problem);  // line 5
+  call_particles_.clear();
+  for (int i = 0; i < tree_.size(); ++i) tree_.node(i).call = -1;
 
   // Lines 7-14: expand until the budget ends.
   std::vector<int> candidates;
@@ -250,6 +264,8 @@ PlanResult PfPlanner::plan(const PlanningProblem& problem) {
       if (j > 0) t.u.push_back(n.u_in);
     }
     t.cost = tree_.node(best).cost;
+    const int call = tree_.node(best).call;
+    if (call >= 0 && call < static_cast<int>(call_particles_.size())) result.particles = call_particles_[call];
     result.mode = tree_.node(path.size() > 1 ? path[1] : best).mode;
     result.status = PlanStatus::kOk;
     // The executed branch's mode becomes the root's for the next cycle's transition model.

@@ -27,6 +27,8 @@ class PfPlanner final : public Planner {
   void clear() override;
 
   const Tree& tree() const { return tree_; }
+  // Keep the particles of every call so that PlanResult::particles holds those of the chosen branch.
+  void recordParticles(bool on) { record_particles_ = on; }
   const PfKernel& kernel() const { return kernel_; }
   const PfParams& params() const { return p_; }
 
@@ -44,6 +46,8 @@ class PfPlanner final : public Planner {
   ObstacleFrenet frenet_;
   std::mt19937_64 rng_;
   Trajectory committed_;  // the last plan handed out
+  bool record_particles_ = false;
+  std::vector<std::vector<ParticlePoint>> call_particles_;  // this cycle's, per call
 
   int horizonSteps() const;
   bool blockedAhead(const model::State& x, int lane, const road::Road& road) const;

@@ -65,8 +65,18 @@ struct PlanDiagnostics {
   double plan_time_ms = 0.0; // wall-clock time of plan()
 };
 
+// One particle of Algorithm 2 at step k (rear-axle position), for plots.
+struct ParticlePoint {
+  int k = 0;
+  double t_s = 0.0;
+  double x_m = 0.0;
+  double y_m = 0.0;
+};
+
 struct PlanResult {
   Trajectory trajectory;  // never empty, never non-finite
+  // The particles of the PF call that produced the chosen branch, when the planner records them.
+  std::vector<ParticlePoint> particles;
   Mode mode = Mode::kStayLane;
   PlanStatus status = PlanStatus::kOk;
   PlanDiagnostics diag;

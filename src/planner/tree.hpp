@@ -18,6 +18,7 @@ struct TreeNode {
   model::Input u_in = model::Input::Zero();  // the edge from the parent
   Mode mode = Mode::kStayLane;
   int target_lane = 0;
+  int call = -1;               // the Algorithm-2 call of this cycle that added the node (-1 if older)
 };
 
 class Tree {
