@@ -155,12 +155,13 @@ void writeResults(const std::vector<RunRecord>& records, const fs::path& out_dir
   }
   std::ofstream md(out_dir / "summary.md");
   md << "| scenario | planner | runs | success | failed | collisions | min gap [m] | mean speed [m/s] | "
-        "progress [m] | lane changes | fallbacks | plan time p50 [ms] | plan time p99 [ms] | trajectory cost C |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "progress [m] | lane changes | fallbacks | plan time p50 [ms] | plan time p99 [ms] | trajectory cost C | "
+        "min TTC [s] | max lat. accel [m/s²] | max jerk [m/s³] |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& key : order) {
     const auto& rs = groups[key];
     int success = 0, failed = 0;
-    std::vector<double> coll, gap, speed, dist, lc, fb, p50, p99, cost;
+    std::vector<double> coll, gap, speed, dist, lc, fb, p50, p99, cost, ttc, lat, jerk;
     for (const RunRecord* r : rs) {
       if (r->outcome == "failed") {
         ++failed;
@@ -179,6 +180,9 @@ void writeResults(const std::vector<RunRecord>& records, const fs::path& out_dir
       p50.push_back(numPath(m, "plan_time_ms", "p50"));
       p99.push_back(numPath(m, "plan_time_ms", "p99"));
       cost.push_back(numPath(m, "plan_cost", "mean"));
+      ttc.push_back(numPath(m, "ttc", "min_s"));
+      lat.push_back(numPath(m, "comfort", "max_lat_accel_mps2"));
+      jerk.push_back(numPath(m, "comfort", "max_jerk_mps3"));
     }
     const int ran = static_cast<int>(rs.size()) - failed;
     char rate[32];
@@ -186,7 +190,8 @@ void writeResults(const std::vector<RunRecord>& records, const fs::path& out_dir
     md << "| " << key.first << " | " << key.second << " | " << rs.size() << " | " << rate << " | " << failed
        << " | " << meanStd(coll, 2) << " | " << meanStd(gap, 2) << " | " << meanStd(speed, 2) << " | "
        << meanStd(dist, 0) << " | " << meanStd(lc, 1) << " | " << meanStd(fb, 1) << " | " << meanStd(p50, 2)
-       << " | " << meanStd(p99, 2) << " | " << meanStd(cost, 1) << " |\n";
+       << " | " << meanStd(p99, 2) << " | " << meanStd(cost, 1) << " | " << meanStd(ttc, 2) << " | "
+       << meanStd(lat, 2) << " | " << meanStd(jerk, 1) << " |\n";
   }
   md << "\nsuccess: exit 0 (expectations met), no collision, no road departure; failed: the run's process "
         "crashed or could not run (its stderr is kept in runs/<id>/stderr.txt). Mean ± standard deviation "

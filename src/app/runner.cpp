@@ -206,6 +206,7 @@ RunResult runScenario(const RunOptions& options) {
   so.seed = s.seed;
   so.fcd_output = out_dir / "fcd.xml";
   so.log_file = out_dir / "sumo.log";
+  so.ssm_output = out_dir / "ssm.xml";
   sim::SumoBridge bridge(so);
 
   const std::vector<std::string> edges = bridge.circuitEdges(s.route, file + ": route");
@@ -245,7 +246,10 @@ RunResult runScenario(const RunOptions& options) {
   }
 
   eval::TraceWriter trace(out_dir / "trace.csv", static_cast<int>(std::ceil(1.0 / s.step_s)));
-  eval::MetricsRecorder recorder(s.name, planner, s.seed);
+  const double nominal_speed = planner == "lanekeep" ? std::min(s.ego.driver.lanekeep.desired_speed_mps, vp.limits.max_speed_mps)
+                                                    : s.ego.driver.pf.nominal_speed_mps;
+  eval::MetricsRecorder recorder(s.name, planner, s.seed, nominal_speed, s.step_s);
+  model::State x_prev = x;
   std::vector<std::size_t> next_event(s.ovs.size(), 0);
   const double dt = s.step_s;
   int hint = -1;
@@ -289,6 +293,23 @@ RunResult runScenario(const RunOptions& options) {
         sample.colliding.insert(id);
         sample.sumo_colliding.insert(id);
       }
+      // Time to collision with the nearest OV ahead whose box reaches into the ego's lane.
+      sample.ttc_s = std::numeric_limits<double>::infinity();
+      const int ego_lane = road.nearestLane(f.d);
+      for (const sim::OvObservation& o : ovs) {
+        const road::FrenetPoint fo = road.toFrenet(o.centre);
+        if (std::abs(fo.d - road.laneOffset(ego_lane)) > 0.5 * road.laneWidth(ego_lane) + 0.5 * o.width_m) continue;
+        const double ahead = road.deltaS(fo.s, f.s);
+        const double gap = ahead - 0.5 * (g.length_m + o.length_m);
+        const double closing = x[model::kVx] - o.speed_mps;
+        if (ahead > 0.0 && closing > 0.0) sample.ttc_s = std::min(sample.ttc_s, std::max(gap, 0.0) / closing);
+      }
+      sample.accel_mps2 = (x[model::kVx] - x_prev[model::kVx]) / dt;
+      sample.steer_rate_rad_s = (x[model::kDelta] - x_prev[model::kDelta]) / dt;
+      sample.lat_accel_mps2 = x[model::kVx] * x[model::kVx] * std::tan(x[model::kDelta]) / g.wheelbase_m;
+      sample.lane_error_m = f.d - road.laneOffset(ego_lane);
+      sample.in_preferred_lane = sample.lane == s.preferred_lane;
+      x_prev = x;
       recorder.add(sample);
 
       // Act.
@@ -351,7 +372,9 @@ RunResult runScenario(const RunOptions& options) {
     spdlog::error("{}", e.what());
     result.exit_code = kExitSimulatorFailure;
     trace.flush();
+    bridge.close();
     eval::RunMetrics m = recorder.finish(s.expectations, 0.0);
+    m.ssm = eval::readSsm(so.ssm_output);
     if (setup.follower) {
       m.planner_summary = summarize(setup.follower->stats());
       m.planner_summary->controller = setup.follower->trackerName();
@@ -365,7 +388,9 @@ RunResult runScenario(const RunOptions& options) {
   }
   trace.flush();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  bridge.close();
   result.metrics = recorder.finish(s.expectations, wall);
+  result.metrics.ssm = eval::readSsm(so.ssm_output);
   if (setup.follower) {
     result.metrics.planner_summary = summarize(setup.follower->stats());
     result.metrics.planner_summary->controller = setup.follower->trackerName();

@@ -1,17 +1,23 @@
 #include "eval/metrics.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <regex>
 #include <limits>
 
 #include <nlohmann/json.hpp>
 
 namespace pfdrive::eval {
 
-MetricsRecorder::MetricsRecorder(std::string scenario, std::string planner, std::uint64_t seed) {
+MetricsRecorder::MetricsRecorder(std::string scenario, std::string planner, std::uint64_t seed,
+                                 double nominal_speed_mps, double step_s)
+    : step_s_(step_s) {
   m_.scenario = std::move(scenario);
   m_.planner = std::move(planner);
   m_.seed = seed;
+  m_.nominal_speed_mps = nominal_speed_mps;
   m_.min_gap_m = std::numeric_limits<double>::infinity();
+  m_.min_ttc_s = std::numeric_limits<double>::infinity();
 }
 
 void MetricsRecorder::add(const StepSample& s) {
@@ -40,9 +46,25 @@ void MetricsRecorder::add(const StepSample& s) {
   if (s.lane >= 0) {
     if (last_lane_ >= 0 && s.lane != last_lane_) {
       ++m_.lane_changes;
+      lane_change_times_.push_back(s.t_s);
     }
     last_lane_ = s.lane;
   }
+  // Safety and comfort.
+  if (std::isfinite(s.ttc_s)) {
+    m_.min_ttc_s = std::min(m_.min_ttc_s, s.ttc_s);
+    if (s.ttc_s < 1.5) m_.time_ttc_below_1_5_s += step_s_;
+  }
+  if (m_.steps > 1) {
+    m_.max_long_accel_mps2 = std::max(m_.max_long_accel_mps2, std::abs(s.accel_mps2));
+    if (have_accel_) m_.max_jerk_mps3 = std::max(m_.max_jerk_mps3, std::abs(s.accel_mps2 - last_accel_) / step_s_);
+    last_accel_ = s.accel_mps2;
+    have_accel_ = true;
+    m_.max_steer_rate_deg_s = std::max(m_.max_steer_rate_deg_s, std::abs(s.steer_rate_rad_s) * 180.0 / M_PI);
+  }
+  m_.max_lat_accel_mps2 = std::max(m_.max_lat_accel_mps2, std::abs(s.lat_accel_mps2));
+  if (s.in_preferred_lane) m_.time_in_preferred_lane_s += step_s_;
+  if (s.lane >= 0) lane_errors_.emplace_back(s.t_s, s.lane_error_m);
 }
 
 RunMetrics MetricsRecorder::finish(const scenario::Expectations& e, double wall_time_s) {
@@ -51,6 +73,22 @@ RunMetrics MetricsRecorder::finish(const scenario::Expectations& e, double wall_
   if (!any_ov_) {
     m_.min_gap_m = std::numeric_limits<double>::infinity();
   }
+  // Lane keeping outside lane changes: steps at least 3 s from any change of lane.
+  constexpr double kAroundChangeS = 3.0;
+  double sq = 0.0;
+  long n = 0;
+  std::size_t c = 0;
+  for (const auto& [t, err] : lane_errors_) {
+    while (c < lane_change_times_.size() && lane_change_times_[c] < t - kAroundChangeS) ++c;
+    const bool near_change = c < lane_change_times_.size() && lane_change_times_[c] <= t + kAroundChangeS;
+    if (near_change) continue;
+    sq += err * err;
+    ++n;
+  }
+  m_.lane_rmse_m = n > 0 ? std::sqrt(sq / static_cast<double>(n)) : 0.0;
+  m_.progress_ratio = m_.nominal_speed_mps > 0.0 && m_.sim_time_s > 0.0
+                          ? m_.distance_m / (m_.nominal_speed_mps * m_.sim_time_s)
+                          : 0.0;
   m_.expectations_failed = checkExpectations(e, m_);
   m_.expectations_met = m_.expectations_failed.empty() && m_.status == "ok";
   return m_;
@@ -89,6 +127,30 @@ std::vector<std::string> checkExpectations(const scenario::Expectations& e, cons
   return failed;
 }
 
+std::optional<SsmSummary> readSsm(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) return std::nullopt;
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  if (text.find("<SSMLog") == std::string::npos) return std::nullopt;
+  SsmSummary s;
+  s.min_ttc_s = std::numeric_limits<double>::infinity();
+  s.min_pet_s = std::numeric_limits<double>::infinity();
+  // One <conflict> per encounter, with <minTTC .../>, <maxDRAC .../> and <PET .../>; "NA" when absent.
+  auto values = [&](const std::string& tag, auto&& fn) {
+    const std::regex re("<" + tag + R"re( [^>]*value="([-0-9.eE+]+)")re");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it) {
+      fn(std::stod((*it)[1]));
+    }
+  };
+  for (std::size_t p = text.find("<conflict "); p != std::string::npos; p = text.find("<conflict ", p + 1)) {
+    ++s.conflicts;
+  }
+  values("minTTC", [&](double v) { s.min_ttc_s = std::min(s.min_ttc_s, v); });
+  values("PET", [&](double v) { s.min_pet_s = std::min(s.min_pet_s, v); });
+  values("maxDRAC", [&](double v) { s.max_drac_mps2 = std::max(s.max_drac_mps2, v); });
+  return s;
+}
+
 std::string toJson(const RunMetrics& m) {
   nlohmann::ordered_json j;
   j["scenario"] = m.scenario;
@@ -108,6 +170,20 @@ std::string toJson(const RunMetrics& m) {
   j["lane_changes"] = m.lane_changes;
   j["expectations_met"] = m.expectations_met;
   j["expectations_failed"] = m.expectations_failed;
+  auto finiteOrNull = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
+  j["ttc"] = {{"min_s", finiteOrNull(m.min_ttc_s)}, {"time_below_1_5_s", m.time_ttc_below_1_5_s}};
+  if (m.ssm) {
+    j["ssm"] = {{"conflicts", m.ssm->conflicts},
+                {"min_ttc_s", finiteOrNull(m.ssm->min_ttc_s)},
+                {"min_pet_s", finiteOrNull(m.ssm->min_pet_s)},
+                {"max_drac_mps2", m.ssm->max_drac_mps2}};
+  }
+  j["comfort"] = {{"max_long_accel_mps2", m.max_long_accel_mps2},
+                  {"max_lat_accel_mps2", m.max_lat_accel_mps2},
+                  {"max_jerk_mps3", m.max_jerk_mps3},
+                  {"max_steer_rate_deg_s", m.max_steer_rate_deg_s}};
+  j["lane_keeping"] = {{"lateral_rmse_m", m.lane_rmse_m}, {"time_in_preferred_lane_s", m.time_in_preferred_lane_s}};
+  j["progress_ratio"] = m.progress_ratio;
   if (m.planner_summary) {
     const PlannerSummary& p = *m.planner_summary;
     j["planner_cycles"] = p.planner_cycles;

@@ -1,5 +1,6 @@
 #pragma once
 // Run metrics, accumulated step by step, and the expectations that turn them into the exit code.
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <set>
@@ -20,7 +21,23 @@ struct StepSample {
   double min_gap_m = 0.0;                 // smallest box-to-box distance to any OV (inf with none)
   std::set<std::string> colliding;        // OVs in contact: SUMO's report or our box overlap
   std::set<std::string> sumo_colliding;   // SUMO's report alone
+  double ttc_s = 0.0;                     // time to collision with the leader in the ego's lane (inf: none)
+  double accel_mps2 = 0.0;                // longitudinal acceleration of the ego over the last step
+  double lat_accel_mps2 = 0.0;            // v^2 tan(delta) / L
+  double steer_rate_rad_s = 0.0;          // over the last step
+  double lane_error_m = 0.0;              // offset from the centre of the lane the ego is in
+  bool in_preferred_lane = false;
 };
+
+// The safety figures of SUMO's SSM device for the ego (ssm.xml).
+struct SsmSummary {
+  int conflicts = 0;
+  double min_ttc_s = 0.0;      // inf when SUMO saw no TTC
+  double min_pet_s = 0.0;      // inf when none
+  double max_drac_mps2 = 0.0;  // 0 when none
+};
+// Reads ssm.xml; nullopt when the file is absent or has no conflict list.
+std::optional<SsmSummary> readSsm(const std::filesystem::path& file);
 
 // What a planner-driven run adds to the metrics.
 struct PlannerSummary {
@@ -73,11 +90,24 @@ struct RunMetrics {
   std::string status = "ok";   // ok, or why the run stopped early
   std::optional<PlannerSummary> planner_summary;
   TrackingErrors tracking;
+  // Safety and comfort.
+  double min_ttc_s = 0.0;             // inf when never closing on a leader
+  double time_ttc_below_1_5_s = 0.0;  // [s] spent with TTC < 1.5 s
+  double max_long_accel_mps2 = 0.0;   // max |a|
+  double max_lat_accel_mps2 = 0.0;
+  double max_jerk_mps3 = 0.0;
+  double max_steer_rate_deg_s = 0.0;
+  double lane_rmse_m = 0.0;           // to the lane centre, outside +-3 s of a lane change
+  double time_in_preferred_lane_s = 0.0;
+  double nominal_speed_mps = 0.0;
+  double progress_ratio = 0.0;        // distance / (v_nom * sim_time)
+  std::optional<SsmSummary> ssm;
 };
 
 class MetricsRecorder {
  public:
-  MetricsRecorder(std::string scenario, std::string planner, std::uint64_t seed);
+  MetricsRecorder(std::string scenario, std::string planner, std::uint64_t seed, double nominal_speed_mps,
+                  double step_s);
   void add(const StepSample& s);
   // Plan vs executed motion at one step (steering [rad], speed [m/s], lateral [m]).
   void addTracking(double steer_rad, double speed_mps, double lateral_m) { m_.tracking.add(steer_rad, speed_mps, lateral_m); }
@@ -92,6 +122,11 @@ class MetricsRecorder {
   int last_lane_ = -1;
   double speed_sum_ = 0.0;
   bool any_ov_ = false;
+  double step_s_ = 0.025;
+  double last_accel_ = 0.0;
+  bool have_accel_ = false;
+  std::vector<double> lane_change_times_;
+  std::vector<std::pair<double, double>> lane_errors_;  // (t, error)
 };
 
 // Checks e against m; returns the descriptions of the expectations that failed.

@@ -82,6 +82,10 @@ SumoBridge::SumoBridge(const SumoOptions& options) : step_s_(options.step_s) {
   if (!options.fcd_output.empty()) {
     cmd.insert(cmd.end(), {"--fcd-output", options.fcd_output.string()});
   }
+  if (!options.ssm_output.empty()) {
+    cmd.insert(cmd.end(), {"--device.ssm.explicit", kEgoId, "--device.ssm.file", options.ssm_output.string(),
+                           "--device.ssm.measures", "TTC DRAC PET", "--device.ssm.trajectories", "false"});
+  }
   if (!options.log_file.empty()) {
     cmd.insert(cmd.end(), {"--log", options.log_file.string()});
   }
@@ -96,13 +100,17 @@ SumoBridge::SumoBridge(const SumoOptions& options) : step_s_(options.step_s) {
   }
 }
 
-SumoBridge::~SumoBridge() {
+void SumoBridge::close() {
+  if (!open_) return;
+  open_ = false;
   try {
     libsumo::Simulation::close();
   } catch (...) {
-    // Closing never throws out of a destructor; a half-started SUMO has nothing left to flush.
+    // Closing never throws; a half-started SUMO has nothing left to flush.
   }
 }
+
+SumoBridge::~SumoBridge() { close(); }
 
 std::vector<std::string> SumoBridge::circuitEdges(const std::vector<std::string>& route,
                                                   const std::string& key) const {

@@ -24,6 +24,7 @@ struct SumoOptions {
   std::uint64_t seed = 1;
   std::filesystem::path fcd_output;  // empty: none
   std::filesystem::path log_file;    // SUMO's own messages; empty: none
+  std::filesystem::path ssm_output;  // SUMO's SSM device on the ego (TTC, DRAC, PET); empty: none
 };
 
 // One OV as read from SUMO at the current step.
@@ -44,6 +45,8 @@ class SumoBridge {
   // Starts SUMO on the net. Throws InputError when SUMO cannot load the net, SimulatorError otherwise.
   explicit SumoBridge(const SumoOptions& options);
   ~SumoBridge();
+  // Ends the simulation and flushes SUMO's outputs (fcd.xml, ssm.xml); the destructor does it otherwise.
+  void close();
   SumoBridge(const SumoBridge&) = delete;
   SumoBridge& operator=(const SumoBridge&) = delete;
 
@@ -85,6 +88,7 @@ class SumoBridge {
   std::vector<std::string> ego_route_;
   int ego_route_edge_ = 0;  // index into circuit_ of the ego's current edge
   double step_s_ = 0.025;
+  bool open_ = true;
   std::set<std::string> present_;  // vehicle ids SUMO had after the last step
   std::vector<std::string> last_collisions_;
   std::vector<std::pair<std::string, OvCache>> ov_cache_;
