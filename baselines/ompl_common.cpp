@@ -201,7 +201,7 @@ void OmplPlannerBase::track(const Context& c, const Reference& ref, int steps, T
     }
     model::Input u;
     u << a, (delta_target - x[model::kDelta]) / T;
-    u = model::clampInput(x, u, T, vehicle_.limits);
+    u = model::clampInput(x, u, T, vehicle_);
     t.u.push_back(u);
     t.x.push_back(model::step(x, u, T, vehicle_));
   }
@@ -288,6 +288,8 @@ PlanResult OmplPlannerBase::plan(const planner::PlanningProblem& problem) {
   c.step_s = p_.step_s;
   c.horizon_s = p_.horizon_s;
   c.steps = static_cast<int>(std::floor(p_.horizon_s / p_.step_s + 1e-6));
+  c.road_tolerance_m =
+      std::max(0.0, planner::roadViolation(road, problem.start, vehicle_.geometry, p_.margins.road_m)) + 1e-6;
 
   const BudgetMeter meter(problem.budget, problem.budget.calls * iterations_per_call_);
   const std::vector<GoalStretch> goals = goalOrder(c);

@@ -34,6 +34,7 @@ struct Context {
   int steps = 0;         // K = floor(T_f / T_s)
   double horizon_s = 0;  // T_f
   double step_s = 0;     // T_s
+  double road_tolerance_m = 0.0;  // how far the start is beyond the road margin: states may not go further
 };
 
 // A stretch of a lane: the goal region (body centre), s relative to Context::s0.

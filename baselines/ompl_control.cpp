@@ -209,7 +209,7 @@ ControlPlanner::Attempt ControlPlanner::solve(const Context& c, const GoalStretc
     const double t = timeOf(s);
     if (!(t >= 0.0 && t <= c.horizon_s + 1e-9)) return false;
     const model::State x = toModel(s);
-    return model::isAdmissible(x, lim) && planner::onRoad(*c.road, x, vp.geometry, m.road_m) &&
+    return model::isAdmissible(x, vp) && planner::onRoad(*c.road, x, vp.geometry, m.road_m, c.road_tolerance_m) &&
            planner::obstacleFreeAt(obs, t, x, vp.geometry, m.obstacle_m);
   });
   // model::step over whole steps of T_s, the control projected by clampInput first (as in the re-simulation
@@ -224,11 +224,11 @@ ControlPlanner::Attempt ControlPlanner::solve(const Context& c, const GoalStretc
     bool ok = t >= 0.0;
     const int n = std::max(1, static_cast<int>(std::lround(duration / T)));
     for (int i = 0; i < n; ++i) {
-      const model::Input u = model::clampInput(x, u_raw, T, lim);
+      const model::Input u = model::clampInput(x, u_raw, T, vp);
       for (int j = 1; ok && j < sub; ++j) {
         const double h = T * j / sub;
         const model::State xj = model::step(x, u, h, vp);
-        ok = planner::onRoad(*c.road, xj, vp.geometry, m.road_m) &&
+        ok = planner::onRoad(*c.road, xj, vp.geometry, m.road_m, c.road_tolerance_m) &&
              planner::obstacleFreeAt(obs, t + h, xj, vp.geometry, m.obstacle_m);
       }
       x = model::step(x, u, T, vp);
@@ -310,7 +310,7 @@ ControlPlanner::Attempt ControlPlanner::solve(const Context& c, const GoalStretc
       const model::Input u_raw(cu[0], cu[1]);
       const int n = std::max(1, static_cast<int>(std::lround(path->getControlDuration(i) / T)));
       for (int j = 0; j < n && static_cast<int>(t.u.size()) < c.steps; ++j) {
-        const model::Input u = model::clampInput(t.x.back(), u_raw, T, lim);
+        const model::Input u = model::clampInput(t.x.back(), u_raw, T, vp);
         t.u.push_back(u);
         t.x.push_back(model::step(t.x.back(), u, T, vp));
       }

@@ -191,7 +191,7 @@ RrtStarPlanner::Attempt RrtStarPlanner::solve(const Context& c, const GoalStretc
     const auto* p = s->as<Pose2>();
     model::State x;
     x << p->getX(), p->getY(), p->getYaw(), std::max(v0, 0.0), 0.0;
-    if (!planner::onRoad(road, x, geo, m.road_m)) return false;
+    if (!planner::onRoad(road, x, geo, m.road_m, c.road_tolerance_m)) return false;
     const double rel = road.deltaS(bodyFrenet(c, geo, x[0], x[1], x[2]).s, c.s0);
     const double t_est = profileTime(v0, v_nom, rel);
     for (double dt : {-op_.time_slack_s, 0.0, op_.time_slack_s}) {

@@ -71,4 +71,5 @@ target_link_libraries(pfdrive PRIVATE pfdrive_app CLI11::CLI11 spdlog::spdlog
   # Linked now so the set-up proves every dependency; used by the tracker and the baselines.
   PkgConfig::IPOPT pfdrive_ompl_dep)
 target_compile_options(pfdrive PRIVATE ${PFDRIVE_WARNINGS})
+target_compile_definitions(pfdrive PRIVATE PFDRIVE_SOURCE_ROOT="${PFDRIVE_SOURCE_ROOT}")
 set_target_properties(pfdrive PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 #include <exception>
 #include <iostream>
@@ -93,6 +94,24 @@ int main(int argc, char** argv) {
   bench->add_option("--runner", runner, "A wrapper each run is started under, given this pfdrive's path and "
                                         "the run's arguments (like nice or valgrind)");
   bench->add_flag("--quiet,-q", bo.quiet, "No progress lines");
+
+  CLI::App* plot = app.add_subcommand("plot", "Draw a run directory (snapshots like the paper's Figs. 3 and 4, "
+                                              "steering and speed profiles like Fig. 5, a speed/gap/TTC timeline) "
+                                              "or a bench directory (per-planner summary) as PNGs");
+  plot->footer("Usage: pfdrive plot DIR [--out OUTDIR] [--times T1,T2,...] [--net FILE]");
+  if (argc >= 2 && std::string(argv[1]) == "plot") {
+    // The figures are drawn by matplotlib: hand the arguments over to the script, with Debian's Python.
+    const std::string script = std::string(PFDRIVE_SOURCE_ROOT) + "/scripts/pfdrive_plot.py";
+    const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    std::vector<std::string> args = {python, script};
+    for (int i = 2; i < argc; ++i) args.emplace_back(argv[i]);
+    std::vector<char*> argv_exec;
+    for (auto& a : args) argv_exec.push_back(a.data());
+    argv_exec.push_back(nullptr);
+    execvp(argv_exec[0], argv_exec.data());
+    std::fprintf(stderr, "pfdrive: error: cannot run %s %s\n", python.c_str(), script.c_str());
+    return pfdrive::app::kExitBadInput;
+  }
 
   try {
     app.parse(argc, argv);

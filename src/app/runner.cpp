@@ -319,7 +319,7 @@ RunResult runScenario(const RunOptions& options) {
       for (const sim::OvObservation& o : ovs) {
         obs.ovs.push_back({o.id, o.centre, o.heading_rad, o.speed_mps, o.length_m, o.width_m});
       }
-      const model::Input u = model::clampInput(obs.ego, drv->act(obs), dt, vp.limits);
+      const model::Input u = model::clampInput(obs.ego, drv->act(obs), dt, vp);
 
       eval::TraceRow row;
       row.t_s = t;

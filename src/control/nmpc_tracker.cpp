@@ -221,7 +221,7 @@ struct NmpcTracker::Impl {
     const int n_steps = tr.horizonSteps();
     model::State x = measured;
     for (int j = 0; j < n_steps; ++j) {
-      const model::Input u = model::clampInput(x, u_ref[static_cast<std::size_t>(j)], params.step_s, vehicle.limits);
+      const model::Input u = model::clampInput(x, u_ref[static_cast<std::size_t>(j)], params.step_s, vehicle);
       std::copy_n(x.data(), kNx, start.z.begin() + NmpcTranscription::stateOffset(j));
       std::copy_n(u.data(), kNu, start.z.begin() + NmpcTranscription::inputOffset(j));
       x = model::step(x, u, params.step_s, vehicle);
@@ -355,7 +355,7 @@ struct NmpcTracker::Impl {
     // Ipopt's bounds are relaxed by ~1e-8 and the measured state may sit on a limit: clamp (also maps a
     // non-finite entry to 0).
     const model::State x_now = measured.allFinite() ? measured : model::State::Zero();
-    res.u = model::clampInput(x_now, res.u, params.control_period_s, vehicle.limits);
+    res.u = model::clampInput(x_now, res.u, params.control_period_s, vehicle);
     res.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
     return res;
   }

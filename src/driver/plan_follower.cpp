@@ -29,7 +29,7 @@ void PlanFollower::cycle(const Observation& obs) {
   for (double t = obs.t_s; t + kEps < t0; t += schedule_.sim_step_s) {
     const double h = std::min(schedule_.sim_step_s, t0 - t);
     const model::Input u = model::clampInput(x, active_.empty() ? model::Input::Zero() : active_.inputAt(t), h,
-                                             vehicle_.limits);
+                                             vehicle_);
     x = model::step(x, u, h, vehicle_);
   }
   // The obstacle sets S_k at t0 + k T_s, from what is seen now (and the accelerations estimated so far).

@@ -14,14 +14,19 @@ double lag(double y, double target, double tau, double dt) {
 }  // namespace
 
 Plant::Plant(const VehicleParams& params, const PlantMismatch& mismatch, const State& start, std::uint64_t seed)
-    : p_(params), m_(mismatch), x_(start), delta_cmd_(start[kDelta]), v_cmd_(start[kVx]), rng_(seed) {
+    : p_(params),
+      m_(mismatch),
+      x_(start),
+      delta_cmd_(start[kDelta] - mismatch.steer_offset_rad),
+      v_cmd_(start[kVx]),
+      rng_(seed) {
   measure();
 }
 
 void Plant::step(const Input& u, double dt) {
   if (!m_.any()) {
     // No mismatch: exactly the planner's model.
-    x_ = model::step(x_, clampInput(x_, u, dt, p_.limits), dt, p_);
+    x_ = model::step(x_, clampInput(x_, u, dt, p_), dt, p_);
     measured_ = x_;
     return;
   }
@@ -29,19 +34,18 @@ void Plant::step(const Input& u, double dt) {
   State cmd = x_;
   cmd[kDelta] = delta_cmd_;
   cmd[kVx] = v_cmd_;
-  const Input uc = clampInput(cmd, u, dt, p_.limits);
+  const Input uc = clampInput(cmd, u, dt, p_);
   delta_cmd_ += uc[kSteerRate] * dt;
   v_cmd_ += uc[kAccel] * dt;
-  const double delta_next = lag(x_[kDelta], delta_cmd_, m_.steer_time_constant_s, dt);
+  // The wheels follow the command plus the actuator's offset with a lag; the state holds the angle the
+  // wheels really have (what a steering-angle sensor reads).
+  const double delta_next = lag(x_[kDelta], delta_cmd_ + m_.steer_offset_rad, m_.steer_time_constant_s, dt);
   const double v_next = std::max(0.0, lag(x_[kVx], v_cmd_, m_.speed_time_constant_s, dt));
-  // The kinematics of the model, with the wheels at delta + offset and the inputs that reach the lagged
-  // delta and v at the end of the step.
-  State wheels = x_;
-  wheels[kDelta] += m_.steer_offset_rad;
+  // The kinematics of the model with the inputs that reach the lagged delta and v at the end of the step.
   Input eff;
   eff[kAccel] = (v_next - x_[kVx]) / dt;
   eff[kSteerRate] = (delta_next - x_[kDelta]) / dt;
-  State next = model::step(wheels, eff, dt, p_);
+  State next = model::step(x_, eff, dt, p_);
   next[kDelta] = delta_next;
   next[kVx] = v_next;
   x_ = next;

@@ -4,8 +4,9 @@
 // Off (the default) it is exactly model::step with the inputs clamped to the limits. On, it adds what made
 // the paper's executed motion differ from the plan (Sec. V-B): a first-order actuator lag on the steering
 // angle and on the speed (the commanded delta and v, integrated from delta_dot and a, are followed with
-// time constants tau_delta and tau_v), a constant steering offset, and optional Gaussian noise on the
-// measured state. The kinematics are still model::step; only its inputs and the reported state differ.
+// time constants tau_delta and tau_v), a constant offset between the commanded and the real steering
+// angle, and optional Gaussian noise on the measured state. The state's delta is the wheels' real angle.
+// The kinematics are still model::step; only its inputs and the reported state differ.
 #include <cstdint>
 #include <random>
 
@@ -16,7 +17,7 @@ namespace pfdrive::model {
 struct PlantMismatch {
   double steer_time_constant_s = 0.0;  // tau_delta; 0 = no lag
   double speed_time_constant_s = 0.0;  // tau_v; 0 = no lag
-  double steer_offset_rad = 0.0;       // added to the steering angle the wheels really have
+  double steer_offset_rad = 0.0;       // real steering angle minus the commanded one
   double noise_position_m = 0.0;       // standard deviations of the measurement noise
   double noise_heading_rad = 0.0;
   double noise_speed_mps = 0.0;
@@ -44,7 +45,7 @@ class Plant {
  private:
   VehicleParams p_;
   PlantMismatch m_;
-  State x_;           // true state; x_[kDelta] is the steering angle the wheels have, before the offset
+  State x_;           // true state; x_[kDelta] is the steering angle the wheels really have
   double delta_cmd_;  // commanded steering angle (the integral of delta_dot)
   double v_cmd_;      // commanded speed (the integral of a)
   State measured_;

@@ -53,6 +53,9 @@ struct VehicleLimits {
   double max_accel_mps2 = 3.6;                       // a <= max_accel
   double max_decel_mps2 = 3.6;                       // a >= -max_decel
   double max_speed_mps = 20.0;                       // 0 <= vx <= max_speed
+  // |v^2 tan(delta) / wheelbase| <= max_lat_accel: the moderate manoeuvres under which the kinematic model
+  // holds (paper, Sec. II). At speed it is the binding steering limit: 5 m/s^2 at 14 m/s allows 3.9 deg.
+  double max_lat_accel_mps2 = 5.0;
 };
 
 struct VehicleParams {
@@ -97,12 +100,15 @@ inline State step(const State& x, const Input& u, double dt, const VehicleParams
   return step<double>(x, u, dt, p.geometry.wheelbase_m);
 }
 
+// The steering limit at speed v [rad]: max_steer, or less where the lateral-acceleration limit binds.
+double steerLimit(double v, const VehicleParams& p);
+
 // Projects u onto the admissible set over one step from x: the box (2), and the rates that keep
-// |delta| <= max_steer and 0 <= vx <= max_speed at the end of the step. Non-finite entries become 0.
-Input clampInput(const State& x, const Input& u, double dt, const VehicleLimits& limits);
+// |delta| <= steerLimit(v) and 0 <= vx <= max_speed at the end of the step. Non-finite entries become 0.
+Input clampInput(const State& x, const Input& u, double dt, const VehicleParams& p);
 
 // True when every entry of x is finite and x is within the state limits (with a small tolerance).
-bool isAdmissible(const State& x, const VehicleLimits& limits);
+bool isAdmissible(const State& x, const VehicleParams& p);
 
 // Yaw rate [rad/s] of state x.
 inline double yawRate(const State& x, const VehicleGeometry& g) {

@@ -1,6 +1,7 @@
 #include "planner/pf_kernel.hpp"
 
 #include "planner/fast_noise.hpp"
+#include "planner/safety.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -92,8 +93,11 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
   const double half_l = 0.5 * g.length_m;
   const double half_w = 0.5 * g.width_m;
   const double d_target = road.laneOffset(in.target_lane);
+  // Eq. (3) in the road frame: the body's lateral extent inside the edges less the margin; a start already
+  // beyond that may be left only inwards (the same tolerance as trajectoryIsSafe).
   const double right_limit = road.rightEdge() + p_.margins.road_m;
   const double left_limit = road.leftEdge() - p_.margins.road_m;
+  const double road_tolerance = std::max(0.0, roadViolation(road, in.x0, g, p_.margins.road_m)) + 1e-6;
   const double a_comfort = std::sqrt(lim.max_accel_mps2 * lim.max_decel_mps2);
   const double lane_half = 0.5 * road.laneWidth(in.target_lane);
   FastNoise noise(rng());
@@ -185,7 +189,7 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
       x << px_[i], py_[i], psi_[i], v, delta_[i];
       model::Input u_raw;
       u_raw << a_fb + p_.sigma_accel_mps2 * noise.normal(), dd_fb + p_.sigma_steer_rate_rad_s * noise.normal();
-      const model::Input u = model::clampInput(x, u_raw, dt, lim);
+      const model::Input u = model::clampInput(x, u_raw, dt, vehicle_);
       const model::State xn = model::step(x, u, dt, vehicle_);
       px_[i] = xn[model::kPX];
       py_[i] = xn[model::kPY];
@@ -221,7 +225,7 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
       const double rel_c = std::abs(c2 * f2.ny - s2 * f2.nx);
       const double rel_s = std::abs(s2 * f2.ny + c2 * f2.nx);
       const double extent = half_w * rel_c + half_l * rel_s;
-      bool violated = f2.d - extent < right_limit || f2.d + extent > left_limit;
+      bool violated = std::max(right_limit - (f2.d - extent), (f2.d + extent) - left_limit) > road_tolerance;
       const double d_min = cost_.safetyDistance(v_[i]);
       for (int o = 0; o < m && !violated; ++o) {
         const std::size_t oi = static_cast<std::size_t>(k_next) * m + o;
@@ -293,7 +297,7 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
   out.x.resize(steps + 1);
   out.x[0] = in.x0;
   for (int k = 0; k < steps; ++k) {
-    out.u[k] = model::clampInput(out.x[k], out.u[k], dt, lim);
+    out.u[k] = model::clampInput(out.x[k], out.u[k], dt, vehicle_);
     out.x[k + 1] = model::step(out.x[k], out.u[k], dt, vehicle_);
   }
   out.steps_done = steps;

@@ -99,7 +99,7 @@ void PfPlanner::rerootAt(const PlanningProblem& problem) {
     for (int i = 1; i < tree_.size(); ++i) {
       TreeNode& n = tree_.node(i);
       const model::State& px = tree_.node(n.parent).x;
-      n.u_in = model::clampInput(px, n.u_in, p_.step_s, vehicle_.limits);
+      n.u_in = model::clampInput(px, n.u_in, p_.step_s, vehicle_);
       n.x = model::step(px, n.u_in, p_.step_s, vehicle_);
     }
     return;
@@ -114,10 +114,12 @@ void PfPlanner::revalidate(const PlanningProblem& problem) {
   const road::Road& road = *problem.road;
   const prediction::ObstacleSets& s = *problem.obstacles;
   tree_.node(Tree::kRoot).cost = 0.0;
+  const double tolerance =
+      std::max(0.0, roadViolation(road, problem.start, vehicle_.geometry, p_.margins.road_m)) + 1e-6;
   tree_.prune([&](int i) {
     const TreeNode& n = tree_.node(i);
     const int k = static_cast<int>(std::lround((n.t_s - problem.t0_s) / p_.step_s));
-    return onRoad(road, n.x, vehicle_.geometry, p_.margins.road_m) &&
+    return onRoad(road, n.x, vehicle_.geometry, p_.margins.road_m, tolerance) &&
            obstacleFree(s, k, n.x, vehicle_.geometry, p_.margins.obstacle_m);
   });
   // Re-price what was kept against the new obstacle sets: parents first.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pfdrive::planner {
 
@@ -48,14 +49,16 @@ geometry::OrientedBox egoBox(const model::State& x, const model::VehicleGeometry
   return {c, psi, 0.5 * g.length_m, 0.5 * g.width_m};
 }
 
-bool onRoad(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, double margin_m) {
-  const geometry::OrientedBox box = egoBox(x, g);
-  for (const geometry::Vec2& c : box.corners()) {
-    if (road.boundary(c) > -margin_m) {
-      return false;
-    }
-  }
-  return true;
+double roadViolation(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
+                     double margin_m) {
+  double worst = -std::numeric_limits<double>::infinity();
+  for (const geometry::Vec2& c : egoBox(x, g).corners()) worst = std::max(worst, road.boundary(c) + margin_m);
+  return worst;
+}
+
+bool onRoad(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, double margin_m,
+            double tolerance_m) {
+  return roadViolation(road, x, g, margin_m) <= std::max(0.0, tolerance_m);
 }
 
 bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& x,
@@ -96,9 +99,11 @@ bool trajectoryIsSafe(const Trajectory& t, const road::Road& road, const predict
     if (!u.allFinite()) return false;
   }
   const int sub = std::max(1, m.substeps);
+  // A start already beyond the margin (the plant is not the model) may be planned back from, never further.
+  const double tolerance = t.x.empty() ? 0.0 : roadViolation(road, t.x.front(), p.geometry, m.road_m) + 1e-6;
   for (std::size_t i = 0; i < t.x.size(); ++i) {
     const model::State& x = t.x[i];
-    if (!model::isAdmissible(x, p.limits) || !onRoad(road, x, p.geometry, m.road_m)) return false;
+    if (!model::isAdmissible(x, p) || !onRoad(road, x, p.geometry, m.road_m, tolerance)) return false;
     const double ti = t.t0_s + t.dt_s * static_cast<double>(i);
     if (!obstacleFreeAt(s, ti - obstacles_t0_s, x, p.geometry, m.obstacle_m)) return false;
     if (i + 1 == t.x.size() || i >= t.u.size()) continue;
@@ -106,7 +111,7 @@ bool trajectoryIsSafe(const Trajectory& t, const road::Road& road, const predict
     for (int j = 1; j < sub; ++j) {
       const double h = t.dt_s * j / sub;
       const model::State xj = model::step(x, t.u[i], h, p);
-      if (!onRoad(road, xj, p.geometry, m.road_m) ||
+      if (!onRoad(road, xj, p.geometry, m.road_m, tolerance) ||
           !obstacleFreeAt(s, ti + h - obstacles_t0_s, xj, p.geometry, m.obstacle_m)) {
         return false;
       }
@@ -136,7 +141,7 @@ Trajectory brakeInLane(const road::Road& road, const model::State& start, double
         std::atan(g.wheelbase_m * road.curvatureAt(f.s)) + std::atan(2.0 * g.wheelbase_m * std::sin(alpha) / lookahead);
     model::Input u;
     u << -p.limits.max_decel_mps2, (delta_target - x[model::kDelta]) / dt_s;
-    u = model::clampInput(x, u, dt_s, p.limits);
+    u = model::clampInput(x, u, dt_s, p);
     t.u.push_back(u);
     t.x.push_back(model::step(x, u, dt_s, p));
   }
@@ -154,7 +159,7 @@ PlanResult fallbackPlan(const Trajectory& committed, const PlanningProblem& prob
     kept.dt_s = dt_s;
     kept.x.push_back(problem.start);
     for (double t = problem.t0_s; t + kEps < committed.endTime(); t += dt_s) {
-      const model::Input u = model::clampInput(kept.x.back(), committed.inputAt(t), dt_s, p.limits);
+      const model::Input u = model::clampInput(kept.x.back(), committed.inputAt(t), dt_s, p);
       kept.u.push_back(u);
       kept.x.push_back(model::step(kept.x.back(), u, dt_s, p));
     }

@@ -18,8 +18,14 @@ struct SafetyMargins {
 // The ego's body box at state x.
 geometry::OrientedBox egoBox(const model::State& x, const model::VehicleGeometry& g);
 
-// Eq. (3) for the whole body: every corner at least margin inside the road.
-bool onRoad(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, double margin_m);
+// How far the body's worst corner is beyond the road edge less the margin [m] (<= 0 on the road).
+double roadViolation(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
+                     double margin_m);
+// Eq. (3) for the whole body: every corner at least margin inside the road. `tolerance_m` admits a
+// violation up to that much, so that an ego already off the road (mismatch, noise) may plan its way back
+// as long as it does not go further out.
+bool onRoad(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, double margin_m,
+            double tolerance_m = 0.0);
 
 // Eq. (5) at step k: the body (grown by margin) overlaps no OV box of S_k. Steps past the prediction use
 // its last step.

@@ -309,7 +309,8 @@ const std::array<ActionSchema, 4>& actionSchemas() {
 
 model::VehicleParams parseVehicle(const Field& f) {
   const MapField m = f.map({"length_m", "width_m", "wheelbase_m", "rear_overhang_m", "max_steer_deg",
-                            "max_steer_rate_deg_s", "max_accel_mps2", "max_decel_mps2", "max_speed_mps"});
+                            "max_steer_rate_deg_s", "max_accel_mps2", "max_decel_mps2", "max_speed_mps",
+                            "max_lat_accel_mps2"});
   model::VehicleParams p;
   model::VehicleGeometry& g = p.geometry;
   model::VehicleLimits& l = p.limits;
@@ -326,6 +327,7 @@ model::VehicleParams parseVehicle(const Field& f) {
   m.optionalNumber("max_accel_mps2", Range::positive().atMost(20.0), l.max_accel_mps2);
   m.optionalNumber("max_decel_mps2", Range::positive().atMost(20.0), l.max_decel_mps2);
   m.optionalNumber("max_speed_mps", Range::positive().atMost(100.0), l.max_speed_mps);
+  m.optionalNumber("max_lat_accel_mps2", Range::positive().atMost(20.0), l.max_lat_accel_mps2);
 
   // Checked after all keys are read: a default can conflict with a given value (a 2.5 m car keeps the
   // default 2.7 m wheelbase).

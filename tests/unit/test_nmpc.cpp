@@ -213,7 +213,7 @@ LoopSummary runClosedLoop(NmpcTracker& tracker, State x, const planner::Trajecto
       s.inputs_within_limits = false;
     }
     x = model::step(x, u, kPeriod, vp);
-    if (!model::isAdmissible(x, lim)) s.states_admissible = false;
+    if (!model::isAdmissible(x, vp)) s.states_admissible = false;
   }
   s.final_state = x;
   return s;
@@ -275,7 +275,7 @@ TEST(NmpcTracker, ForcedIpoptFailureFallsBackAndIsCounted) {
     const TrackResult r = tracker.track(0.0, x0, plan);
     EXPECT_EQ(r.status, TrackStatus::kFallbackFeedforward);
     EXPECT_TRUE(r.u.allFinite());
-    EXPECT_EQ(r.u, model::clampInput(x0, plan.inputAt(0.0), kPeriod, vp.limits));
+    EXPECT_EQ(r.u, model::clampInput(x0, plan.inputAt(0.0), kPeriod, vp));
     EXPECT_EQ(tracker.failures(), 1);
     tracker.track(kPeriod, x0, plan);
     EXPECT_EQ(tracker.failures(), 2);
@@ -292,7 +292,7 @@ TEST(NmpcTracker, ForcedIpoptFailureFallsBackAndIsCounted) {
     EXPECT_TRUE(r.u.allFinite());
     // u_0 is held over the first 0.1 s interval, so 25 ms later the shifted input is 3/4 u_0 + 1/4 u_1.
     const Input expected = 0.75 * first.predicted_u[0] + 0.25 * first.predicted_u[1];
-    EXPECT_NEAR((r.u - model::clampInput(x1, expected, kPeriod, vp.limits)).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((r.u - model::clampInput(x1, expected, kPeriod, vp)).norm(), 0.0, 1e-12);
     EXPECT_EQ(tracker.failures(), 1);
     // The next solve (cold, as the warm start is dropped after a failure) converges again.
     EXPECT_EQ(tracker.track(2 * kPeriod, model::step(x1, r.u, kPeriod, vp), plan).status, TrackStatus::kSolved);

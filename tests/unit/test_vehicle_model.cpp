@@ -109,12 +109,13 @@ TEST(VehicleModelGeometry, Offsets) {
 
 class ClampInput : public ::testing::Test {
  protected:
-  VehicleLimits lim;  // defaults: 15 deg, 10.5 deg/s, +-3.6 m/s^2, 20 m/s
+  VehicleParams p;  // defaults: 15 deg, 10.5 deg/s, +-3.6 m/s^2, 20 m/s, 5 m/s^2 lateral, L = 2.7 m
+  const VehicleLimits& lim = p.limits;
   double dt = 0.5;
 };
 
 TEST_F(ClampInput, InsideTheBoxIsUnchanged) {
-  const Input u = clampInput(makeState(0, 0, 0, 10, 0), makeInput(1.0, 0.1), dt, lim);
+  const Input u = clampInput(makeState(0, 0, 0, 10, 0), makeInput(1.0, 0.1), dt, p);
   EXPECT_DOUBLE_EQ(u[kAccel], 1.0);
   EXPECT_DOUBLE_EQ(u[kSteerRate], 0.1);
 }
@@ -122,21 +123,21 @@ TEST_F(ClampInput, InsideTheBoxIsUnchanged) {
 TEST_F(ClampInput, AccelerationBox) {
   // mid-speed, so only the box (2) binds: a in [-3.6, 3.6]
   const State x = makeState(0, 0, 0, 10, 0);
-  EXPECT_DOUBLE_EQ(clampInput(x, makeInput(9.0, 0), dt, lim)[kAccel], 3.6);
-  EXPECT_DOUBLE_EQ(clampInput(x, makeInput(-9.0, 0), dt, lim)[kAccel], -3.6);
+  EXPECT_DOUBLE_EQ(clampInput(x, makeInput(9.0, 0), dt, p)[kAccel], 3.6);
+  EXPECT_DOUBLE_EQ(clampInput(x, makeInput(-9.0, 0), dt, p)[kAccel], -3.6);
 }
 
 TEST_F(ClampInput, SteerRateBox) {
   // delta = 0: only |delta_dot| <= 10.5 deg/s = 0.18326 rad/s binds
   const State x = makeState(0, 0, 0, 10, 0);
-  EXPECT_DOUBLE_EQ(clampInput(x, makeInput(0, 1.0), dt, lim)[kSteerRate], lim.max_steer_rate_rad_s);
-  EXPECT_DOUBLE_EQ(clampInput(x, makeInput(0, -1.0), dt, lim)[kSteerRate], -lim.max_steer_rate_rad_s);
+  EXPECT_DOUBLE_EQ(clampInput(x, makeInput(0, 1.0), dt, p)[kSteerRate], lim.max_steer_rate_rad_s);
+  EXPECT_DOUBLE_EQ(clampInput(x, makeInput(0, -1.0), dt, p)[kSteerRate], -lim.max_steer_rate_rad_s);
 }
 
 TEST_F(ClampInput, SpeedStaysNonNegativeAtTheEndOfTheStep) {
   // v = 0.5 m/s, dt = 0.5 s: a >= -0.5 / 0.5 = -1 m/s^2, so full braking stops exactly at v = 0
   const State x = makeState(0, 0, 0, 0.5, 0);
-  const Input u = clampInput(x, makeInput(-3.6, 0), dt, lim);
+  const Input u = clampInput(x, makeInput(-3.6, 0), dt, p);
   EXPECT_DOUBLE_EQ(u[kAccel], -1.0);
   EXPECT_NEAR(step(x, u, dt, VehicleParams{})[kVx], 0.0, kTol);
 }
@@ -144,28 +145,29 @@ TEST_F(ClampInput, SpeedStaysNonNegativeAtTheEndOfTheStep) {
 TEST_F(ClampInput, SpeedStaysBelowTheMaximumAtTheEndOfTheStep) {
   // v = 19.5 m/s: a <= (20 - 19.5) / 0.5 = 1 m/s^2
   const State x = makeState(0, 0, 0, 19.5, 0);
-  const Input u = clampInput(x, makeInput(3.6, 0), dt, lim);
+  const Input u = clampInput(x, makeInput(3.6, 0), dt, p);
   EXPECT_DOUBLE_EQ(u[kAccel], 1.0);
   EXPECT_NEAR(step(x, u, dt, VehicleParams{})[kVx], 20.0, kTol);
 }
 
 TEST_F(ClampInput, SteeringAngleStaysWithinItsLimitAtTheEndOfTheStep) {
+  // At 5 m/s the lateral limit allows atan(5 * 2.7 / 25) = 28 deg: the 15 deg limit binds.
   // delta = max - 0.01 rad: delta_dot <= 0.01 / 0.5 = 0.02 rad/s (< 0.18326, so the angle limit binds)
-  const State x = makeState(0, 0, 0, 10, lim.max_steer_rad - 0.01);
-  const Input u = clampInput(x, makeInput(0, 1.0), dt, lim);
+  const State x = makeState(0, 0, 0, 5, lim.max_steer_rad - 0.01);
+  const Input u = clampInput(x, makeInput(0, 1.0), dt, p);
   EXPECT_NEAR(u[kSteerRate], 0.02, 1e-12);
   EXPECT_NEAR(step(x, u, dt, VehicleParams{})[kDelta], lim.max_steer_rad, 1e-12);
   // and symmetrically at -max
-  const State y = makeState(0, 0, 0, 10, -lim.max_steer_rad + 0.01);
-  EXPECT_NEAR(clampInput(y, makeInput(0, -1.0), dt, lim)[kSteerRate], -0.02, 1e-12);
+  const State y = makeState(0, 0, 0, 5, -lim.max_steer_rad + 0.01);
+  EXPECT_NEAR(clampInput(y, makeInput(0, -1.0), dt, p)[kSteerRate], -0.02, 1e-12);
 }
 
 TEST_F(ClampInput, NonFiniteInputsBecomeZero) {
   const State x = makeState(0, 0, 0, 10, 0);
-  const Input u = clampInput(x, makeInput(std::nan(""), std::nan("")), dt, lim);
+  const Input u = clampInput(x, makeInput(std::nan(""), std::nan("")), dt, p);
   EXPECT_EQ(u[kAccel], 0.0);
   EXPECT_EQ(u[kSteerRate], 0.0);
-  const Input w = clampInput(x, makeInput(INFINITY, -INFINITY), dt, lim);
+  const Input w = clampInput(x, makeInput(INFINITY, -INFINITY), dt, p);
   EXPECT_EQ(w[kAccel], 0.0);
   EXPECT_EQ(w[kSteerRate], 0.0);
 }
@@ -175,16 +177,16 @@ TEST_F(ClampInput, StateOutsideTheLimitsIsSteeredBackWithinTheBox) {
   // v = -1 m/s (below 0): the best is full acceleration, a = +3.6 (not the +2 m/s^2 that would reach
   // v = 0 in one step, which is inside the box here; take dt = 0.1 so that would need +10 m/s^2).
   const double h = 0.1;
-  const Input u = clampInput(makeState(0, 0, 0, -1.0, 0), makeInput(-2.0, 0), h, lim);
+  const Input u = clampInput(makeState(0, 0, 0, -1.0, 0), makeInput(-2.0, 0), h, p);
   EXPECT_DOUBLE_EQ(u[kAccel], lim.max_accel_mps2);
   // v = 21 m/s (above 20): full braking, -3.6
-  EXPECT_DOUBLE_EQ(clampInput(makeState(0, 0, 0, 21.0, 0), makeInput(2.0, 0), h, lim)[kAccel],
+  EXPECT_DOUBLE_EQ(clampInput(makeState(0, 0, 0, 21.0, 0), makeInput(2.0, 0), h, p)[kAccel],
                    -lim.max_decel_mps2);
   // delta = -(max + 0.1): back at +max rate (reaching -max would need 0.1 / 0.1 = 1 rad/s)
-  const Input w = clampInput(makeState(0, 0, 0, 10, -lim.max_steer_rad - 0.1), makeInput(0, -1.0), h, lim);
+  const Input w = clampInput(makeState(0, 0, 0, 5, -lim.max_steer_rad - 0.1), makeInput(0, -1.0), h, p);
   EXPECT_DOUBLE_EQ(w[kSteerRate], lim.max_steer_rate_rad_s);
   // delta = max + 0.1: back at -max rate
-  const Input z = clampInput(makeState(0, 0, 0, 10, lim.max_steer_rad + 0.1), makeInput(0, 1.0), h, lim);
+  const Input z = clampInput(makeState(0, 0, 0, 5, lim.max_steer_rad + 0.1), makeInput(0, 1.0), h, p);
   EXPECT_DOUBLE_EQ(z[kSteerRate], -lim.max_steer_rate_rad_s);
 }
 
@@ -193,24 +195,38 @@ TEST_F(ClampInput, LongRandomRolloutNeverLeavesTheLimits) {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> accel(-18.0, 18.0);
   std::uniform_real_distribution<double> rate(-1.0, 1.0);
-  VehicleParams p;
   State x = makeState(0, 0, 0, 5, 0);
   for (int k = 0; k < 20000; ++k) {
-    const Input u = clampInput(x, makeInput(accel(rng), rate(rng)), 0.1, p.limits);
+    const Input u = clampInput(x, makeInput(accel(rng), rate(rng)), 0.1, p);
     ASSERT_LE(std::abs(u[kAccel]), 3.6 + 1e-12) << "step " << k;
     ASSERT_LE(std::abs(u[kSteerRate]), p.limits.max_steer_rate_rad_s + 1e-12) << "step " << k;
     x = step(x, u, 0.1, p);
-    ASSERT_TRUE(isAdmissible(x, p.limits)) << "step " << k << ": v = " << x[kVx] << ", delta = " << x[kDelta];
+    ASSERT_TRUE(isAdmissible(x, p)) << "step " << k << ": v = " << x[kVx] << ", delta = " << x[kDelta];
   }
 }
 
+TEST_F(ClampInput, LateralAccelerationLimitsTheSteeringAtSpeed) {
+  // At 14 m/s, |v^2 tan(delta) / L| <= 5 m/s^2 allows delta <= atan(5 * 2.7 / 196) = 0.06877 rad: from
+  // delta = 0.05 a step of 0.1 s may add at most 0.01877 / 0.1 = 0.1877 rad/s... more than the rate box
+  // (0.18326), so start at 0.06: (0.06877 - 0.06) / 0.1 = 0.0877 rad/s.
+  const double h = 0.1;
+  const double limit = std::atan(5.0 * 2.7 / 196.0);
+  EXPECT_NEAR(steerLimit(14.0, p), limit, 1e-12);
+  EXPECT_NEAR(steerLimit(3.0, p), lim.max_steer_rad, 1e-12);
+  const Input u = clampInput(makeState(0, 0, 0, 14, 0.06), makeInput(0, 1.0), h, p);
+  EXPECT_NEAR(u[kSteerRate], (limit - 0.06) / h, 1e-9);
+}
+
 TEST(VehicleModelAdmissible, RejectsNonFiniteAndOutOfRange) {
-  VehicleLimits lim;
-  EXPECT_TRUE(isAdmissible(makeState(0, 0, 0, 10, 0.1), lim));
-  EXPECT_FALSE(isAdmissible(makeState(0, 0, 0, -0.1, 0), lim));
-  EXPECT_FALSE(isAdmissible(makeState(0, 0, 0, 20.1, 0), lim));
-  EXPECT_FALSE(isAdmissible(makeState(0, 0, 0, 10, lim.max_steer_rad + 0.01), lim));
-  EXPECT_FALSE(isAdmissible(makeState(std::nan(""), 0, 0, 10, 0), lim));
+  VehicleParams p;
+  const VehicleLimits& lim = p.limits;
+  EXPECT_TRUE(isAdmissible(makeState(0, 0, 0, 5, 0.1), p));
+  EXPECT_FALSE(isAdmissible(makeState(0, 0, 0, -0.1, 0), p));
+  EXPECT_FALSE(isAdmissible(makeState(0, 0, 0, 20.1, 0), p));
+  EXPECT_FALSE(isAdmissible(makeState(0, 0, 0, 5, lim.max_steer_rad + 0.01), p));
+  // 0.1 rad at 14 m/s is 196 tan(0.1) / 2.7 = 7.3 m/s^2 of lateral acceleration, beyond 5.
+  EXPECT_FALSE(isAdmissible(makeState(0, 0, 0, 14, 0.1), p));
+  EXPECT_FALSE(isAdmissible(makeState(std::nan(""), 0, 0, 10, 0), p));
 }
 
 }  // namespace
