@@ -3,7 +3,7 @@
 //
 //   "rrt"     ompl::control::RRT   in (x, y, psi, v, delta, t), controls (a, delta_dot)
 //   "sst"     ompl::control::SST   the same set-up; anytime: keeps improving until the budget ends
-//   "rrtstar" ompl::geometric::RRTstar on a symmetric Dubins space (x, y, yaw) of the minimum turning
+//   "rrtstar" ompl::geometric::RRTstar on a Reeds-Shepp space (x, y, yaw) of the minimum turning
 //             radius wheelbase / tan(max_steer), then a speed profile, a tracking re-simulation, a check.
 //
 // Control planners. The state propagator is model::step over T_s = PfParams::step_s with the control
@@ -20,7 +20,7 @@
 // the OV boxes (margins.obstacle_m) at the time the ego would pass there, estimated from the arc length
 // ahead under the speed profile's constant acceleration towards v_nom (checked at that time and
 // +-OmplParams::time_slack_s, since the final timing also depends on curvature and the leader).
-// A motion is valid when its interpolated states are, and it drives forwards (a symmetric Dubins edge may
+// A motion is valid when its interpolated states are, and it drives forwards (a Reeds-Shepp edge may
 // be a reversed b->a curve: rejected). The path cost is OMPL's path length. Speed profile along the path
 // (why: RRT* gives a geometric path only; the PF planner drives towards v_nom, so the baseline does the
 // same within what the car can do): accelerate at profile_accel_mps2 towards v_nom, capped by

@@ -1,4 +1,5 @@
-// ompl::geometric::RRTstar on a symmetric Dubins space, then a speed profile and a tracking re-simulation.
+// ompl::geometric::RRTstar on a Reeds-Shepp space driven forwards only, then a speed profile and a tracking
+// re-simulation.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -6,7 +7,7 @@
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
-#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
@@ -61,8 +62,8 @@ class RoadPoseSampler : public ob::StateSampler {
   double s_lo_, s_hi_, spread_;
 };
 
-// Valid interpolated states every `resolution` metres, and driving forwards: a symmetric Dubins edge
-// a -> b can be the b -> a curve run backwards, which our forward-only car cannot follow.
+// Valid interpolated states every `resolution` metres, and driving forwards: a Reeds-Shepp edge may
+// contain reversing segments, which our forward-only car cannot follow.
 class ForwardMotionValidator : public ob::MotionValidator {
  public:
   ForwardMotionValidator(ob::SpaceInformation* si, double resolution_m)
@@ -131,7 +132,7 @@ void RrtStarPlanner::speedProfile(const Context& c, const std::vector<double>& y
   const std::size_t n = ref.p.size();
   const double a = op_.profile_accel_mps2;
   const double v_nom = std::clamp(c.problem->nominal_speed_mps, 0.0, vehicle_.limits.max_speed_mps);
-  // Curvature over a pure-pursuit look-ahead window: what the tracker drives, not the Dubins arcs' 1/r_min.
+  // Curvature over a pure-pursuit look-ahead window: what the tracker drives, not the arcs' 1/r_min.
   const double half_window = 0.5 * std::max(p_.lookahead_min_m, p_.lookahead_time_s * v_nom);
   std::vector<double> cap(n, v_nom);
   std::size_t lo = 0, hi = 0;
@@ -167,7 +168,9 @@ RrtStarPlanner::Attempt RrtStarPlanner::solve(const Context& c, const GoalStretc
   const model::VehicleGeometry& geo = vp.geometry;
   const road::Road& road = *c.road;
   const double r_min = geo.wheelbase_m / std::tan(vp.limits.max_steer_rad);
-  auto space = std::make_shared<ob::DubinsStateSpace>(r_min, /*isSymmetric=*/true);
+  // Reeds-Shepp: a symmetric distance (RRT* rewires both ways); the motion validator keeps the car moving
+  // forwards. (OMPL 1.5.2's DubinsStateSpace aborts on numerical assertions on this road.)
+  auto space = std::make_shared<ob::ReedsSheppStateSpace>(r_min);
   const std::array<double, 4> box = localBox(c, -10.0, g.s_hi + 30.0, 10.0);
   ob::RealVectorBounds b(2);
   b.setLow(0, box[0]);
@@ -203,7 +206,7 @@ RrtStarPlanner::Attempt RrtStarPlanner::solve(const Context& c, const GoalStretc
   si->setup();
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<ob::DubinsStateSpace> start(space);
+  ob::ScopedState<ob::ReedsSheppStateSpace> start(space);
   start->setXY(c.problem->start[model::kPX], c.problem->start[model::kPY]);
   start->setYaw(std::remainder(c.problem->start[model::kPsi], 2.0 * M_PI));
   pdef->addStartState(start);
