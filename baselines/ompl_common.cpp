@@ -27,6 +27,19 @@ double goalDistance(const Context& c, const GoalStretch& g, const road::FrenetPo
   return es + ed;
 }
 
+road::Pose sampleRoadPose(const Context& c, const model::VehicleGeometry& g, ompl::RNG& rng, double s_lo,
+                          double s_hi, double spread_rad) {
+  const road::Road& road = *c.road;
+  const double sr = rng.uniformReal(s_lo, s_hi);
+  const double d = rng.uniformReal(road.rightEdge() + 0.5 * g.width_m, road.leftEdge() - 0.5 * g.width_m);
+  const road::Pose centre = road.toWorld(road.wrap(c.s0 + sr), d);
+  road::Pose rear;
+  rear.heading_rad = centre.heading_rad + rng.uniformReal(-spread_rad, spread_rad);
+  rear.position = centre.position -
+                  g.centreOffset() * road::Vec2(std::cos(rear.heading_rad), std::sin(rear.heading_rad));
+  return rear;
+}
+
 road::FrenetPoint bodyFrenet(const Context& c, const model::VehicleGeometry& geo, double x, double y, double psi) {
   const road::Vec2 centre(x + geo.centreOffset() * std::cos(psi), y + geo.centreOffset() * std::sin(psi));
   return c.road->toFrenet(centre);

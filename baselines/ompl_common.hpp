@@ -47,6 +47,10 @@ struct GoalStretch {
 
 // 0 inside the stretch, else the Frenet distance to it [m].
 double goalDistance(const Context& c, const GoalStretch& g, const road::FrenetPoint& f);
+// A rear-axle pose whose body centre lies on the road ahead (s0 + [s_lo, s_hi], d across the road less
+// half the ego's width), heading within +-spread of the road's: what the samplers draw from.
+road::Pose sampleRoadPose(const Context& c, const model::VehicleGeometry& g, ompl::RNG& rng, double s_lo,
+                          double s_hi, double spread_rad);
 // Frenet point of the body centre of the ego at rear-axle pose (x, y, psi).
 road::FrenetPoint bodyFrenet(const Context& c, const model::VehicleGeometry& geo, double x, double y, double psi);
 

@@ -59,16 +59,9 @@ class RoadStateSampler : public ob::StateSampler {
     rng_.setLocalSeed(seed);
   }
   void sampleUniform(ob::State* s) override {
-    const road::Road& road = *c_.road;
-    const double sr = rng_.uniformReal(s_lo_, s_hi_);
-    const double d = rng_.uniformReal(road.rightEdge() + 0.5 * vp_.geometry.width_m,
-                                      road.leftEdge() - 0.5 * vp_.geometry.width_m);
-    const road::Pose pose = road.toWorld(road.wrap(c_.s0 + sr), d);
-    const double psi = pose.heading_rad + rng_.uniformReal(-spread_, spread_);
+    const road::Pose rear = sampleRoadPose(c_, vp_.geometry, rng_, s_lo_, s_hi_, spread_);
     model::State x;
-    const road::Vec2 rear =
-        pose.position - vp_.geometry.centreOffset() * road::Vec2(std::cos(psi), std::sin(psi));
-    x << rear.x(), rear.y(), psi, rng_.uniformReal(0.0, vp_.limits.max_speed_mps),
+    x << rear.position.x(), rear.position.y(), rear.heading_rad, rng_.uniformReal(0.0, vp_.limits.max_speed_mps),
         rng_.uniformReal(-vp_.limits.max_steer_rad, vp_.limits.max_steer_rad);
     fromModel(x, rng_.uniformReal(0.0, c_.horizon_s), s);
   }

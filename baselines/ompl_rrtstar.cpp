@@ -31,15 +31,10 @@ class RoadPoseSampler : public ob::StateSampler {
     rng_.setLocalSeed(seed);
   }
   void sampleUniform(ob::State* s) override {
-    const road::Road& road = *c_.road;
-    const double sr = rng_.uniformReal(s_lo_, s_hi_);
-    const double d = rng_.uniformReal(road.rightEdge() + 0.5 * g_.width_m, road.leftEdge() - 0.5 * g_.width_m);
-    const road::Pose pose = road.toWorld(road.wrap(c_.s0 + sr), d);
-    const double yaw = pose.heading_rad + rng_.uniformReal(-spread_, spread_);
-    const road::Vec2 rear = pose.position - g_.centreOffset() * road::Vec2(std::cos(yaw), std::sin(yaw));
+    const road::Pose rear = sampleRoadPose(c_, g_, rng_, s_lo_, s_hi_, spread_);
     auto* p = s->as<Pose2>();
-    p->setXY(rear.x(), rear.y());
-    p->setYaw(std::remainder(yaw, 2.0 * M_PI));
+    p->setXY(rear.position.x(), rear.position.y());
+    p->setYaw(std::remainder(rear.heading_rad, 2.0 * M_PI));
   }
   void sampleUniformNear(ob::State* s, const ob::State* near, double distance) override {
     const auto* n = near->as<Pose2>();
