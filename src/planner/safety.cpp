@@ -120,32 +120,44 @@ bool trajectoryIsSafe(const Trajectory& t, const road::Road& road, const predict
   return true;
 }
 
-Trajectory brakeInLane(const road::Road& road, const model::State& start, double t0_s, double dt_s, int steps,
-                       const model::VehicleParams& p) {
+namespace {
+
+// Braking at `decel` while steering to the centre of `lane` with a pure-pursuit look-ahead of
+// `lookahead_s` seconds of travel (at least 6 m).
+Trajectory brakeTowards(const road::Road& road, const model::State& start, double t0_s, double dt_s, int steps,
+                        const model::VehicleParams& p, int lane, double lookahead_s, double decel) {
   Trajectory t;
   t.t0_s = t0_s;
   t.dt_s = dt_s;
   t.x.push_back(start);
   const model::VehicleGeometry& g = p.geometry;
+  const double d_lane = road.laneOffset(lane);
   int hint = -1;
   for (int k = 0; k < steps; ++k) {
     const model::State& x = t.x.back();
-    // Steer to the nearest lane centre: curvature feed-forward plus a heading/offset correction.
+    // Curvature feed-forward plus a heading/offset correction.
     const geometry::Vec2 c = egoBox(x, g).centre;
     const road::FrenetPoint f = road.toFrenet(c, &hint);
-    const double d_lane = road.laneOffset(road.nearestLane(f.d));
-    const double lookahead = std::max(6.0, x[model::kVx] * 1.0);
+    const double lookahead = std::max(6.0, x[model::kVx] * lookahead_s);
     const double alpha = std::atan2(d_lane - f.d, lookahead) -
                          geometry::wrapAngle(x[model::kPsi] - road.headingAt(f.s));
     const double delta_target =
         std::atan(g.wheelbase_m * road.curvatureAt(f.s)) + std::atan(2.0 * g.wheelbase_m * std::sin(alpha) / lookahead);
     model::Input u;
-    u << -p.limits.max_decel_mps2, (delta_target - x[model::kDelta]) / dt_s;
+    u << -decel, (delta_target - x[model::kDelta]) / dt_s;
     u = model::clampInput(x, u, dt_s, p);
     t.u.push_back(u);
     t.x.push_back(model::step(x, u, dt_s, p));
   }
   return t;
+}
+
+}  // namespace
+
+Trajectory brakeInLane(const road::Road& road, const model::State& start, double t0_s, double dt_s, int steps,
+                       const model::VehicleParams& p) {
+  const int lane = road.nearestLane(road.toFrenet(egoBox(start, p.geometry).centre).d);
+  return brakeTowards(road, start, t0_s, dt_s, steps, p, lane, 1.0, p.limits.max_decel_mps2);
 }
 
 PlanResult fallbackPlan(const Trajectory& committed, const PlanningProblem& problem, const model::VehicleParams& p,
@@ -167,9 +179,36 @@ PlanResult fallbackPlan(const Trajectory& committed, const PlanningProblem& prob
   if (!kept.empty() && trajectoryIsSafe(kept, *problem.road, *problem.obstacles, problem.t0_s, p, m)) {
     result.trajectory = std::move(kept);
     result.status = PlanStatus::kKeptCommitted;
-  } else {
-    result.trajectory = brakeInLane(*problem.road, problem.start, problem.t0_s, dt_s, steps, p);
-    result.status = PlanStatus::kFallbackBrake;
+    return result;
+  }
+  // Brake: towards the nearest lane first, then the others, with a short then a long look-ahead, at full
+  // then at half deceleration; the first that is safe, else the one that leaves the road least (full
+  // braking in the nearest lane when none does).
+  result.status = PlanStatus::kFallbackBrake;
+  const road::Road& road = *problem.road;
+  const int nearest = road.nearestLane(road.toFrenet(egoBox(problem.start, p.geometry).centre).d);
+  std::vector<int> lanes = {nearest};
+  for (int l = 0; l < road.laneCount(); ++l) {
+    if (l != nearest) lanes.push_back(l);
+  }
+  double best_violation = std::numeric_limits<double>::infinity();
+  for (int lane : lanes) {
+    for (double lookahead_s : {1.0, 2.0}) {
+      for (double decel : {p.limits.max_decel_mps2, 0.5 * p.limits.max_decel_mps2}) {
+        Trajectory t = brakeTowards(road, problem.start, problem.t0_s, dt_s, steps, p, lane, lookahead_s, decel);
+        if (trajectoryIsSafe(t, road, *problem.obstacles, problem.t0_s, p, m)) {
+          result.trajectory = std::move(t);
+          return result;
+        }
+        // On the road every candidate ties at 0 and the first (full braking in the nearest lane) stays.
+        double worst = 0.0;
+        for (const model::State& x : t.x) worst = std::max(worst, roadViolation(road, x, p.geometry, m.road_m));
+        if (worst < best_violation) {
+          best_violation = worst;
+          result.trajectory = std::move(t);
+        }
+      }
+    }
   }
   return result;
 }
