@@ -21,8 +21,8 @@
 namespace pfdrive::control {
 
 struct NmpcParams {
-  int horizon_steps = 20;         // N: shooting intervals over the horizon
-  double step_s = 0.1;            // length of one interval [s] (horizon N * step_s = 2 s)
+  int horizon_steps = 10;         // N: shooting intervals over the horizon
+  double step_s = 0.1;            // length of one interval [s] (horizon N * step_s = 1 s)
   double control_period_s = 0.025;  // how long the returned input is applied [s] (warm-start shift, clamp)
   // Cost weights, per squared residual in SI units.
   double w_position = 1.0;        // [1/m^2]
