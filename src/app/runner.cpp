@@ -18,6 +18,7 @@
 #include "driver/plan_follower.hpp"
 #include "eval/plan_writer.hpp"
 #include "planner/pf_planner.hpp"
+#include "planner/safety.hpp"
 #include "eval/trace_writer.hpp"
 #include "scenario/loader.hpp"
 #include "sim/sumo_bridge.hpp"
@@ -144,12 +145,6 @@ model::State startState(const scenario::Scenario& s, const road::Road& road) {
   return x;
 }
 
-geometry::OrientedBox egoBox(const model::State& x, const model::VehicleGeometry& g) {
-  const double psi = x[model::kPsi];
-  const geometry::Vec2 c = x.head<2>() + g.centreOffset() * geometry::Vec2(std::cos(psi), std::sin(psi));
-  return {c, psi, 0.5 * g.length_m, 0.5 * g.width_m};
-}
-
 void writeText(const std::filesystem::path& file, const std::string& text) {
   std::ofstream out(file);
   out << text;
@@ -253,7 +248,7 @@ RunResult runScenario(const RunOptions& options) {
   std::vector<std::size_t> next_event(s.ovs.size(), 0);
   const double dt = s.step_s;
   int hint = -1;
-  double last_s = road.toFrenet(egoBox(x, g).centre).s;
+  double last_s = road.toFrenet(planner::egoBox(x, g).centre).s;
   RunResult result;
   result.out_dir = out_dir;
 
@@ -266,7 +261,7 @@ RunResult runScenario(const RunOptions& options) {
       const std::vector<sim::OvObservation> ovs = bridge.readOvs();
 
       // Measure at t.
-      const geometry::OrientedBox ego_box = egoBox(x, g);
+      const geometry::OrientedBox ego_box = planner::egoBox(x, g);
       const road::FrenetPoint f = road.toFrenet(ego_box.centre, &hint);
       eval::StepSample sample;
       sample.t_s = t;

@@ -26,19 +26,18 @@ void TraceWriter::write(const TraceRow& r) {
     out_ << buf;
   }
   out_ << ',' << (r.collision ? 1 : 0) << ',' << (r.off_road ? 1 : 0) << ',';
-  if (r.has_reference) {
-    std::snprintf(buf, sizeof(buf), "%.6f,%.4f", r.ref_delta_rad, r.ref_v_mps);
-    out_ << buf;
-  } else {
-    out_ << ',';
-  }
+  // A steering angle and a speed, or two empty cells.
+  auto steerSpeed = [&](bool present, double delta_rad, double v_mps) {
+    if (present) {
+      std::snprintf(buf, sizeof(buf), "%.6f,%.4f", delta_rad, v_mps);
+      out_ << buf;
+    } else {
+      out_ << ',';
+    }
+  };
+  steerSpeed(r.has_reference, r.ref_delta_rad, r.ref_v_mps);
   out_ << ',';
-  if (r.has_prediction) {
-    std::snprintf(buf, sizeof(buf), "%.6f,%.4f", r.pred_delta_rad, r.pred_v_mps);
-    out_ << buf;
-  } else {
-    out_ << ',';
-  }
+  steerSpeed(r.has_prediction, r.pred_delta_rad, r.pred_v_mps);
   out_ << '\n';
   if (++since_flush_ >= flush_every_) {
     flush();
