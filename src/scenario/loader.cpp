@@ -4,6 +4,7 @@
 // load: a scenario is fixed by hand one message at a time, and later messages often follow from the first.
 #include "scenario/loader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <initializer_list>
 #include <iomanip>
 #include <limits>
@@ -658,26 +660,119 @@ double circuitDistance(double a, double b, double circuit_m) {
   return std::min(d, circuit_m - d);
 }
 
+// Scenario files are small hand-written text; anything far bigger is a mistake (or an attack on the
+// parser) and is refused before yaml-cpp sees it.
+constexpr std::size_t kMaxScenarioBytes = 1 << 20;
+// Aliases can make a small file a huge tree; the schema is 5 levels deep and has a few thousand values.
+constexpr std::size_t kMaxScenarioValues = 200000;
+constexpr int kMaxScenarioDepth = 16;
+
+std::string hexByte(unsigned char c) {
+  std::ostringstream hex;
+  hex << "0x" << std::hex << std::setw(2) << std::setfill('0') << static_cast<int>(c);
+  return hex.str();
+}
+
+// The text must be UTF-8 without control characters other than tab, newline and carriage return.
+void checkText(const std::string& text, const std::string& display_name) {
+  int line = 1;
+  int column = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t length = 1;
+    bool valid = true;
+    if (c < 0x80) {
+      valid = c >= 0x20 || c == '\t' || c == '\n' || c == '\r';
+    } else {
+      length = c >= 0xF0 && c <= 0xF4 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 && c < 0xE0 ? 2 : 0;
+      valid = length != 0 && i + length <= text.size();
+      for (std::size_t k = 1; valid && k < length; ++k) {
+        valid = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
+      }
+    }
+    if (!valid) {
+      throw InputError(display_name + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                       (c < 0x80 ? ": control character " : ": not UTF-8 text (byte ") + hexByte(c) +
+                       (c < 0x80 ? "" : ")"));
+    }
+    if (c == '\n') {
+      ++line;
+      column = 0;
+    }
+    ++column;
+    i += length;
+  }
+}
+
+// Counts the values of the tree, aliases included, and stops at the first limit passed.
+void checkSize(const YAML::Node& root, const std::string& display_name) {
+  std::size_t values = 0;
+  const std::function<void(const YAML::Node&, int)> visit = [&](const YAML::Node& node, int depth) {
+    if (++values > kMaxScenarioValues) {
+      throw InputError(display_name + ": more than " + std::to_string(kMaxScenarioValues) +
+                       " values (aliases included): too large for a scenario");
+    }
+    if (depth > kMaxScenarioDepth) {
+      throw InputError(display_name + ": nested more than " + std::to_string(kMaxScenarioDepth) +
+                       " levels deep: not a scenario");
+    }
+    if (node.IsSequence()) {
+      for (const YAML::Node& child : node) visit(child, depth + 1);
+    } else if (node.IsMap()) {
+      for (const auto& entry : node) {
+        visit(entry.first, depth + 1);
+        visit(entry.second, depth + 1);
+      }
+    }
+  };
+  visit(root, 0);
+}
+
+// Receives the events of documents that are only counted.
+class DiscardEvents final : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 }  // namespace
 
 Scenario parseScenario(const std::string& yaml_text, const std::string& display_name,
                        const std::filesystem::path& base_dir) {
-  std::vector<YAML::Node> documents;
+  if (yaml_text.size() > kMaxScenarioBytes) {
+    throw InputError(display_name + ": " + std::to_string(yaml_text.size()) + " bytes is too large for a scenario (at most " +
+                     std::to_string(kMaxScenarioBytes) + ")");
+  }
+  checkText(yaml_text, display_name);
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(yaml_text);
+    // YAML::LoadAll can loop for ever on a malformed stream (yaml-cpp 0.7, e.g. a line starting with ","):
+    // load the first document, then count documents with at most two parser calls.
+    root = YAML::Load(yaml_text);
+    if (!root.IsMap()) {
+      throw InputError(display_name + ": expected a map at the top level");
+    }
+    std::istringstream stream(yaml_text);
+    YAML::Parser parser(stream);
+    DiscardEvents discard;
+    if (parser.HandleNextDocument(discard) && parser.HandleNextDocument(discard)) {
+      throw InputError(display_name + ": expected one YAML document, got more than one");
+    }
   } catch (const YAML::Exception& e) {
     const std::string where = e.mark.is_null() ? std::string()
                                                : ":" + std::to_string(e.mark.line + 1) + ":" +
                                                      std::to_string(e.mark.column + 1);
     throw InputError(display_name + where + ": invalid YAML: " + e.msg);
   }
-  if (documents.size() > 1) {
-    throw InputError(display_name + ": expected one YAML document, got " + std::to_string(documents.size()));
-  }
-  if (documents.empty() || !documents.front().IsMap()) {
-    throw InputError(display_name + ": expected a map at the top level");
-  }
-  return parseRoot(Field(documents.front(), "", display_name), display_name, base_dir);
+  checkSize(root, display_name);
+  return parseRoot(Field(root, "", display_name), display_name, base_dir);
 }
 
 Scenario loadScenario(const std::filesystem::path& file) {

@@ -1,4 +1,4 @@
-# expect: expected one YAML document, got 2
+# expect: expected one YAML document, got more than one
 name: t
 net: c.net.xml
 duration_s: 60

@@ -1,0 +1,2 @@
+# expect: :2:9: control character 0x07
+name: ab

@@ -1,0 +1,2 @@
+# expect: :2:7: not UTF-8 text (byte 0xff)
+name: ÿþ

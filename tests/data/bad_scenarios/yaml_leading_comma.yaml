@@ -1,0 +1,2 @@
+# expect: expected a map at the top level
+ ,name: x
