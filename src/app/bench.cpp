@@ -90,6 +90,14 @@ std::optional<RunRecord> readRecord(const fs::path& run_dir) {
   if (m_in) {
     try {
       r.metrics = json::parse(m_in);
+      // A repeatable run keeps its wall-clock figures in timing.json: the bench reports them too.
+      std::ifstream t_in(run_dir / "timing.json");
+      if (t_in && r.metrics.is_object()) {
+        const json timing = json::parse(t_in);
+        for (const auto& [key, value] : timing.items()) {
+          if (!r.metrics.contains(key)) r.metrics[key] = value;
+        }
+      }
       flatten(r.metrics, "", r.fields);
     } catch (const json::exception&) {
       r.metrics = json();

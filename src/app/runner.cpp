@@ -5,7 +5,9 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <memory>
+#include <set>
 
 #include <spdlog/spdlog.h>
 
@@ -39,12 +41,29 @@ scenario::Scenario loadRequested(const RunOptions& options) {
   return scenario::parseScenario(e.scenario_yaml, "<embedded>/scenarios/" + e.scenario_name, ".");
 }
 
-// The NMPC of src/control as the plan follower's tracker.
+// The windows [t_s, t_s + duration_s) of the scenario's faults of one kind.
+std::vector<std::pair<double, double>> faultWindows(const scenario::Scenario& s, scenario::FaultKind kind) {
+  std::vector<std::pair<double, double>> out;
+  for (const scenario::Fault& f : s.faults) {
+    if (f.kind == kind) out.emplace_back(f.t_s, f.t_s + f.duration_s);
+  }
+  return out;
+}
+
+bool inWindow(const std::vector<std::pair<double, double>>& windows, double t_s) {
+  return std::any_of(windows.begin(), windows.end(),
+                     [t_s](const auto& w) { return t_s + kTimeEps >= w.first && t_s < w.second - kTimeEps; });
+}
+
+// The NMPC of src/control as the plan follower's tracker; the solves inside `failing` windows are made
+// to fail (fault injection).
 class NmpcAdapter final : public driver::Tracker {
  public:
-  NmpcAdapter(const control::NmpcParams& p, const model::VehicleParams& v) : nmpc_(p, v) {}
+  NmpcAdapter(const control::NmpcParams& p, const model::VehicleParams& v, std::vector<std::pair<double, double>> failing)
+      : nmpc_(p, v), failing_(std::move(failing)) {}
   std::string name() const override { return "nmpc"; }
   driver::TrackOutput track(double t_s, const model::State& x, const planner::Trajectory& plan) override {
+    if (inWindow(failing_, t_s)) nmpc_.forceFailures(1);
     const control::TrackResult r = nmpc_.track(t_s, x, plan);
     driver::TrackOutput out;
     out.u = r.u;
@@ -60,6 +79,24 @@ class NmpcAdapter final : public driver::Tracker {
 
  private:
   control::NmpcTracker nmpc_;
+  std::vector<std::pair<double, double>> failing_;
+};
+
+// Fault injection: a planner that returns nothing while a plan would start inside one of the windows.
+class SilencedPlanner final : public planner::Planner {
+ public:
+  SilencedPlanner(std::unique_ptr<planner::Planner> inner, std::vector<std::pair<double, double>> silent)
+      : inner_(std::move(inner)), silent_(std::move(silent)) {}
+  std::string name() const override { return inner_->name(); }
+  planner::PlanResult plan(const planner::PlanningProblem& problem) override {
+    if (inWindow(silent_, problem.t0_s)) return {};
+    return inner_->plan(problem);
+  }
+  void clear() override { inner_->clear(); }
+
+ private:
+  std::unique_ptr<planner::Planner> inner_;
+  std::vector<std::pair<double, double>> silent_;
 };
 
 struct DriverSetup {
@@ -86,17 +123,21 @@ DriverSetup makeDriver(const std::string& name, const std::string& controller, c
   } else {
     throw InputError("--planner: \"" + name + "\" is not available");
   }
+  if (auto silent = faultWindows(s, scenario::FaultKind::kPlannerSilent); !silent.empty()) {
+    p = std::make_unique<SilencedPlanner>(std::move(p), std::move(silent));
+  }
   driver::PlanSchedule schedule;
   schedule.exec_s = pf.exec_s;
   schedule.compute_s = pf.compute_s;
   schedule.step_s = pf.step_s;
   schedule.horizon_s = pf.horizon_s;
   schedule.sim_step_s = s.step_s;
+  schedule.margins = pf.margins;
   std::unique_ptr<driver::Tracker> tracker;
   if (controller == "nmpc") {
     control::NmpcParams np = s.ego.driver.nmpc;
     np.control_period_s = s.step_s;
-    tracker = std::make_unique<NmpcAdapter>(np, s.ego.vehicle);
+    tracker = std::make_unique<NmpcAdapter>(np, s.ego.vehicle, faultWindows(s, scenario::FaultKind::kNmpcFail));
   } else {
     tracker = std::make_unique<driver::FeedforwardTracker>();
   }
@@ -112,6 +153,7 @@ eval::PlannerSummary summarize(const driver::PlannerStats& st) {
   eval::PlannerSummary p;
   p.planner_cycles = st.cycles;
   p.fallbacks = st.fallbacks;
+  p.planner_failures = st.planner_failures;
   p.kept_committed = st.kept_committed;
   p.brake_fallbacks = st.brake_fallbacks;
   p.plan_time_p50_ms = eval::percentile(st.plan_time_ms, 0.5);
@@ -148,6 +190,46 @@ model::State startState(const scenario::Scenario& s, const road::Road& road) {
 void writeText(const std::filesystem::path& file, const std::string& text) {
   std::ofstream out(file);
   out << text;
+}
+
+// Writes a sibling file, then renames it over `file`: a reader (or a killed run) never sees half a file.
+void writeFileAtomically(const std::filesystem::path& file, const std::string& text) {
+  const std::filesystem::path tmp = file.string() + ".tmp";
+  writeText(tmp, text);
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) spdlog::error("{}: cannot write: {}", file.string(), ec.message());
+}
+
+const char* faultName(scenario::FaultKind k) {
+  switch (k) {
+    case scenario::FaultKind::kRemoveEgo: return "remove_ego";
+    case scenario::FaultKind::kSumoError: return "sumo_error";
+    case scenario::FaultKind::kPlannerSilent: return "planner_silent";
+    case scenario::FaultKind::kNmpcFail: return "nmpc_fail";
+  }
+  return "?";
+}
+
+// OVs that left the simulation, or moved further in one step than they could drive, without a scheduled
+// event saying so (SUMO removes or teleports a vehicle it considers stuck): each becomes an incident.
+void noticeIncidents(const std::vector<sim::OvObservation>& ovs, double t_s, double dt_s,
+                     std::map<std::string, geometry::Vec2>& last_seen, std::set<std::string>& expected_gone,
+                     std::set<std::string>& expected_jump, eval::MetricsRecorder& recorder) {
+  constexpr double kJumpSlack_m = 5.0;
+  std::map<std::string, geometry::Vec2> seen;
+  for (const sim::OvObservation& o : ovs) {
+    seen.emplace(o.id, o.centre);
+    const auto it = last_seen.find(o.id);
+    if (it == last_seen.end()) continue;
+    if ((o.centre - it->second).norm() > o.speed_mps * dt_s + kJumpSlack_m && expected_jump.erase(o.id) == 0) {
+      recorder.addIncident(t_s, o.id + " jumped " + std::to_string((o.centre - it->second).norm()) + " m");
+    }
+  }
+  for (const auto& [id, position] : last_seen) {
+    if (seen.count(id) == 0 && expected_gone.erase(id) == 0) recorder.addIncident(t_s, id + " left the simulation");
+  }
+  last_seen = std::move(seen);
 }
 
 }  // namespace
@@ -244,11 +326,39 @@ RunResult runScenario(const RunOptions& options) {
   const double nominal_speed = planner == "lanekeep" ? std::min(s.ego.driver.lanekeep.desired_speed_mps, vp.limits.max_speed_mps)
                                                     : s.ego.driver.pf.nominal_speed_mps;
   eval::MetricsRecorder recorder(s.name, planner, s.seed, nominal_speed, s.step_s);
+  // A repeatable run (deterministic budget, or no planner) keeps the wall-clock fields out of
+  // metrics.json so that reruns give the same bytes; timing.json always has them.
+  const bool repeatable = planner == "lanekeep" || s.ego.driver.pf.budget.kind == planner::Budget::Kind::kDeterministic;
+  // metrics.json, rewritten every kSnapshotEvery_s of simulated time while the run goes (status
+  // "running"), so that whatever stops the process leaves the metrics up to then.
+  constexpr double kSnapshotEvery_s = 5.0;
+  const auto writeMetrics = [&](const std::string& status, bool with_ssm) {
+    eval::RunMetrics m = recorder.finish(s.expectations, 0.0);
+    m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    if (with_ssm) m.ssm = eval::readSsm(so.ssm_output);
+    if (setup.follower) {
+      m.planner_summary = summarize(setup.follower->stats());
+      m.planner_summary->controller = setup.follower->trackerName();
+    }
+    if (status != "ok") {
+      m.status = status;
+      m.expectations_met = false;
+    }
+    writeFileAtomically(out_dir / "metrics.json", eval::toJson(m, !repeatable));
+    writeFileAtomically(out_dir / "timing.json", eval::timingJson(m));
+    return m;
+  };
   model::State x_prev = x;
   std::vector<std::size_t> next_event(s.ovs.size(), 0);
+  std::size_t next_fault = 0;
   const double dt = s.step_s;
   int hint = -1;
   double last_s = road.toFrenet(planner::egoBox(x, g).centre).s;
+  double next_snapshot_s = kSnapshotEvery_s;
+  // Where each OV was at the last step, to notice OVs that vanish or jump without a scheduled event.
+  std::map<std::string, geometry::Vec2> last_seen;
+  std::set<std::string> expected_gone;
+  std::set<std::string> expected_jump;
   RunResult result;
   result.out_dir = out_dir;
 
@@ -259,6 +369,7 @@ RunResult runScenario(const RunOptions& options) {
         throw SimulatorError("SUMO no longer has the ego at t = " + std::to_string(t) + " s");
       }
       const std::vector<sim::OvObservation> ovs = bridge.readOvs();
+      noticeIncidents(ovs, t, dt, last_seen, expected_gone, expected_jump, recorder);
 
       // Measure at t.
       const geometry::OrientedBox ego_box = planner::egoBox(x, g);
@@ -347,12 +458,22 @@ RunResult runScenario(const RunOptions& options) {
       if (t >= s.duration_s - 0.5 * dt) {
         break;
       }
+      if (t + kTimeEps >= next_snapshot_s) {
+        trace.flush();
+        writeMetrics("running", false);
+        next_snapshot_s += kSnapshotEvery_s;
+      }
       // Scheduled OV events due now take effect in this step.
       for (std::size_t i = 0; i < s.ovs.size(); ++i) {
         const auto& events = s.ovs[i].events;
         while (next_event[i] < events.size() && events[next_event[i]].t_s <= t + kTimeEps) {
-          if (!bridge.applyEvent(s.ovs[i], events[next_event[i]])) {
+          const scenario::OvEvent& ev = events[next_event[i]];
+          if (!bridge.applyEvent(road, s.ovs[i], ev)) {
             spdlog::warn("t = {:.3f} s: {} is not in the simulation; its event is skipped", t, s.ovs[i].id);
+          } else if (ev.action == scenario::EventAction::kRemove || ev.action == scenario::EventAction::kTeleport) {
+            const bool removed = ev.action == scenario::EventAction::kRemove;
+            (removed ? expected_gone : expected_jump).insert(s.ovs[i].id);
+            recorder.addIncident(t, "event: " + s.ovs[i].id + (removed ? " removed" : " teleported"));
           }
           ++next_event[i];
         }
@@ -361,36 +482,28 @@ RunResult runScenario(const RunOptions& options) {
       plant.step(u, dt);
       x = plant.state();
       bridge.placeEgo(road, x, g);
+      // Injected faults due now.
+      for (; next_fault < s.faults.size() && s.faults[next_fault].t_s <= t + kTimeEps; ++next_fault) {
+        const scenario::Fault& fault = s.faults[next_fault];
+        recorder.addIncident(t, std::string("fault: ") + faultName(fault.kind));
+        if (fault.kind == scenario::FaultKind::kRemoveEgo) bridge.removeEgo();
+        if (fault.kind == scenario::FaultKind::kSumoError) bridge.raiseError();
+      }
       bridge.step();
     }
-  } catch (const SimulatorError& e) {
+  } catch (const std::exception& e) {
+    // SUMO failed or lost the ego (or something else went wrong mid-run): keep what was measured.
+    const bool simulator = dynamic_cast<const SimulatorError*>(&e) != nullptr;
     spdlog::error("{}", e.what());
-    result.exit_code = kExitSimulatorFailure;
     trace.flush();
     bridge.close();
-    eval::RunMetrics m = recorder.finish(s.expectations, 0.0);
-    m.ssm = eval::readSsm(so.ssm_output);
-    if (setup.follower) {
-      m.planner_summary = summarize(setup.follower->stats());
-      m.planner_summary->controller = setup.follower->trackerName();
-    }
-    m.status = std::string("simulator_error: ") + e.what();
-    m.expectations_met = false;
-    m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    writeText(out_dir / "metrics.json", eval::toJson(m));
-    result.metrics = m;
+    result.exit_code = kExitSimulatorFailure;
+    result.metrics = writeMetrics(std::string(simulator ? "simulator_error: " : "error: ") + e.what(), true);
     return result;
   }
   trace.flush();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   bridge.close();
-  result.metrics = recorder.finish(s.expectations, wall);
-  result.metrics.ssm = eval::readSsm(so.ssm_output);
-  if (setup.follower) {
-    result.metrics.planner_summary = summarize(setup.follower->stats());
-    result.metrics.planner_summary->controller = setup.follower->trackerName();
-  }
-  writeText(out_dir / "metrics.json", eval::toJson(result.metrics));
+  result.metrics = writeMetrics("ok", true);
   result.exit_code = result.metrics.expectations_met ? kExitOk : kExitExpectationMissed;
   return result;
 }

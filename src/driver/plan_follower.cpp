@@ -6,7 +6,19 @@ namespace pfdrive::driver {
 
 namespace {
 constexpr double kEps = 1e-9;
+
+// A trajectory the follower can execute: states and inputs, all finite, starting at t0.
+bool usable(const planner::Trajectory& t, double t0_s) {
+  if (t.empty() || t.x.size() != t.u.size() + 1 || !(t.dt_s > 0.0) || std::abs(t.t0_s - t0_s) > 1e-6) return false;
+  for (const model::State& x : t.x) {
+    if (!x.allFinite()) return false;
+  }
+  for (const model::Input& u : t.u) {
+    if (!u.allFinite()) return false;
+  }
+  return true;
 }
+}  // namespace
 
 PlanFollower::PlanFollower(const road::Road& road, const model::VehicleParams& vehicle,
                            std::unique_ptr<planner::Planner> planner, const PlanSchedule& schedule,
@@ -50,7 +62,14 @@ void PlanFollower::cycle(const Observation& obs) {
   problem.preferred_lane = preferred_lane_;
   problem.nominal_speed_mps = nominal_speed_;
   problem.budget = budget_;
-  const planner::PlanResult r = planner_->plan(problem);
+  planner::PlanResult r = planner_->plan(problem);
+  if (!usable(r.trajectory, t0)) {
+    // A planner that breaks its contract must not stop the ego: the follower's own fallback instead.
+    ++stats_.planner_failures;
+    const planner::PlanDiagnostics diag = r.diag;
+    r = planner::fallbackPlan(active_, problem, vehicle_, schedule_.margins, schedule_.step_s, steps - 1);
+    r.diag = diag;
+  }
 
   ++stats_.cycles;
   stats_.calls += r.diag.calls;

@@ -14,6 +14,7 @@
 #include "driver/driver.hpp"
 #include "driver/tracker.hpp"
 #include "planner/planner.hpp"
+#include "planner/safety.hpp"
 
 namespace pfdrive::driver {
 
@@ -23,6 +24,8 @@ struct PlanSchedule {
   double step_s = 0.3;     // T_s of the plan and of the obstacle sets
   double horizon_s = 5.0;  // T_f
   double sim_step_s = 0.025;
+  // For the follower's own fallback when a planner returns no usable trajectory (the planner's margins).
+  planner::SafetyMargins margins;
 };
 
 // What the last act() did, for the trace: the plan's reference at t and the tracker's output.
@@ -35,6 +38,7 @@ struct StepTracking {
 struct PlannerStats {
   int cycles = 0;
   int fallbacks = 0;          // cycles whose status was not kOk
+  int planner_failures = 0;   // cycles whose planner returned no usable trajectory (the follower fell back)
   int kept_committed = 0;
   int brake_fallbacks = 0;
   long calls = 0;             // Algorithm-2 calls (or planner iterations), summed over cycles

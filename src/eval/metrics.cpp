@@ -67,11 +67,12 @@ void MetricsRecorder::add(const StepSample& s) {
   if (s.lane >= 0) lane_errors_.emplace_back(s.t_s, s.lane_error_m);
 }
 
-RunMetrics MetricsRecorder::finish(const scenario::Expectations& e, double wall_time_s) {
-  m_.wall_time_s = wall_time_s;
-  m_.mean_speed_mps = m_.steps > 0 ? speed_sum_ / static_cast<double>(m_.steps) : 0.0;
+RunMetrics MetricsRecorder::finish(const scenario::Expectations& e, double wall_time_s) const {
+  RunMetrics m = m_;
+  m.wall_time_s = wall_time_s;
+  m.mean_speed_mps = m.steps > 0 ? speed_sum_ / static_cast<double>(m.steps) : 0.0;
   if (!any_ov_) {
-    m_.min_gap_m = std::numeric_limits<double>::infinity();
+    m.min_gap_m = std::numeric_limits<double>::infinity();
   }
   // Lane keeping outside lane changes: steps at least 3 s from any change of lane.
   constexpr double kAroundChangeS = 3.0;
@@ -85,13 +86,13 @@ RunMetrics MetricsRecorder::finish(const scenario::Expectations& e, double wall_
     sq += err * err;
     ++n;
   }
-  m_.lane_rmse_m = n > 0 ? std::sqrt(sq / static_cast<double>(n)) : 0.0;
-  m_.progress_ratio = m_.nominal_speed_mps > 0.0 && m_.sim_time_s > 0.0
-                          ? m_.distance_m / (m_.nominal_speed_mps * m_.sim_time_s)
+  m.lane_rmse_m = n > 0 ? std::sqrt(sq / static_cast<double>(n)) : 0.0;
+  m.progress_ratio = m.nominal_speed_mps > 0.0 && m.sim_time_s > 0.0
+                          ? m.distance_m / (m.nominal_speed_mps * m.sim_time_s)
                           : 0.0;
-  m_.expectations_failed = checkExpectations(e, m_);
-  m_.expectations_met = m_.expectations_failed.empty() && m_.status == "ok";
-  return m_;
+  m.expectations_failed = checkExpectations(e, m);
+  m.expectations_met = m.expectations_failed.empty() && m.status == "ok";
+  return m;
 }
 
 std::vector<std::string> checkExpectations(const scenario::Expectations& e, const RunMetrics& m) {
@@ -151,14 +152,28 @@ std::optional<SsmSummary> readSsm(const std::filesystem::path& file) {
   return s;
 }
 
-std::string toJson(const RunMetrics& m) {
+std::string timingJson(const RunMetrics& m) {
+  nlohmann::ordered_json j;
+  j["wall_time_s"] = m.wall_time_s;
+  j["real_time_factor"] = m.wall_time_s > 0.0 ? m.sim_time_s / m.wall_time_s : 0.0;
+  if (m.planner_summary) {
+    const PlannerSummary& p = *m.planner_summary;
+    j["plan_time_ms"] = {{"p50", p.plan_time_p50_ms}, {"p99", p.plan_time_p99_ms}, {"max", p.plan_time_max_ms}};
+    if (p.controller == "nmpc") {
+      j["nmpc_time_ms"] = {{"p50", p.track_time_p50_ms}, {"p99", p.track_time_p99_ms}, {"max", p.track_time_max_ms}};
+    }
+  }
+  return j.dump(2) + "\n";
+}
+
+std::string toJson(const RunMetrics& m, bool with_timing) {
   nlohmann::ordered_json j;
   j["scenario"] = m.scenario;
   j["planner"] = m.planner;
   j["seed"] = m.seed;
   j["status"] = m.status;
   j["sim_time_s"] = m.sim_time_s;
-  j["wall_time_s"] = m.wall_time_s;
+  if (with_timing) j["wall_time_s"] = m.wall_time_s;
   j["steps"] = m.steps;
   j["collisions"] = m.collisions;
   j["sumo_collisions"] = m.sumo_collisions;
@@ -190,12 +205,17 @@ std::string toJson(const RunMetrics& m) {
     j["fallbacks"] = p.fallbacks;
     j["fallbacks_kept_committed"] = p.kept_committed;
     j["fallbacks_brake"] = p.brake_fallbacks;
-    j["plan_time_ms"] = {{"p50", p.plan_time_p50_ms}, {"p99", p.plan_time_p99_ms}, {"max", p.plan_time_max_ms}};
+    j["planner_failures"] = p.planner_failures;
+    if (with_timing) {
+      j["plan_time_ms"] = {{"p50", p.plan_time_p50_ms}, {"p99", p.plan_time_p99_ms}, {"max", p.plan_time_max_ms}};
+    }
     j["pf_calls_per_cycle"] = {{"mean", p.calls_per_cycle_mean}};
     j["plan_cost"] = {{"mean", p.plan_cost_mean}};
     j["controller"] = p.controller;
     if (p.controller == "nmpc") {
-      j["nmpc_time_ms"] = {{"p50", p.track_time_p50_ms}, {"p99", p.track_time_p99_ms}, {"max", p.track_time_max_ms}};
+      if (with_timing) {
+        j["nmpc_time_ms"] = {{"p50", p.track_time_p50_ms}, {"p99", p.track_time_p99_ms}, {"max", p.track_time_max_ms}};
+      }
       j["nmpc_failures"] = p.tracker_failures;
     }
     const TrackingErrors& t = m.tracking;
@@ -204,6 +224,14 @@ std::string toJson(const RunMetrics& m) {
                      {"speed_rmse_mps", std::sqrt(t.speed_sq / n)},
                      {"lateral_rmse_m", std::sqrt(t.lateral_sq / n)}};
   }
+  nlohmann::ordered_json incidents = nlohmann::ordered_json::array();
+  for (const RunIncident& i : m.incidents) {
+    nlohmann::ordered_json incident;
+    incident["t_s"] = i.t_s;
+    incident["what"] = i.what;
+    incidents.push_back(std::move(incident));
+  }
+  j["incidents"] = incidents;
   return j.dump(2) + "\n";
 }
 

@@ -45,6 +45,7 @@ struct PlannerSummary {
   int fallbacks = 0;          // cycles without a new safe trajectory
   int kept_committed = 0;     // of which kept the previous plan
   int brake_fallbacks = 0;    // of which braked in lane
+  int planner_failures = 0;   // cycles whose planner returned no usable trajectory
   double plan_time_p50_ms = 0.0;
   double plan_time_p99_ms = 0.0;
   double plan_time_max_ms = 0.0;
@@ -69,6 +70,12 @@ struct TrackingErrors {
     speed_sq += speed_mps * speed_mps;
     lateral_sq += lateral_m * lateral_m;
   }
+};
+
+// Something that happened to the run from outside: an injected fault, an OV that vanished or jumped.
+struct RunIncident {
+  double t_s = 0.0;
+  std::string what;
 };
 
 struct RunMetrics {
@@ -102,6 +109,7 @@ struct RunMetrics {
   double nominal_speed_mps = 0.0;
   double progress_ratio = 0.0;        // distance / (v_nom * sim_time)
   std::optional<SsmSummary> ssm;
+  std::vector<RunIncident> incidents;
 };
 
 class MetricsRecorder {
@@ -111,8 +119,9 @@ class MetricsRecorder {
   void add(const StepSample& s);
   // Plan vs executed motion at one step (steering [rad], speed [m/s], lateral [m]).
   void addTracking(double steer_rad, double speed_mps, double lateral_m) { m_.tracking.add(steer_rad, speed_mps, lateral_m); }
-  // Fills the derived fields and checks the expectations.
-  RunMetrics finish(const scenario::Expectations& e, double wall_time_s);
+  void addIncident(double t_s, std::string what) { m_.incidents.push_back({t_s, std::move(what)}); }
+  // The metrics so far with the derived fields filled and the expectations checked; may be called again.
+  RunMetrics finish(const scenario::Expectations& e, double wall_time_s) const;
   const RunMetrics& current() const { return m_; }
 
  private:
@@ -132,7 +141,10 @@ class MetricsRecorder {
 // Checks e against m; returns the descriptions of the expectations that failed.
 std::vector<std::string> checkExpectations(const scenario::Expectations& e, const RunMetrics& m);
 
-// metrics.json
-std::string toJson(const RunMetrics& m);
+// metrics.json. Without timing, the fields measured by the wall clock (wall_time_s, plan_time_ms,
+// nmpc_time_ms) are left out, so that a repeatable run writes the same bytes every time.
+std::string toJson(const RunMetrics& m, bool with_timing = true);
+// timing.json: the wall-clock fields alone.
+std::string timingJson(const RunMetrics& m);
 
 }  // namespace pfdrive::eval

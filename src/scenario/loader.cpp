@@ -299,12 +299,14 @@ struct ActionSchema {
   std::vector<std::string_view> keys;
 };
 
-const std::array<ActionSchema, 4>& actionSchemas() {
-  static const std::array<ActionSchema, 4> schemas = {{
+const std::array<ActionSchema, 6>& actionSchemas() {
+  static const std::array<ActionSchema, 6> schemas = {{
       {"set_speed", EventAction::kSetSpeed, {"speed_mps"}},
       {"stop", EventAction::kStop, {"decel_mps2"}},
       {"resume", EventAction::kResume, {}},
       {"change_lane", EventAction::kChangeLane, {"lane", "duration_s"}},
+      {"remove", EventAction::kRemove, {}},
+      {"teleport", EventAction::kTeleport, {"lane", "s_m"}},
   }};
   return schemas;
 }
@@ -532,7 +534,7 @@ OvType parseOvType(const Field& f) {
 
 // `previous_t_s` is the time of the OV's event before this one, if any: events are sorted by time.
 OvEvent parseEvent(const Field& f, const OvType& type, double duration_s, std::optional<double> previous_t_s) {
-  const MapField m = f.map({"t_s", "action", "speed_mps", "decel_mps2", "lane", "duration_s"});
+  const MapField m = f.map({"t_s", "action", "speed_mps", "decel_mps2", "lane", "duration_s", "s_m"});
   OvEvent ev;
   ev.t_s = m.requiredNumber("t_s", Range::nonNegative());
   if (ev.t_s > duration_s) {
@@ -561,13 +563,56 @@ OvEvent parseEvent(const Field& f, const OvType& type, double duration_s, std::o
       ev.decel_mps2 = m.requiredNumber("decel_mps2", Range::positive().atMost(20.0));
       break;
     case EventAction::kResume:
+    case EventAction::kRemove:
       break;
     case EventAction::kChangeLane:
       ev.lane = m.requiredInt("lane", kLane);
       m.optionalNumber("duration_s", Range::positive(), ev.duration_s);
       break;
+    case EventAction::kTeleport:
+      ev.lane = m.requiredInt("lane", kLane);
+      ev.s_m = m.requiredNumber("s_m", Range::nonNegative());
+      break;
   }
   return ev;
+}
+
+struct FaultSchema {
+  std::string_view name;
+  FaultKind kind;
+  bool has_duration;
+};
+
+const std::array<FaultSchema, 4>& faultSchemas() {
+  static const std::array<FaultSchema, 4> schemas = {{
+      {"remove_ego", FaultKind::kRemoveEgo, false},
+      {"sumo_error", FaultKind::kSumoError, false},
+      {"planner_silent", FaultKind::kPlannerSilent, true},
+      {"nmpc_fail", FaultKind::kNmpcFail, true},
+  }};
+  return schemas;
+}
+
+Fault parseFault(const Field& f, double duration_s, std::optional<double> previous_t_s) {
+  const MapField m = f.map({"t_s", "kind", "duration_s"});
+  Fault fault;
+  fault.t_s = m.requiredNumber("t_s", Range::nonNegative().atMost(duration_s, "duration_s"));
+  if (previous_t_s && fault.t_s < *previous_t_s) {
+    m.fail("t_s", "faults must be sorted by t_s (" + formatNumber(fault.t_s) + " comes after " +
+                      formatNumber(*previous_t_s) + ")");
+  }
+  std::vector<std::string_view> names;
+  for (const FaultSchema& k : faultSchemas()) names.push_back(k.name);
+  const std::string name = m.required("kind").choice(names);
+  const FaultSchema& schema = *std::find_if(faultSchemas().begin(), faultSchemas().end(),
+                                            [&](const FaultSchema& k) { return k.name == name; });
+  fault.kind = schema.kind;
+  if (schema.has_duration) {
+    fault.duration_s = m.requiredNumber("duration_s", Range::positive());
+  } else {
+    m.onlyKeys({"t_s", "kind"}, "does not apply to kind " + name + " (it takes: t_s, kind)");
+  }
+  return fault;
 }
 
 bool isValidIdChar(char c) {
@@ -636,7 +681,7 @@ Expectations parseExpectations(const Field& f) {
 
 Scenario parseRoot(const Field& root, const std::string& display_name, const std::filesystem::path& base_dir) {
   const MapField m = root.map({"name", "net", "route", "preferred_lane", "duration_s", "step_s", "seed", "ego",
-                               "ovs", "expectations"});
+                               "ovs", "expectations", "faults"});
   Scenario s;
   s.file = display_name;
   s.name = m.requiredText("name");
@@ -651,6 +696,13 @@ Scenario parseRoot(const Field& root, const std::string& display_name, const std
   s.ego = parseEgo(m.required("ego"));
   if (const auto ovs = m.optional("ovs")) s.ovs = parseOvs(*ovs, s.duration_s);
   if (const auto expectations = m.optional("expectations")) s.expectations = parseExpectations(*expectations);
+  if (const auto faults = m.optional("faults")) {
+    std::optional<double> previous_t_s;
+    for (const Field& f : faults->list()) {
+      s.faults.push_back(parseFault(f, s.duration_s, previous_t_s));
+      previous_t_s = s.faults.back().t_s;
+    }
+  }
   return s;
 }
 
@@ -823,8 +875,12 @@ void validateAgainstRoad(const Scenario& s, int lane_count, double circuit_lengt
     checkLane(path + ".lane", ov.start.lane);
     checkArcLength(path + ".s_m", ov.start.s_m);
     for (std::size_t j = 0; j < ov.events.size(); ++j) {
-      if (ov.events[j].action == EventAction::kChangeLane) {
-        checkLane(path + ".events[" + std::to_string(j) + "].lane", ov.events[j].lane);
+      const std::string event_path = path + ".events[" + std::to_string(j) + "]";
+      if (ov.events[j].action == EventAction::kChangeLane || ov.events[j].action == EventAction::kTeleport) {
+        checkLane(event_path + ".lane", ov.events[j].lane);
+      }
+      if (ov.events[j].action == EventAction::kTeleport) {
+        checkArcLength(event_path + ".s_m", ov.events[j].s_m);
       }
     }
     checkClear(path + ".s_m", ov.start, ov.type.length_m, s.ego.start, s.ego.vehicle.geometry.length_m, "the ego");

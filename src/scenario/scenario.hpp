@@ -59,6 +59,8 @@ enum class EventAction {
   kStop,        // brake to standstill at decel_mps2 and hold
   kResume,      // release a stop: back to the last cruise speed
   kChangeLane,  // change to lane `lane`
+  kRemove,      // leaves the simulation (as if SUMO had removed it)
+  kTeleport,    // jumps to lane `lane` at arc length s_m, keeping its speed
 };
 
 struct OvEvent {
@@ -66,8 +68,23 @@ struct OvEvent {
   EventAction action = EventAction::kSetSpeed;
   double speed_mps = 0.0;   // kSetSpeed
   double decel_mps2 = 0.0;  // kStop
-  int lane = 0;             // kChangeLane
+  int lane = 0;             // kChangeLane, kTeleport
   double duration_s = 3.0;  // kChangeLane: how long SUMO holds the requested lane
+  double s_m = 0.0;         // kTeleport: arc length along the circuit's reference line
+};
+
+// Faults injected into a run, to show how it copes (see README, "Faults").
+enum class FaultKind {
+  kRemoveEgo,      // the ego disappears from SUMO: the run must stop with exit code 3
+  kSumoError,      // a libsumo call fails: the run must stop with exit code 3
+  kPlannerSilent,  // the planner returns no trajectory from t_s for duration_s: the loop falls back
+  kNmpcFail,       // every NMPC solve fails from t_s for duration_s: the tracker falls back
+};
+
+struct Fault {
+  double t_s = 0.0;
+  FaultKind kind = FaultKind::kSumoError;
+  double duration_s = 0.0;  // kPlannerSilent, kNmpcFail
 };
 
 struct OvType {
@@ -110,6 +127,7 @@ struct Scenario {
   EgoSpec ego;
   std::vector<OvSpec> ovs;
   Expectations expectations;
+  std::vector<Fault> faults;  // sorted by t_s
 };
 
 }  // namespace pfdrive::scenario

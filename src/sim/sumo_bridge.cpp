@@ -280,7 +280,7 @@ void SumoBridge::placeEgo(const road::Road& road, const model::State& x, const m
   });
 }
 
-bool SumoBridge::applyEvent(const scenario::OvSpec& ov, const scenario::OvEvent& event) {
+bool SumoBridge::applyEvent(const road::Road& road, const scenario::OvSpec& ov, const scenario::OvEvent& event) {
   if (!present(ov.id)) {
     return false;
   }
@@ -306,9 +306,26 @@ bool SumoBridge::applyEvent(const scenario::OvSpec& ov, const scenario::OvEvent&
       case scenario::EventAction::kChangeLane:
         libsumo::Vehicle::changeLane(ov.id, event.lane, event.duration_s);
         break;
+      case scenario::EventAction::kRemove:
+        libsumo::Vehicle::remove(ov.id);
+        break;
+      case scenario::EventAction::kTeleport: {
+        // Like addOvs: SUMO's position is the front bumper, s_m the body centre.
+        const road::EdgePosition ep = road.edgePositionAt(road.wrap(event.s_m + 0.5 * ov.type.length_m));
+        libsumo::Vehicle::moveTo(ov.id, circuit_[ep.edge] + "_" + std::to_string(event.lane), ep.pos_m);
+        break;
+      }
     }
   });
   return true;
+}
+
+void SumoBridge::removeEgo() {
+  sumoCall("removing the ego", [] { libsumo::Vehicle::remove(kEgoId); });
+}
+
+void SumoBridge::raiseError() {
+  sumoCall("injected fault", [] { libsumo::Vehicle::getSpeed("pfdrive_no_such_vehicle"); });
 }
 
 void SumoBridge::step() {

@@ -65,7 +65,10 @@ class SumoBridge {
   void placeEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g);
 
   // Applies one scheduled event to an OV now. Returns false when the OV is not in the simulation.
-  bool applyEvent(const scenario::OvSpec& ov, const scenario::OvEvent& event);
+  bool applyEvent(const road::Road& road, const scenario::OvSpec& ov, const scenario::OvEvent& event);
+  // Injected faults: the ego leaves SUMO; a libsumo call fails (throws SimulatorError).
+  void removeEgo();
+  void raiseError();
 
   void step();
   double time() const;  // SUMO's simulation time [s]

@@ -85,14 +85,21 @@ TEST(ClosedLoop, EmbeddedDefaultScenarioRunsAndWritesEveryOutput) {
   const RunOutput r = runPfdrive("run --duration 5", "embedded");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("traffic_jam"), std::string::npos);
-  for (const char* f : {"metrics.json", "trace.csv", "fcd.xml", "plans.csv", "circuit2.net.xml"}) {
+  for (const char* f : {"metrics.json", "timing.json", "trace.csv", "fcd.xml", "plans.csv", "circuit2.net.xml"}) {
     EXPECT_TRUE(std::filesystem::exists(r.out_dir / f)) << f;
   }
   const auto m = readMetrics(r);
-  for (const char* key : {"scenario", "planner", "seed", "sim_time_s", "wall_time_s", "collisions",
-                          "road_departures", "min_gap_m", "distance_m", "mean_speed_mps", "lane_changes",
-                          "expectations_met"}) {
+  for (const char* key : {"scenario", "planner", "seed", "sim_time_s", "collisions", "road_departures",
+                          "min_gap_m", "distance_m", "mean_speed_mps", "lane_changes", "expectations_met",
+                          "incidents"}) {
     EXPECT_TRUE(m.contains(key)) << key;
+  }
+  // A deterministic run keeps the wall-clock figures in timing.json, so that metrics.json repeats.
+  EXPECT_FALSE(m.contains("wall_time_s"));
+  std::ifstream timing_in(r.out_dir / "timing.json");
+  const auto timing = nlohmann::json::parse(timing_in);
+  for (const char* key : {"wall_time_s", "real_time_factor", "plan_time_ms", "nmpc_time_ms"}) {
+    EXPECT_TRUE(timing.contains(key)) << key;
   }
   EXPECT_EQ(m["scenario"], "traffic_jam");
   EXPECT_EQ(m["planner"], "pf");

@@ -21,7 +21,6 @@ TEST(PfLoop, OvertakesTheStandstillOvAndReturnsToTheInnerLane) {
   EXPECT_GE(m["lane_changes"].get<int>(), 2);
   EXPECT_EQ(m["planner"], "pf");
   EXPECT_GT(m["planner_cycles"].get<int>(), 90);  // 60 s / 0.6 s = 100 cycles
-  EXPECT_TRUE(m.contains("plan_time_ms"));
   const Trace t = readTrace(r);
   // Into the outer lane (0) and back to the inner one (1).
   bool left_inner = false, back = false;
@@ -45,15 +44,28 @@ TEST(PfLoop, TrafficJamMovesOnWithoutCollision) {
   EXPECT_EQ(m["fallbacks_brake"], 0);
 }
 
-TEST(PfLoop, SameSeedSameBytesInDeterministicMode) {
-  const std::string args = "run " + scenario("overtaking_standstill.yaml") + " --planner pf --duration 20";
-  const RunOutput a = runPfdrive(args, "pf_det_a");
-  const RunOutput b = runPfdrive(args, "pf_det_b");
-  ASSERT_EQ(a.exit_code, 0);
-  ASSERT_EQ(b.exit_code, 0);
-  EXPECT_EQ(slurp(a.out_dir / "trace.csv"), slurp(b.out_dir / "trace.csv"));
-  EXPECT_EQ(slurp(a.out_dir / "plans.csv"), slurp(b.out_dir / "plans.csv"));
+// Every planner, deterministic budget: two runs with the same scenario and seed write the same bytes.
+class SameSeedSameBytes : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SameSeedSameBytes, TraceMetricsAndPlansRepeat) {
+  const std::string planner = GetParam();
+  const std::string args = "run " + scenario("overtaking_standstill.yaml") + " --planner " + planner + " --duration 12";
+  const RunOutput a = runPfdrive(args, "det_a_" + planner);
+  const RunOutput b = runPfdrive(args, "det_b_" + planner);
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  for (const char* f : {"trace.csv", "metrics.json", "plans.csv"}) {
+    if (planner == "lanekeep" && std::string(f) == "plans.csv") continue;
+    const std::string bytes = slurp(a.out_dir / f);
+    EXPECT_GT(bytes.size(), 100u) << f;
+    EXPECT_EQ(bytes, slurp(b.out_dir / f)) << f;
+  }
+  // Only timing.json may differ.
+  EXPECT_TRUE(std::filesystem::exists(a.out_dir / "timing.json"));
 }
+
+INSTANTIATE_TEST_SUITE_P(EveryPlanner, SameSeedSameBytes,
+                         ::testing::Values("lanekeep", "pf", "rrt", "sst", "rrtstar"));
 
 }  // namespace
 }  // namespace pfdrive::test
@@ -80,7 +92,6 @@ TEST(PfLoop, NmpcTracksThePlanBetterThanFeedForwardUnderPlantMismatch) {
   EXPECT_LT(m["tracking"]["speed_rmse_mps"].get<double>(), 0.02 * 14.0);
   EXPECT_LT(m["tracking"]["steer_rmse_deg"].get<double>(), f["tracking"]["steer_rmse_deg"].get<double>());
   EXPECT_LT(m["tracking"]["speed_rmse_mps"].get<double>(), f["tracking"]["speed_rmse_mps"].get<double>());
-  EXPECT_TRUE(m.contains("nmpc_time_ms"));
   EXPECT_TRUE(m.contains("nmpc_failures"));
   // trace.csv carries the plan's reference and the NMPC's prediction.
   const Trace t = readTrace(nmpc);
