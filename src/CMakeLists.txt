@@ -12,7 +12,7 @@ target_link_libraries(pfdrive_core PUBLIC Eigen3::Eigen)
 target_compile_options(pfdrive_core PRIVATE ${PFDRIVE_WARNINGS})
 
 # Scenario loading and validation (yaml-cpp only here).
-add_library(pfdrive_scenario scenario/loader.cpp)
+add_library(pfdrive_scenario scenario/loader.cpp scenario/generator.cpp)
 target_link_libraries(pfdrive_scenario PUBLIC pfdrive_core pfdrive_planner pfdrive_control PRIVATE yaml-cpp)
 target_compile_options(pfdrive_scenario PRIVATE ${PFDRIVE_WARNINGS})
 
@@ -60,7 +60,7 @@ add_custom_command(OUTPUT ${EMBED_CPP}
   COMMENT "Embedding the default scenario")
 
 # The closed loop and the command line.
-add_library(pfdrive_app app/runner.cpp app/bench.cpp ${EMBED_CPP})
+add_library(pfdrive_app app/runner.cpp app/bench.cpp app/sweep.cpp ${EMBED_CPP})
 target_link_libraries(pfdrive_app PUBLIC pfdrive_core pfdrive_scenario pfdrive_driver pfdrive_eval pfdrive_sim
   pfdrive_baselines pfdrive_control
   PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)

@@ -63,51 +63,6 @@ std::string csvCell(const std::string& s) {
   return q + "\"";
 }
 
-struct RunRecord {
-  std::string id, scenario, planner, outcome;  // outcome: ok | missed | failed
-  std::uint64_t seed = 0;
-  int exit_code = -1;
-  std::vector<std::pair<std::string, std::string>> fields;  // metrics.json flattened
-  json metrics;
-};
-
-std::optional<RunRecord> readRecord(const fs::path& run_dir) {
-  std::ifstream done_in(run_dir / kDoneFile);
-  if (!done_in) return std::nullopt;
-  RunRecord r;
-  json done;
-  try {
-    done = json::parse(done_in);
-  } catch (const json::exception&) {
-    return std::nullopt;
-  }
-  r.id = done.value("id", run_dir.filename().string());
-  r.scenario = done.value("scenario", "");
-  r.planner = done.value("planner", "");
-  r.seed = done.value("seed", 0ULL);
-  r.exit_code = done.value("exit_code", -1);
-  std::ifstream m_in(run_dir / "metrics.json");
-  if (m_in) {
-    try {
-      r.metrics = json::parse(m_in);
-      // A repeatable run keeps its wall-clock figures in timing.json: the bench reports them too.
-      std::ifstream t_in(run_dir / "timing.json");
-      if (t_in && r.metrics.is_object()) {
-        const json timing = json::parse(t_in);
-        for (const auto& [key, value] : timing.items()) {
-          if (!r.metrics.contains(key)) r.metrics[key] = value;
-        }
-      }
-      flatten(r.metrics, "", r.fields);
-    } catch (const json::exception&) {
-      r.metrics = json();
-    }
-  }
-  const bool ran = (r.exit_code == 0 || r.exit_code == 1) && r.metrics.is_object();
-  r.outcome = !ran ? "failed" : (r.exit_code == 0 ? "ok" : "missed");
-  return r;
-}
-
 double num(const json& m, const char* key) {
   if (!m.is_object() || !m.contains(key) || !m[key].is_number()) return std::nan("");
   return m[key].get<double>();
@@ -132,11 +87,11 @@ std::string meanStd(const std::vector<double>& v, int digits) {
   return buf;
 }
 
-void writeResults(const std::vector<RunRecord>& records, const fs::path& out_dir) {
+void writeResults(const std::vector<BenchRecord>& records, const fs::path& out_dir, bool with_summary) {
   // results.csv: the run's identity and outcome, then every metrics field in first-seen order.
   std::vector<std::string> columns;
   std::set<std::string> seen;
-  for (const RunRecord& r : records) {
+  for (const BenchRecord& r : records) {
     for (const auto& [k, v] : r.fields) {
       if (seen.insert(k).second) columns.push_back(k);
     }
@@ -145,7 +100,7 @@ void writeResults(const std::vector<RunRecord>& records, const fs::path& out_dir
   csv << "run_id,run_scenario,run_planner,run_seed,exit_code,outcome";
   for (const auto& c : columns) csv << ',' << csvCell(c);
   csv << '\n';
-  for (const RunRecord& r : records) {
+  for (const BenchRecord& r : records) {
     csv << csvCell(r.id) << ',' << csvCell(r.scenario) << ',' << csvCell(r.planner) << ',' << r.seed << ','
         << r.exit_code << ',' << r.outcome;
     std::map<std::string, std::string> f(r.fields.begin(), r.fields.end());
@@ -154,13 +109,14 @@ void writeResults(const std::vector<RunRecord>& records, const fs::path& out_dir
   }
 
   // summary.md: per scenario and planner.
-  std::map<std::pair<std::string, std::string>, std::vector<const RunRecord*>> groups;
+  std::map<std::pair<std::string, std::string>, std::vector<const BenchRecord*>> groups;
   std::vector<std::pair<std::string, std::string>> order;
-  for (const RunRecord& r : records) {
+  for (const BenchRecord& r : records) {
     const auto key = std::make_pair(r.scenario, r.planner);
     if (!groups.count(key)) order.push_back(key);
     groups[key].push_back(&r);
   }
+  if (!with_summary) return;
   std::ofstream md(out_dir / "summary.md");
   md << "| scenario | planner | runs | success | failed | collisions | min gap [m] | mean speed [m/s] | "
         "progress [m] | lane changes | fallbacks | plan time p50 [ms] | plan time p99 [ms] | trajectory cost C | "
@@ -170,7 +126,7 @@ void writeResults(const std::vector<RunRecord>& records, const fs::path& out_dir
     const auto& rs = groups[key];
     int success = 0, failed = 0;
     std::vector<double> coll, gap, speed, dist, lc, fb, p50, p99, cost, ttc, lat, jerk;
-    for (const RunRecord* r : rs) {
+    for (const BenchRecord* r : rs) {
       if (r->outcome == "failed") {
         ++failed;
         continue;
@@ -207,8 +163,8 @@ void writeResults(const std::vector<RunRecord>& records, const fs::path& out_dir
         "same for every planner.\n";
 }
 
-std::vector<RunRecord> collect(const std::vector<fs::path>& dirs) {
-  std::vector<RunRecord> out;
+std::vector<BenchRecord> collect(const std::vector<fs::path>& dirs) {
+  std::vector<BenchRecord> out;
   std::set<std::string> ids;
   for (const fs::path& d : dirs) {
     const fs::path runs = d / "runs";
@@ -217,10 +173,10 @@ std::vector<RunRecord> collect(const std::vector<fs::path>& dirs) {
     for (const auto& e : fs::directory_iterator(runs)) entries.push_back(e.path());
     std::sort(entries.begin(), entries.end());
     for (const fs::path& e : entries) {
-      if (auto r = readRecord(e); r && ids.insert(r->id).second) out.push_back(std::move(*r));
+      if (auto r = readBenchRecord(e); r && ids.insert(r->id).second) out.push_back(std::move(*r));
     }
   }
-  std::sort(out.begin(), out.end(), [](const RunRecord& a, const RunRecord& b) {
+  std::sort(out.begin(), out.end(), [](const BenchRecord& a, const BenchRecord& b) {
     return std::tie(a.scenario, a.planner, a.seed) < std::tie(b.scenario, b.planner, b.seed);
   });
   return out;
@@ -254,6 +210,43 @@ pid_t launch(const BenchOptions& o, const BenchRun& r, const fs::path& run_dir) 
 }
 
 }  // namespace
+
+std::optional<BenchRecord> readBenchRecord(const fs::path& run_dir) {
+  std::ifstream done_in(run_dir / kDoneFile);
+  if (!done_in) return std::nullopt;
+  BenchRecord r;
+  json done;
+  try {
+    done = json::parse(done_in);
+  } catch (const json::exception&) {
+    return std::nullopt;
+  }
+  r.id = done.value("id", run_dir.filename().string());
+  r.scenario = done.value("scenario", "");
+  r.planner = done.value("planner", "");
+  r.seed = done.value("seed", 0ULL);
+  r.exit_code = done.value("exit_code", -1);
+  std::ifstream m_in(run_dir / "metrics.json");
+  if (m_in) {
+    try {
+      r.metrics = json::parse(m_in);
+      // A repeatable run keeps its wall-clock figures in timing.json: the bench reports them too.
+      std::ifstream t_in(run_dir / "timing.json");
+      if (t_in && r.metrics.is_object()) {
+        const json timing = json::parse(t_in);
+        for (const auto& [key, value] : timing.items()) {
+          if (!r.metrics.contains(key)) r.metrics[key] = value;
+        }
+      }
+      flatten(r.metrics, "", r.fields);
+    } catch (const json::exception&) {
+      r.metrics = json();
+    }
+  }
+  const bool ran = (r.exit_code == 0 || r.exit_code == 1) && r.metrics.is_object();
+  r.outcome = !ran ? "failed" : (r.exit_code == 0 ? "ok" : "missed");
+  return r;
+}
 
 std::vector<std::uint64_t> parseSeeds(const std::string& text) {
   std::vector<std::uint64_t> seeds;
@@ -358,11 +351,11 @@ int runBench(const BenchOptions& o) {
     ++done;
     progress();
   }
-  std::vector<RunRecord> records;
+  std::vector<BenchRecord> records;
   for (const BenchRun& r : runs) {
-    if (auto rec = readRecord(runs_dir / r.id)) records.push_back(std::move(*rec));
+    if (auto rec = readBenchRecord(runs_dir / r.id)) records.push_back(std::move(*rec));
   }
-  writeResults(records, o.out_dir);
+  writeResults(records, o.out_dir, o.write_summary);
   if (!o.quiet) {
     int failed = 0;
     for (const auto& r : records) failed += r.outcome == "failed" ? 1 : 0;
@@ -377,7 +370,7 @@ int mergeBench(const std::vector<fs::path>& dirs, const fs::path& out_dir) {
     if (!fs::is_directory(d / "runs")) throw InputError("--merge: " + d.string() + " is not a bench directory");
   }
   fs::create_directories(out_dir);
-  writeResults(collect(dirs), out_dir);
+  writeResults(collect(dirs), out_dir, true);
   return 0;
 }
 

@@ -5,6 +5,8 @@
 // seeds).
 #include <filesystem>
 #include <optional>
+
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,7 @@ struct BenchOptions {
   int shard_index = 0;  // 0-based K-1 of --shard K/N
   int shard_count = 1;
   bool quiet = false;
+  bool write_summary = true;     // summary.md per scenario and planner (the sweep writes its own)
   std::filesystem::path self;    // the pfdrive binary to run
   std::filesystem::path runner;  // optional wrapper: `runner self run ...`
 };
@@ -33,6 +36,17 @@ struct BenchRun {
   std::string planner;
   std::uint64_t seed = 0;
 };
+
+// A finished run as the bench directory holds it: runs/<id>/done.json and metrics.json (+ timing.json).
+struct BenchRecord {
+  std::string id, scenario, planner, outcome;  // outcome: ok | missed | failed
+  std::uint64_t seed = 0;
+  int exit_code = -1;
+  std::vector<std::pair<std::string, std::string>> fields;  // metrics.json flattened
+  nlohmann::ordered_json metrics;
+};
+// Nothing when the run has not finished.
+std::optional<BenchRecord> readBenchRecord(const std::filesystem::path& run_dir);
 
 // The runs of the sweep in a fixed order, and the share of one shard (index % count == shard).
 std::vector<BenchRun> planRuns(const BenchOptions& o);

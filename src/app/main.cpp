@@ -14,6 +14,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/bench.hpp"
+#include "app/sweep.hpp"
 #include "app/runner.hpp"
 #include "common/errors.hpp"
 
@@ -36,6 +37,21 @@ void printSummary(const pfdrive::app::RunResult& r) {
   }
   std::printf("  outputs: %s/{metrics.json,trace.csv,fcd.xml}\n", r.out_dir.string().c_str());
   std::fflush(stdout);
+}
+
+// "pf,rrt" -> planners, each one pfdrive knows. Throws InputError naming --planners.
+std::vector<std::string> parsePlanners(const std::string& text) {
+  std::vector<std::string> planners;
+  std::stringstream ps(text);
+  const auto& known = pfdrive::app::availablePlanners();
+  for (std::string p; std::getline(ps, p, ',');) {
+    if (std::find(known.begin(), known.end(), p) == known.end()) {
+      throw pfdrive::InputError("--planners: unknown planner \"" + p + "\"");
+    }
+    planners.push_back(p);
+  }
+  if (planners.empty()) throw pfdrive::InputError("--planners: no planner given");
+  return planners;
 }
 
 }  // namespace
@@ -95,6 +111,24 @@ int main(int argc, char** argv) {
                                         "the run's arguments (like nice or valgrind)");
   bench->add_flag("--quiet,-q", bo.quiet, "No progress lines");
 
+  pfdrive::app::SweepOptions so;
+  std::string sweep_planners = "pf", sweep_shard, sweep_controller, sweep_out = "sweep";
+  so.jobs = bo.jobs;
+  CLI::App* sweep = app.add_subcommand("sweep", "The safety sweep: randomized episodes on the circuit from a seed "
+                                                "(OV count, start gaps, speeds, stops, cut-ins), every planner on "
+                                                "each; per-planner collisions (ego at fault or not), departures, "
+                                                "fallbacks, TTC (sweep.md, sweep.csv)");
+  sweep->add_option("--episodes,-n", so.episodes, "Number of episodes (default: 20)");
+  sweep->add_option("--seed", so.seed, "Seed of the episode generator (default: 1)");
+  sweep->add_option("--planners", sweep_planners, "Comma-separated planners (default: pf)");
+  sweep->add_option("--duration", so.duration_s, "Simulated seconds of every episode (default: 60)");
+  sweep->add_option("--jobs,-j", so.jobs, "Runs at a time (default: the number of cores)");
+  sweep->add_option("--controller", sweep_controller, "nmpc or feedforward, for every run");
+  sweep->add_option("--shard", sweep_shard, "K/N: run only the K-th of N slices (cluster array jobs)");
+  sweep->add_option("--out", sweep_out, "Sweep directory (default: sweep); finished runs in it are not redone");
+  sweep->add_flag("--generate-only", so.generate_only, "Write the episodes, run nothing");
+  sweep->add_flag("--quiet,-q", so.quiet, "No progress lines");
+
   CLI::App* plot = app.add_subcommand("plot", "Draw a run directory (snapshots like the paper's Figs. 3 and 4, "
                                               "steering and speed profiles like Fig. 5, a speed/gap/TTC timeline) "
                                               "or a bench directory (per-planner summary) as PNGs");
@@ -133,14 +167,7 @@ int main(int argc, char** argv) {
         if (!std::filesystem::is_regular_file(sc)) throw pfdrive::InputError(sc + ": cannot open file");
         bo.scenarios.push_back(std::filesystem::absolute(sc));
       }
-      std::stringstream ps(bench_planners);
-      const auto& known = pfdrive::app::availablePlanners();
-      for (std::string p; std::getline(ps, p, ',');) {
-        if (std::find(known.begin(), known.end(), p) == known.end()) {
-          throw pfdrive::InputError("--planners: unknown planner \"" + p + "\"");
-        }
-        bo.planners.push_back(p);
-      }
+      bo.planners = parsePlanners(bench_planners);
       bo.seeds = pfdrive::app::parseSeeds(bench_seeds);
       if (!shard.empty()) std::tie(bo.shard_index, bo.shard_count) = pfdrive::app::parseShard(shard);
       if (bench->count("--duration") > 0) {
@@ -157,6 +184,22 @@ int main(int argc, char** argv) {
     } catch (const pfdrive::InputError& e) {
       std::fprintf(stderr, "pfdrive: error: %s\n", e.what());
       return pfdrive::app::kExitBadInput;
+    }
+  }
+  if (sweep->parsed()) {
+    try {
+      so.planners = parsePlanners(sweep_planners);
+      so.out_dir = sweep_out;
+      if (!sweep_shard.empty()) std::tie(so.shard_index, so.shard_count) = pfdrive::app::parseShard(sweep_shard);
+      if (!sweep_controller.empty()) so.controller = sweep_controller;
+      so.self = std::filesystem::read_symlink("/proc/self/exe");
+      return pfdrive::app::runSweep(so);
+    } catch (const pfdrive::InputError& e) {
+      std::fprintf(stderr, "pfdrive: error: %s\n", e.what());
+      return pfdrive::app::kExitBadInput;
+    } catch (const pfdrive::SimulatorError& e) {
+      std::fprintf(stderr, "pfdrive: simulator error: %s\n", e.what());
+      return pfdrive::app::kExitSimulatorFailure;
     }
   }
   try {

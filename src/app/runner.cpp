@@ -211,6 +211,17 @@ const char* faultName(scenario::FaultKind k) {
   return "?";
 }
 
+// Who caused a contact, by the simple rule of the safety sweep: not the ego when it was standing
+// (< 0.5 m/s) or when the OV hit it from behind (the OV's centre behind the ego's rear bumper, in the
+// ego's frame, and the OV not slower than the ego).
+bool egoAtFault(const geometry::OrientedBox& ego, double ego_speed_mps, const sim::OvObservation& ov) {
+  constexpr double kStandingMps = 0.5;
+  if (ego_speed_mps < kStandingMps) return false;
+  const geometry::Vec2 heading(std::cos(ego.heading_rad), std::sin(ego.heading_rad));
+  const double behind_m = -(ov.centre - ego.centre).dot(heading);
+  return !(behind_m > ego.half_length_m && ov.speed_mps >= ego_speed_mps);
+}
+
 // OVs that left the simulation, or moved further in one step than they could drive, without a scheduled
 // event saying so (SUMO removes or teleports a vehicle it considers stuck): each becomes an incident.
 void noticeIncidents(const std::vector<sim::OvObservation>& ovs, double t_s, double dt_s,
@@ -398,6 +409,9 @@ RunResult runScenario(const RunOptions& options) {
       for (const std::string& id : bridge.egoCollisions()) {
         sample.colliding.insert(id);
         sample.sumo_colliding.insert(id);
+      }
+      for (const sim::OvObservation& o : ovs) {
+        if (sample.colliding.count(o.id) && !egoAtFault(ego_box, x[model::kVx], o)) sample.not_ego_fault.insert(o.id);
       }
       // Time to collision with the nearest OV ahead whose box reaches into the ego's lane.
       sample.ttc_s = std::numeric_limits<double>::infinity();

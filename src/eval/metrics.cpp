@@ -33,6 +33,9 @@ void MetricsRecorder::add(const StepSample& s) {
   for (const std::string& id : s.colliding) {
     if (!in_contact_.count(id)) {
       ++m_.collisions;
+      const bool at_fault = s.not_ego_fault.count(id) == 0;
+      m_.collisions_ego_at_fault += at_fault ? 1 : 0;
+      m_.collision_log.push_back({s.t_s, id + (at_fault ? ": ego at fault" : ": not the ego's fault")});
       if (s.sumo_colliding.count(id)) {
         ++m_.sumo_collisions;
       }
@@ -176,6 +179,7 @@ std::string toJson(const RunMetrics& m, bool with_timing) {
   if (with_timing) j["wall_time_s"] = m.wall_time_s;
   j["steps"] = m.steps;
   j["collisions"] = m.collisions;
+  j["collisions_ego_at_fault"] = m.collisions_ego_at_fault;
   j["sumo_collisions"] = m.sumo_collisions;
   j["road_departures"] = m.road_departures;
   // JSON has no infinity: a run without OVs has no gap.
@@ -224,14 +228,18 @@ std::string toJson(const RunMetrics& m, bool with_timing) {
                      {"speed_rmse_mps", std::sqrt(t.speed_sq / n)},
                      {"lateral_rmse_m", std::sqrt(t.lateral_sq / n)}};
   }
-  nlohmann::ordered_json incidents = nlohmann::ordered_json::array();
-  for (const RunIncident& i : m.incidents) {
-    nlohmann::ordered_json incident;
-    incident["t_s"] = i.t_s;
-    incident["what"] = i.what;
-    incidents.push_back(std::move(incident));
-  }
-  j["incidents"] = incidents;
+  const auto log = [](const std::vector<RunIncident>& entries) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (const RunIncident& i : entries) {
+      nlohmann::ordered_json entry;
+      entry["t_s"] = i.t_s;
+      entry["what"] = i.what;
+      out.push_back(std::move(entry));
+    }
+    return out;
+  };
+  j["collision_log"] = log(m.collision_log);
+  j["incidents"] = log(m.incidents);
   return j.dump(2) + "\n";
 }
 

@@ -21,6 +21,7 @@ struct StepSample {
   double min_gap_m = 0.0;                 // smallest box-to-box distance to any OV (inf with none)
   std::set<std::string> colliding;        // OVs in contact: SUMO's report or our box overlap
   std::set<std::string> sumo_colliding;   // SUMO's report alone
+  std::set<std::string> not_ego_fault;    // of the colliding: contacts the ego did not cause (see runner)
   double ttc_s = 0.0;                     // time to collision with the leader in the ego's lane (inf: none)
   double accel_mps2 = 0.0;                // longitudinal acceleration of the ego over the last step
   double lat_accel_mps2 = 0.0;            // v^2 tan(delta) / L
@@ -87,6 +88,7 @@ struct RunMetrics {
   long steps = 0;
   int collisions = 0;          // contact episodes with an OV (either detector)
   int sumo_collisions = 0;     // the episodes SUMO itself reported
+  int collisions_ego_at_fault = 0;  // of which the ego caused (not standing, not hit from behind)
   int road_departures = 0;     // episodes of the ego's box leaving the road
   double min_gap_m = 0.0;
   double distance_m = 0.0;
@@ -110,6 +112,7 @@ struct RunMetrics {
   double progress_ratio = 0.0;        // distance / (v_nom * sim_time)
   std::optional<SsmSummary> ssm;
   std::vector<RunIncident> incidents;
+  std::vector<RunIncident> collision_log;  // each collision episode: when, with whom, whose fault
 };
 
 class MetricsRecorder {
