@@ -18,9 +18,12 @@ if(PFDRIVE_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+set(PFDRIVE_SANITIZER_SOURCES "")
 if(PFDRIVE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # The sanitizers' options and leak suppressions, built into every executable.
+  set(PFDRIVE_SANITIZER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tests/sanitizers/sanitizer_options.cpp)
 endif()
 
 # --- dependencies, each found the way its Debian package intends -----------------------------------

@@ -43,7 +43,7 @@ void fromModel(const model::State& x, double t, ob::State* s) {
   auto* xy = cs->as<ob::RealVectorStateSpace::StateType>(kXY);
   xy->values[0] = x[model::kPX];
   xy->values[1] = x[model::kPY];
-  cs->as<ob::SO2StateSpace::StateType>(kHeading)->value = std::remainder(x[model::kPsi], 2.0 * M_PI);
+  cs->as<ob::SO2StateSpace::StateType>(kHeading)->value = geometry::wrapAngle(x[model::kPsi]);
   cs->as<ob::RealVectorStateSpace::StateType>(kSpeed)->values[0] = x[model::kVx];
   cs->as<ob::RealVectorStateSpace::StateType>(kSteer)->values[0] = x[model::kDelta];
   cs->as<ob::RealVectorStateSpace::StateType>(kTime)->values[0] = t;

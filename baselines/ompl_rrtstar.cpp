@@ -34,7 +34,7 @@ class RoadPoseSampler : public ob::StateSampler {
     const road::Pose rear = sampleRoadPose(c_, g_, rng_, s_lo_, s_hi_, spread_);
     auto* p = s->as<Pose2>();
     p->setXY(rear.position.x(), rear.position.y());
-    p->setYaw(std::remainder(rear.heading_rad, 2.0 * M_PI));
+    p->setYaw(geometry::wrapAngle(rear.heading_rad));
   }
   void sampleUniformNear(ob::State* s, const ob::State* near, double distance) override {
     const auto* n = near->as<Pose2>();
@@ -203,7 +203,7 @@ RrtStarPlanner::Attempt RrtStarPlanner::solve(const Context& c, const GoalStretc
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<ob::ReedsSheppStateSpace> start(space);
   start->setXY(c.problem->start[model::kPX], c.problem->start[model::kPY]);
-  start->setYaw(std::remainder(c.problem->start[model::kPsi], 2.0 * M_PI));
+  start->setYaw(geometry::wrapAngle(c.problem->start[model::kPsi]));
   pdef->addStartState(start);
   const double yaw_tol = op_.goal_yaw_tol_rad;
   auto goal = std::make_shared<LaneGoal>(
@@ -222,7 +222,7 @@ RrtStarPlanner::Attempt RrtStarPlanner::solve(const Context& c, const GoalStretc
         const road::Vec2 rear = pose.position - geo.centreOffset() * road::Vec2(std::cos(yaw), std::sin(yaw));
         auto* p = s->as<Pose2>();
         p->setXY(rear.x(), rear.y());
-        p->setYaw(std::remainder(yaw, 2.0 * M_PI));
+        p->setYaw(geometry::wrapAngle(yaw));
       },
       mixSeed(seed, 3, 0));
   pdef->setGoal(goal);

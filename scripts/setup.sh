@@ -4,6 +4,7 @@
 #   scripts/setup.sh run     # install + build + `pfdrive run` on the embedded default scenario
 #   scripts/setup.sh test    # install + build + the whole test suite (ctest)
 #   scripts/setup.sh build   # install + build only
+#   scripts/setup.sh sanitize  # install + build with ASan and UBSan in build-asan/ + the whole test suite
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 action="${1:-build}"
@@ -30,12 +31,17 @@ if ((${#missing[@]})); then
 fi
 export SUMO_HOME="${SUMO_HOME:-/usr/share/sumo}"
 
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
+if [[ "$action" == sanitize ]]; then
+  build_dir="${PFDRIVE_ASAN_BUILD_DIR:-build-asan}"
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPFDRIVE_SANITIZE=ON -DPFDRIVE_BUILD_BENCHMARKS=OFF >/dev/null
+else
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
 cmake --build "$build_dir" -j "$jobs"
 
 case "$action" in
   build) ;;
   run) shift || true; "$build_dir/pfdrive" run "$@" ;;
-  test) ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" ;;
-  *) echo "usage: scripts/setup.sh [build|run|test]" >&2; exit 2 ;;
+  test | sanitize) ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" ;;
+  *) echo "usage: scripts/setup.sh [build|run|test|sanitize]" >&2; exit 2 ;;
 esac

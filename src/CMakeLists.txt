@@ -31,6 +31,9 @@ target_compile_options(pfdrive_planner PRIVATE ${PFDRIVE_WARNINGS})
 add_library(pfdrive_control control/nmpc_tracker.cpp control/nmpc_transcription.cpp)
 target_link_libraries(pfdrive_control PUBLIC pfdrive_core pfdrive_planner PRIVATE PkgConfig::IPOPT)
 target_compile_options(pfdrive_control PRIVATE ${PFDRIVE_WARNINGS})
+if(PFDRIVE_SANITIZE)
+  target_compile_definitions(pfdrive_control PRIVATE PFDRIVE_SANITIZED)
+endif()
 
 # Ego drivers that act every step: lanekeep, and the plan follower that runs a planner.
 add_library(pfdrive_driver driver/lanekeep.cpp driver/plan_follower.cpp)
@@ -66,7 +69,7 @@ target_link_libraries(pfdrive_app PUBLIC pfdrive_core pfdrive_scenario pfdrive_d
   PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)
 target_compile_options(pfdrive_app PRIVATE ${PFDRIVE_WARNINGS})
 
-add_executable(pfdrive app/main.cpp)
+add_executable(pfdrive app/main.cpp ${PFDRIVE_SANITIZER_SOURCES})
 target_link_libraries(pfdrive PRIVATE pfdrive_app CLI11::CLI11 spdlog::spdlog
   # Linked now so the set-up proves every dependency; used by the tracker and the baselines.
   PkgConfig::IPOPT pfdrive_ompl_dep)

@@ -2,7 +2,7 @@ include(GoogleTest)
 
 # Unit tests: one file per unit under tests/unit, Eigen/yaml libraries only.
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
-add_executable(pfdrive_unit_tests ${UNIT_TEST_SOURCES})
+add_executable(pfdrive_unit_tests ${UNIT_TEST_SOURCES} ${PFDRIVE_SANITIZER_SOURCES})
 target_link_libraries(pfdrive_unit_tests PRIVATE pfdrive_core pfdrive_scenario pfdrive_planner pfdrive_control pfdrive_baselines pfdrive_driver pfdrive_eval
   GTest::gtest GTest::gtest_main)
 target_compile_definitions(pfdrive_unit_tests PRIVATE
@@ -11,7 +11,7 @@ gtest_discover_tests(pfdrive_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Integration tests: the real pfdrive binary on real headless SUMO.
 file(GLOB INTEGRATION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp)
-add_executable(pfdrive_integration_tests ${INTEGRATION_TEST_SOURCES})
+add_executable(pfdrive_integration_tests ${INTEGRATION_TEST_SOURCES} ${PFDRIVE_SANITIZER_SOURCES})
 target_link_libraries(pfdrive_integration_tests PRIVATE pfdrive_core pfdrive_scenario
   nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_definitions(pfdrive_integration_tests PRIVATE

@@ -15,6 +15,16 @@
 
 namespace pfdrive::control {
 
+namespace {
+// A sanitized build (PFDRIVE_SANITIZE) runs the derivative callbacks many times slower; its CPU cap
+// grows with it so that the same problems are solved and the same code paths are checked.
+#ifdef PFDRIVE_SANITIZED
+constexpr double kCpuCapScale = 30.0;
+#else
+constexpr double kCpuCapScale = 1.0;
+#endif
+}  // namespace
+
 const char* trackStatusName(TrackStatus s) {
   switch (s) {
     case TrackStatus::kSolved: return "solved";
@@ -181,7 +191,7 @@ struct NmpcTracker::Impl {
     check(o.SetStringValue("linear_solver", "mumps"), "linear_solver");
     check(o.SetStringValue("hessian_approximation", "exact"), "hessian_approximation");
     check(o.SetIntegerValue("max_iter", p.max_iterations), "max_iter");
-    check(o.SetNumericValue("max_cpu_time", p.max_cpu_s), "max_cpu_time");
+    check(o.SetNumericValue("max_cpu_time", p.max_cpu_s * kCpuCapScale), "max_cpu_time");
     check(o.SetNumericValue("tol", p.tolerance), "tol");
     // Measured on the lane-change bench (bench_nmpc.cpp): the problem is already well scaled (unit-order
     // weights, SI units), and Ipopt's gradient scaling and MUMPS's own scaling/permutation cost ~20% of a
