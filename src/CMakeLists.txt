@@ -42,9 +42,11 @@ add_library(pfdrive_eval eval/metrics.cpp eval/trace_writer.cpp eval/plan_writer
 target_link_libraries(pfdrive_eval PUBLIC pfdrive_core pfdrive_scenario pfdrive_planner PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(pfdrive_eval PRIVATE ${PFDRIVE_WARNINGS})
 
-# The SUMO bridge: the only code that includes libsumo.
-add_library(pfdrive_sim sim/sumo_bridge.cpp)
-target_link_libraries(pfdrive_sim PUBLIC pfdrive_core pfdrive_scenario PRIVATE SUMO::libsumocpp)
+# The SUMO bridge: the only code that includes libsumo (headless) and libtraci (sumo-gui). Both libraries
+# link into one binary: their APIs live in different namespaces, and what they share (libsumo's data
+# types, tcpip) is the same code of the same SUMO version.
+add_library(pfdrive_sim sim/sumo_bridge.cpp sim/sumo_bridge_gui.cpp)
+target_link_libraries(pfdrive_sim PUBLIC pfdrive_core pfdrive_scenario PRIVATE SUMO::libsumocpp SUMO::libtracicpp)
 target_compile_options(pfdrive_sim PRIVATE ${PFDRIVE_WARNINGS})
 target_compile_definitions(pfdrive_sim PRIVATE PFDRIVE_SUMO_HOME="${SUMO_HOME_DIR}")
 
@@ -60,7 +62,7 @@ add_custom_command(OUTPUT ${EMBED_CPP}
   COMMENT "Embedding the default scenario")
 
 # The closed loop and the command line.
-add_library(pfdrive_app app/runner.cpp app/bench.cpp ${EMBED_CPP})
+add_library(pfdrive_app app/runner.cpp app/live_view.cpp app/bench.cpp ${EMBED_CPP})
 target_link_libraries(pfdrive_app PUBLIC pfdrive_core pfdrive_scenario pfdrive_driver pfdrive_eval pfdrive_sim
   pfdrive_baselines pfdrive_control
   PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)

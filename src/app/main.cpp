@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   std::string scenario, planner, out;
   std::uint64_t seed = 0;
   double duration = 0.0;
-  CLI::App* run = app.add_subcommand("run", "Run one scenario in closed loop with headless SUMO");
+  CLI::App* run = app.add_subcommand("run", "Run one scenario in closed loop with SUMO (headless, or sumo-gui with --gui)");
   run->add_option("SCENARIO", scenario,
                   "Scenario YAML file (default: the embedded scenarios/traffic_jam.yaml)");
   std::string planners;
@@ -70,6 +70,12 @@ int main(int argc, char** argv) {
   run->add_flag("--particles", ro.particles,
                 "Also write particles.csv: each cycle's particles of the PF call behind the chosen plan (large)");
   run->add_flag("--quiet,-q", ro.quiet, "Print no summary");
+  run->add_flag("--gui", ro.gui,
+                "Run in sumo-gui (needs an X display, e.g. xvfb-run) and draw each cycle's plan and particles");
+  run->add_option("--gui-delay", ro.gui_delay_ms, "With --gui: sumo-gui's delay in ms per simulated second (default "
+                                                  "0: as fast as it draws; 1000: about real time)");
+  std::string screenshot;
+  run->add_option("--screenshot", screenshot, "With --gui: write a PNG of sumo-gui's view at the end of the run");
 
   pfdrive::app::BenchOptions bo;
   std::vector<std::string> bench_scenarios, merge_dirs;
@@ -167,6 +173,7 @@ int main(int argc, char** argv) {
     if (!out.empty()) ro.out_dir = out;
     if (!budget.empty()) ro.budget = budget;
     if (!controller.empty()) ro.controller = controller;
+    if (!screenshot.empty()) ro.screenshot = std::filesystem::absolute(screenshot);
     const pfdrive::app::RunResult r = pfdrive::app::runScenario(ro);
     if (!ro.quiet) printSummary(r);
     return r.exit_code;

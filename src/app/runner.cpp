@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/embedded.hpp"
+#include "app/live_view.hpp"
 #include "control/nmpc_tracker.hpp"
 #include "baselines/ompl_planners.hpp"
 #include "model/plant.hpp"
@@ -174,6 +175,12 @@ RunResult runScenario(const RunOptions& options) {
       throw InputError("--budget: must be deterministic or realtime, got \"" + *options.budget + "\"");
     }
   }
+  if (options.screenshot && !options.gui) {
+    throw InputError("--screenshot: needs --gui");
+  }
+  if (!(std::isfinite(options.gui_delay_ms) && options.gui_delay_ms >= 0.0)) {
+    throw InputError("--gui-delay: must be a finite number >= 0");
+  }
   const std::string planner = options.planner.value_or(s.ego.driver.name);
   if (std::find(availablePlanners().begin(), availablePlanners().end(), planner) == availablePlanners().end()) {
     std::string list;
@@ -202,10 +209,12 @@ RunResult runScenario(const RunOptions& options) {
   so.fcd_output = out_dir / "fcd.xml";
   so.log_file = out_dir / "sumo.log";
   so.ssm_output = out_dir / "ssm.xml";
-  sim::SumoBridge bridge(so);
+  so.gui = options.gui;
+  so.gui_delay_ms = options.gui_delay_ms;
+  const std::unique_ptr<sim::SumoBridge> bridge = sim::SumoBridge::start(so);
 
-  const std::vector<std::string> edges = bridge.circuitEdges(s.route, file + ": route");
-  const road::Road road = bridge.buildRoad(edges);
+  const std::vector<std::string> edges = bridge->circuitEdges(s.route, file + ": route");
+  const road::Road road = bridge->buildRoad(edges);
   if (road.laneCount() < 2) {
     throw InputError(file + ": net: the circuit needs at least two lanes; " + s.net.string() + " has " +
                      std::to_string(road.laneCount()));
@@ -219,22 +228,28 @@ RunResult runScenario(const RunOptions& options) {
   if (controller != "nmpc" && controller != "feedforward") {
     throw InputError("--controller: must be nmpc or feedforward, got \"" + controller + "\"");
   }
-  DriverSetup setup = makeDriver(planner, controller, s, road, options.particles);
+  // The live view draws the particles too; recording them changes no plan.
+  DriverSetup setup = makeDriver(planner, controller, s, road, options.particles || bridge->hasGui());
   driver::Driver* drv = setup.driver.get();
   std::optional<eval::PlanWriter> plans;
+  std::optional<LiveView> view;
+  if (bridge->hasGui()) view.emplace(*bridge);
   if (setup.follower) {
     plans.emplace(out_dir / "plans.csv", options.particles ? out_dir / "particles.csv" : std::filesystem::path());
-    setup.follower->onPlan([&plans](double t, const planner::PlanResult& r) { plans->write(t, r); });
+    setup.follower->onPlan([&plans, &view](double t, const planner::PlanResult& r) {
+      plans->write(t, r);
+      if (view) view->show(r);
+    });
   }
 
   model::Plant plant(vp, s.ego.plant, x, s.seed ^ 0x5eed0f9a1a47ULL);
-  bridge.addOvs(road, s.ovs, s.duration_s);
-  bridge.addEgo(road, x, g);
-  bridge.step();  // inserts everything
-  const double t0 = bridge.time();
+  bridge->addOvs(road, s.ovs, s.duration_s);
+  bridge->addEgo(road, x, g);
+  bridge->step();  // inserts everything
+  const double t0 = bridge->time();
   for (const auto& ov : s.ovs) {
     bool present = false;
-    for (const auto& o : bridge.readOvs()) present = present || o.id == ov.id;
+    for (const auto& o : bridge->readOvs()) present = present || o.id == ov.id;
     if (!present) {
       throw InputError(file + ": ovs: \"" + ov.id + "\" could not be inserted (its start is blocked)");
     }
@@ -254,11 +269,11 @@ RunResult runScenario(const RunOptions& options) {
 
   try {
     for (;;) {
-      const double t = bridge.time() - t0;
-      if (!bridge.egoPresent()) {
+      const double t = bridge->time() - t0;
+      if (!bridge->egoPresent()) {
         throw SimulatorError("SUMO no longer has the ego at t = " + std::to_string(t) + " s");
       }
-      const std::vector<sim::OvObservation> ovs = bridge.readOvs();
+      const std::vector<sim::OvObservation> ovs = bridge->readOvs();
 
       // Measure at t.
       const geometry::OrientedBox ego_box = planner::egoBox(x, g);
@@ -284,7 +299,7 @@ RunResult runScenario(const RunOptions& options) {
           sample.colliding.insert(o.id);
         }
       }
-      for (const std::string& id : bridge.egoCollisions()) {
+      for (const std::string& id : bridge->egoCollisions()) {
         sample.colliding.insert(id);
         sample.sumo_colliding.insert(id);
       }
@@ -351,23 +366,26 @@ RunResult runScenario(const RunOptions& options) {
       for (std::size_t i = 0; i < s.ovs.size(); ++i) {
         const auto& events = s.ovs[i].events;
         while (next_event[i] < events.size() && events[next_event[i]].t_s <= t + kTimeEps) {
-          if (!bridge.applyEvent(s.ovs[i], events[next_event[i]])) {
+          if (!bridge->applyEvent(s.ovs[i], events[next_event[i]])) {
             spdlog::warn("t = {:.3f} s: {} is not in the simulation; its event is skipped", t, s.ovs[i].id);
           }
           ++next_event[i];
         }
       }
+      if (options.screenshot && t + 1.5 * dt >= s.duration_s) {
+        bridge->screenshot(*options.screenshot);  // written during the last step
+      }
       // The plant: the ego's own model moves it; SUMO only shows it to the others.
       plant.step(u, dt);
       x = plant.state();
-      bridge.placeEgo(road, x, g);
-      bridge.step();
+      bridge->placeEgo(road, x, g);
+      bridge->step();
     }
   } catch (const SimulatorError& e) {
     spdlog::error("{}", e.what());
     result.exit_code = kExitSimulatorFailure;
     trace.flush();
-    bridge.close();
+    bridge->close();
     eval::RunMetrics m = recorder.finish(s.expectations, 0.0);
     m.ssm = eval::readSsm(so.ssm_output);
     if (setup.follower) {
@@ -383,7 +401,7 @@ RunResult runScenario(const RunOptions& options) {
   }
   trace.flush();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  bridge.close();
+  bridge->close();
   result.metrics = recorder.finish(s.expectations, wall);
   result.metrics.ssm = eval::readSsm(so.ssm_output);
   if (setup.follower) {

@@ -19,6 +19,9 @@ struct RunOptions {
   std::optional<std::string> budget;              // "deterministic" or "realtime": overrides ego.driver.pf.budget.mode
   bool particles = false;  // write particles.csv (the PF planner's particles of every cycle)
   bool quiet = false;
+  bool gui = false;           // run in sumo-gui with the live view (plan and particles drawn every cycle)
+  double gui_delay_ms = 0.0;  // sumo-gui's delay per simulated second [ms] (1000: about real time)
+  std::optional<std::filesystem::path> screenshot;  // with gui: a PNG of the view at the end of the run
 };
 
 // Exit codes of `pfdrive run`.

@@ -1,12 +1,15 @@
 #pragma once
-// The SUMO bridge: the only code that includes libsumo. It starts SUMO headless, reads the net's lane
-// shapes into a road::Road, inserts the OVs and plays their scheduled events, inserts the ego and places it
-// every step from the plant's state, and reads every OV's pose, speed and lane every step.
-// libsumo errors are converted here into SimulatorError (or InputError for a net SUMO cannot load).
-// libsumo is one global simulation per process and not thread-safe: one SumoBridge at a time.
+// The SUMO bridge: the only code that talks to SUMO. It starts SUMO, reads the net's lane shapes into a
+// road::Road, inserts the OVs and plays their scheduled events, inserts the ego and places it every step
+// from the plant's state, and reads every OV's pose, speed and lane every step.
+// Two back ends behind one interface, from one implementation (sumo_bridge_impl.hpp, a template over the
+// API): headless SUMO in this process through libsumo (the default), or a sumo-gui process through libtraci
+// (the same API over TraCI), which can also draw shapes for a live view.
+// SUMO's errors are converted here into SimulatorError (or InputError for a net SUMO cannot load).
+// SUMO is one global simulation per process and not thread-safe: one SumoBridge at a time.
+#include <cstdint>
 #include <filesystem>
 #include <memory>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -25,6 +28,14 @@ struct SumoOptions {
   std::filesystem::path fcd_output;  // empty: none
   std::filesystem::path log_file;    // SUMO's own messages; empty: none
   std::filesystem::path ssm_output;  // SUMO's SSM device on the ego (TTC, DRAC, PET); empty: none
+  bool gui = false;                  // run sumo-gui (needs an X display) instead of headless libsumo
+  double gui_delay_ms = 0.0;         // sumo-gui's --delay: per simulated second [ms]
+};
+
+// An RGBA colour of a shape drawn in sumo-gui.
+struct Colour {
+  std::uint8_t r = 0, g = 0, b = 0, a = 255;
+  friend bool operator==(const Colour&, const Colour&) = default;
 };
 
 // One OV as read from SUMO at the current step.
@@ -42,59 +53,60 @@ struct OvObservation {
 
 class SumoBridge {
  public:
-  // Starts SUMO on the net. Throws InputError when SUMO cannot load the net, SimulatorError otherwise.
-  explicit SumoBridge(const SumoOptions& options);
-  ~SumoBridge();
-  // Ends the simulation and flushes SUMO's outputs (fcd.xml, ssm.xml); the destructor does it otherwise.
-  void close();
+  // Starts SUMO on the net: headless, or sumo-gui when options.gui. Throws InputError when SUMO cannot load
+  // the net or --gui has no display, SimulatorError otherwise (sumo-gui missing, exited or not answering).
+  static std::unique_ptr<SumoBridge> start(const SumoOptions& options);
+  virtual ~SumoBridge() = default;
   SumoBridge(const SumoBridge&) = delete;
   SumoBridge& operator=(const SumoBridge&) = delete;
 
+  // Ends the simulation and flushes SUMO's outputs (fcd.xml, ssm.xml); the destructor does it otherwise.
+  virtual void close() = 0;
+
   // The circuit's edges in driving order: `route` when given (each must exist), else found by following
   // lane 0's links from the first edge until it closes (or ends). Throws InputError naming `key`.
-  std::vector<std::string> circuitEdges(const std::vector<std::string>& route, const std::string& key) const;
+  virtual std::vector<std::string> circuitEdges(const std::vector<std::string>& route,
+                                                const std::string& key) const = 0;
   // Lane shapes of the chain; closed when the last edge leads into the first. The chain becomes the
   // circuit the vehicles' routes go round.
-  road::Road buildRoad(const std::vector<std::string>& edges);
+  virtual road::Road buildRoad(const std::vector<std::string>& edges) = 0;
 
   // Inserts the OVs at their starts (inserted by the next step()).
-  void addOvs(const road::Road& road, const std::vector<scenario::OvSpec>& ovs, double duration_s);
+  virtual void addOvs(const road::Road& road, const std::vector<scenario::OvSpec>& ovs, double duration_s) = 0;
   // Inserts the ego at state x (rear-axle reference) and forces it in place.
-  void addEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g);
+  virtual void addEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) = 0;
   // Moves the ego to x for the next step (front-bumper point, navigational angle); keeps its route short.
-  void placeEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g);
+  virtual void placeEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) = 0;
 
   // Applies one scheduled event to an OV now. Returns false when the OV is not in the simulation.
-  bool applyEvent(const scenario::OvSpec& ov, const scenario::OvEvent& event);
+  virtual bool applyEvent(const scenario::OvSpec& ov, const scenario::OvEvent& event) = 0;
 
-  void step();
-  double time() const;  // SUMO's simulation time [s]
+  virtual void step() = 0;
+  virtual double time() const = 0;  // SUMO's simulation time [s]
 
   // Every OV currently in the simulation (ids in a stable order).
-  std::vector<OvObservation> readOvs() const;
+  virtual std::vector<OvObservation> readOvs() const = 0;
   // OV ids SUMO reported in a collision with the ego during the last step.
-  std::vector<std::string> egoCollisions() const;
+  virtual std::vector<std::string> egoCollisions() const = 0;
   // False when SUMO no longer has the ego.
-  bool egoPresent() const;
+  virtual bool egoPresent() const = 0;
+
+  // The live view, sumo-gui only; headless these draw nothing. Shapes lie above the road (higher layers
+  // on top) and are replaced by id: drawing `id` again moves it.
+  virtual bool hasGui() const { return false; }
+  // A polyline through `points` (world frame [m]), `width_m` wide.
+  virtual void drawLine(const std::string& /*id*/, const std::vector<geometry::Vec2>& /*points*/, Colour /*c*/,
+                        double /*width_m*/, int /*layer*/) {}
+  // Dots of diameter `size_m` at `points`: the group's dots of the last call are moved, added or removed.
+  virtual void drawPoints(const std::string& /*group*/, const std::vector<geometry::Vec2>& /*points*/,
+                          Colour /*c*/, double /*size_m*/, int /*layer*/) {}
+  // Asks sumo-gui for a PNG of its view; it is written during the next step().
+  virtual void screenshot(const std::filesystem::path& /*png*/) {}
 
   static constexpr const char* kEgoId = "ego";
 
- private:
-  struct OvCache {
-    double length_m = 0.0;
-    double width_m = 0.0;
-  };
-  std::vector<std::string> circuit_;
-  std::vector<std::string> ego_route_;
-  int ego_route_edge_ = 0;  // index into circuit_ of the ego's current edge
-  double step_s_ = 0.025;
-  bool open_ = true;
-  std::set<std::string> present_;  // vehicle ids SUMO had after the last step
-  std::vector<std::string> last_collisions_;
-  std::vector<std::pair<std::string, OvCache>> ov_cache_;
-  std::vector<std::pair<std::string, double>> ov_cruise_speed_;
-  void extendEgoRoute(int current_edge_index);
-  bool present(const std::string& id) const;
+ protected:
+  SumoBridge() = default;
 };
 
 }  // namespace pfdrive::sim

@@ -1,0 +1,378 @@
+#pragma once
+// The SUMO bridge's one implementation, a template over the API: `Api` names the classes of libsumo or of
+// libtraci (`using Simulation = libsumo::Simulation;` and so on), which share their signatures and data
+// types. Included only by src/sim, after <libsumo/libsumo.h> or <libsumo/libtraci.h> (one per file: the
+// two headers cannot meet in one translation unit). Starting SUMO is left to the back end.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/errors.hpp"
+#include "sim/sumo_bridge.hpp"
+
+namespace pfdrive::sim {
+
+namespace detail {
+
+inline constexpr const char* kEgoType = "pfdrive_ego_type";
+inline constexpr double kRadToDeg = 180.0 / M_PI;
+// Laps of the ego's route; it is renewed every lap because long routes make moveToXY slow.
+inline constexpr int kEgoRouteLaps = 3;
+// laneChangeMode: no lane change of SUMO's own, TraCI requests done when safe (bits 8-9 = 2).
+inline constexpr int kLaneChangeOnlyRequested = 512;
+inline constexpr int kLaneChangeSumoDefault = 1621;
+
+// Runs a SUMO call and turns its exceptions into SimulatorError with context.
+template <typename F>
+auto sumoCall(const std::string& what, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const libsumo::TraCIException& e) {
+    throw SimulatorError("SUMO: " + what + ": " + e.what());
+  } catch (const std::runtime_error& e) {
+    throw SimulatorError("SUMO: " + what + ": " + e.what());
+  }
+}
+
+// SUMO's navigational angle: degrees, 0 = north, clockwise.
+inline double toNavigationalDeg(double yaw_rad) { return 90.0 - yaw_rad * kRadToDeg; }
+inline double fromNavigationalDeg(double angle_deg) { return geometry::wrapAngle((90.0 - angle_deg) / kRadToDeg); }
+
+inline std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.6f", v);
+  return buf;
+}
+
+// The circuit rotated to start at `first` and repeated `laps` times.
+inline std::vector<std::string> lapsFrom(const std::vector<std::string>& circuit, int first, int laps) {
+  std::vector<std::string> out;
+  const int n = static_cast<int>(circuit.size());
+  out.reserve(static_cast<std::size_t>(n * laps));
+  for (int i = 0; i < n * laps; ++i) {
+    out.push_back(circuit[static_cast<std::size_t>((first + i) % n)]);
+  }
+  return out;
+}
+
+// SUMO's command line after the binary's name: the net, the step, the seed and what every run sets.
+std::vector<std::string> sumoArguments(const SumoOptions& options);
+
+// The sumo-gui back end (sumo_bridge_gui.cpp): starts sumo-gui and connects through libtraci.
+std::unique_ptr<SumoBridge> startGui(const SumoOptions& options);
+
+}  // namespace detail
+
+// The bridge over a SUMO that the back end has started already.
+template <class Api>
+class BridgeImpl : public SumoBridge {
+ public:
+  BridgeImpl() = default;
+  ~BridgeImpl() override { BridgeImpl::close(); }
+
+  void close() override;
+  std::vector<std::string> circuitEdges(const std::vector<std::string>& route, const std::string& key) const override;
+  road::Road buildRoad(const std::vector<std::string>& edges) override;
+  void addOvs(const road::Road& road, const std::vector<scenario::OvSpec>& ovs, double duration_s) override;
+  void addEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) override;
+  void placeEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) override;
+  bool applyEvent(const scenario::OvSpec& ov, const scenario::OvEvent& event) override;
+  void step() override;
+  double time() const override;
+  std::vector<OvObservation> readOvs() const override;
+  std::vector<std::string> egoCollisions() const override;
+  bool egoPresent() const override;
+
+ private:
+  struct OvCache {
+    double length_m = 0.0;
+    double width_m = 0.0;
+  };
+  std::vector<std::string> circuit_;
+  std::vector<std::string> ego_route_;
+  int ego_route_edge_ = 0;  // index into circuit_ of the ego's current edge
+  bool open_ = true;
+  std::set<std::string> present_;  // vehicle ids SUMO had after the last step
+  std::vector<std::string> last_collisions_;
+  std::vector<std::pair<std::string, OvCache>> ov_cache_;
+  std::vector<std::pair<std::string, double>> ov_cruise_speed_;
+  void extendEgoRoute(int current_edge_index);
+  bool present(const std::string& id) const;
+};
+
+template <class Api>
+void BridgeImpl<Api>::close() {
+  if (!open_) return;
+  open_ = false;
+  try {
+    Api::Simulation::close();
+  } catch (...) {
+    // Closing never throws; a half-started SUMO has nothing left to flush.
+  }
+}
+
+template <class Api>
+std::vector<std::string> BridgeImpl<Api>::circuitEdges(const std::vector<std::string>& route,
+                                                      const std::string& key) const {
+  std::vector<std::string> all = detail::sumoCall("Edge.getIDList", [] { return Api::Edge::getIDList(); });
+  std::erase_if(all, [](const std::string& e) { return !e.empty() && e[0] == ':'; });
+  if (all.empty()) {
+    throw InputError(key + ": the net has no edges");
+  }
+  if (!route.empty()) {
+    for (std::size_t i = 0; i < route.size(); ++i) {
+      if (std::find(all.begin(), all.end(), route[i]) == all.end()) {
+        throw InputError(key + "[" + std::to_string(i) + "]: edge \"" + route[i] + "\" is not in the net");
+      }
+    }
+    return route;
+  }
+  // Follow lane 0's first link from the first edge until the chain closes or ends.
+  std::vector<std::string> chain = {all.front()};
+  for (std::size_t guard = 0; guard < all.size(); ++guard) {
+    const std::string lane = chain.back() + "_0";
+    const auto links = detail::sumoCall("Lane.getLinks", [&] { return Api::Lane::getLinks(lane); });
+    if (links.empty()) {
+      break;
+    }
+    const std::string next = detail::sumoCall("Lane.getEdgeID", [&] { return Api::Lane::getEdgeID(links.front().approachedLane); });
+    if (next == chain.front()) {
+      break;
+    }
+    if (std::find(chain.begin(), chain.end(), next) != chain.end()) {
+      throw InputError(key + ": the net's edges do not form a simple chain from \"" + chain.front() + "\"");
+    }
+    chain.push_back(next);
+  }
+  return chain;
+}
+
+template <class Api>
+road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges) {
+  std::vector<road::EdgeShape> shapes;
+  for (const std::string& edge : edges) {
+    road::EdgeShape es;
+    es.id = edge;
+    const int lanes = detail::sumoCall("Edge.getLaneNumber", [&] { return Api::Edge::getLaneNumber(edge); });
+    for (int i = 0; i < lanes; ++i) {
+      const std::string lane = edge + "_" + std::to_string(i);
+      road::LaneShape ls;
+      ls.width_m = detail::sumoCall("Lane.getWidth", [&] { return Api::Lane::getWidth(lane); });
+      for (const auto& p : detail::sumoCall("Lane.getShape", [&] { return Api::Lane::getShape(lane).value; })) {
+        ls.centre.emplace_back(p.x, p.y);
+      }
+      if (i == 0) {
+        es.length_m = detail::sumoCall("Lane.getLength", [&] { return Api::Lane::getLength(lane); });
+      }
+      es.lanes.push_back(std::move(ls));
+    }
+    shapes.push_back(std::move(es));
+  }
+  // Closed when the last edge leads into the first.
+  bool closed = false;
+  const auto links = detail::sumoCall("Lane.getLinks", [&] { return Api::Lane::getLinks(edges.back() + "_0"); });
+  for (const auto& link : links) {
+    if (detail::sumoCall("Lane.getEdgeID", [&] { return Api::Lane::getEdgeID(link.approachedLane); }) == edges.front()) {
+      closed = true;
+    }
+  }
+  try {
+    road::Road road(std::move(shapes), closed);
+    circuit_ = edges;
+    return road;
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("net: ") + e.what());
+  }
+}
+
+template <class Api>
+void BridgeImpl<Api>::addOvs(const road::Road& road, const std::vector<scenario::OvSpec>& ovs, double duration_s) {
+  for (const scenario::OvSpec& ov : ovs) {
+    const std::string type = "pfdrive_type_" + ov.id;
+    const scenario::OvType& t = ov.type;
+    detail::sumoCall("adding the type of " + ov.id, [&] {
+      Api::VehicleType::copy("DEFAULT_VEHTYPE", type);
+      Api::VehicleType::setLength(type, t.length_m);
+      Api::VehicleType::setWidth(type, t.width_m);
+      Api::VehicleType::setMaxSpeed(type, t.max_speed_mps);
+      Api::VehicleType::setAccel(type, t.accel_mps2);
+      Api::VehicleType::setDecel(type, t.decel_mps2);
+      Api::VehicleType::setEmergencyDecel(type, std::max(9.0, t.decel_mps2));
+      Api::VehicleType::setMinGap(type, t.min_gap_m);
+      Api::VehicleType::setImperfection(type, t.sigma);
+      Api::VehicleType::setSpeedFactor(type, 1.0);
+      Api::VehicleType::setSpeedDeviation(type, 0.0);
+    });
+    // SUMO's depart position is the front bumper; our s_m is the body centre.
+    const road::EdgePosition ep = road.edgePositionAt(road.wrap(ov.start.s_m + 0.5 * t.length_m));
+    const int laps = static_cast<int>(std::ceil(duration_s * t.max_speed_mps / road.length())) + 2;
+    const std::string route = "pfdrive_route_" + ov.id;
+    detail::sumoCall("adding " + ov.id, [&] {
+      Api::Route::add(route, detail::lapsFrom(circuit_, ep.edge, laps));
+      Api::Vehicle::add(ov.id, route, type, "now", std::to_string(ov.start.lane), detail::num(ep.pos_m),
+                            detail::num(ov.start.speed_mps));
+      Api::Vehicle::setMaxSpeed(ov.id, std::max(ov.start.speed_mps, 0.0));
+      Api::Vehicle::setLaneChangeMode(ov.id, t.sumo_lane_changes ? detail::kLaneChangeSumoDefault
+                                                                     : detail::kLaneChangeOnlyRequested);
+    });
+    ov_cache_.push_back({ov.id, {t.length_m, t.width_m}});
+    ov_cruise_speed_.push_back({ov.id, ov.start.speed_mps});
+  }
+}
+
+template <class Api>
+void BridgeImpl<Api>::addEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) {
+  const geometry::Vec2 heading(std::cos(x[model::kPsi]), std::sin(x[model::kPsi]));
+  const geometry::Vec2 front = x.head<2>() + g.frontOffset() * heading;
+  const road::FrenetPoint f = road.toFrenet(front);
+  const road::EdgePosition ep = road.edgePositionAt(f.s);
+  ego_route_edge_ = ep.edge;
+  ego_route_ = detail::lapsFrom(circuit_, ep.edge, detail::kEgoRouteLaps);
+  detail::sumoCall("adding the ego", [&] {
+    Api::VehicleType::copy("DEFAULT_VEHTYPE", detail::kEgoType);
+    Api::VehicleType::setLength(detail::kEgoType, g.length_m);
+    Api::VehicleType::setWidth(detail::kEgoType, g.width_m);
+    Api::VehicleType::setMinGap(detail::kEgoType, 0.0);
+    Api::VehicleType::setColor(detail::kEgoType, libsumo::TraCIColor(255, 0, 0, 255));
+    Api::Route::add("pfdrive_route_ego", ego_route_);
+    Api::Vehicle::add(kEgoId, "pfdrive_route_ego", detail::kEgoType, "now",
+                          std::to_string(std::max(0, road.nearestLane(f.d))), detail::num(ep.pos_m),
+                          detail::num(x[model::kVx]));
+    Api::Vehicle::setSpeedMode(kEgoId, 0);
+    Api::Vehicle::setLaneChangeMode(kEgoId, 0);
+  });
+  // Insertion is delayed silently while the spot is blocked; a moveToXY before the next step forces it.
+  placeEgo(road, x, g);
+}
+
+template <class Api>
+void BridgeImpl<Api>::extendEgoRoute(int current_edge_index) {
+  if (current_edge_index == ego_route_edge_) {
+    return;
+  }
+  const int n = static_cast<int>(circuit_.size());
+  // How far along the current route the ego is, in edges.
+  const int start = static_cast<int>(std::find(circuit_.begin(), circuit_.end(), ego_route_.front()) -
+                                     circuit_.begin());
+  const int passed = ((current_edge_index - start) % n + n) % n;
+  ego_route_edge_ = current_edge_index;
+  if (passed == 0) {
+    // A full lap since the route was set: renew it from the current edge.
+    ego_route_ = detail::lapsFrom(circuit_, current_edge_index, detail::kEgoRouteLaps);
+    try {
+      Api::Vehicle::setRoute(kEgoId, ego_route_);
+    } catch (const libsumo::TraCIException&) {
+      // The route still holds two more laps; the next edge change tries again.
+    }
+  }
+}
+
+template <class Api>
+void BridgeImpl<Api>::placeEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) {
+  if (!x.allFinite()) {
+    throw SimulatorError("the ego state is not finite; refusing to hand it to SUMO");
+  }
+  const geometry::Vec2 heading(std::cos(x[model::kPsi]), std::sin(x[model::kPsi]));
+  const geometry::Vec2 front = x.head<2>() + g.frontOffset() * heading;
+  const road::FrenetPoint f = road.toFrenet(front);
+  const int edge = road.edgeAt(f.s);
+  extendEgoRoute(edge);
+  const int lane = std::clamp(road.nearestLane(f.d), 0, road.laneCount() - 1);
+  // keepRoute 3: stay on the route, keep the exact lateral position.
+  detail::sumoCall("moveToXY(ego)", [&] {
+    Api::Vehicle::moveToXY(kEgoId, circuit_[static_cast<std::size_t>(edge)], lane, front.x(), front.y(),
+                               detail::toNavigationalDeg(x[model::kPsi]), 3);
+  });
+}
+
+template <class Api>
+bool BridgeImpl<Api>::applyEvent(const scenario::OvSpec& ov, const scenario::OvEvent& event) {
+  if (!present(ov.id)) {
+    return false;
+  }
+  auto cruise = std::find_if(ov_cruise_speed_.begin(), ov_cruise_speed_.end(),
+                             [&](const auto& p) { return p.first == ov.id; });
+  detail::sumoCall("event of " + ov.id, [&] {
+    switch (event.action) {
+      case scenario::EventAction::kSetSpeed:
+        Api::Vehicle::setMaxSpeed(ov.id, event.speed_mps);
+        if (cruise != ov_cruise_speed_.end()) {
+          cruise->second = event.speed_mps;
+        }
+        break;
+      case scenario::EventAction::kStop:
+        // setSpeed(0) brakes at the vehicle's decel and holds; the decel is the event's.
+        Api::Vehicle::setDecel(ov.id, event.decel_mps2);
+        Api::Vehicle::setSpeed(ov.id, 0.0);
+        break;
+      case scenario::EventAction::kResume:
+        Api::Vehicle::setDecel(ov.id, ov.type.decel_mps2);
+        Api::Vehicle::setSpeed(ov.id, -1.0);
+        break;
+      case scenario::EventAction::kChangeLane:
+        Api::Vehicle::changeLane(ov.id, event.lane, event.duration_s);
+        break;
+    }
+  });
+  return true;
+}
+
+template <class Api>
+void BridgeImpl<Api>::step() {
+  detail::sumoCall("simulation step", [] { Api::Simulation::step(); });
+  const auto ids = detail::sumoCall("Vehicle.getIDList", [] { return Api::Vehicle::getIDList(); });
+  present_ = std::set<std::string>(ids.begin(), ids.end());
+  last_collisions_.clear();
+  for (const auto& c : detail::sumoCall("getCollisions", [] { return Api::Simulation::getCollisions(); })) {
+    if (c.collider == kEgoId) {
+      last_collisions_.push_back(c.victim);
+    } else if (c.victim == kEgoId) {
+      last_collisions_.push_back(c.collider);
+    }
+  }
+}
+
+template <class Api>
+double BridgeImpl<Api>::time() const { return Api::Simulation::getTime(); }
+
+template <class Api>
+std::vector<OvObservation> BridgeImpl<Api>::readOvs() const {
+  std::vector<OvObservation> out;
+  out.reserve(ov_cache_.size());
+  for (const auto& [id, cache] : ov_cache_) {
+    if (!present(id)) {
+      continue;
+    }
+    OvObservation o;
+    o.id = id;
+    o.length_m = cache.length_m;
+    o.width_m = cache.width_m;
+    detail::sumoCall("reading " + id, [&] {
+      const libsumo::TraCIPosition p = Api::Vehicle::getPosition(id);
+      o.heading_rad = detail::fromNavigationalDeg(Api::Vehicle::getAngle(id));
+      o.speed_mps = Api::Vehicle::getSpeed(id);
+      o.lane = Api::Vehicle::getLaneIndex(id);
+      // SUMO's position is the front-bumper centre.
+      o.centre = geometry::Vec2(p.x, p.y) -
+                 0.5 * cache.length_m * geometry::Vec2(std::cos(o.heading_rad), std::sin(o.heading_rad));
+    });
+    out.push_back(o);
+  }
+  return out;
+}
+
+template <class Api>
+std::vector<std::string> BridgeImpl<Api>::egoCollisions() const { return last_collisions_; }
+
+template <class Api>
+bool BridgeImpl<Api>::egoPresent() const { return present(kEgoId); }
+
+template <class Api>
+bool BridgeImpl<Api>::present(const std::string& id) const { return present_.count(id) > 0; }
+
+}  // namespace pfdrive::sim
