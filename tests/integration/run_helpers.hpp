@@ -2,6 +2,7 @@
 // Helpers for the integration tests: run the real pfdrive binary, read what it wrote.
 #include <sys/wait.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -33,16 +34,30 @@ inline std::filesystem::path freshDir(const std::string& name) {
   return dir;
 }
 
-// Runs `pfdrive ARGS` with the output directory `name`.
-inline RunOutput runPfdrive(const std::string& args, const std::string& name) {
-  RunOutput r;
-  r.out_dir = freshDir(name) / "run";
-  const std::string cmd = std::string(PFDRIVE_BINARY) + " " + args + " --out " + r.out_dir.string() + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
+struct CommandOutput {
+  int exit_code = -1;
+  std::string text;
+};
+
+// Runs a shell command; `text` is what it wrote to the streams `redirect` keeps.
+inline CommandOutput runShell(const std::string& cmd, const std::string& redirect = "2>&1") {
+  CommandOutput r;
+  FILE* pipe = popen((cmd + " " + redirect).c_str(), "r");
   char buf[4096];
-  while (pipe && fgets(buf, sizeof(buf), pipe)) r.output += buf;
+  while (pipe && fgets(buf, sizeof(buf), pipe)) r.text += buf;
   const int status = pipe ? pclose(pipe) : -1;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// Runs `pfdrive ARGS` with the output directory `name`; `wrapper` is put before it (`env -u X`, `xvfb-run`).
+inline RunOutput runPfdrive(const std::string& args, const std::string& name, const std::string& wrapper = "") {
+  RunOutput r;
+  r.out_dir = freshDir(name) / "run";
+  const CommandOutput c = runShell((wrapper.empty() ? "" : wrapper + " ") + std::string(PFDRIVE_BINARY) + " " +
+                                   args + " --out " + r.out_dir.string());
+  r.exit_code = c.exit_code;
+  r.output = c.text;
   return r;
 }
 
@@ -50,6 +65,30 @@ inline RunOutput runPfdrive(const std::string& args, const std::string& name) {
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p);
   return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+struct PngInfo {
+  bool valid = false;
+  std::uint32_t width = 0;
+  std::uint32_t height = 0;
+};
+
+// The 8-byte PNG signature, then the IHDR chunk: length (4), "IHDR" (4), width and height (big-endian).
+inline PngInfo readPngHeader(const std::filesystem::path& p) {
+  const std::string bytes = slurp(p).substr(0, 24);
+  PngInfo info;
+  if (bytes.size() < 24 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 || bytes.compare(12, 4, "IHDR") != 0) {
+    return info;
+  }
+  auto be32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+    return v;
+  };
+  info.valid = true;
+  info.width = be32(16);
+  info.height = be32(20);
+  return info;
 }
 
 inline nlohmann::json readMetrics(const RunOutput& r) {

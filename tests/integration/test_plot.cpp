@@ -2,55 +2,13 @@
 // and bad input is exit 2 naming the file, never a traceback.
 #include <gtest/gtest.h>
 
-#include <cstdint>
-
 #include "run_helpers.hpp"
 
 namespace pfdrive::test {
 namespace {
 
-struct CommandOutput {
-  int exit_code = -1;
-  std::string text;
-};
-
-// Runs a shell command; `text` is what it wrote to the streams `redirect` keeps.
-CommandOutput runShell(const std::string& cmd, const std::string& redirect = "2>&1") {
-  CommandOutput r;
-  FILE* pipe = popen((cmd + " " + redirect).c_str(), "r");
-  char buf[4096];
-  while (pipe && fgets(buf, sizeof(buf), pipe)) r.text += buf;
-  const int status = pipe ? pclose(pipe) : -1;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
 std::string plotCommand(const std::filesystem::path& dir) {
   return "python3 " + (kSourceRoot / "scripts/pfdrive_plot.py").string() + " " + dir.string();
-}
-
-struct PngInfo {
-  bool valid = false;
-  std::uint32_t width = 0;
-  std::uint32_t height = 0;
-};
-
-// The 8-byte PNG signature, then the IHDR chunk: length (4), "IHDR" (4), width and height (big-endian).
-PngInfo readPngHeader(const std::filesystem::path& p) {
-  const std::string bytes = slurp(p).substr(0, 24);
-  PngInfo info;
-  if (bytes.size() < 24 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 || bytes.compare(12, 4, "IHDR") != 0) {
-    return info;
-  }
-  auto be32 = [&](std::size_t at) {
-    std::uint32_t v = 0;
-    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
-    return v;
-  };
-  info.valid = true;
-  info.width = be32(16);
-  info.height = be32(20);
-  return info;
 }
 
 std::vector<std::filesystem::path> snapshots(const std::filesystem::path& plots) {
