@@ -17,6 +17,7 @@ packages=(
   coinor-libipopt-dev libeigen3-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev python3-matplotlib
+  xvfb xauth
 )
 missing=()
 for p in "${packages[@]}"; do
