@@ -49,7 +49,8 @@ int main(int argc, char** argv) {
   std::string scenario, planner, out;
   std::uint64_t seed = 0;
   double duration = 0.0;
-  CLI::App* run = app.add_subcommand("run", "Run one scenario in closed loop with SUMO (headless, or sumo-gui with --gui)");
+  CLI::App* run =
+      app.add_subcommand("run", "Run one scenario in closed loop with SUMO (headless, or sumo-gui with --gui)");
   run->add_option("SCENARIO", scenario,
                   "Scenario YAML file (default: the embedded scenarios/traffic_jam.yaml)");
   std::string planners;

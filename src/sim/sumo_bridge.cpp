@@ -18,6 +18,18 @@ struct LibsumoApi {
   using Route = libsumo::Route;
   using Vehicle = libsumo::Vehicle;
   using VehicleType = libsumo::VehicleType;
+
+  static std::vector<std::string> collidedWith(const std::string& id) {
+    std::vector<std::string> out;
+    for (const libsumo::TraCICollision& c : libsumo::Simulation::getCollisions()) {
+      if (c.collider == id) {
+        out.push_back(c.victim);
+      } else if (c.victim == id) {
+        out.push_back(c.collider);
+      }
+    }
+    return out;
+  }
 };
 
 }  // namespace

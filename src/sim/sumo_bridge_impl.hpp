@@ -1,7 +1,8 @@
 #pragma once
 // The SUMO bridge's one implementation, a template over the API: `Api` names the classes of libsumo or of
 // libtraci (`using Simulation = libsumo::Simulation;` and so on), which share their signatures and data
-// types. Included only by src/sim, after <libsumo/libsumo.h> or <libsumo/libtraci.h> (one per file: the
+// types, and has `static std::vector<std::string> collidedWith(id)`: the vehicles `id` collided with in the
+// last step (the one query the two answer differently). Included only by src/sim, after <libsumo/libsumo.h> or <libsumo/libtraci.h> (one per file: the
 // two headers cannot meet in one translation unit). Starting SUMO is left to the back end.
 #include <algorithm>
 #include <cmath>
@@ -327,14 +328,7 @@ void BridgeImpl<Api>::step() {
   detail::sumoCall("simulation step", [] { Api::Simulation::step(); });
   const auto ids = detail::sumoCall("Vehicle.getIDList", [] { return Api::Vehicle::getIDList(); });
   present_ = std::set<std::string>(ids.begin(), ids.end());
-  last_collisions_.clear();
-  for (const auto& c : detail::sumoCall("getCollisions", [] { return Api::Simulation::getCollisions(); })) {
-    if (c.collider == kEgoId) {
-      last_collisions_.push_back(c.victim);
-    } else if (c.victim == kEgoId) {
-      last_collisions_.push_back(c.collider);
-    }
-  }
+  last_collisions_ = detail::sumoCall("collisions", [] { return Api::collidedWith(kEgoId); });
 }
 
 template <class Api>
