@@ -55,7 +55,7 @@ constexpr std::chrono::milliseconds kConnectPoll{100};
 constexpr std::chrono::seconds kQuitTimeout{10};
 constexpr const char* kView = "View #0";
 constexpr const char* kWindowSize = "1280,800";
-// sumo-gui's zoom while it follows the ego [%]: about 150 m across the window.
+// sumo-gui's zoom while it follows the ego [%]: about 130 m across the window.
 constexpr double kFollowZoom = 250.0;
 constexpr const char* kShapeType = "pfdrive";
 
@@ -69,8 +69,9 @@ int freePort() {
   socklen_t len = sizeof(addr);
   const bool ok = fd >= 0 && ::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0 &&
                   ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) == 0;
+  const int err = errno;
   if (fd >= 0) ::close(fd);
-  if (!ok) throw SimulatorError(std::string("--gui: no free local port for TraCI: ") + std::strerror(errno));
+  if (!ok) throw SimulatorError(std::string("--gui: no free local port for TraCI: ") + std::strerror(err));
   return ntohs(addr.sin_port);
 }
 
