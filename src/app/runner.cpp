@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/embedded.hpp"
+#include "app/live_view.hpp"
 #include "control/nmpc_tracker.hpp"
 #include "baselines/ompl_planners.hpp"
 #include "model/plant.hpp"
@@ -267,6 +268,12 @@ RunResult runScenario(const RunOptions& options) {
       throw InputError("--budget: must be deterministic or realtime, got \"" + *options.budget + "\"");
     }
   }
+  if (options.screenshot && !options.gui) {
+    throw InputError("--screenshot: needs --gui");
+  }
+  if (!(std::isfinite(options.gui_delay_ms) && options.gui_delay_ms >= 0.0)) {
+    throw InputError("--gui-delay: must be a finite number >= 0");
+  }
   const std::string planner = options.planner.value_or(s.ego.driver.name);
   if (std::find(availablePlanners().begin(), availablePlanners().end(), planner) == availablePlanners().end()) {
     std::string list;
@@ -295,10 +302,12 @@ RunResult runScenario(const RunOptions& options) {
   so.fcd_output = out_dir / "fcd.xml";
   so.log_file = out_dir / "sumo.log";
   so.ssm_output = out_dir / "ssm.xml";
-  sim::SumoBridge bridge(so);
+  so.gui = options.gui;
+  so.gui_delay_ms = options.gui_delay_ms;
+  const std::unique_ptr<sim::SumoBridge> bridge = sim::SumoBridge::start(so);
 
-  const std::vector<std::string> edges = bridge.circuitEdges(s.route, file + ": route");
-  const road::Road road = bridge.buildRoad(edges);
+  const std::vector<std::string> edges = bridge->circuitEdges(s.route, file + ": route");
+  const road::Road road = bridge->buildRoad(edges);
   if (road.laneCount() < 2) {
     throw InputError(file + ": net: the circuit needs at least two lanes; " + s.net.string() + " has " +
                      std::to_string(road.laneCount()));
@@ -312,22 +321,28 @@ RunResult runScenario(const RunOptions& options) {
   if (controller != "nmpc" && controller != "feedforward") {
     throw InputError("--controller: must be nmpc or feedforward, got \"" + controller + "\"");
   }
-  DriverSetup setup = makeDriver(planner, controller, s, road, options.particles);
+  // The live view draws the particles too; recording them changes no plan.
+  DriverSetup setup = makeDriver(planner, controller, s, road, options.particles || bridge->hasGui());
   driver::Driver* drv = setup.driver.get();
   std::optional<eval::PlanWriter> plans;
+  std::optional<LiveView> view;
+  if (bridge->hasGui()) view.emplace(*bridge);
   if (setup.follower) {
     plans.emplace(out_dir / "plans.csv", options.particles ? out_dir / "particles.csv" : std::filesystem::path());
-    setup.follower->onPlan([&plans](double t, const planner::PlanResult& r) { plans->write(t, r); });
+    setup.follower->onPlan([&plans, &view](double t, const planner::PlanResult& r) {
+      plans->write(t, r);
+      if (view) view->show(r);
+    });
   }
 
   model::Plant plant(vp, s.ego.plant, x, s.seed ^ 0x5eed0f9a1a47ULL);
-  bridge.addOvs(road, s.ovs, s.duration_s);
-  bridge.addEgo(road, x, g);
-  bridge.step();  // inserts everything
-  const double t0 = bridge.time();
+  bridge->addOvs(road, s.ovs, s.duration_s);
+  bridge->addEgo(road, x, g);
+  bridge->step();  // inserts everything
+  const double t0 = bridge->time();
   for (const auto& ov : s.ovs) {
     bool present = false;
-    for (const auto& o : bridge.readOvs()) present = present || o.id == ov.id;
+    for (const auto& o : bridge->readOvs()) present = present || o.id == ov.id;
     if (!present) {
       throw InputError(file + ": ovs: \"" + ov.id + "\" could not be inserted (its start is blocked)");
     }
@@ -375,11 +390,11 @@ RunResult runScenario(const RunOptions& options) {
 
   try {
     for (;;) {
-      const double t = bridge.time() - t0;
-      if (!bridge.egoPresent()) {
+      const double t = bridge->time() - t0;
+      if (!bridge->egoPresent()) {
         throw SimulatorError("SUMO no longer has the ego at t = " + std::to_string(t) + " s");
       }
-      const std::vector<sim::OvObservation> ovs = bridge.readOvs();
+      const std::vector<sim::OvObservation> ovs = bridge->readOvs();
       noticeIncidents(ovs, t, dt, last_seen, expected_gone, expected_jump, recorder);
 
       // Measure at t.
@@ -406,7 +421,7 @@ RunResult runScenario(const RunOptions& options) {
           sample.colliding.insert(o.id);
         }
       }
-      for (const std::string& id : bridge.egoCollisions()) {
+      for (const std::string& id : bridge->egoCollisions()) {
         sample.colliding.insert(id);
         sample.sumo_colliding.insert(id);
       }
@@ -482,7 +497,7 @@ RunResult runScenario(const RunOptions& options) {
         const auto& events = s.ovs[i].events;
         while (next_event[i] < events.size() && events[next_event[i]].t_s <= t + kTimeEps) {
           const scenario::OvEvent& ev = events[next_event[i]];
-          if (!bridge.applyEvent(road, s.ovs[i], ev)) {
+          if (!bridge->applyEvent(road, s.ovs[i], ev)) {
             spdlog::warn("t = {:.3f} s: {} is not in the simulation; its event is skipped", t, s.ovs[i].id);
           } else if (ev.action == scenario::EventAction::kRemove || ev.action == scenario::EventAction::kTeleport) {
             const bool removed = ev.action == scenario::EventAction::kRemove;
@@ -492,31 +507,34 @@ RunResult runScenario(const RunOptions& options) {
           ++next_event[i];
         }
       }
+      if (options.screenshot && t + 1.5 * dt >= s.duration_s) {
+        bridge->screenshot(*options.screenshot);  // written during the last step
+      }
       // The plant: the ego's own model moves it; SUMO only shows it to the others.
       plant.step(u, dt);
       x = plant.state();
-      bridge.placeEgo(road, x, g);
+      bridge->placeEgo(road, x, g);
       // Injected faults due now.
       for (; next_fault < s.faults.size() && s.faults[next_fault].t_s <= t + kTimeEps; ++next_fault) {
         const scenario::Fault& fault = s.faults[next_fault];
         recorder.addIncident(t, std::string("fault: ") + faultName(fault.kind));
-        if (fault.kind == scenario::FaultKind::kRemoveEgo) bridge.removeEgo();
-        if (fault.kind == scenario::FaultKind::kSumoError) bridge.raiseError();
+        if (fault.kind == scenario::FaultKind::kRemoveEgo) bridge->removeEgo();
+        if (fault.kind == scenario::FaultKind::kSumoError) bridge->raiseError();
       }
-      bridge.step();
+      bridge->step();
     }
   } catch (const std::exception& e) {
     // SUMO failed or lost the ego (or something else went wrong mid-run): keep what was measured.
     const bool simulator = dynamic_cast<const SimulatorError*>(&e) != nullptr;
     spdlog::error("{}", e.what());
     trace.flush();
-    bridge.close();
+    bridge->close();
     result.exit_code = kExitSimulatorFailure;
     result.metrics = writeMetrics(std::string(simulator ? "simulator_error: " : "error: ") + e.what(), true);
     return result;
   }
   trace.flush();
-  bridge.close();
+  bridge->close();
   result.metrics = writeMetrics("ok", true);
   result.exit_code = result.metrics.expectations_met ? kExitOk : kExitExpectationMissed;
   return result;

@@ -152,12 +152,12 @@ int runSweep(const SweepOptions& o) {
     sim::SumoOptions so;
     so.net = net;
     so.net_display = net.string();
-    sim::SumoBridge bridge(so);
-    spec.route = bridge.circuitEdges({}, net.string() + ": route");
-    const road::Road road = bridge.buildRoad(spec.route);
+    const std::unique_ptr<sim::SumoBridge> bridge = sim::SumoBridge::start(so);
+    spec.route = bridge->circuitEdges({}, net.string() + ": route");
+    const road::Road road = bridge->buildRoad(spec.route);
     spec.circuit_length_m = road.length();
     spec.lanes = road.laneCount();
-    bridge.close();
+    bridge->close();
   }
   spec.sweep_seed = o.seed;
   spec.duration_s = o.duration_s;

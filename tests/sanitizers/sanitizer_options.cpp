@@ -3,16 +3,18 @@
 // all run with the same ones. Environment variables (ASAN_OPTIONS, ...) still override them.
 extern "C" {
 
-// Full unwinding at malloc: the dependencies are built without frame pointers, and a suppression must
-// see the frame inside them. A UBSan finding stops the process like an ASan one.
-const char* __asan_default_options() { return "detect_leaks=1:fast_unwind_on_malloc=0"; }
+// A UBSan finding stops the process like an ASan one.
+const char* __asan_default_options() { return "detect_leaks=1"; }
 const char* __ubsan_default_options() { return "print_stacktrace=1:halt_on_error=1"; }
 
 // Allocations the dependencies never free, reached through their own code paths.
 const char* __lsan_default_suppressions() {
   return
-      // OMPL 1.5.2: SST's witness states and controls are not freed by SST::freeMemory.
-      "leak:ompl::control::SST::findClosestWitness\n"
+      // OMPL 1.5.2: SST's witness states and controls (SST::findClosestWitness) are not freed by
+      // SST::freeMemory. OMPL is built without frame pointers, so the fast unwinder sees no further than
+      // OMPL's allocator: every leak of OMPL's own allocations is suppressed (ours are still checked).
+      // Full unwinding (fast_unwind_on_malloc=0) would name the frame but makes the suite 5x slower.
+      "leak:libompl.so\n"
       // SUMO's XML reading (Xerces-C with ICU converters) keeps its parser state until exit.
       "leak:libxerces-c\n"
       "leak:libicuuc\n"
