@@ -342,12 +342,14 @@ double Road::laneOffset(int lane) const {
 double Road::laneWidth(int lane) const { return lane_width_[std::clamp(lane, 0, laneCount() - 1)]; }
 
 int Road::laneAt(double d) const {
-  for (int l = 0; l < laneCount(); ++l) {
-    if (std::abs(d - lane_offset_[l]) <= 0.5 * lane_width_[l]) {
-      return l;  // on a shared strip edge the lower (right) lane wins
-    }
+  if (d < right_edge_ || d > left_edge_) return -1;
+  // Neighbouring strips meet halfway between the lane centres. The centres are mean offsets, not exactly
+  // a lane width apart (the chords of a curved lane), and strips of centre +- width/2 would leave slivers
+  // between lanes that belong to none. On a shared edge the lower (right) lane wins.
+  for (int l = 0; l + 1 < laneCount(); ++l) {
+    if (d <= 0.5 * (lane_offset_[l] + lane_offset_[l + 1])) return l;
   }
-  return -1;
+  return laneCount() - 1;
 }
 
 int Road::nearestLane(double d) const {

@@ -74,7 +74,8 @@ class Road {
   // the lane's centre-line points. `lane` is clamped to [0, laneCount()) here and in laneWidth.
   double laneOffset(int lane) const;
   double laneWidth(int lane) const;
-  // The lane whose strip contains offset d, or -1 when d is off the road.
+  // The lane whose strip contains offset d, or -1 when d is off the road. Strips split the paved strip
+  // without gaps: neighbouring ones meet halfway between the lane centres.
   int laneAt(double d) const;
   // Lane index of the lane centre closest to d (clamped to the road).
   int nearestLane(double d) const;

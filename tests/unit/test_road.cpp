@@ -355,6 +355,24 @@ TEST(RoadOtherShapes, ThreeLanesAndOpenRoad) {
   EXPECT_NEAR(end.heading_rad, 177.5 * kDeg, 1e-9);  // the last chord's heading (no next segment)
 }
 
+TEST(RoadOtherShapes, LaneStripsLeaveNoGapWhenCentresAreNotAWidthApart) {
+  // Three lanes of 3.5 m with centres 3.6 m apart (y = 0, 3.6, 7.2), on a straight: strips of
+  // centre +- 1.75 m would leave d in (1.75, 1.85) and (5.35, 5.45) in no lane. They meet halfway
+  // instead, at 1.8 and 5.4; the paved strip is [-1.75, 7.2 + 1.75 = 8.95].
+  EdgeShape e{"a", 50.0, {LaneShape{3.5, {Vec2(0, 0), Vec2(50, 0)}}, LaneShape{3.5, {Vec2(0, 3.6), Vec2(50, 3.6)}},
+                          LaneShape{3.5, {Vec2(0, 7.2), Vec2(50, 7.2)}}}};
+  const Road road({e}, false);
+  EXPECT_EQ(road.laneAt(1.78), 0);
+  EXPECT_EQ(road.laneAt(1.8), 0);  // a shared edge: the right lane
+  EXPECT_EQ(road.laneAt(1.82), 1);
+  EXPECT_EQ(road.laneAt(5.38), 1);
+  EXPECT_EQ(road.laneAt(5.42), 2);
+  EXPECT_EQ(road.laneAt(8.9), 2);
+  EXPECT_EQ(road.laneAt(-1.76), -1);
+  EXPECT_EQ(road.laneAt(8.96), -1);
+  for (double d = -1.75; d <= 8.95; d += 0.001) EXPECT_GE(road.laneAt(d), 0) << "d = " << d;
+}
+
 TEST(RoadValidation, RejectsMalformedChains) {
   EXPECT_THROW(Road({}, true), std::invalid_argument);
   EdgeShape ok{"a", 10.0, {LaneShape{3.5, {Vec2(0, 0), Vec2(10, 0)}}}};
