@@ -12,7 +12,7 @@ gtest_discover_tests(pfdrive_unit_tests DISCOVERY_TIMEOUT 60)
 # Integration tests: the real pfdrive binary on real headless SUMO.
 file(GLOB INTEGRATION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp)
 add_executable(pfdrive_integration_tests ${INTEGRATION_TEST_SOURCES})
-target_link_libraries(pfdrive_integration_tests PRIVATE pfdrive_core pfdrive_scenario
+target_link_libraries(pfdrive_integration_tests PRIVATE pfdrive_core pfdrive_scenario pfdrive_eval
   nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_definitions(pfdrive_integration_tests PRIVATE
   PFDRIVE_SOURCE_ROOT="${PFDRIVE_SOURCE_ROOT}" PFDRIVE_BINARY="$<TARGET_FILE:pfdrive>"

@@ -16,6 +16,7 @@
 #include "common/errors.hpp"
 #include "driver/lanekeep.hpp"
 #include "driver/plan_follower.hpp"
+#include "eval/events.hpp"
 #include "eval/plan_writer.hpp"
 #include "planner/pf_planner.hpp"
 #include "planner/safety.hpp"
@@ -143,6 +144,33 @@ model::State startState(const scenario::Scenario& s, const road::Road& road) {
   x[model::kDelta] = std::clamp(std::atan(g.wheelbase_m * kappa_lane), -s.ego.vehicle.limits.max_steer_rad,
                                 s.ego.vehicle.limits.max_steer_rad);
   return x;
+}
+
+// trace.csv's OV columns: where the nearest OV is along the road, and the leader in the ego's lane (the
+// nearest OV ahead whose box reaches into it, as for the TTC).
+void fillOvColumns(const road::Road& road, const road::FrenetPoint& f, const model::VehicleGeometry& g,
+                   const std::vector<sim::OvObservation>& ovs, eval::TraceRow& row) {
+  const int lane = road.nearestLane(f.d);
+  for (const sim::OvObservation& o : ovs) {
+    const road::FrenetPoint fo = road.toFrenet(o.centre);
+    const double ahead = road.deltaS(fo.s, f.s);
+    if (o.id == row.nearest_ov) row.nearest_ds_m = ahead;
+    if (std::abs(fo.d - road.laneOffset(lane)) > 0.5 * road.laneWidth(lane) + 0.5 * o.width_m) continue;
+    const double gap = ahead - 0.5 * (g.length_m + o.length_m);
+    if (ahead > 0.0 && (row.lead_ov.empty() || gap < row.lead_gap_m)) {
+      row.lead_ov = o.id;
+      row.lead_gap_m = gap;
+      row.lead_v_mps = o.speed_mps;
+    }
+  }
+}
+
+// events.csv: the run's behaviour events, extracted from its trace.
+void writeEvents(const std::filesystem::path& out_dir, int preferred_lane, double nominal_speed_mps) {
+  eval::EventParams p;
+  p.preferred_lane = preferred_lane;
+  p.nominal_speed_mps = nominal_speed_mps;
+  eval::writeEventsCsv(out_dir / "events.csv", eval::extractEvents(eval::readTraceSamples(out_dir / "trace.csv"), p));
 }
 
 void writeText(const std::filesystem::path& file, const std::string& text) {
@@ -328,6 +356,7 @@ RunResult runScenario(const RunOptions& options) {
       row.gap_m = sample.min_gap_m;
       row.collision = !sample.colliding.empty();
       row.off_road = sample.off_road;
+      fillOvColumns(road, f, g, ovs, row);
       if (setup.follower && setup.follower->lastStep().has_plan) {
         // Plan vs executed motion: steering, speed, and the lateral offset from the plan's position.
         const driver::StepTracking& st = setup.follower->lastStep();
@@ -391,6 +420,7 @@ RunResult runScenario(const RunOptions& options) {
     result.metrics.planner_summary->controller = setup.follower->trackerName();
   }
   writeText(out_dir / "metrics.json", eval::toJson(result.metrics));
+  writeEvents(out_dir, s.preferred_lane, nominal_speed);
   result.exit_code = result.metrics.expectations_met ? kExitOk : kExitExpectationMissed;
   return result;
 }

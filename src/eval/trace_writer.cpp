@@ -13,7 +13,8 @@ TraceWriter::TraceWriter(const std::filesystem::path& file, int flush_every_rows
     throw InputError(file.string() + ": cannot create file");
   }
   out_ << "t_s,x_m,y_m,psi_rad,v_mps,delta_rad,a_mps2,delta_dot_rad_s,lane,s_m,d_m,distance_m,"
-          "nearest_ov,gap_m,collision,off_road,ref_delta_rad,ref_v_mps,nmpc_delta_rad,nmpc_v_mps\n";
+          "nearest_ov,gap_m,collision,off_road,ref_delta_rad,ref_v_mps,nmpc_delta_rad,nmpc_v_mps,"
+          "nearest_ds_m,lead_ov,lead_gap_m,lead_v_mps\n";
 }
 
 void TraceWriter::write(const TraceRow& r) {
@@ -38,6 +39,18 @@ void TraceWriter::write(const TraceRow& r) {
   steerSpeed(r.has_reference, r.ref_delta_rad, r.ref_v_mps);
   out_ << ',';
   steerSpeed(r.has_prediction, r.pred_delta_rad, r.pred_v_mps);
+  out_ << ',';
+  if (!r.nearest_ov.empty()) {
+    std::snprintf(buf, sizeof(buf), "%.3f", r.nearest_ds_m);
+    out_ << buf;
+  }
+  out_ << ',' << r.lead_ov << ',';
+  if (!r.lead_ov.empty()) {
+    std::snprintf(buf, sizeof(buf), "%.3f,%.3f", r.lead_gap_m, r.lead_v_mps);
+    out_ << buf;
+  } else {
+    out_ << ',';
+  }
   out_ << '\n';
   if (++since_flush_ >= flush_every_) {
     flush();

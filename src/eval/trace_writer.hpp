@@ -28,6 +28,13 @@ struct TraceRow {
   bool has_prediction = false;
   double pred_delta_rad = 0.0;
   double pred_v_mps = 0.0;
+  // Where the nearest OV is along the road: its centre's arc length minus the ego's, + ahead [m]
+  // (empty when there is none); and the leader: the nearest OV ahead reaching into the ego's lane, its
+  // bumper-to-bumper gap along the road and its speed (empty cells when there is none).
+  double nearest_ds_m = 0.0;
+  std::string lead_ov;
+  double lead_gap_m = 0.0;
+  double lead_v_mps = 0.0;
 };
 
 class TraceWriter {

@@ -1,0 +1,83 @@
+// The paper's scenarios (Sec. V) with the PF planner and the NMPC on real headless SUMO: the run's
+// events (events.csv, extracted from trace.csv) must show the sequence of behaviours the paper describes
+// for Figs. 3 and 4, in order. Shortened to the part of the run that holds the sequence.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "eval/events.hpp"
+#include "run_helpers.hpp"
+
+namespace pfdrive::test {
+namespace {
+
+using eval::EventKind;
+
+std::string scenario(const std::string& name) { return (kSourceRoot / "scenarios" / name).string(); }
+
+// OV `id`'s speed in fcd.xml at the SUMO time step nearest to t (the trace's t = 0 is SUMO's first step).
+double fcdSpeedAt(const std::vector<std::pair<double, double>>& speeds, double t) {
+  double best = std::nan(""), best_dt = 1e9;
+  const double t0 = speeds.empty() ? 0.0 : speeds.front().first;
+  for (const auto& [time, v] : speeds) {
+    if (std::abs(time - t0 - t) < best_dt) {
+      best_dt = std::abs(time - t0 - t);
+      best = v;
+    }
+  }
+  return best;
+}
+
+TEST(PaperSequences, Fig3OvertakingTheStandstillOv) {
+  // Sec. V-A, Fig. 3: ov_a, ahead in the inner lane, brakes to standstill at t = 20 s (3 m/s^2 from
+  // 11 m/s: stopped by 23.7 s). The ego changes lane before reaching it, passes it while it stands, and
+  // changes back to the inner (preferred) lane.
+  const RunOutput r = runPfdrive("run " + scenario("overtaking_standstill.yaml") + " --duration 35", "paper_fig3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<eval::Event> e = eval::readEventsCsv(r.out_dir / "events.csv");
+  const std::string listing = slurp(r.out_dir / "events.csv");
+  const auto seq = eval::findInOrder(e, {{EventKind::kLaneChange, "ov_a", 1, 0},
+                                         {EventKind::kPassed, "ov_a"},
+                                         {EventKind::kReturnedToPreferred, "", 0, 1}});
+  ASSERT_TRUE(seq.has_value()) << listing;
+  const eval::Event& change = e[(*seq)[0]];
+  const eval::Event& pass = e[(*seq)[1]];
+  // The lane change reacts to the stop (after 20 s), with ov_a still ahead: more than 5 m bumper to bumper.
+  EXPECT_GT(change.t_s, 20.0) << listing;
+  EXPECT_GT(change.gap_m, 5.0) << listing;
+  // ov_a stands when the ego passes it.
+  EXPECT_LT(fcdSpeedAt(fcdSpeeds(r, "ov_a"), pass.t_s), 0.5) << listing;
+  const auto m = readMetrics(r);
+  EXPECT_EQ(m["collisions"], 0);
+  EXPECT_EQ(m["road_departures"], 0);
+}
+
+TEST(PaperSequences, Fig4TrafficJamFollowsChangesLaneOvertakesAndReturns) {
+  // Sec. V-B, Fig. 4: the ego slows down behind the slow OV of the inner lane, keeping its safety
+  // distance; when the OV of the outer lane speeds up (ov_outer: 5 -> 10 m/s at t = 40 s) it changes to
+  // the outer lane, overtakes the inner OV, and moves back to the preferred inner lane.
+  const RunOutput r = runPfdrive("run " + scenario("traffic_jam.yaml") + " --duration 60", "paper_fig4");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<eval::Event> e = eval::readEventsCsv(r.out_dir / "events.csv");
+  const std::string listing = slurp(r.out_dir / "events.csv");
+  const auto seq = eval::findInOrder(e, {{EventKind::kSlowedBehind, "ov_inner"},
+                                         {EventKind::kLaneChange, "ov_inner", 1, 0},
+                                         {EventKind::kPassed, "ov_inner"},
+                                         {EventKind::kReturnedToPreferred, "", 0, 1}});
+  ASSERT_TRUE(seq.has_value()) << listing;
+  const eval::Event& slowed = e[(*seq)[0]];
+  const eval::Event& change = e[(*seq)[1]];
+  // It followed in the inner lane (ov_inner at 6 m/s: the safety distance 8 m + 1 s * 6 m/s = 14 m
+  // between the boxes along the road, give or take the plan's tracking) and left only after the outer
+  // lane sped up.
+  EXPECT_GT(slowed.gap_m, 8.0) << listing;
+  EXPECT_GT(change.t_s, 40.0) << listing;
+  EXPECT_GT(change.t_s, slowed.t_s + 2.0) << listing;
+  const auto m = readMetrics(r);
+  EXPECT_EQ(m["collisions"], 0);
+  EXPECT_EQ(m["road_departures"], 0);
+}
+
+}  // namespace
+}  // namespace pfdrive::test
