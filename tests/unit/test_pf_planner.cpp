@@ -140,6 +140,60 @@ TEST_F(PfPlannerTest, SlowOvAheadInThePreferredLaneIsOvertakenInTheOtherLane) {
   EXPECT_LT(finalOffset(r.trajectory), 1.5);
 }
 
+// Three lanes, the middle one (1) preferred: on the bottom straight lane i runs along y = (i - 1) 3.5 and
+// its offset from the reference (lane 0) is 3.5 i.
+class PfPlannerThreeLanes : public PfPlannerTest {
+ protected:
+  PfPlannerThreeLanes() { road = test::stadiumRoad(3); }
+  model::State egoIn(double x, int lane, double v) const {
+    model::State s;
+    s << x - vehicle.geometry.centreOffset(), (lane - 1) * 3.5, 0.0, v, 0.0;
+    return s;
+  }
+  static ObstacleState ovIn(const std::string& id, double x, int lane, double v) {
+    return {id, Vec2(x, (lane - 1) * 3.5), 0.0, v, 4.5, 1.8};
+  }
+};
+
+TEST_F(PfPlannerThreeLanes, MiddleLaneBlockedWithTheRightOneSlowGoesLeft) {
+  // Slow OVs (4 m/s) 15 m ahead in the middle and the right lane, the left lane free: the plan is CLL
+  // and ends in lane 2 (offset 7).
+  PfPlanner planner(params, vehicle, 4);
+  const auto s = sets({ovIn("mid", 60, 1, 4.0), ovIn("right", 60, 0, 4.0)});
+  const PlanResult r = planner.plan(problem(egoIn(45, 1, 8.0), s));
+  EXPECT_EQ(r.status, PlanStatus::kOk);
+  EXPECT_EQ(r.mode, Mode::kChangeLeft);
+  EXPECT_NEAR(finalOffset(r.trajectory), 7.0, 1.5);
+}
+
+TEST_F(PfPlannerThreeLanes, MiddleLaneBlockedWithTheLeftOneSlowGoesRight) {
+  // The mirror image: slow OVs in the middle and the left lane, the right lane free: CLR into lane 0.
+  PfPlanner planner(params, vehicle, 4);
+  const auto s = sets({ovIn("mid", 60, 1, 4.0), ovIn("left", 60, 2, 4.0)});
+  const PlanResult r = planner.plan(problem(egoIn(45, 1, 8.0), s));
+  EXPECT_EQ(r.status, PlanStatus::kOk);
+  EXPECT_EQ(r.mode, Mode::kChangeRight);
+  EXPECT_NEAR(finalOffset(r.trajectory), 0.0, 1.5);
+}
+
+TEST_F(PfPlannerThreeLanes, ModeModelOffersBothLaneChangesOnlyFromTheMiddle) {
+  // Eq. (7) over the lanes that exist: from lane 0 no CLR, from lane 2 no CLL, from lane 1 both.
+  PfPlanner planner(params, vehicle, 1);
+  const int cll = static_cast<int>(Mode::kChangeLeft), clr = static_cast<int>(Mode::kChangeRight);
+  const auto p0 = planner.modeProbabilities(Mode::kStayLane, 0, 3, false, 1);
+  const auto p1 = planner.modeProbabilities(Mode::kStayLane, 1, 3, true, 1);
+  const auto p2 = planner.modeProbabilities(Mode::kStayLane, 2, 3, false, 1);
+  EXPECT_GT(p0[cll], 0.0);
+  EXPECT_EQ(p0[clr], 0.0);
+  EXPECT_GT(p1[cll], 0.0);
+  EXPECT_DOUBLE_EQ(p1[cll], p1[clr]);  // blocked in the preferred middle lane: no side favoured
+  EXPECT_EQ(p2[cll], 0.0);
+  EXPECT_GT(p2[clr], p2[cll]);
+  // Out of the preferred lane the way back is favoured: CLL from 0, CLR from 2.
+  EXPECT_GT(p0[cll], p1[cll]);
+  EXPECT_GT(p2[clr], p1[clr]);
+}
+
 TEST_F(PfPlannerTest, BlockedRoadInBothLanesFallsBack) {
   // Standing OVs in both lanes 8 m ahead of an ego at 14 m/s: nothing safe can be planned; the plan is
   // the brake-in-lane fallback, finite and full length.
