@@ -216,10 +216,12 @@ bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& can
 }
 
 int PfPlanner::bestLeaf(double horizon_end) const {
-  // The branches that reach furthest (the horizon's end when any does), and of those the cheapest.
-  double latest = -std::numeric_limits<double>::infinity();
-  for (int i = 1; i < tree_.size(); ++i) latest = std::max(latest, tree_.node(i).t_s);
-  const double reach = std::min(latest, horizon_end) - 0.5 * p_.step_s;
+  // The cheapest branch that reaches the horizon's end. A shorter branch (what survived re-rooting and
+  // re-validation when no call succeeded) is no plan: past its end the tracker would be left with a frozen
+  // reference, and the fallback handles that cycle instead.
+  // The last step a call can reach (calls take whole steps of T_s up to the horizon's end).
+  const double last_step = std::floor(p_.horizon_s / p_.step_s + kEps) * p_.step_s;
+  const double reach = horizon_end - p_.horizon_s + last_step - 0.5 * p_.step_s;
   int best = -1;
   for (int i = 1; i < tree_.size(); ++i) {
     const TreeNode& n = tree_.node(i);
