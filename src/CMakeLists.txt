@@ -19,6 +19,7 @@ target_compile_options(pfdrive_scenario PRIVATE ${PFDRIVE_WARNINGS})
 # The particle-filter planner (Algorithms 1 and 2) and what every planner shares. Eigen only.
 add_library(pfdrive_planner
   planner/safety.cpp
+  planner/lane_following.cpp
   planner/cost.cpp
   planner/pf_params.cpp
   planner/pf_kernel.cpp

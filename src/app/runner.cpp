@@ -17,6 +17,7 @@
 #include "driver/lanekeep.hpp"
 #include "driver/plan_follower.hpp"
 #include "eval/plan_writer.hpp"
+#include "planner/lane_following.hpp"
 #include "planner/pf_planner.hpp"
 #include "planner/safety.hpp"
 #include "eval/trace_writer.hpp"
@@ -133,8 +134,7 @@ model::State startState(const scenario::Scenario& s, const road::Road& road) {
   const model::VehicleGeometry& g = s.ego.vehicle.geometry;
   const double d = road.laneOffset(s.ego.start.lane);
   const road::Pose centre = road.toWorld(road.wrap(s.ego.start.s_m), d);
-  const double kappa_ref = road.curvatureAt(road.wrap(s.ego.start.s_m));
-  const double kappa_lane = kappa_ref / std::max(1e-3, 1.0 - kappa_ref * d);
+  const double kappa_lane = road.laneCurvature(road.wrap(s.ego.start.s_m), s.ego.start.lane);
   model::State x;
   x[model::kPX] = centre.position.x() - g.centreOffset() * std::cos(centre.heading_rad);
   x[model::kPY] = centre.position.y() - g.centreOffset() * std::sin(centre.heading_rad);
@@ -288,16 +288,18 @@ RunResult runScenario(const RunOptions& options) {
         sample.colliding.insert(id);
         sample.sumo_colliding.insert(id);
       }
-      // Time to collision with the nearest OV ahead whose box reaches into the ego's lane.
+      // Time to collision with the leader: the nearest OV ahead whose box reaches into the ego's lane.
       sample.ttc_s = std::numeric_limits<double>::infinity();
       const int ego_lane = road.nearestLane(f.d);
+      std::vector<prediction::ObstacleState> ov_states;
+      ov_states.reserve(ovs.size());
       for (const sim::OvObservation& o : ovs) {
-        const road::FrenetPoint fo = road.toFrenet(o.centre);
-        if (std::abs(fo.d - road.laneOffset(ego_lane)) > 0.5 * road.laneWidth(ego_lane) + 0.5 * o.width_m) continue;
-        const double ahead = road.deltaS(fo.s, f.s);
-        const double gap = ahead - 0.5 * (g.length_m + o.length_m);
-        const double closing = x[model::kVx] - o.speed_mps;
-        if (ahead > 0.0 && closing > 0.0) sample.ttc_s = std::min(sample.ttc_s, std::max(gap, 0.0) / closing);
+        ov_states.push_back({o.id, o.centre, o.heading_rad, o.speed_mps, o.length_m, o.width_m});
+      }
+      const planner::Leader leader =
+          planner::nearestLeader(road, f.s, 0.5 * g.length_m, planner::laneStrip(road, ego_lane), ov_states);
+      if (leader.index >= 0 && x[model::kVx] > leader.speed_mps) {
+        sample.ttc_s = std::max(leader.gap_m, 0.0) / (x[model::kVx] - leader.speed_mps);
       }
       sample.accel_mps2 = (x[model::kVx] - x_prev[model::kVx]) / dt;
       sample.steer_rate_rad_s = (x[model::kDelta] - x_prev[model::kDelta]) / dt;
@@ -311,9 +313,7 @@ RunResult runScenario(const RunOptions& options) {
       driver::Observation obs;
       obs.t_s = t;
       obs.ego = plant.measured();
-      for (const sim::OvObservation& o : ovs) {
-        obs.ovs.push_back({o.id, o.centre, o.heading_rad, o.speed_mps, o.length_m, o.width_m});
-      }
+      obs.ovs = std::move(ov_states);
       const model::Input u = model::clampInput(obs.ego, drv->act(obs), dt, vp);
 
       eval::TraceRow row;

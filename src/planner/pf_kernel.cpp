@@ -1,6 +1,7 @@
 #include "planner/pf_kernel.hpp"
 
 #include "planner/fast_noise.hpp"
+#include "planner/lane_following.hpp"
 #include "planner/safety.hpp"
 
 #include <algorithm>
@@ -99,7 +100,7 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
   const double left_limit = road.leftEdge() - p_.margins.road_m;
   const double road_tolerance = std::max(0.0, roadViolation(road, in.x0, g, p_.margins.road_m)) + 1e-6;
   const double a_comfort = std::sqrt(lim.max_accel_mps2 * lim.max_decel_mps2);
-  const double lane_half = 0.5 * road.laneWidth(in.target_lane);
+  const LateralStrip target_strip = laneStrip(road, in.target_lane);
   FastNoise noise(rng());
 
   // The body centre's road frame at the start, shared by every particle.
@@ -153,10 +154,11 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
         // The leader is the nearest OV ahead in the target lane. While changing lanes an OV still ahead in
         // the ego's own strip only counts at close range (no headway): the particle is meant to steer
         // round it, and eq. (16) removes those that cannot.
+        const LateralStrip own_strip{fd - half_w - 0.3, fd + half_w + 0.3};
         for (int o = 0; o < m; ++o) {
           const std::size_t oi = static_cast<std::size_t>(k_now) * m + o;
-          const bool in_target = std::abs(of.d[oi] - d_target) < lane_half + of.half_width[oi];
-          const bool in_own = std::abs(of.d[oi] - fd) < half_w + of.half_width[oi] + 0.3;
+          const bool in_target = target_strip.reaches(of.d[oi], of.half_width[oi]);
+          const bool in_own = own_strip.reaches(of.d[oi], of.half_width[oi]);
           if (!in_target && !in_own) continue;
           const double ahead = road.deltaS(of.s[oi], fs);
           if (ahead <= 0.0) continue;
@@ -171,8 +173,9 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
         }
         a_fb = a;
       }
-      // Lateral feedback: curvature feed-forward plus pure pursuit to the target lane's centre. The
-      // heading error comes from the road frame's normal at the body centre (no trigonometry of s).
+      // Lateral feedback: the lane steering law of lane_following.hpp towards the target lane's centre
+      // (its curvature as feed-forward plus pure pursuit). The heading error comes from the road frame's
+      // normal at the body centre (no trigonometry of s).
       const double lookahead = p_.lookahead_min_m + p_.lookahead_time_s * v;
       const double cos_rel = cos_[i] * fny_[i] - sin_[i] * fnx_[i];
       const double sin_rel = sin_[i] * fny_[i] + cos_[i] * fnx_[i];
@@ -180,7 +183,7 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
       const double to_lane = d_target - fd;
       const double inv_hyp = 1.0 / std::sqrt(to_lane * to_lane + lookahead * lookahead);
       const double sin_alpha = (to_lane * cos_rel - lookahead * sin_rel) * inv_hyp;
-      const double kappa = road.curvatureAt(fs);
+      const double kappa = road.curvatureAtOffset(fs, d_target);
       const double delta_target =
           std::atan(g.wheelbase_m * kappa) + std::atan(2.0 * g.wheelbase_m * sin_alpha / lookahead);
       const double dd_fb = p_.steer_gain_1_s * (delta_target - delta_[i]);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/lane_following.hpp"
+
 namespace pfdrive::planner {
 
 const char* modeName(Mode m) {
@@ -122,8 +124,8 @@ bool trajectoryIsSafe(const Trajectory& t, const road::Road& road, const predict
 
 namespace {
 
-// Braking at `decel` while steering to the centre of `lane` with a pure-pursuit look-ahead of
-// `lookahead_s` seconds of travel (at least 6 m).
+// Braking at `decel` while steering to the centre of `lane` by the shared lane steering law, with a
+// pure-pursuit look-ahead of `lookahead_s` seconds of travel (at least 6 m).
 Trajectory brakeTowards(const road::Road& road, const model::State& start, double t0_s, double dt_s, int steps,
                         const model::VehicleParams& p, int lane, double lookahead_s, double decel) {
   Trajectory t;
@@ -131,18 +133,12 @@ Trajectory brakeTowards(const road::Road& road, const model::State& start, doubl
   t.dt_s = dt_s;
   t.x.push_back(start);
   const model::VehicleGeometry& g = p.geometry;
-  const double d_lane = road.laneOffset(lane);
   int hint = -1;
   for (int k = 0; k < steps; ++k) {
     const model::State& x = t.x.back();
-    // Curvature feed-forward plus a heading/offset correction.
-    const geometry::Vec2 c = egoBox(x, g).centre;
-    const road::FrenetPoint f = road.toFrenet(c, &hint);
+    const road::FrenetPoint f = road.toFrenet(egoBox(x, g).centre, &hint);
     const double lookahead = std::max(6.0, x[model::kVx] * lookahead_s);
-    const double alpha = std::atan2(d_lane - f.d, lookahead) -
-                         geometry::wrapAngle(x[model::kPsi] - road.headingAt(f.s));
-    const double delta_target =
-        std::atan(g.wheelbase_m * road.curvatureAt(f.s)) + std::atan(2.0 * g.wheelbase_m * std::sin(alpha) / lookahead);
+    const double delta_target = laneSteeringTarget(road, f, x[model::kPsi], lane, lookahead, g.wheelbase_m);
     model::Input u;
     u << -decel, (delta_target - x[model::kDelta]) / dt_s;
     u = model::clampInput(x, u, dt_s, p);

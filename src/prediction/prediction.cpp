@@ -25,8 +25,7 @@ double advance(const road::Road& road, double s, double d_of_t0, double d_lane, 
   for (int i = 0; i < n; ++i) {
     const double t_mid = t0 + (i + 0.5) * h;
     const double d = tau > 0.0 ? d_lane + (d_of_t0 - d_lane) * std::exp(-t_mid / tau) : d_lane;
-    const double scale = 1.0 - road.curvatureAt(road.wrap(s)) * d;
-    s += speedAt(v0, a, t_mid) * h / std::max(scale, 0.1);
+    s += speedAt(v0, a, t_mid) * h / road.offsetScale(road.wrap(s), d);
   }
   return s;
 }

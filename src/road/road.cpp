@@ -335,6 +335,15 @@ double Road::curvatureAt(double s) const {
   return (1.0 - f) * kappa_grid_[j] + f * kappa_grid_[j + 1];
 }
 
+double Road::offsetScale(double s, double d) const {
+  constexpr double kMinScale = 0.1;
+  return std::max(kMinScale, 1.0 - curvatureAt(s) * d);
+}
+
+double Road::curvatureAtOffset(double s, double d) const { return curvatureAt(s) / offsetScale(s, d); }
+
+double Road::laneCurvature(double s, int lane) const { return curvatureAtOffset(s, laneOffset(lane)); }
+
 double Road::laneOffset(int lane) const {
   return lane_offset_[std::clamp(lane, 0, laneCount() - 1)];
 }

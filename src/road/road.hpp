@@ -69,6 +69,13 @@ class Road {
   // change over a 5 m window of s, so the 5-degree chords of an arc give a constant value).
   double headingAt(double s) const;
   double curvatureAt(double s) const;
+  // The line at constant offset d from the reference: its length per metre of reference, 1 - kappa d
+  // (a line left of the reference is shorter on a left turn), and its curvature kappa / (1 - kappa d).
+  // Both keep 1 - kappa d >= 0.1, i.e. d at most 90 % of the way to the centre of curvature.
+  double offsetScale(double s, double d) const;
+  double curvatureAtOffset(double s, double d) const;
+  // curvatureAtOffset at the centre of `lane` [1/m].
+  double laneCurvature(double s, int lane) const;
 
   // Lateral offset of the centre of `lane` from the reference line [m] (0 for lane 0): the mean d of
   // the lane's centre-line points. `lane` is clamped to [0, laneCount()) here and in laneWidth.

@@ -142,6 +142,24 @@ TEST_F(Stadium, HeadingAndCurvature) {
   }
 }
 
+TEST_F(Stadium, LaneCurvatureIsThatOfTheOffsetLine) {
+  // At the east apex the reference (lane 0) has kappa = 1 / 61.75; lane 1 sits 3.5 m inside it, radius
+  // 58.25 m: kappa / (1 - kappa 3.5) = 1 / (61.75 - 3.5). Its length per metre of reference is
+  // 1 - 3.5 / 61.75 = 0.94332 (to 1e-5 /m and 1e-4, as curvatureAt is to 1 / 61.75 above).
+  const double s_apex = 200.0 + 18.0 * kChord;
+  const double kappa = road.curvatureAt(s_apex);
+  EXPECT_DOUBLE_EQ(road.laneCurvature(s_apex, 0), kappa);
+  EXPECT_DOUBLE_EQ(road.laneCurvature(s_apex, 1), kappa / (1.0 - road.laneOffset(1) * kappa));
+  EXPECT_NEAR(road.laneCurvature(s_apex, 1), 1.0 / 58.25, 1e-5);
+  EXPECT_NEAR(road.offsetScale(s_apex, 3.5), 1.0 - 3.5 / 61.75, 1e-4);
+  // On a straight every offset line is straight and as long as the reference.
+  EXPECT_EQ(road.laneCurvature(100.0, 1), 0.0);
+  EXPECT_EQ(road.offsetScale(100.0, 3.5), 1.0);
+  // Near the centre of curvature the scale is held at 0.1 (d = 61.75 would divide by zero).
+  EXPECT_DOUBLE_EQ(road.offsetScale(s_apex, 61.75), 0.1);
+  EXPECT_DOUBLE_EQ(road.curvatureAtOffset(s_apex, 61.75), kappa / 0.1);
+}
+
 TEST_F(Stadium, RoundTripOnStraightsAndCurves) {
   // world -> Frenet -> world is the identity inside the tube, including the outer side of the curves
   // (where a plain nearest-segment projection would snap a wedge of points onto each vertex).

@@ -1,0 +1,44 @@
+#include "planner/lane_following.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/box.hpp"
+
+namespace pfdrive::planner {
+
+double laneSteeringTarget(const road::Road& road, const road::FrenetPoint& body, double psi_rad, int lane,
+                          double lookahead_m, double wheelbase_m) {
+  const double heading_err = geometry::wrapAngle(psi_rad - road.headingAt(body.s));
+  const double alpha = std::atan2(road.laneOffset(lane) - body.d, lookahead_m) - heading_err;
+  return std::atan(wheelbase_m * road.laneCurvature(body.s, lane)) +
+         std::atan(2.0 * wheelbase_m * std::sin(alpha) / lookahead_m);
+}
+
+LateralStrip laneStrip(const road::Road& road, int lane) { return laneStrip(road, lane, road.laneOffset(lane)); }
+
+LateralStrip laneStrip(const road::Road& road, int lane, double d) {
+  const double centre = road.laneOffset(lane);
+  const double half = 0.5 * road.laneWidth(lane);
+  return {std::min(centre, d) - half, std::max(centre, d) + half};
+}
+
+Leader nearestLeader(const road::Road& road, double s, double half_length_m, const LateralStrip& strip,
+                     const std::vector<prediction::ObstacleState>& obstacles) {
+  Leader best;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const prediction::ObstacleState& ov = obstacles[i];
+    const road::FrenetPoint f = road.toFrenet(ov.centre);
+    if (!strip.reaches(f.d, 0.5 * ov.width_m)) continue;
+    const double ahead = road.deltaS(f.s, s);
+    const double gap = ahead - half_length_m - 0.5 * ov.length_m;
+    if (ahead > 0.0 && gap < best.gap_m) {
+      best.index = static_cast<int>(i);
+      best.gap_m = gap;
+      best.speed_mps = ov.speed_mps;
+    }
+  }
+  return best;
+}
+
+}  // namespace pfdrive::planner
