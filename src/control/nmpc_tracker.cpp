@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -118,6 +119,17 @@ class TrackingNlp final : public Ipopt::TNLP {
     has_solution_ = true;
   }
 
+  // Ipopt calls this once per iteration: returning false stops it (User_Requested_Stop). This keeps the
+  // limit on the solve's process CPU time that Ipopt's own max_cpu_time would (that one accumulates across
+  // ReOptimizeTNLP calls in Ipopt 3.11).
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number,
+                             Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    return std::clock() < deadline_;
+  }
+
+  void startClock(double limit_s) {
+    deadline_ = std::clock() + static_cast<std::clock_t>(limit_s * CLOCKS_PER_SEC);
+  }
   void clearSolution() { has_solution_ = false; }
   bool hasSolution() const { return has_solution_; }
 
@@ -126,6 +138,7 @@ class TrackingNlp final : public Ipopt::TNLP {
   const PrimalDual& start_;
   PrimalDual& solution_;
   bool has_solution_ = false;
+  std::clock_t deadline_ = 0;
 };
 
 // Linear interpolation of a per-node quantity at fractional node r in [0, last], clamped at both ends.
@@ -156,6 +169,7 @@ struct NmpcTracker::Impl {
   bool warm_ok = false;  // false after a failure: the next solve starts cold
   long failures = 0;
   int forced_failures = 0;  // test hook: solves still to run with max_iter 0
+  bool optimized_once = false;  // OptimizeTNLP has run: later solves use ReOptimizeTNLP
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   Ipopt::SmartPtr<TrackingNlp> nlp;
   std::vector<model::State> x_ref;
@@ -181,7 +195,8 @@ struct NmpcTracker::Impl {
     check(o.SetStringValue("linear_solver", "mumps"), "linear_solver");
     check(o.SetStringValue("hessian_approximation", "exact"), "hessian_approximation");
     check(o.SetIntegerValue("max_iter", p.max_iterations), "max_iter");
-    check(o.SetNumericValue("max_cpu_time", p.max_cpu_s), "max_cpu_time");
+    // The time limit is kept by TrackingNlp::intermediate_callback.
+    check(o.SetNumericValue("max_cpu_time", 1e6), "max_cpu_time");
     check(o.SetNumericValue("tol", p.tolerance), "tol");
     // Measured on the lane-change bench (bench_nmpc.cpp): the problem is already well scaled (unit-order
     // weights, SI units), and Ipopt's gradient scaling and MUMPS's own scaling/permutation cost ~20% of a
@@ -313,7 +328,15 @@ struct NmpcTracker::Impl {
       nlp->clearSolution();
       Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
       try {
-        status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+        // The NLP's structure never changes: after the first solve, ReOptimizeTNLP keeps Ipopt's set-up
+        // (the problem's sizes, structures and algorithm objects) and saves ~10 % of a warm solve.
+        nlp->startClock(params.max_cpu_s);
+        if (optimized_once) {
+          status = app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+        } else {
+          status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+          optimized_once = true;
+        }
       } catch (...) {
         // Ipopt converts its own exceptions into a status; anything else is a failed cycle, not a crash.
         status = Ipopt::NonIpopt_Exception_Thrown;

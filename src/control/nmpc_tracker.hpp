@@ -32,7 +32,7 @@ struct NmpcParams {
   double w_accel = 0.1;           // [1/(m/s^2)^2]
   double w_steer_rate = 1.0;      // [1/(rad/s)^2]
   int max_iterations = 30;        // Ipopt max_iter; 0 makes every solve fail (test hook for the fallback)
-  double max_cpu_s = 0.01;        // Ipopt max_cpu_time [s] (process CPU time, checked between iterations)
+  double max_cpu_s = 0.01;        // limit on a solve's process CPU time [s], checked between Ipopt iterations
   double tolerance = 1e-4;        // Ipopt tol (unscaled KKT error; constraint violation <= 1e-4 as well)
   bool warm_start = true;         // shift the previous primal-dual solution into the next solve
 };
