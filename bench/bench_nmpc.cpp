@@ -98,7 +98,7 @@ void BM_NmpcTrackWarm(benchmark::State& state) {
   state.counters["ipopt_iter"] = benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
   state.counters["failed"] = static_cast<double>(failed);
 }
-BENCHMARK(BM_NmpcTrackWarm)->Arg(10)->Arg(15)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NmpcTrackWarm)->Arg(8)->Arg(10)->Arg(15)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond);
 
 // A whole run: 400 periods (10 s) of closed loop through the lane change from 0.3 m off the plan, the
 // model as the plant. Reports the per-call percentiles of track()'s own wall time (TrackResult::solve_ms).
@@ -134,6 +134,6 @@ void BM_NmpcClosedLoop(benchmark::State& state) {
   state.counters["iter_p99"] = pct(it, 0.99);
   state.counters["failed"] = static_cast<double>(failed);
 }
-BENCHMARK(BM_NmpcClosedLoop)->Arg(10)->Arg(15)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_NmpcClosedLoop)->Arg(8)->Arg(10)->Arg(15)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace

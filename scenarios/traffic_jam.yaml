@@ -31,6 +31,10 @@ ego:
     noise: {position_m: 0.02, heading_deg: 0.1, speed_mps: 0.02, steer_deg: 0.05}
   driver:
     name: pf
+    # The NMPC solves every other control period; in between it applies its last solution's input (held
+    # 0.1 s in its own model anyway).
+    nmpc:
+      solve_period_s: 0.05
     lanekeep:
       desired_speed_mps: 14
       time_headway_s: 1.5

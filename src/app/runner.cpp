@@ -49,7 +49,8 @@ class NmpcAdapter final : public driver::Tracker {
     const control::TrackResult r = nmpc_.track(t_s, x, plan);
     driver::TrackOutput out;
     out.u = r.u;
-    out.solved = r.status == control::TrackStatus::kSolved;
+    out.solved = r.status == control::TrackStatus::kSolved || r.status == control::TrackStatus::kHeld;
+    out.solve_ran = r.status != control::TrackStatus::kHeld;
     out.solve_ms = r.solve_ms;
     if (r.predicted_x.size() > 1) {
       out.has_prediction = true;

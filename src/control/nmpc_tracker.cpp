@@ -19,6 +19,7 @@ namespace pfdrive::control {
 const char* trackStatusName(TrackStatus s) {
   switch (s) {
     case TrackStatus::kSolved: return "solved";
+    case TrackStatus::kHeld: return "held";
     case TrackStatus::kFallbackShifted: return "fallback_shifted";
     case TrackStatus::kFallbackFeedforward: return "fallback_feedforward";
   }
@@ -165,6 +166,8 @@ struct NmpcTracker::Impl {
   PrimalDual solution;  // Ipopt's final iterate
   PrimalDual previous;  // the last converged solution, at time previous_t_s
   double previous_t_s = 0.0;
+  double previous_plan_t0_s = 0.0;   // the plan the previous solution tracked (its start and length)
+  std::size_t previous_plan_size = 0;
   bool have_previous = false;
   bool warm_ok = false;  // false after a failure: the next solve starts cold
   long failures = 0;
@@ -307,6 +310,13 @@ struct NmpcTracker::Impl {
     // A previous solution is usable while the new time lies within its horizon (not in its past).
     const bool previous_usable = have_previous && shift_s >= 0.0 && shift_s < n_steps * params.step_s;
     const model::Input u_ff = plan.inputAt(t_s);
+    const bool same_plan = plan.t0_s == previous_plan_t0_s && plan.x.size() == previous_plan_size;
+    if (previous_usable && warm_ok && same_plan && shift_s + 1e-9 < params.solve_period_s && measured.allFinite()) {
+      res.status = TrackStatus::kHeld;
+      res.u = model::clampInput(measured, previousInputAt(shift_s), params.control_period_s, vehicle);
+      res.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
+      return res;
+    }
 
     bool solved = false;
     if (measured.allFinite() && !plan.x.empty()) {
@@ -351,6 +361,8 @@ struct NmpcTracker::Impl {
       res.status = TrackStatus::kSolved;
       std::swap(previous, solution);
       previous_t_s = t_s;
+      previous_plan_t0_s = plan.t0_s;
+      previous_plan_size = plan.x.size();
       have_previous = true;
       warm_ok = true;
       res.predicted_x.resize(static_cast<std::size_t>(n_steps + 1));
@@ -388,6 +400,7 @@ NmpcTracker::NmpcTracker(const NmpcParams& params, const model::VehicleParams& v
   if (params.horizon_steps < 1) throw std::invalid_argument("NmpcParams::horizon_steps must be >= 1");
   if (!(params.step_s > 0.0)) throw std::invalid_argument("NmpcParams::step_s must be > 0");
   if (!(params.control_period_s > 0.0)) throw std::invalid_argument("NmpcParams::control_period_s must be > 0");
+  if (!(params.solve_period_s >= 0.0)) throw std::invalid_argument("NmpcParams::solve_period_s must be >= 0");
   if (params.max_iterations < 0) throw std::invalid_argument("NmpcParams::max_iterations must be >= 0");
   if (!(params.max_cpu_s > 0.0)) throw std::invalid_argument("NmpcParams::max_cpu_s must be > 0");
   if (!(params.tolerance > 0.0)) throw std::invalid_argument("NmpcParams::tolerance must be > 0");

@@ -8,7 +8,9 @@
 //   s.t. x_0 = measured,  x_{j+1} = model::step(x_j, u_j, step_s),  input box (2),  |delta| <= max_steer,
 //        0 <= v <= max_speed
 //
-// with t_j = t + j step_s and the references from plan.stateAt(t_j) / plan.inputAt(t_j), and returns u_0.
+// with t_j = t + j step_s and the references from plan.stateAt(t_j) / plan.inputAt(t_j), and returns u_0
+// (with solve_period_s > control_period_s it solves only that often on an unchanged plan and applies the
+// last solution's input at the time in between).
 // The solve is warm-started from the previous solution shifted to the new time, primal and dual. When
 // Ipopt fails or runs out of time the tracker applies the previous solution's input at the new time (or,
 // without one, the plan's feed-forward input) and counts a failure. Ipopt is included only in the .cpp.
@@ -24,6 +26,10 @@ struct NmpcParams {
   int horizon_steps = 10;         // N: shooting intervals over the horizon
   double step_s = 0.1;            // length of one interval [s] (horizon N * step_s = 1 s)
   double control_period_s = 0.025;  // how long the returned input is applied [s] (warm-start shift, clamp)
+  // A new solve at most this often [s] while the plan stays the same; in the periods between, the last
+  // solution's input at the new time (the NMPC's own inputs are held step_s anyway). control_period_s or
+  // less solves every period.
+  double solve_period_s = 0.025;
   // Cost weights, per squared residual in SI units.
   double w_position = 1.0;        // [1/m^2]
   double w_heading = 1.0;         // [1/rad^2]
@@ -39,6 +45,7 @@ struct NmpcParams {
 
 enum class TrackStatus {
   kSolved,              // Ipopt converged; u is the NMPC's first input
+  kHeld,                // no solve this period (solve_period_s): the last solution's input at this time
   kFallbackShifted,     // Ipopt failed: the previous solution's input at this time
   kFallbackFeedforward  // Ipopt failed and no usable previous solution: the plan's input at this time
 };

@@ -94,7 +94,7 @@ model::Input PlanFollower::act(const Observation& obs) {
   last_.reference = active_.stateAt(obs.t_s);
   last_.output = tracker_->track(obs.t_s, obs.ego, active_);
   if (!last_.output.solved) ++stats_.tracker_failures;
-  if (tracker_->name() != "feedforward") stats_.track_time_ms.push_back(last_.output.solve_ms);
+  if (tracker_->name() != "feedforward" && last_.output.solve_ran) stats_.track_time_ms.push_back(last_.output.solve_ms);
   return last_.output.u;
 }
 

@@ -447,11 +447,12 @@ prediction::PredictionParams parsePrediction(const Field& f) {
 }
 
 control::NmpcParams parseNmpc(const Field& f) {
-  const MapField m = f.map({"horizon_steps", "step_s", "w_position", "w_heading", "w_speed", "w_steer", "w_accel",
+  const MapField m = f.map({"horizon_steps", "step_s", "solve_period_s", "w_position", "w_heading", "w_speed", "w_steer", "w_accel",
                             "w_steer_rate", "max_iterations", "max_cpu_s", "tolerance", "warm_start"});
   control::NmpcParams p;
   m.optionalInt("horizon_steps", Range::any().atLeast(1).atMost(200), p.horizon_steps);
   m.optionalNumber("step_s", Range::positive().atMost(1.0), p.step_s);
+  m.optionalNumber("solve_period_s", Range::nonNegative().atMost(1.0), p.solve_period_s);
   const Range weight = Range::nonNegative().atMost(1e6);
   m.optionalNumber("w_position", weight, p.w_position);
   m.optionalNumber("w_heading", weight, p.w_heading);

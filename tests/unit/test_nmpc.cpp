@@ -310,6 +310,31 @@ TEST(NmpcTracker, ForcedIpoptFailureFallsBackAndIsCounted) {
   }
 }
 
+TEST(NmpcTracker, SolvePeriodHoldsTheLastSolutionBetweenSolves) {
+  const model::VehicleParams vp;
+  const planner::Trajectory plan = straightPlan(10.0);
+  const State x0 = makeState(0, 0.5, 0, 10, 0);
+  NmpcParams p;
+  p.solve_period_s = 0.05;  // every other period of 25 ms
+  NmpcTracker tracker(p, vp);
+  const TrackResult first = tracker.track(0.0, x0, plan);
+  ASSERT_EQ(first.status, TrackStatus::kSolved);
+  // 25 ms later: no solve; the solution's input 1/4 of the way from u_0 to u_1 (as the shifted fallback).
+  const State x1 = model::step(x0, first.u, kPeriod, vp);
+  const TrackResult held = tracker.track(kPeriod, x1, plan);
+  EXPECT_EQ(held.status, TrackStatus::kHeld);
+  EXPECT_EQ(held.iterations, 0);
+  const Input expected = 0.75 * first.predicted_u[0] + 0.25 * first.predicted_u[1];
+  EXPECT_NEAR((held.u - model::clampInput(x1, expected, kPeriod, vp)).norm(), 0.0, 1e-12);
+  // 50 ms after the solve: a new one.
+  EXPECT_EQ(tracker.track(2 * kPeriod, model::step(x1, held.u, kPeriod, vp), plan).status, TrackStatus::kSolved);
+  // A new plan is solved for at once.
+  planner::Trajectory next = plan;
+  next.t0_s = 3 * kPeriod;
+  EXPECT_EQ(tracker.track(3 * kPeriod, x1, next).status, TrackStatus::kSolved);
+  EXPECT_EQ(tracker.failures(), 0);
+}
+
 TEST(NmpcTracker, WarmStartNeedsFewerIterationsThanCold) {
   const model::VehicleParams vp;
   const planner::Trajectory plan = straightPlan(10.0);
