@@ -47,7 +47,7 @@ model::Input LaneKeep::act(const Observation& obs) {
   }
   last_t_s_ = obs.t_s;
   const double delta_target =
-      planner::laneSteeringTarget(road_, f_centre, x[model::kPsi], lane_, lookahead, g.wheelbase_m) + integral_rad_;
+      planner::laneSteeringTarget(road_, f_centre, x, lane_, lookahead, g) + integral_rad_;
   const double steer_rate = params_.steer_gain_1_s * (delta_target - x[model::kDelta]);
 
   // IDM on the nearest OV ahead that reaches into the ego's current or target lane strip.

@@ -7,12 +7,16 @@
 
 namespace pfdrive::planner {
 
-double laneSteeringTarget(const road::Road& road, const road::FrenetPoint& body, double psi_rad, int lane,
-                          double lookahead_m, double wheelbase_m) {
-  const double heading_err = geometry::wrapAngle(psi_rad - road.headingAt(body.s));
-  const double alpha = std::atan2(road.laneOffset(lane) - body.d, lookahead_m) - heading_err;
-  return std::atan(wheelbase_m * road.laneCurvature(body.s, lane)) +
-         std::atan(2.0 * wheelbase_m * std::sin(alpha) / lookahead_m);
+double bodySlipAngle(const model::State& x, const model::VehicleGeometry& g) {
+  return std::atan(g.centreOffset() * std::tan(x[model::kDelta]) / g.wheelbase_m);
+}
+
+double laneSteeringTarget(const road::Road& road, const road::FrenetPoint& body, const model::State& x, int lane,
+                          double lookahead_m, const model::VehicleGeometry& g) {
+  const double course_err = geometry::wrapAngle(x[model::kPsi] + bodySlipAngle(x, g) - road.headingAt(body.s));
+  const double alpha = std::atan2(road.laneOffset(lane) - body.d, lookahead_m) - course_err;
+  return std::atan(g.wheelbase_m * road.laneCurvature(body.s, lane)) +
+         std::atan(2.0 * g.wheelbase_m * std::sin(alpha) / lookahead_m);
 }
 
 LateralStrip laneStrip(const road::Road& road, int lane) { return laneStrip(road, lane, road.laneOffset(lane)); }

@@ -6,18 +6,24 @@
 #include <limits>
 #include <vector>
 
+#include "model/vehicle_model.hpp"
 #include "prediction/prediction.hpp"
 #include "road/road.hpp"
 
 namespace pfdrive::planner {
 
 // The steering angle [rad] that follows the centre of `lane`: the lane's own curvature as feed-forward
-// plus pure pursuit on the lane centre from the body centre `body` (its Frenet point) with heading psi,
-// look-ahead lookahead_m [m]:
+// plus pure pursuit on the lane centre from the body centre `body` (its Frenet point) of the car in state
+// x, look-ahead lookahead_m [m]:
 //   delta_target = atan(L kappa_lane(s)) + atan(2 L sin(alpha) / L_d),
-//   alpha = atan2(d_lane - d, L_d) - (psi - road heading at s),  kappa_lane = kappa / (1 - kappa d_lane).
-double laneSteeringTarget(const road::Road& road, const road::FrenetPoint& body, double psi_rad, int lane,
-                          double lookahead_m, double wheelbase_m);
+//   alpha = atan2(d_lane - d, L_d) - (psi + beta - road heading at s),  kappa_lane = kappa / (1 - kappa d_lane),
+// with beta = atan(c tan(delta) / L) the angle between the body centre's velocity and the heading (c: the
+// body centre's distance ahead of the rear axle). Without beta a car that follows a curve exactly would see
+// a heading error of -c kappa and settle c kappa L_d towards the inside (0.3 m at L_d = 14 m on R = 60 m).
+double laneSteeringTarget(const road::Road& road, const road::FrenetPoint& body, const model::State& x, int lane,
+                          double lookahead_m, const model::VehicleGeometry& g);
+// beta above [rad].
+double bodySlipAngle(const model::State& x, const model::VehicleGeometry& g);
 
 // A band of lateral offsets [lo_m, hi_m] of the road frame.
 struct LateralStrip {

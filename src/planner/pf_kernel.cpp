@@ -91,6 +91,7 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
   const model::VehicleLimits& lim = vehicle_.limits;
   const double dt = p_.step_s;
   const double c_off = g.centreOffset();
+  const double slip_per_tan = c_off / g.wheelbase_m;
   const double half_l = 0.5 * g.length_m;
   const double half_w = 0.5 * g.width_m;
   const double d_target = road.laneOffset(in.target_lane);
@@ -177,8 +178,14 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
       // (its curvature as feed-forward plus pure pursuit). The heading error comes from the road frame's
       // normal at the body centre (no trigonometry of s).
       const double lookahead = p_.lookahead_min_m + p_.lookahead_time_s * v;
-      const double cos_rel = cos_[i] * fny_[i] - sin_[i] * fnx_[i];
-      const double sin_rel = sin_[i] * fny_[i] + cos_[i] * fnx_[i];
+      const double cos_head = cos_[i] * fny_[i] - sin_[i] * fnx_[i];
+      const double sin_head = sin_[i] * fny_[i] + cos_[i] * fnx_[i];
+      // The body centre's course: the heading turned by the slip angle beta, tan(beta) = c tan(delta) / L.
+      const double tan_beta = slip_per_tan * std::tan(delta_[i]);
+      const double cos_beta = 1.0 / std::sqrt(1.0 + tan_beta * tan_beta);
+      const double sin_beta = tan_beta * cos_beta;
+      const double cos_rel = cos_head * cos_beta - sin_head * sin_beta;
+      const double sin_rel = sin_head * cos_beta + cos_head * sin_beta;
       // alpha = atan2(d_target - d, L_d) - heading error; sin(alpha) by the angle-difference identity.
       const double to_lane = d_target - fd;
       const double inv_hyp = 1.0 / std::sqrt(to_lane * to_lane + lookahead * lookahead);

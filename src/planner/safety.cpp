@@ -138,7 +138,7 @@ Trajectory brakeTowards(const road::Road& road, const model::State& start, doubl
     const model::State& x = t.x.back();
     const road::FrenetPoint f = road.toFrenet(egoBox(x, g).centre, &hint);
     const double lookahead = std::max(6.0, x[model::kVx] * lookahead_s);
-    const double delta_target = laneSteeringTarget(road, f, x[model::kPsi], lane, lookahead, g.wheelbase_m);
+    const double delta_target = laneSteeringTarget(road, f, x, lane, lookahead, g);
     model::Input u;
     u << -decel, (delta_target - x[model::kDelta]) / dt_s;
     u = model::clampInput(x, u, dt_s, p);

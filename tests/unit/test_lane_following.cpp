@@ -14,16 +14,33 @@ namespace {
 
 constexpr double kWheelbase = 2.7;
 
+// A state with heading psi and steering delta (the position is not used: the body's Frenet point is given).
+model::State headingAndSteer(double psi, double delta) {
+  model::State x = model::State::Zero();
+  x[model::kPsi] = psi;
+  x[model::kDelta] = delta;
+  return x;
+}
+
 TEST(LaneSteering, OnTheLaneCentreItSteersTheLanesCurvature) {
   const road::Road road = test::stadiumRoad();
-  // East apex (angle 0 of the circle centred (200, 60)), heading north, on each lane's centre: no offset,
-  // no heading error, so delta = atan(L kappa_lane): atan(2.7 / 61.75) = 2.504 deg on lane 0 and
-  // atan(2.7 / 58.25) = 2.654 deg on lane 1 (the chords make kappa 0.03 % smaller: 1e-4 rad).
+  // East apex (angle 0 of the circle centred (200, 60)), body centre on each lane's centre moving north
+  // along it: no offset, no course error, so delta = atan(L kappa_lane): atan(2.7 / 61.75) = 2.504 deg on
+  // lane 0 and atan(2.7 / 58.25) = 2.654 deg on lane 1 (the chords make kappa 0.03 % smaller: 1e-4 rad).
+  // Steering that, the car's heading is beta = atan(c tan(delta) / L) = atan(1.35 / r) to the right of the
+  // body centre's course (the rear axle runs on the circle of radius sqrt(r^2 - c^2)).
+  const model::VehicleGeometry g;
   for (int lane : {0, 1}) {
     const double r = 61.75 - 3.5 * lane;
+    const double delta = std::atan(kWheelbase / std::sqrt(r * r - 1.35 * 1.35));
+    const double beta = std::atan(1.35 * std::tan(delta) / kWheelbase);
     const road::FrenetPoint f = road.toFrenet(geometry::Vec2(200.0 + r, 60.0));
-    const double delta = laneSteeringTarget(road, f, M_PI / 2, lane, 20.0, kWheelbase);
-    EXPECT_NEAR(delta, std::atan(kWheelbase / r), 1e-4) << "lane " << lane;
+    EXPECT_NEAR(laneSteeringTarget(road, f, headingAndSteer(M_PI / 2 - beta, delta), lane, 20.0, g),
+                std::atan(kWheelbase / r), 1e-4)
+        << "lane " << lane;
+    // Heading along the lane instead, the car sees a course error of +beta and steers less.
+    EXPECT_LT(laneSteeringTarget(road, f, headingAndSteer(M_PI / 2, delta), lane, 20.0, g),
+              std::atan(kWheelbase / r) - 1e-3);
   }
 }
 
@@ -33,10 +50,11 @@ TEST(LaneSteering, PurePursuitOnAStraight) {
   // alpha = atan2(1, 10) = 0.09967 rad; delta = atan(2 L sin(alpha) / L_d) = atan(5.4 * 0.09950 / 10) =
   // 0.05368 rad. Turned 0.09967 rad to the left (aiming at the look-ahead point) it steers straight. To
   // 1e-5 rad: lane 1's offset is the mean d of its points, 3.5 m within a millimetre.
+  const model::VehicleGeometry g;
   const road::FrenetPoint f = road.toFrenet(geometry::Vec2(100.0, 0.75));
-  EXPECT_NEAR(laneSteeringTarget(road, f, 0.0, 1, 10.0, kWheelbase), std::atan(5.4 * std::sin(std::atan2(1.0, 10.0)) / 10.0),
-              1e-5);
-  EXPECT_NEAR(laneSteeringTarget(road, f, std::atan2(1.0, 10.0), 1, 10.0, kWheelbase), 0.0, 1e-5);
+  EXPECT_NEAR(laneSteeringTarget(road, f, headingAndSteer(0.0, 0.0), 1, 10.0, g),
+              std::atan(5.4 * std::sin(std::atan2(1.0, 10.0)) / 10.0), 1e-5);
+  EXPECT_NEAR(laneSteeringTarget(road, f, headingAndSteer(std::atan2(1.0, 10.0), 0.0), 1, 10.0, g), 0.0, 1e-5);
 }
 
 TEST(LaneLeader, NearestAheadWhoseBoxReachesIntoTheStrip) {
