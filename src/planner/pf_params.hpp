@@ -32,6 +32,10 @@ struct PfParams {
   double lookahead_time_s = 1.0;
   double steer_gain_1_s = 2.5;
   double speed_gain_1_s = 0.6;         // a = gain (v_target - v) on a free road
+  // The planner plans with this fraction of the vehicle's steering-rate limit; the rest is the tracker's,
+  // to catch up with what the plan asks while the real steering lags (a plan at the full rate cannot be
+  // tracked through a lag, and a lane change on a curve that falls behind cannot be recovered in the lane).
+  double steer_rate_fraction = 0.8;
 
   // Trajectory cost C, summed over the steps (the tree keeps the lowest):
   double cost_sigma_preferred_lane_m = 2.0;  // deviation from the preferred lane's centre

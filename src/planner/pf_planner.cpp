@@ -17,8 +17,20 @@ int laneOfState(const road::Road& road, const model::State& x, const model::Vehi
 }
 }  // namespace
 
+namespace {
+// The vehicle as the planner sees it: PfParams::steer_rate_fraction of its steering rate.
+model::VehicleParams planningVehicle(const PfParams& params, model::VehicleParams vehicle) {
+  vehicle.limits.max_steer_rate_rad_s *= std::clamp(params.steer_rate_fraction, 0.0, 1.0);
+  return vehicle;
+}
+}  // namespace
+
 PfPlanner::PfPlanner(const PfParams& params, const model::VehicleParams& vehicle, std::uint64_t seed)
-    : p_(params), vehicle_(vehicle), kernel_(params, vehicle), cost_(params, vehicle), rng_(seed) {}
+    : p_(params),
+      vehicle_(planningVehicle(params, vehicle)),
+      kernel_(params, vehicle_),
+      cost_(params, vehicle_),
+      rng_(seed) {}
 
 void PfPlanner::clear() {
   tree_ = Tree();
