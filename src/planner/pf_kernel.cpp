@@ -232,10 +232,20 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
         continue;
       }
       // Eq. (16): zero weight off the road (3) or inside the obstacle set (5).
-      const double rel_c = std::abs(c2 * f2.ny - s2 * f2.nx);
-      const double rel_s = std::abs(s2 * f2.ny + c2 * f2.nx);
-      const double extent = half_w * rel_c + half_l * rel_s;
-      bool violated = std::max(right_limit - (f2.d - extent), (f2.d + extent) - left_limit) > road_tolerance;
+      const double cos_h = c2 * f2.ny - s2 * f2.nx;  // cos and sin of the heading relative to the road
+      const double sin_h = s2 * f2.ny + c2 * f2.nx;
+      const double extent = half_w * std::abs(cos_h) + half_l * std::abs(sin_h);
+      // ... and where the body would come to rest across the road if it steered back now at the lateral-
+      // acceleration limit (what the curve leaves of it, v^2 kappa, on the side it needs): a particle
+      // whose lateral motion can no longer be stopped inside the edges is lost as well. Without this, lane
+      // changes towards the outside of a curve survived at lateral speeds of 3 m/s that no tracker (nor
+      // the brake fallback) could stop before the edge once it fell a little behind.
+      const double v_lat = v_[i] * (sin_h + slip_per_tan * std::tan(delta_[i]) * cos_h);
+      const double v2_kappa = v_[i] * v_[i] * road.curvatureAtOffset(f2.s, f2.d);
+      const double reserve = std::max(0.1, lim.max_lat_accel_mps2 + (v_lat < 0.0 ? -v2_kappa : v2_kappa));
+      const double drift = v_lat * std::abs(v_lat) / (2.0 * reserve);
+      bool violated = std::max(right_limit - (f2.d - extent + std::min(0.0, drift)),
+                               (f2.d + extent + std::max(0.0, drift)) - left_limit) > road_tolerance;
       const double d_min = cost_.safetyDistance(v_[i]);
       for (int o = 0; o < m && !violated; ++o) {
         const std::size_t oi = static_cast<std::size_t>(k_next) * m + o;
