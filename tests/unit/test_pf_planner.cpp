@@ -96,6 +96,39 @@ TEST_F(PfPlannerTest, ZeroWeightWhenEveryParticleMustHitTheObstacleSet) {
   EXPECT_FALSE(kernel.run(in, road, s, of, rng).ok);
 }
 
+TEST_F(PfPlannerTest, ZeroWeightWhenTheLateralMotionCannotBeStoppedOnTheRoad) {
+  // Lane 0 of the east curve (radius 61.75 m, left turn) at 14 m/s, body centre 0.5 m inside the lane
+  // centre, the heading turned 10 deg towards the outside: 14 sin(10 deg) = 2.43 m/s towards the edge.
+  // After one step of 0.3 s the body is still inside the edge less the margin (-1.75 + 0.25 = -1.5 m):
+  // without the stopping-distance term of eq. (16) this start survives its first step (12 deg does not).
+  // But steering back at the 5 m/s^2 limit leaves 5 - 14^2 / 61.75 = 1.83 m/s^2 across the curve, and
+  // the body would come to rest ~1.6 m further out (2.43^2 / (2 * 1.83)): every particle is lost in that
+  // first step. Heading along the lane, the same start plans the whole horizon.
+  PfKernel kernel(params, vehicle);
+  const auto s = sets({});
+  ObstacleFrenet of;
+  of.build(road, s);
+  const double c = vehicle.geometry.centreOffset();
+  auto start = [&](double heading_offset_rad) {
+    const double a = -60.0 * M_PI / 180.0;  // body centre at -60 deg around (200, 60), radius 61.25 m
+    const double psi = a + M_PI / 2 + heading_offset_rad;
+    model::State x;
+    x << 200.0 + 61.25 * std::cos(a) - c * std::cos(psi), 60.0 + 61.25 * std::sin(a) - c * std::sin(psi), psi, 14.0,
+        std::atan(vehicle.geometry.wheelbase_m / 61.75);
+    return x;
+  };
+  PfCallInput in;
+  in.steps = 1;
+  in.target_lane = 0;
+  in.v_target_mps = 14.0;
+  std::mt19937_64 rng(3);
+  in.x0 = start(-10.0 * M_PI / 180.0);
+  EXPECT_FALSE(kernel.run(in, road, s, of, rng).ok);
+  in.x0 = start(0.0);
+  in.steps = 16;
+  EXPECT_TRUE(kernel.run(in, road, s, of, rng).ok);
+}
+
 TEST_F(PfPlannerTest, FreeRoadPlanKeepsTheLaneAndApproachesNominalSpeed) {
   PfPlanner planner(params, vehicle, 1);
   const auto s = sets({});
