@@ -21,6 +21,7 @@
 #include "driver/plan_follower.hpp"
 #include "eval/events.hpp"
 #include "eval/plan_writer.hpp"
+#include "planner/lane_following.hpp"
 #include "planner/pf_planner.hpp"
 #include "planner/safety.hpp"
 #include "eval/trace_writer.hpp"
@@ -69,7 +70,8 @@ class NmpcAdapter final : public driver::Tracker {
     const control::TrackResult r = nmpc_.track(t_s, x, plan);
     driver::TrackOutput out;
     out.u = r.u;
-    out.solved = r.status == control::TrackStatus::kSolved;
+    out.solved = r.status == control::TrackStatus::kSolved || r.status == control::TrackStatus::kHeld;
+    out.solve_ran = r.status != control::TrackStatus::kHeld;
     out.solve_ms = r.solve_ms;
     if (r.predicted_x.size() > 1) {
       out.has_prediction = true;
@@ -177,8 +179,7 @@ model::State startState(const scenario::Scenario& s, const road::Road& road) {
   const model::VehicleGeometry& g = s.ego.vehicle.geometry;
   const double d = road.laneOffset(s.ego.start.lane);
   const road::Pose centre = road.toWorld(road.wrap(s.ego.start.s_m), d);
-  const double kappa_ref = road.curvatureAt(road.wrap(s.ego.start.s_m));
-  const double kappa_lane = kappa_ref / std::max(1e-3, 1.0 - kappa_ref * d);
+  const double kappa_lane = road.laneCurvature(road.wrap(s.ego.start.s_m), s.ego.start.lane);
   model::State x;
   x[model::kPX] = centre.position.x() - g.centreOffset() * std::cos(centre.heading_rad);
   x[model::kPY] = centre.position.y() - g.centreOffset() * std::sin(centre.heading_rad);
@@ -190,21 +191,16 @@ model::State startState(const scenario::Scenario& s, const road::Road& road) {
 }
 
 // trace.csv's OV columns: where the nearest OV is along the road, and the leader in the ego's lane (the
-// nearest OV ahead whose box reaches into it, as for the TTC).
-void fillOvColumns(const road::Road& road, const road::FrenetPoint& f, const model::VehicleGeometry& g,
-                   const std::vector<sim::OvObservation>& ovs, eval::TraceRow& row) {
-  const int lane = road.nearestLane(f.d);
+// one of the TTC).
+void fillOvColumns(const road::Road& road, const road::FrenetPoint& f, const std::vector<sim::OvObservation>& ovs,
+                   const planner::Leader& leader, eval::TraceRow& row) {
   for (const sim::OvObservation& o : ovs) {
-    const road::FrenetPoint fo = road.toFrenet(o.centre);
-    const double ahead = road.deltaS(fo.s, f.s);
-    if (o.id == row.nearest_ov) row.nearest_ds_m = ahead;
-    if (std::abs(fo.d - road.laneOffset(lane)) > 0.5 * road.laneWidth(lane) + 0.5 * o.width_m) continue;
-    const double gap = ahead - 0.5 * (g.length_m + o.length_m);
-    if (ahead > 0.0 && (row.lead_ov.empty() || gap < row.lead_gap_m)) {
-      row.lead_ov = o.id;
-      row.lead_gap_m = gap;
-      row.lead_v_mps = o.speed_mps;
-    }
+    if (o.id == row.nearest_ov) row.nearest_ds_m = road.deltaS(road.toFrenet(o.centre).s, f.s);
+  }
+  if (leader.index >= 0) {
+    row.lead_ov = ovs[static_cast<std::size_t>(leader.index)].id;
+    row.lead_gap_m = leader.gap_m;
+    row.lead_v_mps = leader.speed_mps;
   }
 }
 
@@ -456,16 +452,18 @@ RunResult runScenario(const RunOptions& options) {
       for (const sim::OvObservation& o : ovs) {
         if (sample.colliding.count(o.id) && !egoAtFault(ego_box, x[model::kVx], o)) sample.not_ego_fault.insert(o.id);
       }
-      // Time to collision with the nearest OV ahead whose box reaches into the ego's lane.
+      // Time to collision with the leader: the nearest OV ahead whose box reaches into the ego's lane.
       sample.ttc_s = std::numeric_limits<double>::infinity();
       const int ego_lane = road.nearestLane(f.d);
+      std::vector<prediction::ObstacleState> ov_states;
+      ov_states.reserve(ovs.size());
       for (const sim::OvObservation& o : ovs) {
-        const road::FrenetPoint fo = road.toFrenet(o.centre);
-        if (std::abs(fo.d - road.laneOffset(ego_lane)) > 0.5 * road.laneWidth(ego_lane) + 0.5 * o.width_m) continue;
-        const double ahead = road.deltaS(fo.s, f.s);
-        const double gap = ahead - 0.5 * (g.length_m + o.length_m);
-        const double closing = x[model::kVx] - o.speed_mps;
-        if (ahead > 0.0 && closing > 0.0) sample.ttc_s = std::min(sample.ttc_s, std::max(gap, 0.0) / closing);
+        ov_states.push_back({o.id, o.centre, o.heading_rad, o.speed_mps, o.length_m, o.width_m});
+      }
+      const planner::Leader leader =
+          planner::nearestLeader(road, f.s, 0.5 * g.length_m, planner::laneStrip(road, ego_lane), ov_states);
+      if (leader.index >= 0 && x[model::kVx] > leader.speed_mps) {
+        sample.ttc_s = std::max(leader.gap_m, 0.0) / (x[model::kVx] - leader.speed_mps);
       }
       sample.accel_mps2 = (x[model::kVx] - x_prev[model::kVx]) / dt;
       sample.steer_rate_rad_s = (x[model::kDelta] - x_prev[model::kDelta]) / dt;
@@ -479,9 +477,7 @@ RunResult runScenario(const RunOptions& options) {
       driver::Observation obs;
       obs.t_s = t;
       obs.ego = plant.measured();
-      for (const sim::OvObservation& o : ovs) {
-        obs.ovs.push_back({o.id, o.centre, o.heading_rad, o.speed_mps, o.length_m, o.width_m});
-      }
+      obs.ovs = std::move(ov_states);
       const model::Input u = model::clampInput(obs.ego, drv->act(obs), dt, vp);
 
       eval::TraceRow row;
@@ -496,7 +492,7 @@ RunResult runScenario(const RunOptions& options) {
       row.gap_m = sample.min_gap_m;
       row.collision = !sample.colliding.empty();
       row.off_road = sample.off_road;
-      fillOvColumns(road, f, g, ovs, row);
+      fillOvColumns(road, f, ovs, leader, row);
       if (setup.follower && setup.follower->lastStep().has_plan) {
         // Plan vs executed motion: steering, speed, and the lateral offset from the plan's position.
         const driver::StepTracking& st = setup.follower->lastStep();

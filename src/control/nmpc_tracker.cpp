@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -28,6 +29,7 @@ constexpr double kCpuCapScale = 1.0;
 const char* trackStatusName(TrackStatus s) {
   switch (s) {
     case TrackStatus::kSolved: return "solved";
+    case TrackStatus::kHeld: return "held";
     case TrackStatus::kFallbackShifted: return "fallback_shifted";
     case TrackStatus::kFallbackFeedforward: return "fallback_feedforward";
   }
@@ -128,6 +130,17 @@ class TrackingNlp final : public Ipopt::TNLP {
     has_solution_ = true;
   }
 
+  // Ipopt calls this once per iteration: returning false stops it (User_Requested_Stop). This keeps the
+  // limit on the solve's process CPU time that Ipopt's own max_cpu_time would (that one accumulates across
+  // ReOptimizeTNLP calls in Ipopt 3.11).
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number,
+                             Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    return std::clock() < deadline_;
+  }
+
+  void startClock(double limit_s) {
+    deadline_ = std::clock() + static_cast<std::clock_t>(limit_s * CLOCKS_PER_SEC);
+  }
   void clearSolution() { has_solution_ = false; }
   bool hasSolution() const { return has_solution_; }
 
@@ -136,6 +149,7 @@ class TrackingNlp final : public Ipopt::TNLP {
   const PrimalDual& start_;
   PrimalDual& solution_;
   bool has_solution_ = false;
+  std::clock_t deadline_ = 0;
 };
 
 // Linear interpolation of a per-node quantity at fractional node r in [0, last], clamped at both ends.
@@ -162,10 +176,13 @@ struct NmpcTracker::Impl {
   PrimalDual solution;  // Ipopt's final iterate
   PrimalDual previous;  // the last converged solution, at time previous_t_s
   double previous_t_s = 0.0;
+  double previous_plan_t0_s = 0.0;   // the plan the previous solution tracked (its start and length)
+  std::size_t previous_plan_size = 0;
   bool have_previous = false;
   bool warm_ok = false;  // false after a failure: the next solve starts cold
   long failures = 0;
   int forced_failures = 0;  // test hook: solves still to run with max_iter 0
+  bool optimized_once = false;  // OptimizeTNLP has run: later solves use ReOptimizeTNLP
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   Ipopt::SmartPtr<TrackingNlp> nlp;
   std::vector<model::State> x_ref;
@@ -191,7 +208,8 @@ struct NmpcTracker::Impl {
     check(o.SetStringValue("linear_solver", "mumps"), "linear_solver");
     check(o.SetStringValue("hessian_approximation", "exact"), "hessian_approximation");
     check(o.SetIntegerValue("max_iter", p.max_iterations), "max_iter");
-    check(o.SetNumericValue("max_cpu_time", p.max_cpu_s * kCpuCapScale), "max_cpu_time");
+    // The time limit is kept by TrackingNlp::intermediate_callback.
+    check(o.SetNumericValue("max_cpu_time", 1e6), "max_cpu_time");
     check(o.SetNumericValue("tol", p.tolerance), "tol");
     // Measured on the lane-change bench (bench_nmpc.cpp): the problem is already well scaled (unit-order
     // weights, SI units), and Ipopt's gradient scaling and MUMPS's own scaling/permutation cost ~20% of a
@@ -302,6 +320,13 @@ struct NmpcTracker::Impl {
     // A previous solution is usable while the new time lies within its horizon (not in its past).
     const bool previous_usable = have_previous && shift_s >= 0.0 && shift_s < n_steps * params.step_s;
     const model::Input u_ff = plan.inputAt(t_s);
+    const bool same_plan = plan.t0_s == previous_plan_t0_s && plan.x.size() == previous_plan_size;
+    if (previous_usable && warm_ok && same_plan && shift_s + 1e-9 < params.solve_period_s && measured.allFinite()) {
+      res.status = TrackStatus::kHeld;
+      res.u = model::clampInput(measured, previousInputAt(shift_s), params.control_period_s, vehicle);
+      res.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
+      return res;
+    }
 
     bool solved = false;
     if (measured.allFinite() && !plan.x.empty()) {
@@ -323,7 +348,15 @@ struct NmpcTracker::Impl {
       nlp->clearSolution();
       Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
       try {
-        status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+        // The NLP's structure never changes: after the first solve, ReOptimizeTNLP keeps Ipopt's set-up
+        // (the problem's sizes, structures and algorithm objects) and saves ~10 % of a warm solve.
+        nlp->startClock(params.max_cpu_s * kCpuCapScale);
+        if (optimized_once) {
+          status = app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+        } else {
+          status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+          optimized_once = true;
+        }
       } catch (...) {
         // Ipopt converts its own exceptions into a status; anything else is a failed cycle, not a crash.
         status = Ipopt::NonIpopt_Exception_Thrown;
@@ -338,6 +371,8 @@ struct NmpcTracker::Impl {
       res.status = TrackStatus::kSolved;
       std::swap(previous, solution);
       previous_t_s = t_s;
+      previous_plan_t0_s = plan.t0_s;
+      previous_plan_size = plan.x.size();
       have_previous = true;
       warm_ok = true;
       res.predicted_x.resize(static_cast<std::size_t>(n_steps + 1));
@@ -375,6 +410,7 @@ NmpcTracker::NmpcTracker(const NmpcParams& params, const model::VehicleParams& v
   if (params.horizon_steps < 1) throw std::invalid_argument("NmpcParams::horizon_steps must be >= 1");
   if (!(params.step_s > 0.0)) throw std::invalid_argument("NmpcParams::step_s must be > 0");
   if (!(params.control_period_s > 0.0)) throw std::invalid_argument("NmpcParams::control_period_s must be > 0");
+  if (!(params.solve_period_s >= 0.0)) throw std::invalid_argument("NmpcParams::solve_period_s must be >= 0");
   if (params.max_iterations < 0) throw std::invalid_argument("NmpcParams::max_iterations must be >= 0");
   if (!(params.max_cpu_s > 0.0)) throw std::invalid_argument("NmpcParams::max_cpu_s must be > 0");
   if (!(params.tolerance > 0.0)) throw std::invalid_argument("NmpcParams::tolerance must be > 0");

@@ -1,6 +1,7 @@
 #include "planner/pf_kernel.hpp"
 
 #include "planner/fast_noise.hpp"
+#include "planner/lane_following.hpp"
 #include "planner/safety.hpp"
 
 #include <algorithm>
@@ -90,6 +91,7 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
   const model::VehicleLimits& lim = vehicle_.limits;
   const double dt = p_.step_s;
   const double c_off = g.centreOffset();
+  const double slip_per_tan = c_off / g.wheelbase_m;
   const double half_l = 0.5 * g.length_m;
   const double half_w = 0.5 * g.width_m;
   const double d_target = road.laneOffset(in.target_lane);
@@ -99,7 +101,7 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
   const double left_limit = road.leftEdge() - p_.margins.road_m;
   const double road_tolerance = std::max(0.0, roadViolation(road, in.x0, g, p_.margins.road_m)) + 1e-6;
   const double a_comfort = std::sqrt(lim.max_accel_mps2 * lim.max_decel_mps2);
-  const double lane_half = 0.5 * road.laneWidth(in.target_lane);
+  const LateralStrip target_strip = laneStrip(road, in.target_lane);
   FastNoise noise(rng());
 
   // The body centre's road frame at the start, shared by every particle.
@@ -153,10 +155,11 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
         // The leader is the nearest OV ahead in the target lane. While changing lanes an OV still ahead in
         // the ego's own strip only counts at close range (no headway): the particle is meant to steer
         // round it, and eq. (16) removes those that cannot.
+        const LateralStrip own_strip{fd - half_w - 0.3, fd + half_w + 0.3};
         for (int o = 0; o < m; ++o) {
           const std::size_t oi = static_cast<std::size_t>(k_now) * m + o;
-          const bool in_target = std::abs(of.d[oi] - d_target) < lane_half + of.half_width[oi];
-          const bool in_own = std::abs(of.d[oi] - fd) < half_w + of.half_width[oi] + 0.3;
+          const bool in_target = target_strip.reaches(of.d[oi], of.half_width[oi]);
+          const bool in_own = own_strip.reaches(of.d[oi], of.half_width[oi]);
           if (!in_target && !in_own) continue;
           const double ahead = road.deltaS(of.s[oi], fs);
           if (ahead <= 0.0) continue;
@@ -171,16 +174,23 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
         }
         a_fb = a;
       }
-      // Lateral feedback: curvature feed-forward plus pure pursuit to the target lane's centre. The
-      // heading error comes from the road frame's normal at the body centre (no trigonometry of s).
+      // Lateral feedback: the lane steering law of lane_following.hpp towards the target lane's centre
+      // (its curvature as feed-forward plus pure pursuit). The heading error comes from the road frame's
+      // normal at the body centre (no trigonometry of s).
       const double lookahead = p_.lookahead_min_m + p_.lookahead_time_s * v;
-      const double cos_rel = cos_[i] * fny_[i] - sin_[i] * fnx_[i];
-      const double sin_rel = sin_[i] * fny_[i] + cos_[i] * fnx_[i];
+      const double cos_head = cos_[i] * fny_[i] - sin_[i] * fnx_[i];
+      const double sin_head = sin_[i] * fny_[i] + cos_[i] * fnx_[i];
+      // The body centre's course: the heading turned by the slip angle beta, tan(beta) = c tan(delta) / L.
+      const double tan_beta = slip_per_tan * std::tan(delta_[i]);
+      const double cos_beta = 1.0 / std::sqrt(1.0 + tan_beta * tan_beta);
+      const double sin_beta = tan_beta * cos_beta;
+      const double cos_rel = cos_head * cos_beta - sin_head * sin_beta;
+      const double sin_rel = sin_head * cos_beta + cos_head * sin_beta;
       // alpha = atan2(d_target - d, L_d) - heading error; sin(alpha) by the angle-difference identity.
       const double to_lane = d_target - fd;
       const double inv_hyp = 1.0 / std::sqrt(to_lane * to_lane + lookahead * lookahead);
       const double sin_alpha = (to_lane * cos_rel - lookahead * sin_rel) * inv_hyp;
-      const double kappa = road.curvatureAt(fs);
+      const double kappa = road.curvatureAtOffset(fs, d_target);
       const double delta_target =
           std::atan(g.wheelbase_m * kappa) + std::atan(2.0 * g.wheelbase_m * sin_alpha / lookahead);
       const double dd_fb = p_.steer_gain_1_s * (delta_target - delta_[i]);
@@ -222,10 +232,20 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
         continue;
       }
       // Eq. (16): zero weight off the road (3) or inside the obstacle set (5).
-      const double rel_c = std::abs(c2 * f2.ny - s2 * f2.nx);
-      const double rel_s = std::abs(s2 * f2.ny + c2 * f2.nx);
-      const double extent = half_w * rel_c + half_l * rel_s;
-      bool violated = std::max(right_limit - (f2.d - extent), (f2.d + extent) - left_limit) > road_tolerance;
+      const double cos_h = c2 * f2.ny - s2 * f2.nx;  // cos and sin of the heading relative to the road
+      const double sin_h = s2 * f2.ny + c2 * f2.nx;
+      const double extent = half_w * std::abs(cos_h) + half_l * std::abs(sin_h);
+      // ... and where the body would come to rest across the road if it steered back now at the lateral-
+      // acceleration limit (what the curve leaves of it, v^2 kappa, on the side it needs): a particle
+      // whose lateral motion can no longer be stopped inside the edges is lost as well. Without this, lane
+      // changes towards the outside of a curve survived at lateral speeds of 3 m/s that no tracker (nor
+      // the brake fallback) could stop before the edge once it fell a little behind.
+      const double v_lat = v_[i] * (sin_h + slip_per_tan * std::tan(delta_[i]) * cos_h);
+      const double v2_kappa = v_[i] * v_[i] * road.curvatureAtOffset(f2.s, f2.d);
+      const double reserve = std::max(0.1, lim.max_lat_accel_mps2 + (v_lat < 0.0 ? -v2_kappa : v2_kappa));
+      const double drift = v_lat * std::abs(v_lat) / (2.0 * reserve);
+      bool violated = std::max(right_limit - (f2.d - extent + std::min(0.0, drift)),
+                               (f2.d + extent + std::max(0.0, drift)) - left_limit) > road_tolerance;
       const double d_min = cost_.safetyDistance(v_[i]);
       for (int o = 0; o < m && !violated; ++o) {
         const std::size_t oi = static_cast<std::size_t>(k_next) * m + o;

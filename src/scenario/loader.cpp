@@ -390,8 +390,8 @@ planner::PfParams parsePf(const Field& f, const model::VehicleLimits& vehicle) {
                             "resample_threshold", "budget", "nominal_speed_mps", "sigma_speed_mps",
                             "sigma_lateral_m", "sigma_gap_m", "safety_distance_m", "safety_headway_s",
                             "sigma_accel_mps2", "sigma_steer_rate_deg_s", "lookahead_min_m", "lookahead_time_s",
-                            "steer_gain_1_s", "speed_gain_1_s", "cost_sigma_preferred_lane_m", "cost_mode_change",
-                            "mode_keep_prob", "margins", "max_tree_nodes"});
+                            "steer_gain_1_s", "speed_gain_1_s", "steer_rate_fraction", "cost_sigma_preferred_lane_m",
+                            "cost_mode_change", "mode_keep_prob", "margins", "max_tree_nodes"});
   std::string preset = "full_scale";
   if (const auto name = m.optional("preset")) preset = name->choice({"full_scale", "paper"});
   planner::PfParams p = preset == "paper" ? planner::paperPreset() : planner::fullScalePreset();
@@ -432,6 +432,7 @@ planner::PfParams parsePf(const Field& f, const model::VehicleLimits& vehicle) {
   m.optionalNumber("lookahead_time_s", Range::nonNegative(), p.lookahead_time_s);
   m.optionalNumber("steer_gain_1_s", Range::positive(), p.steer_gain_1_s);
   m.optionalNumber("speed_gain_1_s", Range::positive(), p.speed_gain_1_s);
+  m.optionalNumber("steer_rate_fraction", Range::positive().atMost(1.0), p.steer_rate_fraction);
 
   m.optionalNumber("cost_sigma_preferred_lane_m", Range::positive(), p.cost_sigma_preferred_lane_m);
   m.optionalNumber("cost_mode_change", Range::nonNegative(), p.cost_mode_change);
@@ -451,11 +452,12 @@ prediction::PredictionParams parsePrediction(const Field& f) {
 }
 
 control::NmpcParams parseNmpc(const Field& f) {
-  const MapField m = f.map({"horizon_steps", "step_s", "w_position", "w_heading", "w_speed", "w_steer", "w_accel",
+  const MapField m = f.map({"horizon_steps", "step_s", "solve_period_s", "w_position", "w_heading", "w_speed", "w_steer", "w_accel",
                             "w_steer_rate", "max_iterations", "max_cpu_s", "tolerance", "warm_start"});
   control::NmpcParams p;
   m.optionalInt("horizon_steps", Range::any().atLeast(1).atMost(200), p.horizon_steps);
   m.optionalNumber("step_s", Range::positive().atMost(1.0), p.step_s);
+  m.optionalNumber("solve_period_s", Range::nonNegative().atMost(1.0), p.solve_period_s);
   const Range weight = Range::nonNegative().atMost(1e6);
   m.optionalNumber("w_position", weight, p.w_position);
   m.optionalNumber("w_heading", weight, p.w_heading);
