@@ -41,13 +41,8 @@ std::string num(double v) {
 struct Start {
   int lane = 0;
   double s_m = 0.0;
+  double speed_mps = 0.0;
 };
-
-// Distance between arc lengths on the circuit, the short way round.
-double apart(double a, double b, double length_m) {
-  const double d = std::fmod(std::abs(a - b), length_m);
-  return std::min(d, length_m - d);
-}
 
 }  // namespace
 
@@ -76,21 +71,28 @@ std::string generateEpisode(const EpisodeSpec& spec, const EpisodeBounds& b) {
        "    noise: {position_m: 0.02, heading_deg: 0.1, speed_mps: 0.02, steer_deg: 0.05}\n";
   y << "  driver: {name: " << spec.planner << "}\n";
 
-  // Starts: rejection sampling against the gaps to the ego and to every OV placed so far.
+  // Starts: rejection sampling. In one lane, the vehicle behind needs the minimum gap plus a headway at
+  // its own speed (SUMO refuses to insert a car its follower could not brake for), and nothing starts
+  // right ahead of the ego.
   std::vector<Start> starts;
-  const Start ego{spec.preferred_lane, 0.0};
+  const Start ego{spec.preferred_lane, 0.0, ego_speed};
+  const auto clear = [&bounds = b, length](const Start& a, const Start& b) {
+    if (a.lane != b.lane) return true;
+    const double a_behind_b = std::fmod(b.s_m - a.s_m + length, length);  // driving direction: increasing s
+    return a_behind_b >= bounds.min_start_gap_m + bounds.start_headway_s * a.speed_mps &&
+           length - a_behind_b >= bounds.min_start_gap_m + bounds.start_headway_s * b.speed_mps;
+  };
   for (int tries = 0; static_cast<int>(starts.size()) < ov_count && tries < 1000; ++tries) {
-    const Start c{draw.integer(0, spec.lanes - 1), draw.uniform(0.0, length)};
-    bool ok = apart(c.s_m, ego.s_m, length) >= b.min_start_gap_m;
-    // In the ego's lane: nothing right ahead of it.
-    if (c.lane == ego.lane && c.s_m < b.ego_free_ahead_m) ok = false;
-    for (const Start& o : starts) ok = ok && (o.lane != c.lane || apart(o.s_m, c.s_m, length) >= b.min_start_gap_m);
+    const Start c{draw.integer(0, spec.lanes - 1), draw.uniform(0.0, length),
+                  draw.uniform(b.min_speed_mps, b.max_speed_mps)};
+    bool ok = clear(c, ego) && !(c.lane == ego.lane && c.s_m < b.ego_free_ahead_m);
+    for (const Start& o : starts) ok = ok && clear(c, o);
     if (ok) starts.push_back(c);
   }
 
   y << "ovs:\n";
   for (std::size_t i = 0; i < starts.size(); ++i) {
-    const double speed = draw.uniform(b.min_speed_mps, b.max_speed_mps);
+    const double speed = starts[i].speed_mps;
     y << "  - id: ov" << i << "\n    type: {max_speed_mps: " << num(b.ov_max_speed_mps) << "}\n";
     y << "    lane: " << starts[i].lane << "\n    s_m: " << num(starts[i].s_m) << "\n    speed_mps: " << num(speed)
       << "\n";

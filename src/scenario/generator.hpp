@@ -13,7 +13,8 @@ namespace pfdrive::scenario {
 struct EpisodeBounds {
   int min_ovs = 2;
   int max_ovs = 8;
-  double min_start_gap_m = 15.0;     // arc length between two vehicles starting in the same lane
+  double min_start_gap_m = 15.0;     // arc length between two vehicles starting in the same lane ...
+  double start_headway_s = 1.5;      // ... plus this much time at the speed of the one behind
   double ego_free_ahead_m = 30.0;    // no OV starts closer than this ahead of the ego in its lane
   double min_speed_mps = 4.0;        // OV start and cruise speeds
   double max_speed_mps = 13.0;

@@ -2,7 +2,9 @@
 // within the documented bounds.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
+#include <vector>
 
 #include "scenario/generator.hpp"
 #include "scenario/loader.hpp"
@@ -41,6 +43,16 @@ TEST(EpisodeGenerator, EveryEpisodeIsAValidScenarioWithinTheBounds) {
     ASSERT_GE(static_cast<int>(s.ovs.size()), b.min_ovs);
     ASSERT_LE(static_cast<int>(s.ovs.size()), b.max_ovs);
     ov_counts.insert(s.ovs.size());
+    // In one lane, the vehicle behind has the minimum gap plus the headway at its speed (SUMO inserts it).
+    std::vector<Placement> all = {s.ego.start};
+    for (const OvSpec& ov : s.ovs) all.push_back(ov.start);
+    for (const Placement& a : all) {
+      for (const Placement& c : all) {
+        if (&a == &c || a.lane != c.lane) continue;
+        const double a_behind_c = std::fmod(c.s_m - a.s_m + kCircuit_m, kCircuit_m);
+        EXPECT_GE(a_behind_c, b.min_start_gap_m + b.start_headway_s * a.speed_mps - 0.01) << yaml;
+      }
+    }
     for (const OvSpec& ov : s.ovs) {
       EXPECT_GE(ov.start.speed_mps, b.min_speed_mps);
       EXPECT_LE(ov.start.speed_mps, b.max_speed_mps);
