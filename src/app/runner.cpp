@@ -1,6 +1,7 @@
 #include "app/runner.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -158,6 +159,7 @@ eval::PlannerSummary summarize(const driver::PlannerStats& st) {
   p.planner_cycles = st.cycles;
   p.fallbacks = st.fallbacks;
   p.planner_failures = st.planner_failures;
+  p.early_cycles = st.early_cycles;
   p.kept_committed = st.kept_committed;
   p.brake_fallbacks = st.brake_fallbacks;
   p.plan_time_p50_ms = eval::percentile(st.plan_time_ms, 0.5);
@@ -236,16 +238,55 @@ const char* faultName(scenario::FaultKind k) {
   return "?";
 }
 
-// Who caused a contact, by the simple rule of the safety sweep: not the ego when it was standing
-// (< 0.5 m/s) or when the OV hit it from behind (the OV's centre behind the ego's rear bumper, in the
-// ego's frame, and the OV not slower than the ego).
-bool egoAtFault(const geometry::OrientedBox& ego, double ego_speed_mps, const sim::OvObservation& ov) {
-  constexpr double kStandingMps = 0.5;
-  if (ego_speed_mps < kStandingMps) return false;
-  const geometry::Vec2 heading(std::cos(ego.heading_rad), std::sin(ego.heading_rad));
-  const double behind_m = -(ov.centre - ego.centre).dot(heading);
-  return !(behind_m > ego.half_length_m && ov.speed_mps >= ego_speed_mps);
-}
+// Who caused a contact, by the simple rule of the safety sweep. Not the ego when it was standing
+// (< 0.5 m/s); when the OV hit it from behind (the OV's centre behind the ego's rear bumper, in the ego's
+// frame, and the OV not slower than the ego); or when the OV cut in: it changed into the ego's lane ahead
+// of it less than kCutInWindow_s before the contact, with a time to collision below kCutInTtc_s then.
+class FaultJudge {
+ public:
+  void observe(double t_s, const road::Road& road, const road::FrenetPoint& ego_f, int ego_lane, double ego_speed_mps,
+               double ego_half_length_m, const std::vector<sim::OvObservation>& ovs) {
+    for (const sim::OvObservation& o : ovs) {
+      const auto [it, fresh] = lane_.try_emplace(o.id, o.lane);
+      if (!fresh && it->second != o.lane && o.lane == ego_lane) {
+        const double ahead = road.deltaS(road.toFrenet(o.centre).s, ego_f.s);
+        const double gap = ahead - ego_half_length_m - 0.5 * o.length_m;
+        const double closing = ego_speed_mps - o.speed_mps;
+        if (ahead > 0.0) {
+          cut_in_[o.id] = {t_s, closing > 0.0 ? std::max(gap, 0.0) / closing : std::numeric_limits<double>::infinity()};
+        }
+      }
+      it->second = o.lane;
+    }
+  }
+
+  // Empty when the ego is at fault, else why it is not.
+  std::string notEgoFault(double t_s, const geometry::OrientedBox& ego, double ego_speed_mps,
+                          const sim::OvObservation& ov) const {
+    constexpr double kStandingMps = 0.5;
+    if (ego_speed_mps < kStandingMps) return "the ego was standing";
+    const geometry::Vec2 heading(std::cos(ego.heading_rad), std::sin(ego.heading_rad));
+    const double behind_m = -(ov.centre - ego.centre).dot(heading);
+    if (behind_m > ego.half_length_m && ov.speed_mps >= ego_speed_mps) return "hit from behind";
+    const auto c = cut_in_.find(ov.id);
+    if (c != cut_in_.end() && t_s - c->second.t_s < kCutInWindow_s && c->second.ttc_s < kCutInTtc_s) {
+      char why[96];
+      std::snprintf(why, sizeof(why), "cut in at t = %.2f s with a TTC of %.2f s", c->second.t_s, c->second.ttc_s);
+      return why;
+    }
+    return {};
+  }
+
+ private:
+  static constexpr double kCutInWindow_s = 5.0;
+  static constexpr double kCutInTtc_s = 2.0;
+  struct CutIn {
+    double t_s = 0.0;
+    double ttc_s = 0.0;
+  };
+  std::map<std::string, int> lane_;  // SUMO lane index of each OV at the last step
+  std::map<std::string, CutIn> cut_in_;
+};
 
 // OVs that left the simulation, or moved further in one step than they could drive, without a scheduled
 // event saying so (SUMO removes or teleports a vehicle it considers stuck): each becomes an incident.
@@ -409,6 +450,7 @@ RunResult runScenario(const RunOptions& options) {
   std::map<std::string, geometry::Vec2> last_seen;
   std::set<std::string> expected_gone;
   std::set<std::string> expected_jump;
+  FaultJudge judge;
   RunResult result;
   result.out_dir = out_dir;
 
@@ -449,8 +491,12 @@ RunResult runScenario(const RunOptions& options) {
         sample.colliding.insert(id);
         sample.sumo_colliding.insert(id);
       }
+      judge.observe(t, road, f, road.nearestLane(f.d), x[model::kVx], 0.5 * g.length_m, ovs);
       for (const sim::OvObservation& o : ovs) {
-        if (sample.colliding.count(o.id) && !egoAtFault(ego_box, x[model::kVx], o)) sample.not_ego_fault.insert(o.id);
+        if (!sample.colliding.count(o.id)) continue;
+        if (std::string why = judge.notEgoFault(t, ego_box, x[model::kVx], o); !why.empty()) {
+          sample.not_ego_fault[o.id] = std::move(why);
+        }
       }
       // Time to collision with the leader: the nearest OV ahead whose box reaches into the ego's lane.
       sample.ttc_s = std::numeric_limits<double>::infinity();

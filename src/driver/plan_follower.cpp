@@ -45,11 +45,7 @@ void PlanFollower::cycle(const Observation& obs) {
     x = model::step(x, u, h, vehicle_);
   }
   // The obstacle sets S_k at t0 + k T_s, from what is seen now (and the accelerations estimated so far).
-  std::vector<prediction::ObstacleState> ovs = obs.ovs;
-  for (prediction::ObstacleState& ov : ovs) {
-    const auto it = tracks_.find(ov.id);
-    ov.accel_mps2 = prediction_.use_acceleration && it != tracks_.end() ? it->second.accel_mps2 : 0.0;
-  }
+  const std::vector<prediction::ObstacleState> ovs = withAccelerations(obs);
   const int steps = static_cast<int>(std::lround(schedule_.horizon_s / schedule_.step_s)) + 1;
   const prediction::ObstacleSets sets =
       prediction::predict(road_, ovs, schedule_.step_s, steps, prediction_, schedule_.compute_s);
@@ -83,6 +79,35 @@ void PlanFollower::cycle(const Observation& obs) {
   next_cycle_s_ = obs.t_s + schedule_.exec_s;
 }
 
+std::vector<prediction::ObstacleState> PlanFollower::withAccelerations(const Observation& obs) const {
+  std::vector<prediction::ObstacleState> ovs = obs.ovs;
+  for (prediction::ObstacleState& ov : ovs) {
+    const auto it = tracks_.find(ov.id);
+    ov.accel_mps2 = prediction_.use_acceleration && it != tracks_.end() ? it->second.accel_mps2 : 0.0;
+  }
+  return ovs;
+}
+
+bool PlanFollower::activePlanStillClear(const Observation& obs) const {
+  const int steps = static_cast<int>(std::lround(schedule_.monitor_horizon_s / schedule_.step_s)) + 1;
+  // OVs ahead of the ego only: one closing in from behind is the planner's to weigh at its next cycle.
+  const geometry::Vec2 centre = planner::egoBox(obs.ego, vehicle_.geometry).centre;
+  const double s_ego = road_.toFrenet(centre).s;
+  std::vector<prediction::ObstacleState> ahead;
+  for (const prediction::ObstacleState& ov : withAccelerations(obs)) {
+    if (road_.deltaS(road_.toFrenet(ov.centre).s, s_ego) > 0.0) ahead.push_back(ov);
+  }
+  if (ahead.empty()) return true;
+  const prediction::ObstacleSets sets = prediction::predict(road_, ahead, schedule_.step_s, steps, prediction_, 0.0);
+  // The plan's own states (what the tracker follows), against the OV boxes: contact, not the margin the
+  // planner keeps, so that the monitor only acts on a real conflict.
+  const double dt = schedule_.step_s / std::max(1, schedule_.margins.substeps);
+  for (double t = obs.t_s; t <= obs.t_s + schedule_.monitor_horizon_s + kEps; t += dt) {
+    if (!planner::obstacleFreeAt(sets, t - obs.t_s, active_.stateAt(t), vehicle_.geometry, 0.0)) return false;
+  }
+  return true;
+}
+
 void PlanFollower::track(const Observation& obs) {
   // First-order filter on the finite differences of each OV's observed speed.
   for (const prediction::ObstacleState& ov : obs.ovs) {
@@ -102,6 +127,13 @@ model::Input PlanFollower::act(const Observation& obs) {
   track(obs);
   if (obs.t_s + kEps >= next_cycle_s_) {
     cycle(obs);
+  } else if (schedule_.monitor_period_s > 0.0 && !pending_ && !active_.empty() && obs.t_s + kEps >= next_check_s_) {
+    next_check_s_ = obs.t_s + schedule_.monitor_period_s;
+    if (obs.t_s + kEps >= next_early_s_ && !activePlanStillClear(obs)) {
+      ++stats_.early_cycles;
+      next_early_s_ = obs.t_s + schedule_.monitor_min_interval_s;
+      cycle(obs);
+    }
   }
   if (pending_ && obs.t_s + kEps >= pending_->t0_s) {
     active_ = std::move(*pending_);

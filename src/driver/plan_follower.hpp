@@ -26,6 +26,12 @@ struct PlanSchedule {
   double sim_step_s = 0.025;
   // For the follower's own fallback when a planner returns no usable trajectory (the planner's margins).
   planner::SafetyMargins margins;
+  // Between cycles, every monitor_period_s the plan being executed is checked against the OVs predicted
+  // from what is seen now, over monitor_horizon_s; when its path now meets one (an OV cut in, braked
+  // harder than predicted), the next cycle starts at once instead of at the end of Delta-t. 0 = off.
+  double monitor_period_s = 0.1;
+  double monitor_horizon_s = 2.0;
+  double monitor_min_interval_s = 0.3;  // between two early cycles
 };
 
 // What the last act() did, for the trace: the plan's reference at t and the tracker's output.
@@ -39,6 +45,7 @@ struct PlannerStats {
   int cycles = 0;
   int fallbacks = 0;          // cycles whose status was not kOk
   int planner_failures = 0;   // cycles whose planner returned no usable trajectory (the follower fell back)
+  int early_cycles = 0;       // cycles started early by the monitor
   int kept_committed = 0;
   int brake_fallbacks = 0;
   long calls = 0;             // Algorithm-2 calls (or planner iterations), summed over cycles
@@ -89,7 +96,14 @@ class PlanFollower final : public Driver {
   };
   std::map<std::string, SpeedTrack> tracks_;  // per OV: the acceleration estimated from its speeds
 
+  double next_check_s_ = 0.0;
+  double next_early_s_ = 0.0;
+
   void track(const Observation& obs);
+  // The OVs as seen now, with the accelerations estimated so far.
+  std::vector<prediction::ObstacleState> withAccelerations(const Observation& obs) const;
+  // False when the active plan's path meets an OV predicted from this observation.
+  bool activePlanStillClear(const Observation& obs) const;
 
   void cycle(const Observation& obs);
 };

@@ -33,9 +33,10 @@ void MetricsRecorder::add(const StepSample& s) {
   for (const std::string& id : s.colliding) {
     if (!in_contact_.count(id)) {
       ++m_.collisions;
-      const bool at_fault = s.not_ego_fault.count(id) == 0;
+      const auto why = s.not_ego_fault.find(id);
+      const bool at_fault = why == s.not_ego_fault.end();
       m_.collisions_ego_at_fault += at_fault ? 1 : 0;
-      m_.collision_log.push_back({s.t_s, id + (at_fault ? ": ego at fault" : ": not the ego's fault")});
+      m_.collision_log.push_back({s.t_s, id + (at_fault ? ": ego at fault" : ": not the ego's fault (" + why->second + ")")});
       if (s.sumo_colliding.count(id)) {
         ++m_.sumo_collisions;
       }
@@ -210,6 +211,7 @@ std::string toJson(const RunMetrics& m, bool with_timing) {
     j["fallbacks_kept_committed"] = p.kept_committed;
     j["fallbacks_brake"] = p.brake_fallbacks;
     j["planner_failures"] = p.planner_failures;
+    j["early_cycles"] = p.early_cycles;
     if (with_timing) {
       j["plan_time_ms"] = {{"p50", p.plan_time_p50_ms}, {"p99", p.plan_time_p99_ms}, {"max", p.plan_time_max_ms}};
     }

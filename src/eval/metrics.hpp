@@ -21,7 +21,7 @@ struct StepSample {
   double min_gap_m = 0.0;                 // smallest box-to-box distance to any OV (inf with none)
   std::set<std::string> colliding;        // OVs in contact: SUMO's report or our box overlap
   std::set<std::string> sumo_colliding;   // SUMO's report alone
-  std::set<std::string> not_ego_fault;    // of the colliding: contacts the ego did not cause (see runner)
+  std::map<std::string, std::string> not_ego_fault;  // of the colliding: contacts the ego did not cause, and why
   double ttc_s = 0.0;                     // time to collision with the leader in the ego's lane (inf: none)
   double accel_mps2 = 0.0;                // longitudinal acceleration of the ego over the last step
   double lat_accel_mps2 = 0.0;            // v^2 tan(delta) / L
@@ -47,6 +47,7 @@ struct PlannerSummary {
   int kept_committed = 0;     // of which kept the previous plan
   int brake_fallbacks = 0;    // of which braked in lane
   int planner_failures = 0;   // cycles whose planner returned no usable trajectory
+  int early_cycles = 0;       // cycles started early because the executed plan met an OV
   double plan_time_p50_ms = 0.0;
   double plan_time_p99_ms = 0.0;
   double plan_time_max_ms = 0.0;

@@ -105,6 +105,20 @@ TEST(Faults, OvTeleportedAndRemovedTheRunGoesOnAndSaysSo) {
   EXPECT_GT(rows_after, 500);
 }
 
+TEST(Faults, UnavoidableCutInIsNotTheEgosFault) {
+  // ov4 cuts in about 10 m ahead at 7.4 m/s closing speed (TTC 1.4 s): braking at the limit from the next
+  // step cannot avoid the contact; the log says whose fault it was.
+  const RunOutput r = runPfdrive("run " + faultScenario("unavoidable_cut_in"), "fault_cut_in");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto m = readMetrics(r);
+  ASSERT_EQ(m["collisions"], 1);
+  EXPECT_EQ(m["collisions_ego_at_fault"], 0);
+  const std::string what = m["collision_log"][0]["what"];
+  EXPECT_NE(what.find("ov4: not the ego's fault (cut in at t = 15."), std::string::npos) << what;
+  // The monitor started cycles early once ov4 was in the plan's way.
+  EXPECT_GE(m["early_cycles"].get<int>(), 1);
+}
+
 TEST(Faults, KilledRunLeavesMetricsAndTraceUpToTheLastSnapshot) {
   // SIGKILL leaves no chance to clean up: metrics.json is rewritten every 5 s of simulated time while the
   // run goes, and trace.csv is flushed with it.
