@@ -127,7 +127,8 @@ void writeReports(const SweepOptions& o, const std::vector<BenchRun>& runs) {
   }
   md << "\n" << o.episodes << " episodes of " << fixed(o.duration_s, 0) << " s from seed " << o.seed
      << " (episodes/ep_NNNN.yaml). Collisions are contact episodes with an OV; the ego is not at fault when it "
-        "was standing or was hit from behind. min TTC: the smallest over all episodes; TTC p5: the 5th "
+        "was standing, was hit from behind, or the OV cut in with a TTC below 2 s (collision_log in each run's "
+        "metrics.json says which). min TTC: the smallest over all episodes; TTC p5: the 5th "
         "percentile of the episodes' minima. Per-episode rows: sweep.csv.\n";
 }
 
