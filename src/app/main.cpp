@@ -54,6 +54,24 @@ std::vector<std::string> parsePlanners(const std::string& text) {
   return planners;
 }
 
+// Runs one subcommand; pfdrive's errors become a message and their exit code (2 bad input, 3 the
+// simulator or anything else failed).
+template <typename F>
+int withExitCodes(F&& subcommand) {
+  try {
+    return subcommand();
+  } catch (const pfdrive::InputError& e) {
+    std::fprintf(stderr, "pfdrive: error: %s\n", e.what());
+    return pfdrive::app::kExitBadInput;
+  } catch (const pfdrive::SimulatorError& e) {
+    std::fprintf(stderr, "pfdrive: simulator error: %s\n", e.what());
+    return pfdrive::app::kExitSimulatorFailure;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pfdrive: internal error: %s\n", e.what());
+    return pfdrive::app::kExitSimulatorFailure;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -163,7 +181,7 @@ int main(int argc, char** argv) {
 
   spdlog::set_pattern("pfdrive: %l: %v");
   if (bench->parsed()) {
-    try {
+    return withExitCodes([&] {
       bo.out_dir = bench_out;
       if (!merge_dirs.empty()) {
         std::vector<std::filesystem::path> dirs(merge_dirs.begin(), merge_dirs.end());
@@ -188,28 +206,19 @@ int main(int argc, char** argv) {
       bo.self = std::filesystem::read_symlink("/proc/self/exe");
       bo.runner = runner;
       return pfdrive::app::runBench(bo);
-    } catch (const pfdrive::InputError& e) {
-      std::fprintf(stderr, "pfdrive: error: %s\n", e.what());
-      return pfdrive::app::kExitBadInput;
-    }
+    });
   }
   if (sweep->parsed()) {
-    try {
+    return withExitCodes([&] {
       so.planners = parsePlanners(sweep_planners);
       so.out_dir = sweep_out;
       if (!sweep_shard.empty()) std::tie(so.shard_index, so.shard_count) = pfdrive::app::parseShard(sweep_shard);
       if (!sweep_controller.empty()) so.controller = sweep_controller;
       so.self = std::filesystem::read_symlink("/proc/self/exe");
       return pfdrive::app::runSweep(so);
-    } catch (const pfdrive::InputError& e) {
-      std::fprintf(stderr, "pfdrive: error: %s\n", e.what());
-      return pfdrive::app::kExitBadInput;
-    } catch (const pfdrive::SimulatorError& e) {
-      std::fprintf(stderr, "pfdrive: simulator error: %s\n", e.what());
-      return pfdrive::app::kExitSimulatorFailure;
-    }
+    });
   }
-  try {
+  return withExitCodes([&] {
     if (!scenario.empty()) ro.scenario = scenario;
     if (!planner.empty()) ro.planner = planner;
     if (run->count("--seed") > 0) ro.seed = seed;
@@ -221,14 +230,5 @@ int main(int argc, char** argv) {
     const pfdrive::app::RunResult r = pfdrive::app::runScenario(ro);
     if (!ro.quiet) printSummary(r);
     return r.exit_code;
-  } catch (const pfdrive::InputError& e) {
-    std::fprintf(stderr, "pfdrive: error: %s\n", e.what());
-    return pfdrive::app::kExitBadInput;
-  } catch (const pfdrive::SimulatorError& e) {
-    std::fprintf(stderr, "pfdrive: simulator error: %s\n", e.what());
-    return pfdrive::app::kExitSimulatorFailure;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "pfdrive: internal error: %s\n", e.what());
-    return pfdrive::app::kExitSimulatorFailure;
-  }
+  });
 }
