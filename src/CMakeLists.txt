@@ -20,6 +20,7 @@ target_compile_options(pfdrive_scenario PRIVATE ${PFDRIVE_WARNINGS})
 add_library(pfdrive_planner
   planner/safety.cpp
   planner/lane_following.cpp
+  planner/lane_entry.cpp
   planner/cost.cpp
   planner/pf_params.cpp
   planner/pf_kernel.cpp

@@ -1,6 +1,7 @@
 #include "planner/pf_kernel.hpp"
 
 #include "planner/fast_noise.hpp"
+#include "planner/lane_entry.hpp"
 #include "planner/lane_following.hpp"
 #include "planner/safety.hpp"
 
@@ -110,6 +111,12 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
   int hint0 = -1;
   const road::FrenetPoint f0 =
       road.toFrenet(geometry::Vec2(in.x0[model::kPX] + c_off * c0, in.x0[model::kPY] + c_off * s0), &hint0);
+  // The band the body covers at the start: entering an OV's band beyond it is held to the lane-entry rule.
+  const double cos_h0 = c0 * f0.ny - s0 * f0.nx;
+  const double sin_h0 = s0 * f0.ny + c0 * f0.nx;
+  const LateralStrip start_band = bodyBand(
+      {f0.s, f0.d, acrossRoadExtent(half_l, half_w, cos_h0, sin_h0), half_l, in.x0[model::kVx]}, p_.margins.obstacle_m);
+  const int k_commit = static_cast<int>(std::lround(p_.lane_entry.commit_s / dt));
   for (int i = 0; i < n_; ++i) {
     px_[i] = in.x0[model::kPX];
     py_[i] = in.x0[model::kPY];
@@ -234,18 +241,16 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
       // Eq. (16): zero weight off the road (3) or inside the obstacle set (5).
       const double cos_h = c2 * f2.ny - s2 * f2.nx;  // cos and sin of the heading relative to the road
       const double sin_h = s2 * f2.ny + c2 * f2.nx;
-      const double extent = half_w * std::abs(cos_h) + half_l * std::abs(sin_h);
+      const double extent = acrossRoadExtent(half_l, half_w, cos_h, sin_h);
       // ... and where the body would come to rest across the road if it steered back now at the lateral-
       // acceleration limit (what the curve leaves of it, v^2 kappa, on the side it needs): a particle
       // whose lateral motion can no longer be stopped inside the edges is lost as well. Without this, lane
       // changes towards the outside of a curve survived at lateral speeds of 3 m/s that no tracker (nor
       // the brake fallback) could stop before the edge once it fell a little behind.
       const double v_lat = v_[i] * (sin_h + slip_per_tan * std::tan(delta_[i]) * cos_h);
-      const double v2_kappa = v_[i] * v_[i] * road.curvatureAtOffset(f2.s, f2.d);
-      const double reserve = std::max(0.1, lim.max_lat_accel_mps2 + (v_lat < 0.0 ? -v2_kappa : v2_kappa));
-      const double drift = v_lat * std::abs(v_lat) / (2.0 * reserve);
-      bool violated = std::max(right_limit - (f2.d - extent + std::min(0.0, drift)),
-                               (f2.d + extent + std::max(0.0, drift)) - left_limit) > road_tolerance;
+      const LateralBand band = stoppingBand(f2.d, extent, v_lat, v_[i] * v_[i] * road.curvatureAtOffset(f2.s, f2.d),
+                                            lim.max_lat_accel_mps2);
+      bool violated = std::max(right_limit - band.lo_m, band.hi_m - left_limit) > road_tolerance;
       const double d_min = cost_.safetyDistance(v_[i]);
       for (int o = 0; o < m && !violated; ++o) {
         const std::size_t oi = static_cast<std::size_t>(k_next) * m + o;
@@ -260,6 +265,10 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
           violated = geometry::overlaps(body.inflated(p_.margins.obstacle_m), obstacles.at(k_next, o));
         }
       }
+      // ... and the lane-entry rule (lane_entry.hpp): no move into the band of an OV ahead that could
+      // brake harder than the ego can stop behind it.
+      violated = violated || !laneEntryClear(road, of, k_next, k_commit, {f2.s, f2.d, extent, half_l, v_[i]},
+                                             start_band, lim.max_decel_mps2, p_.margins.obstacle_m, p_.lane_entry);
       if (violated) {
         w_[i] = 0.0;
         dist_[i] = kInf;

@@ -15,6 +15,8 @@ PfParams scaled(const PfParams& p, double k) {
   s.cost_sigma_preferred_lane_m *= k;
   s.margins.road_m *= k;
   s.margins.obstacle_m *= k;
+  s.lane_entry.ov_decel_mps2 *= k;
+  s.lane_entry.follower_decel_mps2 *= k;
   return s;
 }
 

@@ -45,6 +45,7 @@ struct PfParams {
   double mode_keep_prob = 0.4;
 
   SafetyMargins margins;
+  LaneEntryRule lane_entry;  // entering an OV's path only where it could brake without a collision
   int max_tree_nodes = 6000;
 };
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/lane_entry.hpp"
+
 namespace pfdrive::planner {
 
 namespace {
@@ -122,17 +124,24 @@ void PfPlanner::rerootAt(const PlanningProblem& problem) {
   tree_.reset(root);
 }
 
+bool PfPlanner::entryClear(const road::Road& road, const model::State& x, int k, const LateralStrip& start) const {
+  const int k_commit = static_cast<int>(std::lround(p_.lane_entry.commit_s / p_.step_s));
+  return laneEntryClear(road, frenet_, k, k_commit, bodyFrenet(road, x, vehicle_.geometry), start,
+                        vehicle_.limits.max_decel_mps2, p_.margins.obstacle_m, p_.lane_entry);
+}
+
 void PfPlanner::revalidate(const PlanningProblem& problem) {
   const road::Road& road = *problem.road;
   const prediction::ObstacleSets& s = *problem.obstacles;
   tree_.node(Tree::kRoot).cost = 0.0;
   const double tolerance =
       std::max(0.0, roadViolation(road, problem.start, vehicle_.geometry, p_.margins.road_m)) + 1e-6;
+  const LateralStrip start_band = bodyBand(bodyFrenet(road, problem.start, vehicle_.geometry), p_.margins.obstacle_m);
   tree_.prune([&](int i) {
     const TreeNode& n = tree_.node(i);
     const int k = static_cast<int>(std::lround((n.t_s - problem.t0_s) / p_.step_s));
     return onRoad(road, n.x, vehicle_.geometry, p_.margins.road_m, tolerance) &&
-           obstacleFree(s, k, n.x, vehicle_.geometry, p_.margins.obstacle_m);
+           obstacleFree(s, k, n.x, vehicle_.geometry, p_.margins.obstacle_m) && entryClear(road, n.x, k, start_band);
   });
   // Re-price what was kept against the new obstacle sets: parents first.
   for (int i = 1; i < tree_.size(); ++i) {
@@ -195,6 +204,17 @@ bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& can
   t.x = r.x;
   t.u = r.u;
   if (!trajectoryIsSafe(t, road, *problem.obstacles, problem.t0_s, vehicle_, p_.margins)) return false;
+  const LateralStrip start_band = bodyBand(bodyFrenet(road, start.x, vehicle_.geometry), p_.margins.obstacle_m);
+  // The MMSE trajectory is an average of the survivors: held to the same lateral-motion check of eq. (16)
+  // and the lane-entry rule as each of them.
+  const double tolerance = std::max(0.0, roadViolation(road, start.x, vehicle_.geometry, p_.margins.road_m)) + 1e-6;
+  for (int k = 1; k <= in.steps; ++k) {
+    const model::State& x = r.x[static_cast<std::size_t>(k)];
+    if (!lateralMotionRecoverable(road, x, vehicle_, p_.margins.road_m, tolerance) ||
+        !entryClear(road, x, in.k0 + k, start_band)) {
+      return false;
+    }
+  }
   if (tree_.size() + in.steps > p_.max_tree_nodes) return false;
   // Lines 11-12: vertices and edges.
   const int call = static_cast<int>(call_particles_.size());

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <random>
 
+#include "planner/lane_following.hpp"
 #include "planner/pf_kernel.hpp"
 #include "planner/pf_params.hpp"
 #include "planner/planner.hpp"
@@ -53,6 +54,8 @@ class PfPlanner final : public Planner {
   bool blockedAhead(const model::State& x, int lane, const road::Road& road) const;
   void rerootAt(const PlanningProblem& problem);
   void revalidate(const PlanningProblem& problem);
+  // The lane-entry rule for state x at obstacle step k, from the band `start` the trajectory began in.
+  bool entryClear(const road::Road& road, const model::State& x, int k, const LateralStrip& start) const;
   bool expandOnce(const PlanningProblem& problem, std::vector<int>& candidates);
   int bestLeaf(double horizon_end) const;
 };

@@ -1,6 +1,8 @@
 #pragma once
 // Checks shared by every planner: the road constraint (3) and the obstacle set (5) for one ego state at
 // one step, a whole trajectory, and the safe fallback (brake in lane).
+#include <algorithm>
+
 #include "geometry/box.hpp"
 #include "model/vehicle_model.hpp"
 #include "planner/planner.hpp"
@@ -15,6 +17,17 @@ struct SafetyMargins {
   int substeps = 3;         // a trajectory is also checked at this many points inside each step
 };
 
+// The worst-case braking rule for entering the path of an OV ahead (planner/lane_entry.hpp).
+struct LaneEntryRule {
+  bool enabled = true;
+  double ov_decel_mps2 = 6.0;  // b_o: the braking assumed possible for any OV at any moment
+  double reaction_s = 0.4;     // rho: from the OV's braking until the ego brakes (monitor, cycle, tracker)
+  double commit_s = 1.5;       // the OV may brake this long before the entry without the ego aborting
+  // Entering in front of an OV: it is assumed to react after this long and brake at least this hard.
+  double follower_reaction_s = 1.0;
+  double follower_decel_mps2 = 4.0;
+};
+
 // The ego's body box at state x.
 geometry::OrientedBox egoBox(const model::State& x, const model::VehicleGeometry& g);
 
@@ -26,6 +39,23 @@ double roadViolation(const road::Road& road, const model::State& x, const model:
 // as long as it does not go further out.
 bool onRoad(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, double margin_m,
             double tolerance_m = 0.0);
+
+// The band across the road [lo, hi] that the body (centre offset d, half extent across the road `extent`)
+// would sweep if it steered back now at the lateral-acceleration limit, less what the curve takes (v^2
+// kappa, on the side it needs): v_lat |v_lat| / (2 reserve) beyond where it is, on the side it moves to.
+struct LateralBand {
+  double lo_m = 0.0;
+  double hi_m = 0.0;
+};
+inline LateralBand stoppingBand(double d, double extent, double v_lat, double v2_kappa, double max_lat_accel) {
+  const double reserve = std::max(0.1, max_lat_accel + (v_lat < 0.0 ? -v2_kappa : v2_kappa));
+  const double drift = v_lat * (v_lat < 0.0 ? -v_lat : v_lat) / (2.0 * reserve);
+  return {d - extent + std::min(0.0, drift), d + extent + std::max(0.0, drift)};
+}
+// True when the lateral motion of the car in state x can still be stopped with the body `margin_m` inside
+// the road edges (up to `tolerance_m` beyond them, as onRoad).
+bool lateralMotionRecoverable(const road::Road& road, const model::State& x, const model::VehicleParams& p,
+                              double margin_m, double tolerance_m = 0.0);
 
 // Eq. (5) at step k: the body (grown by margin) overlaps no OV box of S_k. Steps past the prediction use
 // its last step.

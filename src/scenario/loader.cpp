@@ -371,6 +371,18 @@ planner::SafetyMargins parseMargins(const Field& f, planner::SafetyMargins margi
   return margins;
 }
 
+planner::LaneEntryRule parseLaneEntry(const Field& f, planner::LaneEntryRule rule) {
+  const MapField m =
+      f.map({"enabled", "ov_decel_mps2", "reaction_s", "commit_s", "follower_reaction_s", "follower_decel_mps2"});
+  m.optionalBool("enabled", rule.enabled);
+  m.optionalNumber("ov_decel_mps2", Range::positive().atMost(20.0), rule.ov_decel_mps2);
+  m.optionalNumber("reaction_s", Range::nonNegative().atMost(5.0), rule.reaction_s);
+  m.optionalNumber("commit_s", Range::nonNegative().atMost(10.0), rule.commit_s);
+  m.optionalNumber("follower_reaction_s", Range::nonNegative().atMost(5.0), rule.follower_reaction_s);
+  m.optionalNumber("follower_decel_mps2", Range::positive().atMost(20.0), rule.follower_decel_mps2);
+  return rule;
+}
+
 planner::Budget parseBudget(const Field& f, planner::Budget budget) {
   const MapField m = f.map({"mode", "calls", "wall_s"});
   if (const auto mode = m.optional("mode")) {
@@ -391,7 +403,7 @@ planner::PfParams parsePf(const Field& f, const model::VehicleLimits& vehicle) {
                             "sigma_lateral_m", "sigma_gap_m", "safety_distance_m", "safety_headway_s",
                             "sigma_accel_mps2", "sigma_steer_rate_deg_s", "lookahead_min_m", "lookahead_time_s",
                             "steer_gain_1_s", "speed_gain_1_s", "steer_rate_fraction", "cost_sigma_preferred_lane_m",
-                            "cost_mode_change", "mode_keep_prob", "margins", "max_tree_nodes"});
+                            "cost_mode_change", "mode_keep_prob", "margins", "lane_entry", "max_tree_nodes"});
   std::string preset = "full_scale";
   if (const auto name = m.optional("preset")) preset = name->choice({"full_scale", "paper"});
   planner::PfParams p = preset == "paper" ? planner::paperPreset() : planner::fullScalePreset();
@@ -439,6 +451,7 @@ planner::PfParams parsePf(const Field& f, const model::VehicleLimits& vehicle) {
   // A weight, not a probability: the current mode's weight is multiplied by 1 + mode_keep_prob.
   m.optionalNumber("mode_keep_prob", Range::nonNegative().atMost(10.0), p.mode_keep_prob);
   if (const auto margins = m.optional("margins")) p.margins = parseMargins(*margins, p.margins);
+  if (const auto rule = m.optional("lane_entry")) p.lane_entry = parseLaneEntry(*rule, p.lane_entry);
   m.optionalInt("max_tree_nodes", Range::any().atLeast(10.0).atMost(1000000.0), p.max_tree_nodes);
   return p;
 }

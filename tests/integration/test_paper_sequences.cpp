@@ -55,9 +55,12 @@ TEST(PaperSequences, Fig3OvertakingTheStandstillOv) {
 
 TEST(PaperSequences, Fig4TrafficJamFollowsChangesLaneOvertakesAndReturns) {
   // Sec. V-B, Fig. 4: the ego slows down behind the slow OV of the inner lane, keeping its safety
-  // distance; when the OV of the outer lane speeds up (ov_outer: 5 -> 10 m/s at t = 40 s) it changes to
-  // the outer lane, overtakes the inner OV, and moves back to the preferred inner lane.
-  const RunOutput r = runPfdrive("run " + scenario("traffic_jam.yaml") + " --duration 60", "paper_fig4");
+  // distance; when the OV beside it in the outer lane speeds up (ov_outer: 6 -> 10 m/s at t = 40 s) it
+  // changes to the outer lane, overtakes the inner OV, and moves back to the preferred inner lane. The
+  // scene is the start of the traffic jam with the outer OV beside the inner one (in traffic_jam.yaml it
+  // starts 35 m further on and leaves the outer lane open at once).
+  const RunOutput r =
+      runPfdrive("run " + (kSourceRoot / "tests/data/scenarios/fig4_traffic_jam.yaml").string(), "paper_fig4");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::vector<eval::Event> e = eval::readEventsCsv(r.out_dir / "events.csv");
   const std::string listing = slurp(r.out_dir / "events.csv");

@@ -100,6 +100,8 @@ ego:
       cost_mode_change: 3
       mode_keep_prob: 0.6
       margins: {road_m: 0.2, obstacle_m: 0.5}
+      lane_entry: {enabled: false, ov_decel_mps2: 5, reaction_s: 0.5, commit_s: 1, follower_reaction_s: 0.8,
+                   follower_decel_mps2: 3}
       max_tree_nodes: 8000
     prediction: {lateral_time_constant_s: 1.5, growth_mps: 0.2}
 ovs:
@@ -154,6 +156,12 @@ void expectSamePf(const planner::PfParams& a, const planner::PfParams& b) {
   EXPECT_DOUBLE_EQ(a.mode_keep_prob, b.mode_keep_prob);
   EXPECT_DOUBLE_EQ(a.margins.road_m, b.margins.road_m);
   EXPECT_DOUBLE_EQ(a.margins.obstacle_m, b.margins.obstacle_m);
+  EXPECT_EQ(a.lane_entry.enabled, b.lane_entry.enabled);
+  EXPECT_DOUBLE_EQ(a.lane_entry.ov_decel_mps2, b.lane_entry.ov_decel_mps2);
+  EXPECT_DOUBLE_EQ(a.lane_entry.reaction_s, b.lane_entry.reaction_s);
+  EXPECT_DOUBLE_EQ(a.lane_entry.commit_s, b.lane_entry.commit_s);
+  EXPECT_DOUBLE_EQ(a.lane_entry.follower_reaction_s, b.lane_entry.follower_reaction_s);
+  EXPECT_DOUBLE_EQ(a.lane_entry.follower_decel_mps2, b.lane_entry.follower_decel_mps2);
   EXPECT_EQ(a.max_tree_nodes, b.max_tree_nodes);
 }
 
@@ -296,6 +304,7 @@ TEST(ParseScenario, FullScenarioSetsEveryPfAndPredictionField) {
   expected.mode_keep_prob = 0.6;
   expected.margins.road_m = 0.2;
   expected.margins.obstacle_m = 0.5;
+  expected.lane_entry = {false, 5.0, 0.5, 1.0, 0.8, 3.0};
   expected.max_tree_nodes = 8000;
   expectSamePf(s.ego.driver.pf, expected);
   EXPECT_DOUBLE_EQ(s.ego.driver.prediction.lateral_time_constant_s, 1.5);

@@ -1,0 +1,57 @@
+#pragma once
+// Entering the path of an OV: the worst-case braking rule for lane changes.
+//
+// With the steering-rate limit (10.5 deg/s) a lane change is committed about a second before the body
+// reaches the next lane: lateral motion that has begun cannot be reversed in time. So the body may move
+// across into the lateral band of an OV (one whose band it did not reach where the trajectory began) only
+// where neither can run into the other if it brakes:
+// * behind the OV, the ego must be able to stop behind it should the OV brake at rule.ov_decel from
+//   rule.commit_s before the entry (or from now, if sooner):
+//     s_e + L_e/2 + L_o/2 + margin + rho v_e + v_e^2 / (2 b_e)  <=  s_o(t_b) + v_o(t_b)^2 / (2 b_o),
+//   t_b = max(0, t - commit_s), with s_o, v_o the OV's predicted arc length and speed (the right side is
+//   where an OV that brakes at b_o from t_b comes to rest, which no OV braking at most b_o undercuts),
+//   rho the ego's reaction time and b_e its own braking;
+// * in front of the OV, the bumper gap must let the OV stop behind the ego braking at b_e when it reacts
+//   after rho_f and brakes at b_f (rule.follower_*):
+//     gap >= margin + max(0, rho_f v_o + v_o^2 / (2 b_f) - v_e^2 / (2 b_e)),
+//   so that, among other things, the ego never squeezes in beside an OV it has not yet passed.
+// OVs whose band the body already reached are left to the car-following feedback and the obstacle set (5).
+#include "model/vehicle_model.hpp"
+#include "planner/cost.hpp"
+#include "planner/lane_following.hpp"
+#include "planner/safety.hpp"
+#include "road/road.hpp"
+
+namespace pfdrive::planner {
+
+// The ego's body at one step in the road frame: centre arc length and offset, half extent across the road
+// (heading included), half length, speed.
+struct BodyFrenet {
+  double s_m = 0.0;
+  double d_m = 0.0;
+  double half_extent_m = 0.0;
+  double half_length_m = 0.0;
+  double speed_mps = 0.0;
+};
+
+// The body of the car in state x.
+BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model::VehicleGeometry& g);
+
+// The band across the road that the body covers, widened by margin_m on each side.
+inline LateralStrip bodyBand(const BodyFrenet& body, double margin_m) {
+  return {body.d_m - body.half_extent_m - margin_m, body.d_m + body.half_extent_m + margin_m};
+}
+
+// The rule for the body at obstacle step k (k_commit = rule.commit_s in steps): false when it enters the
+// band of an OV too close ahead or behind. `start` is bodyBand() where the trajectory began; `margin_m`
+// widens the body across the road and is kept along it; b_e = ego_decel_mps2.
+bool laneEntryClear(const road::Road& road, const ObstacleFrenet& of, int k, int k_commit, const BodyFrenet& body,
+                    const LateralStrip& start, double ego_decel_mps2, double margin_m, const LaneEntryRule& rule);
+
+// Half the extent across the road of a body of half length half_l and half width half_w whose heading
+// makes angle (cos_rel, sin_rel) with the road.
+inline double acrossRoadExtent(double half_l, double half_w, double cos_rel, double sin_rel) {
+  return half_w * (cos_rel < 0.0 ? -cos_rel : cos_rel) + half_l * (sin_rel < 0.0 ? -sin_rel : sin_rel);
+}
+
+}  // namespace pfdrive::planner
