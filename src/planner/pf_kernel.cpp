@@ -102,6 +102,7 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
   const double left_limit = road.leftEdge() - p_.margins.road_m;
   const double road_tolerance = std::max(0.0, roadViolation(road, in.x0, g, p_.margins.road_m)) + 1e-6;
   const double a_comfort = std::sqrt(lim.max_accel_mps2 * lim.max_decel_mps2);
+  const double lateral_reserve = lim.max_lat_accel_mps2 * std::clamp(p_.lateral_accel_fraction, 0.0, 1.0);
   const LateralStrip target_strip = laneStrip(road, in.target_lane);
   FastNoise noise(rng());
 
@@ -249,7 +250,7 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
       // the brake fallback) could stop before the edge once it fell a little behind.
       const double v_lat = v_[i] * (sin_h + slip_per_tan * std::tan(delta_[i]) * cos_h);
       const LateralBand band = stoppingBand(f2.d, extent, v_lat, v_[i] * v_[i] * road.curvatureAtOffset(f2.s, f2.d),
-                                            lim.max_lat_accel_mps2);
+                                            lateral_reserve);
       bool violated = std::max(right_limit - band.lo_m, band.hi_m - left_limit) > road_tolerance;
       const double d_min = cost_.safetyDistance(v_[i]);
       for (int o = 0; o < m && !violated; ++o) {

@@ -36,6 +36,10 @@ struct PfParams {
   // to catch up with what the plan asks while the real steering lags (a plan at the full rate cannot be
   // tracked through a lag, and a lane change on a curve that falls behind cannot be recovered in the lane).
   double steer_rate_fraction = 0.8;
+  // The lateral-motion check of eq. (16) counts on this fraction of the lateral-acceleration limit to stop
+  // the lateral motion: a lane change planned at the limit, towards the outside of a curve, leaves a
+  // tracker that lags behind it no room before the edge.
+  double lateral_accel_fraction = 0.6;
 
   // Trajectory cost C, summed over the steps (the tree keeps the lowest):
   double cost_sigma_preferred_lane_m = 2.0;  // deviation from the preferred lane's centre

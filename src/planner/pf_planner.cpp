@@ -32,7 +32,8 @@ PfPlanner::PfPlanner(const PfParams& params, const model::VehicleParams& vehicle
       vehicle_(planningVehicle(params, vehicle)),
       kernel_(params, vehicle_),
       cost_(params, vehicle_),
-      rng_(seed) {}
+      rng_(seed),
+      lateral_reserve_mps2_(vehicle_.limits.max_lat_accel_mps2 * std::clamp(params.lateral_accel_fraction, 0.0, 1.0)) {}
 
 void PfPlanner::clear() {
   tree_ = Tree();
@@ -210,7 +211,7 @@ bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& can
   const double tolerance = std::max(0.0, roadViolation(road, start.x, vehicle_.geometry, p_.margins.road_m)) + 1e-6;
   for (int k = 1; k <= in.steps; ++k) {
     const model::State& x = r.x[static_cast<std::size_t>(k)];
-    if (!lateralMotionRecoverable(road, x, vehicle_, p_.margins.road_m, tolerance) ||
+    if (!lateralMotionRecoverable(road, x, vehicle_.geometry, lateral_reserve_mps2_, p_.margins.road_m, tolerance) ||
         !entryClear(road, x, in.k0 + k, start_band)) {
       return false;
     }

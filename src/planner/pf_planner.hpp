@@ -48,6 +48,7 @@ class PfPlanner final : public Planner {
   std::mt19937_64 rng_;
   Trajectory committed_;  // the last plan handed out
   bool record_particles_ = false;
+  double lateral_reserve_mps2_;  // the lateral acceleration the lateral-motion check of eq. (16) counts on
   std::vector<std::vector<ParticlePoint>> call_particles_;  // this cycle's, per call
 
   int horizonSteps() const;

@@ -63,19 +63,16 @@ bool onRoad(const road::Road& road, const model::State& x, const model::VehicleG
   return roadViolation(road, x, g, margin_m) <= std::max(0.0, tolerance_m);
 }
 
-bool lateralMotionRecoverable(const road::Road& road, const model::State& x, const model::VehicleParams& p,
-                              double margin_m, double tolerance_m) {
-  const geometry::OrientedBox body = egoBox(x, p.geometry);
+bool lateralMotionRecoverable(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
+                              double lat_accel_mps2, double margin_m, double tolerance_m) {
+  const geometry::OrientedBox body = egoBox(x, g);
   const road::FrenetPoint f = road.toFrenet(body.centre);
   const double cos_rel = std::cos(body.heading_rad) * f.ny - std::sin(body.heading_rad) * f.nx;
   const double sin_rel = std::sin(body.heading_rad) * f.ny + std::cos(body.heading_rad) * f.nx;
-  const double extent =
-      body.half_width_m * std::abs(cos_rel) + body.half_length_m * std::abs(sin_rel);
-  const double slip_per_tan = p.geometry.centreOffset() / p.geometry.wheelbase_m;
+  const double extent = body.half_width_m * std::abs(cos_rel) + body.half_length_m * std::abs(sin_rel);
   const double v = x[model::kVx];
-  const double v_lat = v * (sin_rel + slip_per_tan * std::tan(x[model::kDelta]) * cos_rel);
-  const LateralBand band =
-      stoppingBand(f.d, extent, v_lat, v * v * road.curvatureAtOffset(f.s, f.d), p.limits.max_lat_accel_mps2);
+  const double v_lat = v * (sin_rel + g.centreOffset() / g.wheelbase_m * std::tan(x[model::kDelta]) * cos_rel);
+  const LateralBand band = stoppingBand(f.d, extent, v_lat, v * v * road.curvatureAtOffset(f.s, f.d), lat_accel_mps2);
   return std::max(road.rightEdge() + margin_m - band.lo_m, band.hi_m - (road.leftEdge() - margin_m)) <=
          std::max(0.0, tolerance_m);
 }

@@ -52,10 +52,10 @@ inline LateralBand stoppingBand(double d, double extent, double v_lat, double v2
   const double drift = v_lat * (v_lat < 0.0 ? -v_lat : v_lat) / (2.0 * reserve);
   return {d - extent + std::min(0.0, drift), d + extent + std::max(0.0, drift)};
 }
-// True when the lateral motion of the car in state x can still be stopped with the body `margin_m` inside
-// the road edges (up to `tolerance_m` beyond them, as onRoad).
-bool lateralMotionRecoverable(const road::Road& road, const model::State& x, const model::VehicleParams& p,
-                              double margin_m, double tolerance_m = 0.0);
+// True when the lateral motion of the car in state x can still be stopped, at lateral acceleration
+// lat_accel_mps2, with the body `margin_m` inside the road edges (up to `tolerance_m` beyond them, as onRoad).
+bool lateralMotionRecoverable(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
+                              double lat_accel_mps2, double margin_m, double tolerance_m = 0.0);
 
 // Eq. (5) at step k: the body (grown by margin) overlaps no OV box of S_k. Steps past the prediction use
 // its last step.

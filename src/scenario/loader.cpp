@@ -402,7 +402,8 @@ planner::PfParams parsePf(const Field& f, const model::VehicleLimits& vehicle) {
                             "resample_threshold", "budget", "nominal_speed_mps", "sigma_speed_mps",
                             "sigma_lateral_m", "sigma_gap_m", "safety_distance_m", "safety_headway_s",
                             "sigma_accel_mps2", "sigma_steer_rate_deg_s", "lookahead_min_m", "lookahead_time_s",
-                            "steer_gain_1_s", "speed_gain_1_s", "steer_rate_fraction", "cost_sigma_preferred_lane_m",
+                            "steer_gain_1_s", "speed_gain_1_s", "steer_rate_fraction", "lateral_accel_fraction",
+                            "cost_sigma_preferred_lane_m",
                             "cost_mode_change", "mode_keep_prob", "margins", "lane_entry", "max_tree_nodes"});
   std::string preset = "full_scale";
   if (const auto name = m.optional("preset")) preset = name->choice({"full_scale", "paper"});
@@ -445,6 +446,7 @@ planner::PfParams parsePf(const Field& f, const model::VehicleLimits& vehicle) {
   m.optionalNumber("steer_gain_1_s", Range::positive(), p.steer_gain_1_s);
   m.optionalNumber("speed_gain_1_s", Range::positive(), p.speed_gain_1_s);
   m.optionalNumber("steer_rate_fraction", Range::positive().atMost(1.0), p.steer_rate_fraction);
+  m.optionalNumber("lateral_accel_fraction", Range::positive().atMost(1.0), p.lateral_accel_fraction);
 
   m.optionalNumber("cost_sigma_preferred_lane_m", Range::positive(), p.cost_sigma_preferred_lane_m);
   m.optionalNumber("cost_mode_change", Range::nonNegative(), p.cost_mode_change);

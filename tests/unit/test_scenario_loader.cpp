@@ -96,6 +96,7 @@ ego:
       lookahead_time_s: 1.2
       steer_gain_1_s: 3
       speed_gain_1_s: 0.8
+      lateral_accel_fraction: 0.5
       cost_sigma_preferred_lane_m: 2.5
       cost_mode_change: 3
       mode_keep_prob: 0.6
@@ -151,6 +152,8 @@ void expectSamePf(const planner::PfParams& a, const planner::PfParams& b) {
   EXPECT_DOUBLE_EQ(a.lookahead_time_s, b.lookahead_time_s);
   EXPECT_DOUBLE_EQ(a.steer_gain_1_s, b.steer_gain_1_s);
   EXPECT_DOUBLE_EQ(a.speed_gain_1_s, b.speed_gain_1_s);
+  EXPECT_DOUBLE_EQ(a.steer_rate_fraction, b.steer_rate_fraction);
+  EXPECT_DOUBLE_EQ(a.lateral_accel_fraction, b.lateral_accel_fraction);
   EXPECT_DOUBLE_EQ(a.cost_sigma_preferred_lane_m, b.cost_sigma_preferred_lane_m);
   EXPECT_DOUBLE_EQ(a.cost_mode_change, b.cost_mode_change);
   EXPECT_DOUBLE_EQ(a.mode_keep_prob, b.mode_keep_prob);
@@ -299,6 +302,7 @@ TEST(ParseScenario, FullScenarioSetsEveryPfAndPredictionField) {
   expected.lookahead_time_s = 1.2;
   expected.steer_gain_1_s = 3.0;
   expected.speed_gain_1_s = 0.8;
+  expected.lateral_accel_fraction = 0.5;
   expected.cost_sigma_preferred_lane_m = 2.5;
   expected.cost_mode_change = 3.0;
   expected.mode_keep_prob = 0.6;

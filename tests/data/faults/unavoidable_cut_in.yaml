@@ -1,6 +1,5 @@
-# A cut-in the ego cannot avoid (safety-sweep episode 682 of seed 1): ov6, asked at t = 14.81 s to change
-# into lane 0, does so at 15.2 s right in front of the ego, 0.29 s of TTC ahead (test_faults.cpp: the
-# contact is logged as not the ego's fault).
+# A cut-in the ego cannot avoid (safety-sweep episode 891 of seed 1): ov4 changes into the ego's lane at
+# t = 15.53 s 0.65 s of TTC ahead of it (test_faults.cpp: the contact is logged as not the ego's fault).
 name: unavoidable_cut_in
 net: ../../../sumo_nets/circuit2.net.xml
 route: [bottom, east, top, west]
@@ -10,7 +9,7 @@ seed: 1
 ego:
   lane: 1
   s_m: 0
-  speed_mps: 11.36
+  speed_mps: 8.61
   plant:
     steer_time_constant_s: 0.1
     speed_time_constant_s: 0.3
@@ -20,62 +19,63 @@ ego:
 ovs:
   - id: ov0
     type: {max_speed_mps: 15.00}
-    lane: 0
-    s_m: 544.67
-    speed_mps: 11.83
+    lane: 1
+    s_m: 577.14
+    speed_mps: 12.19
     events:
-      - {t_s: 21.65, action: stop, decel_mps2: 5.62}
-      - {t_s: 34.59, action: resume}
+      - {t_s: 5.27, action: set_speed, speed_mps: 11.06}
+      - {t_s: 7.22, action: set_speed, speed_mps: 11.02}
+      - {t_s: 15.59, action: set_speed, speed_mps: 12.78}
   - id: ov1
     type: {max_speed_mps: 15.00}
     lane: 0
-    s_m: 382.57
-    speed_mps: 11.73
+    s_m: 142.84
+    speed_mps: 11.71
+    events:
+      - {t_s: 27.30, action: stop, decel_mps2: 4.95}
+      - {t_s: 35.51, action: resume}
   - id: ov2
     type: {max_speed_mps: 15.00}
     lane: 0
-    s_m: 304.75
-    speed_mps: 10.91
+    s_m: 251.76
+    speed_mps: 8.31
+    events:
+      - {t_s: 17.02, action: change_lane, lane: 1}
+      - {t_s: 22.74, action: stop, decel_mps2: 5.02}
+      - {t_s: 30.71, action: resume}
   - id: ov3
     type: {max_speed_mps: 15.00}
     lane: 1
-    s_m: 533.24
-    speed_mps: 12.89
+    s_m: 421.24
+    speed_mps: 5.91
     events:
-      - {t_s: 15.62, action: change_lane, lane: 0}
-      - {t_s: 38.77, action: set_speed, speed_mps: 6.84}
+      - {t_s: 14.97, action: change_lane, lane: 0}
+      - {t_s: 22.01, action: stop, decel_mps2: 5.49}
+      - {t_s: 36.54, action: resume}
   - id: ov4
     type: {max_speed_mps: 15.00}
     lane: 1
-    s_m: 241.47
-    speed_mps: 8.21
+    s_m: 136.64
+    speed_mps: 4.59
     events:
-      - {t_s: 23.61, action: change_lane, lane: 0}
-      - {t_s: 38.81, action: stop, decel_mps2: 4.28}
+      - {t_s: 14.89, action: change_lane, lane: 0}
+      - {t_s: 28.21, action: stop, decel_mps2: 5.36}
+      - {t_s: 42.44, action: resume}
   - id: ov5
     type: {max_speed_mps: 15.00}
     lane: 0
-    s_m: 607.51
-    speed_mps: 11.34
+    s_m: 49.10
+    speed_mps: 8.63
     events:
-      - {t_s: 21.77, action: stop, decel_mps2: 5.23}
-      - {t_s: 32.84, action: resume}
+      - {t_s: 8.76, action: set_speed, speed_mps: 6.31}
+      - {t_s: 22.14, action: set_speed, speed_mps: 8.50}
   - id: ov6
     type: {max_speed_mps: 15.00}
-    lane: 1
-    s_m: 45.93
-    speed_mps: 10.34
+    lane: 0
+    s_m: 345.72
+    speed_mps: 7.11
     events:
-      - {t_s: 14.81, action: change_lane, lane: 0}
-      - {t_s: 18.50, action: change_lane, lane: 1}
-      - {t_s: 30.09, action: change_lane, lane: 0}
-  - id: ov7
-    type: {max_speed_mps: 15.00}
-    lane: 1
-    s_m: 452.93
-    speed_mps: 5.48
-    events:
-      - {t_s: 29.34, action: set_speed, speed_mps: 11.02}
-      - {t_s: 33.00, action: stop, decel_mps2: 5.19}
+      - {t_s: 15.62, action: change_lane, lane: 1}
+      - {t_s: 31.22, action: change_lane, lane: 0}
 expectations:
   no_road_departure: true
