@@ -1,20 +1,8 @@
 #include "planner/lane_entry.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace pfdrive::planner {
-
-BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) {
-  const geometry::OrientedBox box = egoBox(x, g);
-  const road::FrenetPoint f = road.toFrenet(box.centre);
-  const double c = std::cos(box.heading_rad);
-  const double s = std::sin(box.heading_rad);
-  const double cos_rel = c * f.ny - s * f.nx;
-  const double sin_rel = s * f.ny + c * f.nx;
-  return {f.s, f.d, acrossRoadExtent(box.half_length_m, box.half_width_m, cos_rel, sin_rel), box.half_length_m,
-          x[model::kVx]};
-}
 
 bool laneEntryClear(const road::Road& road, const ObstacleFrenet& of, int k, int k_commit, const BodyFrenet& body,
                     const LateralStrip& start, double ego_decel_mps2, double margin_m, const LaneEntryRule& rule) {

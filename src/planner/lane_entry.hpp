@@ -16,26 +16,12 @@
 //     gap >= margin + max(0, rho_f v_o + v_o^2 / (2 b_f) - v_e^2 / (2 b_e)),
 //   so that, among other things, the ego never squeezes in beside an OV it has not yet passed.
 // OVs whose band the body already reached are left to the car-following feedback and the obstacle set (5).
-#include "model/vehicle_model.hpp"
 #include "planner/cost.hpp"
 #include "planner/lane_following.hpp"
 #include "planner/safety.hpp"
 #include "road/road.hpp"
 
 namespace pfdrive::planner {
-
-// The ego's body at one step in the road frame: centre arc length and offset, half extent across the road
-// (heading included), half length, speed.
-struct BodyFrenet {
-  double s_m = 0.0;
-  double d_m = 0.0;
-  double half_extent_m = 0.0;
-  double half_length_m = 0.0;
-  double speed_mps = 0.0;
-};
-
-// The body of the car in state x.
-BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model::VehicleGeometry& g);
 
 // The band across the road that the body covers, widened by margin_m on each side.
 inline LateralStrip bodyBand(const BodyFrenet& body, double margin_m) {
@@ -47,11 +33,5 @@ inline LateralStrip bodyBand(const BodyFrenet& body, double margin_m) {
 // widens the body across the road and is kept along it; b_e = ego_decel_mps2.
 bool laneEntryClear(const road::Road& road, const ObstacleFrenet& of, int k, int k_commit, const BodyFrenet& body,
                     const LateralStrip& start, double ego_decel_mps2, double margin_m, const LaneEntryRule& rule);
-
-// Half the extent across the road of a body of half length half_l and half width half_w whose heading
-// makes angle (cos_rel, sin_rel) with the road.
-inline double acrossRoadExtent(double half_l, double half_w, double cos_rel, double sin_rel) {
-  return half_w * (cos_rel < 0.0 ? -cos_rel : cos_rel) + half_l * (sin_rel < 0.0 ? -sin_rel : sin_rel);
-}
 
 }  // namespace pfdrive::planner

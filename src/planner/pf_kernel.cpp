@@ -98,8 +98,6 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
   const double d_target = road.laneOffset(in.target_lane);
   // Eq. (3) in the road frame: the body's lateral extent inside the edges less the margin; a start already
   // beyond that may be left only inwards (the same tolerance as trajectoryIsSafe).
-  const double right_limit = road.rightEdge() + p_.margins.road_m;
-  const double left_limit = road.leftEdge() - p_.margins.road_m;
   const double road_tolerance = std::max(0.0, roadViolation(road, in.x0, g, p_.margins.road_m)) + 1e-6;
   const double a_comfort = std::sqrt(lim.max_accel_mps2 * lim.max_decel_mps2);
   const double lateral_reserve = lim.max_lat_accel_mps2 * std::clamp(p_.lateral_accel_fraction, 0.0, 1.0);
@@ -116,7 +114,8 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
   const double cos_h0 = c0 * f0.ny - s0 * f0.nx;
   const double sin_h0 = s0 * f0.ny + c0 * f0.nx;
   const LateralStrip start_band = bodyBand(
-      {f0.s, f0.d, acrossRoadExtent(half_l, half_w, cos_h0, sin_h0), half_l, in.x0[model::kVx]}, p_.margins.obstacle_m);
+      {f0.s, f0.d, acrossRoadExtent(half_l, half_w, cos_h0, sin_h0), half_l, in.x0[model::kVx], 0.0},
+      p_.margins.obstacle_m);
   const int k_commit = static_cast<int>(std::lround(p_.lane_entry.commit_s / dt));
   for (int i = 0; i < n_; ++i) {
     px_[i] = in.x0[model::kPX];
@@ -243,15 +242,14 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
       const double cos_h = c2 * f2.ny - s2 * f2.nx;  // cos and sin of the heading relative to the road
       const double sin_h = s2 * f2.ny + c2 * f2.nx;
       const double extent = acrossRoadExtent(half_l, half_w, cos_h, sin_h);
-      // ... and where the body would come to rest across the road if it steered back now at the lateral-
-      // acceleration limit (what the curve leaves of it, v^2 kappa, on the side it needs): a particle
-      // whose lateral motion can no longer be stopped inside the edges is lost as well. Without this, lane
-      // changes towards the outside of a curve survived at lateral speeds of 3 m/s that no tracker (nor
-      // the brake fallback) could stop before the edge once it fell a little behind.
+      // ... and where the body would come to rest across the road if it steered back now at
+      // lateral_accel_fraction of the lateral-acceleration limit (what the curve leaves of it, v^2 kappa, on
+      // the side it needs): a particle whose lateral motion can no longer be stopped inside the edges is
+      // lost as well. Without this, lane changes towards the outside of a curve survived at lateral speeds
+      // of 3 m/s that no tracker (nor the brake fallback) could stop before the edge once it fell behind.
       const double v_lat = v_[i] * (sin_h + slip_per_tan * std::tan(delta_[i]) * cos_h);
-      const LateralBand band = stoppingBand(f2.d, extent, v_lat, v_[i] * v_[i] * road.curvatureAtOffset(f2.s, f2.d),
-                                            lateral_reserve);
-      bool violated = std::max(right_limit - band.lo_m, band.hi_m - left_limit) > road_tolerance;
+      const BodyFrenet body_f{f2.s, f2.d, extent, half_l, v_[i], v_lat};
+      bool violated = !lateralMotionRecoverable(road, body_f, lateral_reserve, p_.margins.road_m, road_tolerance);
       const double d_min = cost_.safetyDistance(v_[i]);
       for (int o = 0; o < m && !violated; ++o) {
         const std::size_t oi = static_cast<std::size_t>(k_next) * m + o;
@@ -268,8 +266,8 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
       }
       // ... and the lane-entry rule (lane_entry.hpp): no move into the band of an OV ahead that could
       // brake harder than the ego can stop behind it.
-      violated = violated || !laneEntryClear(road, of, k_next, k_commit, {f2.s, f2.d, extent, half_l, v_[i]},
-                                             start_band, lim.max_decel_mps2, p_.margins.obstacle_m, p_.lane_entry);
+      violated = violated || !laneEntryClear(road, of, k_next, k_commit, body_f, start_band, lim.max_decel_mps2,
+                                             p_.margins.obstacle_m, p_.lane_entry);
       if (violated) {
         w_[i] = 0.0;
         dist_[i] = kInf;

@@ -125,9 +125,9 @@ void PfPlanner::rerootAt(const PlanningProblem& problem) {
   tree_.reset(root);
 }
 
-bool PfPlanner::entryClear(const road::Road& road, const model::State& x, int k, const LateralStrip& start) const {
+bool PfPlanner::entryClear(const road::Road& road, const BodyFrenet& body, int k, const LateralStrip& start) const {
   const int k_commit = static_cast<int>(std::lround(p_.lane_entry.commit_s / p_.step_s));
-  return laneEntryClear(road, frenet_, k, k_commit, bodyFrenet(road, x, vehicle_.geometry), start,
+  return laneEntryClear(road, frenet_, k, k_commit, body, start,
                         vehicle_.limits.max_decel_mps2, p_.margins.obstacle_m, p_.lane_entry);
 }
 
@@ -142,7 +142,8 @@ void PfPlanner::revalidate(const PlanningProblem& problem) {
     const TreeNode& n = tree_.node(i);
     const int k = static_cast<int>(std::lround((n.t_s - problem.t0_s) / p_.step_s));
     return onRoad(road, n.x, vehicle_.geometry, p_.margins.road_m, tolerance) &&
-           obstacleFree(s, k, n.x, vehicle_.geometry, p_.margins.obstacle_m) && entryClear(road, n.x, k, start_band);
+           obstacleFree(s, k, n.x, vehicle_.geometry, p_.margins.obstacle_m) &&
+           entryClear(road, bodyFrenet(road, n.x, vehicle_.geometry), k, start_band);
   });
   // Re-price what was kept against the new obstacle sets: parents first.
   for (int i = 1; i < tree_.size(); ++i) {
@@ -210,9 +211,9 @@ bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& can
   // and the lane-entry rule as each of them.
   const double tolerance = std::max(0.0, roadViolation(road, start.x, vehicle_.geometry, p_.margins.road_m)) + 1e-6;
   for (int k = 1; k <= in.steps; ++k) {
-    const model::State& x = r.x[static_cast<std::size_t>(k)];
-    if (!lateralMotionRecoverable(road, x, vehicle_.geometry, lateral_reserve_mps2_, p_.margins.road_m, tolerance) ||
-        !entryClear(road, x, in.k0 + k, start_band)) {
+    const BodyFrenet body = bodyFrenet(road, r.x[static_cast<std::size_t>(k)], vehicle_.geometry);
+    if (!lateralMotionRecoverable(road, body, lateral_reserve_mps2_, p_.margins.road_m, tolerance) ||
+        !entryClear(road, body, in.k0 + k, start_band)) {
       return false;
     }
   }

@@ -55,8 +55,8 @@ class PfPlanner final : public Planner {
   bool blockedAhead(const model::State& x, int lane, const road::Road& road) const;
   void rerootAt(const PlanningProblem& problem);
   void revalidate(const PlanningProblem& problem);
-  // The lane-entry rule for state x at obstacle step k, from the band `start` the trajectory began in.
-  bool entryClear(const road::Road& road, const model::State& x, int k, const LateralStrip& start) const;
+  // The lane-entry rule for the body at obstacle step k, from the band `start` the trajectory began in.
+  bool entryClear(const road::Road& road, const BodyFrenet& body, int k, const LateralStrip& start) const;
   bool expandOnce(const PlanningProblem& problem, std::vector<int>& candidates);
   int bestLeaf(double horizon_end) const;
 };

@@ -63,16 +63,25 @@ bool onRoad(const road::Road& road, const model::State& x, const model::VehicleG
   return roadViolation(road, x, g, margin_m) <= std::max(0.0, tolerance_m);
 }
 
-bool lateralMotionRecoverable(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
-                              double lat_accel_mps2, double margin_m, double tolerance_m) {
-  const geometry::OrientedBox body = egoBox(x, g);
-  const road::FrenetPoint f = road.toFrenet(body.centre);
-  const double cos_rel = std::cos(body.heading_rad) * f.ny - std::sin(body.heading_rad) * f.nx;
-  const double sin_rel = std::sin(body.heading_rad) * f.ny + std::cos(body.heading_rad) * f.nx;
-  const double extent = body.half_width_m * std::abs(cos_rel) + body.half_length_m * std::abs(sin_rel);
+BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) {
+  const geometry::OrientedBox box = egoBox(x, g);
+  const road::FrenetPoint f = road.toFrenet(box.centre);
+  const double c = std::cos(box.heading_rad);
+  const double s = std::sin(box.heading_rad);
+  const double cos_rel = c * f.ny - s * f.nx;
+  const double sin_rel = s * f.ny + c * f.nx;
   const double v = x[model::kVx];
+  // The body centre moves at the heading turned by the slip angle, tan(beta) = c tan(delta) / L.
   const double v_lat = v * (sin_rel + g.centreOffset() / g.wheelbase_m * std::tan(x[model::kDelta]) * cos_rel);
-  const LateralBand band = stoppingBand(f.d, extent, v_lat, v * v * road.curvatureAtOffset(f.s, f.d), lat_accel_mps2);
+  return {f.s, f.d, acrossRoadExtent(box.half_length_m, box.half_width_m, cos_rel, sin_rel), box.half_length_m, v,
+          v_lat};
+}
+
+bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m,
+                              double tolerance_m) {
+  const double v2_kappa = body.speed_mps * body.speed_mps * road.curvatureAtOffset(body.s_m, body.d_m);
+  const LateralBand band =
+      stoppingBand(body.d_m, body.half_extent_m, body.lateral_speed_mps, v2_kappa, lat_accel_mps2);
   return std::max(road.rightEdge() + margin_m - band.lo_m, band.hi_m - (road.leftEdge() - margin_m)) <=
          std::max(0.0, tolerance_m);
 }

@@ -40,8 +40,27 @@ double roadViolation(const road::Road& road, const model::State& x, const model:
 bool onRoad(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, double margin_m,
             double tolerance_m = 0.0);
 
+// Half the extent across the road of a body of half length half_l and half width half_w whose heading
+// makes angle (cos_rel, sin_rel) with the road.
+inline double acrossRoadExtent(double half_l, double half_w, double cos_rel, double sin_rel) {
+  return half_w * (cos_rel < 0.0 ? -cos_rel : cos_rel) + half_l * (sin_rel < 0.0 ? -sin_rel : sin_rel);
+}
+
+// The ego's body in the road frame: centre arc length and offset, half extent across the road (heading
+// included), half length, speed, and the body centre's speed across the road (left positive).
+struct BodyFrenet {
+  double s_m = 0.0;
+  double d_m = 0.0;
+  double half_extent_m = 0.0;
+  double half_length_m = 0.0;
+  double speed_mps = 0.0;
+  double lateral_speed_mps = 0.0;
+};
+// The body of the car in state x.
+BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model::VehicleGeometry& g);
+
 // The band across the road [lo, hi] that the body (centre offset d, half extent across the road `extent`)
-// would sweep if it steered back now at the lateral-acceleration limit, less what the curve takes (v^2
+// would sweep if it steered back now at lateral acceleration max_lat_accel, less what the curve takes (v^2
 // kappa, on the side it needs): v_lat |v_lat| / (2 reserve) beyond where it is, on the side it moves to.
 struct LateralBand {
   double lo_m = 0.0;
@@ -52,10 +71,10 @@ inline LateralBand stoppingBand(double d, double extent, double v_lat, double v2
   const double drift = v_lat * (v_lat < 0.0 ? -v_lat : v_lat) / (2.0 * reserve);
   return {d - extent + std::min(0.0, drift), d + extent + std::max(0.0, drift)};
 }
-// True when the lateral motion of the car in state x can still be stopped, at lateral acceleration
-// lat_accel_mps2, with the body `margin_m` inside the road edges (up to `tolerance_m` beyond them, as onRoad).
-bool lateralMotionRecoverable(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
-                              double lat_accel_mps2, double margin_m, double tolerance_m = 0.0);
+// True when the lateral motion of `body` can still be stopped, at lateral acceleration lat_accel_mps2, with
+// it `margin_m` inside the road edges (up to `tolerance_m` beyond them, as onRoad).
+bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m,
+                              double tolerance_m = 0.0);
 
 // Eq. (5) at step k: the body (grown by margin) overlaps no OV box of S_k. Steps past the prediction use
 // its last step.
