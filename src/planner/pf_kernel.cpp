@@ -264,8 +264,8 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
           violated = geometry::overlaps(body.inflated(p_.margins.obstacle_m), obstacles.at(k_next, o));
         }
       }
-      // ... and the lane-entry rule (lane_entry.hpp): no move into the band of an OV ahead that could
-      // brake harder than the ego can stop behind it.
+      // ... and the lane-entry rule (lane_entry.hpp): no move into the band of an OV ahead that could brake
+      // harder than the ego can stop behind it, nor of one behind that would have no room to stop.
       violated = violated || !laneEntryClear(road, of, k_next, k_commit, body_f, start_band, lim.max_decel_mps2,
                                              p_.margins.obstacle_m, p_.lane_entry);
       if (violated) {

@@ -79,11 +79,13 @@ BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model
 
 bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m,
                               double tolerance_m) {
+  const double v_lat = body.lateral_speed_mps;
   const double v2_kappa = body.speed_mps * body.speed_mps * road.curvatureAtOffset(body.s_m, body.d_m);
-  const LateralBand band =
-      stoppingBand(body.d_m, body.half_extent_m, body.lateral_speed_mps, v2_kappa, lat_accel_mps2);
-  return std::max(road.rightEdge() + margin_m - band.lo_m, band.hi_m - (road.leftEdge() - margin_m)) <=
-         std::max(0.0, tolerance_m);
+  const double reserve = std::max(0.1, lat_accel_mps2 + (v_lat < 0.0 ? -v2_kappa : v2_kappa));
+  const double drift = v_lat * std::abs(v_lat) / (2.0 * reserve);
+  const double lo = body.d_m - body.half_extent_m + std::min(0.0, drift);
+  const double hi = body.d_m + body.half_extent_m + std::max(0.0, drift);
+  return std::max(road.rightEdge() + margin_m - lo, hi - (road.leftEdge() - margin_m)) <= std::max(0.0, tolerance_m);
 }
 
 bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& x,

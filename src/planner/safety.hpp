@@ -1,8 +1,6 @@
 #pragma once
 // Checks shared by every planner: the road constraint (3) and the obstacle set (5) for one ego state at
 // one step, a whole trajectory, and the safe fallback (brake in lane).
-#include <algorithm>
-
 #include "geometry/box.hpp"
 #include "model/vehicle_model.hpp"
 #include "planner/planner.hpp"
@@ -17,7 +15,7 @@ struct SafetyMargins {
   int substeps = 3;         // a trajectory is also checked at this many points inside each step
 };
 
-// The worst-case braking rule for entering the path of an OV ahead (planner/lane_entry.hpp).
+// The worst-case braking rule for moving into the path of an OV (planner/lane_entry.hpp).
 struct LaneEntryRule {
   bool enabled = true;
   double ov_decel_mps2 = 6.0;  // b_o: the braking assumed possible for any OV at any moment
@@ -59,20 +57,10 @@ struct BodyFrenet {
 // The body of the car in state x.
 BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model::VehicleGeometry& g);
 
-// The band across the road [lo, hi] that the body (centre offset d, half extent across the road `extent`)
-// would sweep if it steered back now at lateral acceleration max_lat_accel, less what the curve takes (v^2
-// kappa, on the side it needs): v_lat |v_lat| / (2 reserve) beyond where it is, on the side it moves to.
-struct LateralBand {
-  double lo_m = 0.0;
-  double hi_m = 0.0;
-};
-inline LateralBand stoppingBand(double d, double extent, double v_lat, double v2_kappa, double max_lat_accel) {
-  const double reserve = std::max(0.1, max_lat_accel + (v_lat < 0.0 ? -v2_kappa : v2_kappa));
-  const double drift = v_lat * (v_lat < 0.0 ? -v_lat : v_lat) / (2.0 * reserve);
-  return {d - extent + std::min(0.0, drift), d + extent + std::max(0.0, drift)};
-}
-// True when the lateral motion of `body` can still be stopped, at lateral acceleration lat_accel_mps2, with
-// it `margin_m` inside the road edges (up to `tolerance_m` beyond them, as onRoad).
+// True when the lateral motion of `body` can still be stopped with it `margin_m` inside the road edges (up
+// to `tolerance_m` beyond them, as onRoad) by steering back now at lateral acceleration lat_accel_mps2,
+// less what the curve takes (v^2 kappa, on the side it needs): the body drifts v_lat |v_lat| / (2 reserve)
+// further towards the side it moves to.
 bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m,
                               double tolerance_m = 0.0);
 
