@@ -98,7 +98,7 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
   const double d_target = road.laneOffset(in.target_lane);
   // Eq. (3) in the road frame: the body's lateral extent inside the edges less the margin; a start already
   // beyond that may be left only inwards (the same tolerance as trajectoryIsSafe).
-  const double road_tolerance = std::max(0.0, roadViolation(road, in.x0, g, p_.margins.road_m)) + 1e-6;
+  const double road_tolerance = startTolerance(road, in.x0, g, p_.margins.road_m);
   const double a_comfort = std::sqrt(lim.max_accel_mps2 * lim.max_decel_mps2);
   const double lateral_reserve = lim.max_lat_accel_mps2 * std::clamp(p_.lateral_accel_fraction, 0.0, 1.0);
   const LateralStrip target_strip = laneStrip(road, in.target_lane);

@@ -135,8 +135,7 @@ void PfPlanner::revalidate(const PlanningProblem& problem) {
   const road::Road& road = *problem.road;
   const prediction::ObstacleSets& s = *problem.obstacles;
   tree_.node(Tree::kRoot).cost = 0.0;
-  const double tolerance =
-      std::max(0.0, roadViolation(road, problem.start, vehicle_.geometry, p_.margins.road_m)) + 1e-6;
+  const double tolerance = startTolerance(road, problem.start, vehicle_.geometry, p_.margins.road_m);
   const LateralStrip start_band = bodyBand(bodyFrenet(road, problem.start, vehicle_.geometry), p_.margins.obstacle_m);
   tree_.prune([&](int i) {
     const TreeNode& n = tree_.node(i);
@@ -209,7 +208,7 @@ bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& can
   const LateralStrip start_band = bodyBand(bodyFrenet(road, start.x, vehicle_.geometry), p_.margins.obstacle_m);
   // The MMSE trajectory is an average of the survivors: held to the same lateral-motion check of eq. (16)
   // and the lane-entry rule as each of them.
-  const double tolerance = std::max(0.0, roadViolation(road, start.x, vehicle_.geometry, p_.margins.road_m)) + 1e-6;
+  const double tolerance = startTolerance(road, start.x, vehicle_.geometry, p_.margins.road_m);
   for (int k = 1; k <= in.steps; ++k) {
     const BodyFrenet body = bodyFrenet(road, r.x[static_cast<std::size_t>(k)], vehicle_.geometry);
     if (!lateralMotionRecoverable(road, body, lateral_reserve_mps2_, p_.margins.road_m, tolerance) ||

@@ -1,6 +1,8 @@
 #pragma once
 // Checks shared by every planner: the road constraint (3) and the obstacle set (5) for one ego state at
 // one step, a whole trajectory, and the safe fallback (brake in lane).
+#include <algorithm>
+
 #include "geometry/box.hpp"
 #include "model/vehicle_model.hpp"
 #include "planner/planner.hpp"
@@ -37,6 +39,12 @@ double roadViolation(const road::Road& road, const model::State& x, const model:
 // as long as it does not go further out.
 bool onRoad(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, double margin_m,
             double tolerance_m = 0.0);
+// The tolerance for a trajectory that starts at x: how far x itself is beyond the margin (0 when it is on
+// the road), plus 1e-6, so that the start may be planned back from but never further out.
+inline double startTolerance(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
+                             double margin_m) {
+  return std::max(0.0, roadViolation(road, x, g, margin_m)) + 1e-6;
+}
 
 // Half the extent across the road of a body of half length half_l and half width half_w whose heading
 // makes angle (cos_rel, sin_rel) with the road.
