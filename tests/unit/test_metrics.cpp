@@ -1,10 +1,15 @@
 // Run metrics on hand-made step samples with known answers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include "eval/comfort.hpp"
 #include "eval/metrics.hpp"
 
 namespace pfdrive::eval {
@@ -93,6 +98,87 @@ TEST(Metrics, LaneKeepingErrorLeavesOutLaneChanges) {
   EXPECT_EQ(m.lane_changes, 1);
   EXPECT_NEAR(m.lane_rmse_m, 0.2, 1e-9);
   EXPECT_NEAR(m.time_in_preferred_lane_s, 10.0, 1e-9);
+}
+
+// Filtered comfort (eval/comfort.hpp) at the loop's own step: 25 ms, so h = 10 steps = 0.25 s.
+constexpr double kLoopDt = 0.025;
+
+TEST(Comfort, CentredDifferencesGiveTheKnownDerivativesAndIgnoreStepChatter) {
+  // 4 s at 25 ms (161 samples) of v(t) = 10 + 0.25 t^2 plus a chatter of +-0.05 m/s that flips sign every
+  // step, heading psi(t) = 3.0 + 0.1 t wrapped to (-pi, pi] (it passes pi at t = 1.4 s).
+  // A centred difference over 2h is exact on a quadratic, and the chatter cancels in it (samples k - n and
+  // k + n have the same sign when n = 10), so:
+  //   a(t) = 0.5 t on t in [0.25, 3.75] (141 samples): min 0.125, max 1.875 m/s^2;
+  //   j = 0.5 m/s^3 on t in [0.5, 3.5] (121 samples);
+  //   r = 0.1 rad/s throughout, yaw acceleration 0;
+  //   a_lat(t) = v(t) r, largest at t = 3.75 s (k = 150, chatter +0.05): 0.1 (10 + 0.25 * 3.75^2 + 0.05)
+  //     = 1.3565625 m/s^2;
+  //   lateral jerk (a_lat(t+h) - a_lat(t-h)) / 2h = 0.1 a(t) = 0.05 t (the chatter cancels again), so the
+  //     jerk magnitude hypot(0.5, 0.05 t) is largest at t = 3.5 s: hypot(0.5, 0.175).
+  ComfortFilter f(kLoopDt);
+  EXPECT_EQ(f.halfWindowSteps(), 10);
+  for (int k = 0; k <= 160; ++k) {
+    const double t = k * kLoopDt;
+    const double chatter = (k % 2 == 0 ? 1.0 : -1.0) * 0.05;
+    f.add(t, 10.0 + 0.25 * t * t + chatter, std::remainder(3.0 + 0.1 * t, 2.0 * M_PI));
+  }
+  const ComfortSummary& c = f.summary();
+  EXPECT_NEAR(c.window_s, 0.5, 1e-12);
+  EXPECT_EQ(c.accel_samples, 141);
+  EXPECT_EQ(c.jerk_samples, 121);
+  EXPECT_NEAR(c.lon_accel_min_mps2, 0.125, 1e-9);
+  EXPECT_NEAR(c.lon_accel_max_mps2, 1.875, 1e-9);
+  EXPECT_NEAR(c.lon_jerk_max_abs_mps3, 0.5, 1e-9);
+  EXPECT_NEAR(c.yaw_rate_max_abs_rad_s, 0.1, 1e-9);
+  EXPECT_NEAR(c.yaw_accel_max_abs_rad_s2, 0.0, 1e-9);
+  EXPECT_NEAR(c.lat_accel_max_abs_mps2, 1.3565625, 1e-9);
+  EXPECT_NEAR(c.jerk_max_abs_mps3, std::hypot(0.5, 0.175), 1e-9);
+  EXPECT_TRUE(exceededComfortBounds(c).empty());
+}
+
+TEST(Comfort, AnAccelerationStepIsAJerkOfItsSizeOverTheWindow) {
+  // Constant speed, then from t = 2 s a = 1 m/s^2 (v exact at every sample). The filtered acceleration
+  // ramps from 0 to 1 over the 0.5 s centred on t = 2 s, so the jerk, its centred difference over 0.5 s,
+  // peaks at (1 - 0) / 0.5 = 2 m/s^3 at t = 2 s; its magnitude is the same (straight road).
+  // The step-to-step difference of the same motion would read 1 / 0.025 = 40 m/s^3.
+  ComfortFilter f(kLoopDt);
+  for (int k = 0; k <= 200; ++k) {
+    const double t = k * kLoopDt;
+    f.add(t, 10.0 + std::max(0.0, t - 2.0), 0.0);
+  }
+  EXPECT_NEAR(f.summary().lon_accel_max_mps2, 1.0, 1e-9);
+  EXPECT_NEAR(f.summary().lon_accel_min_mps2, 0.0, 1e-9);
+  EXPECT_NEAR(f.summary().lon_jerk_max_abs_mps3, 2.0, 1e-9);
+  EXPECT_NEAR(f.summary().jerk_max_abs_mps3, 2.0, 1e-9);
+}
+
+TEST(Comfort, EachBoundExceededFlipsComfortable) {
+  // Just inside every nuPlan bound: comfortable; each value moved just past its bound alone: one entry,
+  // naming that key.
+  ComfortSummary inside;
+  inside.lon_accel_min_mps2 = -4.04;
+  inside.lon_accel_max_mps2 = 2.39;
+  inside.lat_accel_max_abs_mps2 = 4.88;
+  inside.lon_jerk_max_abs_mps3 = 4.12;
+  inside.jerk_max_abs_mps3 = 8.36;
+  inside.yaw_rate_max_abs_rad_s = 0.94;
+  inside.yaw_accel_max_abs_rad_s2 = 1.92;
+  EXPECT_TRUE(exceededComfortBounds(inside).empty());
+  const std::vector<std::pair<double ComfortSummary::*, double>> past = {
+      {&ComfortSummary::lon_accel_min_mps2, -4.06},    {&ComfortSummary::lon_accel_max_mps2, 2.41},
+      {&ComfortSummary::lat_accel_max_abs_mps2, 4.90}, {&ComfortSummary::lon_jerk_max_abs_mps3, 4.14},
+      {&ComfortSummary::jerk_max_abs_mps3, 8.38},      {&ComfortSummary::yaw_rate_max_abs_rad_s, 0.96},
+      {&ComfortSummary::yaw_accel_max_abs_rad_s2, 1.94}};
+  const std::vector<std::string> keys = {"lon_accel_min_mps2",    "lon_accel_max_mps2",     "lat_accel_max_abs_mps2",
+                                         "lon_jerk_max_abs_mps3", "jerk_max_abs_mps3",      "yaw_rate_max_abs_rad_s",
+                                         "yaw_accel_max_abs_rad_s2"};
+  for (std::size_t i = 0; i < past.size(); ++i) {
+    ComfortSummary s = inside;
+    s.*(past[i].first) = past[i].second;
+    const std::vector<std::string> exceeded = exceededComfortBounds(s);
+    ASSERT_EQ(exceeded.size(), 1u) << keys[i];
+    EXPECT_EQ(exceeded[0].rfind(keys[i] + " ", 0), 0u) << exceeded[0];
+  }
 }
 
 TEST(Metrics, ReadsSumoSsmOutput) {

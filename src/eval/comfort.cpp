@@ -1,0 +1,107 @@
+#include "eval/comfort.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace pfdrive::eval {
+
+namespace {
+
+double wrapPi(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+std::string describe(const char* key, double value, const char* op, double bound) {
+  char buf[128];
+  std::snprintf(buf, sizeof(buf), "%s %.3f %s %.2f", key, value, op, bound);
+  return buf;
+}
+
+}  // namespace
+
+std::vector<std::string> exceededComfortBounds(const ComfortSummary& s, const ComfortBounds& b) {
+  std::vector<std::string> out;
+  if (s.lon_accel_min_mps2 < b.min_lon_accel_mps2) {
+    out.push_back(describe("lon_accel_min_mps2", s.lon_accel_min_mps2, "<", b.min_lon_accel_mps2));
+  }
+  if (s.lon_accel_max_mps2 > b.max_lon_accel_mps2) {
+    out.push_back(describe("lon_accel_max_mps2", s.lon_accel_max_mps2, ">", b.max_lon_accel_mps2));
+  }
+  if (s.lat_accel_max_abs_mps2 > b.max_abs_lat_accel_mps2) {
+    out.push_back(describe("lat_accel_max_abs_mps2", s.lat_accel_max_abs_mps2, ">", b.max_abs_lat_accel_mps2));
+  }
+  if (s.lon_jerk_max_abs_mps3 > b.max_abs_lon_jerk_mps3) {
+    out.push_back(describe("lon_jerk_max_abs_mps3", s.lon_jerk_max_abs_mps3, ">", b.max_abs_lon_jerk_mps3));
+  }
+  if (s.jerk_max_abs_mps3 > b.max_abs_jerk_mps3) {
+    out.push_back(describe("jerk_max_abs_mps3", s.jerk_max_abs_mps3, ">", b.max_abs_jerk_mps3));
+  }
+  if (s.yaw_rate_max_abs_rad_s > b.max_abs_yaw_rate_rad_s) {
+    out.push_back(describe("yaw_rate_max_abs_rad_s", s.yaw_rate_max_abs_rad_s, ">", b.max_abs_yaw_rate_rad_s));
+  }
+  if (s.yaw_accel_max_abs_rad_s2 > b.max_abs_yaw_accel_rad_s2) {
+    out.push_back(describe("yaw_accel_max_abs_rad_s2", s.yaw_accel_max_abs_rad_s2, ">", b.max_abs_yaw_accel_rad_s2));
+  }
+  return out;
+}
+
+ComfortFilter::ComfortFilter(double step_s)
+    : n_(std::max(1, static_cast<int>(std::lround(0.5 * kWindowS / step_s)))),
+      ring_(static_cast<std::size_t>(4 * n_ + 1)) {
+  s_.window_s = 2.0 * n_ * step_s;
+}
+
+const ComfortFilter::Sample& ComfortFilter::ago(int k) const {
+  const std::size_t size = ring_.size();
+  return ring_[(head_ + size - static_cast<std::size_t>(k)) % size];
+}
+
+// Centred on the sample k steps back: from n steps older to n steps newer.
+double ComfortFilter::accelAt(int k) const {
+  const Sample& newer = ago(k - n_);
+  const Sample& older = ago(k + n_);
+  return (newer.v_mps - older.v_mps) / (newer.t_s - older.t_s);
+}
+
+double ComfortFilter::yawRateAt(int k) const {
+  const Sample& newer = ago(k - n_);
+  const Sample& older = ago(k + n_);
+  return (newer.psi_rad - older.psi_rad) / (newer.t_s - older.t_s);
+}
+
+void ComfortFilter::add(double t_s, double speed_mps, double yaw_rad) {
+  // Unwrap: the heading moves by far less than pi in one step.
+  psi_unwrapped_ = count_ == 0 ? yaw_rad : psi_unwrapped_ + wrapPi(yaw_rad - last_raw_psi_);
+  last_raw_psi_ = yaw_rad;
+  if (count_ > 0) head_ = (head_ + 1) % ring_.size();
+  ring_[head_] = {t_s, speed_mps, psi_unwrapped_};
+  ++count_;
+
+  // First derivatives at the sample n steps back, once it has n samples on either side.
+  if (count_ >= 2 * n_ + 1) {
+    const double a = accelAt(n_);
+    const double r = yawRateAt(n_);
+    const double a_lat = ago(n_).v_mps * r;
+    const bool first = s_.accel_samples == 0;
+    s_.lon_accel_min_mps2 = first ? a : std::min(s_.lon_accel_min_mps2, a);
+    s_.lon_accel_max_mps2 = first ? a : std::max(s_.lon_accel_max_mps2, a);
+    s_.lat_accel_max_abs_mps2 = std::max(s_.lat_accel_max_abs_mps2, std::abs(a_lat));
+    s_.yaw_rate_max_abs_rad_s = std::max(s_.yaw_rate_max_abs_rad_s, std::abs(r));
+    ++s_.accel_samples;
+  }
+  // Second derivatives at the sample 2n steps back: differences of the first ones n steps either side.
+  if (count_ >= 4 * n_ + 1) {
+    const int newer = n_;
+    const int older = 3 * n_;
+    const double span_s = ago(newer).t_s - ago(older).t_s;
+    const double r_newer = yawRateAt(newer);
+    const double r_older = yawRateAt(older);
+    const double j_lon = (accelAt(newer) - accelAt(older)) / span_s;
+    const double j_lat = (ago(newer).v_mps * r_newer - ago(older).v_mps * r_older) / span_s;
+    s_.lon_jerk_max_abs_mps3 = std::max(s_.lon_jerk_max_abs_mps3, std::abs(j_lon));
+    s_.jerk_max_abs_mps3 = std::max(s_.jerk_max_abs_mps3, std::hypot(j_lon, j_lat));
+    s_.yaw_accel_max_abs_rad_s2 = std::max(s_.yaw_accel_max_abs_rad_s2, std::abs((r_newer - r_older) / span_s));
+    ++s_.jerk_samples;
+  }
+}
+
+}  // namespace pfdrive::eval
