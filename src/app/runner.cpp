@@ -469,6 +469,7 @@ RunResult runScenario(const RunOptions& options) {
       eval::StepSample sample;
       sample.t_s = t;
       sample.speed_mps = x[model::kVx];
+      sample.yaw_rad = x[model::kPsi];
       sample.ds_m = road.deltaS(f.s, last_s);
       last_s = f.s;
       sample.lane = road.laneAt(f.d);

@@ -1,5 +1,6 @@
 #include "eval/metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <regex>
@@ -11,7 +12,7 @@ namespace pfdrive::eval {
 
 MetricsRecorder::MetricsRecorder(std::string scenario, std::string planner, std::uint64_t seed,
                                  double nominal_speed_mps, double step_s)
-    : step_s_(step_s) {
+    : step_s_(step_s), comfort_(step_s) {
   m_.scenario = std::move(scenario);
   m_.planner = std::move(planner);
   m_.seed = seed;
@@ -59,6 +60,7 @@ void MetricsRecorder::add(const StepSample& s) {
     m_.min_ttc_s = std::min(m_.min_ttc_s, s.ttc_s);
     if (s.ttc_s < 1.5) m_.time_ttc_below_1_5_s += step_s_;
   }
+  comfort_.add(s.t_s, s.speed_mps, s.yaw_rad);
   if (m_.steps > 1) {
     m_.max_long_accel_mps2 = std::max(m_.max_long_accel_mps2, std::abs(s.accel_mps2));
     if (have_accel_) m_.max_jerk_mps3 = std::max(m_.max_jerk_mps3, std::abs(s.accel_mps2 - last_accel_) / step_s_);
@@ -94,6 +96,9 @@ RunMetrics MetricsRecorder::finish(const scenario::Expectations& e, double wall_
   m.progress_ratio = m.nominal_speed_mps > 0.0 && m.sim_time_s > 0.0
                           ? m.distance_m / (m.nominal_speed_mps * m.sim_time_s)
                           : 0.0;
+  m.comfort = comfort_.summary();
+  m.comfort_exceeded = exceededComfortBounds(m.comfort);
+  m.comfortable = m.comfort_exceeded.empty();
   m.expectations_failed = checkExpectations(e, m);
   m.expectations_met = m.expectations_failed.empty() && m.status == "ok";
   return m;
@@ -198,10 +203,22 @@ std::string toJson(const RunMetrics& m, bool with_timing) {
                 {"min_pet_s", finiteOrNull(m.ssm->min_pet_s)},
                 {"max_drac_mps2", m.ssm->max_drac_mps2}};
   }
+  // Raw step-to-step figures first, then the filtered ones held to nuPlan's bounds (eval/comfort.hpp).
+  const ComfortSummary& c = m.comfort;
   j["comfort"] = {{"max_long_accel_mps2", m.max_long_accel_mps2},
                   {"max_lat_accel_mps2", m.max_lat_accel_mps2},
                   {"max_jerk_mps3", m.max_jerk_mps3},
-                  {"max_steer_rate_deg_s", m.max_steer_rate_deg_s}};
+                  {"max_steer_rate_deg_s", m.max_steer_rate_deg_s},
+                  {"window_s", c.window_s},
+                  {"lon_accel_min_mps2", c.lon_accel_min_mps2},
+                  {"lon_accel_max_mps2", c.lon_accel_max_mps2},
+                  {"lat_accel_max_abs_mps2", c.lat_accel_max_abs_mps2},
+                  {"lon_jerk_max_abs_mps3", c.lon_jerk_max_abs_mps3},
+                  {"jerk_max_abs_mps3", c.jerk_max_abs_mps3},
+                  {"yaw_rate_max_abs_rad_s", c.yaw_rate_max_abs_rad_s},
+                  {"yaw_accel_max_abs_rad_s2", c.yaw_accel_max_abs_rad_s2},
+                  {"comfortable", m.comfortable},
+                  {"exceeded", m.comfort_exceeded}};
   j["lane_keeping"] = {{"lateral_rmse_m", m.lane_rmse_m}, {"time_in_preferred_lane_s", m.time_in_preferred_lane_s}};
   j["progress_ratio"] = m.progress_ratio;
   if (m.planner_summary) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "eval/comfort.hpp"
 #include "scenario/scenario.hpp"
 
 namespace pfdrive::eval {
@@ -14,7 +15,8 @@ namespace pfdrive::eval {
 // What the loop measured at one step, after the simulator moved.
 struct StepSample {
   double t_s = 0.0;
-  double speed_mps = 0.0;
+  double speed_mps = 0.0;                 // of the rear-axle centre, the plant's true state
+  double yaw_rad = 0.0;                   // heading psi, the plant's true state (wrapped or not)
   double ds_m = 0.0;                      // progress along the road since the previous sample
   int lane = -1;                          // lane of the ego's body centre, -1 off the road
   bool off_road = false;                  // some corner of the ego's box is outside the road (eq. (3))
@@ -103,10 +105,15 @@ struct RunMetrics {
   // Safety and comfort.
   double min_ttc_s = 0.0;             // inf when never closing on a leader
   double time_ttc_below_1_5_s = 0.0;  // [s] spent with TTC < 1.5 s
+  // Comfort, raw: from one step to the next.
   double max_long_accel_mps2 = 0.0;   // max |a|
   double max_lat_accel_mps2 = 0.0;
   double max_jerk_mps3 = 0.0;
   double max_steer_rate_deg_s = 0.0;
+  // Comfort as nuPlan judges it: filtered over 0.5 s (eval/comfort.hpp), held to its bounds.
+  ComfortSummary comfort;
+  std::vector<std::string> comfort_exceeded;  // the bounds exceeded; empty: comfortable
+  bool comfortable = true;
   double lane_rmse_m = 0.0;           // to the lane centre, outside +-3 s of a lane change
   double time_in_preferred_lane_s = 0.0;
   double nominal_speed_mps = 0.0;
@@ -118,6 +125,8 @@ struct RunMetrics {
 
 class MetricsRecorder {
  public:
+  // nominal_speed_mps: the speed the ego is asked to keep (progress ratio); step_s: the loop's step (the TTC
+  // time, the comfort filter's window).
   MetricsRecorder(std::string scenario, std::string planner, std::uint64_t seed, double nominal_speed_mps,
                   double step_s);
   void add(const StepSample& s);
@@ -138,6 +147,7 @@ class MetricsRecorder {
   double step_s_ = 0.025;
   double last_accel_ = 0.0;
   bool have_accel_ = false;
+  ComfortFilter comfort_;
   std::vector<double> lane_change_times_;
   std::vector<std::pair<double, double>> lane_errors_;  // (t, error)
 };

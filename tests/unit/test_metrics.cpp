@@ -181,6 +181,25 @@ TEST(Comfort, EachBoundExceededFlipsComfortable) {
   }
 }
 
+TEST(Comfort, BrakingHarderThanTheBoundMakesTheRunUncomfortable) {
+  // Braking from 20 m/s at a constant 4.0 m/s^2 for 3 s is inside nuPlan's -4.05 m/s^2; at 4.1 it is not.
+  // The recorder's flag, its list and metrics.json say so.
+  for (const double decel : {4.0, 4.1}) {
+    MetricsRecorder r("s", "p", 1, 20.0, kLoopDt);
+    for (int k = 0; k <= 120; ++k) {
+      const double t = k * kLoopDt;
+      StepSample s = sample(t, 20.0 - decel * t);
+      r.add(s);
+    }
+    const RunMetrics m = r.finish({}, 0.0);
+    EXPECT_NEAR(m.comfort.lon_accel_min_mps2, -decel, 1e-9);
+    EXPECT_EQ(m.comfortable, decel < 4.05) << decel;
+    EXPECT_EQ(m.comfort_exceeded.size(), decel < 4.05 ? 0u : 1u);
+    const std::string json = toJson(m, false);
+    EXPECT_NE(json.find(decel < 4.05 ? "\"comfortable\": true" : "\"comfortable\": false"), std::string::npos);
+  }
+}
+
 TEST(Metrics, ReadsSumoSsmOutput) {
   const auto file = std::filesystem::temp_directory_path() / "pfdrive_ssm_test.xml";
   std::ofstream(file) << R"(<SSMLog>
