@@ -17,6 +17,7 @@ MetricsRecorder::MetricsRecorder(std::string scenario, std::string planner, std:
   m_.planner = std::move(planner);
   m_.seed = seed;
   m_.nominal_speed_mps = nominal_speed_mps;
+  m_.speed_limit_mps = nominal_speed_mps + kSpeedToleranceMps;
   m_.min_gap_m = std::numeric_limits<double>::infinity();
   m_.min_ttc_s = std::numeric_limits<double>::infinity();
 }
@@ -58,8 +59,12 @@ void MetricsRecorder::add(const StepSample& s) {
   // Safety and comfort.
   if (std::isfinite(s.ttc_s)) {
     m_.min_ttc_s = std::min(m_.min_ttc_s, s.ttc_s);
-    if (s.ttc_s < 1.5) m_.time_ttc_below_1_5_s += step_s_;
+    if (s.ttc_s < ScoreTerms::kTtcBoundS) {
+      m_.time_ttc_below_1_5_s += step_s_;
+      ++m_.steps_ttc_below_1_5_s;
+    }
   }
+  if (s.speed_mps <= m_.speed_limit_mps) ++m_.steps_within_speed_limit;
   comfort_.add(s.t_s, s.speed_mps, s.yaw_rad);
   if (m_.steps > 1) {
     m_.max_long_accel_mps2 = std::max(m_.max_long_accel_mps2, std::abs(s.accel_mps2));
@@ -99,9 +104,30 @@ RunMetrics MetricsRecorder::finish(const scenario::Expectations& e, double wall_
   m.comfort = comfort_.summary();
   m.comfort_exceeded = exceededComfortBounds(m.comfort);
   m.comfortable = m.comfort_exceeded.empty();
+  m.score_terms = closedLoopScore(m);
+  m.score = m.score_terms.score;
   m.expectations_failed = checkExpectations(e, m);
   m.expectations_met = m.expectations_failed.empty() && m.status == "ok";
   return m;
+}
+
+ScoreTerms closedLoopScore(const RunMetrics& m) {
+  ScoreTerms st;
+  st.no_ego_at_fault_collision = m.collisions_ego_at_fault == 0 ? 1 : 0;
+  st.no_road_departure = m.road_departures == 0 ? 1 : 0;
+  st.making_progress = m.progress_ratio >= ScoreTerms::kMinProgressRatio ? 1 : 0;
+  const double steps = static_cast<double>(std::max<long>(1, m.steps));
+  st.progress = std::clamp(m.progress_ratio, 0.0, 1.0);
+  st.ttc = m.steps > 0 ? 1.0 - static_cast<double>(m.steps_ttc_below_1_5_s) / steps : 1.0;
+  st.speed_limit = m.steps > 0 ? static_cast<double>(m.steps_within_speed_limit) / steps : 1.0;
+  st.comfort = m.comfortable ? 1.0 : 0.0;
+  constexpr double kWeights =
+      ScoreTerms::kProgressWeight + ScoreTerms::kTtcWeight + ScoreTerms::kSpeedLimitWeight + ScoreTerms::kComfortWeight;
+  st.weighted_mean = (ScoreTerms::kProgressWeight * st.progress + ScoreTerms::kTtcWeight * st.ttc +
+                      ScoreTerms::kSpeedLimitWeight * st.speed_limit + ScoreTerms::kComfortWeight * st.comfort) /
+                     kWeights;
+  st.score = st.no_ego_at_fault_collision * st.no_road_departure * st.making_progress * st.weighted_mean;
+  return st;
 }
 
 std::vector<std::string> checkExpectations(const scenario::Expectations& e, const RunMetrics& m) {
@@ -221,6 +247,17 @@ std::string toJson(const RunMetrics& m, bool with_timing) {
                   {"exceeded", m.comfort_exceeded}};
   j["lane_keeping"] = {{"lateral_rmse_m", m.lane_rmse_m}, {"time_in_preferred_lane_s", m.time_in_preferred_lane_s}};
   j["progress_ratio"] = m.progress_ratio;
+  const ScoreTerms& st = m.score_terms;
+  j["score"] = m.score;
+  j["score_terms"] = {
+      {"no_ego_at_fault_collision", st.no_ego_at_fault_collision},
+      {"no_road_departure", st.no_road_departure},
+      {"making_progress", st.making_progress},
+      {"progress", {{"value", st.progress}, {"weight", ScoreTerms::kProgressWeight}}},
+      {"ttc", {{"value", st.ttc}, {"weight", ScoreTerms::kTtcWeight}}},
+      {"speed_limit", {{"value", st.speed_limit}, {"weight", ScoreTerms::kSpeedLimitWeight}, {"limit_mps", m.speed_limit_mps}}},
+      {"comfort", {{"value", st.comfort}, {"weight", ScoreTerms::kComfortWeight}}},
+      {"weighted_mean", st.weighted_mean}};
   if (m.planner_summary) {
     const PlannerSummary& p = *m.planner_summary;
     j["planner_cycles"] = p.planner_cycles;

@@ -82,6 +82,31 @@ struct RunIncident {
   std::string what;
 };
 
+// One closed-loop score per run, after nuPlan's: the product of the multipliers (each 0 or 1) times the
+// weighted mean of the terms (each in [0, 1]).
+struct ScoreTerms {
+  static constexpr double kProgressWeight = 5.0;
+  static constexpr double kTtcWeight = 5.0;
+  static constexpr double kSpeedLimitWeight = 4.0;
+  static constexpr double kComfortWeight = 2.0;
+  static constexpr double kMinProgressRatio = 0.2;  // making progress
+  static constexpr double kTtcBoundS = 1.5;
+  // Multipliers.
+  int no_ego_at_fault_collision = 1;  // collisions_ego_at_fault == 0
+  int no_road_departure = 1;          // road_departures == 0
+  int making_progress = 1;            // progress_ratio >= kMinProgressRatio
+  // Terms.
+  double progress = 0.0;     // progress_ratio clipped to [0, 1]
+  double ttc = 0.0;          // share of steps with TTC >= kTtcBoundS (no leader closing in counts as above)
+  double speed_limit = 0.0;  // share of steps with speed <= speed_limit_mps
+  double comfort = 0.0;      // 1 if comfortable, else 0
+  double weighted_mean = 0.0;
+  double score = 0.0;
+};
+
+// The ego may exceed the run's nominal speed by this much before a step counts against its speed-limit term.
+constexpr double kSpeedToleranceMps = 1.0;
+
 struct RunMetrics {
   std::string scenario;
   std::string planner;
@@ -105,6 +130,7 @@ struct RunMetrics {
   // Safety and comfort.
   double min_ttc_s = 0.0;             // inf when never closing on a leader
   double time_ttc_below_1_5_s = 0.0;  // [s] spent with TTC < 1.5 s
+  long steps_ttc_below_1_5_s = 0;     // the steps of it
   // Comfort, raw: from one step to the next.
   double max_long_accel_mps2 = 0.0;   // max |a|
   double max_lat_accel_mps2 = 0.0;
@@ -114,6 +140,8 @@ struct RunMetrics {
   ComfortSummary comfort;
   std::vector<std::string> comfort_exceeded;  // the bounds exceeded; empty: comfortable
   bool comfortable = true;
+  double speed_limit_mps = 0.0;       // nominal speed + kSpeedToleranceMps
+  long steps_within_speed_limit = 0;  // steps with speed <= speed_limit_mps
   double lane_rmse_m = 0.0;           // to the lane centre, outside +-3 s of a lane change
   double time_in_preferred_lane_s = 0.0;
   double nominal_speed_mps = 0.0;
@@ -121,12 +149,14 @@ struct RunMetrics {
   std::optional<SsmSummary> ssm;
   std::vector<RunIncident> incidents;
   std::vector<RunIncident> collision_log;  // each collision episode: when, with whom, whose fault
+  ScoreTerms score_terms;
+  double score = 0.0;                 // closed-loop score in [0, 1]: score_terms.score
 };
 
 class MetricsRecorder {
  public:
-  // nominal_speed_mps: the speed the ego is asked to keep (progress ratio); step_s: the loop's step (the TTC
-  // time, the comfort filter's window).
+  // nominal_speed_mps: the speed the ego is asked to keep (progress ratio; the speed limit of the score is
+  // this plus kSpeedToleranceMps); step_s: the loop's step (the TTC time, the comfort filter's window).
   MetricsRecorder(std::string scenario, std::string planner, std::uint64_t seed, double nominal_speed_mps,
                   double step_s);
   void add(const StepSample& s);
@@ -151,6 +181,9 @@ class MetricsRecorder {
   std::vector<double> lane_change_times_;
   std::vector<std::pair<double, double>> lane_errors_;  // (t, error)
 };
+
+// The closed-loop score of m from its counts, progress ratio, TTC and speed-limit steps and comfort flag.
+ScoreTerms closedLoopScore(const RunMetrics& m);
 
 // Checks e against m; returns the descriptions of the expectations that failed.
 std::vector<std::string> checkExpectations(const scenario::Expectations& e, const RunMetrics& m);

@@ -200,6 +200,93 @@ TEST(Comfort, BrakingHarderThanTheBoundMakesTheRunUncomfortable) {
   }
 }
 
+// A run that the score should rate perfect: no contact, on the road, progress, TTC, speed and comfort in.
+RunMetrics goodRun() {
+  RunMetrics m;
+  m.steps = 100;
+  m.progress_ratio = 1.0;
+  m.steps_within_speed_limit = 100;
+  m.comfortable = true;
+  return m;
+}
+
+TEST(Score, APerfectRunScoresOne) {
+  // 100 steps at the nominal 10 m/s, no leader, no OV: progress ratio 100 m / (10 m/s * 9.9 s) > 1, clipped
+  // to 1; TTC, speed-limit and comfort terms 1; every multiplier 1: score (5 + 5 + 4 + 2) / 16 = 1.
+  MetricsRecorder r("s", "p", 1, 10.0, kDt);
+  for (int i = 0; i < 100; ++i) r.add(sample(i * kDt, 10.0));
+  const RunMetrics m = r.finish({}, 0.0);
+  EXPECT_DOUBLE_EQ(m.score_terms.progress, 1.0);
+  EXPECT_DOUBLE_EQ(m.score_terms.ttc, 1.0);
+  EXPECT_DOUBLE_EQ(m.score_terms.speed_limit, 1.0);
+  EXPECT_DOUBLE_EQ(m.score_terms.comfort, 1.0);
+  EXPECT_DOUBLE_EQ(m.score, 1.0);
+  EXPECT_DOUBLE_EQ(closedLoopScore(goodRun()).score, 1.0);
+  const std::string json = toJson(m, false);
+  EXPECT_NE(json.find("\"score\": 1.0"), std::string::npos);
+  EXPECT_NE(json.find("\"score_terms\""), std::string::npos);
+}
+
+TEST(Score, EachMultiplierZeroesTheScore) {
+  RunMetrics fault = goodRun();
+  fault.collisions = 1;
+  fault.collisions_ego_at_fault = 1;
+  EXPECT_EQ(closedLoopScore(fault).no_ego_at_fault_collision, 0);
+  EXPECT_DOUBLE_EQ(closedLoopScore(fault).score, 0.0);
+  // A contact the ego did not cause leaves the score alone.
+  RunMetrics not_ours = goodRun();
+  not_ours.collisions = 1;
+  EXPECT_DOUBLE_EQ(closedLoopScore(not_ours).score, 1.0);
+
+  RunMetrics departed = goodRun();
+  departed.road_departures = 1;
+  EXPECT_EQ(closedLoopScore(departed).no_road_departure, 0);
+  EXPECT_DOUBLE_EQ(closedLoopScore(departed).score, 0.0);
+
+  // Making progress: a progress ratio of at least 0.2. At 0.2 the score is (5 * 0.2 + 5 + 4 + 2) / 16 = 0.75.
+  RunMetrics slow = goodRun();
+  slow.progress_ratio = 0.19;
+  EXPECT_EQ(closedLoopScore(slow).making_progress, 0);
+  EXPECT_DOUBLE_EQ(closedLoopScore(slow).score, 0.0);
+  slow.progress_ratio = 0.2;
+  EXPECT_EQ(closedLoopScore(slow).making_progress, 1);
+  EXPECT_NEAR(closedLoopScore(slow).score, 0.75, 1e-12);
+}
+
+TEST(Score, WeightedMeanOfTheTerms) {
+  // Progress 0.5, TTC >= 1.5 s on 80 of 100 steps, within the speed limit on 90, not comfortable:
+  // (5 * 0.5 + 5 * 0.8 + 4 * 0.9 + 2 * 0) / 16 = 10.1 / 16 = 0.63125.
+  RunMetrics m = goodRun();
+  m.progress_ratio = 0.5;
+  m.steps_ttc_below_1_5_s = 20;
+  m.steps_within_speed_limit = 90;
+  m.comfortable = false;
+  const ScoreTerms st = closedLoopScore(m);
+  EXPECT_DOUBLE_EQ(st.ttc, 0.8);
+  EXPECT_DOUBLE_EQ(st.speed_limit, 0.9);
+  EXPECT_DOUBLE_EQ(st.comfort, 0.0);
+  EXPECT_NEAR(st.weighted_mean, 0.63125, 1e-12);
+  EXPECT_NEAR(st.score, 0.63125, 1e-12);
+}
+
+TEST(Score, RecorderCountsSpeedLimitAndTtcSteps) {
+  // Nominal 10 m/s, so the limit is 11 m/s. 100 steps: 25 at 11.5 m/s, the rest at 10 (11 itself would
+  // count as within); TTC 1.0 s on 10 steps, 1.5 s (at the bound: counts as above) on 10: speed term 0.75,
+  // TTC term 0.9.
+  MetricsRecorder r("s", "p", 1, 10.0, kDt);
+  for (int i = 0; i < 100; ++i) {
+    StepSample s = sample(i * kDt, i < 25 ? 11.5 : 10.0);
+    if (i >= 50 && i < 60) s.ttc_s = 1.0;
+    if (i >= 60 && i < 70) s.ttc_s = 1.5;
+    r.add(s);
+  }
+  const RunMetrics m = r.finish({}, 0.0);
+  EXPECT_DOUBLE_EQ(m.speed_limit_mps, 11.0);
+  EXPECT_NEAR(m.score_terms.speed_limit, 0.75, 1e-12);
+  EXPECT_NEAR(m.score_terms.ttc, 0.9, 1e-12);
+  EXPECT_NEAR(m.time_ttc_below_1_5_s, 1.0, 1e-9);
+}
+
 TEST(Metrics, ReadsSumoSsmOutput) {
   const auto file = std::filesystem::temp_directory_path() / "pfdrive_ssm_test.xml";
   std::ofstream(file) << R"(<SSMLog>
