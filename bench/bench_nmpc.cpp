@@ -3,6 +3,7 @@
 // 0.1 s). Scenario: 12 m/s through a lane-change plan (~2.5 m to the left in ~2.4 s), the ego 0.2 m off
 // the plan. Timings are for information; nothing gates on them.
 #include <algorithm>
+#include <memory>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -76,6 +77,33 @@ void BM_NmpcTrackCold(benchmark::State& state) {
   state.counters["failed"] = static_cast<double>(failed);
 }
 BENCHMARK(BM_NmpcTrackCold)->Arg(10)->Arg(15)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond);
+
+// The very first solve of a new tracker: cold, and Ipopt's set-up (OptimizeTNLP) on top. The state is
+// 0.2 m off the plan (representativeState); `off_m` adds to that.
+void BM_NmpcFirstSolve(benchmark::State& state) {
+  const VehicleParams vp;
+  const auto plan = laneChangePlan(vp);
+  State x = representativeState(plan);
+  x[pfdrive::model::kPY] -= 0.1 * static_cast<double>(state.range(1));
+  const NmpcParams params = paramsFor(static_cast<int>(state.range(0)));
+  long iterations = 0;
+  long failed = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto tracker = std::make_unique<NmpcTracker>(params, vp);
+    state.ResumeTiming();
+    const TrackResult r = tracker->track(kT, x, plan);
+    iterations += r.iterations;
+    failed += r.status != TrackStatus::kSolved;
+    benchmark::DoNotOptimize(r.u);
+    state.PauseTiming();
+    tracker.reset();
+    state.ResumeTiming();
+  }
+  state.counters["ipopt_iter"] = benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
+  state.counters["failed"] = static_cast<double>(failed);
+}
+BENCHMARK(BM_NmpcFirstSolve)->ArgsProduct({{10, 20}, {0, 5}})->ArgNames({"N", "extra_off_dm"})->Unit(benchmark::kMillisecond);
 
 void BM_NmpcTrackWarm(benchmark::State& state) {
   const VehicleParams vp;

@@ -33,9 +33,6 @@ target_compile_options(pfdrive_planner PRIVATE ${PFDRIVE_WARNINGS})
 add_library(pfdrive_control control/nmpc_tracker.cpp control/nmpc_transcription.cpp)
 target_link_libraries(pfdrive_control PUBLIC pfdrive_core pfdrive_planner PRIVATE PkgConfig::IPOPT)
 target_compile_options(pfdrive_control PRIVATE ${PFDRIVE_WARNINGS})
-if(PFDRIVE_SANITIZE)
-  target_compile_definitions(pfdrive_control PRIVATE PFDRIVE_SANITIZED)
-endif()
 
 # Ego drivers that act every step: lanekeep, and the plan follower that runs a planner.
 add_library(pfdrive_driver driver/lanekeep.cpp driver/plan_follower.cpp)

@@ -60,14 +60,16 @@ bool inWindow(const std::vector<std::pair<double, double>>& windows, double t_s)
 }
 
 // The NMPC of src/control as the plan follower's tracker; the solves inside `failing` windows are made
-// to fail (fault injection).
+// to fail, those inside `slow` windows to burn twice the CPU cap per iteration (fault injection).
 class NmpcAdapter final : public driver::Tracker {
  public:
-  NmpcAdapter(const control::NmpcParams& p, const model::VehicleParams& v, std::vector<std::pair<double, double>> failing)
-      : nmpc_(p, v), failing_(std::move(failing)) {}
+  NmpcAdapter(const control::NmpcParams& p, const model::VehicleParams& v, std::vector<std::pair<double, double>> failing,
+              std::vector<std::pair<double, double>> slow)
+      : nmpc_(p, v), failing_(std::move(failing)), slow_(std::move(slow)) {}
   std::string name() const override { return "nmpc"; }
   driver::TrackOutput track(double t_s, const model::State& x, const planner::Trajectory& plan) override {
     if (inWindow(failing_, t_s)) nmpc_.forceFailures(1);
+    if (inWindow(slow_, t_s)) nmpc_.slowSolves(1, 2.0 * nmpc_.params().max_cpu_s);
     const control::TrackResult r = nmpc_.track(t_s, x, plan);
     driver::TrackOutput out;
     out.u = r.u;
@@ -85,6 +87,7 @@ class NmpcAdapter final : public driver::Tracker {
  private:
   control::NmpcTracker nmpc_;
   std::vector<std::pair<double, double>> failing_;
+  std::vector<std::pair<double, double>> slow_;
 };
 
 // Fault injection: a planner that returns nothing while a plan would start inside one of the windows.
@@ -142,7 +145,10 @@ DriverSetup makeDriver(const std::string& name, const std::string& controller, c
   if (controller == "nmpc") {
     control::NmpcParams np = s.ego.driver.nmpc;
     np.control_period_s = s.step_s;
-    tracker = std::make_unique<NmpcAdapter>(np, s.ego.vehicle, faultWindows(s, scenario::FaultKind::kNmpcFail));
+    // Only a real-time run caps a solve's CPU time; a deterministic one is bounded by iterations alone.
+    np.cpu_cap = pf.budget.kind == planner::Budget::Kind::kRealTime;
+    tracker = std::make_unique<NmpcAdapter>(np, s.ego.vehicle, faultWindows(s, scenario::FaultKind::kNmpcFail),
+                                            faultWindows(s, scenario::FaultKind::kNmpcSlow));
   } else {
     tracker = std::make_unique<driver::FeedforwardTracker>();
   }
@@ -226,16 +232,6 @@ void writeFileAtomically(const std::filesystem::path& file, const std::string& t
   std::error_code ec;
   std::filesystem::rename(tmp, file, ec);
   if (ec) spdlog::error("{}: cannot write: {}", file.string(), ec.message());
-}
-
-const char* faultName(scenario::FaultKind k) {
-  switch (k) {
-    case scenario::FaultKind::kRemoveEgo: return "remove_ego";
-    case scenario::FaultKind::kSumoError: return "sumo_error";
-    case scenario::FaultKind::kPlannerSilent: return "planner_silent";
-    case scenario::FaultKind::kNmpcFail: return "nmpc_fail";
-  }
-  return "?";
 }
 
 // Who caused a contact, by the simple rule of the safety sweep. Not the ego when it was standing
@@ -589,7 +585,7 @@ RunResult runScenario(const RunOptions& options) {
       // Injected faults due now.
       for (; next_fault < s.faults.size() && s.faults[next_fault].t_s <= t + kTimeEps; ++next_fault) {
         const scenario::Fault& fault = s.faults[next_fault];
-        recorder.addIncident(t, std::string("fault: ") + faultName(fault.kind));
+        recorder.addIncident(t, "fault: " + std::string(scenario::faultKindInfo(fault.kind).name));
         if (fault.kind == scenario::FaultKind::kRemoveEgo) bridge->removeEgo();
         if (fault.kind == scenario::FaultKind::kSumoError) bridge->raiseError();
       }

@@ -16,16 +16,6 @@
 
 namespace pfdrive::control {
 
-namespace {
-// A sanitized build (PFDRIVE_SANITIZE) runs the derivative callbacks many times slower; its CPU cap
-// grows with it so that the same problems are solved and the same code paths are checked.
-#ifdef PFDRIVE_SANITIZED
-constexpr double kCpuCapScale = 30.0;
-#else
-constexpr double kCpuCapScale = 1.0;
-#endif
-}  // namespace
-
 const char* trackStatusName(TrackStatus s) {
   switch (s) {
     case TrackStatus::kSolved: return "solved";
@@ -44,6 +34,10 @@ constexpr int kNx = model::kStateDim;
 constexpr int kNu = model::kInputDim;
 constexpr int kNz = NmpcTranscription::kNodeDim;
 constexpr double kInf = 1e20;  // beyond Ipopt's nlp_{lower,upper}_bound_inf (1e19): no bound
+// The cold start's barrier parameter and how far inside its bounds it puts a variable. 1e-3 measured
+// best over 1e-1..1e-5 on BM_NmpcFirstSolve: smaller is faster on the plan and slower 0.7 m off it.
+constexpr double kColdMu = 1e-3;
+constexpr double kColdBoundPush = 1e-4;
 
 // A primal-dual point of the NLP, in Ipopt's layout.
 struct PrimalDual {
@@ -130,16 +124,24 @@ class TrackingNlp final : public Ipopt::TNLP {
     has_solution_ = true;
   }
 
-  // Ipopt calls this once per iteration: returning false stops it (User_Requested_Stop). This keeps the
-  // limit on the solve's process CPU time that Ipopt's own max_cpu_time would (that one accumulates across
-  // ReOptimizeTNLP calls in Ipopt 3.11).
+  // Ipopt calls this once per iteration: returning false stops it (User_Requested_Stop). In real-time
+  // mode this keeps the limit on the solve's process CPU time that Ipopt's own max_cpu_time would (that
+  // one accumulates across ReOptimizeTNLP calls in Ipopt 3.11); otherwise no clock is read here.
   bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number,
                              Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    return std::clock() < deadline_;
+    if (burn_s_ > 0.0) {
+      const std::clock_t until = std::clock() + static_cast<std::clock_t>(burn_s_ * CLOCKS_PER_SEC);
+      while (std::clock() < until) {
+      }
+    }
+    return !capped_ || std::clock() < deadline_;
   }
 
-  void startClock(double limit_s) {
-    deadline_ = std::clock() + static_cast<std::clock_t>(limit_s * CLOCKS_PER_SEC);
+  // The CPU-time limit of the next solve (real-time mode), or none.
+  void startSolve(bool capped, double limit_s, double burn_s) {
+    capped_ = capped;
+    burn_s_ = burn_s;
+    if (capped_) deadline_ = std::clock() + static_cast<std::clock_t>(limit_s * CLOCKS_PER_SEC);
   }
   void clearSolution() { has_solution_ = false; }
   bool hasSolution() const { return has_solution_; }
@@ -149,6 +151,8 @@ class TrackingNlp final : public Ipopt::TNLP {
   const PrimalDual& start_;
   PrimalDual& solution_;
   bool has_solution_ = false;
+  bool capped_ = false;
+  double burn_s_ = 0.0;  // test hook: CPU time burnt per iteration
   std::clock_t deadline_ = 0;
 };
 
@@ -182,11 +186,14 @@ struct NmpcTracker::Impl {
   bool warm_ok = false;  // false after a failure: the next solve starts cold
   long failures = 0;
   int forced_failures = 0;  // test hook: solves still to run with max_iter 0
+  int slow_solves = 0;      // test hook: solves still to run slowly, burning slow_cpu_s per iteration
+  double slow_cpu_s = 0.0;
   bool optimized_once = false;  // OptimizeTNLP has run: later solves use ReOptimizeTNLP
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   Ipopt::SmartPtr<TrackingNlp> nlp;
   std::vector<model::State> x_ref;
   std::vector<model::Input> u_ref;
+  std::vector<double> z_lo_bound, z_hi_bound, g_bound;  // the bounds, for the cold start's duals
 
   Impl(const NmpcParams& p, const model::VehicleParams& v)
       : params(p),
@@ -199,6 +206,9 @@ struct NmpcTracker::Impl {
     solution.resize(n, m);
     previous.resize(n, m);
     x_ref.resize(static_cast<std::size_t>(p.horizon_steps + 1));
+    z_lo_bound.resize(static_cast<std::size_t>(n));
+    z_hi_bound.resize(static_cast<std::size_t>(n));
+    g_bound.resize(static_cast<std::size_t>(m));
     u_ref.resize(static_cast<std::size_t>(p.horizon_steps));
 
     app = IpoptApplicationFactory();
@@ -236,25 +246,50 @@ struct NmpcTracker::Impl {
     nlp = new TrackingNlp(tr, start, solution);
   }
 
+  // Both starts are full primal-dual points (warm: the shifted solution; cold: the plan).
   void setStartMode(bool warm) {
     Ipopt::OptionsList& o = *app->Options();
-    o.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
+    o.SetStringValue("warm_start_init_point", "yes");
     // A small barrier parameter keeps the warm start near the (shifted) central path of the last solve.
-    o.SetNumericValue("mu_init", warm ? 1e-5 : 0.1);
+    o.SetNumericValue("mu_init", warm ? 1e-5 : kColdMu);
   }
 
-  // The cold start: the plan's inputs rolled out from the measured state, clamped to the limits, so the
-  // guess is dynamically feasible. Duals are left to Ipopt's least-squares estimate.
+  // The cold start is the plan itself: x_1..x_N the plan's states (x_0 the measured one; headings moved
+  // by the multiple of 2 pi that puts them next to it), u_j the plan's inputs, each pushed inside its
+  // bounds. The duals are those of that point on the central path of mu_init: zero for the dynamics
+  // (exact when the ego is on the plan, where the plan is the optimum) and mu / slack for the bounds.
+  // Ipopt then starts near the solution as from a warm start: on a lane-change plan 0.2 m off, 2
+  // iterations instead of 6 from the rollout with Ipopt's own multipliers (bench_nmpc,
+  // BM_NmpcFirstSolve).
   void coldStart(const model::State& measured) {
     const int n_steps = tr.horizonSteps();
-    model::State x = measured;
-    for (int j = 0; j < n_steps; ++j) {
-      const model::Input u = model::clampInput(x, u_ref[static_cast<std::size_t>(j)], params.step_s, vehicle);
-      std::copy_n(x.data(), kNx, start.z.begin() + NmpcTranscription::stateOffset(j));
-      std::copy_n(u.data(), kNu, start.z.begin() + NmpcTranscription::inputOffset(j));
-      x = model::step(x, u, params.step_s, vehicle);
+    for (int j = 0; j <= n_steps; ++j) {
+      model::State xj = j == 0 ? measured : x_ref[static_cast<std::size_t>(j)];
+      xj[model::kPsi] += 2.0 * M_PI * std::round((measured[model::kPsi] - xj[model::kPsi]) / (2.0 * M_PI));
+      std::copy_n(xj.data(), kNx, start.z.begin() + NmpcTranscription::stateOffset(j));
+      if (j < n_steps) {
+        const model::Input& u = u_ref[static_cast<std::size_t>(j)];
+        std::copy_n(u.data(), kNu, start.z.begin() + NmpcTranscription::inputOffset(j));
+      }
     }
-    std::copy_n(x.data(), kNx, start.z.begin() + NmpcTranscription::stateOffset(n_steps));
+    tr.bounds(z_lo_bound.data(), z_hi_bound.data(), g_bound.data(), g_bound.data(), kInf);
+    for (std::size_t i = 0; i < start.z.size(); ++i) {
+      const double lo = z_lo_bound[i];
+      const double hi = z_hi_bound[i];
+      if (lo == hi) {  // x_0: fixed, no multiplier
+        start.z[i] = lo;
+        start.z_lo[i] = start.z_hi[i] = 0.0;
+        continue;
+      }
+      const bool has_lo = lo > -kInf;
+      const bool has_hi = hi < kInf;
+      const double push = has_lo && has_hi ? std::min(kColdBoundPush, 0.25 * (hi - lo)) : kColdBoundPush;
+      if (has_lo) start.z[i] = std::max(start.z[i], lo + push);
+      if (has_hi) start.z[i] = std::min(start.z[i], hi - push);
+      start.z_lo[i] = has_lo ? kColdMu / (start.z[i] - lo) : 0.0;
+      start.z_hi[i] = has_hi ? kColdMu / (hi - start.z[i]) : 0.0;
+    }
+    std::fill(start.lambda.begin(), start.lambda.end(), 0.0);
   }
 
   // The previous solution's input at time previous_t_s + shift_s (u_j is held over [t_j, t_j + h]).
@@ -350,7 +385,8 @@ struct NmpcTracker::Impl {
       try {
         // The NLP's structure never changes: after the first solve, ReOptimizeTNLP keeps Ipopt's set-up
         // (the problem's sizes, structures and algorithm objects) and saves ~10 % of a warm solve.
-        nlp->startClock(params.max_cpu_s * kCpuCapScale);
+        nlp->startSolve(params.cpu_cap, params.max_cpu_s, slow_solves > 0 ? slow_cpu_s : 0.0);
+        slow_solves = std::max(0, slow_solves - 1);
         if (optimized_once) {
           status = app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
         } else {
@@ -436,6 +472,10 @@ void NmpcTracker::reset() {
 
 long NmpcTracker::failures() const { return impl_->failures; }
 void NmpcTracker::forceFailures(int calls) { impl_->forced_failures = std::max(0, calls); }
+void NmpcTracker::slowSolves(int calls, double cpu_s) {
+  impl_->slow_solves = std::max(0, calls);
+  impl_->slow_cpu_s = std::max(0.0, cpu_s);
+}
 const NmpcParams& NmpcTracker::params() const { return impl_->params; }
 
 }  // namespace pfdrive::control

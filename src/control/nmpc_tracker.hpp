@@ -11,9 +11,10 @@
 // with t_j = t + j step_s and the references from plan.stateAt(t_j) / plan.inputAt(t_j), and returns u_0
 // (with solve_period_s > control_period_s it solves only that often on an unchanged plan and applies the
 // last solution's input at the time in between).
-// The solve is warm-started from the previous solution shifted to the new time, primal and dual. When
-// Ipopt fails or runs out of time the tracker applies the previous solution's input at the new time (or,
-// without one, the plan's feed-forward input) and counts a failure. Ipopt is included only in the .cpp.
+// The solve is warm-started from the previous solution shifted to the new time, primal and dual; a cold
+// solve starts from the plan itself. When Ipopt fails, or (real-time mode) runs out of CPU time, the
+// tracker applies the previous solution's input at the new time (or, without one, the plan's
+// feed-forward input) and counts a failure. Ipopt is included only in the .cpp.
 #include <memory>
 #include <vector>
 
@@ -38,7 +39,11 @@ struct NmpcParams {
   double w_accel = 0.1;           // [1/(m/s^2)^2]
   double w_steer_rate = 1.0;      // [1/(rad/s)^2]
   int max_iterations = 30;        // Ipopt max_iter; 0 makes every solve fail (test hook for the fallback)
-  double max_cpu_s = 0.01;        // limit on a solve's process CPU time [s], checked between Ipopt iterations
+  // Real-time mode only: a solve also stops once it has used max_cpu_s of process CPU time (checked
+  // between Ipopt iterations). Off (the deterministic mode), max_iterations alone bounds a solve and no
+  // clock takes part in any decision, so a run does the same on any machine under any load.
+  bool cpu_cap = false;
+  double max_cpu_s = 0.01;        // [s], with cpu_cap
   double tolerance = 1e-4;        // Ipopt tol (unscaled KKT error; constraint violation <= 1e-4 as well)
   bool warm_start = true;         // shift the previous primal-dual solution into the next solve
 };
@@ -80,6 +85,9 @@ class NmpcTracker {
   // Test hook: the next `calls` solves run Ipopt with max_iter 0, so Ipopt really fails and the fallback
   // path is taken exactly as on a genuine failure.
   void forceFailures(int calls);
+  // Test hook: every Ipopt iteration of the next `calls` solves also burns `cpu_s` of CPU time (a slow
+  // machine, a loaded core). Without cpu_cap this changes nothing but the solve time.
+  void slowSolves(int calls, double cpu_s);
   const NmpcParams& params() const;
 
  private:

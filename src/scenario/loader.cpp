@@ -594,22 +594,6 @@ OvEvent parseEvent(const Field& f, const OvType& type, double duration_s, std::o
   return ev;
 }
 
-struct FaultSchema {
-  std::string_view name;
-  FaultKind kind;
-  bool has_duration;
-};
-
-const std::array<FaultSchema, 4>& faultSchemas() {
-  static const std::array<FaultSchema, 4> schemas = {{
-      {"remove_ego", FaultKind::kRemoveEgo, false},
-      {"sumo_error", FaultKind::kSumoError, false},
-      {"planner_silent", FaultKind::kPlannerSilent, true},
-      {"nmpc_fail", FaultKind::kNmpcFail, true},
-  }};
-  return schemas;
-}
-
 Fault parseFault(const Field& f, double duration_s, std::optional<double> previous_t_s) {
   const MapField m = f.map({"t_s", "kind", "duration_s"});
   Fault fault;
@@ -619,10 +603,10 @@ Fault parseFault(const Field& f, double duration_s, std::optional<double> previo
                       formatNumber(*previous_t_s) + ")");
   }
   std::vector<std::string_view> names;
-  for (const FaultSchema& k : faultSchemas()) names.push_back(k.name);
+  for (const FaultKindInfo& k : kFaultKinds) names.push_back(k.name);
   const std::string name = m.required("kind").choice(names);
-  const FaultSchema& schema = *std::find_if(faultSchemas().begin(), faultSchemas().end(),
-                                            [&](const FaultSchema& k) { return k.name == name; });
+  const FaultKindInfo& schema = *std::find_if(kFaultKinds.begin(), kFaultKinds.end(),
+                                              [&](const FaultKindInfo& k) { return k.name == name; });
   fault.kind = schema.kind;
   if (schema.has_duration) {
     fault.duration_s = m.requiredNumber("duration_s", Range::positive());

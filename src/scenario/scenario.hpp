@@ -2,11 +2,13 @@
 // A scenario: the net, the timing, the ego, the other vehicles (OVs) with their scheduled events, the ego
 // driver and the expectations that decide the exit code. Plain data with units in the names; loaded and
 // validated in one place (loader.hpp). Algorithm code never reads YAML.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "control/nmpc_tracker.hpp"
@@ -79,12 +81,35 @@ enum class FaultKind {
   kSumoError,      // a libsumo call fails: the run must stop with exit code 3
   kPlannerSilent,  // the planner returns no trajectory from t_s for duration_s: the loop falls back
   kNmpcFail,       // every NMPC solve fails from t_s for duration_s: the tracker falls back
+  kNmpcSlow,       // every NMPC solve from t_s for duration_s burns twice its CPU cap per Ipopt iteration:
+                   // in real-time mode the tracker falls back, in deterministic mode nothing changes
 };
+
+// The one table of fault kinds: the name in YAML and in metrics.json's incidents, and whether the fault
+// lasts (takes duration_s).
+struct FaultKindInfo {
+  std::string_view name;
+  FaultKind kind;
+  bool has_duration;
+};
+inline constexpr std::array<FaultKindInfo, 5> kFaultKinds = {{
+    {"remove_ego", FaultKind::kRemoveEgo, false},
+    {"sumo_error", FaultKind::kSumoError, false},
+    {"planner_silent", FaultKind::kPlannerSilent, true},
+    {"nmpc_fail", FaultKind::kNmpcFail, true},
+    {"nmpc_slow", FaultKind::kNmpcSlow, true},
+}};
+inline const FaultKindInfo& faultKindInfo(FaultKind kind) {
+  for (const FaultKindInfo& k : kFaultKinds) {
+    if (k.kind == kind) return k;
+  }
+  return kFaultKinds.front();
+}
 
 struct Fault {
   double t_s = 0.0;
   FaultKind kind = FaultKind::kSumoError;
-  double duration_s = 0.0;  // kPlannerSilent, kNmpcFail
+  double duration_s = 0.0;  // the kinds that last (FaultKindInfo::has_duration)
 };
 
 struct OvType {

@@ -83,6 +83,30 @@ TEST(Faults, FailingNmpcFallsBackEveryPeriodAndIsCounted) {
   }
 }
 
+TEST(Faults, SlowNmpcChangesNothingDeterministicAndFallsBackInRealTime) {
+  // 1 s (t = 3-4 s) of NMPC solves that burn 20 ms of CPU per Ipopt iteration, twice the 10 ms cap.
+  // Deterministic: a solve is bounded by its iterations alone, so the run is the one without the fault.
+  const std::string scenario = faultScenario("nmpc_slow");
+  const RunOutput slow = runPfdrive("run " + scenario, "fault_nmpc_slow");
+  // The same scenario without its faults (and with the net's path made absolute).
+  std::string yaml = slurp(scenario);
+  yaml = yaml.substr(0, yaml.find("faults:"));
+  const std::string net = "../../../sumo_nets/circuit2.net.xml";
+  yaml.replace(yaml.find(net), net.size(), (kSourceRoot / "sumo_nets/circuit2.net.xml").string());
+  const std::filesystem::path plain_yaml = freshDir("fault_nmpc_slow_scenario") / "nmpc_slow_plain.yaml";
+  std::ofstream(plain_yaml) << yaml;
+  const RunOutput plain = runPfdrive("run " + plain_yaml.string(), "fault_nmpc_slow_plain");
+  ASSERT_EQ(slow.exit_code, 0) << slow.output;
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  EXPECT_TRUE(hasIncident(readMetrics(slow), "fault: nmpc_slow"));
+  EXPECT_EQ(readMetrics(slow)["nmpc_failures"].get<int>(), 0);
+  for (const char* f : {"trace.csv", "plans.csv"}) EXPECT_EQ(slurp(slow.out_dir / f), slurp(plain.out_dir / f)) << f;
+  // Real time: the solves that run inside the window (one every 50 ms would be 20) all run out of CPU.
+  const RunOutput rt = runPfdrive("run " + scenario + " --budget realtime", "fault_nmpc_slow_rt");
+  ASSERT_TRUE(rt.exit_code == 0 || rt.exit_code == 1) << rt.output;
+  EXPECT_GE(readMetrics(rt)["nmpc_failures"].get<int>(), 20);
+}
+
 TEST(Faults, OvTeleportedAndRemovedTheRunGoesOnAndSaysSo) {
   const RunOutput r = runPfdrive("run " + faultScenario("ov_removed_teleported"), "fault_ov_events");
   ASSERT_EQ(r.exit_code, 0) << r.output;

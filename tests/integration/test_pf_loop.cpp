@@ -44,14 +44,19 @@ TEST(PfLoop, TrafficJamMovesOnWithoutCollision) {
   EXPECT_EQ(m["fallbacks_brake"], 0);
 }
 
-// Every planner, deterministic budget: two runs with the same scenario and seed write the same bytes.
+// Every planner, deterministic budget: two runs with the same scenario and seed write the same bytes,
+// the second while every core is busy with a CPU hog (no decision may depend on a clock or on load).
 class SameSeedSameBytes : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SameSeedSameBytes, TraceMetricsAndPlansRepeat) {
   const std::string planner = GetParam();
   const std::string args = "run " + scenario("overtaking_standstill.yaml") + " --planner " + planner + " --duration 12";
   const RunOutput a = runPfdrive(args, "det_a_" + planner);
-  const RunOutput b = runPfdrive(args, "det_b_" + planner);
+  RunOutput b;
+  {
+    const CpuHog hog;
+    b = runPfdrive(args, "det_b_" + planner);
+  }
   ASSERT_EQ(a.exit_code, 0) << a.output;
   ASSERT_EQ(b.exit_code, 0) << b.output;
   for (const char* f : {"trace.csv", "metrics.json", "plans.csv"}) {

@@ -367,5 +367,62 @@ TEST(NmpcTracker, ResetForgetsTheWarmStart) {
   EXPECT_FALSE(tracker.track(2 * kPeriod, x0, plan).warm_started);
 }
 
+TEST(NmpcTracker, SlowSolvesChangeNothingWithoutTheCpuCap) {
+  // Deterministic mode (no cpu_cap): 40 periods whose every Ipopt iteration also burns 15 ms of CPU, 1.5x
+  // the 10 ms cap, give bit for bit the inputs of the same loop at full speed, with no failure.
+  const model::VehicleParams vp;
+  const planner::Trajectory plan = straightPlan(10.0);
+  NmpcTracker fast(NmpcParams{}, vp);
+  NmpcTracker slow(NmpcParams{}, vp);
+  slow.slowSolves(40, 0.015);
+  State xf = makeState(0, 0.5, 0, 10, 0);
+  State xs = xf;
+  for (int k = 0; k < 40; ++k) {
+    const TrackResult a = fast.track(k * kPeriod, xf, plan);
+    const TrackResult b = slow.track(k * kPeriod, xs, plan);
+    ASSERT_EQ(a.status, TrackStatus::kSolved) << "period " << k;
+    ASSERT_EQ(b.status, TrackStatus::kSolved) << "period " << k;
+    ASSERT_EQ(a.u, b.u) << "period " << k;
+    ASSERT_EQ(a.iterations, b.iterations) << "period " << k;
+    xf = model::step(xf, a.u, kPeriod, vp);
+    xs = model::step(xs, b.u, kPeriod, vp);
+  }
+  EXPECT_EQ(slow.failures(), 0);
+}
+
+TEST(NmpcTracker, SlowSolvesRunOutOfTheCpuCapInRealTimeMode) {
+  // Real-time mode (cpu_cap): the first Ipopt iteration of each slowed solve burns 20 ms against a 10 ms
+  // cap, so each of the 5 slowed solves stops and falls back; the solves after them converge again.
+  const model::VehicleParams vp;
+  const planner::Trajectory plan = straightPlan(10.0);
+  NmpcParams p;
+  p.cpu_cap = true;
+  NmpcTracker tracker(p, vp);
+  State x = makeState(0, 0.5, 0, 10, 0);
+  const TrackResult first = tracker.track(0.0, x, plan);
+  ASSERT_EQ(first.status, TrackStatus::kSolved);
+  x = model::step(x, first.u, kPeriod, vp);
+  tracker.slowSolves(5, 0.02);
+  for (int k = 1; k <= 5; ++k) {
+    const TrackResult r = tracker.track(k * kPeriod, x, plan);
+    EXPECT_EQ(r.status, TrackStatus::kFallbackShifted) << "period " << k;
+    x = model::step(x, r.u, kPeriod, vp);
+  }
+  EXPECT_EQ(tracker.failures(), 5);
+  EXPECT_EQ(tracker.track(6 * kPeriod, x, plan).status, TrackStatus::kSolved);
+}
+
+TEST(NmpcTracker, FirstSolveConvergesFromThePlanInFewIterations) {
+  // The cold first solve starts from the plan: 0.2 m off a lane-change plan it converges in a handful of
+  // iterations, not the dozens an uninformed start needs.
+  const model::VehicleParams vp;
+  const planner::Trajectory plan = straightPlan(10.0);
+  NmpcTracker tracker(NmpcParams{}, vp);
+  const TrackResult r = tracker.track(0.0, makeState(0, 0.2, 0, 10, 0), plan);
+  ASSERT_EQ(r.status, TrackStatus::kSolved);
+  EXPECT_FALSE(r.warm_started);
+  EXPECT_LE(r.iterations, 8);
+}
+
 }  // namespace
 }  // namespace pfdrive::control
