@@ -9,12 +9,14 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "app/runner.hpp"
 #include "common/errors.hpp"
 
 namespace pfdrive::app {
@@ -25,15 +27,7 @@ using json = nlohmann::ordered_json;
 namespace {
 
 constexpr const char* kDoneFile = "done.json";  // written by the bench when a run's process has ended
-
-std::string stem(const fs::path& p) {
-  std::string s = p.filename().string();
-  for (const char* ext : {".yaml", ".yml"}) {
-    const std::string e(ext);
-    if (s.size() > e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0) return s.substr(0, s.size() - e.size());
-  }
-  return s;
-}
+constexpr int kStderrTailLines = 40;             // of a run that did not run, in the JUnit file
 
 // metrics.json flattened: nested objects become a_b keys, lists become ;-joined strings.
 void flatten(const json& j, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out) {
@@ -87,7 +81,32 @@ std::string meanStd(const std::vector<double>& v, int digits) {
   return buf;
 }
 
-void writeResults(const std::vector<BenchRecord>& records, const fs::path& out_dir, bool with_summary) {
+using Group = std::pair<std::string, std::string>;  // scenario, planner
+
+// The records by scenario and planner, groups in first-seen order.
+std::vector<std::pair<Group, std::vector<const BenchRecord*>>> byGroup(const std::vector<BenchRecord>& records) {
+  std::vector<std::pair<Group, std::vector<const BenchRecord*>>> groups;
+  for (const BenchRecord& r : records) {
+    const Group key{r.scenario, r.planner};
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == key; });
+    if (it == groups.end()) it = groups.insert(groups.end(), {key, {}});
+    it->second.push_back(&r);
+  }
+  return groups;
+}
+
+// The scores of a group's runs that ran and have one.
+std::vector<double> scores(const std::vector<const BenchRecord*>& rs) {
+  std::vector<double> v;
+  for (const BenchRecord* r : rs) {
+    const double s = r->outcome == "failed" ? std::nan("") : num(r->metrics, "score");
+    if (std::isfinite(s)) v.push_back(s);
+  }
+  return v;
+}
+
+void writeResults(const std::vector<BenchRecord>& records, const fs::path& out_dir, bool with_summary,
+                  const std::optional<double>& min_score, const std::vector<std::string>& gate_failures) {
   // results.csv: the run's identity and outcome, then every metrics field in first-seen order.
   std::vector<std::string> columns;
   std::set<std::string> seen;
@@ -109,21 +128,13 @@ void writeResults(const std::vector<BenchRecord>& records, const fs::path& out_d
   }
 
   // summary.md: per scenario and planner.
-  std::map<std::pair<std::string, std::string>, std::vector<const BenchRecord*>> groups;
-  std::vector<std::pair<std::string, std::string>> order;
-  for (const BenchRecord& r : records) {
-    const auto key = std::make_pair(r.scenario, r.planner);
-    if (!groups.count(key)) order.push_back(key);
-    groups[key].push_back(&r);
-  }
   if (!with_summary) return;
   std::ofstream md(out_dir / "summary.md");
   md << "| scenario | planner | runs | success | failed | collisions | min gap [m] | mean speed [m/s] | "
         "progress [m] | lane changes | fallbacks | plan time p50 [ms] | plan time p99 [ms] | trajectory cost C | "
-        "min TTC [s] | max lat. accel [m/s²] | max jerk [m/s³] |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& key : order) {
-    const auto& rs = groups[key];
+        "min TTC [s] | max lat. accel [m/s²] | max jerk [m/s³] | score |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [key, rs] : byGroup(records)) {
     int success = 0, failed = 0;
     std::vector<double> coll, gap, speed, dist, lc, fb, p50, p99, cost, ttc, lat, jerk;
     for (const BenchRecord* r : rs) {
@@ -155,12 +166,23 @@ void writeResults(const std::vector<BenchRecord>& records, const fs::path& out_d
        << " | " << meanStd(coll, 2) << " | " << meanStd(gap, 2) << " | " << meanStd(speed, 2) << " | "
        << meanStd(dist, 0) << " | " << meanStd(lc, 1) << " | " << meanStd(fb, 1) << " | " << meanStd(p50, 2)
        << " | " << meanStd(p99, 2) << " | " << meanStd(cost, 1) << " | " << meanStd(ttc, 2) << " | "
-       << meanStd(lat, 2) << " | " << meanStd(jerk, 1) << " |\n";
+       << meanStd(lat, 2) << " | " << meanStd(jerk, 1) << " | " << meanStd(scores(rs), 3) << " |\n";
   }
   md << "\nsuccess: exit 0 (expectations met), no collision, no road departure; failed: the run's process "
         "crashed or could not run (its stderr is kept in runs/<id>/stderr.txt). Mean ± standard deviation "
         "over seeds. Trajectory cost: the mean over cycles of the chosen plan's cost C (planner/cost.hpp), the "
-        "same for every planner.\n";
+        "same for every planner. Score: metrics.json's score in [0, 1] (– where the runs have none).\n";
+  if (min_score) {
+    char bound[32];
+    std::snprintf(bound, sizeof(bound), "%.3f", *min_score);
+    if (gate_failures.empty()) {
+      md << "\nScore gate (--min-score " << bound << "): passed; every scenario × planner has a mean score of at "
+            "least " << bound << ".\n";
+    } else {
+      md << "\nScore gate (--min-score " << bound << "): **failed** for\n\n";
+      for (const std::string& f : gate_failures) md << "* " << f << "\n";
+    }
+  }
 }
 
 std::vector<BenchRecord> collect(const std::vector<fs::path>& dirs) {
@@ -211,6 +233,16 @@ pid_t launch(const BenchOptions& o, const BenchRun& r, const fs::path& run_dir) 
 
 }  // namespace
 
+std::string scenarioStem(const fs::path& file) {
+  std::string s = file.filename().string();
+  for (const std::string ext : {".yaml", ".yml"}) {
+    if (s.size() > ext.size() && s.compare(s.size() - ext.size(), ext.size(), ext) == 0) {
+      return s.substr(0, s.size() - ext.size());
+    }
+  }
+  return s;
+}
+
 std::optional<BenchRecord> readBenchRecord(const fs::path& run_dir) {
   std::ifstream done_in(run_dir / kDoneFile);
   if (!done_in) return std::nullopt;
@@ -226,6 +258,9 @@ std::optional<BenchRecord> readBenchRecord(const fs::path& run_dir) {
   r.planner = done.value("planner", "");
   r.seed = done.value("seed", 0ULL);
   r.exit_code = done.value("exit_code", -1);
+  r.signal = done.value("signal", 0);
+  r.wall_s = done.value("wall_s", 0.0);
+  r.dir = run_dir;
   std::ifstream m_in(run_dir / "metrics.json");
   if (m_in) {
     try {
@@ -243,9 +278,86 @@ std::optional<BenchRecord> readBenchRecord(const fs::path& run_dir) {
       r.metrics = json();
     }
   }
+  // Bench directories written before done.json had wall_s: the run's own figure.
+  if (!(r.wall_s > 0.0)) r.wall_s = std::isfinite(num(r.metrics, "wall_time_s")) ? num(r.metrics, "wall_time_s") : 0.0;
   const bool ran = (r.exit_code == 0 || r.exit_code == 1) && r.metrics.is_object();
   r.outcome = !ran ? "failed" : (r.exit_code == 0 ? "ok" : "missed");
   return r;
+}
+
+void fillFromMetrics(eval::RunReport& report, const json& m) {
+  report.has_metrics = m.is_object();
+  if (!report.has_metrics) return;
+  report.status = m.value("status", "");
+  report.expectations_failed.clear();
+  if (m.contains("expectations_failed") && m["expectations_failed"].is_array()) {
+    for (const auto& e : m["expectations_failed"]) {
+      report.expectations_failed.push_back(e.is_string() ? e.get<std::string>() : e.dump());
+    }
+  }
+  const auto count = [&](const char* key) {
+    const double v = num(m, key);
+    return std::isfinite(v) ? static_cast<int>(v) : 0;
+  };
+  report.collisions = count("collisions");
+  report.collisions_ego_at_fault = count("collisions_ego_at_fault");
+  report.road_departures = count("road_departures");
+  report.mean_speed_mps = std::isfinite(num(m, "mean_speed_mps")) ? num(m, "mean_speed_mps") : 0.0;
+  const double ttc = numPath(m, "ttc", "min_s");  // null: never closing on a leader
+  report.min_ttc_s = std::isfinite(ttc) ? ttc : std::numeric_limits<double>::infinity();
+  const double score = num(m, "score");
+  report.score = std::isfinite(score) ? std::optional<double>(score) : std::nullopt;
+}
+
+eval::RunReport runReport(const BenchRecord& r) {
+  eval::RunReport report;
+  report.scenario = r.scenario;
+  report.planner = r.planner;
+  report.seed = std::to_string(r.seed);
+  report.wall_s = r.wall_s;
+  report.exit_code = r.exit_code;
+  report.signal = r.signal;
+  report.run_dir = r.dir.string();
+  fillFromMetrics(report, r.metrics);
+  if (r.outcome == "failed") {
+    const fs::path err = r.dir / "stderr.txt";
+    const std::string tail = eval::fileTail(err, kStderrTailLines);
+    report.log_tail = tail.empty() ? err.string() + ": empty or absent\n"
+                                   : "last lines of " + err.string() + ":\n" + tail;
+  }
+  return report;
+}
+
+int benchExitCode(const std::vector<BenchRecord>& records, std::size_t planned_runs, bool score_gate_failed) {
+  bool missed = score_gate_failed;
+  for (const BenchRecord& r : records) {
+    if (r.outcome == "failed") return kExitSimulatorFailure;
+    missed = missed || r.outcome == "missed";
+  }
+  if (records.size() < planned_runs) return kExitSimulatorFailure;  // some never finished
+  return missed ? kExitExpectationMissed : kExitOk;
+}
+
+std::vector<std::string> scoreGateFailures(const std::vector<BenchRecord>& records, double min_score) {
+  std::vector<std::string> out;
+  for (const auto& [key, rs] : byGroup(records)) {
+    const std::vector<double> v = scores(rs);
+    const std::string name = key.first + " × " + key.second;
+    if (v.empty()) {
+      out.push_back(name + ": no score (no run of it has a score in metrics.json)");
+      continue;
+    }
+    double mean = 0.0;
+    for (double e : v) mean += e;
+    mean /= static_cast<double>(v.size());
+    if (mean < min_score) {
+      char buf[160];
+      std::snprintf(buf, sizeof(buf), ": mean score %.3f over %zu run%s is below %.3f", mean, v.size(),
+                    v.size() == 1 ? "" : "s", min_score);
+      out.push_back(name + buf);
+    }
+  }
+  return out;
 }
 
 std::vector<std::uint64_t> parseSeeds(const std::string& text) {
@@ -286,7 +398,7 @@ std::vector<BenchRun> planRuns(const BenchOptions& o) {
   for (const fs::path& sc : o.scenarios) {
     for (const std::string& p : o.planners) {
       for (std::uint64_t seed : o.seeds) {
-        all.push_back({stem(sc) + "__" + p + "__seed" + std::to_string(seed), sc, p, seed});
+        all.push_back({scenarioStem(sc) + "__" + p + "__seed" + std::to_string(seed), sc, p, seed});
       }
     }
   }
@@ -296,6 +408,73 @@ std::vector<BenchRun> planRuns(const BenchOptions& o) {
   }
   return mine;
 }
+
+namespace {
+
+// JUnit cases of the records, and an error case for each planned run that never finished.
+eval::JunitSuite junitSuite(const std::vector<BenchRecord>& records, const std::vector<BenchRun>& planned,
+                            const BenchOptions& o, const fs::path& runs_dir) {
+  eval::JunitSuite suite;
+  suite.name = o.junit_suite;
+  for (const BenchRecord& r : records) suite.cases.push_back(eval::junitCase(runReport(r)));
+  for (const BenchRun& r : planned) {
+    const bool finished =
+        std::any_of(records.begin(), records.end(), [&](const BenchRecord& e) { return e.id == r.id; });
+    if (finished) continue;
+    eval::RunReport never;
+    never.scenario = scenarioStem(r.scenario);
+    never.planner = r.planner;
+    never.seed = std::to_string(r.seed);
+    never.run_dir = (runs_dir / r.id).string();
+    never.log_tail = "the run's process could not be started or never ended\n";
+    suite.cases.push_back(eval::junitCase(never));
+  }
+  if (o.min_score) {
+    char bound[32];
+    std::snprintf(bound, sizeof(bound), "%.3f", *o.min_score);
+    suite.properties.emplace_back("min_score", bound);
+  }
+  return suite;
+}
+
+// Writes results.csv, summary.md and the JUnit file, says on stderr what went wrong, returns the exit code.
+int finishBench(const std::vector<BenchRecord>& records, const std::vector<BenchRun>& planned, const BenchOptions& o,
+                const fs::path& runs_dir) {
+  const std::vector<std::string> gate =
+      o.min_score ? scoreGateFailures(records, *o.min_score) : std::vector<std::string>{};
+  writeResults(records, o.out_dir, o.write_summary, o.min_score, gate);
+  if (o.junit) eval::writeJunit(*o.junit, junitSuite(records, planned, o, runs_dir));
+  int failed = 0, missed = 0;
+  for (const BenchRecord& r : records) {
+    failed += r.outcome == "failed" ? 1 : 0;
+    missed += r.outcome == "missed" ? 1 : 0;
+  }
+  const std::size_t never = planned.size() > records.size() ? planned.size() - records.size() : 0;
+  if (!o.quiet) {
+    std::fprintf(stderr, "bench: %zu runs, %d failed, %d missed their expectations; %s/results.csv%s%s%s\n",
+                 records.size() + never, failed + static_cast<int>(never), missed, o.out_dir.string().c_str(),
+                 o.write_summary ? (", " + o.out_dir.string() + "/summary.md").c_str() : "",
+                 o.junit ? ", " : "", o.junit ? o.junit->string().c_str() : "");
+  }
+  for (const BenchRecord& r : records) {
+    if (r.outcome == "failed") {
+      std::fprintf(stderr, "bench: %s crashed or could not run (%s); see %s/stderr.txt\n", r.id.c_str(),
+                   r.signal != 0 ? ("signal " + std::to_string(r.signal)).c_str()
+                                 : ("exit code " + std::to_string(r.exit_code)).c_str(),
+                   r.dir.string().c_str());
+    } else if (r.outcome == "missed" && !o.quiet) {
+      std::fprintf(stderr, "bench: %s missed its expectations\n", r.id.c_str());
+    }
+  }
+  if (never > 0) std::fprintf(stderr, "bench: %zu runs could not be started\n", never);
+  if (!gate.empty()) {
+    std::fprintf(stderr, "bench: --min-score %.3f failed for:\n", *o.min_score);
+    for (const std::string& g : gate) std::fprintf(stderr, "bench:   %s\n", g.c_str());
+  }
+  return benchExitCode(records, planned.size(), !gate.empty());
+}
+
+}  // namespace
 
 int runBench(const BenchOptions& o) {
   const std::vector<BenchRun> runs = planRuns(o);
@@ -307,13 +486,13 @@ int runBench(const BenchOptions& o) {
   }
   const std::size_t total = runs.size();
   std::size_t done = total - todo.size();
-  const auto start = std::chrono::steady_clock::now();
-  std::map<pid_t, const BenchRun*> active;
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  std::map<pid_t, std::pair<const BenchRun*, Clock::time_point>> active;
   std::size_t next = 0;
-  int launch_failures = 0;
   auto progress = [&] {
     if (o.quiet) return;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     const std::size_t finished_here = done - (total - todo.size());
     const double eta = finished_here > 0 ? elapsed / finished_here * (total - done) : 0.0;
     std::fprintf(stderr, "bench: %zu/%zu done, elapsed %.0f s, ETA %.0f s\n", done, total, elapsed, eta);
@@ -326,27 +505,26 @@ int runBench(const BenchOptions& o) {
       fs::remove_all(dir);
       fs::create_directories(dir);
       const pid_t pid = launch(o, *r, dir);
-      if (pid < 0) {
-        ++launch_failures;
-        continue;
-      }
-      active[pid] = r;
+      if (pid < 0) continue;  // no done.json: reported as not started
+      active[pid] = {r, Clock::now()};
     }
+    if (active.empty()) continue;
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);
     if (pid < 0) break;
     const auto it = active.find(pid);
     if (it == active.end()) continue;
-    const BenchRun* r = it->second;
+    const auto [r, started] = it->second;
     active.erase(it);
     json d;
     d["id"] = r->id;
-    d["scenario"] = stem(r->scenario);
+    d["scenario"] = scenarioStem(r->scenario);
     d["scenario_file"] = r->scenario.string();
     d["planner"] = r->planner;
     d["seed"] = r->seed;
     d["exit_code"] = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     if (WIFSIGNALED(status)) d["signal"] = WTERMSIG(status);
+    d["wall_s"] = std::chrono::duration<double>(Clock::now() - started).count();
     std::ofstream(runs_dir / r->id / kDoneFile) << d.dump(2) << "\n";
     ++done;
     progress();
@@ -355,23 +533,16 @@ int runBench(const BenchOptions& o) {
   for (const BenchRun& r : runs) {
     if (auto rec = readBenchRecord(runs_dir / r.id)) records.push_back(std::move(*rec));
   }
-  writeResults(records, o.out_dir, o.write_summary);
-  if (!o.quiet) {
-    int failed = 0;
-    for (const auto& r : records) failed += r.outcome == "failed" ? 1 : 0;
-    std::fprintf(stderr, "bench: %zu runs, %d failed; %s/results.csv, %s/summary.md\n", records.size(), failed,
-                 o.out_dir.string().c_str(), o.out_dir.string().c_str());
-  }
-  return launch_failures > 0 ? 1 : 0;
+  return finishBench(records, runs, o, runs_dir);
 }
 
-int mergeBench(const std::vector<fs::path>& dirs, const fs::path& out_dir) {
+int mergeBench(const std::vector<fs::path>& dirs, const BenchOptions& o) {
   for (const fs::path& d : dirs) {
     if (!fs::is_directory(d / "runs")) throw InputError("--merge: " + d.string() + " is not a bench directory");
   }
-  fs::create_directories(out_dir);
-  writeResults(collect(dirs), out_dir, true);
-  return 0;
+  fs::create_directories(o.out_dir);
+  const std::vector<BenchRecord> records = collect(dirs);
+  return finishBench(records, {}, o, o.out_dir / "runs");
 }
 
 }  // namespace pfdrive::app

@@ -2,11 +2,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
 #include <exception>
+#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -14,9 +16,11 @@
 #include <spdlog/spdlog.h>
 
 #include "app/bench.hpp"
+#include "app/embedded.hpp"
 #include "app/sweep.hpp"
 #include "app/runner.hpp"
 #include "common/errors.hpp"
+#include "eval/junit.hpp"
 
 namespace {
 
@@ -52,6 +56,45 @@ std::vector<std::string> parsePlanners(const std::string& text) {
   }
   if (planners.empty()) throw pfdrive::InputError("--planners: no planner given");
   return planners;
+}
+
+// `run --junit`: the run as one test case, with the figures of the metrics.json it wrote.
+void writeRunJunit(const std::filesystem::path& file, const pfdrive::app::RunOptions& ro,
+                   const pfdrive::app::RunResult& r, double wall_s) {
+  pfdrive::eval::RunReport report;
+  report.scenario = ro.scenario ? pfdrive::app::scenarioStem(*ro.scenario) : r.metrics.scenario;
+  report.planner = r.metrics.planner;
+  report.seed = std::to_string(r.metrics.seed);
+  report.wall_s = wall_s;
+  report.exit_code = r.exit_code;
+  report.run_dir = r.out_dir.string();
+  nlohmann::ordered_json metrics;
+  try {
+    std::ifstream in(r.out_dir / "metrics.json");
+    if (in) metrics = nlohmann::ordered_json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    metrics = nlohmann::ordered_json();
+  }
+  pfdrive::app::fillFromMetrics(report, metrics);
+  if (r.exit_code != pfdrive::app::kExitOk && r.exit_code != pfdrive::app::kExitExpectationMissed) {
+    report.log_tail = "the run stopped: " + r.metrics.status + "\n";
+    const std::string log = pfdrive::eval::fileTail(r.out_dir / "sumo.log", 40);
+    if (!log.empty()) report.log_tail += "last lines of " + (r.out_dir / "sumo.log").string() + ":\n" + log;
+  }
+  pfdrive::eval::writeJunit(file, {"pfdrive run", {pfdrive::eval::junitCase(report)}, {}});
+}
+
+// `run --junit` for a run that could not start (bad input, SUMO refused): one error case with the message.
+void writeRunErrorJunit(const std::filesystem::path& file, const pfdrive::app::RunOptions& ro, int exit_code,
+                        const std::string& message, double wall_s) {
+  pfdrive::eval::RunReport report;
+  report.scenario = pfdrive::app::scenarioStem(ro.scenario.value_or(pfdrive::app::embeddedDefault().scenario_name));
+  report.planner = ro.planner.value_or("default");
+  report.seed = ro.seed ? std::to_string(*ro.seed) : std::string("default");
+  report.wall_s = wall_s;
+  report.exit_code = exit_code;
+  report.log_tail = message + "\n";
+  pfdrive::eval::writeJunit(file, {"pfdrive run", {pfdrive::eval::junitCase(report)}, {}});
 }
 
 // Runs one subcommand; pfdrive's errors become a message and their exit code (2 bad input, 3 the
@@ -111,6 +154,11 @@ int main(int argc, char** argv) {
                                                   "0: as fast as it draws; 1000: about real time)");
   std::string screenshot;
   run->add_option("--screenshot", screenshot, "With --gui: write a PNG of sumo-gui's view at the end of the run");
+  std::string run_junit;
+  run->add_option("--junit", run_junit, "Also write JUnit XML for CI: the run as one test case (a failure when it "
+                                        "missed its expectations, an error when it could not run)");
+  run->footer("Exit codes: 0 ran and met its expectations; 1 ran and missed one; 2 bad input; 3 the simulator "
+              "failed (what was measured until then is written).");
 
   pfdrive::app::BenchOptions bo;
   std::vector<std::string> bench_scenarios, merge_dirs;
@@ -135,6 +183,15 @@ int main(int argc, char** argv) {
   bench->add_option("--runner", runner, "A wrapper each run is started under, given this pfdrive's path and "
                                         "the run's arguments (like nice or valgrind)");
   bench->add_flag("--quiet,-q", bo.quiet, "No progress lines");
+  std::string bench_junit;
+  bench->add_option("--junit", bench_junit, "Also write JUnit XML for CI: one test case per run (classname the "
+                                            "scenario, name \"<planner> seed <N>\")");
+  double min_score = 0.0;
+  bench->add_option("--min-score", min_score, "Score gate in [0, 1]: exit 1 when a scenario x planner's mean "
+                                              "score (metrics.json score) is below it, or it has none");
+  bench->footer("Exit codes: 0 every run met its expectations (and the --min-score gate passed); 1 a run missed "
+                "its expectations, or the gate failed; 2 bad input; 3 a run crashed, was killed or could not run "
+                "(its stderr is in runs/<id>/stderr.txt). The same for --merge, over the merged runs.");
 
   pfdrive::app::SweepOptions so;
   std::string sweep_planners = "pf", sweep_shard, sweep_controller, sweep_out = "sweep";
@@ -153,6 +210,12 @@ int main(int argc, char** argv) {
   sweep->add_option("--out", sweep_out, "Sweep directory (default: sweep); finished runs in it are not redone");
   sweep->add_flag("--generate-only", so.generate_only, "Write the episodes, run nothing");
   sweep->add_flag("--quiet,-q", so.quiet, "No progress lines");
+  std::string sweep_junit;
+  sweep->add_option("--junit", sweep_junit, "Also write JUnit XML for CI: one test case per episode and planner "
+                                            "(classname the episode, name \"<planner> seed <S>\")");
+  sweep->footer("Exit codes: 0 every run met its expectations; 1 a run missed them; 2 bad input; 3 a run "
+                "crashed, was killed or could not run (its stderr is in runs/<id>/stderr.txt). With "
+                "--generate-only 0 once the episodes are written.");
 
   CLI::App* plot = app.add_subcommand("plot", "Draw a run directory (snapshots like the paper's Figs. 3 and 4, "
                                               "steering and speed profiles like Fig. 5, a speed/gap/TTC timeline) "
@@ -183,9 +246,16 @@ int main(int argc, char** argv) {
   if (bench->parsed()) {
     return withExitCodes([&] {
       bo.out_dir = bench_out;
+      if (!bench_junit.empty()) bo.junit = bench_junit;
+      if (bench->count("--min-score") > 0) {
+        if (!(std::isfinite(min_score) && min_score >= 0.0 && min_score <= 1.0)) {
+          throw pfdrive::InputError("--min-score: must be a number in [0, 1]");
+        }
+        bo.min_score = min_score;
+      }
       if (!merge_dirs.empty()) {
         std::vector<std::filesystem::path> dirs(merge_dirs.begin(), merge_dirs.end());
-        return pfdrive::app::mergeBench(dirs, bo.out_dir);
+        return pfdrive::app::mergeBench(dirs, bo);
       }
       if (bench_scenarios.empty()) throw pfdrive::InputError("bench: name at least one scenario file");
       for (const auto& sc : bench_scenarios) {
@@ -215,6 +285,7 @@ int main(int argc, char** argv) {
       if (!sweep_shard.empty()) std::tie(so.shard_index, so.shard_count) = pfdrive::app::parseShard(sweep_shard);
       if (!sweep_controller.empty()) so.controller = sweep_controller;
       so.self = std::filesystem::read_symlink("/proc/self/exe");
+      if (!sweep_junit.empty()) so.junit = sweep_junit;
       return pfdrive::app::runSweep(so);
     });
   }
@@ -227,8 +298,27 @@ int main(int argc, char** argv) {
     if (!budget.empty()) ro.budget = budget;
     if (!controller.empty()) ro.controller = controller;
     if (!screenshot.empty()) ro.screenshot = std::filesystem::absolute(screenshot);
-    const pfdrive::app::RunResult r = pfdrive::app::runScenario(ro);
+    const auto start = std::chrono::steady_clock::now();
+    const auto wall_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    pfdrive::app::RunResult r;
+    try {
+      r = pfdrive::app::runScenario(ro);
+    } catch (const std::exception& e) {
+      // Still a test case for CI; then the error's own message and exit code.
+      if (!run_junit.empty()) {
+        const bool bad_input = dynamic_cast<const pfdrive::InputError*>(&e) != nullptr;
+        try {
+          writeRunErrorJunit(run_junit, ro,
+                             bad_input ? pfdrive::app::kExitBadInput : pfdrive::app::kExitSimulatorFailure, e.what(),
+                             wall_s());
+        } catch (const std::exception& junit_error) {
+          std::fprintf(stderr, "pfdrive: error: %s\n", junit_error.what());
+        }
+      }
+      throw;
+    }
     if (!ro.quiet) printSummary(r);
+    if (!run_junit.empty()) writeRunJunit(run_junit, ro, r, wall_s());
     return r.exit_code;
   });
 }

@@ -192,6 +192,8 @@ int runSweep(const SweepOptions& o) {
   bo.quiet = o.quiet;
   bo.write_summary = false;
   bo.self = o.self;
+  bo.junit = o.junit;
+  bo.junit_suite = "pfdrive sweep";
   const int rc = runBench(bo);
   writeReports(o, planRuns(bo));
   if (!o.quiet) std::fprintf(stderr, "sweep: %s/sweep.md, %s/sweep.csv\n", o.out_dir.string().c_str(), o.out_dir.string().c_str());

@@ -24,10 +24,12 @@ struct SweepOptions {
   bool quiet = false;
   std::filesystem::path out_dir = "sweep";
   std::filesystem::path self;  // the pfdrive binary
+  std::optional<std::filesystem::path> junit;  // JUnit XML: one test case per episode and planner
 };
 
 // Writes out_dir/episodes/ep_NNNN.yaml (and the net they use), runs them, writes the reports.
-// Returns 0 when every run finished (whatever its outcome), 1 when some failed to run.
+// Returns the bench's exit code (benchExitCode): 0 every run met its expectations, 1 one missed, 3 one
+// crashed or could not run; 0 with generate_only.
 int runSweep(const SweepOptions& o);
 
 }  // namespace pfdrive::app

@@ -1,4 +1,5 @@
-// pfdrive bench on real runs: results, a crashing run, resume, shards and merge.
+// pfdrive bench on real runs: results, a crashing run, resume, shards and merge; the exit codes, the
+// --min-score gate and the JUnit file (parsed by Python's xml.etree, as CI reporters parse it).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -40,6 +41,72 @@ int shell(const std::string& cmd) {
 
 const std::string kScenario = (kSourceRoot / "scenarios/overtaking_standstill.yaml").string();
 
+// A JUnit file as Python's xml.etree reads it (junitparser is not on the machine; the reporters of GitLab,
+// Jenkins and GitHub read the same elements): {"tag", "attrib", "suites": [{"attrib", "cases": [{classname,
+// name, time, result (passed|failure|error), message, type, text, system_out}]}]}, or {"parse_error": ...}.
+nlohmann::json parseJunit(const std::filesystem::path& file) {
+  const auto script = file.parent_path() / "parse_junit.py";
+  std::ofstream(script) << R"(import json, sys
+import xml.etree.ElementTree as ET
+try:
+    root = ET.parse(sys.argv[1]).getroot()
+except ET.ParseError as e:
+    print(json.dumps({"parse_error": str(e)}))
+    sys.exit(0)
+out = {"tag": root.tag, "attrib": dict(root.attrib), "suites": []}
+for s in root:
+    cases = []
+    for c in s.findall("testcase"):
+        d = dict(c.attrib)
+        d["result"] = "passed"
+        for kind in ("failure", "error"):
+            e = c.find(kind)
+            if e is not None:
+                d.update(result=kind, message=e.get("message", ""), type=e.get("type", ""), text=e.text or "")
+        so = c.find("system-out")
+        d["system_out"] = so.text or "" if so is not None else ""
+        cases.append(d)
+    out["suites"].append({"tag": s.tag, "attrib": dict(s.attrib), "cases": cases})
+print(json.dumps(out))
+)";
+  const CommandOutput c = runShell("python3 " + script.string() + " " + file.string(), "2>/dev/null");
+  if (c.exit_code != 0) return {{"parse_error", "python3 exited " + std::to_string(c.exit_code)}};
+  return nlohmann::json::parse(c.text);
+}
+
+// The scenario of the tests with an expectation no run can meet (a mean speed of 30 m/s, not 3), in dir.
+std::filesystem::path unreachableScenario(const std::filesystem::path& dir) {
+  std::string text = slurp(kScenario);
+  const std::string net = "net: ../sumo_nets";
+  EXPECT_NE(text.find(net), std::string::npos);
+  text.replace(text.find(net), net.size(), "net: " + (kSourceRoot / "sumo_nets").string());
+  const std::string key = "min_mean_speed_mps: 3\n";
+  EXPECT_NE(text.find(key), std::string::npos);
+  text.replace(text.find(key), key.size(), "min_mean_speed_mps: 30\n");
+  const auto file = dir / "too_fast.yaml";
+  std::ofstream(file) << text;
+  return file;
+}
+
+// A bench directory of hand-written finished runs: `scores` per (scenario, planner) group, one run each.
+void fakeBench(const std::filesystem::path& dir,
+               const std::vector<std::tuple<std::string, std::string, std::vector<double>>>& groups) {
+  for (const auto& [scenario, planner, scores] : groups) {
+    for (std::size_t i = 0; i < scores.size(); ++i) {
+      const std::string id = scenario + "__" + planner + "__seed" + std::to_string(i + 1);
+      const auto run = dir / "runs" / id;
+      std::filesystem::create_directories(run);
+      std::ofstream(run / "done.json") << nlohmann::json{{"id", id}, {"scenario", scenario}, {"planner", planner},
+                                                         {"seed", i + 1}, {"exit_code", 0}, {"wall_s", 1.5}}.dump();
+      nlohmann::json m = {{"scenario", scenario}, {"planner", planner}, {"seed", i + 1}, {"status", "ok"},
+                          {"collisions", 0}, {"road_departures", 0}, {"mean_speed_mps", 13.0},
+                          {"expectations_met", true}, {"expectations_failed", nlohmann::json::array()}};
+      if (std::isfinite(scores[i])) m["score"] = scores[i];
+      std::ofstream(run / "metrics.json") << m.dump();
+    }
+  }
+}
+
 TEST(Bench, TinySweepWritesResultsAndSummary) {
   const auto dir = freshDir("bench_tiny");
   ASSERT_EQ(shell(std::string(PFDRIVE_BINARY) + " bench " + kScenario +
@@ -59,17 +126,80 @@ TEST(Bench, TinySweepWritesResultsAndSummary) {
   const std::string summary(std::istreambuf_iterator<char>(md), {});
   EXPECT_NE(summary.find("| overtaking_standstill | pf | 2 | 100 % |"), std::string::npos) << summary;
   EXPECT_NE(summary.find("| overtaking_standstill | lanekeep | 2 | 100 % |"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("| max jerk [m/s³] | score |"), std::string::npos) << summary;
+}
+
+TEST(Bench, JunitHasOneTestCasePerRun) {
+  const auto dir = freshDir("bench_junit");
+  const auto junit = dir / "reports/junit.xml";  // its folder is created
+  ASSERT_EQ(shell(std::string(PFDRIVE_BINARY) + " bench " + kScenario + " --planners pf,lanekeep --seeds 1 " +
+                  "--duration 5 --jobs 2 --out " + (dir / "b").string() + " --junit " + junit.string()),
+            0);
+  const nlohmann::json x = parseJunit(junit);
+  ASSERT_FALSE(x.contains("parse_error")) << x.dump(2);
+  EXPECT_EQ(x["tag"], "testsuites");
+  EXPECT_EQ(x["attrib"]["tests"], "2");
+  ASSERT_EQ(x["suites"].size(), 1u);
+  const nlohmann::json& suite = x["suites"][0];
+  EXPECT_EQ(suite["tag"], "testsuite");
+  EXPECT_EQ(suite["attrib"]["name"], "pfdrive bench");
+  EXPECT_EQ(suite["attrib"]["tests"], "2");
+  EXPECT_EQ(suite["attrib"]["failures"], "0");
+  EXPECT_EQ(suite["attrib"]["errors"], "0");
+  ASSERT_EQ(suite["cases"].size(), 2u);
+  std::set<std::string> names;
+  double time_s = 0.0;
+  for (const auto& c : suite["cases"]) {
+    EXPECT_EQ(c["classname"], "overtaking_standstill");
+    EXPECT_EQ(c["result"], "passed");
+    EXPECT_GT(std::stod(c["time"].get<std::string>()), 0.0);  // the run's wall seconds
+    EXPECT_NE(c["system_out"].get<std::string>().find("collisions: 0"), std::string::npos) << c.dump();
+    names.insert(c["name"]);
+    time_s += std::stod(c["time"].get<std::string>());
+  }
+  EXPECT_EQ(names, (std::set<std::string>{"pf seed 1", "lanekeep seed 1"}));
+  EXPECT_NEAR(std::stod(suite["attrib"]["time"].get<std::string>()), time_s, 0.002);
+}
+
+TEST(Bench, MissedExpectationExitsOneAndIsAJunitFailure) {
+  const auto dir = freshDir("bench_missed");
+  const auto scenario = unreachableScenario(dir);
+  const CommandOutput c = runShell(std::string(PFDRIVE_BINARY) + " bench " + scenario.string() + " " + kScenario +
+                                   " --planners lanekeep --seeds 1 --duration 3 --jobs 2 --out " +
+                                   (dir / "b").string() + " --junit " + (dir / "junit.xml").string());
+  EXPECT_EQ(c.exit_code, 1) << c.text;
+  EXPECT_NE(c.text.find("too_fast__lanekeep__seed1 missed its expectations"), std::string::npos) << c.text;
+  const nlohmann::json x = parseJunit(dir / "junit.xml");
+  ASSERT_FALSE(x.contains("parse_error")) << x.dump(2);
+  EXPECT_EQ(x["suites"][0]["attrib"]["failures"], "1");
+  EXPECT_EQ(x["suites"][0]["attrib"]["errors"], "0");
+  for (const auto& tc : x["suites"][0]["cases"]) {
+    if (tc["classname"] != "too_fast") {
+      EXPECT_EQ(tc["result"], "passed") << tc.dump();
+      continue;
+    }
+    EXPECT_EQ(tc["result"], "failure");
+    EXPECT_NE(tc["message"].get<std::string>().find("min_mean_speed"), std::string::npos) << tc.dump();
+    for (const char* s : {"expectations missed:", "collisions: 0", "road departures: 0", "mean speed: ", "min TTC: "}) {
+      EXPECT_NE(tc["text"].get<std::string>().find(s), std::string::npos) << s << " in " << tc.dump();
+    }
+  }
 }
 
 TEST(Bench, KilledRunIsReportedAsFailedAndResumeRedoesNothingElse) {
   const auto dir = freshDir("bench_kill");
   // A wrapper that kills seed 2's run and starts the others normally.
+  // Its last words hold an ANSI colour escape and a byte that is not UTF-8, which XML cannot carry as is.
   const auto wrapper = dir / "wrapper.sh";
-  std::ofstream(wrapper) << "#!/bin/sh\ncase \"$*\" in *'--seed 2 '*) echo dying >&2; kill -9 $$;; esac\nexec \"$@\"\n";
+  std::ofstream(wrapper) << "#!/bin/sh\ncase \"$*\" in *'--seed 2 '*)\n"
+                            "  i=0; while [ $i -lt 50 ]; do echo \"line $i\" >&2; i=$((i+1)); done\n"
+                            "  printf 'dying \\033[31m<&>\\377\\n' >&2; kill -9 $$;;\nesac\nexec \"$@\"\n";
   std::filesystem::permissions(wrapper, std::filesystem::perms::owner_all);
   const std::string cmd = std::string(PFDRIVE_BINARY) + " bench " + kScenario +
-                          " --planners lanekeep --seeds 1-3 --duration 3 --out " + (dir / "b").string();
-  EXPECT_EQ(shell(cmd + " --runner " + wrapper.string()), 0);
+                          " --planners lanekeep --seeds 1-3 --duration 3 --out " + (dir / "b").string() +
+                          " --junit " + (dir / "junit.xml").string();
+  // A run that crashed: exit 3, whatever the others did.
+  EXPECT_EQ(shell(cmd + " --runner " + wrapper.string()), 3);
   const Csv csv = readCsv(dir / "b/results.csv");
   ASSERT_EQ(csv.rows.size(), 3u);
   for (const auto& r : csv.rows) {
@@ -79,10 +209,29 @@ TEST(Bench, KilledRunIsReportedAsFailedAndResumeRedoesNothingElse) {
   // Its stderr is kept.
   std::ifstream err(dir / "b/runs/overtaking_standstill__lanekeep__seed2/stderr.txt");
   EXPECT_NE(std::string(std::istreambuf_iterator<char>(err), {}).find("dying"), std::string::npos);
-  // Resume: finished runs are not redone (their metrics.json keeps its time stamp).
+  // In the JUnit file it is an error with the tail of that stderr: its last 40 lines (11 to 49, then
+  // "dying"), the escape and the broken byte replaced.
+  const nlohmann::json x = parseJunit(dir / "junit.xml");
+  ASSERT_FALSE(x.contains("parse_error")) << x.dump(2);
+  EXPECT_EQ(x["suites"][0]["attrib"]["errors"], "1");
+  EXPECT_EQ(x["suites"][0]["attrib"]["failures"], "0");
+  for (const auto& tc : x["suites"][0]["cases"]) {
+    if (tc["name"] != "lanekeep seed 2") {
+      EXPECT_EQ(tc["result"], "passed") << tc.dump();
+      continue;
+    }
+    EXPECT_EQ(tc["result"], "error");
+    EXPECT_EQ(tc["message"], "killed by signal 9; no metrics.json");
+    const std::string text = tc["text"];
+    EXPECT_NE(text.find("dying \uFFFD[31m<&>\uFFFD"), std::string::npos) << text;
+    EXPECT_NE(text.find("line 11\n"), std::string::npos) << text;
+    EXPECT_EQ(text.find("line 10\n"), std::string::npos) << text;
+  }
+  // Resume: finished runs are not redone (their metrics.json keeps its time stamp); the killed run is
+  // finished too, so the bench still exits 3.
   const auto m1 = dir / "b/runs/overtaking_standstill__lanekeep__seed1/metrics.json";
   const auto before = std::filesystem::last_write_time(m1);
-  EXPECT_EQ(shell(cmd), 0);
+  EXPECT_EQ(shell(cmd), 3);
   EXPECT_EQ(std::filesystem::last_write_time(m1), before);
 }
 
@@ -108,6 +257,116 @@ TEST(Bench, ShardsSplitTheSweepAndMergeRejoinsIt) {
     for (const std::string& c : {"run_id", "outcome", "distance_m", "mean_speed_mps", "min_gap_m"}) {
       EXPECT_EQ(merged.rows[i][merged.col(c)], all.rows[i][all.col(c)]) << c;
     }
+  }
+}
+
+TEST(Bench, MinScoreGatesTheMeanScoreOfEachScenarioAndPlanner) {
+  const auto dir = freshDir("bench_score");
+  // a x pf: 0.5 and 0.7 (mean 0.6, std 0.141); a x lanekeep: 0.3; b x pf: no score.
+  fakeBench(dir / "in", {{"a", "pf", {0.5, 0.7}}, {"a", "lanekeep", {0.3}}, {"b", "pf", {std::nan("")}}});
+  const std::string merge = std::string(PFDRIVE_BINARY) + " bench --merge " + (dir / "in").string() + " --out ";
+  // Without a gate: every run met its expectations.
+  EXPECT_EQ(runShell(merge + (dir / "m0").string()).exit_code, 0);
+  const std::string summary = slurp(dir / "m0/summary.md");
+  EXPECT_NE(summary.find("| 0.600 ± 0.141 |\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("| 0.300 ± 0.000 |\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("| – |\n"), std::string::npos) << summary;  // b x pf
+  EXPECT_EQ(summary.find("Score gate"), std::string::npos) << summary;
+
+  // 0.5: a x lanekeep is below, b x pf has no score; stderr and summary.md name both, not a x pf.
+  const CommandOutput low = runShell(merge + (dir / "m1").string() + " --min-score 0.5 --junit " +
+                                     (dir / "m1/junit.xml").string());
+  EXPECT_EQ(low.exit_code, 1) << low.text;
+  const std::string gated = slurp(dir / "m1/summary.md");
+  for (const std::string& text : {low.text, gated}) {
+    EXPECT_NE(text.find("a × lanekeep: mean score 0.300 over 1 run is below 0.500"), std::string::npos) << text;
+    EXPECT_NE(text.find("b × pf: no score"), std::string::npos) << text;
+    EXPECT_EQ(text.find("a × pf:"), std::string::npos) << text;
+  }
+  EXPECT_NE(gated.find("Score gate (--min-score 0.500): **failed**"), std::string::npos) << gated;
+  const nlohmann::json x = parseJunit(dir / "m1/junit.xml");
+  ASSERT_FALSE(x.contains("parse_error")) << x.dump(2);
+  EXPECT_EQ(x["suites"][0]["attrib"]["tests"], "4");
+  EXPECT_NE(x["suites"][0]["cases"][0]["system_out"].get<std::string>().find("score: "), std::string::npos);
+
+  // Only a x pf and a x lanekeep, gate at 0.3: passes (a mean equal to the bound is not below it).
+  fakeBench(dir / "in2", {{"a", "pf", {0.5, 0.7}}, {"a", "lanekeep", {0.3}}});
+  const std::string merge2 = std::string(PFDRIVE_BINARY) + " bench --merge " + (dir / "in2").string() + " --out ";
+  EXPECT_EQ(runShell(merge2 + (dir / "m2").string() + " --min-score 0.3").exit_code, 0);
+  EXPECT_NE(slurp(dir / "m2/summary.md").find("Score gate (--min-score 0.300): passed"), std::string::npos);
+  EXPECT_EQ(runShell(merge2 + (dir / "m3").string() + " --min-score 0.31").exit_code, 1);
+}
+
+TEST(Bench, MinScoreOutsideZeroToOneIsBadInput) {
+  std::filesystem::remove_all("/tmp/pfdrive_it_x");
+  for (const char* x : {"-0.1", "1.5", "nan", "inf", "abc"}) {
+    const CommandOutput c = runShell(std::string(PFDRIVE_BINARY) + " bench " + kScenario +
+                                     " --planners lanekeep --duration 1 --min-score " + x + " --out /tmp/pfdrive_it_x");
+    EXPECT_EQ(c.exit_code, 2) << x << ": " << c.text;
+    EXPECT_NE(c.text.find("--min-score"), std::string::npos) << x << ": " << c.text;
+  }
+  EXPECT_FALSE(std::filesystem::exists("/tmp/pfdrive_it_x/runs"));  // nothing ran
+}
+
+TEST(Bench, RunJunitIsOneTestCase) {
+  const auto dir = freshDir("run_junit");
+  // A run that met its expectations.
+  const CommandOutput ok = runShell(std::string(PFDRIVE_BINARY) + " run " + kScenario +
+                                    " --planner lanekeep --seed 4 --duration 3 --quiet --out " + (dir / "a").string() +
+                                    " --junit " + (dir / "a.xml").string());
+  EXPECT_EQ(ok.exit_code, 0) << ok.text;
+  nlohmann::json x = parseJunit(dir / "a.xml");
+  ASSERT_FALSE(x.contains("parse_error")) << x.dump(2);
+  EXPECT_EQ(x["suites"][0]["attrib"]["name"], "pfdrive run");
+  ASSERT_EQ(x["suites"][0]["cases"].size(), 1u);
+  const nlohmann::json a = x["suites"][0]["cases"][0];
+  EXPECT_EQ(a["classname"], "overtaking_standstill");
+  EXPECT_EQ(a["name"], "lanekeep seed 4");
+  EXPECT_EQ(a["result"], "passed");
+  EXPECT_GT(std::stod(a["time"].get<std::string>()), 0.0);
+
+  // A run that missed one: a failure naming it.
+  const auto scenario = unreachableScenario(dir);
+  const CommandOutput missed = runShell(std::string(PFDRIVE_BINARY) + " run " + scenario.string() +
+                                        " --planner lanekeep --duration 3 --quiet --out " + (dir / "b").string() +
+                                        " --junit " + (dir / "b.xml").string());
+  EXPECT_EQ(missed.exit_code, 1) << missed.text;
+  x = parseJunit(dir / "b.xml");
+  ASSERT_FALSE(x.contains("parse_error")) << x.dump(2);
+  EXPECT_EQ(x["suites"][0]["attrib"]["failures"], "1");
+  const nlohmann::json b = x["suites"][0]["cases"][0];
+  EXPECT_EQ(b["classname"], "too_fast");
+  EXPECT_EQ(b["result"], "failure");
+  EXPECT_NE(b["message"].get<std::string>().find("min_mean_speed"), std::string::npos) << b.dump();
+
+  // A run that could not start (the planner is unknown): an error with the message, exit 2.
+  const CommandOutput bad = runShell(std::string(PFDRIVE_BINARY) + " run " + kScenario + " --planner teleport " +
+                                     "--quiet --out " + (dir / "c").string() + " --junit " + (dir / "c.xml").string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.text;
+  x = parseJunit(dir / "c.xml");
+  ASSERT_FALSE(x.contains("parse_error")) << x.dump(2);
+  EXPECT_EQ(x["suites"][0]["attrib"]["errors"], "1");
+  const nlohmann::json c = x["suites"][0]["cases"][0];
+  EXPECT_EQ(c["name"], "teleport seed default");
+  EXPECT_EQ(c["result"], "error");
+  EXPECT_NE(c["text"].get<std::string>().find("--planner"), std::string::npos) << c.dump();
+}
+
+TEST(Bench, SweepJunitHasOneTestCasePerEpisodeAndPlanner) {
+  const auto dir = freshDir("sweep_junit");
+  const CommandOutput c = runShell(std::string(PFDRIVE_BINARY) + " sweep --episodes 2 --duration 15 " +
+                                   "--planners lanekeep --jobs 2 --quiet --out " + (dir / "s").string() +
+                                   " --junit " + (dir / "junit.xml").string());
+  EXPECT_EQ(c.exit_code, 0) << c.text;
+  const nlohmann::json x = parseJunit(dir / "junit.xml");
+  ASSERT_FALSE(x.contains("parse_error")) << x.dump(2);
+  EXPECT_EQ(x["suites"][0]["attrib"]["name"], "pfdrive sweep");
+  ASSERT_EQ(x["suites"][0]["cases"].size(), 2u);
+  EXPECT_EQ(x["suites"][0]["cases"][0]["classname"], "ep_0000");
+  EXPECT_EQ(x["suites"][0]["cases"][1]["classname"], "ep_0001");
+  for (const auto& tc : x["suites"][0]["cases"]) {
+    EXPECT_EQ(tc["name"], "lanekeep seed 1");
+    EXPECT_EQ(tc["result"], "passed") << tc.dump();
   }
 }
 

@@ -16,6 +16,21 @@ TEST(Cli, HelpExplainsEveryRunOption) {
   }
 }
 
+TEST(Cli, HelpOfBenchAndSweepGivesTheCiOptionsAndTheExitCodes) {
+  for (const std::string sub : {"run", "bench", "sweep"}) {
+    const RunOutput r = runPfdrive(sub + " --help", "help_" + sub);
+    EXPECT_EQ(r.exit_code, 0) << sub;
+    EXPECT_NE(r.output.find("--junit"), std::string::npos) << sub << ": " << r.output;
+    EXPECT_NE(r.output.find("Exit codes: 0 "), std::string::npos) << sub << ": " << r.output;
+    for (const char* code : {"; 1 ", "; 2 bad input", "; 3 "}) {
+      EXPECT_NE(r.output.find(code), std::string::npos) << sub << ": " << code << " in " << r.output;
+    }
+  }
+  const RunOutput bench = runPfdrive("bench --help", "help_bench_score");
+  EXPECT_NE(bench.output.find("--min-score"), std::string::npos) << bench.output;
+  EXPECT_NE(bench.output.find("crashed"), std::string::npos) << bench.output;
+}
+
 TEST(Cli, MissingNetIsBadInputNamingTheFileAndKey) {
   const RunOutput r = runPfdrive("run " + data("scenarios/no_such_net.yaml"), "no_net");
   EXPECT_EQ(r.exit_code, 2) << r.output;
