@@ -68,7 +68,7 @@ void BM_NmpcTrackCold(benchmark::State& state) {
   long failed = 0;
   for (auto _ : state) {
     tracker.reset();
-    const TrackResult r = tracker.track(kT, x, plan);
+    const TrackResult r = tracker.solve(kT, x, plan);
     iterations += r.iterations;
     failed += r.status != TrackStatus::kSolved;
     benchmark::DoNotOptimize(r.u);
@@ -92,7 +92,7 @@ void BM_NmpcFirstSolve(benchmark::State& state) {
     state.PauseTiming();
     auto tracker = std::make_unique<NmpcTracker>(params, vp);
     state.ResumeTiming();
-    const TrackResult r = tracker->track(kT, x, plan);
+    const TrackResult r = tracker->solve(kT, x, plan);
     iterations += r.iterations;
     failed += r.status != TrackStatus::kSolved;
     benchmark::DoNotOptimize(r.u);
@@ -115,10 +115,10 @@ void BM_NmpcTrackWarm(benchmark::State& state) {
   for (auto _ : state) {
     state.PauseTiming();
     tracker.reset();
-    const TrackResult first = tracker.track(kT, x, plan);
+    const TrackResult first = tracker.solve(kT, x, plan);
     const State x_next = pfdrive::model::step(x, first.u, kPeriod, vp);
     state.ResumeTiming();
-    const TrackResult r = tracker.track(kT + kPeriod, x_next, plan);
+    const TrackResult r = tracker.solve(kT + kPeriod, x_next, plan);
     iterations += r.iterations;
     failed += r.status != TrackStatus::kSolved || !r.warm_started;
     benchmark::DoNotOptimize(r.u);
@@ -142,7 +142,7 @@ void BM_NmpcClosedLoop(benchmark::State& state) {
     State x = plan.x.front();
     x[pfdrive::model::kPY] += 0.3;
     for (int k = 0; k < 400; ++k) {
-      const TrackResult r = tracker.track(k * kPeriod, x, plan);
+      const TrackResult r = tracker.solve(k * kPeriod, x, plan);
       ms.push_back(r.solve_ms);
       iters.push_back(r.iterations);
       failed += r.status != TrackStatus::kSolved;

@@ -13,7 +13,7 @@ target_compile_options(pfdrive_core PRIVATE ${PFDRIVE_WARNINGS})
 
 # Scenario loading and validation (yaml-cpp only here).
 add_library(pfdrive_scenario scenario/loader.cpp scenario/generator.cpp)
-target_link_libraries(pfdrive_scenario PUBLIC pfdrive_core pfdrive_planner pfdrive_control PRIVATE yaml-cpp)
+target_link_libraries(pfdrive_scenario PUBLIC pfdrive_core pfdrive_planner PRIVATE yaml-cpp)
 target_compile_options(pfdrive_scenario PRIVATE ${PFDRIVE_WARNINGS})
 
 # The particle-filter planner (Algorithms 1 and 2) and what every planner shares. Eigen only.
@@ -36,7 +36,7 @@ target_compile_options(pfdrive_control PRIVATE ${PFDRIVE_WARNINGS})
 
 # Ego drivers that act every step: lanekeep, and the plan follower that runs a planner.
 add_library(pfdrive_driver driver/lanekeep.cpp driver/plan_follower.cpp)
-target_link_libraries(pfdrive_driver PUBLIC pfdrive_core pfdrive_scenario pfdrive_planner)
+target_link_libraries(pfdrive_driver PUBLIC pfdrive_core pfdrive_planner)
 target_compile_options(pfdrive_driver PRIVATE ${PFDRIVE_WARNINGS})
 
 # Metrics and run outputs.
@@ -64,7 +64,7 @@ add_custom_command(OUTPUT ${EMBED_CPP}
   COMMENT "Embedding the default scenario")
 
 # The closed loop and the command line.
-add_library(pfdrive_app app/runner.cpp app/live_view.cpp app/bench.cpp app/sweep.cpp ${EMBED_CPP})
+add_library(pfdrive_app app/runner.cpp app/fault_injection.cpp app/live_view.cpp app/bench.cpp app/sweep.cpp ${EMBED_CPP})
 target_link_libraries(pfdrive_app PUBLIC pfdrive_core pfdrive_scenario pfdrive_driver pfdrive_eval pfdrive_sim
   pfdrive_baselines pfdrive_control
   PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)

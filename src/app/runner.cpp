@@ -13,8 +13,8 @@
 #include <spdlog/spdlog.h>
 
 #include "app/embedded.hpp"
+#include "app/fault_injection.hpp"
 #include "app/live_view.hpp"
-#include "control/nmpc_tracker.hpp"
 #include "baselines/ompl_planners.hpp"
 #include "model/plant.hpp"
 #include "common/errors.hpp"
@@ -44,68 +44,6 @@ scenario::Scenario loadRequested(const RunOptions& options) {
   const EmbeddedScenario& e = embeddedDefault();
   return scenario::parseScenario(e.scenario_yaml, "<embedded>/scenarios/" + e.scenario_name, ".");
 }
-
-// The windows [t_s, t_s + duration_s) of the scenario's faults of one kind.
-std::vector<std::pair<double, double>> faultWindows(const scenario::Scenario& s, scenario::FaultKind kind) {
-  std::vector<std::pair<double, double>> out;
-  for (const scenario::Fault& f : s.faults) {
-    if (f.kind == kind) out.emplace_back(f.t_s, f.t_s + f.duration_s);
-  }
-  return out;
-}
-
-bool inWindow(const std::vector<std::pair<double, double>>& windows, double t_s) {
-  return std::any_of(windows.begin(), windows.end(),
-                     [t_s](const auto& w) { return t_s + kTimeEps >= w.first && t_s < w.second - kTimeEps; });
-}
-
-// The NMPC of src/control as the plan follower's tracker; the solves inside `failing` windows are made
-// to fail, those inside `slow` windows to burn twice the CPU cap per iteration (fault injection).
-class NmpcAdapter final : public driver::Tracker {
- public:
-  NmpcAdapter(const control::NmpcParams& p, const model::VehicleParams& v, std::vector<std::pair<double, double>> failing,
-              std::vector<std::pair<double, double>> slow)
-      : nmpc_(p, v), failing_(std::move(failing)), slow_(std::move(slow)) {}
-  std::string name() const override { return "nmpc"; }
-  driver::TrackOutput track(double t_s, const model::State& x, const planner::Trajectory& plan) override {
-    if (inWindow(failing_, t_s)) nmpc_.forceFailures(1);
-    if (inWindow(slow_, t_s)) nmpc_.slowSolves(1, 2.0 * nmpc_.params().max_cpu_s);
-    const control::TrackResult r = nmpc_.track(t_s, x, plan);
-    driver::TrackOutput out;
-    out.u = r.u;
-    out.solved = r.status == control::TrackStatus::kSolved || r.status == control::TrackStatus::kHeld;
-    out.solve_ran = r.status != control::TrackStatus::kHeld;
-    out.solve_ms = r.solve_ms;
-    if (r.predicted_x.size() > 1) {
-      out.has_prediction = true;
-      out.predicted_steer_rad = r.predicted_x[1][model::kDelta];
-      out.predicted_speed_mps = r.predicted_x[1][model::kVx];
-    }
-    return out;
-  }
-
- private:
-  control::NmpcTracker nmpc_;
-  std::vector<std::pair<double, double>> failing_;
-  std::vector<std::pair<double, double>> slow_;
-};
-
-// Fault injection: a planner that returns nothing while a plan would start inside one of the windows.
-class SilencedPlanner final : public planner::Planner {
- public:
-  SilencedPlanner(std::unique_ptr<planner::Planner> inner, std::vector<std::pair<double, double>> silent)
-      : inner_(std::move(inner)), silent_(std::move(silent)) {}
-  std::string name() const override { return inner_->name(); }
-  planner::PlanResult plan(const planner::PlanningProblem& problem) override {
-    if (inWindow(silent_, problem.t0_s)) return {};
-    return inner_->plan(problem);
-  }
-  void clear() override { inner_->clear(); }
-
- private:
-  std::unique_ptr<planner::Planner> inner_;
-  std::vector<std::pair<double, double>> silent_;
-};
 
 struct DriverSetup {
   std::unique_ptr<driver::Driver> driver;
@@ -141,20 +79,9 @@ DriverSetup makeDriver(const std::string& name, const std::string& controller, c
   schedule.horizon_s = pf.horizon_s;
   schedule.sim_step_s = s.step_s;
   schedule.margins = pf.margins;
-  std::unique_ptr<driver::Tracker> tracker;
-  if (controller == "nmpc") {
-    control::NmpcParams np = s.ego.driver.nmpc;
-    np.control_period_s = s.step_s;
-    // Only a real-time run caps a solve's CPU time; a deterministic one is bounded by iterations alone.
-    np.cpu_cap = pf.budget.kind == planner::Budget::Kind::kRealTime;
-    tracker = std::make_unique<NmpcAdapter>(np, s.ego.vehicle, faultWindows(s, scenario::FaultKind::kNmpcFail),
-                                            faultWindows(s, scenario::FaultKind::kNmpcSlow));
-  } else {
-    tracker = std::make_unique<driver::FeedforwardTracker>();
-  }
   auto follower = std::make_unique<driver::PlanFollower>(road, s.ego.vehicle, std::move(p), schedule, pf.budget,
                                                          s.preferred_lane, pf.nominal_speed_mps,
-                                                         s.ego.driver.prediction, std::move(tracker));
+                                                         s.ego.driver.prediction, makeTracker(controller, s));
   out.follower = follower.get();
   out.driver = std::move(follower);
   return out;

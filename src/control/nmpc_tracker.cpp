@@ -461,8 +461,23 @@ NmpcTracker::~NmpcTracker() = default;
 NmpcTracker::NmpcTracker(NmpcTracker&&) noexcept = default;
 NmpcTracker& NmpcTracker::operator=(NmpcTracker&&) noexcept = default;
 
-TrackResult NmpcTracker::track(double t_s, const model::State& measured, const planner::Trajectory& plan) {
+TrackResult NmpcTracker::solve(double t_s, const model::State& measured, const planner::Trajectory& plan) {
   return impl_->track(t_s, measured, plan);
+}
+
+TrackOutput NmpcTracker::track(double t_s, const model::State& measured, const planner::Trajectory& plan) {
+  const TrackResult r = impl_->track(t_s, measured, plan);
+  TrackOutput out;
+  out.u = r.u;
+  out.solved = r.status == TrackStatus::kSolved || r.status == TrackStatus::kHeld;
+  out.solve_ran = r.status != TrackStatus::kHeld;
+  out.solve_ms = r.solve_ms;
+  if (r.predicted_x.size() > 1) {
+    out.has_prediction = true;
+    out.predicted_steer_rad = r.predicted_x[1][model::kDelta];
+    out.predicted_speed_mps = r.predicted_x[1][model::kVx];
+  }
+  return out;
 }
 
 void NmpcTracker::reset() {

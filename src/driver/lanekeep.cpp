@@ -10,7 +10,7 @@
 namespace pfdrive::driver {
 
 LaneKeep::LaneKeep(const road::Road& road, const model::VehicleParams& vehicle,
-                   const scenario::LanekeepParams& params, int preferred_lane)
+                   const LanekeepParams& params, int preferred_lane)
     : road_(road),
       vehicle_(vehicle),
       params_(params),

@@ -10,13 +10,26 @@
 //   a = a_max [1 - (v / v0)^exp - (s* / gap)^2],  s* = s0 + v T + v (v - v_lead) / (2 sqrt(a_max b)),
 // on the nearest OV ahead whose box reaches into the ego's lane or the lane it drives to.
 #include "driver/driver.hpp"
-#include "scenario/scenario.hpp"
+#include "road/road.hpp"
 
 namespace pfdrive::driver {
 
+// Parameters of the lanekeep driver: pure-pursuit lane following on the preferred lane and IDM car following.
+struct LanekeepParams {
+  double desired_speed_mps = 15.0;   // IDM v0
+  double time_headway_s = 1.5;       // IDM T
+  double min_gap_m = 2.0;            // IDM s0 (bumper to bumper at standstill)
+  double comfort_decel_mps2 = 2.0;   // IDM b
+  double accel_exponent = 4.0;       // IDM delta
+  double lookahead_min_m = 6.0;      // pure-pursuit look-ahead at standstill
+  double lookahead_time_s = 0.8;     // look-ahead grows with speed by this time
+  double steer_gain_1_s = 4.0;       // delta_dot = gain * (delta_target - delta), then limited
+  double steer_integral_gain = 0.01;  // [rad/(m s)] integral of the lateral error: removes a steering offset
+};
+
 class LaneKeep final : public Driver {
  public:
-  LaneKeep(const road::Road& road, const model::VehicleParams& vehicle, const scenario::LanekeepParams& params,
+  LaneKeep(const road::Road& road, const model::VehicleParams& vehicle, const LanekeepParams& params,
            int preferred_lane);
   std::string name() const override { return "lanekeep"; }
   model::Input act(const Observation& obs) override;
@@ -29,7 +42,7 @@ class LaneKeep final : public Driver {
  private:
   const road::Road& road_;
   model::VehicleParams vehicle_;
-  scenario::LanekeepParams params_;
+  LanekeepParams params_;
   int lane_;
   int hint_ = -1;
   double integral_rad_ = 0.0;  // integral term of the steering target

@@ -23,7 +23,7 @@ bool usable(const planner::Trajectory& t, double t0_s) {
 PlanFollower::PlanFollower(const road::Road& road, const model::VehicleParams& vehicle,
                            std::unique_ptr<planner::Planner> planner, const PlanSchedule& schedule,
                            const planner::Budget& budget, int preferred_lane, double nominal_speed_mps,
-                           const prediction::PredictionParams& prediction, std::unique_ptr<Tracker> tracker)
+                           const prediction::PredictionParams& prediction, std::unique_ptr<control::Tracker> tracker)
     : road_(road),
       vehicle_(vehicle),
       planner_(std::move(planner)),

@@ -12,7 +12,7 @@
 #include <optional>
 
 #include "driver/driver.hpp"
-#include "driver/tracker.hpp"
+#include "control/tracker.hpp"
 #include "planner/planner.hpp"
 #include "planner/safety.hpp"
 
@@ -38,7 +38,7 @@ struct PlanSchedule {
 struct StepTracking {
   bool has_plan = false;
   model::State reference = model::State::Zero();
-  TrackOutput output;
+  control::TrackOutput output;
 };
 
 struct PlannerStats {
@@ -62,7 +62,7 @@ class PlanFollower final : public Driver {
   PlanFollower(const road::Road& road, const model::VehicleParams& vehicle, std::unique_ptr<planner::Planner> planner,
                const PlanSchedule& schedule, const planner::Budget& budget, int preferred_lane,
                double nominal_speed_mps, const prediction::PredictionParams& prediction,
-               std::unique_ptr<Tracker> tracker = std::make_unique<FeedforwardTracker>());
+               std::unique_ptr<control::Tracker> tracker = std::make_unique<control::FeedforwardTracker>());
   std::string name() const override { return planner_->name(); }
   model::Input act(const Observation& obs) override;
 
@@ -87,7 +87,7 @@ class PlanFollower final : public Driver {
   double next_cycle_s_ = 0.0;
   PlannerStats stats_;
   PlanCallback on_plan_;
-  std::unique_ptr<Tracker> tracker_;
+  std::unique_ptr<control::Tracker> tracker_;
   StepTracking last_;
   struct SpeedTrack {
     double t_s = 0.0;

@@ -347,11 +347,11 @@ model::VehicleParams parseVehicle(const Field& f) {
   return p;
 }
 
-LanekeepParams parseLanekeep(const Field& f) {
+driver::LanekeepParams parseLanekeep(const Field& f) {
   const MapField m = f.map({"desired_speed_mps", "time_headway_s", "min_gap_m", "comfort_decel_mps2",
                             "accel_exponent", "lookahead_min_m", "lookahead_time_s", "steer_gain_1_s",
                             "steer_integral_gain"});
-  LanekeepParams p;
+  driver::LanekeepParams p;
   m.optionalNumber("steer_integral_gain", Range::nonNegative().atMost(1.0), p.steer_integral_gain);
   m.optionalNumber("desired_speed_mps", Range::positive(), p.desired_speed_mps);
   m.optionalNumber("time_headway_s", Range::positive(), p.time_headway_s);

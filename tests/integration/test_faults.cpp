@@ -130,16 +130,17 @@ TEST(Faults, OvTeleportedAndRemovedTheRunGoesOnAndSaysSo) {
 }
 
 TEST(Faults, UnavoidableCutInIsNotTheEgosFault) {
-  // ov4 cuts in right ahead of the ego (TTC 0.65 s): braking at the limit from the next step cannot avoid
-  // the contact; the log says whose fault it was.
+  // ov_cut appears in the ego's lane 2.2 m (bumper to bumper) ahead of it at 13 m/s of closing speed
+  // (TTC 0.18 s): braking at the limit from the next step cannot avoid the contact; the log says whose
+  // fault it was.
   const RunOutput r = runPfdrive("run " + faultScenario("unavoidable_cut_in"), "fault_cut_in");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto m = readMetrics(r);
   ASSERT_EQ(m["collisions"], 1);
   EXPECT_EQ(m["collisions_ego_at_fault"], 0);
   const std::string what = m["collision_log"][0]["what"];
-  EXPECT_NE(what.find("ov4: not the ego's fault (cut in at t = 15."), std::string::npos) << what;
-  // The monitor started cycles early once ov4 was in the plan's way.
+  EXPECT_NE(what.find("ov_cut: not the ego's fault (cut in at t = 6.0"), std::string::npos) << what;
+  // The monitor started cycles early once ov_cut was in the plan's way.
   EXPECT_GE(m["early_cycles"].get<int>(), 1);
 }
 

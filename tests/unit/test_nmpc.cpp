@@ -205,7 +205,7 @@ LoopSummary runClosedLoop(NmpcTracker& tracker, State x, const planner::Trajecto
   const auto& lim = vp.limits;
   constexpr double kTol = 1e-12;
   for (int k = 0; k < steps; ++k) {
-    const TrackResult r = tracker.track(k * kPeriod, x, plan);
+    const TrackResult r = tracker.solve(k * kPeriod, x, plan);
     s.solved += r.status == TrackStatus::kSolved;
     const Input& u = r.u;
     if (!u.allFinite() || u[model::kAccel] > lim.max_accel_mps2 + kTol ||
@@ -272,22 +272,22 @@ TEST(NmpcTracker, ForcedIpoptFailureFallsBackAndIsCounted) {
     NmpcParams p;
     p.max_iterations = 0;
     NmpcTracker tracker(p, vp);
-    const TrackResult r = tracker.track(0.0, x0, plan);
+    const TrackResult r = tracker.solve(0.0, x0, plan);
     EXPECT_EQ(r.status, TrackStatus::kFallbackFeedforward);
     EXPECT_TRUE(r.u.allFinite());
     EXPECT_EQ(r.u, model::clampInput(x0, plan.inputAt(0.0), kPeriod, vp));
     EXPECT_EQ(tracker.failures(), 1);
-    tracker.track(kPeriod, x0, plan);
+    tracker.solve(kPeriod, x0, plan);
     EXPECT_EQ(tracker.failures(), 2);
   }
   {
     // After a converged solve, a forced failure applies that solution's input one period later.
     NmpcTracker tracker(NmpcParams{}, vp);
-    const TrackResult first = tracker.track(0.0, x0, plan);
+    const TrackResult first = tracker.solve(0.0, x0, plan);
     ASSERT_EQ(first.status, TrackStatus::kSolved);
     tracker.forceFailures(1);
     const State x1 = model::step(x0, first.u, kPeriod, vp);
-    const TrackResult r = tracker.track(kPeriod, x1, plan);
+    const TrackResult r = tracker.solve(kPeriod, x1, plan);
     EXPECT_EQ(r.status, TrackStatus::kFallbackShifted);
     EXPECT_TRUE(r.u.allFinite());
     // u_0 is held over the first 0.1 s interval, so 25 ms later the shifted input is 3/4 u_0 + 1/4 u_1.
@@ -295,7 +295,7 @@ TEST(NmpcTracker, ForcedIpoptFailureFallsBackAndIsCounted) {
     EXPECT_NEAR((r.u - model::clampInput(x1, expected, kPeriod, vp)).norm(), 0.0, 1e-12);
     EXPECT_EQ(tracker.failures(), 1);
     // The next solve (cold, as the warm start is dropped after a failure) converges again.
-    EXPECT_EQ(tracker.track(2 * kPeriod, model::step(x1, r.u, kPeriod, vp), plan).status, TrackStatus::kSolved);
+    EXPECT_EQ(tracker.solve(2 * kPeriod, model::step(x1, r.u, kPeriod, vp), plan).status, TrackStatus::kSolved);
     EXPECT_EQ(tracker.failures(), 1);
   }
   {
@@ -303,7 +303,7 @@ TEST(NmpcTracker, ForcedIpoptFailureFallsBackAndIsCounted) {
     NmpcTracker tracker(NmpcParams{}, vp);
     State bad = x0;
     bad[model::kPY] = std::nan("");
-    const TrackResult r = tracker.track(0.0, bad, plan);
+    const TrackResult r = tracker.solve(0.0, bad, plan);
     EXPECT_NE(r.status, TrackStatus::kSolved);
     EXPECT_TRUE(r.u.allFinite());
     EXPECT_EQ(tracker.failures(), 1);
@@ -317,21 +317,21 @@ TEST(NmpcTracker, SolvePeriodHoldsTheLastSolutionBetweenSolves) {
   NmpcParams p;
   p.solve_period_s = 0.05;  // every other period of 25 ms
   NmpcTracker tracker(p, vp);
-  const TrackResult first = tracker.track(0.0, x0, plan);
+  const TrackResult first = tracker.solve(0.0, x0, plan);
   ASSERT_EQ(first.status, TrackStatus::kSolved);
   // 25 ms later: no solve; the solution's input 1/4 of the way from u_0 to u_1 (as the shifted fallback).
   const State x1 = model::step(x0, first.u, kPeriod, vp);
-  const TrackResult held = tracker.track(kPeriod, x1, plan);
+  const TrackResult held = tracker.solve(kPeriod, x1, plan);
   EXPECT_EQ(held.status, TrackStatus::kHeld);
   EXPECT_EQ(held.iterations, 0);
   const Input expected = 0.75 * first.predicted_u[0] + 0.25 * first.predicted_u[1];
   EXPECT_NEAR((held.u - model::clampInput(x1, expected, kPeriod, vp)).norm(), 0.0, 1e-12);
   // 50 ms after the solve: a new one.
-  EXPECT_EQ(tracker.track(2 * kPeriod, model::step(x1, held.u, kPeriod, vp), plan).status, TrackStatus::kSolved);
+  EXPECT_EQ(tracker.solve(2 * kPeriod, model::step(x1, held.u, kPeriod, vp), plan).status, TrackStatus::kSolved);
   // A new plan is solved for at once.
   planner::Trajectory next = plan;
   next.t0_s = 3 * kPeriod;
-  EXPECT_EQ(tracker.track(3 * kPeriod, x1, next).status, TrackStatus::kSolved);
+  EXPECT_EQ(tracker.solve(3 * kPeriod, x1, next).status, TrackStatus::kSolved);
   EXPECT_EQ(tracker.failures(), 0);
 }
 
@@ -343,10 +343,10 @@ TEST(NmpcTracker, WarmStartNeedsFewerIterationsThanCold) {
     NmpcParams p;
     p.warm_start = warm;
     NmpcTracker tracker(p, vp);
-    const TrackResult first = tracker.track(0.0, x0, plan);
+    const TrackResult first = tracker.solve(0.0, x0, plan);
     EXPECT_EQ(first.status, TrackStatus::kSolved);
     EXPECT_FALSE(first.warm_started);
-    const TrackResult second = tracker.track(kPeriod, model::step(x0, first.u, kPeriod, vp), plan);
+    const TrackResult second = tracker.solve(kPeriod, model::step(x0, first.u, kPeriod, vp), plan);
     EXPECT_EQ(second.status, TrackStatus::kSolved);
     EXPECT_EQ(second.warm_started, warm);
     return second.iterations;
@@ -361,10 +361,10 @@ TEST(NmpcTracker, ResetForgetsTheWarmStart) {
   NmpcTracker tracker(NmpcParams{}, vp);
   const planner::Trajectory plan = straightPlan(10.0);
   const State x0 = makeState(0, 0.5, 0, 10, 0);
-  tracker.track(0.0, x0, plan);
-  EXPECT_TRUE(tracker.track(kPeriod, x0, plan).warm_started);
+  tracker.solve(0.0, x0, plan);
+  EXPECT_TRUE(tracker.solve(kPeriod, x0, plan).warm_started);
   tracker.reset();
-  EXPECT_FALSE(tracker.track(2 * kPeriod, x0, plan).warm_started);
+  EXPECT_FALSE(tracker.solve(2 * kPeriod, x0, plan).warm_started);
 }
 
 TEST(NmpcTracker, SlowSolvesChangeNothingWithoutTheCpuCap) {
@@ -378,8 +378,8 @@ TEST(NmpcTracker, SlowSolvesChangeNothingWithoutTheCpuCap) {
   State xf = makeState(0, 0.5, 0, 10, 0);
   State xs = xf;
   for (int k = 0; k < 40; ++k) {
-    const TrackResult a = fast.track(k * kPeriod, xf, plan);
-    const TrackResult b = slow.track(k * kPeriod, xs, plan);
+    const TrackResult a = fast.solve(k * kPeriod, xf, plan);
+    const TrackResult b = slow.solve(k * kPeriod, xs, plan);
     ASSERT_EQ(a.status, TrackStatus::kSolved) << "period " << k;
     ASSERT_EQ(b.status, TrackStatus::kSolved) << "period " << k;
     ASSERT_EQ(a.u, b.u) << "period " << k;
@@ -391,25 +391,27 @@ TEST(NmpcTracker, SlowSolvesChangeNothingWithoutTheCpuCap) {
 }
 
 TEST(NmpcTracker, SlowSolvesRunOutOfTheCpuCapInRealTimeMode) {
-  // Real-time mode (cpu_cap): the first Ipopt iteration of each slowed solve burns 20 ms against a 10 ms
-  // cap, so each of the 5 slowed solves stops and falls back; the solves after them converge again.
+  // Real-time mode (cpu_cap): the first Ipopt iteration of each slowed solve burns 0.1 s against a 50 ms
+  // cap, so each of the 5 slowed solves stops and falls back; the solves before and after them (a few ms
+  // of CPU, far below the cap on any machine) converge.
   const model::VehicleParams vp;
   const planner::Trajectory plan = straightPlan(10.0);
   NmpcParams p;
   p.cpu_cap = true;
+  p.max_cpu_s = 0.05;
   NmpcTracker tracker(p, vp);
   State x = makeState(0, 0.5, 0, 10, 0);
-  const TrackResult first = tracker.track(0.0, x, plan);
+  const TrackResult first = tracker.solve(0.0, x, plan);
   ASSERT_EQ(first.status, TrackStatus::kSolved);
   x = model::step(x, first.u, kPeriod, vp);
-  tracker.slowSolves(5, 0.02);
+  tracker.slowSolves(5, 0.1);
   for (int k = 1; k <= 5; ++k) {
-    const TrackResult r = tracker.track(k * kPeriod, x, plan);
+    const TrackResult r = tracker.solve(k * kPeriod, x, plan);
     EXPECT_EQ(r.status, TrackStatus::kFallbackShifted) << "period " << k;
     x = model::step(x, r.u, kPeriod, vp);
   }
   EXPECT_EQ(tracker.failures(), 5);
-  EXPECT_EQ(tracker.track(6 * kPeriod, x, plan).status, TrackStatus::kSolved);
+  EXPECT_EQ(tracker.solve(6 * kPeriod, x, plan).status, TrackStatus::kSolved);
 }
 
 TEST(NmpcTracker, FirstSolveConvergesFromThePlanInFewIterations) {
@@ -418,7 +420,7 @@ TEST(NmpcTracker, FirstSolveConvergesFromThePlanInFewIterations) {
   const model::VehicleParams vp;
   const planner::Trajectory plan = straightPlan(10.0);
   NmpcTracker tracker(NmpcParams{}, vp);
-  const TrackResult r = tracker.track(0.0, makeState(0, 0.2, 0, 10, 0), plan);
+  const TrackResult r = tracker.solve(0.0, makeState(0, 0.2, 0, 10, 0), plan);
   ASSERT_EQ(r.status, TrackStatus::kSolved);
   EXPECT_FALSE(r.warm_started);
   EXPECT_LE(r.iterations, 8);

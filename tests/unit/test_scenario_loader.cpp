@@ -188,7 +188,7 @@ TEST(ParseScenario, MinimalScenarioTakesTheDefaults) {
   EXPECT_DOUBLE_EQ(s.ego.vehicle.limits.max_steer_rad, vehicle.limits.max_steer_rad);
   EXPECT_DOUBLE_EQ(s.ego.vehicle.limits.max_steer_rate_rad_s, vehicle.limits.max_steer_rate_rad_s);
   EXPECT_EQ(s.ego.driver.name, "lanekeep");
-  EXPECT_DOUBLE_EQ(s.ego.driver.lanekeep.desired_speed_mps, LanekeepParams{}.desired_speed_mps);
+  EXPECT_DOUBLE_EQ(s.ego.driver.lanekeep.desired_speed_mps, driver::LanekeepParams{}.desired_speed_mps);
   expectSamePf(s.ego.driver.pf, planner::fullScalePreset());
   EXPECT_DOUBLE_EQ(s.ego.driver.prediction.lateral_time_constant_s, prediction::PredictionParams{}.lateral_time_constant_s);
   EXPECT_DOUBLE_EQ(s.ego.driver.prediction.growth_mps, prediction::PredictionParams{}.growth_mps);
@@ -228,7 +228,7 @@ TEST(ParseScenario, FullScenarioSetsEveryField) {
   EXPECT_DOUBLE_EQ(l.max_speed_mps, 30.0);
 
   EXPECT_EQ(s.ego.driver.name, "pf");
-  const LanekeepParams& k = s.ego.driver.lanekeep;
+  const driver::LanekeepParams& k = s.ego.driver.lanekeep;
   EXPECT_DOUBLE_EQ(k.desired_speed_mps, 14.0);
   EXPECT_DOUBLE_EQ(k.time_headway_s, 1.2);
   EXPECT_DOUBLE_EQ(k.min_gap_m, 3.0);

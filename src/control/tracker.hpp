@@ -1,12 +1,13 @@
 #pragma once
 // What turns the active plan into the inputs of one control period: the plan's own inputs
-// (feed-forward), or a tracking controller such as the NMPC in src/control (wired in src/app).
+// (feed-forward), or a tracking controller, the NMPC (control/nmpc_tracker.hpp). The plan follower
+// (src/driver) holds one. Header only, no Ipopt.
 #include <string>
 
 #include "model/vehicle_model.hpp"
 #include "planner/planner.hpp"
 
-namespace pfdrive::driver {
+namespace pfdrive::control {
 
 struct TrackOutput {
   model::Input u = model::Input::Zero();
@@ -36,4 +37,4 @@ class FeedforwardTracker final : public Tracker {
   }
 };
 
-}  // namespace pfdrive::driver
+}  // namespace pfdrive::control
