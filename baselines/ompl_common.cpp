@@ -40,7 +40,8 @@ road::Pose sampleRoadPose(const Context& c, const model::VehicleGeometry& g, omp
   return rear;
 }
 
-road::FrenetPoint bodyFrenet(const Context& c, const model::VehicleGeometry& geo, double x, double y, double psi) {
+road::FrenetPoint bodyCentreFrenet(const Context& c, const model::VehicleGeometry& geo, double x, double y,
+                                   double psi) {
   const road::Vec2 centre(x + geo.centreOffset() * std::cos(psi), y + geo.centreOffset() * std::sin(psi));
   return c.road->toFrenet(centre);
 }
@@ -275,7 +276,7 @@ std::optional<Trajectory> OmplPlannerBase::finish(const Context& c, const GoalSt
   if (t.u.size() < static_cast<std::size_t>(c.steps)) {
     // Continue to the horizon on the goal lane so that C sums over the same steps as the PF planner's.
     const model::State& xe = t.x.back();
-    const double s_end = road.deltaS(bodyFrenet(c, vehicle_.geometry, xe[0], xe[1], xe[2]).s, c.s0);
+    const double s_end = road.deltaS(bodyCentreFrenet(c, vehicle_.geometry, xe[0], xe[1], xe[2]).s, c.s0);
     const Reference ref = laneReference(c, g.lane, s_end - 5.0, 3.0 * pb.nominal_speed_mps * c.horizon_s + 20.0,
                                         pb.nominal_speed_mps);
     Trajectory ext = t;
@@ -301,8 +302,7 @@ PlanResult OmplPlannerBase::plan(const planner::PlanningProblem& problem) {
   c.step_s = p_.step_s;
   c.horizon_s = p_.horizon_s;
   c.steps = static_cast<int>(std::floor(p_.horizon_s / p_.step_s + 1e-6));
-  c.road_tolerance_m =
-      std::max(0.0, planner::roadViolation(road, problem.start, vehicle_.geometry, p_.margins.road_m)) + 1e-6;
+  c.road_tolerance_m = planner::startTolerance(road, problem.start, vehicle_.geometry, p_.margins.road_m);
 
   const BudgetMeter meter(problem.budget, problem.budget.calls * iterations_per_call_);
   const std::vector<GoalStretch> goals = goalOrder(c);
@@ -334,16 +334,14 @@ PlanResult OmplPlannerBase::plan(const planner::PlanningProblem& problem) {
   if (best) {
     result.trajectory = std::move(*best);
     const model::State& xe = result.trajectory.x.back();
-    const int end_lane = road.nearestLane(bodyFrenet(c, vehicle_.geometry, xe[0], xe[1], xe[2]).d);
+    const int end_lane = road.nearestLane(bodyCentreFrenet(c, vehicle_.geometry, xe[0], xe[1], xe[2]).d);
     result.mode = end_lane > c.start_lane   ? planner::Mode::kChangeLeft
                   : end_lane < c.start_lane ? planner::Mode::kChangeRight
                                             : planner::Mode::kStayLane;
     result.status = PlanStatus::kOk;
   } else {
     // The PF planner's fallback: keep the previous plan from t0 when it is still safe, else brake in lane.
-    const planner::PlanDiagnostics diag = result.diag;
-    result = planner::fallbackPlan(committed_, problem, vehicle_, p_.margins, p_.step_s, c.steps);
-    result.diag = diag;
+    planner::applyFallback(result, committed_, problem, vehicle_, p_.margins, p_.step_s, c.steps);
     result.trajectory.cost =
         cost_.total(result.trajectory, 0, road, c.frenet, problem.preferred_lane, problem.nominal_speed_mps);
   }

@@ -34,7 +34,7 @@ struct Context {
   int steps = 0;         // K = floor(T_f / T_s)
   double horizon_s = 0;  // T_f
   double step_s = 0;     // T_s
-  double road_tolerance_m = 0.0;  // how far the start is beyond the road margin: states may not go further
+  double road_tolerance_m = 0.0;  // planner::startTolerance of the start: states may not go further off the road
 };
 
 // A stretch of a lane: the goal region (body centre), s relative to Context::s0.
@@ -51,8 +51,9 @@ double goalDistance(const Context& c, const GoalStretch& g, const road::FrenetPo
 // half the ego's width), heading within +-spread of the road's: what the samplers draw from.
 road::Pose sampleRoadPose(const Context& c, const model::VehicleGeometry& g, ompl::RNG& rng, double s_lo,
                           double s_hi, double spread_rad);
-// Frenet point of the body centre of the ego at rear-axle pose (x, y, psi).
-road::FrenetPoint bodyFrenet(const Context& c, const model::VehicleGeometry& geo, double x, double y, double psi);
+// Frenet point of the body centre of the ego at rear-axle pose (x, y, psi) (planner::bodyFrenet is more: the
+// whole body in the road frame, with its extent across the road and its lateral speed).
+road::FrenetPoint bodyCentreFrenet(const Context& c, const model::VehicleGeometry& geo, double x, double y, double psi);
 
 // Axis-aligned box {xmin, xmax, ymin, ymax} around the road between s_from and s_to (relative to s0), padded.
 std::array<double, 4> localBox(const Context& c, double s_from, double s_to, double pad_m);

@@ -246,7 +246,7 @@ ControlPlanner::Attempt ControlPlanner::solve(const Context& c, const GoalStretc
       si,
       [&c, &g, &vp, yaw_tol = op_.goal_yaw_tol_rad](const ob::State* s) {
         const model::State x = toModel(s);
-        const road::FrenetPoint f = bodyFrenet(c, vp.geometry, x[0], x[1], x[2]);
+        const road::FrenetPoint f = bodyCentreFrenet(c, vp.geometry, x[0], x[1], x[2]);
         const double e_yaw = std::abs(geometry::wrapAngle(x[model::kPsi] - c.road->headingAt(f.s)));
         return goalDistance(c, g, f) + 10.0 * std::max(0.0, e_yaw - yaw_tol);
       },

@@ -190,7 +190,7 @@ RrtStarPlanner::Attempt RrtStarPlanner::solve(const Context& c, const GoalStretc
     model::State x;
     x << p->getX(), p->getY(), p->getYaw(), std::max(v0, 0.0), 0.0;
     if (!planner::onRoad(road, x, geo, m.road_m, c.road_tolerance_m)) return false;
-    const double rel = road.deltaS(bodyFrenet(c, geo, x[0], x[1], x[2]).s, c.s0);
+    const double rel = road.deltaS(bodyCentreFrenet(c, geo, x[0], x[1], x[2]).s, c.s0);
     const double t_est = profileTime(v0, v_nom, rel);
     for (double dt : {-op_.time_slack_s, 0.0, op_.time_slack_s}) {
       if (!planner::obstacleFreeAt(obs, std::max(0.0, t_est + dt), x, geo, m.obstacle_m)) return false;
@@ -210,7 +210,7 @@ RrtStarPlanner::Attempt RrtStarPlanner::solve(const Context& c, const GoalStretc
       si,
       [&c, &g, &geo, &road, yaw_tol](const ob::State* s) {
         const auto* p = s->as<Pose2>();
-        const road::FrenetPoint f = bodyFrenet(c, geo, p->getX(), p->getY(), p->getYaw());
+        const road::FrenetPoint f = bodyCentreFrenet(c, geo, p->getX(), p->getY(), p->getYaw());
         const double e_yaw = std::abs(geometry::wrapAngle(p->getYaw() - road.headingAt(f.s)));
         return goalDistance(c, g, f) + 10.0 * std::max(0.0, e_yaw - yaw_tol);
       },
@@ -259,8 +259,8 @@ RrtStarPlanner::Attempt RrtStarPlanner::solve(const Context& c, const GoalStretc
       }
       // Then on along the end lane, so that the tracker always has a look-ahead point.
       const road::Vec2 qe = ref.p.back();
-      const double s_end = road.deltaS(bodyFrenet(c, geo, qe.x(), qe.y(), yaw.back()).s, c.s0);
-      const int end_lane = road.nearestLane(bodyFrenet(c, geo, qe.x(), qe.y(), yaw.back()).d);
+      const double s_end = road.deltaS(bodyCentreFrenet(c, geo, qe.x(), qe.y(), yaw.back()).s, c.s0);
+      const int end_lane = road.nearestLane(bodyCentreFrenet(c, geo, qe.x(), qe.y(), yaw.back()).d);
       const Reference tail = laneReference(c, end_lane, s_end + 1.0, 2.0 * v_nom * c.horizon_s + 30.0, 0.0);
       for (const road::Vec2& q : tail.p) {
         const road::FrenetPoint f = road.toFrenet(q);

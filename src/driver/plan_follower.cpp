@@ -62,9 +62,7 @@ void PlanFollower::cycle(const Observation& obs) {
   if (!usable(r.trajectory, t0)) {
     // A planner that breaks its contract must not stop the ego: the follower's own fallback instead.
     ++stats_.planner_failures;
-    const planner::PlanDiagnostics diag = r.diag;
-    r = planner::fallbackPlan(active_, problem, vehicle_, schedule_.margins, schedule_.step_s, steps - 1);
-    r.diag = diag;
+    planner::applyFallback(r, active_, problem, vehicle_, schedule_.margins, schedule_.step_s, steps - 1);
   }
 
   ++stats_.cycles;

@@ -310,9 +310,7 @@ PlanResult PfPlanner::plan(const PlanningProblem& problem) {
     tree_.node(Tree::kRoot).target_lane = tree_.node(path.back()).target_lane;
   } else {
     // No safe branch: keep the previous plan from t0 when it is still safe, else brake in lane.
-    const PlanDiagnostics diag = result.diag;
-    result = fallbackPlan(committed_, problem, vehicle_, p_.margins, p_.step_s, horizonSteps());
-    result.diag = diag;
+    applyFallback(result, committed_, problem, vehicle_, p_.margins, p_.step_s, horizonSteps());
   }
   committed_ = result.trajectory;
   result.diag.tree_nodes = tree_.size();

@@ -234,4 +234,11 @@ PlanResult fallbackPlan(const Trajectory& committed, const PlanningProblem& prob
   return result;
 }
 
+void applyFallback(PlanResult& result, const Trajectory& committed, const PlanningProblem& problem,
+                   const model::VehicleParams& p, const SafetyMargins& m, double dt_s, int steps) {
+  const PlanDiagnostics diag = result.diag;
+  result = fallbackPlan(committed, problem, p, m, dt_s, steps);
+  result.diag = diag;
+}
+
 }  // namespace pfdrive::planner

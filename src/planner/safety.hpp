@@ -96,5 +96,9 @@ Trajectory brakeInLane(const road::Road& road, const model::State& start, double
 // `steps` steps of dt (kFallbackBrake). Mode kStop; the cost is left to the caller.
 PlanResult fallbackPlan(const Trajectory& committed, const PlanningProblem& problem, const model::VehicleParams& p,
                         const SafetyMargins& m, double dt_s, int steps);
+// The same in place of `result` (a planner's or the plan follower's that found nothing usable): trajectory, mode,
+// status and particles become fallbackPlan's, the diagnostics (what the cycle spent) stay result's.
+void applyFallback(PlanResult& result, const Trajectory& committed, const PlanningProblem& problem,
+                   const model::VehicleParams& p, const SafetyMargins& m, double dt_s, int steps);
 
 }  // namespace pfdrive::planner
