@@ -21,6 +21,7 @@
 #include "app/runner.hpp"
 #include "common/errors.hpp"
 #include "eval/junit.hpp"
+#include "scenario/loader.hpp"
 
 namespace {
 
@@ -260,6 +261,7 @@ int main(int argc, char** argv) {
       if (bench_scenarios.empty()) throw pfdrive::InputError("bench: name at least one scenario file");
       for (const auto& sc : bench_scenarios) {
         if (!std::filesystem::is_regular_file(sc)) throw pfdrive::InputError(sc + ": cannot open file");
+        pfdrive::scenario::loadScenario(sc);  // a broken scenario is bad input (2) before any run starts
         bo.scenarios.push_back(std::filesystem::absolute(sc));
       }
       bo.planners = parsePlanners(bench_planners);

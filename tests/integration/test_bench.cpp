@@ -370,6 +370,16 @@ TEST(Bench, SweepJunitHasOneTestCasePerEpisodeAndPlanner) {
   }
 }
 
+TEST(Bench, BrokenScenarioIsBadInputBeforeAnyRun) {
+  const auto dir = freshDir("bench_bad_scenario");
+  const std::string bad = (kTestData / "bad_scenarios/duplicate_top_level_key.yaml").string();
+  const CommandOutput c = runShell(std::string(PFDRIVE_BINARY) + " bench " + kScenario + " " + bad +
+                                   " --planners lanekeep --duration 1 --out " + (dir / "b").string());
+  EXPECT_EQ(c.exit_code, 2) << c.text;
+  EXPECT_NE(c.text.find("duplicate_top_level_key.yaml"), std::string::npos) << c.text;
+  EXPECT_FALSE(std::filesystem::exists(dir / "b/runs"));
+}
+
 TEST(Bench, BadSeedsAreBadInput) {
   EXPECT_EQ(shell(std::string(PFDRIVE_BINARY) + " bench " + kScenario + " --seeds 5-1 --out /tmp/x"), 2);
   EXPECT_EQ(shell(std::string(PFDRIVE_BINARY) + " bench " + kScenario + " --shard 3/2 --out /tmp/x"), 2);
