@@ -241,12 +241,26 @@ const std::vector<std::string>& availablePlanners() {
 
 RunResult runScenario(const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  if (options.duration_s && !(std::isfinite(*options.duration_s) && *options.duration_s > 0.0)) {
-    throw InputError("--duration: must be a finite number > 0");
+  if (options.duration_s && !(std::isfinite(*options.duration_s) && *options.duration_s > 0.0 &&
+                              *options.duration_s <= scenario::kMaxDurationS)) {
+    throw InputError(fmt::format("--duration: must be a finite number > 0 and <= {:g} s", scenario::kMaxDurationS));
+  }
+  if (options.seed && *options.seed > scenario::kMaxSeed) {
+    throw InputError("--seed: must be an integer from 0 to " + std::to_string(scenario::kMaxSeed) +
+                     " (SUMO's seed is a signed 32-bit integer)");
   }
   scenario::Scenario s = loadRequested(options);
+  if (s.seed > scenario::kMaxSeed) {
+    throw InputError(s.file.string() + ": seed: must be <= " + std::to_string(scenario::kMaxSeed) +
+                     " (SUMO's seed is a signed 32-bit integer)");
+  }
   if (options.seed) s.seed = *options.seed;
-  if (options.duration_s) s.duration_s = *options.duration_s;
+  if (options.duration_s) {
+    if (*options.duration_s < s.step_s) {
+      throw InputError(fmt::format("--duration: must be at least one step (step_s = {:g} s)", s.step_s));
+    }
+    s.duration_s = *options.duration_s;
+  }
   if (options.budget) {
     if (*options.budget == "deterministic") {
       s.ego.driver.pf.budget.kind = planner::Budget::Kind::kDeterministic;
@@ -295,7 +309,7 @@ RunResult runScenario(const RunOptions& options) {
   const std::unique_ptr<sim::SumoBridge> bridge = sim::SumoBridge::start(so);
 
   const std::vector<std::string> edges = bridge->circuitEdges(s.route, file + ": route");
-  const road::Road road = bridge->buildRoad(edges);
+  const road::Road road = bridge->buildRoad(edges, file + ": net");
   if (road.laneCount() < 2) {
     throw InputError(file + ": net: the circuit needs at least two lanes; " + s.net.string() + " has " +
                      std::to_string(road.laneCount()));

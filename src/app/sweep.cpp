@@ -155,7 +155,7 @@ int runSweep(const SweepOptions& o) {
     so.net_display = net.string();
     const std::unique_ptr<sim::SumoBridge> bridge = sim::SumoBridge::start(so);
     spec.route = bridge->circuitEdges({}, net.string() + ": route");
-    const road::Road road = bridge->buildRoad(spec.route);
+    const road::Road road = bridge->buildRoad(spec.route, net.string() + ": net");
     spec.circuit_length_m = road.length();
     spec.lanes = road.laneCount();
     bridge->close();

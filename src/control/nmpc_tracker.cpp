@@ -347,98 +347,110 @@ struct NmpcTracker::Impl {
     std::copy_n(measured.data(), kNx, start.z.begin());
   }
 
+  // One control period: hold the last solution (solve_period_s), or solve and accept the solution or
+  // fall back.
   TrackResult track(double t_s, const model::State& measured, const planner::Trajectory& plan) {
     const auto t_start = std::chrono::steady_clock::now();
     TrackResult res;
-    const int n_steps = tr.horizonSteps();
     const double shift_s = t_s - previous_t_s;
     // A previous solution is usable while the new time lies within its horizon (not in its past).
-    const bool previous_usable = have_previous && shift_s >= 0.0 && shift_s < n_steps * params.step_s;
-    const model::Input u_ff = plan.inputAt(t_s);
+    const bool previous_usable = have_previous && shift_s >= 0.0 && shift_s < tr.horizonSteps() * params.step_s;
     const bool same_plan = plan.t0_s == previous_plan_t0_s && plan.x.size() == previous_plan_size;
     if (previous_usable && warm_ok && same_plan && shift_s + 1e-9 < params.solve_period_s && measured.allFinite()) {
       res.status = TrackStatus::kHeld;
       res.u = model::clampInput(measured, previousInputAt(shift_s), params.control_period_s, vehicle);
-      res.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
-      return res;
-    }
-
-    bool solved = false;
-    if (measured.allFinite() && !plan.x.empty()) {
-      for (int j = 0; j <= n_steps; ++j) {
-        const double tj = t_s + j * params.step_s;
-        x_ref[static_cast<std::size_t>(j)] = plan.stateAt(tj);
-        if (j < n_steps) u_ref[static_cast<std::size_t>(j)] = plan.inputAt(tj);
-      }
-      tr.setReference(measured, x_ref, u_ref);
-      res.warm_started = params.warm_start && warm_ok && previous_usable;
-      if (res.warm_started) {
-        warmStart(shift_s, measured);
-      } else {
-        coldStart(measured);
-      }
-      setStartMode(res.warm_started);
-      app->Options()->SetIntegerValue("max_iter", forced_failures > 0 ? 0 : params.max_iterations);
-      forced_failures = std::max(0, forced_failures - 1);
-      nlp->clearSolution();
-      Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
-      try {
-        // The NLP's structure never changes: after the first solve, ReOptimizeTNLP keeps Ipopt's set-up
-        // (the problem's sizes, structures and algorithm objects) and saves ~10 % of a warm solve.
-        nlp->startSolve(params.cpu_cap, params.max_cpu_s, slow_solves > 0 ? slow_cpu_s : 0.0);
-        slow_solves = std::max(0, slow_solves - 1);
-        if (optimized_once) {
-          status = app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
-        } else {
-          status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
-          optimized_once = true;
-        }
-      } catch (...) {
-        // Ipopt converts its own exceptions into a status; anything else is a failed cycle, not a crash.
-        status = Ipopt::NonIpopt_Exception_Thrown;
-      }
-      const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
-      res.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
-      solved = (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) &&
-               nlp->hasSolution() && solution.allFinite();
-    }
-
-    if (solved) {
-      res.status = TrackStatus::kSolved;
-      std::swap(previous, solution);
-      previous_t_s = t_s;
-      previous_plan_t0_s = plan.t0_s;
-      previous_plan_size = plan.x.size();
-      have_previous = true;
-      warm_ok = true;
-      res.predicted_x.resize(static_cast<std::size_t>(n_steps + 1));
-      res.predicted_u.resize(static_cast<std::size_t>(n_steps));
-      for (int j = 0; j <= n_steps; ++j) {
-        res.predicted_x[static_cast<std::size_t>(j)] =
-            Eigen::Map<const model::State>(previous.z.data() + NmpcTranscription::stateOffset(j));
-        if (j < n_steps) {
-          res.predicted_u[static_cast<std::size_t>(j)] =
-              Eigen::Map<const model::Input>(previous.z.data() + NmpcTranscription::inputOffset(j));
-        }
-      }
-      res.u = res.predicted_u.front();
     } else {
-      ++failures;
-      warm_ok = false;  // the shifted point may be what failed: start the next solve cold
-      if (previous_usable) {
-        res.status = TrackStatus::kFallbackShifted;
-        res.u = previousInputAt(shift_s);
+      const bool solved = measured.allFinite() && !plan.x.empty() && solve(t_s, shift_s, previous_usable, measured, plan, res);
+      if (solved) {
+        accept(t_s, plan, res);
       } else {
-        res.status = TrackStatus::kFallbackFeedforward;
-        res.u = u_ff;
+        fallBack(shift_s, previous_usable, plan.inputAt(t_s), res);
       }
+      // Ipopt's bounds are relaxed by ~1e-8 and the measured state may sit on a limit: clamp (also maps a
+      // non-finite entry to 0).
+      const model::State x_now = measured.allFinite() ? measured : model::State::Zero();
+      res.u = model::clampInput(x_now, res.u, params.control_period_s, vehicle);
     }
-    // Ipopt's bounds are relaxed by ~1e-8 and the measured state may sit on a limit: clamp (also maps a
-    // non-finite entry to 0).
-    const model::State x_now = measured.allFinite() ? measured : model::State::Zero();
-    res.u = model::clampInput(x_now, res.u, params.control_period_s, vehicle);
     res.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
     return res;
+  }
+
+  // The references from the plan, the start point, one Ipopt run; true when it converged to a finite point.
+  bool solve(double t_s, double shift_s, bool previous_usable, const model::State& measured,
+             const planner::Trajectory& plan, TrackResult& res) {
+    const int n_steps = tr.horizonSteps();
+    for (int j = 0; j <= n_steps; ++j) {
+      const double tj = t_s + j * params.step_s;
+      x_ref[static_cast<std::size_t>(j)] = plan.stateAt(tj);
+      if (j < n_steps) u_ref[static_cast<std::size_t>(j)] = plan.inputAt(tj);
+    }
+    tr.setReference(measured, x_ref, u_ref);
+    res.warm_started = params.warm_start && warm_ok && previous_usable;
+    if (res.warm_started) {
+      warmStart(shift_s, measured);
+    } else {
+      coldStart(measured);
+    }
+    setStartMode(res.warm_started);
+    app->Options()->SetIntegerValue("max_iter", forced_failures > 0 ? 0 : params.max_iterations);
+    forced_failures = std::max(0, forced_failures - 1);
+    nlp->clearSolution();
+    Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+    try {
+      // The NLP's structure never changes: after the first solve, ReOptimizeTNLP keeps Ipopt's set-up
+      // (the problem's sizes, structures and algorithm objects) and saves ~10 % of a warm solve.
+      nlp->startSolve(params.cpu_cap, params.max_cpu_s, slow_solves > 0 ? slow_cpu_s : 0.0);
+      slow_solves = std::max(0, slow_solves - 1);
+      if (optimized_once) {
+        status = app->ReOptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+      } else {
+        status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+        optimized_once = true;
+      }
+    } catch (...) {
+      // Ipopt converts its own exceptions into a status; anything else is a failed cycle, not a crash.
+      status = Ipopt::NonIpopt_Exception_Thrown;
+    }
+    const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
+    res.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
+    return (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) &&
+           nlp->hasSolution() && solution.allFinite();
+  }
+
+  // The solution becomes the previous one (warm start, held and shifted inputs); u is its first input.
+  void accept(double t_s, const planner::Trajectory& plan, TrackResult& res) {
+    const int n_steps = tr.horizonSteps();
+    res.status = TrackStatus::kSolved;
+    std::swap(previous, solution);
+    previous_t_s = t_s;
+    previous_plan_t0_s = plan.t0_s;
+    previous_plan_size = plan.x.size();
+    have_previous = true;
+    warm_ok = true;
+    res.predicted_x.resize(static_cast<std::size_t>(n_steps + 1));
+    res.predicted_u.resize(static_cast<std::size_t>(n_steps));
+    for (int j = 0; j <= n_steps; ++j) {
+      res.predicted_x[static_cast<std::size_t>(j)] =
+          Eigen::Map<const model::State>(previous.z.data() + NmpcTranscription::stateOffset(j));
+      if (j < n_steps) {
+        res.predicted_u[static_cast<std::size_t>(j)] =
+            Eigen::Map<const model::Input>(previous.z.data() + NmpcTranscription::inputOffset(j));
+      }
+    }
+    res.u = res.predicted_u.front();
+  }
+
+  // A failed solve: the previous solution's input at this time, else the plan's; counted.
+  void fallBack(double shift_s, bool previous_usable, const model::Input& u_ff, TrackResult& res) {
+    ++failures;
+    warm_ok = false;  // the shifted point may be what failed: start the next solve cold
+    if (previous_usable) {
+      res.status = TrackStatus::kFallbackShifted;
+      res.u = previousInputAt(shift_s);
+    } else {
+      res.status = TrackStatus::kFallbackFeedforward;
+      res.u = u_ff;
+    }
   }
 };
 

@@ -201,8 +201,100 @@ std::string timingJson(const RunMetrics& m) {
   return j.dump(2) + "\n";
 }
 
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// JSON has no infinity: null stands for "never" (no gap, no closing leader).
+Json finiteOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(); }
+
+Json safetyJson(const RunMetrics& m) {
+  Json j;
+  j["ttc"] = {{"min_s", finiteOrNull(m.min_ttc_s)}, {"time_below_1_5_s", m.time_ttc_below_1_5_s}};
+  if (m.ssm) {
+    j["ssm"] = {{"conflicts", m.ssm->conflicts},
+                {"min_ttc_s", finiteOrNull(m.ssm->min_ttc_s)},
+                {"min_pet_s", finiteOrNull(m.ssm->min_pet_s)},
+                {"max_drac_mps2", m.ssm->max_drac_mps2}};
+  }
+  return j;
+}
+
+// Raw step-to-step figures first, then the filtered ones held to nuPlan's bounds (eval/comfort.hpp).
+Json comfortJson(const RunMetrics& m) {
+  const ComfortSummary& c = m.comfort;
+  return {{"max_long_accel_mps2", m.max_long_accel_mps2},
+          {"max_lat_accel_mps2", m.max_lat_accel_mps2},
+          {"max_jerk_mps3", m.max_jerk_mps3},
+          {"max_steer_rate_deg_s", m.max_steer_rate_deg_s},
+          {"window_s", c.window_s},
+          {"lon_accel_min_mps2", c.lon_accel_min_mps2},
+          {"lon_accel_max_mps2", c.lon_accel_max_mps2},
+          {"lat_accel_max_abs_mps2", c.lat_accel_max_abs_mps2},
+          {"lon_jerk_max_abs_mps3", c.lon_jerk_max_abs_mps3},
+          {"jerk_max_abs_mps3", c.jerk_max_abs_mps3},
+          {"yaw_rate_max_abs_rad_s", c.yaw_rate_max_abs_rad_s},
+          {"yaw_accel_max_abs_rad_s2", c.yaw_accel_max_abs_rad_s2},
+          {"comfortable", m.comfortable},
+          {"exceeded", m.comfort_exceeded}};
+}
+
+Json scoreTermsJson(const RunMetrics& m) {
+  const ScoreTerms& st = m.score_terms;
+  return {{"no_ego_at_fault_collision", st.no_ego_at_fault_collision},
+          {"no_road_departure", st.no_road_departure},
+          {"making_progress", st.making_progress},
+          {"progress", {{"value", st.progress}, {"weight", ScoreTerms::kProgressWeight}}},
+          {"ttc", {{"value", st.ttc}, {"weight", ScoreTerms::kTtcWeight}}},
+          {"speed_limit",
+           {{"value", st.speed_limit}, {"weight", ScoreTerms::kSpeedLimitWeight}, {"limit_mps", m.speed_limit_mps}}},
+          {"comfort", {{"value", st.comfort}, {"weight", ScoreTerms::kComfortWeight}}},
+          {"weighted_mean", st.weighted_mean}};
+}
+
+// The planner's and the tracker's figures, into j (flat, as they have always been).
+void addPlannerJson(const RunMetrics& m, bool with_timing, Json& j) {
+  const PlannerSummary& p = *m.planner_summary;
+  j["planner_cycles"] = p.planner_cycles;
+  j["fallbacks"] = p.fallbacks;
+  j["fallbacks_kept_committed"] = p.kept_committed;
+  j["fallbacks_brake"] = p.brake_fallbacks;
+  j["planner_failures"] = p.planner_failures;
+  j["early_cycles"] = p.early_cycles;
+  if (with_timing) {
+    j["plan_time_ms"] = {{"p50", p.plan_time_p50_ms}, {"p99", p.plan_time_p99_ms}, {"max", p.plan_time_max_ms}};
+  }
+  j["pf_calls_per_cycle"] = {{"mean", p.calls_per_cycle_mean}};
+  j["plan_cost"] = {{"mean", p.plan_cost_mean}};
+  j["controller"] = p.controller;
+  if (p.controller == "nmpc") {
+    if (with_timing) {
+      j["nmpc_time_ms"] = {{"p50", p.track_time_p50_ms}, {"p99", p.track_time_p99_ms}, {"max", p.track_time_max_ms}};
+    }
+    j["nmpc_failures"] = p.tracker_failures;
+  }
+  const TrackingErrors& t = m.tracking;
+  const double n = std::max<long>(1, t.samples);
+  j["tracking"] = {{"steer_rmse_deg", std::sqrt(t.steer_sq / n) * 180.0 / M_PI},
+                   {"speed_rmse_mps", std::sqrt(t.speed_sq / n)},
+                   {"lateral_rmse_m", std::sqrt(t.lateral_sq / n)}};
+}
+
+Json logJson(const std::vector<RunIncident>& entries) {
+  Json out = Json::array();
+  for (const RunIncident& i : entries) {
+    Json entry;
+    entry["t_s"] = i.t_s;
+    entry["what"] = i.what;
+    out.push_back(std::move(entry));
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string toJson(const RunMetrics& m, bool with_timing) {
-  nlohmann::ordered_json j;
+  Json j;
   j["scenario"] = m.scenario;
   j["planner"] = m.planner;
   j["seed"] = m.seed;
@@ -214,88 +306,21 @@ std::string toJson(const RunMetrics& m, bool with_timing) {
   j["collisions_ego_at_fault"] = m.collisions_ego_at_fault;
   j["sumo_collisions"] = m.sumo_collisions;
   j["road_departures"] = m.road_departures;
-  // JSON has no infinity: a run without OVs has no gap.
-  j["min_gap_m"] = std::isfinite(m.min_gap_m) ? nlohmann::ordered_json(m.min_gap_m) : nlohmann::ordered_json();
+  j["min_gap_m"] = finiteOrNull(m.min_gap_m);
   j["distance_m"] = m.distance_m;
   j["mean_speed_mps"] = m.mean_speed_mps;
   j["lane_changes"] = m.lane_changes;
   j["expectations_met"] = m.expectations_met;
   j["expectations_failed"] = m.expectations_failed;
-  auto finiteOrNull = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
-  j["ttc"] = {{"min_s", finiteOrNull(m.min_ttc_s)}, {"time_below_1_5_s", m.time_ttc_below_1_5_s}};
-  if (m.ssm) {
-    j["ssm"] = {{"conflicts", m.ssm->conflicts},
-                {"min_ttc_s", finiteOrNull(m.ssm->min_ttc_s)},
-                {"min_pet_s", finiteOrNull(m.ssm->min_pet_s)},
-                {"max_drac_mps2", m.ssm->max_drac_mps2}};
-  }
-  // Raw step-to-step figures first, then the filtered ones held to nuPlan's bounds (eval/comfort.hpp).
-  const ComfortSummary& c = m.comfort;
-  j["comfort"] = {{"max_long_accel_mps2", m.max_long_accel_mps2},
-                  {"max_lat_accel_mps2", m.max_lat_accel_mps2},
-                  {"max_jerk_mps3", m.max_jerk_mps3},
-                  {"max_steer_rate_deg_s", m.max_steer_rate_deg_s},
-                  {"window_s", c.window_s},
-                  {"lon_accel_min_mps2", c.lon_accel_min_mps2},
-                  {"lon_accel_max_mps2", c.lon_accel_max_mps2},
-                  {"lat_accel_max_abs_mps2", c.lat_accel_max_abs_mps2},
-                  {"lon_jerk_max_abs_mps3", c.lon_jerk_max_abs_mps3},
-                  {"jerk_max_abs_mps3", c.jerk_max_abs_mps3},
-                  {"yaw_rate_max_abs_rad_s", c.yaw_rate_max_abs_rad_s},
-                  {"yaw_accel_max_abs_rad_s2", c.yaw_accel_max_abs_rad_s2},
-                  {"comfortable", m.comfortable},
-                  {"exceeded", m.comfort_exceeded}};
+  j.update(safetyJson(m));
+  j["comfort"] = comfortJson(m);
   j["lane_keeping"] = {{"lateral_rmse_m", m.lane_rmse_m}, {"time_in_preferred_lane_s", m.time_in_preferred_lane_s}};
   j["progress_ratio"] = m.progress_ratio;
-  const ScoreTerms& st = m.score_terms;
   j["score"] = m.score;
-  j["score_terms"] = {
-      {"no_ego_at_fault_collision", st.no_ego_at_fault_collision},
-      {"no_road_departure", st.no_road_departure},
-      {"making_progress", st.making_progress},
-      {"progress", {{"value", st.progress}, {"weight", ScoreTerms::kProgressWeight}}},
-      {"ttc", {{"value", st.ttc}, {"weight", ScoreTerms::kTtcWeight}}},
-      {"speed_limit", {{"value", st.speed_limit}, {"weight", ScoreTerms::kSpeedLimitWeight}, {"limit_mps", m.speed_limit_mps}}},
-      {"comfort", {{"value", st.comfort}, {"weight", ScoreTerms::kComfortWeight}}},
-      {"weighted_mean", st.weighted_mean}};
-  if (m.planner_summary) {
-    const PlannerSummary& p = *m.planner_summary;
-    j["planner_cycles"] = p.planner_cycles;
-    j["fallbacks"] = p.fallbacks;
-    j["fallbacks_kept_committed"] = p.kept_committed;
-    j["fallbacks_brake"] = p.brake_fallbacks;
-    j["planner_failures"] = p.planner_failures;
-    j["early_cycles"] = p.early_cycles;
-    if (with_timing) {
-      j["plan_time_ms"] = {{"p50", p.plan_time_p50_ms}, {"p99", p.plan_time_p99_ms}, {"max", p.plan_time_max_ms}};
-    }
-    j["pf_calls_per_cycle"] = {{"mean", p.calls_per_cycle_mean}};
-    j["plan_cost"] = {{"mean", p.plan_cost_mean}};
-    j["controller"] = p.controller;
-    if (p.controller == "nmpc") {
-      if (with_timing) {
-        j["nmpc_time_ms"] = {{"p50", p.track_time_p50_ms}, {"p99", p.track_time_p99_ms}, {"max", p.track_time_max_ms}};
-      }
-      j["nmpc_failures"] = p.tracker_failures;
-    }
-    const TrackingErrors& t = m.tracking;
-    const double n = std::max<long>(1, t.samples);
-    j["tracking"] = {{"steer_rmse_deg", std::sqrt(t.steer_sq / n) * 180.0 / M_PI},
-                     {"speed_rmse_mps", std::sqrt(t.speed_sq / n)},
-                     {"lateral_rmse_m", std::sqrt(t.lateral_sq / n)}};
-  }
-  const auto log = [](const std::vector<RunIncident>& entries) {
-    nlohmann::ordered_json out = nlohmann::ordered_json::array();
-    for (const RunIncident& i : entries) {
-      nlohmann::ordered_json entry;
-      entry["t_s"] = i.t_s;
-      entry["what"] = i.what;
-      out.push_back(std::move(entry));
-    }
-    return out;
-  };
-  j["collision_log"] = log(m.collision_log);
-  j["incidents"] = log(m.incidents);
+  j["score_terms"] = scoreTermsJson(m);
+  if (m.planner_summary) addPlannerJson(m, with_timing, j);
+  j["collision_log"] = logJson(m.collision_log);
+  j["incidents"] = logJson(m.incidents);
   return j.dump(2) + "\n";
 }
 

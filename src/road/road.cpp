@@ -49,9 +49,22 @@ Road::Road(std::vector<EdgeShape> edges, bool closed) : edges_(std::move(edges))
                                   " lanes, the first edge has " + std::to_string(lanes));
     }
     for (std::size_t l = 0; l < e.lanes.size(); ++l) {
-      if (e.lanes[l].centre.size() < 2) {
+      const LaneShape& lane = e.lanes[l];
+      if (lane.centre.size() < 2) {
         throw std::invalid_argument("road: lane " + std::to_string(l) + " of edge '" + e.id +
                                     "' has fewer than two points");
+      }
+      // A NaN in a lane shape would reach SUMO's own geometry (moveToXY asserts on it) and every Frenet
+      // projection of ours.
+      for (std::size_t i = 0; i < lane.centre.size(); ++i) {
+        if (!lane.centre[i].allFinite()) {
+          throw std::invalid_argument("road: lane " + std::to_string(l) + " of edge '" + e.id + "': point " +
+                                      std::to_string(i) + " of its shape is not finite");
+        }
+      }
+      if (!(std::isfinite(lane.width_m) && lane.width_m > 0.0)) {
+        throw std::invalid_argument("road: lane " + std::to_string(l) + " of edge '" + e.id +
+                                    "' has no finite positive width");
       }
     }
   }

@@ -16,6 +16,7 @@
 #include "model/plant.hpp"
 #include "model/vehicle_model.hpp"
 #include "planner/pf_params.hpp"
+#include "planner/registry.hpp"
 #include "prediction/prediction.hpp"
 
 namespace pfdrive::scenario {
@@ -29,7 +30,7 @@ struct Placement {
 };
 
 struct DriverParams {
-  std::string name = "lanekeep";  // the default planner when --planner is not given
+  std::string name = "lanekeep";  // the default planner when --planner is not given: a planner::kPlanners name
   driver::LanekeepParams lanekeep;
   std::string controller = "nmpc";         // what tracks a planner's plan: nmpc or feedforward
   control::NmpcParams nmpc;               // the NMPC tracker (ego.driver.nmpc)
@@ -62,6 +63,10 @@ struct OvEvent {
   double duration_s = 3.0;  // kChangeLane: how long SUMO holds the requested lane
   double s_m = 0.0;         // kTeleport: arc length along the circuit's reference line
 };
+
+// Ranges that the YAML keys and the command line's overrides share.
+inline constexpr double kMaxDurationS = 86400.0;       // duration_s, --duration: a day of simulated time
+inline constexpr std::uint64_t kMaxSeed = 2147483647;  // seed, --seed: SUMO's --seed is a signed 32-bit int
 
 // Faults injected into a run, to show how it copes (see README, "Faults").
 enum class FaultKind {

@@ -3,7 +3,12 @@
 
 #include <libsumo/libsumo.h>
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 #include "sim/sumo_bridge_impl.hpp"
 
@@ -32,11 +37,66 @@ struct LibsumoApi {
   }
 };
 
-}  // namespace
+// While it lives, what this process writes to stderr goes to a temporary file; text() returns it. SUMO
+// prints the reason it refuses to start there and throws only "Process Error" or the like.
+class StderrCapture {
+ public:
+  StderrCapture() {
+    std::fflush(stderr);
+    file_ = std::tmpfile();
+    saved_ = dup(STDERR_FILENO);
+    if (file_ != nullptr && saved_ >= 0) dup2(fileno(file_), STDERR_FILENO);
+  }
+  ~StderrCapture() { restore(); if (file_ != nullptr) std::fclose(file_); }
+  StderrCapture(const StderrCapture&) = delete;
+  StderrCapture& operator=(const StderrCapture&) = delete;
 
-geometry::OrientedBox OvObservation::box() const {
-  return {centre, heading_rad, 0.5 * length_m, 0.5 * width_m};
+  // Restores stderr, writes what was captured to it (nothing is lost) and returns it.
+  std::string release() {
+    restore();
+    std::string text;
+    if (file_ != nullptr) {
+      std::fflush(file_);
+      std::rewind(file_);
+      char buf[4096];
+      for (std::size_t n; (n = std::fread(buf, 1, sizeof(buf), file_)) > 0;) text.append(buf, n);
+    }
+    std::fputs(text.c_str(), stderr);
+    return text;
+  }
+
+ private:
+  void restore() {
+    if (saved_ < 0) return;
+    std::fflush(stderr);
+    dup2(saved_, STDERR_FILENO);
+    close(saved_);
+    saved_ = -1;
+  }
+  std::FILE* file_ = nullptr;
+  int saved_ = -1;
+};
+
+// SUMO's own reason, from what it printed: its "Error: " lines, joined, without the prefix.
+std::string sumoReason(const std::string& printed) {
+  std::istringstream in(printed);
+  std::string reason;
+  bool in_error = false;  // an error's message goes on over the indented lines after it
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("Error: ", 0) == 0) {
+      const std::string what = line.substr(7);
+      in_error = what != "Quitting (on error).";
+      if (in_error) reason += (reason.empty() ? "" : "; ") + what;
+    } else if (in_error && !line.empty() && line.front() == ' ') {
+      reason += line;
+    } else {
+      in_error = false;
+    }
+  }
+  return reason;
 }
+
+}  // namespace
 
 std::vector<std::string> detail::sumoArguments(const SumoOptions& options) {
   std::vector<std::string> args = {"--net-file", options.net.string(),
@@ -76,12 +136,15 @@ std::unique_ptr<SumoBridge> SumoBridge::start(const SumoOptions& options) {
   std::vector<std::string> cmd = {"sumo"};
   const std::vector<std::string> args = detail::sumoArguments(options);
   cmd.insert(cmd.end(), args.begin(), args.end());
+  StderrCapture capture;
   try {
     libsumo::Simulation::start(cmd);
   } catch (const std::exception& e) {
+    const std::string reason = sumoReason(capture.release());
     throw InputError(options.net_display + ": SUMO cannot load the net " + options.net.string() + ": " +
-                     e.what());
+                     (reason.empty() ? e.what() : reason));
   }
+  capture.release();
   if (!libsumo::Simulation::isLoaded()) {
     throw InputError(options.net_display + ": SUMO cannot load the net " + options.net.string());
   }

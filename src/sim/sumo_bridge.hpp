@@ -69,7 +69,7 @@ class SumoBridge {
                                                 const std::string& key) const = 0;
   // Lane shapes of the chain; closed when the last edge leads into the first. The chain becomes the
   // circuit the vehicles' routes go round.
-  virtual road::Road buildRoad(const std::vector<std::string>& edges) = 0;
+  virtual road::Road buildRoad(const std::vector<std::string>& edges, const std::string& key) = 0;
 
   // Inserts the OVs at their starts (inserted by the next step()).
   virtual void addOvs(const road::Road& road, const std::vector<scenario::OvSpec>& ovs, double duration_s) = 0;

@@ -78,7 +78,7 @@ class BridgeImpl : public SumoBridge {
 
   void close() override;
   std::vector<std::string> circuitEdges(const std::vector<std::string>& route, const std::string& key) const override;
-  road::Road buildRoad(const std::vector<std::string>& edges) override;
+  road::Road buildRoad(const std::vector<std::string>& edges, const std::string& key) override;
   void addOvs(const road::Road& road, const std::vector<scenario::OvSpec>& ovs, double duration_s) override;
   void addEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) override;
   void placeEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) override;
@@ -156,7 +156,7 @@ std::vector<std::string> BridgeImpl<Api>::circuitEdges(const std::vector<std::st
 }
 
 template <class Api>
-road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges) {
+road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges, const std::string& key) {
   std::vector<road::EdgeShape> shapes;
   for (const std::string& edge : edges) {
     road::EdgeShape es;
@@ -189,7 +189,7 @@ road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges) {
     circuit_ = edges;
     return road;
   } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("net: ") + e.what());
+    throw InputError(key + ": " + e.what());
   }
 }
 

@@ -1,0 +1,56 @@
+// Bad input that reaches the net or the command line: exit 2, one line naming the file (or the flag) and
+// the key, never a crash of SUMO or a run that silently does something else.
+#include <gtest/gtest.h>
+
+#include "run_helpers.hpp"
+
+namespace pfdrive::test {
+namespace {
+
+std::string data(const std::string& rel) { return (kTestData / rel).string(); }
+
+// The last line pfdrive printed (its own error line).
+std::string lastLine(const std::string& text) {
+  std::string t = text;
+  while (!t.empty() && t.back() == '\n') t.pop_back();
+  return t.substr(t.find_last_of('\n') + 1);
+}
+
+TEST(BadInput, NetWithANanInALaneShapeIsRefusedBeforeSumoSeesAVehicle) {
+  // moveToXY on such a net aborts the whole process inside libsumo (assertion !ISNAN(lanePos)).
+  const RunOutput r = runPfdrive("run " + data("scenarios/nan_shape_net.yaml"), "bad_nan_net");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(lastLine(r.output),
+            "pfdrive: error: " + data("scenarios/nan_shape_net.yaml") +
+                ": net: road: lane 0 of edge 'east': point 1 of its shape is not finite")
+      << r.output;
+}
+
+TEST(BadInput, SumosOwnReasonIsOnPfdrivesLine) {
+  // SUMO prints why it cannot load the net on stderr and throws "Process Error"-like messages.
+  const RunOutput r = runPfdrive("run " + data("scenarios/corrupt_net.yaml"), "bad_corrupt_reason");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  const std::string line = lastLine(r.output);
+  EXPECT_NE(line.find("corrupt_net.yaml: net: SUMO cannot load the net"), std::string::npos) << line;
+  EXPECT_NE(line.find("At line/column"), std::string::npos) << line;
+}
+
+TEST(BadInput, CommandLineIsHeldToTheScenariosRanges) {
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      {"--seed 2147483648", "--seed: must be an integer from 0 to 2147483647"},
+      {"--seed -1", "--seed"},
+      {"--duration 1e12", "--duration: must be a finite number > 0 and <= 86400 s"},
+      {"--duration 0.001", "--duration: must be at least one step (step_s = 0.025 s)"},
+  };
+  for (const Case& c : cases) {
+    const RunOutput r = runPfdrive("run " + c.args, "bad_cli");
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(lastLine(r.output).find(c.message), std::string::npos) << c.args << "\n" << r.output;
+  }
+}
+
+}  // namespace
+}  // namespace pfdrive::test
