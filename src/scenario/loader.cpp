@@ -1,7 +1,9 @@
 // Scenario YAML -> Scenario. Two helpers do all the checking: Field (one value and its key path; reads it
-// as a number, integer, boolean, string, list or map, or throws) and MapField (a map already checked
-// against its key list). Below them, one short function per map of the schema. The first error ends the
-// load: a scenario is fixed by hand one message at a time, and later messages often follow from the first.
+// as a number, integer, boolean, string, list or map, or throws) and MapField (a map checked against its
+// table of keys). Below them, one short function per map of the schema: a table that names each key once
+// with how it is read (number("length_m", Range, g.length_m), ...), then the checks between keys. The
+// first error ends the load: a scenario is fixed by hand one message at a time, and later messages often
+// follow from the first.
 #include "scenario/loader.hpp"
 
 #include <yaml-cpp/eventhandler.h>
@@ -11,9 +13,9 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <functional>
-#include <initializer_list>
 #include <iomanip>
 #include <limits>
 #include <optional>
@@ -104,7 +106,24 @@ class Range {
   std::vector<Bound> bounds_;
 };
 
+class Field;
 class MapField;
+
+// One key of a map's schema: its name, whether the map must have it, and how its value is read (into a
+// field of the struct being filled, usually). `read` also gets the map, for the few keys whose value
+// decides which other keys the map may hold (an event's action). Built by the helpers below
+// (number, integer, boolean, degrees, choice, key).
+struct Key {
+  std::string_view name;
+  std::function<void(const Field& value, const MapField& map)> read;
+  bool is_required = false;
+
+  Key required() const {
+    Key k = *this;
+    k.is_required = true;
+    return k;
+  }
+};
 
 // One YAML value and the key path that led to it ("ovs[1].events[0]"). Reading it as a number, an
 // integer, ... either returns the value or throws an InputError naming the file and the path: the first
@@ -175,8 +194,11 @@ class Field {
     return items;
   }
 
-  // A map whose keys are all in `keys` (the schema of this map), each once.
-  MapField map(std::initializer_list<std::string_view> keys) const;
+  // A map whose keys are all in `table` (the schema of this map), each once: checked first, before any
+  // value is read, so a misspelt key is reported as unknown and not as a missing one. Then the keys of
+  // the table that the map holds are read, in the table's order; a required one it lacks is an error
+  // when its turn comes. The MapField returned is for the checks between keys.
+  MapField map(const std::vector<Key>& table) const;
 
  private:
   void check(double v, const Range& range) const {
@@ -208,9 +230,8 @@ class Field {
   std::string display_name_;
 };
 
-// The entries of a map, checked against its schema when built (unknown and duplicate keys are errors
-// there, before any value is read, so a misspelt key is reported as such and not as a missing one).
-// The optional readers leave `value`, which holds the default, untouched when the key is absent.
+// The entries of a map, already checked against its schema (Field::map), for the checks that involve
+// more than one key.
 class MapField {
  public:
   MapField(Field self, std::vector<std::pair<std::string, YAML::Node>> entries,
@@ -225,10 +246,10 @@ class MapField {
     return std::nullopt;
   }
 
-  Field required(std::string_view key) const {
-    std::optional<Field> f = optional(key);
-    if (!f) fail(key, "required key is missing");
-    return *f;
+  bool has(std::string_view key) const { return optional(key).has_value(); }
+
+  void require(std::string_view key) const {
+    if (!has(key)) fail(key, "required key is missing");
   }
 
   [[noreturn]] void fail(std::string_view key, const std::string& what) const {
@@ -242,38 +263,16 @@ class MapField {
     }
   }
 
-  double requiredNumber(std::string_view key, const Range& r) const { return required(key).number(r); }
-  int requiredInt(std::string_view key, const Range& r) const { return required(key).smallInteger(r); }
-  std::string requiredText(std::string_view key) const { return required(key).text(); }
-
-  void optionalNumber(std::string_view key, const Range& r, double& value) const {
-    if (const auto f = optional(key)) value = f->number(r);
-  }
-  void optionalNumber(std::string_view key, const Range& r, std::optional<double>& value) const {
-    if (const auto f = optional(key)) value = f->number(r);
-  }
-  void optionalInt(std::string_view key, const Range& r, int& value) const {
-    if (const auto f = optional(key)) value = f->smallInteger(r);
-  }
-  void optionalInt(std::string_view key, const Range& r, std::optional<int>& value) const {
-    if (const auto f = optional(key)) value = f->smallInteger(r);
-  }
-  void optionalBool(std::string_view key, bool& value) const {
-    if (const auto f = optional(key)) value = f->boolean();
-  }
-  void optionalBool(std::string_view key, std::optional<bool>& value) const {
-    if (const auto f = optional(key)) value = f->boolean();
-  }
-
  private:
   Field self_;
   std::vector<std::pair<std::string, YAML::Node>> entries_;  // in file order
   std::vector<std::string_view> schema_;
 };
 
-MapField Field::map(std::initializer_list<std::string_view> keys) const {
+MapField Field::map(const std::vector<Key>& table) const {
   if (!node_.IsMap()) fail("expected a map, got " + describe());
-  const std::vector<std::string_view> schema(keys);
+  std::vector<std::string_view> schema;
+  for (const Key& k : table) schema.push_back(k.name);
   std::vector<std::pair<std::string, YAML::Node>> entries;
   for (const auto& entry : node_) {
     if (!entry.first.IsScalar()) fail("map keys must be strings");
@@ -285,54 +284,94 @@ MapField Field::map(std::initializer_list<std::string_view> keys) const {
     }
     entries.emplace_back(key, entry.second);
   }
-  return MapField(*this, std::move(entries), schema);
+  const MapField m(*this, std::move(entries), std::move(schema));
+  for (const Key& k : table) {
+    if (const std::optional<Field> value = m.optional(k.name)) {
+      k.read(*value, m);
+    } else if (k.is_required) {
+      m.fail(k.name, "required key is missing");
+    }
+  }
+  return m;
+}
+
+// --- the entries of a key table ---------------------------------------------------------------------------
+
+// A key read by `read(value)`: a nested map, a list, a conversion, a bound taken from another field.
+Key key(std::string_view name, std::function<void(const Field&)> read) {
+  return {name, [read = std::move(read)](const Field& value, const MapField&) { read(value); }};
+}
+
+// A key whose value decides which other keys the map may hold.
+Key keyWithMap(std::string_view name, std::function<void(const Field&, const MapField&)> read) {
+  return {name, std::move(read)};
+}
+
+template <typename T>  // double or std::optional<double>
+Key number(std::string_view name, Range range, T& into) {
+  return key(name, [range = std::move(range), &into](const Field& v) { into = v.number(range); });
+}
+
+template <typename T>  // int or std::optional<int>
+Key integer(std::string_view name, Range range, T& into) {
+  return key(name, [range = std::move(range), &into](const Field& v) { into = v.smallInteger(range); });
+}
+
+template <typename T>  // bool or std::optional<bool>
+Key boolean(std::string_view name, T& into) {
+  return key(name, [&into](const Field& v) { into = v.boolean(); });
+}
+
+// Degrees in the file (`range` is in degrees), radians in the struct.
+Key degrees(std::string_view name, Range range, double& into_rad) {
+  return key(name, [range = std::move(range), &into_rad](const Field& v) { into_rad = v.number(range) * kRadPerDeg; });
+}
+
+Key choice(std::string_view name, std::vector<std::string_view> names, std::string& into) {
+  return key(name, [names = std::move(names), &into](const Field& v) { into = v.choice(names); });
 }
 
 // --- the schema, one function per map ------------------------------------------------------------------
 
 const Range kLane = Range::nonNegative();
 
-// The actions an OV event can take and the keys each one takes besides t_s and action.
+// The actions an OV event can take, the keys each one takes besides t_s and action, and those of them it
+// must have.
 struct ActionSchema {
   std::string_view name;
   EventAction action;
   std::vector<std::string_view> keys;
+  std::vector<std::string_view> required;
 };
 
 const std::array<ActionSchema, 6>& actionSchemas() {
   static const std::array<ActionSchema, 6> schemas = {{
-      {"set_speed", EventAction::kSetSpeed, {"speed_mps"}},
-      {"stop", EventAction::kStop, {"decel_mps2"}},
-      {"resume", EventAction::kResume, {}},
-      {"change_lane", EventAction::kChangeLane, {"lane", "duration_s"}},
-      {"remove", EventAction::kRemove, {}},
-      {"teleport", EventAction::kTeleport, {"lane", "s_m"}},
+      {"set_speed", EventAction::kSetSpeed, {"speed_mps"}, {"speed_mps"}},
+      {"stop", EventAction::kStop, {"decel_mps2"}, {"decel_mps2"}},
+      {"resume", EventAction::kResume, {}, {}},
+      {"change_lane", EventAction::kChangeLane, {"lane", "duration_s"}, {"lane"}},
+      {"remove", EventAction::kRemove, {}, {}},
+      {"teleport", EventAction::kTeleport, {"lane", "s_m"}, {"lane", "s_m"}},
   }};
   return schemas;
 }
 
 model::VehicleParams parseVehicle(const Field& f) {
-  const MapField m = f.map({"length_m", "width_m", "wheelbase_m", "rear_overhang_m", "max_steer_deg",
-                            "max_steer_rate_deg_s", "max_accel_mps2", "max_decel_mps2", "max_speed_mps",
-                            "max_lat_accel_mps2"});
   model::VehicleParams p;
   model::VehicleGeometry& g = p.geometry;
   model::VehicleLimits& l = p.limits;
-  m.optionalNumber("length_m", Range::positive().atMost(20.0), g.length_m);
-  m.optionalNumber("width_m", Range::positive().atMost(5.0), g.width_m);
-  m.optionalNumber("wheelbase_m", Range::positive(), g.wheelbase_m);
-  m.optionalNumber("rear_overhang_m", Range::nonNegative(), g.rear_overhang_m);
-  if (const auto deg = m.optional("max_steer_deg")) {
-    l.max_steer_rad = deg->number(Range::positive().below(90.0)) * kRadPerDeg;
-  }
-  if (const auto deg_s = m.optional("max_steer_rate_deg_s")) {
-    l.max_steer_rate_rad_s = deg_s->number(Range::positive().atMost(360.0)) * kRadPerDeg;
-  }
-  m.optionalNumber("max_accel_mps2", Range::positive().atMost(20.0), l.max_accel_mps2);
-  m.optionalNumber("max_decel_mps2", Range::positive().atMost(20.0), l.max_decel_mps2);
-  m.optionalNumber("max_speed_mps", Range::positive().atMost(100.0), l.max_speed_mps);
-  m.optionalNumber("max_lat_accel_mps2", Range::positive().atMost(20.0), l.max_lat_accel_mps2);
-
+  const MapField m = f.map({
+      number("length_m", Range::positive().atMost(20.0), g.length_m),
+      number("width_m", Range::positive().atMost(5.0), g.width_m),
+      number("wheelbase_m", Range::positive(), g.wheelbase_m),
+      number("rear_overhang_m", Range::nonNegative(), g.rear_overhang_m),
+      degrees("max_steer_deg", Range::positive().below(90.0), l.max_steer_rad),
+      degrees("max_steer_rate_deg_s", Range::positive().atMost(360.0), l.max_steer_rate_rad_s),
+      number("max_accel_mps2", Range::positive().atMost(20.0), l.max_accel_mps2),
+      number("max_decel_mps2", Range::positive().atMost(20.0), l.max_decel_mps2),
+      number("max_speed_mps", Range::positive().atMost(100.0), l.max_speed_mps),
+      number("max_lat_accel_mps2", Range::positive().atMost(20.0), l.max_lat_accel_mps2),
+  });
   // Checked after all keys are read: a default can conflict with a given value (a 2.5 m car keeps the
   // default 2.7 m wheelbase).
   if (!(g.wheelbase_m < g.length_m)) {
@@ -348,271 +387,274 @@ model::VehicleParams parseVehicle(const Field& f) {
 }
 
 driver::LanekeepParams parseLanekeep(const Field& f) {
-  const MapField m = f.map({"desired_speed_mps", "time_headway_s", "min_gap_m", "comfort_decel_mps2",
-                            "accel_exponent", "lookahead_min_m", "lookahead_time_s", "steer_gain_1_s",
-                            "steer_integral_gain"});
   driver::LanekeepParams p;
-  m.optionalNumber("steer_integral_gain", Range::nonNegative().atMost(1.0), p.steer_integral_gain);
-  m.optionalNumber("desired_speed_mps", Range::positive(), p.desired_speed_mps);
-  m.optionalNumber("time_headway_s", Range::positive(), p.time_headway_s);
-  m.optionalNumber("min_gap_m", Range::positive(), p.min_gap_m);
-  m.optionalNumber("comfort_decel_mps2", Range::positive(), p.comfort_decel_mps2);
-  m.optionalNumber("accel_exponent", Range::any().atLeast(1.0).atMost(10.0), p.accel_exponent);
-  m.optionalNumber("lookahead_min_m", Range::positive(), p.lookahead_min_m);
-  m.optionalNumber("lookahead_time_s", Range::positive(), p.lookahead_time_s);
-  m.optionalNumber("steer_gain_1_s", Range::positive(), p.steer_gain_1_s);
+  f.map({
+      number("desired_speed_mps", Range::positive(), p.desired_speed_mps),
+      number("time_headway_s", Range::positive(), p.time_headway_s),
+      number("min_gap_m", Range::positive(), p.min_gap_m),
+      number("comfort_decel_mps2", Range::positive(), p.comfort_decel_mps2),
+      number("accel_exponent", Range::any().atLeast(1.0).atMost(10.0), p.accel_exponent),
+      number("lookahead_min_m", Range::positive(), p.lookahead_min_m),
+      number("lookahead_time_s", Range::positive(), p.lookahead_time_s),
+      number("steer_gain_1_s", Range::positive(), p.steer_gain_1_s),
+      number("steer_integral_gain", Range::nonNegative().atMost(1.0), p.steer_integral_gain),
+  });
   return p;
 }
 
 planner::SafetyMargins parseMargins(const Field& f, planner::SafetyMargins margins) {
-  const MapField m = f.map({"road_m", "obstacle_m"});
-  m.optionalNumber("road_m", Range::nonNegative().atMost(5.0), margins.road_m);
-  m.optionalNumber("obstacle_m", Range::nonNegative().atMost(10.0), margins.obstacle_m);
+  f.map({
+      number("road_m", Range::nonNegative().atMost(5.0), margins.road_m),
+      number("obstacle_m", Range::nonNegative().atMost(10.0), margins.obstacle_m),
+  });
   return margins;
 }
 
 planner::LaneEntryRule parseLaneEntry(const Field& f, planner::LaneEntryRule rule) {
-  const MapField m =
-      f.map({"enabled", "ov_decel_mps2", "reaction_s", "commit_s", "follower_reaction_s", "follower_decel_mps2"});
-  m.optionalBool("enabled", rule.enabled);
-  m.optionalNumber("ov_decel_mps2", Range::positive().atMost(20.0), rule.ov_decel_mps2);
-  m.optionalNumber("reaction_s", Range::nonNegative().atMost(5.0), rule.reaction_s);
-  m.optionalNumber("commit_s", Range::nonNegative().atMost(10.0), rule.commit_s);
-  m.optionalNumber("follower_reaction_s", Range::nonNegative().atMost(5.0), rule.follower_reaction_s);
-  m.optionalNumber("follower_decel_mps2", Range::positive().atMost(20.0), rule.follower_decel_mps2);
+  f.map({
+      boolean("enabled", rule.enabled),
+      number("ov_decel_mps2", Range::positive().atMost(20.0), rule.ov_decel_mps2),
+      number("reaction_s", Range::nonNegative().atMost(5.0), rule.reaction_s),
+      number("commit_s", Range::nonNegative().atMost(10.0), rule.commit_s),
+      number("follower_reaction_s", Range::nonNegative().atMost(5.0), rule.follower_reaction_s),
+      number("follower_decel_mps2", Range::positive().atMost(20.0), rule.follower_decel_mps2),
+  });
   return rule;
 }
 
 planner::Budget parseBudget(const Field& f, planner::Budget budget) {
-  const MapField m = f.map({"mode", "calls", "wall_s"});
-  if (const auto mode = m.optional("mode")) {
-    budget.kind = mode->choice({"deterministic", "real_time"}) == "real_time" ? planner::Budget::Kind::kRealTime
-                                                                               : planner::Budget::Kind::kDeterministic;
-  }
-  m.optionalInt("calls", Range::any().atLeast(1.0).atMost(100000.0), budget.calls);
-  m.optionalNumber("wall_s", Range::positive().atMost(10.0), budget.wall_s);
+  f.map({
+      key("mode", [&](const Field& mode) {
+        budget.kind = mode.choice({"deterministic", "real_time"}) == "real_time" ? planner::Budget::Kind::kRealTime
+                                                                                 : planner::Budget::Kind::kDeterministic;
+      }),
+      integer("calls", Range::any().atLeast(1.0).atMost(100000.0), budget.calls),
+      number("wall_s", Range::positive().atMost(10.0), budget.wall_s),
+  });
   return budget;
 }
 
-// The preset gives every value; the other keys override single fields, whatever their order in the file.
-// A bound between two fields is checked on the key the file gave; when the other side of the bound still
-// holds the preset's value, the message says so (exec_s: 0.05 under the preset's compute_s 0.1).
+// The preset comes first in the table: it gives every value, and the other keys override single fields,
+// whatever their order in the file. A bound between two fields is checked on the key the file gave; when
+// the other side of the bound still holds the preset's value, the message says so (exec_s: 0.05 under the
+// preset's compute_s 0.1).
 planner::PfParams parsePf(const Field& f, const model::VehicleLimits& vehicle) {
-  const MapField m = f.map({"preset", "particles", "exec_s", "compute_s", "step_s", "horizon_s",
-                            "resample_threshold", "budget", "nominal_speed_mps", "sigma_speed_mps",
-                            "sigma_lateral_m", "sigma_gap_m", "safety_distance_m", "safety_headway_s",
-                            "sigma_accel_mps2", "sigma_steer_rate_deg_s", "lookahead_min_m", "lookahead_time_s",
-                            "steer_gain_1_s", "speed_gain_1_s", "steer_rate_fraction", "lateral_accel_fraction",
-                            "cost_sigma_preferred_lane_m",
-                            "cost_mode_change", "mode_keep_prob", "margins", "lane_entry", "max_tree_nodes"});
   std::string preset = "full_scale";
-  if (const auto name = m.optional("preset")) preset = name->choice({"full_scale", "paper"});
-  planner::PfParams p = preset == "paper" ? planner::paperPreset() : planner::fullScalePreset();
-  const auto fromPreset = [&](double v) { return " (" + formatNumber(v) + ", the " + preset + " preset's value)"; };
+  planner::PfParams p = planner::fullScalePreset();
+  const Range below_max_speed = Range::positive().atMost(vehicle.max_speed_mps, "ego.vehicle.max_speed_mps");
+  const MapField m = f.map({
+      key("preset",
+          [&](const Field& v) {
+            preset = v.choice({"full_scale", "paper"});
+            p = preset == "paper" ? planner::paperPreset() : planner::fullScalePreset();
+          }),
+      integer("particles", Range::any().atLeast(1.0).atMost(100000.0), p.particles),
+      number("exec_s", Range::positive().atMost(10.0), p.exec_s),
+      key("compute_s", [&](const Field& v) { p.compute_s = v.number(Range::positive().atMost(p.exec_s, "exec_s")); }),
+      number("step_s", Range::positive().atMost(2.0), p.step_s),
+      key("horizon_s",
+          [&](const Field& v) { p.horizon_s = v.number(Range::any().atLeast(p.step_s, "step_s").atMost(60.0)); }),
+      number("resample_threshold", Range::nonNegative().atMost(1.0), p.resample_threshold),
+      key("budget", [&](const Field& v) { p.budget = parseBudget(v, p.budget); }),
+      number("nominal_speed_mps", below_max_speed, p.nominal_speed_mps),
+      number("sigma_speed_mps", Range::positive(), p.sigma_speed_mps),
+      number("sigma_lateral_m", Range::positive(), p.sigma_lateral_m),
+      number("sigma_gap_m", Range::positive(), p.sigma_gap_m),
+      number("safety_distance_m", Range::nonNegative().atMost(200.0), p.safety_distance_m),
+      number("safety_headway_s", Range::nonNegative().atMost(10.0), p.safety_headway_s),
+      number("sigma_accel_mps2", Range::nonNegative().atMost(20.0), p.sigma_accel_mps2),
+      degrees("sigma_steer_rate_deg_s", Range::nonNegative().atMost(360.0), p.sigma_steer_rate_rad_s),
+      number("lookahead_min_m", Range::positive(), p.lookahead_min_m),
+      number("lookahead_time_s", Range::nonNegative(), p.lookahead_time_s),
+      number("steer_gain_1_s", Range::positive(), p.steer_gain_1_s),
+      number("speed_gain_1_s", Range::positive(), p.speed_gain_1_s),
+      number("steer_rate_fraction", Range::positive().atMost(1.0), p.steer_rate_fraction),
+      number("lateral_accel_fraction", Range::positive().atMost(1.0), p.lateral_accel_fraction),
+      number("cost_sigma_preferred_lane_m", Range::positive(), p.cost_sigma_preferred_lane_m),
+      number("cost_mode_change", Range::nonNegative(), p.cost_mode_change),
+      // A weight, not a probability: the current mode's weight is multiplied by 1 + mode_keep_prob.
+      number("mode_keep_prob", Range::nonNegative().atMost(10.0), p.mode_keep_prob),
+      key("margins", [&](const Field& v) { p.margins = parseMargins(v, p.margins); }),
+      key("lane_entry", [&](const Field& v) { p.lane_entry = parseLaneEntry(v, p.lane_entry); }),
+      integer("max_tree_nodes", Range::any().atLeast(10.0).atMost(1000000.0), p.max_tree_nodes),
+  });
 
-  m.optionalInt("particles", Range::any().atLeast(1.0).atMost(100000.0), p.particles);
-  m.optionalNumber("exec_s", Range::positive().atMost(10.0), p.exec_s);
-  if (!m.optional("compute_s") && !(p.compute_s <= p.exec_s)) {
+  const auto fromPreset = [&](double v) { return " (" + formatNumber(v) + ", the " + preset + " preset's value)"; };
+  if (!m.has("compute_s") && !(p.compute_s <= p.exec_s)) {
     m.fail("exec_s", "must be >= compute_s" + fromPreset(p.compute_s));
   }
-  m.optionalNumber("compute_s", Range::positive().atMost(p.exec_s, "exec_s"), p.compute_s);
-  m.optionalNumber("step_s", Range::positive().atMost(2.0), p.step_s);
-  if (!m.optional("horizon_s") && !(p.horizon_s >= p.step_s)) {
+  if (!m.has("horizon_s") && !(p.horizon_s >= p.step_s)) {
     m.fail("step_s", "must be <= horizon_s" + fromPreset(p.horizon_s));
   }
-  m.optionalNumber("horizon_s", Range::any().atLeast(p.step_s, "step_s").atMost(60.0), p.horizon_s);
-  m.optionalNumber("resample_threshold", Range::nonNegative().atMost(1.0), p.resample_threshold);
-  if (const auto budget = m.optional("budget")) p.budget = parseBudget(*budget, p.budget);
-
-  const Range below_max_speed = Range::positive().atMost(vehicle.max_speed_mps, "ego.vehicle.max_speed_mps");
-  if (const auto nominal = m.optional("nominal_speed_mps")) {
-    p.nominal_speed_mps = nominal->number(below_max_speed);
-  } else if (const auto what = below_max_speed.violation(p.nominal_speed_mps)) {
-    m.fail("nominal_speed_mps", *what + ", but it is " + formatNumber(p.nominal_speed_mps) + " from the " + preset +
-                                    " preset: set it");
+  if (const auto what = below_max_speed.violation(p.nominal_speed_mps); what && !m.has("nominal_speed_mps")) {
+    m.fail("nominal_speed_mps",
+           *what + ", but it is " + formatNumber(p.nominal_speed_mps) + " from the " + preset + " preset: set it");
   }
-  m.optionalNumber("sigma_speed_mps", Range::positive(), p.sigma_speed_mps);
-  m.optionalNumber("sigma_lateral_m", Range::positive(), p.sigma_lateral_m);
-  m.optionalNumber("sigma_gap_m", Range::positive(), p.sigma_gap_m);
-  m.optionalNumber("safety_distance_m", Range::nonNegative().atMost(200.0), p.safety_distance_m);
-  m.optionalNumber("safety_headway_s", Range::nonNegative().atMost(10.0), p.safety_headway_s);
-
-  m.optionalNumber("sigma_accel_mps2", Range::nonNegative().atMost(20.0), p.sigma_accel_mps2);
-  if (const auto deg_s = m.optional("sigma_steer_rate_deg_s")) {
-    p.sigma_steer_rate_rad_s = deg_s->number(Range::nonNegative().atMost(360.0)) * kRadPerDeg;
-  }
-  m.optionalNumber("lookahead_min_m", Range::positive(), p.lookahead_min_m);
-  m.optionalNumber("lookahead_time_s", Range::nonNegative(), p.lookahead_time_s);
-  m.optionalNumber("steer_gain_1_s", Range::positive(), p.steer_gain_1_s);
-  m.optionalNumber("speed_gain_1_s", Range::positive(), p.speed_gain_1_s);
-  m.optionalNumber("steer_rate_fraction", Range::positive().atMost(1.0), p.steer_rate_fraction);
-  m.optionalNumber("lateral_accel_fraction", Range::positive().atMost(1.0), p.lateral_accel_fraction);
-
-  m.optionalNumber("cost_sigma_preferred_lane_m", Range::positive(), p.cost_sigma_preferred_lane_m);
-  m.optionalNumber("cost_mode_change", Range::nonNegative(), p.cost_mode_change);
-  // A weight, not a probability: the current mode's weight is multiplied by 1 + mode_keep_prob.
-  m.optionalNumber("mode_keep_prob", Range::nonNegative().atMost(10.0), p.mode_keep_prob);
-  if (const auto margins = m.optional("margins")) p.margins = parseMargins(*margins, p.margins);
-  if (const auto rule = m.optional("lane_entry")) p.lane_entry = parseLaneEntry(*rule, p.lane_entry);
-  m.optionalInt("max_tree_nodes", Range::any().atLeast(10.0).atMost(1000000.0), p.max_tree_nodes);
   return p;
 }
 
 prediction::PredictionParams parsePrediction(const Field& f) {
-  const MapField m = f.map({"lateral_time_constant_s", "growth_mps"});
   prediction::PredictionParams p;
-  m.optionalNumber("lateral_time_constant_s", Range::positive().atMost(60.0), p.lateral_time_constant_s);
-  m.optionalNumber("growth_mps", Range::nonNegative().atMost(10.0), p.growth_mps);
+  f.map({
+      number("lateral_time_constant_s", Range::positive().atMost(60.0), p.lateral_time_constant_s),
+      number("growth_mps", Range::nonNegative().atMost(10.0), p.growth_mps),
+  });
   return p;
 }
 
 control::NmpcParams parseNmpc(const Field& f) {
-  const MapField m = f.map({"horizon_steps", "step_s", "solve_period_s", "w_position", "w_heading", "w_speed", "w_steer", "w_accel",
-                            "w_steer_rate", "max_iterations", "max_cpu_s", "tolerance", "warm_start"});
   control::NmpcParams p;
-  m.optionalInt("horizon_steps", Range::any().atLeast(1).atMost(200), p.horizon_steps);
-  m.optionalNumber("step_s", Range::positive().atMost(1.0), p.step_s);
-  m.optionalNumber("solve_period_s", Range::nonNegative().atMost(1.0), p.solve_period_s);
   const Range weight = Range::nonNegative().atMost(1e6);
-  m.optionalNumber("w_position", weight, p.w_position);
-  m.optionalNumber("w_heading", weight, p.w_heading);
-  m.optionalNumber("w_speed", weight, p.w_speed);
-  m.optionalNumber("w_steer", weight, p.w_steer);
-  m.optionalNumber("w_accel", weight, p.w_accel);
-  m.optionalNumber("w_steer_rate", weight, p.w_steer_rate);
-  m.optionalInt("max_iterations", Range::any().atLeast(1).atMost(1000), p.max_iterations);
-  m.optionalNumber("max_cpu_s", Range::positive().atMost(10.0), p.max_cpu_s);
-  m.optionalNumber("tolerance", Range::positive().atMost(1.0), p.tolerance);
-  m.optionalBool("warm_start", p.warm_start);
+  f.map({
+      integer("horizon_steps", Range::any().atLeast(1).atMost(200), p.horizon_steps),
+      number("step_s", Range::positive().atMost(1.0), p.step_s),
+      number("solve_period_s", Range::nonNegative().atMost(1.0), p.solve_period_s),
+      number("w_position", weight, p.w_position),
+      number("w_heading", weight, p.w_heading),
+      number("w_speed", weight, p.w_speed),
+      number("w_steer", weight, p.w_steer),
+      number("w_accel", weight, p.w_accel),
+      number("w_steer_rate", weight, p.w_steer_rate),
+      integer("max_iterations", Range::any().atLeast(1).atMost(1000), p.max_iterations),
+      number("max_cpu_s", Range::positive().atMost(10.0), p.max_cpu_s),
+      number("tolerance", Range::positive().atMost(1.0), p.tolerance),
+      boolean("warm_start", p.warm_start),
+  });
   return p;
 }
 
 DriverParams parseDriver(const Field& f, const model::VehicleLimits& vehicle) {
-  const MapField m = f.map({"name", "controller", "nmpc", "lanekeep", "pf", "prediction"});
   DriverParams d;
-  if (const auto name = m.optional("name")) d.name = name->choice({"lanekeep", "pf", "rrt", "sst", "rrtstar"});
-  if (const auto c = m.optional("controller")) d.controller = c->choice({"nmpc", "feedforward"});
-  if (const auto nmpc = m.optional("nmpc")) d.nmpc = parseNmpc(*nmpc);
-  if (const auto lanekeep = m.optional("lanekeep")) d.lanekeep = parseLanekeep(*lanekeep);
-  if (const auto pf = m.optional("pf")) d.pf = parsePf(*pf, vehicle);
-  if (const auto prediction = m.optional("prediction")) d.prediction = parsePrediction(*prediction);
+  f.map({
+      key("name", [&](const Field& name) { d.name = name.choice({"lanekeep", "pf", "rrt", "sst", "rrtstar"}); }),
+      choice("controller", {"nmpc", "feedforward"}, d.controller),
+      key("nmpc", [&](const Field& v) { d.nmpc = parseNmpc(v); }),
+      key("lanekeep", [&](const Field& v) { d.lanekeep = parseLanekeep(v); }),
+      key("pf", [&](const Field& v) { d.pf = parsePf(v, vehicle); }),
+      key("prediction", [&](const Field& v) { d.prediction = parsePrediction(v); }),
+  });
   return d;
 }
 
+void parseNoise(const Field& f, model::PlantMismatch& p) {
+  f.map({
+      number("position_m", Range::nonNegative().atMost(5.0), p.noise_position_m),
+      degrees("heading_deg", Range::nonNegative().atMost(30.0), p.noise_heading_rad),
+      number("speed_mps", Range::nonNegative().atMost(5.0), p.noise_speed_mps),
+      degrees("steer_deg", Range::nonNegative().atMost(10.0), p.noise_steer_rad),
+  });
+}
+
 model::PlantMismatch parsePlant(const Field& f) {
-  const MapField m = f.map({"steer_time_constant_s", "speed_time_constant_s", "steer_offset_deg", "noise"});
   model::PlantMismatch p;
-  m.optionalNumber("steer_time_constant_s", Range::nonNegative().atMost(10.0), p.steer_time_constant_s);
-  m.optionalNumber("speed_time_constant_s", Range::nonNegative().atMost(10.0), p.speed_time_constant_s);
-  if (const auto deg = m.optional("steer_offset_deg")) {
-    p.steer_offset_rad = deg->number(Range::any().atLeast(-5.0).atMost(5.0)) * kRadPerDeg;
-  }
-  if (const auto noise = m.optional("noise")) {
-    const MapField n = noise->map({"position_m", "heading_deg", "speed_mps", "steer_deg"});
-    n.optionalNumber("position_m", Range::nonNegative().atMost(5.0), p.noise_position_m);
-    n.optionalNumber("speed_mps", Range::nonNegative().atMost(5.0), p.noise_speed_mps);
-    if (const auto deg = n.optional("heading_deg")) {
-      p.noise_heading_rad = deg->number(Range::nonNegative().atMost(30.0)) * kRadPerDeg;
-    }
-    if (const auto deg = n.optional("steer_deg")) {
-      p.noise_steer_rad = deg->number(Range::nonNegative().atMost(10.0)) * kRadPerDeg;
-    }
-  }
+  f.map({
+      number("steer_time_constant_s", Range::nonNegative().atMost(10.0), p.steer_time_constant_s),
+      number("speed_time_constant_s", Range::nonNegative().atMost(10.0), p.speed_time_constant_s),
+      degrees("steer_offset_deg", Range::any().atLeast(-5.0).atMost(5.0), p.steer_offset_rad),
+      key("noise", [&](const Field& v) { parseNoise(v, p); }),
+  });
   return p;
 }
 
 EgoSpec parseEgo(const Field& f) {
-  const MapField m = f.map({"lane", "s_m", "speed_mps", "vehicle", "driver", "plant"});
   EgoSpec ego;
-  ego.start.lane = m.requiredInt("lane", kLane);
-  m.optionalNumber("s_m", Range::nonNegative(), ego.start.s_m);
-  m.optionalNumber("speed_mps", Range::nonNegative(), ego.start.speed_mps);
-  if (const auto vehicle = m.optional("vehicle")) ego.vehicle = parseVehicle(*vehicle);
-  // After the vehicle, whatever the order in the file: the driver's speeds are bounded by the vehicle's.
-  if (const auto driver = m.optional("driver")) ego.driver = parseDriver(*driver, ego.vehicle.limits);
-  if (const auto plant = m.optional("plant")) ego.plant = parsePlant(*plant);
+  f.map({
+      integer("lane", kLane, ego.start.lane).required(),
+      number("s_m", Range::nonNegative(), ego.start.s_m),
+      number("speed_mps", Range::nonNegative(), ego.start.speed_mps),
+      key("vehicle", [&](const Field& v) { ego.vehicle = parseVehicle(v); }),
+      // After the vehicle, whatever the order in the file: the driver's speeds are bounded by the vehicle's.
+      key("driver", [&](const Field& v) { ego.driver = parseDriver(v, ego.vehicle.limits); }),
+      key("plant", [&](const Field& v) { ego.plant = parsePlant(v); }),
+  });
   return ego;
 }
 
 OvType parseOvType(const Field& f) {
-  const MapField m = f.map({"length_m", "width_m", "max_speed_mps", "accel_mps2", "decel_mps2", "min_gap_m",
-                            "sigma", "sumo_lane_changes"});
   OvType t;
-  m.optionalNumber("length_m", Range::positive().atMost(20.0), t.length_m);
-  m.optionalNumber("width_m", Range::positive().atMost(5.0), t.width_m);
-  m.optionalNumber("max_speed_mps", Range::positive().atMost(100.0), t.max_speed_mps);
-  m.optionalNumber("accel_mps2", Range::positive().atMost(20.0), t.accel_mps2);
-  m.optionalNumber("decel_mps2", Range::positive().atMost(20.0), t.decel_mps2);
-  m.optionalNumber("min_gap_m", Range::nonNegative().atMost(50.0), t.min_gap_m);
-  m.optionalNumber("sigma", Range::nonNegative().atMost(1.0), t.sigma);
-  m.optionalBool("sumo_lane_changes", t.sumo_lane_changes);
+  f.map({
+      number("length_m", Range::positive().atMost(20.0), t.length_m),
+      number("width_m", Range::positive().atMost(5.0), t.width_m),
+      number("max_speed_mps", Range::positive().atMost(100.0), t.max_speed_mps),
+      number("accel_mps2", Range::positive().atMost(20.0), t.accel_mps2),
+      number("decel_mps2", Range::positive().atMost(20.0), t.decel_mps2),
+      number("min_gap_m", Range::nonNegative().atMost(50.0), t.min_gap_m),
+      number("sigma", Range::nonNegative().atMost(1.0), t.sigma),
+      boolean("sumo_lane_changes", t.sumo_lane_changes),
+  });
   return t;
 }
 
-// `previous_t_s` is the time of the OV's event before this one, if any: events are sorted by time.
+// `previous_t_s` is the time of the OV's event before this one, if any: events are sorted by time. The
+// action decides which of the other keys apply: those of its ActionSchema, checked before they are read.
 OvEvent parseEvent(const Field& f, const OvType& type, double duration_s, std::optional<double> previous_t_s) {
-  const MapField m = f.map({"t_s", "action", "speed_mps", "decel_mps2", "lane", "duration_s", "s_m"});
   OvEvent ev;
-  ev.t_s = m.requiredNumber("t_s", Range::nonNegative());
-  if (ev.t_s > duration_s) {
-    m.fail("t_s", "after the end of the scenario (duration_s = " + formatNumber(duration_s) + ")");
-  }
-  if (previous_t_s && ev.t_s < *previous_t_s) {
-    m.fail("t_s", "events must be sorted by t_s (" + formatNumber(ev.t_s) + " comes after " +
-                      formatNumber(*previous_t_s) + ")");
-  }
-
-  std::vector<std::string_view> names;
-  for (const ActionSchema& a : actionSchemas()) names.push_back(a.name);
-  const std::string name = m.required("action").choice(names);
-  const ActionSchema& schema = *std::find_if(actionSchemas().begin(), actionSchemas().end(),
-                                             [&](const ActionSchema& a) { return a.name == name; });
-  std::vector<std::string_view> keys = {"t_s", "action"};
-  keys.insert(keys.end(), schema.keys.begin(), schema.keys.end());
-  m.onlyKeys(keys, "does not apply to action " + name + " (it takes: " + joined(keys) + ")");
-
-  ev.action = schema.action;
-  switch (ev.action) {
-    case EventAction::kSetSpeed:
-      ev.speed_mps = m.requiredNumber("speed_mps", Range::nonNegative().atMost(type.max_speed_mps, "type.max_speed_mps"));
-      break;
-    case EventAction::kStop:
-      ev.decel_mps2 = m.requiredNumber("decel_mps2", Range::positive().atMost(20.0));
-      break;
-    case EventAction::kResume:
-    case EventAction::kRemove:
-      break;
-    case EventAction::kChangeLane:
-      ev.lane = m.requiredInt("lane", kLane);
-      m.optionalNumber("duration_s", Range::positive(), ev.duration_s);
-      break;
-    case EventAction::kTeleport:
-      ev.lane = m.requiredInt("lane", kLane);
-      ev.s_m = m.requiredNumber("s_m", Range::nonNegative());
-      break;
-  }
+  const ActionSchema* schema = nullptr;
+  const MapField m = f.map({
+      key("t_s",
+          [&](const Field& v) {
+            ev.t_s = v.number(Range::nonNegative());
+            if (ev.t_s > duration_s) {
+              v.fail("after the end of the scenario (duration_s = " + formatNumber(duration_s) + ")");
+            }
+            if (previous_t_s && ev.t_s < *previous_t_s) {
+              v.fail("events must be sorted by t_s (" + formatNumber(ev.t_s) + " comes after " +
+                     formatNumber(*previous_t_s) + ")");
+            }
+          })
+          .required(),
+      keyWithMap("action",
+                 [&](const Field& v, const MapField& map) {
+                   std::vector<std::string_view> names;
+                   for (const ActionSchema& a : actionSchemas()) names.push_back(a.name);
+                   const std::string name = v.choice(names);
+                   schema = &*std::find_if(actionSchemas().begin(), actionSchemas().end(),
+                                           [&](const ActionSchema& a) { return a.name == name; });
+                   ev.action = schema->action;
+                   std::vector<std::string_view> keys = {"t_s", "action"};
+                   keys.insert(keys.end(), schema->keys.begin(), schema->keys.end());
+                   map.onlyKeys(keys, "does not apply to action " + name + " (it takes: " + joined(keys) + ")");
+                 })
+          .required(),
+      number("speed_mps", Range::nonNegative().atMost(type.max_speed_mps, "type.max_speed_mps"), ev.speed_mps),
+      number("decel_mps2", Range::positive().atMost(20.0), ev.decel_mps2),
+      integer("lane", kLane, ev.lane),
+      number("duration_s", Range::positive(), ev.duration_s),
+      number("s_m", Range::nonNegative(), ev.s_m),
+  });
+  for (const std::string_view name : schema->required) m.require(name);
   return ev;
 }
 
 Fault parseFault(const Field& f, double duration_s, std::optional<double> previous_t_s) {
-  const MapField m = f.map({"t_s", "kind", "duration_s"});
   Fault fault;
-  fault.t_s = m.requiredNumber("t_s", Range::nonNegative().atMost(duration_s, "duration_s"));
-  if (previous_t_s && fault.t_s < *previous_t_s) {
-    m.fail("t_s", "faults must be sorted by t_s (" + formatNumber(fault.t_s) + " comes after " +
-                      formatNumber(*previous_t_s) + ")");
-  }
-  std::vector<std::string_view> names;
-  for (const FaultKindInfo& k : kFaultKinds) names.push_back(k.name);
-  const std::string name = m.required("kind").choice(names);
-  const FaultKindInfo& schema = *std::find_if(kFaultKinds.begin(), kFaultKinds.end(),
-                                              [&](const FaultKindInfo& k) { return k.name == name; });
-  fault.kind = schema.kind;
-  if (schema.has_duration) {
-    fault.duration_s = m.requiredNumber("duration_s", Range::positive());
-  } else {
-    m.onlyKeys({"t_s", "kind"}, "does not apply to kind " + name + " (it takes: t_s, kind)");
-  }
+  const FaultKindInfo* kind = nullptr;
+  const MapField m = f.map({
+      key("t_s",
+          [&](const Field& v) {
+            fault.t_s = v.number(Range::nonNegative().atMost(duration_s, "duration_s"));
+            if (previous_t_s && fault.t_s < *previous_t_s) {
+              v.fail("faults must be sorted by t_s (" + formatNumber(fault.t_s) + " comes after " +
+                     formatNumber(*previous_t_s) + ")");
+            }
+          })
+          .required(),
+      keyWithMap("kind",
+                 [&](const Field& v, const MapField& map) {
+                   std::vector<std::string_view> names;
+                   for (const FaultKindInfo& k : kFaultKinds) names.push_back(k.name);
+                   const std::string name = v.choice(names);
+                   kind = &*std::find_if(kFaultKinds.begin(), kFaultKinds.end(),
+                                         [&](const FaultKindInfo& k) { return k.name == name; });
+                   fault.kind = kind->kind;
+                   if (!kind->has_duration) {
+                     map.onlyKeys({"t_s", "kind"}, "does not apply to kind " + name + " (it takes: t_s, kind)");
+                   }
+                 })
+          .required(),
+      number("duration_s", Range::positive(), fault.duration_s),  // the kinds that last
+  });
+  if (kind->has_duration) m.require("duration_s");
   return fault;
 }
 
@@ -621,30 +663,39 @@ bool isValidIdChar(char c) {
          c == '-';
 }
 
-// `earlier` are the OVs listed before this one: ids are unique.
-OvSpec parseOv(const Field& f, double duration_s, const std::vector<OvSpec>& earlier) {
-  const MapField m = f.map({"id", "type", "lane", "s_m", "speed_mps", "events"});
-  OvSpec ov;
-  ov.id = m.requiredText("id");
-  if (ov.id == "ego") m.fail("id", "must not be \"ego\" (the name of the ego vehicle)");
-  if (!std::all_of(ov.id.begin(), ov.id.end(), isValidIdChar)) {
-    m.fail("id", "may contain only letters, digits, '_', '.' and '-' (got \"" + ov.id + "\")");
+// The id is unique among the OVs listed before this one (`earlier`).
+std::string parseOvId(const Field& f, const std::vector<OvSpec>& earlier) {
+  std::string id = f.text();
+  if (id == "ego") f.fail("must not be \"ego\" (the name of the ego vehicle)");
+  if (!std::all_of(id.begin(), id.end(), isValidIdChar)) {
+    f.fail("may contain only letters, digits, '_', '.' and '-' (got \"" + id + "\")");
   }
   for (std::size_t k = 0; k < earlier.size(); ++k) {
-    if (earlier[k].id == ov.id) m.fail("id", "duplicate id \"" + ov.id + "\" (also ovs[" + std::to_string(k) + "].id)");
+    if (earlier[k].id == id) f.fail("duplicate id \"" + id + "\" (also ovs[" + std::to_string(k) + "].id)");
   }
-  if (const auto type = m.optional("type")) ov.type = parseOvType(*type);
-  ov.start.lane = m.requiredInt("lane", kLane);
-  ov.start.s_m = m.requiredNumber("s_m", Range::nonNegative());
-  m.optionalNumber("speed_mps", Range::nonNegative().atMost(ov.type.max_speed_mps, "type.max_speed_mps"),
-                   ov.start.speed_mps);
-  if (const auto events = m.optional("events")) {
-    std::optional<double> previous_t_s;
-    for (const Field& e : events->list()) {
-      ov.events.push_back(parseEvent(e, ov.type, duration_s, previous_t_s));
-      previous_t_s = ov.events.back().t_s;
-    }
-  }
+  return id;
+}
+
+OvSpec parseOv(const Field& f, double duration_s, const std::vector<OvSpec>& earlier) {
+  OvSpec ov;
+  f.map({
+      key("id", [&](const Field& v) { ov.id = parseOvId(v, earlier); }).required(),
+      key("type", [&](const Field& v) { ov.type = parseOvType(v); }),
+      integer("lane", kLane, ov.start.lane).required(),
+      number("s_m", Range::nonNegative(), ov.start.s_m).required(),
+      key("speed_mps",
+          [&](const Field& v) {
+            ov.start.speed_mps = v.number(Range::nonNegative().atMost(ov.type.max_speed_mps, "type.max_speed_mps"));
+          }),
+      key("events",
+          [&](const Field& v) {
+            std::optional<double> previous_t_s;
+            for (const Field& e : v.list()) {
+              ov.events.push_back(parseEvent(e, ov.type, duration_s, previous_t_s));
+              previous_t_s = ov.events.back().t_s;
+            }
+          }),
+  });
   return ov;
 }
 
@@ -665,45 +716,58 @@ std::vector<std::string> parseRoute(const Field& f) {
 }
 
 Expectations parseExpectations(const Field& f) {
-  const MapField m = f.map({"no_collision", "no_road_departure", "min_distance_m", "min_gap_m",
-                            "min_mean_speed_mps", "min_lane_changes", "max_lane_changes"});
   Expectations e;
-  m.optionalBool("no_collision", e.no_collision);
-  m.optionalBool("no_road_departure", e.no_road_departure);
-  m.optionalNumber("min_distance_m", Range::nonNegative(), e.min_distance_m);
-  m.optionalNumber("min_gap_m", Range::nonNegative(), e.min_gap_m);
-  m.optionalNumber("min_mean_speed_mps", Range::nonNegative(), e.min_mean_speed_mps);
-  m.optionalInt("min_lane_changes", Range::nonNegative(), e.min_lane_changes);
-  const Range max_range = e.min_lane_changes ? Range::nonNegative().atLeast(*e.min_lane_changes, "min_lane_changes")
-                                             : Range::nonNegative();
-  m.optionalInt("max_lane_changes", max_range, e.max_lane_changes);
+  f.map({
+      boolean("no_collision", e.no_collision),
+      boolean("no_road_departure", e.no_road_departure),
+      number("min_distance_m", Range::nonNegative(), e.min_distance_m),
+      number("min_gap_m", Range::nonNegative(), e.min_gap_m),
+      number("min_mean_speed_mps", Range::nonNegative(), e.min_mean_speed_mps),
+      integer("min_lane_changes", Range::nonNegative(), e.min_lane_changes),
+      key("max_lane_changes",
+          [&](const Field& v) {
+            e.max_lane_changes = v.smallInteger(
+                e.min_lane_changes ? Range::nonNegative().atLeast(*e.min_lane_changes, "min_lane_changes")
+                                   : Range::nonNegative());
+          }),
+  });
   return e;
 }
 
 Scenario parseRoot(const Field& root, const std::string& display_name, const std::filesystem::path& base_dir) {
-  const MapField m = root.map({"name", "net", "route", "preferred_lane", "duration_s", "step_s", "seed", "ego",
-                               "ovs", "expectations", "faults"});
   Scenario s;
   s.file = display_name;
-  s.name = m.requiredText("name");
-  // Existence is the runner's to check: it knows whether the net comes from disk or is embedded.
-  const std::filesystem::path net = m.requiredText("net");
-  s.net = net.is_relative() && !base_dir.empty() ? (base_dir / net).lexically_normal() : net;
-  if (const auto route = m.optional("route")) s.route = parseRoute(*route);
-  m.optionalInt("preferred_lane", kLane, s.preferred_lane);
-  m.optionalNumber("step_s", Range::positive().atMost(1.0), s.step_s);
-  s.duration_s = m.requiredNumber("duration_s", Range::positive().atMost(86400.0).atLeast(s.step_s, "step_s"));
-  if (const auto seed = m.optional("seed")) s.seed = static_cast<std::uint64_t>(seed->integer(Range::nonNegative()));
-  s.ego = parseEgo(m.required("ego"));
-  if (const auto ovs = m.optional("ovs")) s.ovs = parseOvs(*ovs, s.duration_s);
-  if (const auto expectations = m.optional("expectations")) s.expectations = parseExpectations(*expectations);
-  if (const auto faults = m.optional("faults")) {
-    std::optional<double> previous_t_s;
-    for (const Field& f : faults->list()) {
-      s.faults.push_back(parseFault(f, s.duration_s, previous_t_s));
-      previous_t_s = s.faults.back().t_s;
-    }
-  }
+  root.map({
+      key("name", [&](const Field& v) { s.name = v.text(); }).required(),
+      key("net",
+          [&](const Field& v) {
+            // Existence is the runner's to check: it knows whether the net comes from disk or is embedded.
+            const std::filesystem::path net = v.text();
+            s.net = net.is_relative() && !base_dir.empty() ? (base_dir / net).lexically_normal() : net;
+          })
+          .required(),
+      key("route", [&](const Field& v) { s.route = parseRoute(v); }),
+      integer("preferred_lane", kLane, s.preferred_lane),
+      // step_s before duration_s, which must last at least one step.
+      number("step_s", Range::positive().atMost(1.0), s.step_s),
+      key("duration_s",
+          [&](const Field& v) {
+            s.duration_s = v.number(Range::positive().atMost(86400.0).atLeast(s.step_s, "step_s"));
+          })
+          .required(),
+      key("seed", [&](const Field& v) { s.seed = static_cast<std::uint64_t>(v.integer(Range::nonNegative())); }),
+      key("ego", [&](const Field& v) { s.ego = parseEgo(v); }).required(),
+      key("ovs", [&](const Field& v) { s.ovs = parseOvs(v, s.duration_s); }),
+      key("expectations", [&](const Field& v) { s.expectations = parseExpectations(v); }),
+      key("faults",
+          [&](const Field& v) {
+            std::optional<double> previous_t_s;
+            for (const Field& item : v.list()) {
+              s.faults.push_back(parseFault(item, s.duration_s, previous_t_s));
+              previous_t_s = s.faults.back().t_s;
+            }
+          }),
+  });
   return s;
 }
 

@@ -391,6 +391,25 @@ ovs:
             "scenarios/x.yaml: ovs[1].events[0].decel_mps2: must be > 0");
 }
 
+TEST(ParseScenario, AMisspeltRequiredKeyIsUnknownNotMissing) {
+  // The keys are checked against the map's table before any is read: "lnae" is reported, with the
+  // allowed keys in the table's order, and not "ego.lane: required key is missing".
+  const std::string head = "name: t\nnet: n.xml\nduration_s: 60\n";
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(head + "ego: {lnae: 0}\n", "x.yaml", "."); }),
+            "x.yaml: ego.lnae: unknown key (allowed: lane, s_m, speed_mps, vehicle, driver, plant)");
+  // The same at the top level, where the required keys come after a value that is read.
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(head + "egoo: {lane: 0}\n", "x.yaml", "."); }),
+            "x.yaml: egoo: unknown key (allowed: name, net, route, preferred_lane, step_s, duration_s, seed, ego, ovs, "
+            "expectations, faults)");
+}
+
+TEST(ParseScenario, AKeyMissingFromItsActionIsRequiredAfterTheActionIsKnown) {
+  const std::string yaml =
+      std::string(kMinimal) + "ovs:\n  - {id: a, lane: 1, s_m: 50, events: [{t_s: 1, action: teleport, lane: 0}]}\n";
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(yaml, "x.yaml", "."); }),
+            "x.yaml: ovs[0].events[0].s_m: required key is missing");
+}
+
 TEST(ParseScenario, MalformedYamlNamesTheLineAndColumn) {
   // The list opened on line 2 is not closed; yaml-cpp notices at the ':' of line 3, column 11 (1-based).
   EXPECT_EQ(inputErrorOf([] { parseScenario("name: t\nroute: [a, b\nduration_s: 60\n", "x.yaml", "."); }),
