@@ -141,7 +141,7 @@ class Field {
 
   double number(const Range& range) const {
     double v = 0.0;
-    if (!node_.IsScalar() || !YAML::convert<double>::decode(node_, v)) {
+    if (!isPlainScalar(kFloatTag, kIntTag) || !YAML::convert<double>::decode(node_, v)) {
       fail("expected a number, got " + describe());
     }
     if (!std::isfinite(v)) fail("must be finite");
@@ -151,7 +151,7 @@ class Field {
 
   // A whole number that fits in a long long; "1.5" and "1e3" are not integers.
   long long integer(const Range& range) const {
-    const std::optional<long long> v = node_.IsScalar() ? parseInteger(node_.Scalar()) : std::nullopt;
+    const std::optional<long long> v = isPlainScalar(kIntTag) ? parseInteger(node_.Scalar()) : std::nullopt;
     if (!v) fail("expected an integer, got " + describe());
     check(static_cast<double>(*v), range);
     return *v;
@@ -164,7 +164,7 @@ class Field {
 
   // Only true and false: YAML 1.1's yes/no/on/off are too easy to write by accident.
   bool boolean() const {
-    if (node_.IsScalar()) {
+    if (isPlainScalar(kBoolTag)) {
       const std::string& t = node_.Scalar();
       if (t == "true" || t == "True" || t == "TRUE") return true;
       if (t == "false" || t == "False" || t == "FALSE") return false;
@@ -201,8 +201,21 @@ class Field {
   MapField map(const std::vector<Key>& table) const;
 
  private:
+  static constexpr std::string_view kStrTag = "tag:yaml.org,2002:str";
+  static constexpr std::string_view kIntTag = "tag:yaml.org,2002:int";
+  static constexpr std::string_view kFloatTag = "tag:yaml.org,2002:float";
+  static constexpr std::string_view kBoolTag = "tag:yaml.org,2002:bool";
+
   void check(double v, const Range& range) const {
     if (const auto what = range.violation(v)) fail(*what);
+  }
+
+  // A scalar written plain (8, true) or with one of the YAML tags `tags` (!!float 8). A quoted '8' or a
+  // !!str 8 is a string, as YAML reads it (yaml-cpp tags a quoted scalar "!" and a plain one "?"): a
+  // strict schema does not turn it into a number.
+  template <typename... Tags>
+  bool isPlainScalar(Tags... tags) const {
+    return node_.IsScalar() && (node_.Tag() == "?" || ((node_.Tag() == tags) || ...));
   }
 
   static std::optional<long long> parseInteger(std::string_view t) {
@@ -217,12 +230,14 @@ class Field {
   std::string describe() const {
     if (node_.IsMap()) return "a map";
     if (node_.IsSequence()) return "a list";
-    if (node_.IsScalar()) {
-      double v = 0.0;
-      const bool is_number = YAML::convert<double>::decode(node_, v);
-      return is_number ? node_.Scalar() : "\"" + node_.Scalar() + "\"";
-    }
-    return "nothing";
+    if (!node_.IsScalar()) return "nothing";
+    const std::string& tag = node_.Tag();
+    if (tag == "!" || tag == kStrTag) return "the string \"" + node_.Scalar() + "\"";
+    double v = 0.0;
+    const std::string value =
+        YAML::convert<double>::decode(node_, v) ? node_.Scalar() : "\"" + node_.Scalar() + "\"";
+    const bool core_tag = tag == "?" || tag == kIntTag || tag == kFloatTag || tag == kBoolTag;
+    return core_tag ? value : value + " tagged " + tag;
   }
 
   YAML::Node node_;

@@ -422,12 +422,36 @@ TEST(ParseScenario, TopLevelMustBeAMap) {
             "x.yaml: expected a map at the top level");
 }
 
-TEST(ParseScenario, NumbersMayBeWrittenAsIntegersOrQuoted) {
-  const Scenario s = parseScenario("name: t\nnet: n.xml\nduration_s: '90'\nstep_s: 1\nego: {lane: 0, s_m: 1e2}\n",
-                                   "x.yaml", ".");
+TEST(ParseScenario, NumbersMayBeWrittenAsIntegersWithAnExponentOrTagged) {
+  const Scenario s = parseScenario(
+      "name: t\nnet: n.xml\nduration_s: 90\nstep_s: 1\nego: {lane: !!int 0, s_m: 1e2, speed_mps: !!float 3}\n",
+      "x.yaml", ".");
   EXPECT_DOUBLE_EQ(s.duration_s, 90.0);
   EXPECT_DOUBLE_EQ(s.step_s, 1.0);
   EXPECT_DOUBLE_EQ(s.ego.start.s_m, 100.0);
+  EXPECT_DOUBLE_EQ(s.ego.start.speed_mps, 3.0);
+}
+
+TEST(ParseScenario, AQuotedOrStrTaggedValueIsAStringWhereANumberBelongs) {
+  // YAML reads '8' and !!str 8 as strings; a strict schema does not convert them.
+  struct Case {
+    std::string line, message;
+  };
+  const std::vector<Case> cases = {
+      {"duration_s: \"8\"", "x.yaml: duration_s: expected a number, got the string \"8\""},
+      {"duration_s: '8'", "x.yaml: duration_s: expected a number, got the string \"8\""},
+      {"duration_s: !!str 8", "x.yaml: duration_s: expected a number, got the string \"8\""},
+      {"duration_s: 60\npreferred_lane: '1'", "x.yaml: preferred_lane: expected an integer, got the string \"1\""},
+      {"duration_s: 60\nseed: !mine 3", "x.yaml: seed: expected an integer, got 3 tagged !mine"},
+      {"duration_s: 60\nexpectations: {no_collision: 'true'}",
+       "x.yaml: expectations.no_collision: expected a boolean (true or false), got the string \"true\""},
+  };
+  for (const Case& c : cases) {
+    const std::string yaml = "name: t\nnet: n.xml\nego: {lane: 0}\n" + c.line + "\n";
+    EXPECT_EQ(inputErrorOf([&] { parseScenario(yaml, "x.yaml", "."); }), c.message) << c.line;
+  }
+  // Strings stay strings, quoted or not.
+  EXPECT_EQ(parseScenario("name: '8'\nnet: \"n.xml\"\nduration_s: 60\nego: {lane: 0}\n", "x.yaml", ".").name, "8");
 }
 
 TEST(ParseScenario, RelativeNetWithoutBaseDirStaysRelative) {
