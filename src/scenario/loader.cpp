@@ -106,6 +106,59 @@ class Range {
   std::vector<Bound> bounds_;
 };
 
+// Text from the file as a message shows it. Printable ASCII stays as it is; any other character (non-ASCII,
+// invisible, control) is written <U+XXXX>, so a Cyrillic о or a zero-width space in a misspelt key can be
+// seen. Past kMaxShownChars characters the text is cut and its length given: a 200 KB value is no message.
+constexpr std::size_t kMaxShownChars = 80;
+
+struct Shown {
+  std::string head;       // the first kMaxShownChars characters, escaped
+  std::size_t chars = 0;  // characters in the whole text
+  bool cut = false;
+};
+
+Shown escaped(std::string_view text) {
+  Shown out;
+  for (std::size_t i = 0; i < text.size(); ++out.chars) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t length = c < 0x80 ? 1 : c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC0 ? 2 : 0;
+    char32_t code = length == 1 ? c : length == 2 ? c & 0x1F : length == 3 ? c & 0x0F : c & 0x07;
+    bool valid = length != 0 && i + length <= text.size();
+    for (std::size_t k = 1; valid && k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + k]);
+      valid = (next & 0xC0) == 0x80;
+      code = (code << 6) | (next & 0x3F);
+    }
+    if (out.chars < kMaxShownChars) {
+      std::ostringstream hex;
+      hex << std::uppercase << std::hex << std::setfill('0');
+      if (!valid) {
+        hex << "<0x" << std::setw(2) << static_cast<int>(c) << ">";
+      } else if (c < 0x20 || c >= 0x7F) {
+        hex << "<U+" << std::setw(4) << static_cast<std::uint32_t>(code) << ">";
+      } else {
+        hex << static_cast<char>(c);
+      }
+      out.head += hex.str();
+    }
+    i += valid ? length : 1;
+  }
+  out.cut = out.chars > kMaxShownChars;
+  return out;
+}
+
+// A key or a bare value as a message shows it: `len<U+043E>gth_m`, `aaaa… (204800 characters)`.
+std::string shown(std::string_view text) {
+  const Shown s = escaped(text);
+  return s.head + (s.cut ? "… (" + std::to_string(s.chars) + " characters)" : "");
+}
+
+// A string value in quotes: `"8"`, `"aaaa…" (204800 characters)`.
+std::string inQuotes(std::string_view text) {
+  const Shown s = escaped(text);
+  return "\"" + s.head + (s.cut ? "…\" (" + std::to_string(s.chars) + " characters)" : "\"");
+}
+
 class Field;
 class MapField;
 
@@ -136,7 +189,8 @@ class Field {
   [[noreturn]] void fail(const std::string& what) const { throw InputError(message(display_name_, path_, what)); }
 
   Field child(std::string_view key, YAML::Node node) const {
-    return Field(std::move(node), path_.empty() ? std::string(key) : path_ + "." + std::string(key), display_name_);
+    const std::string name = shown(key);
+    return Field(std::move(node), path_.empty() ? name : path_ + "." + name, display_name_);
   }
 
   double number(const Range& range) const {
@@ -172,16 +226,20 @@ class Field {
     fail("expected a boolean (true or false), got " + describe());
   }
 
-  // A non-empty string.
+  // A non-empty string without control characters (a quoted string can hold them as escapes: "\0").
   std::string text() const {
     if (!node_.IsScalar()) fail("expected a string, got " + describe());
-    if (node_.Scalar().empty()) fail("must not be empty");
-    return node_.Scalar();
+    const std::string& t = node_.Scalar();
+    if (t.empty()) fail("must not be empty");
+    if (std::any_of(t.begin(), t.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7F; })) {
+      fail("must not contain control characters (got " + inQuotes(t) + ")");
+    }
+    return t;
   }
 
   std::string choice(const std::vector<std::string_view>& names) const {
     std::string t = text();
-    if (!contains(names, t)) fail("must be one of: " + joined(names) + " (got \"" + t + "\")");
+    if (!contains(names, t)) fail("must be one of: " + joined(names) + " (got " + inQuotes(t) + ")");
     return t;
   }
 
@@ -232,12 +290,12 @@ class Field {
     if (node_.IsSequence()) return "a list";
     if (!node_.IsScalar()) return "nothing";
     const std::string& tag = node_.Tag();
-    if (tag == "!" || tag == kStrTag) return "the string \"" + node_.Scalar() + "\"";
+    if (tag == "!" || tag == kStrTag) return "the string " + inQuotes(node_.Scalar());
     double v = 0.0;
     const std::string value =
-        YAML::convert<double>::decode(node_, v) ? node_.Scalar() : "\"" + node_.Scalar() + "\"";
+        YAML::convert<double>::decode(node_, v) ? shown(node_.Scalar()) : inQuotes(node_.Scalar());
     const bool core_tag = tag == "?" || tag == kIntTag || tag == kFloatTag || tag == kBoolTag;
-    return core_tag ? value : value + " tagged " + tag;
+    return core_tag ? value : value + " tagged " + shown(tag);
   }
 
   YAML::Node node_;
@@ -683,10 +741,10 @@ std::string parseOvId(const Field& f, const std::vector<OvSpec>& earlier) {
   std::string id = f.text();
   if (id == "ego") f.fail("must not be \"ego\" (the name of the ego vehicle)");
   if (!std::all_of(id.begin(), id.end(), isValidIdChar)) {
-    f.fail("may contain only letters, digits, '_', '.' and '-' (got \"" + id + "\")");
+    f.fail("may contain only letters, digits, '_', '.' and '-' (got " + inQuotes(id) + ")");
   }
   for (std::size_t k = 0; k < earlier.size(); ++k) {
-    if (earlier[k].id == id) f.fail("duplicate id \"" + id + "\" (also ovs[" + std::to_string(k) + "].id)");
+    if (earlier[k].id == id) f.fail("duplicate id " + inQuotes(id) + " (also ovs[" + std::to_string(k) + "].id)");
   }
   return id;
 }
@@ -724,7 +782,7 @@ std::vector<std::string> parseRoute(const Field& f) {
   std::vector<std::string> route;
   for (const Field& item : f.list()) {
     std::string edge = item.text();
-    if (std::find(route.begin(), route.end(), edge) != route.end()) item.fail("duplicate edge \"" + edge + "\"");
+    if (std::find(route.begin(), route.end(), edge) != route.end()) item.fail("duplicate edge " + inQuotes(edge));
     route.push_back(std::move(edge));
   }
   return route;
@@ -966,7 +1024,7 @@ void validateAgainstRoad(const Scenario& s, int lane_count, double circuit_lengt
     checkClear(path + ".s_m", ov.start, ov.type.length_m, s.ego.start, s.ego.vehicle.geometry.length_m, "the ego");
     for (std::size_t k = 0; k < i; ++k) {
       checkClear(path + ".s_m", ov.start, ov.type.length_m, s.ovs[k].start, s.ovs[k].type.length_m,
-                 "ovs[" + std::to_string(k) + "] (\"" + s.ovs[k].id + "\")");
+                 "ovs[" + std::to_string(k) + "] (" + inQuotes(s.ovs[k].id) + ")");
     }
   }
 }

@@ -410,6 +410,42 @@ TEST(ParseScenario, AKeyMissingFromItsActionIsRequiredAfterTheActionIsKnown) {
             "x.yaml: ovs[0].events[0].s_m: required key is missing");
 }
 
+TEST(ParseScenario, MessagesShowInvisibleAndNonAsciiCharactersEscaped) {
+  const auto errorOf = [](const std::string& rest) {
+    return inputErrorOf([&] { parseScenario("name: t\nduration_s: 60\n" + rest, "x.yaml", "."); });
+  };
+  // A Cyrillic o (U+043E, UTF-8 d0 be) in a key looks like the Latin one.
+  std::string message = errorOf("net: n.xml\nego: {lane: 0, s_\xd0\xbem: 4}\n");
+  EXPECT_EQ(message.rfind("x.yaml: ego.s_<U+043E>m: unknown key (allowed: lane, s_m,", 0), 0u) << message;
+  // A zero-width space (U+200B) after a key is invisible.
+  message = errorOf("net: n.xml\nseed\xe2\x80\x8b: 3\nego: {lane: 0}\n");
+  EXPECT_EQ(message.rfind("x.yaml: seed<U+200B>: unknown key", 0), 0u) << message;
+  // In a value too.
+  EXPECT_EQ(errorOf("net: n.xml\nego: {lane: 0, driver: {name: \"pf\xe2\x80\x8b\"}}\n"),
+            "x.yaml: ego.driver.name: must be one of: lanekeep, pf, rrt, sst, rrtstar (got \"pf<U+200B>\")");
+  // A control character written as a YAML escape is refused in a string.
+  EXPECT_EQ(errorOf("net: \"a\\x01b\"\nego: {lane: 0}\n"),
+            "x.yaml: net: must not contain control characters (got \"a<U+0001>b\")");
+}
+
+TEST(ParseScenario, LongValuesAreCutInMessages) {
+  // A 200 KB value: 80 characters of it, then its length.
+  const std::string value(200 * 1024, 'a');
+  const std::string message = inputErrorOf([&] {
+    parseScenario("name: t\nnet: n.xml\nduration_s: " + value + "\nego: {lane: 0}\n", "x.yaml", ".");
+  });
+  EXPECT_EQ(message,
+            "x.yaml: duration_s: expected a number, got \"" + std::string(80, 'a') + "…\" (204800 characters)");
+  // A long key likewise (YAML itself refuses a plain key over 1024 characters).
+  const std::string key = std::string(1000, 'a');
+  const std::string key_message = inputErrorOf([&] {
+    parseScenario("name: t\nnet: n.xml\nduration_s: 60\nego: {lane: 0}\n" + key + ": 1\n", "x.yaml", ".");
+  });
+  EXPECT_EQ(key_message.rfind("x.yaml: " + std::string(80, 'a') + "… (1000 characters): unknown key", 0), 0u)
+      << key_message;
+  EXPECT_LT(key_message.size(), 400u);
+}
+
 TEST(ParseScenario, MalformedYamlNamesTheLineAndColumn) {
   // The list opened on line 2 is not closed; yaml-cpp notices at the ':' of line 3, column 11 (1-based).
   EXPECT_EQ(inputErrorOf([] { parseScenario("name: t\nroute: [a, b\nduration_s: 60\n", "x.yaml", "."); }),
