@@ -918,6 +918,23 @@ void checkSize(const YAML::Node& root, const std::string& display_name) {
   visit(root, 0);
 }
 
+std::string fileTypeName(std::filesystem::file_type type) {
+  switch (type) {
+    case std::filesystem::file_type::directory:
+      return "a directory";
+    case std::filesystem::file_type::fifo:
+      return "a named pipe";
+    case std::filesystem::file_type::character:
+      return "a character device";
+    case std::filesystem::file_type::block:
+      return "a block device";
+    case std::filesystem::file_type::socket:
+      return "a socket";
+    default:
+      return "of an unknown type";
+  }
+}
+
 // Receives the events of documents that are only counted.
 class DiscardEvents final : public YAML::EventHandler {
  public:
@@ -966,12 +983,24 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& display_
 }
 
 Scenario loadScenario(const std::filesystem::path& file) {
+  // Checked before the file is opened: opening a named pipe waits for a writer, and /dev/zero never ends.
   std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(file, ec);  // through symlinks
+  if (ec || !std::filesystem::exists(status)) throw InputError(file.string() + ": cannot open file");
+  if (!std::filesystem::is_regular_file(status)) {
+    throw InputError(file.string() + ": not a regular file (" + fileTypeName(status.type()) + ")");
+  }
   std::ifstream in(file, std::ios::binary);
-  if (!in || std::filesystem::is_directory(file, ec)) throw InputError(file.string() + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseScenario(text.str(), file.string(), file.parent_path());
+  if (!in) throw InputError(file.string() + ": cannot open file");
+  // One byte past the cap at most, whatever the file's size says (it may grow while it is read).
+  std::string text(kMaxScenarioBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxScenarioBytes) {
+    throw InputError(file.string() + ": more than " + std::to_string(kMaxScenarioBytes) +
+                     " bytes, too large for a scenario");
+  }
+  return parseScenario(text, file.string(), file.parent_path());
 }
 
 void validateAgainstRoad(const Scenario& s, int lane_count, double circuit_length_m) {

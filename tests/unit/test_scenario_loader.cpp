@@ -5,12 +5,19 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "common/errors.hpp"
@@ -508,6 +515,71 @@ TEST(LoadScenario, ResolvesTheNetAgainstTheFilesFolder) {
 TEST(LoadScenario, MissingFileCannotBeOpened) {
   const fs::path file = fs::path(PFDRIVE_TEST_DATA) / "no_such_scenario.yaml";
   EXPECT_EQ(inputErrorOf([&] { loadScenario(file); }), file.string() + ": cannot open file");
+}
+
+TEST(LoadScenario, ANamedPipeIsRefusedWithoutOpeningIt) {
+  const fs::path dir = fs::path(testing::TempDir()) / "pfdrive_loader_fifo";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path fifo = dir / "scenario.yaml";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  // A loader that opened the pipe would wait for a writer for ever. This guard is that writer, after 2 s:
+  // the test then fails on the message instead of hanging. A writer can open the pipe (without blocking)
+  // only once a reader has it open.
+  std::atomic<bool> done{false};
+  std::thread guard([&] {
+    for (int i = 0; i < 200 && !done; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    while (!done) {
+      const int fd = open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+      if (fd >= 0) {
+        close(fd);
+        return;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  });
+  const std::string message = inputErrorOf([&] { loadScenario(fifo); });
+  done = true;
+  guard.join();
+  EXPECT_EQ(message, fifo.string() + ": not a regular file (a named pipe)");
+  fs::remove_all(dir);
+}
+
+TEST(LoadScenario, ADeviceOrADirectoryIsRefused) {
+  if (fs::exists("/dev/zero")) {
+    EXPECT_EQ(inputErrorOf([] { loadScenario("/dev/zero"); }), "/dev/zero: not a regular file (a character device)");
+  }
+  const fs::path dir = fs::path(testing::TempDir());
+  EXPECT_EQ(inputErrorOf([&] { loadScenario(dir); }), dir.string() + ": not a regular file (a directory)");
+}
+
+TEST(LoadScenario, ASymlinkToARegularFileLoads) {
+  const fs::path dir = fs::path(testing::TempDir()) / "pfdrive_loader_link";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "minimal.yaml") << kMinimal;
+  fs::create_symlink(dir / "minimal.yaml", dir / "link.yaml");
+  EXPECT_EQ(loadScenario(dir / "link.yaml").name, "minimal");
+  // A symlink to a device is the device.
+  fs::create_symlink("/dev/zero", dir / "zero.yaml");
+  EXPECT_EQ(inputErrorOf([&] { loadScenario(dir / "zero.yaml"); }),
+            (dir / "zero.yaml").string() + ": not a regular file (a character device)");
+  fs::remove_all(dir);
+}
+
+TEST(LoadScenario, AFileOverOneMebibyteIsRefusedAfterReadingOneByteMore) {
+  const fs::path dir = fs::path(testing::TempDir()) / "pfdrive_loader_big";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path file = dir / "big.yaml";
+  // kMinimal padded with a comment to exactly 1 MiB loads; one byte more does not.
+  const std::string text = std::string(kMinimal) + "#";
+  std::ofstream(file) << text << std::string((1 << 20) - text.size(), 'x');
+  EXPECT_EQ(loadScenario(file).name, "minimal");
+  std::ofstream(file, std::ios::app) << "x";
+  EXPECT_EQ(inputErrorOf([&] { loadScenario(file); }),
+            file.string() + ": more than 1048576 bytes, too large for a scenario");
+  fs::remove_all(dir);
 }
 
 // --- validateAgainstRoad: a 2-lane circuit of 400 m ---------------------------------------------------------
