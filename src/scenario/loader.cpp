@@ -498,8 +498,9 @@ planner::LaneEntryRule parseLaneEntry(const Field& f, planner::LaneEntryRule rul
 planner::Budget parseBudget(const Field& f, planner::Budget budget) {
   f.map({
       key("mode", [&](const Field& mode) {
-        budget.kind = mode.choice({"deterministic", "real_time"}) == "real_time" ? planner::Budget::Kind::kRealTime
-                                                                                 : planner::Budget::Kind::kDeterministic;
+        // The modes are spelled as for --budget; the old spelling is refused with its fix.
+        if (mode.text() == "real_time") mode.fail("write realtime, as for --budget (real_time is no longer accepted)");
+        budget.kind = planner::findBudgetMode(mode.choice(planner::namesOf(planner::kBudgetModes)))->kind;
       }),
       integer("calls", Range::any().atLeast(1.0).atMost(100000.0), budget.calls),
       number("wall_s", Range::positive().atMost(10.0), budget.wall_s),
@@ -599,7 +600,7 @@ control::NmpcParams parseNmpc(const Field& f) {
 DriverParams parseDriver(const Field& f, const model::VehicleLimits& vehicle) {
   DriverParams d;
   f.map({
-      key("name", [&](const Field& name) { d.name = name.choice({"lanekeep", "pf", "rrt", "sst", "rrtstar"}); }),
+      key("name", [&](const Field& name) { d.name = name.choice(planner::namesOf(planner::kPlanners)); }),
       choice("controller", {"nmpc", "feedforward"}, d.controller),
       key("nmpc", [&](const Field& v) { d.nmpc = parseNmpc(v); }),
       key("lanekeep", [&](const Field& v) { d.lanekeep = parseLanekeep(v); }),

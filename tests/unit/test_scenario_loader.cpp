@@ -90,7 +90,7 @@ ego:
       step_s: 0.25
       horizon_s: 6
       resample_threshold: 0.7
-      budget: {mode: real_time, calls: 20, wall_s: 0.15}
+      budget: {mode: realtime, calls: 20, wall_s: 0.15}
       nominal_speed_mps: 16
       sigma_speed_mps: 2
       sigma_lateral_m: 0.5
@@ -353,10 +353,29 @@ TEST(ParsePf, SteerRateSpreadIsGivenInDegreesAndStoredInRadians) {
 }
 
 TEST(ParsePf, BudgetModeNamesTheKind) {
-  EXPECT_EQ(withDriver("    pf: {budget: {mode: real_time}}\n").ego.driver.pf.budget.kind,
+  EXPECT_EQ(withDriver("    pf: {budget: {mode: realtime}}\n").ego.driver.pf.budget.kind,
             planner::Budget::Kind::kRealTime);
   EXPECT_EQ(withDriver("    pf: {budget: {mode: deterministic}}\n").ego.driver.pf.budget.kind,
             planner::Budget::Kind::kDeterministic);
+}
+
+TEST(ParsePf, EveryBudgetModeOfTheTableLoads) {
+  for (const planner::BudgetModeInfo& b : planner::kBudgetModes) {
+    const std::string yaml = "    pf: {budget: {mode: " + std::string(b.name) + "}}\n";
+    EXPECT_EQ(withDriver(yaml).ego.driver.pf.budget.kind, b.kind) << b.name;
+  }
+}
+
+TEST(ParsePf, TheOldBudgetSpellingSaysHowToWriteIt) {
+  const std::string message = inputErrorOf([] { withDriver("    pf: {budget: {mode: real_time}}\n"); });
+  EXPECT_NE(message.find("pf.yaml: ego.driver.pf.budget.mode: write realtime, as for --budget"), std::string::npos)
+      << message;
+}
+
+TEST(ParseDriver, EveryPlannerOfTheTableIsADriverName) {
+  for (const planner::PlannerInfo& p : planner::kPlanners) {
+    EXPECT_EQ(withDriver("    name: " + std::string(p.name) + "\n").ego.driver.name, p.name);
+  }
 }
 
 TEST(ParsePf, NominalSpeedIsBoundedByTheVehicle) {

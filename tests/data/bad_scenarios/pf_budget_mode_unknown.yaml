@@ -1,4 +1,4 @@
-# expect: ego.driver.pf.budget.mode: must be one of: deterministic, real_time (got "fast")
+# expect: ego.driver.pf.budget.mode: must be one of: deterministic, realtime (got "fast")
 name: t
 net: c.net.xml
 duration_s: 60

@@ -5,4 +5,4 @@ duration_s: 60
 ego:
   lane: 1
   driver:
-    pf: {budget: {mode: real_time, wall_s: .inf}}
+    pf: {budget: {mode: realtime, wall_s: .inf}}

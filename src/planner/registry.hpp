@@ -1,0 +1,83 @@
+#pragma once
+// The names of planners and of planning budgets: one table of each, as OMPL lists its planners once. The
+// scenario loader checks ego.driver.name and ego.driver.pf.budget.mode against them, the command line
+// --planner, --planners and --budget (and their help texts), and the app's factory (app/drivers.cpp) has
+// one case per planner kind. Names and descriptions only, no planner code: the scenario library reads
+// this header without linking a planner, OMPL or Ipopt.
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "planner/planner.hpp"
+
+namespace pfdrive::planner {
+
+// What builds the ego's driver (app/drivers.cpp switches over it).
+enum class PlannerKind { kLaneKeep, kPf, kRrt, kSst, kRrtStar };
+
+struct PlannerInfo {
+  std::string_view name;         // --planner, --planners, ego.driver.name
+  PlannerKind kind;
+  std::string_view params;       // the scenario block that configures it
+  std::string_view description;  // one line, for --help
+};
+
+inline constexpr std::array<PlannerInfo, 5> kPlanners = {{
+    {"lanekeep", PlannerKind::kLaneKeep, "ego.driver.lanekeep",
+     "lane following with IDM car following; never overtakes"},
+    {"pf", PlannerKind::kPf, "ego.driver.pf", "the particle-filter planner"},
+    {"rrt", PlannerKind::kRrt, "ego.driver.pf", "OMPL's kinodynamic RRT on the PF planner's problem"},
+    {"sst", PlannerKind::kSst, "ego.driver.pf", "OMPL's SST on the PF planner's problem"},
+    {"rrtstar", PlannerKind::kRrtStar, "ego.driver.pf", "OMPL's RRT* path with a speed profile"},
+}};
+
+// The entry named `name`; nullptr when there is none.
+inline const PlannerInfo* findPlanner(std::string_view name) {
+  for (const PlannerInfo& p : kPlanners) {
+    if (p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+// How much a planning cycle may compute (Budget::Kind), by the name of --budget and
+// ego.driver.pf.budget.mode.
+struct BudgetModeInfo {
+  std::string_view name;
+  Budget::Kind kind;
+  std::string_view description;  // one line, for --help
+};
+
+inline constexpr std::array<BudgetModeInfo, 2> kBudgetModes = {{
+    {"deterministic", Budget::Kind::kDeterministic,
+     "a fixed number of Algorithm-2 calls (or planner iterations) per cycle; runs repeat bit for bit"},
+    {"realtime", Budget::Kind::kRealTime, "the wall-clock delta-t per cycle"},
+}};
+
+inline const BudgetModeInfo* findBudgetMode(std::string_view name) {
+  for (const BudgetModeInfo& b : kBudgetModes) {
+    if (b.name == name) return &b;
+  }
+  return nullptr;
+}
+
+// The names of a table, in its order ("lanekeep", "pf", ...).
+template <typename Info, std::size_t N>
+std::vector<std::string_view> namesOf(const std::array<Info, N>& table) {
+  std::vector<std::string_view> out;
+  for (const Info& e : table) out.push_back(e.name);
+  return out;
+}
+
+// The names joined by `separator`: "lanekeep, pf, rrt, sst, rrtstar".
+template <typename Info, std::size_t N>
+std::string joinedNames(const std::array<Info, N>& table, std::string_view separator = ", ") {
+  std::string out;
+  for (const Info& e : table) {
+    if (!out.empty()) out += separator;
+    out += e.name;
+  }
+  return out;
+}
+
+}  // namespace pfdrive::planner
