@@ -39,8 +39,9 @@ add_library(pfdrive_driver driver/lanekeep.cpp driver/plan_follower.cpp)
 target_link_libraries(pfdrive_driver PUBLIC pfdrive_core pfdrive_planner)
 target_compile_options(pfdrive_driver PRIVATE ${PFDRIVE_WARNINGS})
 
-# Metrics and run outputs.
-add_library(pfdrive_eval eval/metrics.cpp eval/comfort.cpp eval/trace_writer.cpp eval/plan_writer.cpp eval/events.cpp eval/junit.cpp)
+# How a run is judged (metrics, the step sample, faults and incidents) and its outputs. No simulator.
+add_library(pfdrive_eval eval/metrics.cpp eval/judge.cpp eval/comfort.cpp eval/trace_writer.cpp eval/plan_writer.cpp eval/events.cpp
+  eval/junit.cpp)
 target_link_libraries(pfdrive_eval PUBLIC pfdrive_core pfdrive_scenario pfdrive_planner PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(pfdrive_eval PRIVATE ${PFDRIVE_WARNINGS})
 

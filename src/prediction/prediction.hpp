@@ -24,6 +24,9 @@ struct ObstacleState {
   double length_m = 4.5;
   double width_m = 1.8;
   double accel_mps2 = 0.0;  // estimated longitudinal acceleration; braking is predicted down to standstill
+
+  // The body box now.
+  geometry::OrientedBox box() const { return {centre, heading_rad, 0.5 * length_m, 0.5 * width_m}; }
 };
 
 struct PredictionParams {
