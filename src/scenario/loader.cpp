@@ -407,6 +407,10 @@ Key choice(std::string_view name, std::vector<std::string_view> names, std::stri
 // --- the schema, one function per map ------------------------------------------------------------------
 
 const Range kLane = Range::nonNegative();
+constexpr double kMaxSpeed_mps = 100.0;  // max_speed_mps of the ego and of an OV type
+// SUMO's step has a resolution of 1 ms: a step_s of 0.0125 would run as 0.013, one under 1 ms as 0.
+constexpr double kMinStep_s = 0.001;
+constexpr double kMaxStep_s = 1.0;
 
 // The actions an OV event can take, the keys each one takes besides t_s and action, and those of them it
 // must have.
@@ -442,7 +446,7 @@ model::VehicleParams parseVehicle(const Field& f) {
       degrees("max_steer_rate_deg_s", Range::positive().atMost(360.0), l.max_steer_rate_rad_s),
       number("max_accel_mps2", Range::positive().atMost(20.0), l.max_accel_mps2),
       number("max_decel_mps2", Range::positive().atMost(20.0), l.max_decel_mps2),
-      number("max_speed_mps", Range::positive().atMost(100.0), l.max_speed_mps),
+      number("max_speed_mps", Range::positive().atMost(kMaxSpeed_mps), l.max_speed_mps),
       number("max_lat_accel_mps2", Range::positive().atMost(20.0), l.max_lat_accel_mps2),
   });
   // Checked after all keys are read: a default can conflict with a given value (a 2.5 m car keeps the
@@ -632,7 +636,7 @@ model::PlantMismatch parsePlant(const Field& f) {
 
 EgoSpec parseEgo(const Field& f) {
   EgoSpec ego;
-  f.map({
+  const MapField m = f.map({
       integer("lane", kLane, ego.start.lane).required(),
       number("s_m", Range::nonNegative(), ego.start.s_m),
       number("speed_mps", Range::nonNegative(), ego.start.speed_mps),
@@ -641,6 +645,9 @@ EgoSpec parseEgo(const Field& f) {
       key("driver", [&](const Field& v) { ego.driver = parseDriver(v, ego.vehicle.limits); }),
       key("plant", [&](const Field& v) { ego.plant = parsePlant(v); }),
   });
+  // As an OV's, the start speed is bounded by the vehicle's, which may be a default or come later in the file.
+  const Range below_max_speed = Range::any().atMost(ego.vehicle.limits.max_speed_mps, "vehicle.max_speed_mps");
+  if (const auto what = below_max_speed.violation(ego.start.speed_mps)) m.fail("speed_mps", *what);
   return ego;
 }
 
@@ -649,7 +656,7 @@ OvType parseOvType(const Field& f) {
   f.map({
       number("length_m", Range::positive().atMost(20.0), t.length_m),
       number("width_m", Range::positive().atMost(5.0), t.width_m),
-      number("max_speed_mps", Range::positive().atMost(100.0), t.max_speed_mps),
+      number("max_speed_mps", Range::positive().atMost(kMaxSpeed_mps), t.max_speed_mps),
       number("accel_mps2", Range::positive().atMost(20.0), t.accel_mps2),
       number("decel_mps2", Range::positive().atMost(20.0), t.decel_mps2),
       number("min_gap_m", Range::nonNegative().atMost(50.0), t.min_gap_m),
@@ -780,8 +787,10 @@ std::vector<OvSpec> parseOvs(const Field& f, double duration_s) {
 }
 
 std::vector<std::string> parseRoute(const Field& f) {
+  const std::vector<Field> items = f.list();
+  if (items.empty()) f.fail("must not be empty (leave route out to follow the lanes' links)");
   std::vector<std::string> route;
-  for (const Field& item : f.list()) {
+  for (const Field& item : items) {
     std::string edge = item.text();
     if (std::find(route.begin(), route.end(), edge) != route.end()) item.fail("duplicate edge " + inQuotes(edge));
     route.push_back(std::move(edge));
@@ -808,6 +817,15 @@ Expectations parseExpectations(const Field& f) {
   return e;
 }
 
+double parseStep(const Field& f) {
+  const double step_s = f.number(Range::positive().atLeast(kMinStep_s).atMost(kMaxStep_s));
+  const double step_ms = step_s * 1000.0;
+  if (std::abs(step_ms - std::round(step_ms)) > 1e-6) {
+    f.fail("must be a whole number of milliseconds (SUMO steps by 1 ms), got " + formatNumber(step_s));
+  }
+  return step_s;
+}
+
 Scenario parseRoot(const Field& root, const std::string& display_name, const std::filesystem::path& base_dir) {
   Scenario s;
   s.file = display_name;
@@ -823,7 +841,7 @@ Scenario parseRoot(const Field& root, const std::string& display_name, const std
       key("route", [&](const Field& v) { s.route = parseRoute(v); }),
       integer("preferred_lane", kLane, s.preferred_lane),
       // step_s before duration_s, which must last at least one step.
-      number("step_s", Range::positive().atMost(1.0), s.step_s),
+      key("step_s", [&](const Field& v) { s.step_s = parseStep(v); }),
       key("duration_s",
           [&](const Field& v) {
             s.duration_s = v.number(Range::positive().atMost(86400.0).atLeast(s.step_s, "step_s"));
@@ -950,6 +968,96 @@ class DiscardEvents final : public YAML::EventHandler {
   void OnMapEnd() override {}
 };
 
+// The checks that need the road (validateAgainstRoad), each throwing an InputError that names the key.
+class RoadCheck {
+ public:
+  RoadCheck(std::string display_name, int lane_count, double circuit_length_m,
+            const std::function<double(int lane)>& lane_width_m)
+      : display_name_(std::move(display_name)), lane_count_(lane_count), circuit_length_m_(circuit_length_m) {
+    for (int lane = 0; lane_width_m && lane < lane_count; ++lane) {
+      if (!narrowest_lane_ || lane_width_m(lane) < narrowest_width_m_) {
+        narrowest_lane_ = lane;
+        narrowest_width_m_ = lane_width_m(lane);
+      }
+    }
+  }
+
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw InputError(message(display_name_, path, what));
+  }
+
+  void lane(const std::string& path, int lane) const {
+    if (lane >= lane_count_) {
+      fail(path, "lane " + std::to_string(lane) + " does not exist (the net has " + std::to_string(lane_count_) +
+                     (lane_count_ == 1 ? " lane)" : " lanes)"));
+    }
+  }
+
+  void arcLength(const std::string& path, double s_m) const {
+    if (s_m >= circuit_length_m_) {
+      fail(path, "must be < the circuit length (" + formatNumber(circuit_length_m_) + " m), got " + formatNumber(s_m));
+    }
+  }
+
+  // Two vehicles on one lane need their half lengths plus 1 m between their arc lengths, the short way
+  // round the circuit.
+  void clear(const std::string& path, const Placement& a, double a_length_m, const Placement& b, double b_length_m,
+             const std::string& other) const {
+    const double need_m = 0.5 * (a_length_m + b_length_m) + 1.0;
+    const double apart_m = circuitDistance(a.s_m, b.s_m, circuit_length_m_);
+    if (a.lane == b.lane && apart_m < need_m) {
+      fail(path, "overlaps " + other + " (" + formatNumber(apart_m) + " m apart on lane " + std::to_string(a.lane) +
+                     ", at least " + formatNumber(need_m) + " m needed)");
+    }
+  }
+
+  // A vehicle may drive in any lane (the ego changes lanes, SUMO may move an OV): it must fit the
+  // narrowest. Checked when the lane widths are known.
+  void width(const std::string& path, double width_m) const {
+    if (narrowest_lane_ && width_m > narrowest_width_m_) {
+      fail(path, "must be <= the width of the narrowest lane (lane " + std::to_string(*narrowest_lane_) + ", " +
+                     formatNumber(narrowest_width_m_) + " m), got " + formatNumber(width_m));
+    }
+  }
+
+ private:
+  std::string display_name_;
+  int lane_count_;
+  double circuit_length_m_;
+  std::optional<int> narrowest_lane_;
+  double narrowest_width_m_ = 0.0;
+};
+
+// ovs[i]: its lanes and arc lengths, its width, and no overlap with the ego or an OV listed before it, at
+// the start or by a teleport in the first step (t_s < step_s), while the ego is still where it started.
+void checkOvAgainstRoad(const RoadCheck& road, const Scenario& s, std::size_t i) {
+  const OvSpec& ov = s.ovs[i];
+  const double ego_length_m = s.ego.vehicle.geometry.length_m;
+  const std::string path = "ovs[" + std::to_string(i) + "]";
+  road.lane(path + ".lane", ov.start.lane);
+  road.arcLength(path + ".s_m", ov.start.s_m);
+  road.width(path + ".type.width_m", ov.type.width_m);
+  for (std::size_t j = 0; j < ov.events.size(); ++j) {
+    const OvEvent& ev = ov.events[j];
+    const std::string event_path = path + ".events[" + std::to_string(j) + "]";
+    if (ev.action == EventAction::kChangeLane || ev.action == EventAction::kTeleport) {
+      road.lane(event_path + ".lane", ev.lane);
+    }
+    if (ev.action == EventAction::kTeleport) {
+      road.arcLength(event_path + ".s_m", ev.s_m);
+      if (ev.t_s < s.step_s) {
+        road.clear(event_path + ".s_m", Placement{ev.lane, ev.s_m}, ov.type.length_m, s.ego.start, ego_length_m,
+                   "the ego at the start");
+      }
+    }
+  }
+  road.clear(path + ".s_m", ov.start, ov.type.length_m, s.ego.start, ego_length_m, "the ego");
+  for (std::size_t k = 0; k < i; ++k) {
+    road.clear(path + ".s_m", ov.start, ov.type.length_m, s.ovs[k].start, s.ovs[k].type.length_m,
+               "ovs[" + std::to_string(k) + "] (" + inQuotes(s.ovs[k].id) + ")");
+  }
+}
+
 }  // namespace
 
 Scenario parseScenario(const std::string& yaml_text, const std::string& display_name,
@@ -1004,59 +1112,17 @@ Scenario loadScenario(const std::filesystem::path& file) {
   return parseScenario(text, file.string(), file.parent_path());
 }
 
-void validateAgainstRoad(const Scenario& s, int lane_count, double circuit_length_m) {
+void validateAgainstRoad(const Scenario& s, int lane_count, double circuit_length_m,
+                         const std::function<double(int lane)>& lane_width_m) {
   if (lane_count < 1 || !(circuit_length_m > 0.0)) {
     throw std::invalid_argument("validateAgainstRoad: the road needs at least one lane and a positive length");
   }
-  const std::string display_name = s.file.string();
-  const auto fail = [&](const std::string& path, const std::string& what) {
-    throw InputError(message(display_name, path, what));
-  };
-  const auto checkLane = [&](const std::string& path, int lane) {
-    if (lane >= lane_count) {
-      fail(path, "lane " + std::to_string(lane) + " does not exist (the net has " + std::to_string(lane_count) +
-                     (lane_count == 1 ? " lane)" : " lanes)"));
-    }
-  };
-  const auto checkArcLength = [&](const std::string& path, double s_m) {
-    if (s_m >= circuit_length_m) {
-      fail(path, "must be < the circuit length (" + formatNumber(circuit_length_m) + " m), got " + formatNumber(s_m));
-    }
-  };
-  // Two vehicles on one lane need their half lengths plus 1 m between their arc lengths.
-  const auto checkClear = [&](const std::string& path, const Placement& a, double a_length_m, const Placement& b,
-                              double b_length_m, const std::string& other) {
-    const double need_m = 0.5 * (a_length_m + b_length_m) + 1.0;
-    const double apart_m = circuitDistance(a.s_m, b.s_m, circuit_length_m);
-    if (a.lane == b.lane && apart_m < need_m) {
-      fail(path, "overlaps " + other + " (" + formatNumber(apart_m) + " m apart on lane " + std::to_string(a.lane) +
-                     ", at least " + formatNumber(need_m) + " m needed)");
-    }
-  };
-
-  checkLane("preferred_lane", s.preferred_lane);
-  checkLane("ego.lane", s.ego.start.lane);
-  checkArcLength("ego.s_m", s.ego.start.s_m);
-  for (std::size_t i = 0; i < s.ovs.size(); ++i) {
-    const OvSpec& ov = s.ovs[i];
-    const std::string path = "ovs[" + std::to_string(i) + "]";
-    checkLane(path + ".lane", ov.start.lane);
-    checkArcLength(path + ".s_m", ov.start.s_m);
-    for (std::size_t j = 0; j < ov.events.size(); ++j) {
-      const std::string event_path = path + ".events[" + std::to_string(j) + "]";
-      if (ov.events[j].action == EventAction::kChangeLane || ov.events[j].action == EventAction::kTeleport) {
-        checkLane(event_path + ".lane", ov.events[j].lane);
-      }
-      if (ov.events[j].action == EventAction::kTeleport) {
-        checkArcLength(event_path + ".s_m", ov.events[j].s_m);
-      }
-    }
-    checkClear(path + ".s_m", ov.start, ov.type.length_m, s.ego.start, s.ego.vehicle.geometry.length_m, "the ego");
-    for (std::size_t k = 0; k < i; ++k) {
-      checkClear(path + ".s_m", ov.start, ov.type.length_m, s.ovs[k].start, s.ovs[k].type.length_m,
-                 "ovs[" + std::to_string(k) + "] (" + inQuotes(s.ovs[k].id) + ")");
-    }
-  }
+  const RoadCheck road(s.file.string(), lane_count, circuit_length_m, lane_width_m);
+  road.lane("preferred_lane", s.preferred_lane);
+  road.lane("ego.lane", s.ego.start.lane);
+  road.arcLength("ego.s_m", s.ego.start.s_m);
+  road.width("ego.vehicle.width_m", s.ego.vehicle.geometry.width_m);
+  for (std::size_t i = 0; i < s.ovs.size(); ++i) checkOvAgainstRoad(road, s, i);
 }
 
 }  // namespace pfdrive::scenario

@@ -3,6 +3,7 @@
 // file and the key path ("scenarios/x.yaml: ovs[1].events[0].decel_mps2: must be > 0"), or the line for
 // malformed YAML ("scenarios/x.yaml:12:3: ..."). Unknown keys are errors.
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "scenario/scenario.hpp"
@@ -16,8 +17,11 @@ Scenario loadScenario(const std::filesystem::path& file);
 Scenario parseScenario(const std::string& yaml_text, const std::string& display_name,
                        const std::filesystem::path& base_dir);
 
-// Checks that need the net: lane indices within `lane_count`, starts within the circuit length, etc.
-// Called once the road is known.
-void validateAgainstRoad(const Scenario& s, int lane_count, double circuit_length_m);
+// Checks that need the net, called once the road is known: lane indices within `lane_count`, arc lengths
+// within the circuit length; no two vehicles overlapping at the start (nor an OV teleported onto the ego in
+// the first step), along the circuit; and, when `lane_width_m` is given (the width of a lane by its
+// index [m]), every vehicle no wider than the narrowest lane.
+void validateAgainstRoad(const Scenario& s, int lane_count, double circuit_length_m,
+                         const std::function<double(int lane)>& lane_width_m = {});
 
 }  // namespace pfdrive::scenario

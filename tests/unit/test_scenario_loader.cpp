@@ -516,6 +516,44 @@ TEST(ParseScenario, AQuotedOrStrTaggedValueIsAStringWhereANumberBelongs) {
   EXPECT_EQ(parseScenario("name: '8'\nnet: \"n.xml\"\nduration_s: 60\nego: {lane: 0}\n", "x.yaml", ".").name, "8");
 }
 
+TEST(ParseScenario, StepIsAWholeNumberOfMillisecondsFromOneMillisecondToOneSecond) {
+  const auto withStep = [](const std::string& step) {
+    return "name: t\nnet: n.xml\nduration_s: 60\nstep_s: " + step + "\nego: {lane: 0}\n";
+  };
+  // SUMO's step has 1 ms resolution: 0.0125 s would run as 0.013 s.
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(withStep("0.0125"), "x.yaml", "."); }),
+            "x.yaml: step_s: must be a whole number of milliseconds (SUMO steps by 1 ms), got 0.0125");
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(withStep("1e-7"), "x.yaml", "."); }), "x.yaml: step_s: must be >= 0.001");
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(withStep("-0.1"), "x.yaml", "."); }), "x.yaml: step_s: must be > 0");
+  // 0.1 * 1000 = 100.00000000000001 in binary: still whole.
+  for (const char* step : {"0.001", "0.025", "0.1", "0.05", "1"}) {
+    EXPECT_NO_THROW(parseScenario(withStep(step), "x.yaml", ".")) << step;
+  }
+}
+
+TEST(ParseScenario, AnEmptyRouteIsRefused) {
+  EXPECT_EQ(inputErrorOf([] { parseScenario("name: t\nnet: n.xml\nduration_s: 60\nroute: []\nego: {lane: 0}\n",
+                                            "x.yaml", "."); }),
+            "x.yaml: route: must not be empty (leave route out to follow the lanes' links)");
+}
+
+TEST(ParseScenario, EgoStartSpeedIsBoundedByItsVehicle) {
+  const auto withEgo = [](const std::string& ego) {
+    return "name: t\nnet: n.xml\nduration_s: 60\nego: " + ego + "\n";
+  };
+  // The default vehicle's max_speed_mps is 20.
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(withEgo("{lane: 0, speed_mps: 25}"), "x.yaml", "."); }),
+            "x.yaml: ego.speed_mps: must be <= vehicle.max_speed_mps (20)");
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(withEgo("{lane: 0, speed_mps: 1e300}"), "x.yaml", "."); }),
+            "x.yaml: ego.speed_mps: must be <= vehicle.max_speed_mps (20)");
+  // The vehicle may come after the speed in the file.
+  EXPECT_EQ(inputErrorOf([&] {
+              parseScenario(withEgo("{lane: 0, speed_mps: 12, vehicle: {max_speed_mps: 10}}"), "x.yaml", ".");
+            }),
+            "x.yaml: ego.speed_mps: must be <= vehicle.max_speed_mps (10)");
+  EXPECT_DOUBLE_EQ(parseScenario(withEgo("{lane: 0, speed_mps: 20}"), "x.yaml", ".").ego.start.speed_mps, 20.0);
+}
+
 TEST(ParseScenario, RelativeNetWithoutBaseDirStaysRelative) {
   EXPECT_EQ(parseScenario(kMinimal, "<embedded>/minimal.yaml", "").net, fs::path("nets/circuit2.net.xml"));
 }
@@ -639,6 +677,35 @@ TEST(ValidateAgainstRoad, OvMustNotOverlapTheEgoAcrossTheWrapAround) {
   EXPECT_EQ(message.rfind("road.yaml: ovs[0].s_m: overlaps the ego", 0), 0u) << message;
   // The same spot on the other lane is fine.
   EXPECT_NO_THROW(validateAgainstRoad(withOvs("  - {id: a, lane: 1, s_m: 397}\n"), kLanes, kCircuit_m));
+}
+
+TEST(ValidateAgainstRoad, AnOvTeleportedOntoTheEgoInTheFirstStepIsRefused) {
+  // The OV starts clear of the ego, on lane 1, and jumps at t = 0 to lane 0 at s = 398: 2 m from the ego
+  // at 0 the short way round, < 5.5 m.
+  const auto withTeleport = [](const std::string& t_s) {
+    return withOvs("  - id: a\n    lane: 1\n    s_m: 50\n    events: [{t_s: " + t_s +
+                   ", action: teleport, lane: 0, s_m: 398}]\n");
+  };
+  const std::string message = inputErrorOf([&] { validateAgainstRoad(withTeleport("0"), kLanes, kCircuit_m); });
+  EXPECT_EQ(message, "road.yaml: ovs[0].events[0].s_m: overlaps the ego at the start (2 m apart on lane 0, at least "
+                     "5.5 m needed)");
+  // Later, the ego has moved on: where it is then is not known here.
+  EXPECT_NO_THROW(validateAgainstRoad(withTeleport("5"), kLanes, kCircuit_m));
+}
+
+TEST(ValidateAgainstRoad, VehiclesMustFitTheNarrowestLane) {
+  // Lane 0 is 3.5 m wide, lane 1 3.2 m; the default ego is 1.8 m wide.
+  const auto widths = [](int lane) { return lane == 0 ? 3.5 : 3.2; };
+  EXPECT_NO_THROW(validateAgainstRoad(withOvs("  - {id: a, lane: 0, s_m: 50}\n"), kLanes, kCircuit_m, widths));
+  const Scenario wide_ego = parseScenario(
+      "name: t\nnet: n.xml\nduration_s: 60\nego: {lane: 0, vehicle: {width_m: 3.4}}\n", "road.yaml", ".");
+  EXPECT_EQ(inputErrorOf([&] { validateAgainstRoad(wide_ego, kLanes, kCircuit_m, widths); }),
+            "road.yaml: ego.vehicle.width_m: must be <= the width of the narrowest lane (lane 1, 3.2 m), got 3.4");
+  const Scenario wide_ov = withOvs("  - {id: a, type: {width_m: 4}, lane: 0, s_m: 50}\n");
+  EXPECT_EQ(inputErrorOf([&] { validateAgainstRoad(wide_ov, kLanes, kCircuit_m, widths); }),
+            "road.yaml: ovs[0].type.width_m: must be <= the width of the narrowest lane (lane 1, 3.2 m), got 4");
+  // Without the lane widths, nothing is said about widths.
+  EXPECT_NO_THROW(validateAgainstRoad(wide_ov, kLanes, kCircuit_m));
 }
 
 TEST(ValidateAgainstRoad, OvsMustNotOverlapEachOther) {
