@@ -13,16 +13,21 @@
 
 #include "driver/driver.hpp"
 #include "control/tracker.hpp"
+#include "planner/pf_params.hpp"
 #include "planner/planner.hpp"
 #include "planner/safety.hpp"
 
 namespace pfdrive::driver {
 
-struct PlanSchedule {
-  double exec_s = 0.6;     // Delta-t
-  double compute_s = 0.1;  // delta-t
-  double step_s = 0.3;     // T_s of the plan and of the obstacle sets
-  double horizon_s = 5.0;  // T_f
+// When and how far ahead the follower plans: the planner's receding horizon (Delta-t, delta-t, T_s of the
+// plan and of the obstacle sets, T_f; PfParams is one, for every planner), the loop's step, the margins of
+// its own fallback and its monitor.
+struct PlanSchedule : planner::RecedingHorizon {
+  PlanSchedule() = default;
+  PlanSchedule(const planner::RecedingHorizon& horizon, const planner::SafetyMargins& planner_margins,
+               double loop_step_s)
+      : RecedingHorizon(horizon), sim_step_s(loop_step_s), margins(planner_margins) {}
+
   double sim_step_s = 0.025;
   // For the follower's own fallback when a planner returns no usable trajectory (the planner's margins).
   planner::SafetyMargins margins;

@@ -6,13 +6,18 @@
 
 namespace pfdrive::planner {
 
-struct PfParams {
-  // Table I
+// The receding-horizon schedule of Table I (Sec. IV-B): how often a planner plans, how far ahead, on which
+// grid. Every planner is run on it (driver::PlanSchedule holds it), so PfParams is one.
+struct RecedingHorizon {
+  double exec_s = 0.6;     // Delta-t: how long a plan is executed before the next cycle
+  double compute_s = 0.1;  // delta-t: allocated computation time; the plan starts this far ahead
+  double step_s = 0.3;     // T_s: sampling period of the planner
+  double horizon_s = 5.0;  // T_f: planning horizon (T = T_f / T_s steps)
+};
+
+struct PfParams : RecedingHorizon {
+  // Table I (Delta-t, delta-t, T_s and T_f are RecedingHorizon's)
   int particles = 100;                 // N
-  double exec_s = 0.6;                 // Delta-t: how long a plan is executed before the next cycle
-  double compute_s = 0.1;              // delta-t: allocated computation time; the plan starts this far ahead
-  double step_s = 0.3;                 // T_s: sampling period of the planner
-  double horizon_s = 5.0;              // T_f: planning horizon (T = T_f / T_s steps)
   double resample_threshold = 0.5;     // gamma: resample when N_eff <= gamma N
   Budget budget;                       // deterministic calls per cycle, or wall-clock delta-t
 
