@@ -411,6 +411,13 @@ constexpr double kMaxSpeed_mps = 100.0;  // max_speed_mps of the ego and of an O
 // SUMO's step has a resolution of 1 ms: a step_s of 0.0125 would run as 0.013, one under 1 ms as 0.
 constexpr double kMinStep_s = 0.001;
 constexpr double kMaxStep_s = 1.0;
+// The PF planner's work in one cycle is budget.calls runs of Algorithm 2 over `particles` particles and up
+// to horizon_s / step_s steps, about 300 ns a particle-step (README, "Kernels"). Bounded so that a cycle at
+// the maxima, 10^6 particle-calls of 100 steps, takes about 30 s, and a run at them finishes in hours.
+constexpr double kMaxParticles = 10000.0;
+constexpr double kMaxCallsPerCycle = 10000.0;
+constexpr double kMaxParticleCallsPerCycle = 1e6;
+constexpr double kMaxStepsPerCall = 100.0;
 
 // The actions an OV event can take, the keys each one takes besides t_s and action, and those of them it
 // must have.
@@ -506,10 +513,25 @@ planner::Budget parseBudget(const Field& f, planner::Budget budget) {
         if (mode.text() == "real_time") mode.fail("write realtime, as for --budget (real_time is no longer accepted)");
         budget.kind = planner::findBudgetMode(mode.choice(planner::namesOf(planner::kBudgetModes)))->kind;
       }),
-      integer("calls", Range::any().atLeast(1.0).atMost(100000.0), budget.calls),
+      integer("calls", Range::any().atLeast(1.0).atMost(kMaxCallsPerCycle), budget.calls),
       number("wall_s", Range::positive().atMost(10.0), budget.wall_s),
   });
   return budget;
+}
+
+// The work of one cycle, from keys that may each be within their own range (see kMaxParticleCallsPerCycle).
+void checkPfWork(const MapField& m, const planner::PfParams& p) {
+  const double particle_calls = static_cast<double>(p.particles) * p.budget.calls;
+  if (particle_calls > kMaxParticleCallsPerCycle) {
+    m.fail("particles", "particles x budget.calls must be <= " + formatNumber(kMaxParticleCallsPerCycle) + ", got " +
+                            std::to_string(p.particles) + " x " + std::to_string(p.budget.calls) + " = " +
+                            formatNumber(particle_calls));
+  }
+  const double steps = p.horizon_s / p.step_s;
+  if (steps > kMaxStepsPerCall) {
+    m.fail("horizon_s", "horizon_s / step_s must be <= " + formatNumber(kMaxStepsPerCall) + " steps, got " +
+                            formatNumber(p.horizon_s) + " / " + formatNumber(p.step_s) + " = " + formatNumber(steps));
+  }
 }
 
 // The preset comes first in the table: it gives every value, and the other keys override single fields,
@@ -526,7 +548,7 @@ planner::PfParams parsePf(const Field& f, const model::VehicleLimits& vehicle) {
             preset = v.choice({"full_scale", "paper"});
             p = preset == "paper" ? planner::paperPreset() : planner::fullScalePreset();
           }),
-      integer("particles", Range::any().atLeast(1.0).atMost(100000.0), p.particles),
+      integer("particles", Range::any().atLeast(1.0).atMost(kMaxParticles), p.particles),
       number("exec_s", Range::positive().atMost(10.0), p.exec_s),
       key("compute_s", [&](const Field& v) { p.compute_s = v.number(Range::positive().atMost(p.exec_s, "exec_s")); }),
       number("step_s", Range::positive().atMost(2.0), p.step_s),
@@ -568,6 +590,7 @@ planner::PfParams parsePf(const Field& f, const model::VehicleLimits& vehicle) {
     m.fail("nominal_speed_mps",
            *what + ", but it is " + formatNumber(p.nominal_speed_mps) + " from the " + preset + " preset: set it");
   }
+  checkPfWork(m, p);
   return p;
 }
 
@@ -844,10 +867,13 @@ Scenario parseRoot(const Field& root, const std::string& display_name, const std
       key("step_s", [&](const Field& v) { s.step_s = parseStep(v); }),
       key("duration_s",
           [&](const Field& v) {
-            s.duration_s = v.number(Range::positive().atMost(86400.0).atLeast(s.step_s, "step_s"));
+            s.duration_s = v.number(Range::positive().atMost(kMaxDurationS).atLeast(s.step_s, "step_s"));
           })
           .required(),
-      key("seed", [&](const Field& v) { s.seed = static_cast<std::uint64_t>(v.integer(Range::nonNegative())); }),
+      key("seed",
+          [&](const Field& v) {
+            s.seed = static_cast<std::uint64_t>(v.integer(Range::nonNegative().atMost(static_cast<double>(kMaxSeed))));
+          }),
       key("ego", [&](const Field& v) { s.ego = parseEgo(v); }).required(),
       key("ovs", [&](const Field& v) { s.ovs = parseOvs(v, s.duration_s); }),
       key("expectations", [&](const Field& v) { s.expectations = parseExpectations(v); }),

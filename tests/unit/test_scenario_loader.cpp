@@ -378,6 +378,34 @@ TEST(ParseDriver, EveryPlannerOfTheTableIsADriverName) {
   }
 }
 
+TEST(ParsePf, TheWorkOfOneCycleIsBounded) {
+  // Each key has its own maximum, 10 000 particles and 10 000 calls per cycle ...
+  EXPECT_EQ(inputErrorOf([] { withDriver("    pf: {particles: 10001}\n"); }),
+            "pf.yaml: ego.driver.pf.particles: must be <= 10000");
+  EXPECT_EQ(inputErrorOf([] { withDriver("    pf: {budget: {calls: 10001}}\n"); }),
+            "pf.yaml: ego.driver.pf.budget.calls: must be <= 10000");
+  // ... and their product one of 10^6: at about 300 ns a particle-step and 17 steps a call, 5 s a cycle.
+  EXPECT_EQ(inputErrorOf([] { withDriver("    pf: {particles: 10000, budget: {calls: 10000}}\n"); }),
+            "pf.yaml: ego.driver.pf.particles: particles x budget.calls must be <= 1000000, got 10000 x 10000 = "
+            "100000000");
+  EXPECT_EQ(withDriver("    pf: {particles: 1000, budget: {calls: 1000}}\n").ego.driver.pf.particles, 1000);
+  // A call takes at most 100 steps of T_s.
+  EXPECT_EQ(inputErrorOf([] { withDriver("    pf: {horizon_s: 60, step_s: 0.1}\n"); }),
+            "pf.yaml: ego.driver.pf.horizon_s: horizon_s / step_s must be <= 100 steps, got 60 / 0.1 = 600");
+  EXPECT_DOUBLE_EQ(withDriver("    pf: {horizon_s: 30, step_s: 0.3}\n").ego.driver.pf.horizon_s, 30.0);
+}
+
+TEST(ParseScenario, SeedAndDurationShareTheCommandLinesRanges) {
+  // SUMO's --seed is a signed 32-bit integer; a day of simulated time at most.
+  EXPECT_EQ(inputErrorOf([] {
+              parseScenario("name: t\nnet: n.xml\nduration_s: 60\nseed: 2147483648\nego: {lane: 0}\n", "x.yaml", ".");
+            }),
+            "x.yaml: seed: must be <= 2147483647");
+  EXPECT_EQ(parseScenario("name: t\nnet: n.xml\nduration_s: 86400\nseed: 2147483647\nego: {lane: 0}\n", "x.yaml", ".")
+                .seed,
+            2147483647u);
+}
+
 TEST(ParsePf, NominalSpeedIsBoundedByTheVehicle) {
   const std::string yaml = "name: t\nnet: n.xml\nduration_s: 60\nego:\n  lane: 0\n"
                            "  driver: {pf: {nominal_speed_mps: 12}}\n  vehicle: {max_speed_mps: 10}\n";
