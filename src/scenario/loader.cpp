@@ -840,6 +840,23 @@ Expectations parseExpectations(const Field& f) {
   return e;
 }
 
+// The name is part of the run directory's (runs/<name>-<planner>-seed<n>): one safe file-name component.
+constexpr std::size_t kMaxNameChars = 100;
+
+std::string parseName(const Field& f) {
+  std::string name = f.text();
+  if (!std::all_of(name.begin(), name.end(), isValidIdChar)) {
+    f.fail("may contain only letters, digits, '_', '.' and '-', as it names the run directory (got " + inQuotes(name) +
+           ")");
+  }
+  if (name == "." || name == "..") f.fail("must not be \".\" or \"..\", as it names the run directory");
+  if (name.size() > kMaxNameChars) {
+    f.fail("must be at most " + std::to_string(kMaxNameChars) + " characters, as it names the run directory (got " +
+           std::to_string(name.size()) + ")");
+  }
+  return name;
+}
+
 double parseStep(const Field& f) {
   const double step_s = f.number(Range::positive().atLeast(kMinStep_s).atMost(kMaxStep_s));
   const double step_ms = step_s * 1000.0;
@@ -853,7 +870,7 @@ Scenario parseRoot(const Field& root, const std::string& display_name, const std
   Scenario s;
   s.file = display_name;
   root.map({
-      key("name", [&](const Field& v) { s.name = v.text(); }).required(),
+      key("name", [&](const Field& v) { s.name = parseName(v); }).required(),
       key("net",
           [&](const Field& v) {
             // Existence is the runner's to check: it knows whether the net comes from disk or is embedded.

@@ -582,6 +582,27 @@ TEST(ParseScenario, EgoStartSpeedIsBoundedByItsVehicle) {
   EXPECT_DOUBLE_EQ(parseScenario(withEgo("{lane: 0, speed_mps: 20}"), "x.yaml", ".").ego.start.speed_mps, 20.0);
 }
 
+TEST(ParseScenario, TheNameIsOneSafeFileNameComponent) {
+  // It names the run directory, runs/<name>-<planner>-seed<n>: "../../x" would write outside runs/.
+  const auto withName = [](const std::string& name) {
+    return "name: " + name + "\nnet: n.xml\nduration_s: 60\nego: {lane: 0}\n";
+  };
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(withName("../../x"), "x.yaml", "."); }),
+            "x.yaml: name: may contain only letters, digits, '_', '.' and '-', as it names the run directory (got "
+            "\"../../x\")");
+  for (const char* name : {"a b", "/abs", "a/b", "'a\\\\b'"}) {
+    const std::string message = inputErrorOf([&] { parseScenario(withName(name), "x.yaml", "."); });
+    EXPECT_EQ(message.find("x.yaml: name: may contain"), 0u) << message;
+  }
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(withName("'..'"), "x.yaml", "."); }),
+            "x.yaml: name: must not be \".\" or \"..\", as it names the run directory");
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(withName(std::string(101, 'n')), "x.yaml", "."); }),
+            "x.yaml: name: must be at most 100 characters, as it names the run directory (got 101)");
+  for (const std::string& name : std::vector<std::string>{"traffic_jam", "v1.2-b", std::string(100, 'n')}) {
+    EXPECT_EQ(parseScenario(withName(name), "x.yaml", ".").name, name);
+  }
+}
+
 TEST(ParseScenario, RelativeNetWithoutBaseDirStaysRelative) {
   EXPECT_EQ(parseScenario(kMinimal, "<embedded>/minimal.yaml", "").net, fs::path("nets/circuit2.net.xml"));
 }
