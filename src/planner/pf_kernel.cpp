@@ -86,6 +86,7 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
   PfCallResult out;
   const int steps = std::max(0, in.steps);
   const int m = obstacles.count();
+// NOLINTNEXTLINE(readability-function-size): Algorithm 2 in one loop until it is split into its stages
   ensureCapacity(steps, m);
   last_steps_ = 0;
   const model::VehicleGeometry& g = vehicle_.geometry;

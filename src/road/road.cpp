@@ -33,14 +33,14 @@ constexpr double kCurvatureGrid = 0.5;    // spacing of the curvature samples [m
 double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
 Vec2 leftOf(const Vec2& u) { return {-u.y(), u.x()}; }
 
-}  // namespace
-
-Road::Road(std::vector<EdgeShape> edges, bool closed) : edges_(std::move(edges)), closed_(closed) {
-  if (edges_.empty()) {
+// The shapes SUMO gave: at least one edge, the same lane count on each, every lane a polyline of two or
+// more finite points with a finite positive width. Throws std::invalid_argument naming the edge and lane.
+void checkShapes(const std::vector<EdgeShape>& edges) {
+  if (edges.empty()) {
     throw std::invalid_argument("road: the edge chain is empty");
   }
-  const std::size_t lanes = edges_.front().lanes.size();
-  for (const EdgeShape& e : edges_) {
+  const std::size_t lanes = edges.front().lanes.size();
+  for (const EdgeShape& e : edges) {
     if (e.lanes.empty()) {
       throw std::invalid_argument("road: edge '" + e.id + "' has no lane");
     }
@@ -68,6 +68,13 @@ Road::Road(std::vector<EdgeShape> edges, bool closed) : edges_(std::move(edges))
       }
     }
   }
+}
+
+}  // namespace
+
+Road::Road(std::vector<EdgeShape> edges, bool closed) : edges_(std::move(edges)), closed_(closed) {
+  checkShapes(edges_);
+  const std::size_t lanes = edges_.front().lanes.size();
 
   // Reference polyline: lane 0 of every edge in order. Each edge's range opens with the straight bridge
   // from the previous edge's last point (SUMO leaves the junction gap between lane shapes); on a closed
