@@ -314,7 +314,7 @@ RunResult runScenario(const RunOptions& options) {
     throw InputError(file + ": net: the circuit needs at least two lanes; " + s.net.string() + " has " +
                      std::to_string(road.laneCount()));
   }
-  scenario::validateAgainstRoad(s, road.laneCount(), road.length());
+  scenario::validateAgainstRoad(s, road.laneCount(), road.length(), [&road](int lane) { return road.laneWidth(lane); });
 
   const model::VehicleParams& vp = s.ego.vehicle;
   const model::VehicleGeometry& g = vp.geometry;
