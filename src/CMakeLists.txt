@@ -65,7 +65,8 @@ add_custom_command(OUTPUT ${EMBED_CPP}
   COMMENT "Embedding the default scenario")
 
 # The closed loop and the command line.
-add_library(pfdrive_app app/runner.cpp app/fault_injection.cpp app/live_view.cpp app/bench.cpp app/sweep.cpp ${EMBED_CPP})
+add_library(pfdrive_app app/runner.cpp app/closed_loop.cpp app/drivers.cpp app/fault_injection.cpp app/live_view.cpp
+  app/bench.cpp app/sweep.cpp ${EMBED_CPP})
 target_link_libraries(pfdrive_app PUBLIC pfdrive_core pfdrive_scenario pfdrive_driver pfdrive_eval pfdrive_sim
   pfdrive_baselines pfdrive_control
   PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)

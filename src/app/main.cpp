@@ -21,6 +21,7 @@
 #include "app/runner.hpp"
 #include "common/errors.hpp"
 #include "eval/junit.hpp"
+#include "planner/registry.hpp"
 #include "scenario/loader.hpp"
 
 namespace {
@@ -44,19 +45,25 @@ void printSummary(const pfdrive::app::RunResult& r) {
   std::fflush(stdout);
 }
 
-// "pf,rrt" -> planners, each one pfdrive knows. Throws InputError naming --planners.
+// "pf,rrt" -> planners, each one of the table. Throws InputError naming --planners.
 std::vector<std::string> parsePlanners(const std::string& text) {
   std::vector<std::string> planners;
   std::stringstream ps(text);
-  const auto& known = pfdrive::app::availablePlanners();
   for (std::string p; std::getline(ps, p, ',');) {
-    if (std::find(known.begin(), known.end(), p) == known.end()) {
-      throw pfdrive::InputError("--planners: unknown planner \"" + p + "\"");
-    }
-    planners.push_back(p);
+    planners.emplace_back(pfdrive::app::plannerOption("--planners", p).name);
   }
   if (planners.empty()) throw pfdrive::InputError("--planners: no planner given");
   return planners;
+}
+
+// "lanekeep (lane following ...), pf (...), ..." for --help: each name of a table with its description.
+template <typename Table>
+std::string describedNames(const Table& table, const std::string& separator = ", ") {
+  std::string out;
+  for (const auto& e : table) {
+    out += (out.empty() ? "" : separator) + std::string(e.name) + " (" + std::string(e.description) + ")";
+  }
+  return out;
 }
 
 // `run --junit`: the run as one test case, with the figures of the metrics.json it wrote.
@@ -116,125 +123,240 @@ int withExitCodes(F&& subcommand) {
   }
 }
 
+// `pfdrive run`'s command line, bound to these.
+struct RunArgs {
+  CLI::App* command = nullptr;
+  pfdrive::app::RunOptions ro;
+  std::string scenario, planner, out, controller, budget, screenshot, junit;
+  std::uint64_t seed = 0;
+  double duration = 0.0;
+};
+
+void addRunCommand(CLI::App& app, RunArgs& a) {
+  CLI::App* run =
+      app.add_subcommand("run", "Run one scenario in closed loop with SUMO (headless, or sumo-gui with --gui)");
+  a.command = run;
+  run->add_option("SCENARIO", a.scenario, "Scenario YAML file (default: the embedded scenarios/traffic_jam.yaml)");
+  run->add_option("--planner", a.planner,
+                  "Ego planner/driver: " + describedNames(pfdrive::planner::kPlanners) +
+                      " (default: the scenario's ego.driver.name)");
+  run->add_option("--seed", a.seed, "Random seed for SUMO and the planner (default: the scenario's seed)");
+  run->add_option("--out", a.out, "Run directory for metrics.json, trace.csv, fcd.xml, sumo.log "
+                                  "(default: runs/<scenario>-<planner>-seed<N>)");
+  run->add_option("--duration", a.duration, "Simulated seconds (default: the scenario's duration_s)");
+  run->add_option("--controller", a.controller,
+                  "What tracks a planner's plan: nmpc (Ipopt, every step) or feedforward (the plan's own "
+                  "inputs) (default: the scenario's ego.driver.controller, nmpc)");
+  run->add_option("--budget", a.budget,
+                  "Planner budget: " + describedNames(pfdrive::planner::kBudgetModes, " or ") +
+                      " (default: the scenario's ego.driver.pf.budget.mode)");
+  run->add_flag("--particles", a.ro.particles,
+                "Also write particles.csv: each cycle's particles of the PF call behind the chosen plan (large)");
+  run->add_flag("--quiet,-q", a.ro.quiet, "Print no summary");
+  run->add_flag("--gui", a.ro.gui,
+                "Run in sumo-gui (needs an X display, e.g. xvfb-run) and draw each cycle's plan and particles");
+  run->add_option("--gui-delay", a.ro.gui_delay_ms, "With --gui: sumo-gui's delay in ms per simulated second "
+                                                    "(default 0: as fast as it draws; 1000: about real time)");
+  run->add_option("--screenshot", a.screenshot, "With --gui: write a PNG of sumo-gui's view at the end of the run");
+  run->add_option("--junit", a.junit, "Also write JUnit XML for CI: the run as one test case (a failure when it "
+                                      "missed its expectations, an error when it could not run)");
+  run->footer("Exit codes: 0 ran and met its expectations; 1 ran and missed one; 2 bad input; 3 the simulator "
+              "failed (what was measured until then is written).");
+}
+
+int runCommand(RunArgs& a) {
+  pfdrive::app::RunOptions& ro = a.ro;
+  if (!a.scenario.empty()) ro.scenario = a.scenario;
+  if (!a.planner.empty()) ro.planner = a.planner;
+  if (a.command->count("--seed") > 0) ro.seed = a.seed;
+  if (a.command->count("--duration") > 0) ro.duration_s = a.duration;
+  if (!a.out.empty()) ro.out_dir = a.out;
+  if (!a.budget.empty()) ro.budget = a.budget;
+  if (!a.controller.empty()) ro.controller = a.controller;
+  if (!a.screenshot.empty()) ro.screenshot = std::filesystem::absolute(a.screenshot);
+  const auto start = std::chrono::steady_clock::now();
+  const auto wall_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  pfdrive::app::RunResult r;
+  try {
+    r = pfdrive::app::runScenario(ro);
+  } catch (const std::exception& e) {
+    // Still a test case for CI; then the error's own message and exit code.
+    if (!a.junit.empty()) {
+      const bool bad_input = dynamic_cast<const pfdrive::InputError*>(&e) != nullptr;
+      try {
+        writeRunErrorJunit(a.junit, ro, bad_input ? pfdrive::app::kExitBadInput : pfdrive::app::kExitSimulatorFailure,
+                           e.what(), wall_s());
+      } catch (const std::exception& junit_error) {
+        std::fprintf(stderr, "pfdrive: error: %s\n", junit_error.what());
+      }
+    }
+    throw;
+  }
+  if (!ro.quiet) printSummary(r);
+  if (!a.junit.empty()) writeRunJunit(a.junit, ro, r, wall_s());
+  return r.exit_code;
+}
+
+// `pfdrive bench`'s command line, bound to these.
+struct BenchArgs {
+  CLI::App* command = nullptr;
+  pfdrive::app::BenchOptions bo;
+  std::vector<std::string> scenarios, merge_dirs;
+  std::string planners = "pf,lanekeep", seeds = "1", shard, budget, controller, runner, junit;
+  std::string out = "bench";
+  double duration = 0.0;
+  double min_score = 0.0;
+};
+
+void addBenchCommand(CLI::App& app, BenchArgs& a) {
+  CLI::App* bench = app.add_subcommand("bench", "Run scenarios x planners x seeds, one process per run, and "
+                                                "summarise (results.csv, summary.md)");
+  a.command = bench;
+  bench->add_option("SCENARIOS", a.scenarios, "Scenario YAML files");
+  bench->add_option("--planners", a.planners, "Comma-separated planners, of " +
+                                                  pfdrive::planner::joinedNames(pfdrive::planner::kPlanners) +
+                                                  " (default: pf,lanekeep)");
+  bench->add_option("--seeds", a.seeds, "Seeds: a list and ranges, e.g. 1-20 or 1,3,5-7 (default: 1)");
+  bench->add_option("--jobs,-j", a.bo.jobs, "Runs at a time (default: the number of cores)");
+  bench->add_option("--out", a.out, "Bench directory (default: bench); finished runs in it are not redone");
+  bench->add_option("--duration", a.duration, "Simulated seconds of every run (default: each scenario's)");
+  bench->add_option("--budget", a.budget,
+                    pfdrive::planner::joinedNames(pfdrive::planner::kBudgetModes, " or ") + ", for every run");
+  bench->add_option("--controller", a.controller, "nmpc or feedforward, for every run");
+  bench->add_option("--shard", a.shard, "K/N: run only the K-th of N slices of the sweep (cluster array jobs)");
+  bench->add_option("--merge", a.merge_dirs, "Combine these bench directories into --out instead of running");
+  bench->add_option("--runner", a.runner, "A wrapper each run is started under, given this pfdrive's path and "
+                                          "the run's arguments (like nice or valgrind)");
+  bench->add_flag("--quiet,-q", a.bo.quiet, "No progress lines");
+  bench->add_option("--junit", a.junit, "Also write JUnit XML for CI: one test case per run (classname the "
+                                        "scenario, name \"<planner> seed <N>\")");
+  bench->add_option("--min-score", a.min_score, "Score gate in [0, 1]: exit 1 when a scenario x planner's mean "
+                                                "score (metrics.json score) is below it, or it has none");
+  bench->footer("Exit codes: 0 every run met its expectations (and the --min-score gate passed); 1 a run missed "
+                "its expectations, or the gate failed; 2 bad input; 3 a run crashed, was killed or could not run "
+                "(its stderr is in runs/<id>/stderr.txt). The same for --merge, over the merged runs.");
+}
+
+int benchCommand(BenchArgs& a) {
+  pfdrive::app::BenchOptions& bo = a.bo;
+  bo.out_dir = a.out;
+  if (!a.junit.empty()) bo.junit = a.junit;
+  if (a.command->count("--min-score") > 0) {
+    if (!(std::isfinite(a.min_score) && a.min_score >= 0.0 && a.min_score <= 1.0)) {
+      throw pfdrive::InputError("--min-score: must be a number in [0, 1]");
+    }
+    bo.min_score = a.min_score;
+  }
+  if (!a.merge_dirs.empty()) {
+    std::vector<std::filesystem::path> dirs(a.merge_dirs.begin(), a.merge_dirs.end());
+    return pfdrive::app::mergeBench(dirs, bo);
+  }
+  if (a.scenarios.empty()) throw pfdrive::InputError("bench: name at least one scenario file");
+  for (const auto& sc : a.scenarios) {
+    if (!std::filesystem::is_regular_file(sc)) throw pfdrive::InputError(sc + ": cannot open file");
+    pfdrive::scenario::loadScenario(sc);  // a broken scenario is bad input (2) before any run starts
+    bo.scenarios.push_back(std::filesystem::absolute(sc));
+  }
+  bo.planners = parsePlanners(a.planners);
+  bo.seeds = pfdrive::app::parseSeeds(a.seeds);
+  if (!a.shard.empty()) std::tie(bo.shard_index, bo.shard_count) = pfdrive::app::parseShard(a.shard);
+  if (a.command->count("--duration") > 0) {
+    if (!(std::isfinite(a.duration) && a.duration > 0.0)) {
+      throw pfdrive::InputError("--duration: must be a finite number > 0");
+    }
+    bo.duration_s = a.duration;
+  }
+  if (!a.budget.empty()) {
+    pfdrive::app::budgetOption(a.budget);  // a mode of the table, before any run starts
+    bo.budget = a.budget;
+  }
+  if (!a.controller.empty()) bo.controller = a.controller;
+  bo.self = std::filesystem::read_symlink("/proc/self/exe");
+  bo.runner = a.runner;
+  return pfdrive::app::runBench(bo);
+}
+
+// `pfdrive sweep`'s command line, bound to these.
+struct SweepArgs {
+  CLI::App* command = nullptr;
+  pfdrive::app::SweepOptions so;
+  std::string planners = "pf", shard, controller, out = "sweep", junit;
+};
+
+void addSweepCommand(CLI::App& app, SweepArgs& a) {
+  CLI::App* sweep = app.add_subcommand("sweep", "The safety sweep: randomized episodes on the circuit from a seed "
+                                                "(OV count, start gaps, speeds, stops, cut-ins), every planner on "
+                                                "each; per-planner collisions (ego at fault or not), departures, "
+                                                "fallbacks, TTC (sweep.md, sweep.csv)");
+  a.command = sweep;
+  sweep->add_option("--episodes,-n", a.so.episodes, "Number of episodes (default: 20)");
+  sweep->add_option("--seed", a.so.seed, "Seed of the episode generator (default: 1)");
+  sweep->add_option("--planners", a.planners, "Comma-separated planners, of " +
+                                                  pfdrive::planner::joinedNames(pfdrive::planner::kPlanners) +
+                                                  " (default: pf)");
+  sweep->add_option("--duration", a.so.duration_s, "Simulated seconds of every episode (default: 60)");
+  sweep->add_option("--jobs,-j", a.so.jobs, "Runs at a time (default: the number of cores)");
+  sweep->add_option("--controller", a.controller, "nmpc or feedforward, for every run");
+  sweep->add_option("--shard", a.shard, "K/N: run only the K-th of N slices (cluster array jobs)");
+  sweep->add_option("--out", a.out, "Sweep directory (default: sweep); finished runs in it are not redone");
+  sweep->add_flag("--generate-only", a.so.generate_only, "Write the episodes, run nothing");
+  sweep->add_flag("--quiet,-q", a.so.quiet, "No progress lines");
+  sweep->add_option("--junit", a.junit, "Also write JUnit XML for CI: one test case per episode and planner "
+                                        "(classname the episode, name \"<planner> seed <S>\")");
+  sweep->footer("Exit codes: 0 every run met its expectations; 1 a run missed them; 2 bad input; 3 a run "
+                "crashed, was killed or could not run (its stderr is in runs/<id>/stderr.txt). With "
+                "--generate-only 0 once the episodes are written.");
+}
+
+int sweepCommand(SweepArgs& a) {
+  pfdrive::app::SweepOptions& so = a.so;
+  so.planners = parsePlanners(a.planners);
+  so.out_dir = a.out;
+  if (!a.shard.empty()) std::tie(so.shard_index, so.shard_count) = pfdrive::app::parseShard(a.shard);
+  if (!a.controller.empty()) so.controller = a.controller;
+  so.self = std::filesystem::read_symlink("/proc/self/exe");
+  if (!a.junit.empty()) so.junit = a.junit;
+  return pfdrive::app::runSweep(so);
+}
+
+void addPlotCommand(CLI::App& app) {
+  CLI::App* plot = app.add_subcommand("plot", "Draw a run directory (snapshots like the paper's Figs. 3 and 4, "
+                                              "steering and speed profiles like Fig. 5, a speed/gap/TTC timeline) "
+                                              "or a bench directory (per-planner summary) as PNGs");
+  plot->footer("Usage: pfdrive plot DIR [--out OUTDIR] [--times T1,T2,...] [--net FILE]");
+}
+
+// `pfdrive plot ...`: the figures are drawn by matplotlib; the arguments go to the script, with Debian's
+// Python. Returns only when the script cannot be started.
+int plotCommand(int argc, char** argv) {
+  const std::string script = std::string(PFDRIVE_SOURCE_ROOT) + "/scripts/pfdrive_plot.py";
+  const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  std::vector<std::string> args = {python, script};
+  for (int i = 2; i < argc; ++i) args.emplace_back(argv[i]);
+  std::vector<char*> argv_exec;
+  for (auto& a : args) argv_exec.push_back(a.data());
+  argv_exec.push_back(nullptr);
+  execvp(argv_exec[0], argv_exec.data());
+  std::fprintf(stderr, "pfdrive: error: cannot run %s %s\n", python.c_str(), script.c_str());
+  return pfdrive::app::kExitBadInput;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"pfdrive: particle-filter motion planning in closed loop with SUMO"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "pfdrive 0.1.0");
-
-  pfdrive::app::RunOptions ro;
-  std::string scenario, planner, out;
-  std::uint64_t seed = 0;
-  double duration = 0.0;
-  CLI::App* run =
-      app.add_subcommand("run", "Run one scenario in closed loop with SUMO (headless, or sumo-gui with --gui)");
-  run->add_option("SCENARIO", scenario,
-                  "Scenario YAML file (default: the embedded scenarios/traffic_jam.yaml)");
-  std::string planners;
-  for (const auto& p : pfdrive::app::availablePlanners()) planners += (planners.empty() ? "" : ", ") + p;
-  run->add_option("--planner", planner, "Ego planner/driver: " + planners + " (default: the scenario's ego.driver.name)");
-  run->add_option("--seed", seed, "Random seed for SUMO and the planner (default: the scenario's seed)");
-  run->add_option("--out", out, "Run directory for metrics.json, trace.csv, fcd.xml, sumo.log "
-                                "(default: runs/<scenario>-<planner>-seed<N>)");
-  run->add_option("--duration", duration, "Simulated seconds (default: the scenario's duration_s)");
-  std::string controller;
-  run->add_option("--controller", controller,
-                  "What tracks a planner's plan: nmpc (Ipopt, every step) or feedforward (the plan's own "
-                  "inputs) (default: the scenario's ego.driver.controller, nmpc)");
-  std::string budget;
-  run->add_option("--budget", budget,
-                  "Planner budget: deterministic (a fixed number of calls per cycle; repeatable) or realtime "
-                  "(wall-clock delta-t per cycle) (default: the scenario's ego.driver.pf.budget.mode)");
-  run->add_flag("--particles", ro.particles,
-                "Also write particles.csv: each cycle's particles of the PF call behind the chosen plan (large)");
-  run->add_flag("--quiet,-q", ro.quiet, "Print no summary");
-  run->add_flag("--gui", ro.gui,
-                "Run in sumo-gui (needs an X display, e.g. xvfb-run) and draw each cycle's plan and particles");
-  run->add_option("--gui-delay", ro.gui_delay_ms, "With --gui: sumo-gui's delay in ms per simulated second (default "
-                                                  "0: as fast as it draws; 1000: about real time)");
-  std::string screenshot;
-  run->add_option("--screenshot", screenshot, "With --gui: write a PNG of sumo-gui's view at the end of the run");
-  std::string run_junit;
-  run->add_option("--junit", run_junit, "Also write JUnit XML for CI: the run as one test case (a failure when it "
-                                        "missed its expectations, an error when it could not run)");
-  run->footer("Exit codes: 0 ran and met its expectations; 1 ran and missed one; 2 bad input; 3 the simulator "
-              "failed (what was measured until then is written).");
-
-  pfdrive::app::BenchOptions bo;
-  std::vector<std::string> bench_scenarios, merge_dirs;
-  std::string bench_planners = "pf,lanekeep", bench_seeds = "1", shard, bench_budget;
-  double bench_duration = 0.0;
-  bo.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
-  std::string bench_out = "bench";
-  CLI::App* bench = app.add_subcommand("bench", "Run scenarios x planners x seeds, one process per run, and "
-                                                "summarise (results.csv, summary.md)");
-  bench->add_option("SCENARIOS", bench_scenarios, "Scenario YAML files");
-  bench->add_option("--planners", bench_planners, "Comma-separated planners (default: pf,lanekeep)");
-  bench->add_option("--seeds", bench_seeds, "Seeds: a list and ranges, e.g. 1-20 or 1,3,5-7 (default: 1)");
-  bench->add_option("--jobs,-j", bo.jobs, "Runs at a time (default: the number of cores)");
-  bench->add_option("--out", bench_out, "Bench directory (default: bench); finished runs in it are not redone");
-  bench->add_option("--duration", bench_duration, "Simulated seconds of every run (default: each scenario's)");
-  bench->add_option("--budget", bench_budget, "deterministic or realtime, for every run");
-  std::string bench_controller;
-  bench->add_option("--controller", bench_controller, "nmpc or feedforward, for every run");
-  bench->add_option("--shard", shard, "K/N: run only the K-th of N slices of the sweep (cluster array jobs)");
-  bench->add_option("--merge", merge_dirs, "Combine these bench directories into --out instead of running");
-  std::string runner;
-  bench->add_option("--runner", runner, "A wrapper each run is started under, given this pfdrive's path and "
-                                        "the run's arguments (like nice or valgrind)");
-  bench->add_flag("--quiet,-q", bo.quiet, "No progress lines");
-  std::string bench_junit;
-  bench->add_option("--junit", bench_junit, "Also write JUnit XML for CI: one test case per run (classname the "
-                                            "scenario, name \"<planner> seed <N>\")");
-  double min_score = 0.0;
-  bench->add_option("--min-score", min_score, "Score gate in [0, 1]: exit 1 when a scenario x planner's mean "
-                                              "score (metrics.json score) is below it, or it has none");
-  bench->footer("Exit codes: 0 every run met its expectations (and the --min-score gate passed); 1 a run missed "
-                "its expectations, or the gate failed; 2 bad input; 3 a run crashed, was killed or could not run "
-                "(its stderr is in runs/<id>/stderr.txt). The same for --merge, over the merged runs.");
-
-  pfdrive::app::SweepOptions so;
-  std::string sweep_planners = "pf", sweep_shard, sweep_controller, sweep_out = "sweep";
-  so.jobs = bo.jobs;
-  CLI::App* sweep = app.add_subcommand("sweep", "The safety sweep: randomized episodes on the circuit from a seed "
-                                                "(OV count, start gaps, speeds, stops, cut-ins), every planner on "
-                                                "each; per-planner collisions (ego at fault or not), departures, "
-                                                "fallbacks, TTC (sweep.md, sweep.csv)");
-  sweep->add_option("--episodes,-n", so.episodes, "Number of episodes (default: 20)");
-  sweep->add_option("--seed", so.seed, "Seed of the episode generator (default: 1)");
-  sweep->add_option("--planners", sweep_planners, "Comma-separated planners (default: pf)");
-  sweep->add_option("--duration", so.duration_s, "Simulated seconds of every episode (default: 60)");
-  sweep->add_option("--jobs,-j", so.jobs, "Runs at a time (default: the number of cores)");
-  sweep->add_option("--controller", sweep_controller, "nmpc or feedforward, for every run");
-  sweep->add_option("--shard", sweep_shard, "K/N: run only the K-th of N slices (cluster array jobs)");
-  sweep->add_option("--out", sweep_out, "Sweep directory (default: sweep); finished runs in it are not redone");
-  sweep->add_flag("--generate-only", so.generate_only, "Write the episodes, run nothing");
-  sweep->add_flag("--quiet,-q", so.quiet, "No progress lines");
-  std::string sweep_junit;
-  sweep->add_option("--junit", sweep_junit, "Also write JUnit XML for CI: one test case per episode and planner "
-                                            "(classname the episode, name \"<planner> seed <S>\")");
-  sweep->footer("Exit codes: 0 every run met its expectations; 1 a run missed them; 2 bad input; 3 a run "
-                "crashed, was killed or could not run (its stderr is in runs/<id>/stderr.txt). With "
-                "--generate-only 0 once the episodes are written.");
-
-  CLI::App* plot = app.add_subcommand("plot", "Draw a run directory (snapshots like the paper's Figs. 3 and 4, "
-                                              "steering and speed profiles like Fig. 5, a speed/gap/TTC timeline) "
-                                              "or a bench directory (per-planner summary) as PNGs");
-  plot->footer("Usage: pfdrive plot DIR [--out OUTDIR] [--times T1,T2,...] [--net FILE]");
-  if (argc >= 2 && std::string(argv[1]) == "plot") {
-    // The figures are drawn by matplotlib: hand the arguments over to the script, with Debian's Python.
-    const std::string script = std::string(PFDRIVE_SOURCE_ROOT) + "/scripts/pfdrive_plot.py";
-    const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-    std::vector<std::string> args = {python, script};
-    for (int i = 2; i < argc; ++i) args.emplace_back(argv[i]);
-    std::vector<char*> argv_exec;
-    for (auto& a : args) argv_exec.push_back(a.data());
-    argv_exec.push_back(nullptr);
-    execvp(argv_exec[0], argv_exec.data());
-    std::fprintf(stderr, "pfdrive: error: cannot run %s %s\n", python.c_str(), script.c_str());
-    return pfdrive::app::kExitBadInput;
-  }
+  RunArgs run;
+  addRunCommand(app, run);
+  BenchArgs bench;
+  bench.bo.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
+  addBenchCommand(app, bench);
+  SweepArgs sweep;
+  sweep.so.jobs = bench.bo.jobs;
+  addSweepCommand(app, sweep);
+  addPlotCommand(app);
+  if (argc >= 2 && std::string(argv[1]) == "plot") return plotCommand(argc, argv);
 
   try {
     app.parse(argc, argv);
@@ -244,83 +366,7 @@ int main(int argc, char** argv) {
   }
 
   spdlog::set_pattern("pfdrive: %l: %v");
-  if (bench->parsed()) {
-    return withExitCodes([&] {
-      bo.out_dir = bench_out;
-      if (!bench_junit.empty()) bo.junit = bench_junit;
-      if (bench->count("--min-score") > 0) {
-        if (!(std::isfinite(min_score) && min_score >= 0.0 && min_score <= 1.0)) {
-          throw pfdrive::InputError("--min-score: must be a number in [0, 1]");
-        }
-        bo.min_score = min_score;
-      }
-      if (!merge_dirs.empty()) {
-        std::vector<std::filesystem::path> dirs(merge_dirs.begin(), merge_dirs.end());
-        return pfdrive::app::mergeBench(dirs, bo);
-      }
-      if (bench_scenarios.empty()) throw pfdrive::InputError("bench: name at least one scenario file");
-      for (const auto& sc : bench_scenarios) {
-        if (!std::filesystem::is_regular_file(sc)) throw pfdrive::InputError(sc + ": cannot open file");
-        pfdrive::scenario::loadScenario(sc);  // a broken scenario is bad input (2) before any run starts
-        bo.scenarios.push_back(std::filesystem::absolute(sc));
-      }
-      bo.planners = parsePlanners(bench_planners);
-      bo.seeds = pfdrive::app::parseSeeds(bench_seeds);
-      if (!shard.empty()) std::tie(bo.shard_index, bo.shard_count) = pfdrive::app::parseShard(shard);
-      if (bench->count("--duration") > 0) {
-        if (!(std::isfinite(bench_duration) && bench_duration > 0.0)) {
-          throw pfdrive::InputError("--duration: must be a finite number > 0");
-        }
-        bo.duration_s = bench_duration;
-      }
-      if (!bench_budget.empty()) bo.budget = bench_budget;
-      if (!bench_controller.empty()) bo.controller = bench_controller;
-      bo.self = std::filesystem::read_symlink("/proc/self/exe");
-      bo.runner = runner;
-      return pfdrive::app::runBench(bo);
-    });
-  }
-  if (sweep->parsed()) {
-    return withExitCodes([&] {
-      so.planners = parsePlanners(sweep_planners);
-      so.out_dir = sweep_out;
-      if (!sweep_shard.empty()) std::tie(so.shard_index, so.shard_count) = pfdrive::app::parseShard(sweep_shard);
-      if (!sweep_controller.empty()) so.controller = sweep_controller;
-      so.self = std::filesystem::read_symlink("/proc/self/exe");
-      if (!sweep_junit.empty()) so.junit = sweep_junit;
-      return pfdrive::app::runSweep(so);
-    });
-  }
-  return withExitCodes([&] {
-    if (!scenario.empty()) ro.scenario = scenario;
-    if (!planner.empty()) ro.planner = planner;
-    if (run->count("--seed") > 0) ro.seed = seed;
-    if (run->count("--duration") > 0) ro.duration_s = duration;
-    if (!out.empty()) ro.out_dir = out;
-    if (!budget.empty()) ro.budget = budget;
-    if (!controller.empty()) ro.controller = controller;
-    if (!screenshot.empty()) ro.screenshot = std::filesystem::absolute(screenshot);
-    const auto start = std::chrono::steady_clock::now();
-    const auto wall_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-    pfdrive::app::RunResult r;
-    try {
-      r = pfdrive::app::runScenario(ro);
-    } catch (const std::exception& e) {
-      // Still a test case for CI; then the error's own message and exit code.
-      if (!run_junit.empty()) {
-        const bool bad_input = dynamic_cast<const pfdrive::InputError*>(&e) != nullptr;
-        try {
-          writeRunErrorJunit(run_junit, ro,
-                             bad_input ? pfdrive::app::kExitBadInput : pfdrive::app::kExitSimulatorFailure, e.what(),
-                             wall_s());
-        } catch (const std::exception& junit_error) {
-          std::fprintf(stderr, "pfdrive: error: %s\n", junit_error.what());
-        }
-      }
-      throw;
-    }
-    if (!ro.quiet) printSummary(r);
-    if (!run_junit.empty()) writeRunJunit(run_junit, ro, r, wall_s());
-    return r.exit_code;
-  });
+  if (bench.command->parsed()) return withExitCodes([&] { return benchCommand(bench); });
+  if (sweep.command->parsed()) return withExitCodes([&] { return sweepCommand(sweep); });
+  return withExitCodes([&] { return runCommand(run); });
 }

@@ -1,22 +1,24 @@
 #pragma once
-// The closed loop: scenario -> SUMO -> observation -> ego driver -> plant -> SUMO, step after step,
-// with trace.csv, fcd.xml and metrics.json written to the run directory.
+// `pfdrive run`: one scenario in closed loop with SUMO (the loop itself: app/closed_loop.hpp), its options,
+// exit codes and result; trace.csv, fcd.xml, metrics.json and the rest are written to the run directory.
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "eval/metrics.hpp"
+#include "planner/registry.hpp"
 
 namespace pfdrive::app {
 
 struct RunOptions {
   std::optional<std::filesystem::path> scenario;  // empty: the embedded default
-  std::optional<std::string> planner;             // overrides ego.driver.name
+  std::optional<std::string> planner;             // overrides ego.driver.name: a planner::kPlanners name
   std::optional<std::uint64_t> seed;              // overrides seed
   std::optional<double> duration_s;               // overrides duration_s
   std::optional<std::filesystem::path> out_dir;   // default runs/<scenario>-<planner>-seed<N>
   std::optional<std::string> controller;          // "nmpc" or "feedforward": overrides ego.driver.controller
-  std::optional<std::string> budget;              // "deterministic" or "realtime": overrides ego.driver.pf.budget.mode
+  std::optional<std::string> budget;              // a planner::kBudgetModes name: overrides ego.driver.pf.budget.mode
   bool particles = false;  // write particles.csv (the PF planner's particles of every cycle)
   bool quiet = false;
   bool gui = false;           // run in sumo-gui with the live view (plan and particles drawn every cycle)
@@ -33,11 +35,15 @@ struct RunResult {
   eval::RunMetrics metrics;
 };
 
-// Runs one scenario. Throws InputError for bad input found before the loop starts; a failure of the
-// simulator during the run ends it with kExitSimulatorFailure after writing what was measured.
-RunResult runScenario(const RunOptions& options);
+// The planner of the table named `name` on the command line's `option` (--planner, --planners). Throws
+// InputError naming the option and the planners there are.
+const planner::PlannerInfo& plannerOption(std::string_view option, const std::string& name);
+// The budget mode of --budget `name`. Throws InputError naming --budget and the modes there are.
+planner::Budget::Kind budgetOption(const std::string& name);
 
-// The planners `--planner` accepts.
-const std::vector<std::string>& availablePlanners();
+// Runs one scenario in closed loop (app/closed_loop.hpp). Throws InputError for bad input found before the
+// loop starts; a failure during the run ends it with kExitSimulatorFailure after writing what was measured
+// (trace.csv, metrics.json with status "simulator_error: ...").
+RunResult runScenario(const RunOptions& options);
 
 }  // namespace pfdrive::app

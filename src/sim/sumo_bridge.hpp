@@ -47,8 +47,6 @@ struct OvObservation {
   int lane = -1;                                   // SUMO lane index, -1 when not on a lane
   double length_m = 0.0;
   double width_m = 0.0;
-
-  geometry::OrientedBox box() const;
 };
 
 class SumoBridge {
@@ -87,8 +85,9 @@ class SumoBridge {
   virtual void step() = 0;
   virtual double time() const = 0;  // SUMO's simulation time [s]
 
-  // Every OV currently in the simulation (ids in a stable order).
-  virtual std::vector<OvObservation> readOvs() const = 0;
+  // Every OV currently in the simulation (ids in a stable order), into `out` (resized to their number; its
+  // elements and their strings are reused, so a loop that keeps one vector allocates nothing per step).
+  virtual void readOvs(std::vector<OvObservation>& out) const = 0;
   // OV ids SUMO reported in a collision with the ego during the last step.
   virtual std::vector<std::string> egoCollisions() const = 0;
   // False when SUMO no longer has the ego.

@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <set>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -28,15 +28,26 @@ inline constexpr int kEgoRouteLaps = 3;
 inline constexpr int kLaneChangeOnlyRequested = 512;
 inline constexpr int kLaneChangeSumoDefault = 1621;
 
-// Runs a SUMO call and turns its exceptions into SimulatorError with context.
-template <typename F>
-auto sumoCall(const std::string& what, F&& f) -> decltype(f()) {
+// The context of a failed SUMO call: a text, or a callable that builds it. A call made every step names
+// itself with a literal or a lambda, so that no string is built unless the call fails.
+template <typename What>
+std::string describeCall(const What& what) {
+  if constexpr (std::is_invocable_v<const What&>) {
+    return what();
+  } else {
+    return std::string(what);
+  }
+}
+
+// Runs a SUMO call and turns its exceptions into SimulatorError with context (see describeCall).
+template <typename What, typename F>
+auto sumoCall(const What& what, F&& f) -> decltype(f()) {
   try {
     return f();
   } catch (const libsumo::TraCIException& e) {
-    throw SimulatorError("SUMO: " + what + ": " + e.what());
+    throw SimulatorError("SUMO: " + describeCall(what) + ": " + e.what());
   } catch (const std::runtime_error& e) {
-    throw SimulatorError("SUMO: " + what + ": " + e.what());
+    throw SimulatorError("SUMO: " + describeCall(what) + ": " + e.what());
   }
 }
 
@@ -87,7 +98,7 @@ class BridgeImpl : public SumoBridge {
   void raiseError() override;
   void step() override;
   double time() const override;
-  std::vector<OvObservation> readOvs() const override;
+  void readOvs(std::vector<OvObservation>& out) const override;
   std::vector<std::string> egoCollisions() const override;
   bool egoPresent() const override;
 
@@ -100,7 +111,7 @@ class BridgeImpl : public SumoBridge {
   std::vector<std::string> ego_route_;
   int ego_route_edge_ = 0;  // index into circuit_ of the ego's current edge
   bool open_ = true;
-  std::set<std::string> present_;  // vehicle ids SUMO had after the last step
+  std::vector<std::string> present_;  // vehicle ids SUMO had after the last step, sorted
   std::vector<std::string> last_collisions_;
   std::vector<std::pair<std::string, OvCache>> ov_cache_;
   std::vector<std::pair<std::string, double>> ov_cruise_speed_;
@@ -300,7 +311,7 @@ bool BridgeImpl<Api>::applyEvent(const road::Road& road, const scenario::OvSpec&
   }
   auto cruise = std::find_if(ov_cruise_speed_.begin(), ov_cruise_speed_.end(),
                              [&](const auto& p) { return p.first == ov.id; });
-  detail::sumoCall("event of " + ov.id, [&] {
+  detail::sumoCall([&] { return "event of " + ov.id; }, [&] {
     switch (event.action) {
       case scenario::EventAction::kSetSpeed:
         Api::Vehicle::setMaxSpeed(ov.id, event.speed_mps);
@@ -348,7 +359,8 @@ template <class Api>
 void BridgeImpl<Api>::step() {
   detail::sumoCall("simulation step", [] { Api::Simulation::step(); });
   const auto ids = detail::sumoCall("Vehicle.getIDList", [] { return Api::Vehicle::getIDList(); });
-  present_ = std::set<std::string>(ids.begin(), ids.end());
+  present_.assign(ids.begin(), ids.end());  // the strings of the last step keep their storage
+  std::sort(present_.begin(), present_.end());
   last_collisions_ = detail::sumoCall("collisions", [] { return Api::collidedWith(kEgoId); });
 }
 
@@ -356,18 +368,18 @@ template <class Api>
 double BridgeImpl<Api>::time() const { return Api::Simulation::getTime(); }
 
 template <class Api>
-std::vector<OvObservation> BridgeImpl<Api>::readOvs() const {
-  std::vector<OvObservation> out;
-  out.reserve(ov_cache_.size());
+void BridgeImpl<Api>::readOvs(std::vector<OvObservation>& out) const {
+  std::size_t n = 0;
   for (const auto& [id, cache] : ov_cache_) {
     if (!present(id)) {
       continue;
     }
-    OvObservation o;
+    if (n == out.size()) out.emplace_back();
+    OvObservation& o = out[n++];
     o.id = id;
     o.length_m = cache.length_m;
     o.width_m = cache.width_m;
-    detail::sumoCall("reading " + id, [&] {
+    detail::sumoCall([&] { return "reading " + id; }, [&] {
       const libsumo::TraCIPosition p = Api::Vehicle::getPosition(id);
       o.heading_rad = detail::fromNavigationalDeg(Api::Vehicle::getAngle(id));
       o.speed_mps = Api::Vehicle::getSpeed(id);
@@ -376,9 +388,8 @@ std::vector<OvObservation> BridgeImpl<Api>::readOvs() const {
       o.centre = geometry::Vec2(p.x, p.y) -
                  0.5 * cache.length_m * geometry::Vec2(std::cos(o.heading_rad), std::sin(o.heading_rad));
     });
-    out.push_back(o);
   }
-  return out;
+  out.resize(n);
 }
 
 template <class Api>
@@ -388,6 +399,8 @@ template <class Api>
 bool BridgeImpl<Api>::egoPresent() const { return present(kEgoId); }
 
 template <class Api>
-bool BridgeImpl<Api>::present(const std::string& id) const { return present_.count(id) > 0; }
+bool BridgeImpl<Api>::present(const std::string& id) const {
+  return std::binary_search(present_.begin(), present_.end(), id);
+}
 
 }  // namespace pfdrive::sim

@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
+#include "planner/registry.hpp"
 #include "run_helpers.hpp"
 
 namespace pfdrive::test {
@@ -69,8 +72,14 @@ TEST_P(SameSeedSameBytes, TraceMetricsAndPlansRepeat) {
   EXPECT_TRUE(std::filesystem::exists(a.out_dir / "timing.json"));
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryPlanner, SameSeedSameBytes,
-                         ::testing::Values("lanekeep", "pf", "rrt", "sst", "rrtstar"));
+// Every planner of the table (planner/registry.hpp): a name without a working factory fails here.
+std::vector<std::string> everyPlanner() {
+  std::vector<std::string> names;
+  for (const planner::PlannerInfo& p : planner::kPlanners) names.emplace_back(p.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryPlanner, SameSeedSameBytes, ::testing::ValuesIn(everyPlanner()));
 
 }  // namespace
 }  // namespace pfdrive::test

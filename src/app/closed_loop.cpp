@@ -1,0 +1,422 @@
+#include "app/closed_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include <spdlog/spdlog.h>
+
+#include "app/embedded.hpp"
+#include "common/errors.hpp"
+#include "eval/events.hpp"
+#include "planner/safety.hpp"
+#include "scenario/loader.hpp"
+
+namespace pfdrive::app {
+
+namespace {
+
+constexpr double kTimeEps = 1e-9;
+constexpr std::uint64_t kPlantSeedSalt = 0x5eed0f9a1a47ULL;  // the plant's noise: its own stream of the seed
+
+// Loads the scenario named by the options, or the embedded default (whose net is written to the run
+// directory once that is known).
+scenario::Scenario loadRequested(const RunOptions& options) {
+  if (options.scenario) {
+    return scenario::loadScenario(*options.scenario);
+  }
+  const EmbeddedScenario& e = embeddedDefault();
+  return scenario::parseScenario(e.scenario_yaml, "<embedded>/scenarios/" + e.scenario_name, ".");
+}
+
+// The scenario the options ask for, with --seed, --duration and --budget applied; the options checked.
+scenario::Scenario configuredScenario(const RunOptions& options) {
+  if (options.duration_s && !(std::isfinite(*options.duration_s) && *options.duration_s > 0.0 &&
+                              *options.duration_s <= scenario::kMaxDurationS)) {
+    throw InputError(fmt::format("--duration: must be a finite number > 0 and <= {:g} s", scenario::kMaxDurationS));
+  }
+  if (options.seed && *options.seed > scenario::kMaxSeed) {
+    throw InputError("--seed: must be an integer from 0 to " + std::to_string(scenario::kMaxSeed) +
+                     " (SUMO's seed is a signed 32-bit integer)");
+  }
+  scenario::Scenario s = loadRequested(options);
+  if (s.seed > scenario::kMaxSeed) {
+    throw InputError(s.file.string() + ": seed: must be <= " + std::to_string(scenario::kMaxSeed) +
+                     " (SUMO's seed is a signed 32-bit integer)");
+  }
+  if (options.seed) s.seed = *options.seed;
+  if (options.duration_s) {
+    if (*options.duration_s < s.step_s) {
+      throw InputError(fmt::format("--duration: must be at least one step (step_s = {:g} s)", s.step_s));
+    }
+    s.duration_s = *options.duration_s;
+  }
+  if (options.budget) s.ego.driver.pf.budget.kind = budgetOption(*options.budget);
+  if (options.screenshot && !options.gui) {
+    throw InputError("--screenshot: needs --gui");
+  }
+  if (!(std::isfinite(options.gui_delay_ms) && options.gui_delay_ms >= 0.0)) {
+    throw InputError("--gui-delay: must be a finite number >= 0");
+  }
+  return s;
+}
+
+const planner::PlannerInfo& plannerFor(const RunOptions& options, const scenario::Scenario& s) {
+  return plannerOption("--planner", options.planner.value_or(s.ego.driver.name));
+}
+
+void writeText(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file);
+  out << text;
+}
+
+// Writes a sibling file, then renames it over `file`: a reader (or a killed run) never sees half a file.
+void writeFileAtomically(const std::filesystem::path& file, const std::string& text) {
+  const std::filesystem::path tmp = file.string() + ".tmp";
+  writeText(tmp, text);
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) spdlog::error("{}: cannot write: {}", file.string(), ec.message());
+}
+
+// Creates the run directory (default runs/<scenario>-<planner>-seed<N>); the embedded default's net is
+// written there and s.net names it.
+std::filesystem::path openRunDirectory(const RunOptions& options, scenario::Scenario& s, std::string_view planner) {
+  const std::filesystem::path out_dir = options.out_dir.value_or(
+      std::filesystem::path("runs") / (s.name + "-" + std::string(planner) + "-seed" + std::to_string(s.seed)));
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    throw InputError(out_dir.string() + ": cannot create the run directory: " + ec.message());
+  }
+  if (!options.scenario) {
+    const EmbeddedScenario& e = embeddedDefault();
+    s.net = out_dir / e.net_name;
+    writeText(s.net, e.net_xml);
+  }
+  return out_dir;
+}
+
+sim::SumoOptions sumoOptions(const RunOptions& options, const scenario::Scenario& s,
+                             const std::filesystem::path& out_dir) {
+  sim::SumoOptions so;
+  so.net = s.net;
+  so.net_display = s.file.string() + ": net";
+  so.step_s = s.step_s;
+  so.seed = s.seed;
+  so.fcd_output = out_dir / "fcd.xml";
+  so.log_file = out_dir / "sumo.log";
+  so.ssm_output = out_dir / "ssm.xml";
+  so.gui = options.gui;
+  so.gui_delay_ms = options.gui_delay_ms;
+  return so;
+}
+
+// The circuit as SUMO has it, checked against the scenario.
+road::Road circuitRoad(sim::SumoBridge& bridge, const scenario::Scenario& s) {
+  const std::string file = s.file.string();
+  const std::vector<std::string> edges = bridge.circuitEdges(s.route, file + ": route");
+  road::Road road = bridge.buildRoad(edges, file + ": net");
+  if (road.laneCount() < 2) {
+    throw InputError(file + ": net: the circuit needs at least two lanes; " + s.net.string() + " has " +
+                     std::to_string(road.laneCount()));
+  }
+  scenario::validateAgainstRoad(s, road.laneCount(), road.length(), [&road](int lane) { return road.laneWidth(lane); });
+  return road;
+}
+
+// The ego's start: body centre on the lane centre at s, heading along the lane, steering on its curvature.
+model::State startState(const scenario::Scenario& s, const road::Road& road) {
+  const model::VehicleGeometry& g = s.ego.vehicle.geometry;
+  const double d = road.laneOffset(s.ego.start.lane);
+  const road::Pose centre = road.toWorld(road.wrap(s.ego.start.s_m), d);
+  const double kappa_lane = road.laneCurvature(road.wrap(s.ego.start.s_m), s.ego.start.lane);
+  model::State x;
+  x[model::kPX] = centre.position.x() - g.centreOffset() * std::cos(centre.heading_rad);
+  x[model::kPY] = centre.position.y() - g.centreOffset() * std::sin(centre.heading_rad);
+  x[model::kPsi] = centre.heading_rad;
+  x[model::kVx] = s.ego.start.speed_mps;
+  x[model::kDelta] = std::clamp(std::atan(g.wheelbase_m * kappa_lane), -s.ego.vehicle.limits.max_steer_rad,
+                                s.ego.vehicle.limits.max_steer_rad);
+  return x;
+}
+
+std::string controllerFor(const RunOptions& options, const scenario::Scenario& s) {
+  const std::string controller = options.controller.value_or(s.ego.driver.controller);
+  if (controller != "nmpc" && controller != "feedforward") {
+    throw InputError("--controller: must be nmpc or feedforward, got \"" + controller + "\"");
+  }
+  return controller;
+}
+
+eval::PlannerSummary summarize(const driver::PlannerStats& st) {
+  eval::PlannerSummary p;
+  p.planner_cycles = st.cycles;
+  p.fallbacks = st.fallbacks;
+  p.planner_failures = st.planner_failures;
+  p.early_cycles = st.early_cycles;
+  p.kept_committed = st.kept_committed;
+  p.brake_fallbacks = st.brake_fallbacks;
+  p.plan_time_p50_ms = eval::percentile(st.plan_time_ms, 0.5);
+  p.plan_time_p99_ms = eval::percentile(st.plan_time_ms, 0.99);
+  p.plan_time_max_ms = eval::percentile(st.plan_time_ms, 1.0);
+  p.calls_per_cycle_mean = st.cycles > 0 ? static_cast<double>(st.calls) / st.cycles : 0.0;
+  double cost = 0.0;
+  for (double c : st.plan_cost) cost += c;
+  p.plan_cost_mean = st.plan_cost.empty() ? 0.0 : cost / static_cast<double>(st.plan_cost.size());
+  p.tracker_failures = st.tracker_failures;
+  p.track_time_p50_ms = eval::percentile(st.track_time_ms, 0.5);
+  p.track_time_p99_ms = eval::percentile(st.track_time_ms, 0.99);
+  p.track_time_max_ms = eval::percentile(st.track_time_ms, 1.0);
+  return p;
+}
+
+// events.csv: the run's behaviour events, extracted from its trace.
+void writeEvents(const std::filesystem::path& out_dir, int preferred_lane, double nominal_speed_mps) {
+  eval::EventParams p;
+  p.preferred_lane = preferred_lane;
+  p.nominal_speed_mps = nominal_speed_mps;
+  eval::writeEventsCsv(out_dir / "events.csv", eval::extractEvents(eval::readTraceSamples(out_dir / "trace.csv"), p));
+}
+
+// The OV as the driver and the judge see it, written over `out` (its id keeps its storage).
+void toObstacle(const sim::OvObservation& o, prediction::ObstacleState& out) {
+  out.id = o.id;
+  out.centre = o.centre;
+  out.heading_rad = o.heading_rad;
+  out.speed_mps = o.speed_mps;
+  out.length_m = o.length_m;
+  out.width_m = o.width_m;
+  out.accel_mps2 = 0.0;  // unknown here: the plan follower estimates it
+}
+
+}  // namespace
+
+ClosedLoop::ClosedLoop(const RunOptions& options)
+    : options_(options),
+      wall_start_(Clock::now()),
+      s_(configuredScenario(options)),
+      planner_(plannerFor(options, s_)),
+      out_dir_(openRunDirectory(options, s_, planner_.name)),
+      sumo_(sumoOptions(options, s_, out_dir_)),
+      bridge_(sim::SumoBridge::start(sumo_)),
+      road_(circuitRoad(*bridge_, s_)),
+      x_(startState(s_, road_)),
+      // The live view draws the particles too; recording them changes no plan.
+      driver_(makeDriver(planner_, controllerFor(options, s_), s_, road_, options.particles || bridge_->hasGui())),
+      plans_(openPlanWriter()),
+      view_(bridge_->hasGui() ? std::optional<LiveView>(std::in_place, *bridge_) : std::nullopt),
+      plant_(s_.ego.vehicle, s_.ego.plant, x_, s_.seed ^ kPlantSeedSalt),
+      t0_(placeVehicles()),
+      trace_(out_dir_ / "trace.csv", static_cast<int>(std::ceil(1.0 / s_.step_s))),
+      recorder_(s_.name, std::string(planner_.name), s_.seed, nominalSpeedMps(planner_, s_), s_.step_s),
+      repeatable_(repeatable(planner_, s_)),
+      judge_(road_, s_.ego.vehicle.geometry, s_.preferred_lane, s_.step_s, x_),
+      next_event_(s_.ovs.size(), 0) {
+  if (driver_.follower) {
+    driver_.follower->onPlan([this](double t, const planner::PlanResult& r) {
+      plans_->write(t, r);
+      if (view_) view_->show(r);
+    });
+  }
+}
+
+// plans.csv (and particles.csv with --particles) when a planner drives.
+std::optional<eval::PlanWriter> ClosedLoop::openPlanWriter() const {
+  if (!driver_.follower) return std::nullopt;
+  return eval::PlanWriter(out_dir_ / "plans.csv",
+                          options_.particles ? out_dir_ / "particles.csv" : std::filesystem::path());
+}
+
+// Inserts the OVs and the ego, steps SUMO once to place them and checks that every OV is there. Returns
+// SUMO's time then: the run's t = 0.
+double ClosedLoop::placeVehicles() {
+  bridge_->addOvs(road_, s_.ovs, s_.duration_s);
+  bridge_->addEgo(road_, x_, s_.ego.vehicle.geometry);
+  bridge_->step();
+  std::vector<sim::OvObservation> inserted;
+  bridge_->readOvs(inserted);
+  for (const scenario::OvSpec& ov : s_.ovs) {
+    if (std::none_of(inserted.begin(), inserted.end(), [&](const sim::OvObservation& o) { return o.id == ov.id; })) {
+      throw InputError(s_.file.string() + ": ovs: \"" + ov.id + "\" could not be inserted (its start is blocked)");
+    }
+  }
+  return bridge_->time();
+}
+
+void ClosedLoop::run() {
+  for (;;) {
+    const double t = bridge_->time() - t0_;
+    measure(t);
+    const model::Input u = act(t);
+    record(t, u);
+    if (t >= s_.duration_s - 0.5 * s_.step_s) return;
+    snapshot(t);
+    advance(t, u);
+  }
+}
+
+RunResult ClosedLoop::finish(const std::string& status) {
+  trace_.flush();
+  bridge_->close();
+  RunResult result;
+  result.out_dir = out_dir_;
+  result.metrics = writeMetrics(status, true);
+  writeEvents(out_dir_, s_.preferred_lane, nominalSpeedMps(planner_, s_));
+  if (status != "ok") {
+    result.exit_code = kExitSimulatorFailure;
+  } else {
+    result.exit_code = result.metrics.expectations_met ? kExitOk : kExitExpectationMissed;
+  }
+  return result;
+}
+
+// Measure at t: the OVs, the ego among them (eval::StepJudge), the OVs that vanished or jumped.
+void ClosedLoop::measure(double t) {
+  if (!bridge_->egoPresent()) {
+    throw SimulatorError("SUMO no longer has the ego at t = " + std::to_string(t) + " s");
+  }
+  readOvs();
+  incidents_.notice(obs_.ovs, t, s_.step_s, recorder_);
+  sample_ = judge_.measure(t, x_, obs_.ovs, ov_lanes_, bridge_->egoCollisions());
+  recorder_.add(sample_);
+}
+
+// Act: the driver sees the measured ego state (the plant's sensors) and the OVs.
+model::Input ClosedLoop::act(double t) {
+  obs_.t_s = t;
+  obs_.ego = plant_.measured();
+  return model::clampInput(obs_.ego, driver_.driver->act(obs_), s_.step_s, s_.ego.vehicle);
+}
+
+// Record: the step's row of trace.csv, and plan against executed motion in the metrics.
+void ClosedLoop::record(double t, const model::Input& u) {
+  eval::TraceRow row = traceRow(t, u);
+  if (driver_.follower && driver_.follower->lastStep().has_plan) recordTracking(row);
+  trace_.write(row);
+}
+
+// The trace and metrics.json so far, every kSnapshotEvery_s.
+void ClosedLoop::snapshot(double t) {
+  if (t + kTimeEps < next_snapshot_s_) return;
+  trace_.flush();
+  writeMetrics("running", false);
+  next_snapshot_s_ += kSnapshotEvery_s;
+}
+
+// Advance from t: what is scheduled now, the plant under u, the ego placed in SUMO, faults due, SUMO's step.
+void ClosedLoop::advance(double t, const model::Input& u) {
+  applyOvEvents(t);
+  if (options_.screenshot && t + 1.5 * s_.step_s >= s_.duration_s) {
+    bridge_->screenshot(*options_.screenshot);  // written during the last step
+  }
+  // The plant: the ego's own model moves it; SUMO only shows it to the others.
+  plant_.step(u, s_.step_s);
+  x_ = plant_.state();
+  bridge_->placeEgo(road_, x_, s_.ego.vehicle.geometry);
+  injectFaults(t);
+  bridge_->step();
+}
+
+void ClosedLoop::readOvs() {
+  bridge_->readOvs(ovs_);
+  obs_.ovs.resize(ovs_.size());
+  ov_lanes_.resize(ovs_.size());
+  for (std::size_t i = 0; i < ovs_.size(); ++i) {
+    toObstacle(ovs_[i], obs_.ovs[i]);
+    ov_lanes_[i] = ovs_[i].lane;
+  }
+}
+
+eval::TraceRow ClosedLoop::traceRow(double t, const model::Input& u) const {
+  const road::FrenetPoint& f = judge_.frenet();
+  eval::TraceRow row;
+  row.t_s = t;
+  row.x = x_;
+  row.u = u;
+  row.lane = sample_.lane;
+  row.s_m = f.s;
+  row.d_m = f.d;
+  row.distance_m = recorder_.current().distance_m;
+  row.gap_m = sample_.min_gap_m;
+  row.collision = !sample_.colliding.empty();
+  row.off_road = sample_.off_road;
+  // Where the nearest OV is along the road, and the leader in the ego's lane (the one of the TTC).
+  if (const int n = judge_.nearestIndex(); n >= 0) {
+    const prediction::ObstacleState& o = obs_.ovs[static_cast<std::size_t>(n)];
+    row.nearest_ov = o.id;
+    row.nearest_ds_m = road_.deltaS(road_.toFrenet(o.centre).s, f.s);
+  }
+  if (const planner::Leader& leader = judge_.leader(); leader.index >= 0) {
+    row.lead_ov = obs_.ovs[static_cast<std::size_t>(leader.index)].id;
+    row.lead_gap_m = leader.gap_m;
+    row.lead_v_mps = leader.speed_mps;
+  }
+  return row;
+}
+
+// Plan against executed motion: steering, speed, and the lateral offset from the plan's position.
+void ClosedLoop::recordTracking(eval::TraceRow& row) {
+  const driver::StepTracking& st = driver_.follower->lastStep();
+  const model::State& ref = st.reference;
+  row.has_reference = true;
+  row.ref_delta_rad = ref[model::kDelta];
+  row.ref_v_mps = ref[model::kVx];
+  row.has_prediction = st.output.has_prediction;
+  row.pred_delta_rad = st.output.predicted_steer_rad;
+  row.pred_v_mps = st.output.predicted_speed_mps;
+  const double lateral = -(x_[model::kPX] - ref[model::kPX]) * std::sin(ref[model::kPsi]) +
+                         (x_[model::kPY] - ref[model::kPY]) * std::cos(ref[model::kPsi]);
+  recorder_.addTracking(x_[model::kDelta] - ref[model::kDelta], x_[model::kVx] - ref[model::kVx], lateral);
+}
+
+// Scheduled OV events due now take effect in this step.
+void ClosedLoop::applyOvEvents(double t) {
+  for (std::size_t i = 0; i < s_.ovs.size(); ++i) {
+    const scenario::OvSpec& ov = s_.ovs[i];
+    for (; next_event_[i] < ov.events.size() && ov.events[next_event_[i]].t_s <= t + kTimeEps; ++next_event_[i]) {
+      const scenario::OvEvent& ev = ov.events[next_event_[i]];
+      if (!bridge_->applyEvent(road_, ov, ev)) {
+        spdlog::warn("t = {:.3f} s: {} is not in the simulation; its event is skipped", t, ov.id);
+      } else if (ev.action == scenario::EventAction::kRemove) {
+        incidents_.expectGone(ov.id);
+        recorder_.addIncident(t, "event: " + ov.id + " removed");
+      } else if (ev.action == scenario::EventAction::kTeleport) {
+        incidents_.expectJump(ov.id);
+        recorder_.addIncident(t, "event: " + ov.id + " teleported");
+      }
+    }
+  }
+}
+
+// Injected faults due now; the kinds that end the run act on SUMO here, the others in the driver.
+void ClosedLoop::injectFaults(double t) {
+  for (; next_fault_ < s_.faults.size() && s_.faults[next_fault_].t_s <= t + kTimeEps; ++next_fault_) {
+    const scenario::Fault& fault = s_.faults[next_fault_];
+    recorder_.addIncident(t, "fault: " + std::string(scenario::faultKindInfo(fault.kind).name));
+    if (fault.kind == scenario::FaultKind::kRemoveEgo) bridge_->removeEgo();
+    if (fault.kind == scenario::FaultKind::kSumoError) bridge_->raiseError();
+  }
+}
+
+// metrics.json and timing.json with `status`; a status other than "ok" fails the expectations. A
+// repeatable run keeps the wall-clock fields out of metrics.json so that reruns give the same bytes;
+// timing.json always has them.
+eval::RunMetrics ClosedLoop::writeMetrics(const std::string& status, bool with_ssm) {
+  eval::RunMetrics m = recorder_.finish(s_.expectations, 0.0);
+  m.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start_).count();
+  if (with_ssm) m.ssm = eval::readSsm(sumo_.ssm_output);
+  if (driver_.follower) {
+    m.planner_summary = summarize(driver_.follower->stats());
+    m.planner_summary->controller = driver_.follower->trackerName();
+  }
+  if (status != "ok") {
+    m.status = status;
+    m.expectations_met = false;
+  }
+  writeFileAtomically(out_dir_ / "metrics.json", eval::toJson(m, !repeatable_));
+  writeFileAtomically(out_dir_ / "timing.json", eval::timingJson(m));
+  return m;
+}
+
+}  // namespace pfdrive::app
