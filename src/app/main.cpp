@@ -295,12 +295,12 @@ void addSweepCommand(CLI::App& app, SweepArgs& a) {
                                                   pfdrive::planner::joinedNames(pfdrive::planner::kPlanners) +
                                                   " (default: pf)");
   sweep->add_option("--duration", a.so.duration_s, "Simulated seconds of every episode (default: 60)");
-  sweep->add_option("--jobs,-j", a.so.jobs, "Runs at a time (default: the number of cores)");
+  sweep->add_option("--jobs,-j", a.so.bench.jobs, "Runs at a time (default: the number of cores)");
   sweep->add_option("--controller", a.controller, "nmpc or feedforward, for every run");
   sweep->add_option("--shard", a.shard, "K/N: run only the K-th of N slices (cluster array jobs)");
   sweep->add_option("--out", a.out, "Sweep directory (default: sweep); finished runs in it are not redone");
   sweep->add_flag("--generate-only", a.so.generate_only, "Write the episodes, run nothing");
-  sweep->add_flag("--quiet,-q", a.so.quiet, "No progress lines");
+  sweep->add_flag("--quiet,-q", a.so.bench.quiet, "No progress lines");
   sweep->add_option("--junit", a.junit, "Also write JUnit XML for CI: one test case per episode and planner "
                                         "(classname the episode, name \"<planner> seed <S>\")");
   sweep->footer("Exit codes: 0 every run met its expectations; 1 a run missed them; 2 bad input; 3 a run "
@@ -309,14 +309,14 @@ void addSweepCommand(CLI::App& app, SweepArgs& a) {
 }
 
 int sweepCommand(SweepArgs& a) {
-  pfdrive::app::SweepOptions& so = a.so;
-  so.planners = parsePlanners(a.planners);
-  so.out_dir = a.out;
-  if (!a.shard.empty()) std::tie(so.shard_index, so.shard_count) = pfdrive::app::parseShard(a.shard);
-  if (!a.controller.empty()) so.controller = a.controller;
-  so.self = std::filesystem::read_symlink("/proc/self/exe");
-  if (!a.junit.empty()) so.junit = a.junit;
-  return pfdrive::app::runSweep(so);
+  pfdrive::app::BenchOptions& bo = a.so.bench;
+  bo.planners = parsePlanners(a.planners);
+  bo.out_dir = a.out;
+  if (!a.shard.empty()) std::tie(bo.shard_index, bo.shard_count) = pfdrive::app::parseShard(a.shard);
+  if (!a.controller.empty()) bo.controller = a.controller;
+  bo.self = std::filesystem::read_symlink("/proc/self/exe");
+  if (!a.junit.empty()) bo.junit = a.junit;
+  return pfdrive::app::runSweep(a.so);
 }
 
 void addPlotCommand(CLI::App& app) {
@@ -353,7 +353,7 @@ int main(int argc, char** argv) {
   bench.bo.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
   addBenchCommand(app, bench);
   SweepArgs sweep;
-  sweep.so.jobs = bench.bo.jobs;
+  sweep.so.bench.jobs = bench.bo.jobs;
   addSweepCommand(app, sweep);
   addPlotCommand(app);
   if (argc >= 2 && std::string(argv[1]) == "plot") return plotCommand(argc, argv);

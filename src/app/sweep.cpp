@@ -67,11 +67,11 @@ double quantile(std::vector<double> v, double q) {
 
 void writeReports(const SweepOptions& o, const std::vector<BenchRun>& runs) {
   std::map<std::string, PlannerTally> tally;
-  std::ofstream csv(o.out_dir / "sweep.csv");
+  std::ofstream csv(o.bench.out_dir / "sweep.csv");
   csv << "episode,planner,outcome,exit_code,collisions,collisions_ego_at_fault,road_departures,fallbacks,"
          "min_ttc_s,mean_speed_mps,collision_log\n";
   for (const BenchRun& r : runs) {
-    const std::optional<BenchRecord> rec = readBenchRecord(o.out_dir / "runs" / r.id);
+    const std::optional<BenchRecord> rec = readBenchRecord(o.bench.out_dir / "runs" / r.id);
     if (!rec) continue;
     PlannerTally& t = tally[r.planner];
     ++t.runs;
@@ -108,12 +108,12 @@ void writeReports(const SweepOptions& o, const std::vector<BenchRun>& runs) {
         << log << "\"\n";
   }
 
-  std::ofstream md(o.out_dir / "sweep.md");
+  std::ofstream md(o.bench.out_dir / "sweep.md");
   md << "| planner | episodes | failed | sim. errors | with collision | ego at fault | not ego's fault | "
         "with departure | departures | fallbacks / ep. | brake fallbacks | min TTC [s] | TTC p5 [s] | "
         "mean speed [m/s] | expectations met |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const std::string& p : o.planners) {
+  for (const std::string& p : o.bench.planners) {
     const PlannerTally& t = tally[p];
     const int ran = t.runs - t.failed;
     const auto per = [&](double v) { return ran > 0 ? v / ran : 0.0; };
@@ -139,14 +139,14 @@ int runSweep(const SweepOptions& o) {
   if (!(std::isfinite(o.duration_s) && o.duration_s >= 15.0 && o.duration_s <= 3600.0)) {
     throw InputError("--duration: must be in 15..3600 s for a sweep episode");
   }
-  const fs::path episodes_dir = o.out_dir / "episodes";
+  const fs::path episodes_dir = o.bench.out_dir / "episodes";
   std::error_code ec;
   fs::create_directories(episodes_dir, ec);
-  if (ec) throw InputError(o.out_dir.string() + ": cannot create the sweep directory: " + ec.message());
+  if (ec) throw InputError(o.bench.out_dir.string() + ": cannot create the sweep directory: " + ec.message());
 
   // The embedded default net, and its circuit as SUMO builds it.
   const EmbeddedScenario& e = embeddedDefault();
-  const fs::path net = o.out_dir / e.net_name;
+  const fs::path net = o.bench.out_dir / e.net_name;
   writeIfChanged(net, e.net_xml);
   scenario::EpisodeSpec spec;
   {
@@ -165,7 +165,8 @@ int runSweep(const SweepOptions& o) {
   spec.preferred_lane = spec.lanes - 1;
   spec.net = "../" + e.net_name;
 
-  BenchOptions bo;
+  BenchOptions bo = o.bench;
+  bo.seeds = {o.seed};
   for (int i = 0; i < o.episodes; ++i) {
     spec.index = i;
     char name[32];
@@ -177,26 +178,16 @@ int runSweep(const SweepOptions& o) {
     scenario::validateAgainstRoad(s, spec.lanes, spec.circuit_length_m);
     bo.scenarios.push_back(file);
   }
-  if (!o.quiet) {
+  if (!o.bench.quiet) {
     std::fprintf(stderr, "sweep: %d episodes in %s\n", o.episodes, episodes_dir.string().c_str());
   }
   if (o.generate_only) return 0;
 
-  bo.planners = o.planners;
-  bo.seeds = {o.seed};
-  bo.jobs = o.jobs;
-  bo.out_dir = o.out_dir;
-  bo.controller = o.controller;
-  bo.shard_index = o.shard_index;
-  bo.shard_count = o.shard_count;
-  bo.quiet = o.quiet;
-  bo.write_summary = false;
-  bo.self = o.self;
-  bo.junit = o.junit;
-  bo.junit_suite = "pfdrive sweep";
   const int rc = runBench(bo);
   writeReports(o, planRuns(bo));
-  if (!o.quiet) std::fprintf(stderr, "sweep: %s/sweep.md, %s/sweep.csv\n", o.out_dir.string().c_str(), o.out_dir.string().c_str());
+  if (!o.bench.quiet) {
+    std::fprintf(stderr, "sweep: %s/sweep.md, %s/sweep.csv\n", bo.out_dir.string().c_str(), bo.out_dir.string().c_str());
+  }
   return rc;
 }
 

@@ -4,27 +4,27 @@
 // jobs, resume, shards), and reports per planner: episodes, collisions and whether the ego was at fault,
 // road departures, fallbacks, minimum TTC (sweep.md, sweep.csv).
 #include <cstdint>
-#include <filesystem>
-#include <optional>
-#include <string>
-#include <vector>
+
+#include "app/bench.hpp"
 
 namespace pfdrive::app {
 
 struct SweepOptions {
   int episodes = 20;
-  std::uint64_t seed = 1;
-  std::vector<std::string> planners = {"pf"};
+  std::uint64_t seed = 1;    // of the episode generator, and of every run
   double duration_s = 60.0;  // of every episode
-  int jobs = 1;
-  std::optional<std::string> controller;
-  int shard_index = 0;
-  int shard_count = 1;
   bool generate_only = false;
-  bool quiet = false;
-  std::filesystem::path out_dir = "sweep";
-  std::filesystem::path self;  // the pfdrive binary
-  std::optional<std::filesystem::path> junit;  // JUnit XML: one test case per episode and planner
+  // How the episodes are run (planners, jobs, out_dir, controller, shard, quiet, self, junit): the bench's
+  // options, whose scenarios and seeds the sweep sets (its episodes, `seed`). No summary.md: the sweep
+  // writes sweep.md.
+  BenchOptions bench = [] {
+    BenchOptions b;
+    b.planners = {"pf"};
+    b.out_dir = "sweep";
+    b.write_summary = false;
+    b.junit_suite = "pfdrive sweep";
+    return b;
+  }();
 };
 
 // Writes out_dir/episodes/ep_NNNN.yaml (and the net they use), runs them, writes the reports.
