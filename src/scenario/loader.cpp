@@ -165,7 +165,7 @@ class MapField;
 // One key of a map's schema: its name, whether the map must have it, and how its value is read (into a
 // field of the struct being filled, usually). `read` also gets the map, for the few keys whose value
 // decides which other keys the map may hold (an event's action). Built by the helpers below
-// (number, integer, boolean, degrees, choice, key).
+// (number, integer, boolean, degrees, choice, key, keyWithMap).
 struct Key {
   std::string_view name;
   std::function<void(const Field& value, const MapField& map)> read;
