@@ -50,8 +50,8 @@ struct BudgetModeInfo {
 
 inline constexpr std::array<BudgetModeInfo, 2> kBudgetModes = {{
     {"deterministic", Budget::Kind::kDeterministic,
-     "a fixed number of Algorithm-2 calls (or planner iterations) per cycle; runs repeat bit for bit"},
-    {"realtime", Budget::Kind::kRealTime, "the wall-clock delta-t per cycle"},
+     "a fixed number of Algorithm-2 calls or planner iterations per cycle; runs repeat bit for bit"},
+    {"realtime", Budget::Kind::kRealTime, "the paper's wall-clock delta-t per cycle"},
 }};
 
 inline const BudgetModeInfo* findBudgetMode(std::string_view name) {
