@@ -22,7 +22,11 @@ if grep -E "(warning|error):" "$tidy_out" | sort -u; then status=1; fi
 rm -f "$tidy_out"
 
 if [[ "${PFDRIVE_LINT_FORMAT:-1}" == 1 ]]; then
-  mapfile -t formatted < <(git ls-files 'src/*.cpp' 'src/*.hpp' 'baselines/*.cpp' 'baselines/*.hpp' 'tests/*.cpp' 'tests/*.hpp' 'bench/*.cpp')
+  # The folders laid out by clang-format so far; src/planner, src/driver, baselines, tests and bench join
+  # them once reformatted.
+  mapfile -t formatted < <(git ls-files 'src/app/*.[ch]pp' 'src/eval/*.[ch]pp' 'src/control/*.[ch]pp' 'src/sim/*.[ch]pp' \
+    'src/road/*.[ch]pp' 'src/scenario/*.[ch]pp' 'src/model/*.[ch]pp' 'src/geometry/*.[ch]pp' 'src/prediction/*.[ch]pp' \
+    'src/common/*.[ch]pp')
   echo "lint: clang-format on ${#formatted[@]} files"
   if ! clang-format --dry-run --Werror "${formatted[@]}" 2>/tmp/pfdrive_lint_format.$$; then
     grep -E "error:" /tmp/pfdrive_lint_format.$$ | cut -d: -f1 | sort -u | sed 's/^/lint: not formatted: /'

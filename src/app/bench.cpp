@@ -27,7 +27,7 @@ using json = nlohmann::ordered_json;
 namespace {
 
 constexpr const char* kDoneFile = "done.json";  // written by the bench when a run's process has ended
-constexpr int kStderrTailLines = 40;             // of a run that did not run, in the JUnit file
+constexpr int kStderrTailLines = 40;            // of a run that did not run, in the JUnit file
 
 // metrics.json flattened: nested objects become a_b keys, lists become ;-joined strings.
 void flatten(const json& j, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out) {
@@ -68,7 +68,8 @@ double numPath(const json& m, const char* a, const char* b) {
 
 std::string meanStd(const std::vector<double>& v, int digits) {
   std::vector<double> x;
-  for (double e : v) if (std::isfinite(e)) x.push_back(e);
+  for (double e : v)
+    if (std::isfinite(e)) x.push_back(e);
   if (x.empty()) return "–";
   double mean = 0.0;
   for (double e : x) mean += e;
@@ -143,8 +144,7 @@ void writeResults(const std::vector<BenchRecord>& records, const fs::path& out_d
         continue;
       }
       const json& m = r->metrics;
-      const bool ok = num(m, "collisions") == 0 && num(m, "road_departures") == 0 &&
-                      m.value("expectations_met", false);
+      const bool ok = num(m, "collisions") == 0 && num(m, "road_departures") == 0 && m.value("expectations_met", false);
       success += ok ? 1 : 0;
       coll.push_back(num(m, "collisions"));
       gap.push_back(num(m, "min_gap_m"));
@@ -162,11 +162,11 @@ void writeResults(const std::vector<BenchRecord>& records, const fs::path& out_d
     const int ran = static_cast<int>(rs.size()) - failed;
     char rate[32];
     std::snprintf(rate, sizeof(rate), "%.0f %%", ran > 0 ? 100.0 * success / ran : 0.0);
-    md << "| " << key.first << " | " << key.second << " | " << rs.size() << " | " << rate << " | " << failed
-       << " | " << meanStd(coll, 2) << " | " << meanStd(gap, 2) << " | " << meanStd(speed, 2) << " | "
-       << meanStd(dist, 0) << " | " << meanStd(lc, 1) << " | " << meanStd(fb, 1) << " | " << meanStd(p50, 2)
-       << " | " << meanStd(p99, 2) << " | " << meanStd(cost, 1) << " | " << meanStd(ttc, 2) << " | "
-       << meanStd(lat, 2) << " | " << meanStd(jerk, 1) << " | " << meanStd(scores(rs), 3) << " |\n";
+    md << "| " << key.first << " | " << key.second << " | " << rs.size() << " | " << rate << " | " << failed << " | "
+       << meanStd(coll, 2) << " | " << meanStd(gap, 2) << " | " << meanStd(speed, 2) << " | " << meanStd(dist, 0)
+       << " | " << meanStd(lc, 1) << " | " << meanStd(fb, 1) << " | " << meanStd(p50, 2) << " | " << meanStd(p99, 2)
+       << " | " << meanStd(cost, 1) << " | " << meanStd(ttc, 2) << " | " << meanStd(lat, 2) << " | " << meanStd(jerk, 1)
+       << " | " << meanStd(scores(rs), 3) << " |\n";
   }
   md << "\nsuccess: exit 0 (expectations met), no collision, no road departure; failed: the run's process "
         "crashed or could not run (its stderr is kept in runs/<id>/stderr.txt). Mean ± standard deviation "
@@ -176,8 +176,10 @@ void writeResults(const std::vector<BenchRecord>& records, const fs::path& out_d
     char bound[32];
     std::snprintf(bound, sizeof(bound), "%.3f", *min_score);
     if (gate_failures.empty()) {
-      md << "\nScore gate (--min-score " << bound << "): passed; every scenario × planner has a mean score of at "
-            "least " << bound << ".\n";
+      md << "\nScore gate (--min-score " << bound
+         << "): passed; every scenario × planner has a mean score of at "
+            "least "
+         << bound << ".\n";
     } else {
       md << "\nScore gate (--min-score " << bound << "): **failed** for\n\n";
       for (const std::string& f : gate_failures) md << "* " << f << "\n";
@@ -206,8 +208,9 @@ std::vector<BenchRecord> collect(const std::vector<fs::path>& dirs) {
 
 // Starts `pfdrive run` for one run with its output in run_dir. Returns the child's pid.
 pid_t launch(const BenchOptions& o, const BenchRun& r, const fs::path& run_dir) {
-  std::vector<std::string> args = {o.self.string(), "run", r.scenario.string(), "--planner", r.planner,
-                                   "--seed", std::to_string(r.seed), "--out", run_dir.string(), "--quiet"};
+  std::vector<std::string> args = {o.self.string(),  "run",    r.scenario.string(),    "--planner",
+                                   r.planner,        "--seed", std::to_string(r.seed), "--out",
+                                   run_dir.string(), "--quiet"};
   if (o.duration_s) {
     char buf[64];
     std::snprintf(buf, sizeof(buf), "%.17g", *o.duration_s);
@@ -322,8 +325,8 @@ eval::RunReport runReport(const BenchRecord& r) {
   if (r.outcome == "failed") {
     const fs::path err = r.dir / "stderr.txt";
     const std::string tail = eval::fileTail(err, kStderrTailLines);
-    report.log_tail = tail.empty() ? err.string() + ": empty or absent\n"
-                                   : "last lines of " + err.string() + ":\n" + tail;
+    report.log_tail =
+        tail.empty() ? err.string() + ": empty or absent\n" : "last lines of " + err.string() + ":\n" + tail;
   }
   return report;
 }
@@ -453,8 +456,8 @@ int finishBench(const std::vector<BenchRecord>& records, const std::vector<Bench
   if (!o.quiet) {
     std::fprintf(stderr, "bench: %zu runs, %d failed, %d missed their expectations; %s/results.csv%s%s%s\n",
                  records.size() + never, failed + static_cast<int>(never), missed, o.out_dir.string().c_str(),
-                 o.write_summary ? (", " + o.out_dir.string() + "/summary.md").c_str() : "",
-                 o.junit ? ", " : "", o.junit ? o.junit->string().c_str() : "");
+                 o.write_summary ? (", " + o.out_dir.string() + "/summary.md").c_str() : "", o.junit ? ", " : "",
+                 o.junit ? o.junit->string().c_str() : "");
   }
   for (const BenchRecord& r : records) {
     if (r.outcome == "failed") {

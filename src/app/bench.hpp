@@ -26,9 +26,9 @@ struct BenchOptions {
   int shard_index = 0;  // 0-based K-1 of --shard K/N
   int shard_count = 1;
   bool quiet = false;
-  bool write_summary = true;     // summary.md per scenario and planner (the sweep writes its own)
-  std::filesystem::path self;    // the pfdrive binary to run
-  std::filesystem::path runner;  // optional wrapper: `runner self run ...`
+  bool write_summary = true;                   // summary.md per scenario and planner (the sweep writes its own)
+  std::filesystem::path self;                  // the pfdrive binary to run
+  std::filesystem::path runner;                // optional wrapper: `runner self run ...`
   std::optional<std::filesystem::path> junit;  // JUnit XML: one test case per run
   std::string junit_suite = "pfdrive bench";   // the test suite's name in it
   std::optional<double> min_score;             // the score gate in [0, 1] (see benchExitCode)
@@ -47,9 +47,9 @@ struct BenchRecord {
   std::string id, scenario, planner, outcome;  // outcome: ok | missed | failed
   std::uint64_t seed = 0;
   int exit_code = -1;
-  int signal = 0;                       // the signal that killed the run, 0 when none
-  double wall_s = 0.0;                  // the run process's wall-clock seconds (0 when unknown)
-  std::filesystem::path dir;            // runs/<id>
+  int signal = 0;                                           // the signal that killed the run, 0 when none
+  double wall_s = 0.0;                                      // the run process's wall-clock seconds (0 when unknown)
+  std::filesystem::path dir;                                // runs/<id>
   std::vector<std::pair<std::string, std::string>> fields;  // metrics.json flattened
   nlohmann::ordered_json metrics;
 };

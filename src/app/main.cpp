@@ -5,20 +5,20 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <sstream>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "app/bench.hpp"
 #include "app/embedded.hpp"
-#include "app/sweep.hpp"
 #include "app/runner.hpp"
+#include "app/sweep.hpp"
 #include "common/errors.hpp"
 #include "eval/junit.hpp"
 #include "planner/registry.hpp"
@@ -141,8 +141,9 @@ void addRunCommand(CLI::App& app, RunArgs& a) {
                   "Ego planner/driver: " + describedNames(pfdrive::planner::kPlanners) +
                       " (default: the scenario's ego.driver.name)");
   run->add_option("--seed", a.seed, "Random seed for SUMO and the planner (default: the scenario's seed)");
-  run->add_option("--out", a.out, "Run directory for metrics.json, trace.csv, fcd.xml, sumo.log "
-                                  "(default: runs/<scenario>-<planner>-seed<N>)");
+  run->add_option("--out", a.out,
+                  "Run directory for metrics.json, trace.csv, fcd.xml, sumo.log "
+                  "(default: runs/<scenario>-<planner>-seed<N>)");
   run->add_option("--duration", a.duration, "Simulated seconds (default: the scenario's duration_s)");
   run->add_option("--controller", a.controller,
                   "What tracks a planner's plan: nmpc (Ipopt, every step) or feedforward (the plan's own "
@@ -155,13 +156,16 @@ void addRunCommand(CLI::App& app, RunArgs& a) {
   run->add_flag("--quiet,-q", a.ro.quiet, "Print no summary");
   run->add_flag("--gui", a.ro.gui,
                 "Run in sumo-gui (needs an X display, e.g. xvfb-run) and draw each cycle's plan and particles");
-  run->add_option("--gui-delay", a.ro.gui_delay_ms, "With --gui: sumo-gui's delay in ms per simulated second "
-                                                    "(default 0: as fast as it draws; 1000: about real time)");
+  run->add_option("--gui-delay", a.ro.gui_delay_ms,
+                  "With --gui: sumo-gui's delay in ms per simulated second "
+                  "(default 0: as fast as it draws; 1000: about real time)");
   run->add_option("--screenshot", a.screenshot, "With --gui: write a PNG of sumo-gui's view at the end of the run");
-  run->add_option("--junit", a.junit, "Also write JUnit XML for CI: the run as one test case (a failure when it "
-                                      "missed its expectations, an error when it could not run)");
-  run->footer("Exit codes: 0 ran and met its expectations; 1 ran and missed one; 2 bad input; 3 the simulator "
-              "failed (what was measured until then is written).");
+  run->add_option("--junit", a.junit,
+                  "Also write JUnit XML for CI: the run as one test case (a failure when it "
+                  "missed its expectations, an error when it could not run)");
+  run->footer(
+      "Exit codes: 0 ran and met its expectations; 1 ran and missed one; 2 bad input; 3 the simulator "
+      "failed (what was measured until then is written).");
 }
 
 int runCommand(RunArgs& a) {
@@ -209,13 +213,14 @@ struct BenchArgs {
 };
 
 void addBenchCommand(CLI::App& app, BenchArgs& a) {
-  CLI::App* bench = app.add_subcommand("bench", "Run scenarios x planners x seeds, one process per run, and "
-                                                "summarise (results.csv, summary.md)");
+  CLI::App* bench = app.add_subcommand("bench",
+                                       "Run scenarios x planners x seeds, one process per run, and "
+                                       "summarise (results.csv, summary.md)");
   a.command = bench;
   bench->add_option("SCENARIOS", a.scenarios, "Scenario YAML files");
-  bench->add_option("--planners", a.planners, "Comma-separated planners, of " +
-                                                  pfdrive::planner::joinedNames(pfdrive::planner::kPlanners) +
-                                                  " (default: pf,lanekeep)");
+  bench->add_option("--planners", a.planners,
+                    "Comma-separated planners, of " + pfdrive::planner::joinedNames(pfdrive::planner::kPlanners) +
+                        " (default: pf,lanekeep)");
   bench->add_option("--seeds", a.seeds, "Seeds: a list and ranges, e.g. 1-20 or 1,3,5-7 (default: 1)");
   bench->add_option("--jobs,-j", a.bo.jobs, "Runs at a time (default: the number of cores)");
   bench->add_option("--out", a.out, "Bench directory (default: bench); finished runs in it are not redone");
@@ -225,16 +230,20 @@ void addBenchCommand(CLI::App& app, BenchArgs& a) {
   bench->add_option("--controller", a.controller, "nmpc or feedforward, for every run");
   bench->add_option("--shard", a.shard, "K/N: run only the K-th of N slices of the sweep (cluster array jobs)");
   bench->add_option("--merge", a.merge_dirs, "Combine these bench directories into --out instead of running");
-  bench->add_option("--runner", a.runner, "A wrapper each run is started under, given this pfdrive's path and "
-                                          "the run's arguments (like nice or valgrind)");
+  bench->add_option("--runner", a.runner,
+                    "A wrapper each run is started under, given this pfdrive's path and "
+                    "the run's arguments (like nice or valgrind)");
   bench->add_flag("--quiet,-q", a.bo.quiet, "No progress lines");
-  bench->add_option("--junit", a.junit, "Also write JUnit XML for CI: one test case per run (classname the "
-                                        "scenario, name \"<planner> seed <N>\")");
-  bench->add_option("--min-score", a.min_score, "Score gate in [0, 1]: exit 1 when a scenario x planner's mean "
-                                                "score (metrics.json score) is below it, or it has none");
-  bench->footer("Exit codes: 0 every run met its expectations (and the --min-score gate passed); 1 a run missed "
-                "its expectations, or the gate failed; 2 bad input; 3 a run crashed, was killed or could not run "
-                "(its stderr is in runs/<id>/stderr.txt). The same for --merge, over the merged runs.");
+  bench->add_option("--junit", a.junit,
+                    "Also write JUnit XML for CI: one test case per run (classname the "
+                    "scenario, name \"<planner> seed <N>\")");
+  bench->add_option("--min-score", a.min_score,
+                    "Score gate in [0, 1]: exit 1 when a scenario x planner's mean "
+                    "score (metrics.json score) is below it, or it has none");
+  bench->footer(
+      "Exit codes: 0 every run met its expectations (and the --min-score gate passed); 1 a run missed "
+      "its expectations, or the gate failed; 2 bad input; 3 a run crashed, was killed or could not run "
+      "(its stderr is in runs/<id>/stderr.txt). The same for --merge, over the merged runs.");
 }
 
 int benchCommand(BenchArgs& a) {
@@ -284,16 +293,17 @@ struct SweepArgs {
 };
 
 void addSweepCommand(CLI::App& app, SweepArgs& a) {
-  CLI::App* sweep = app.add_subcommand("sweep", "The safety sweep: randomized episodes on the circuit from a seed "
-                                                "(OV count, start gaps, speeds, stops, cut-ins), every planner on "
-                                                "each; per-planner collisions (ego at fault or not), departures, "
-                                                "fallbacks, TTC (sweep.md, sweep.csv)");
+  CLI::App* sweep = app.add_subcommand("sweep",
+                                       "The safety sweep: randomized episodes on the circuit from a seed "
+                                       "(OV count, start gaps, speeds, stops, cut-ins), every planner on "
+                                       "each; per-planner collisions (ego at fault or not), departures, "
+                                       "fallbacks, TTC (sweep.md, sweep.csv)");
   a.command = sweep;
   sweep->add_option("--episodes,-n", a.so.episodes, "Number of episodes (default: 20)");
   sweep->add_option("--seed", a.so.seed, "Seed of the episode generator (default: 1)");
-  sweep->add_option("--planners", a.planners, "Comma-separated planners, of " +
-                                                  pfdrive::planner::joinedNames(pfdrive::planner::kPlanners) +
-                                                  " (default: pf)");
+  sweep->add_option(
+      "--planners", a.planners,
+      "Comma-separated planners, of " + pfdrive::planner::joinedNames(pfdrive::planner::kPlanners) + " (default: pf)");
   sweep->add_option("--duration", a.so.duration_s, "Simulated seconds of every episode (default: 60)");
   sweep->add_option("--jobs,-j", a.so.bench.jobs, "Runs at a time (default: the number of cores)");
   sweep->add_option("--controller", a.controller, "nmpc or feedforward, for every run");
@@ -301,11 +311,13 @@ void addSweepCommand(CLI::App& app, SweepArgs& a) {
   sweep->add_option("--out", a.out, "Sweep directory (default: sweep); finished runs in it are not redone");
   sweep->add_flag("--generate-only", a.so.generate_only, "Write the episodes, run nothing");
   sweep->add_flag("--quiet,-q", a.so.bench.quiet, "No progress lines");
-  sweep->add_option("--junit", a.junit, "Also write JUnit XML for CI: one test case per episode and planner "
-                                        "(classname the episode, name \"<planner> seed <S>\")");
-  sweep->footer("Exit codes: 0 every run met its expectations; 1 a run missed them; 2 bad input; 3 a run "
-                "crashed, was killed or could not run (its stderr is in runs/<id>/stderr.txt). With "
-                "--generate-only 0 once the episodes are written.");
+  sweep->add_option("--junit", a.junit,
+                    "Also write JUnit XML for CI: one test case per episode and planner "
+                    "(classname the episode, name \"<planner> seed <S>\")");
+  sweep->footer(
+      "Exit codes: 0 every run met its expectations; 1 a run missed them; 2 bad input; 3 a run "
+      "crashed, was killed or could not run (its stderr is in runs/<id>/stderr.txt). With "
+      "--generate-only 0 once the episodes are written.");
 }
 
 int sweepCommand(SweepArgs& a) {
@@ -320,9 +332,10 @@ int sweepCommand(SweepArgs& a) {
 }
 
 void addPlotCommand(CLI::App& app) {
-  CLI::App* plot = app.add_subcommand("plot", "Draw a run directory (snapshots like the paper's Figs. 3 and 4, "
-                                              "steering and speed profiles like Fig. 5, a speed/gap/TTC timeline) "
-                                              "or a bench directory (per-planner summary) as PNGs");
+  CLI::App* plot = app.add_subcommand("plot",
+                                      "Draw a run directory (snapshots like the paper's Figs. 3 and 4, "
+                                      "steering and speed profiles like Fig. 5, a speed/gap/TTC timeline) "
+                                      "or a bench directory (per-planner summary) as PNGs");
   plot->footer("Usage: pfdrive plot DIR [--out OUTDIR] [--times T1,T2,...] [--net FILE]");
 }
 

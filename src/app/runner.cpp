@@ -13,8 +13,8 @@ namespace pfdrive::app {
 const planner::PlannerInfo& plannerOption(std::string_view option, const std::string& name) {
   const planner::PlannerInfo* p = planner::findPlanner(name);
   if (!p) {
-    throw InputError(std::string(option) + ": unknown planner \"" + name + "\" (available: " +
-                     planner::joinedNames(planner::kPlanners) + ")");
+    throw InputError(std::string(option) + ": unknown planner \"" + name +
+                     "\" (available: " + planner::joinedNames(planner::kPlanners) + ")");
   }
   return *p;
 }

@@ -19,7 +19,7 @@ struct RunOptions {
   std::optional<std::filesystem::path> out_dir;   // default runs/<scenario>-<planner>-seed<N>
   std::optional<std::string> controller;          // "nmpc" or "feedforward": overrides ego.driver.controller
   std::optional<std::string> budget;              // a planner::kBudgetModes name: overrides ego.driver.pf.budget.mode
-  bool particles = false;  // write particles.csv (the PF planner's particles of every cycle)
+  bool particles = false;                         // write particles.csv (the PF planner's particles of every cycle)
   bool quiet = false;
   bool gui = false;           // run in sumo-gui with the live view (plan and particles drawn every cycle)
   double gui_delay_ms = 0.0;  // sumo-gui's delay per simulated second [ms] (1000: about real time)

@@ -39,8 +39,8 @@ double number(const json& m, const char* key, double otherwise) {
 
 struct PlannerTally {
   int runs = 0;
-  int failed = 0;                 // the process crashed or could not run
-  int simulator_errors = 0;       // exit 3
+  int failed = 0;            // the process crashed or could not run
+  int simulator_errors = 0;  // exit 3
   int episodes_with_collision = 0;
   int collisions = 0;
   int collisions_ego_at_fault = 0;
@@ -49,7 +49,7 @@ struct PlannerTally {
   long fallbacks = 0;
   long brake_fallbacks = 0;
   int expectations_met = 0;
-  std::vector<double> min_ttc;    // per episode with a finite TTC
+  std::vector<double> min_ttc;  // per episode with a finite TTC
   double speed_sum = 0.0;
 };
 
@@ -125,7 +125,8 @@ void writeReports(const SweepOptions& o, const std::vector<BenchRun>& runs) {
        << (t.min_ttc.empty() ? "–" : fixed(quantile(t.min_ttc, 0.05), 2)) << " | " << fixed(per(t.speed_sum), 2)
        << " | " << t.expectations_met << " |\n";
   }
-  md << "\n" << o.episodes << " episodes of " << fixed(o.duration_s, 0) << " s from seed " << o.seed
+  md << "\n"
+     << o.episodes << " episodes of " << fixed(o.duration_s, 0) << " s from seed " << o.seed
      << " (episodes/ep_NNNN.yaml). Collisions are contact episodes with an OV; the ego is not at fault when it "
         "was standing, was hit from behind, or the OV cut in with a TTC below 2 s (collision_log in each run's "
         "metrics.json says which). min TTC: the smallest over all episodes; TTC p5: the 5th "
@@ -186,7 +187,8 @@ int runSweep(const SweepOptions& o) {
   const int rc = runBench(bo);
   writeReports(o, planRuns(bo));
   if (!o.bench.quiet) {
-    std::fprintf(stderr, "sweep: %s/sweep.md, %s/sweep.csv\n", bo.out_dir.string().c_str(), bo.out_dir.string().c_str());
+    std::fprintf(stderr, "sweep: %s/sweep.md, %s/sweep.csv\n", bo.out_dir.string().c_str(),
+                 bo.out_dir.string().c_str());
   }
   return rc;
 }

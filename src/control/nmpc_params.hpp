@@ -5,28 +5,28 @@
 namespace pfdrive::control {
 
 struct NmpcParams {
-  int horizon_steps = 10;         // N: shooting intervals over the horizon
-  double step_s = 0.1;            // length of one interval [s] (horizon N * step_s = 1 s)
+  int horizon_steps = 10;           // N: shooting intervals over the horizon
+  double step_s = 0.1;              // length of one interval [s] (horizon N * step_s = 1 s)
   double control_period_s = 0.025;  // how long the returned input is applied [s] (warm-start shift, clamp)
   // A new solve at most this often [s] while the plan stays the same; in the periods between, the last
   // solution's input at the new time (the NMPC's own inputs are held step_s anyway). control_period_s or
   // less solves every period.
   double solve_period_s = 0.025;
   // Cost weights, per squared residual in SI units.
-  double w_position = 1.0;        // [1/m^2]
-  double w_heading = 1.0;         // [1/rad^2]
-  double w_speed = 1.0;           // [1/(m/s)^2]
-  double w_steer = 1.0;           // [1/rad^2] delta against the plan's steering angle
-  double w_accel = 0.1;           // [1/(m/s^2)^2]
-  double w_steer_rate = 1.0;      // [1/(rad/s)^2]
-  int max_iterations = 30;        // Ipopt max_iter; 0 makes every solve fail (test hook for the fallback)
+  double w_position = 1.0;    // [1/m^2]
+  double w_heading = 1.0;     // [1/rad^2]
+  double w_speed = 1.0;       // [1/(m/s)^2]
+  double w_steer = 1.0;       // [1/rad^2] delta against the plan's steering angle
+  double w_accel = 0.1;       // [1/(m/s^2)^2]
+  double w_steer_rate = 1.0;  // [1/(rad/s)^2]
+  int max_iterations = 30;    // Ipopt max_iter; 0 makes every solve fail (test hook for the fallback)
   // Real-time mode only: a solve also stops once it has used max_cpu_s of process CPU time (checked
   // between Ipopt iterations). Off (the deterministic mode), max_iterations alone bounds a solve and no
   // clock takes part in any decision, so a run does the same on any machine under any load.
   bool cpu_cap = false;
-  double max_cpu_s = 0.01;        // [s], with cpu_cap
-  double tolerance = 1e-4;        // Ipopt tol (unscaled KKT error; constraint violation <= 1e-4 as well)
-  bool warm_start = true;         // shift the previous primal-dual solution into the next solve
+  double max_cpu_s = 0.01;  // [s], with cpu_cap
+  double tolerance = 1e-4;  // Ipopt tol (unscaled KKT error; constraint violation <= 1e-4 as well)
+  bool warm_start = true;   // shift the previous primal-dual solution into the next solve
 };
 
 }  // namespace pfdrive::control

@@ -18,10 +18,14 @@ namespace pfdrive::control {
 
 const char* trackStatusName(TrackStatus s) {
   switch (s) {
-    case TrackStatus::kSolved: return "solved";
-    case TrackStatus::kHeld: return "held";
-    case TrackStatus::kFallbackShifted: return "fallback_shifted";
-    case TrackStatus::kFallbackFeedforward: return "fallback_feedforward";
+    case TrackStatus::kSolved:
+      return "solved";
+    case TrackStatus::kHeld:
+      return "held";
+    case TrackStatus::kFallbackShifted:
+      return "fallback_shifted";
+    case TrackStatus::kFallbackFeedforward:
+      return "fallback_feedforward";
   }
   return "?";
 }
@@ -105,8 +109,8 @@ class TrackingNlp final : public Ipopt::TNLP {
     }
     return true;
   }
-  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool, Index,
-              Index* iRow, Index* jCol, Number* values) override {
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool, Index, Index* iRow,
+              Index* jCol, Number* values) override {
     if (values == nullptr) {
       tr_.hessianStructure(iRow, jCol);
     } else {
@@ -114,8 +118,8 @@ class TrackingNlp final : public Ipopt::TNLP {
     }
     return true;
   }
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L, const Number* z_U,
-                         Index m, const Number*, const Number* lambda, Number, const Ipopt::IpoptData*,
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L, const Number* z_U, Index m,
+                         const Number*, const Number* lambda, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     std::copy_n(x, n, solution_.z.begin());
     std::copy_n(z_L, n, solution_.z_lo.begin());
@@ -180,7 +184,7 @@ struct NmpcTracker::Impl {
   PrimalDual solution;  // Ipopt's final iterate
   PrimalDual previous;  // the last converged solution, at time previous_t_s
   double previous_t_s = 0.0;
-  double previous_plan_t0_s = 0.0;   // the plan the previous solution tracked (its start and length)
+  double previous_plan_t0_s = 0.0;  // the plan the previous solution tracked (its start and length)
   std::size_t previous_plan_size = 0;
   bool have_previous = false;
   bool warm_ok = false;  // false after a failure: the next solve starts cold
@@ -313,7 +317,8 @@ struct NmpcTracker::Impl {
       const int o = NmpcTranscription::stateOffset(j);
       for (int i = 0; i < kNx; ++i) {
         auto node_val = [&](const std::vector<double>& v) {
-          return interpolateNodes(r, n_steps, [&](int k) { return v[static_cast<std::size_t>(NmpcTranscription::stateOffset(k) + i)]; });
+          return interpolateNodes(
+              r, n_steps, [&](int k) { return v[static_cast<std::size_t>(NmpcTranscription::stateOffset(k) + i)]; });
         };
         start.z[o + i] = node_val(p.z);
         start.z_lo[o + i] = node_val(p.z_lo);
@@ -323,7 +328,9 @@ struct NmpcTracker::Impl {
         const int q = NmpcTranscription::inputOffset(j);
         for (int i = 0; i < kNu; ++i) {
           auto input_val = [&](const std::vector<double>& v) {
-            return interpolateNodes(r, n_steps - 1, [&](int k) { return v[static_cast<std::size_t>(NmpcTranscription::inputOffset(k) + i)]; });
+            return interpolateNodes(r, n_steps - 1, [&](int k) {
+              return v[static_cast<std::size_t>(NmpcTranscription::inputOffset(k) + i)];
+            });
           };
           start.z[q + i] = input_val(p.z);
           start.z_lo[q + i] = input_val(p.z_lo);
@@ -331,7 +338,8 @@ struct NmpcTracker::Impl {
         }
         // The multipliers of x_{j+1} = step(x_j, u_j) belong to interval j.
         for (int i = 0; i < kNx; ++i) {
-          start.lambda[kNx * j + i] = interpolateNodes(r, n_steps - 1, [&](int k) { return p.lambda[static_cast<std::size_t>(kNx * k + i)]; });
+          start.lambda[kNx * j + i] =
+              interpolateNodes(r, n_steps - 1, [&](int k) { return p.lambda[static_cast<std::size_t>(kNx * k + i)]; });
         }
       }
       if (r > n_steps && j > 0) {
@@ -360,7 +368,8 @@ struct NmpcTracker::Impl {
       res.status = TrackStatus::kHeld;
       res.u = model::clampInput(measured, previousInputAt(shift_s), params.control_period_s, vehicle);
     } else {
-      const bool solved = measured.allFinite() && !plan.x.empty() && solve(t_s, shift_s, previous_usable, measured, plan, res);
+      const bool solved =
+          measured.allFinite() && !plan.x.empty() && solve(t_s, shift_s, previous_usable, measured, plan, res);
       if (solved) {
         accept(t_s, plan, res);
       } else {
@@ -413,8 +422,8 @@ struct NmpcTracker::Impl {
     }
     const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
     res.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
-    return (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) &&
-           nlp->hasSolution() && solution.allFinite();
+    return (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) && nlp->hasSolution() &&
+           solution.allFinite();
   }
 
   // The solution becomes the previous one (warm start, held and shifted inputs); u is its first input.
@@ -462,8 +471,8 @@ NmpcTracker::NmpcTracker(const NmpcParams& params, const model::VehicleParams& v
   if (params.max_iterations < 0) throw std::invalid_argument("NmpcParams::max_iterations must be >= 0");
   if (!(params.max_cpu_s > 0.0)) throw std::invalid_argument("NmpcParams::max_cpu_s must be > 0");
   if (!(params.tolerance > 0.0)) throw std::invalid_argument("NmpcParams::tolerance must be > 0");
-  for (double w : {params.w_position, params.w_heading, params.w_speed, params.w_steer, params.w_accel,
-                   params.w_steer_rate}) {
+  for (double w :
+       {params.w_position, params.w_heading, params.w_speed, params.w_steer, params.w_accel, params.w_steer_rate}) {
     if (!(w >= 0.0)) throw std::invalid_argument("NmpcParams: cost weights must be >= 0");
   }
   impl_ = std::make_unique<Impl>(params, vehicle);

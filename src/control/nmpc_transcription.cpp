@@ -49,11 +49,9 @@ struct JacEntry {
   int col;
 };
 constexpr std::array<JacEntry, 21> kStepJacPattern = {{
-    {kPX, 0}, {kPX, 2}, {kPX, 3}, {kPX, 4}, {kPX, 5}, {kPX, 6},
-    {kPY, 1}, {kPY, 2}, {kPY, 3}, {kPY, 4}, {kPY, 5}, {kPY, 6},
-    {kPsi, 2}, {kPsi, 3}, {kPsi, 4}, {kPsi, 5}, {kPsi, 6},
-    {kVx, 3}, {kVx, 5},
-    {kDelta, 4}, {kDelta, 6},
+    {kPX, 0},  {kPX, 2},  {kPX, 3},  {kPX, 4}, {kPX, 5}, {kPX, 6},    {kPY, 1},
+    {kPY, 2},  {kPY, 3},  {kPY, 4},  {kPY, 5}, {kPY, 6}, {kPsi, 2},   {kPsi, 3},
+    {kPsi, 4}, {kPsi, 5}, {kPsi, 6}, {kVx, 3}, {kVx, 5}, {kDelta, 4}, {kDelta, 6},
 }};
 
 // Hessian pattern of one stage (lower triangle, local indices): the cost diagonal on px, py, and the
@@ -265,8 +263,7 @@ void NmpcTranscription::hessianStructure(int* rows, int* cols) const {
   }
 }
 
-void NmpcTranscription::hessianValues(const double* z, double obj_factor, const double* lambda,
-                                      double* values) const {
+void NmpcTranscription::hessianValues(const double* z, double obj_factor, const double* lambda, double* values) const {
   // Cost: constant diagonal 2 w. The state cost starts at node 1 (x_0 is fixed).
   Vec7 stage_cost;
   stage_cost << w_.position, w_.position, w_.heading, w_.speed, w_.steer, w_.accel, w_.steer_rate;

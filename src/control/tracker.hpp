@@ -11,9 +11,9 @@ namespace pfdrive::control {
 
 struct TrackOutput {
   model::Input u = model::Input::Zero();
-  bool solved = true;         // false when the controller fell back
+  bool solved = true;  // false when the controller fell back
   double solve_ms = 0.0;
-  bool solve_ran = true;      // false when the controller held its last solution this period (no solve)
+  bool solve_ran = true;  // false when the controller held its last solution this period (no solve)
   bool has_prediction = false;
   double predicted_steer_rad = 0.0;  // the controller's predicted steering angle one of its steps ahead
   double predicted_speed_mps = 0.0;

@@ -33,16 +33,16 @@ struct ComfortBounds {
   double max_lon_accel_mps2 = 2.40;
   double max_abs_lat_accel_mps2 = 4.89;
   double max_abs_lon_jerk_mps3 = 4.13;
-  double max_abs_jerk_mps3 = 8.37;       // magnitude of the jerk vector (longitudinal, lateral)
+  double max_abs_jerk_mps3 = 8.37;  // magnitude of the jerk vector (longitudinal, lateral)
   double max_abs_yaw_rate_rad_s = 0.95;
   double max_abs_yaw_accel_rad_s2 = 1.93;
 };
 
 // Extremes of the filtered values over a run; 0 where the run was too short to have any.
 struct ComfortSummary {
-  double window_s = 0.0;                 // 2h as used: 2n steps
-  long accel_samples = 0;                // samples with a first derivative
-  long jerk_samples = 0;                 // samples with a second derivative
+  double window_s = 0.0;   // 2h as used: 2n steps
+  long accel_samples = 0;  // samples with a first derivative
+  long jerk_samples = 0;   // samples with a second derivative
   double lon_accel_min_mps2 = 0.0;
   double lon_accel_max_mps2 = 0.0;
   double lat_accel_max_abs_mps2 = 0.0;

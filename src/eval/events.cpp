@@ -225,8 +225,8 @@ std::vector<Event> readEventsCsv(const std::filesystem::path& file) {
     if (c.size() < 6) throw InputError(file.string() + ": expected 6 cells in \"" + line + "\"");
     Event e;
     e.t_s = number(c[0]);
-    const auto kind = std::find_if(std::begin(kinds), std::end(kinds),
-                                   [&](EventKind k) { return c[1] == eventName(k); });
+    const auto kind =
+        std::find_if(std::begin(kinds), std::end(kinds), [&](EventKind k) { return c[1] == eventName(k); });
     if (kind == std::end(kinds)) throw InputError(file.string() + ": unknown event \"" + c[1] + "\"");
     e.kind = *kind;
     e.ov = c[2];

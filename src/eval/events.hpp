@@ -15,11 +15,11 @@ namespace pfdrive::eval {
 struct TraceSample {
   double t_s = 0.0;
   double v_mps = 0.0;
-  int lane = -1;                 // -1: off the road
-  std::string nearest_ov;        // the OV nearest to the ego (box distance), empty when none
+  int lane = -1;           // -1: off the road
+  std::string nearest_ov;  // the OV nearest to the ego (box distance), empty when none
   double nearest_ds_m = std::numeric_limits<double>::quiet_NaN();  // its centre's arc length - the ego's
                                                                    // (+ ahead), shortest way round [m]
-  std::string lead_ov;           // the nearest OV ahead reaching into the ego's lane, empty when none
+  std::string lead_ov;  // the nearest OV ahead reaching into the ego's lane, empty when none
   double lead_gap_m = std::numeric_limits<double>::quiet_NaN();  // bumper to bumper along the road [m]
   double lead_v_mps = std::numeric_limits<double>::quiet_NaN();
 };

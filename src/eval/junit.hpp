@@ -17,12 +17,12 @@ namespace pfdrive::eval {
 struct RunReport {
   std::string scenario;  // the scenario's name (file stem): the test case's classname
   std::string planner;
-  std::string seed;      // as text: a run that could not start may not know its seed
-  double wall_s = 0.0;   // the run's wall-clock seconds
-  int exit_code = -1;    // of `pfdrive run`; -1 when it did not exit normally
-  int signal = 0;        // the signal that killed it, 0 when none
+  std::string seed;     // as text: a run that could not start may not know its seed
+  double wall_s = 0.0;  // the run's wall-clock seconds
+  int exit_code = -1;   // of `pfdrive run`; -1 when it did not exit normally
+  int signal = 0;       // the signal that killed it, 0 when none
   bool has_metrics = false;
-  std::string status;    // metrics.json status (ok, or why the run stopped)
+  std::string status;  // metrics.json status (ok, or why the run stopped)
   std::vector<std::string> expectations_failed;
   int collisions = 0;
   int collisions_ego_at_fault = 0;

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <limits>
+#include <regex>
 
 #include <nlohmann/json.hpp>
 
@@ -38,7 +38,8 @@ void MetricsRecorder::add(const StepSample& s) {
       const auto why = s.not_ego_fault.find(id);
       const bool at_fault = why == s.not_ego_fault.end();
       m_.collisions_ego_at_fault += at_fault ? 1 : 0;
-      m_.collision_log.push_back({s.t_s, id + (at_fault ? ": ego at fault" : ": not the ego's fault (" + why->second + ")")});
+      m_.collision_log.push_back(
+          {s.t_s, id + (at_fault ? ": ego at fault" : ": not the ego's fault (" + why->second + ")")});
       if (s.sumo_colliding.count(id)) {
         ++m_.sumo_collisions;
       }
@@ -98,9 +99,8 @@ RunMetrics MetricsRecorder::finish(const scenario::Expectations& e, double wall_
     ++n;
   }
   m.lane_rmse_m = n > 0 ? std::sqrt(sq / static_cast<double>(n)) : 0.0;
-  m.progress_ratio = m.nominal_speed_mps > 0.0 && m.sim_time_s > 0.0
-                          ? m.distance_m / (m.nominal_speed_mps * m.sim_time_s)
-                          : 0.0;
+  m.progress_ratio =
+      m.nominal_speed_mps > 0.0 && m.sim_time_s > 0.0 ? m.distance_m / (m.nominal_speed_mps * m.sim_time_s) : 0.0;
   m.comfort = comfort_.summary();
   m.comfort_exceeded = exceededComfortBounds(m.comfort);
   m.comfortable = m.comfort_exceeded.empty();

@@ -15,20 +15,20 @@ namespace pfdrive::eval {
 // What the loop measured at one step, after the simulator moved.
 struct StepSample {
   double t_s = 0.0;
-  double speed_mps = 0.0;                 // of the rear-axle centre, the plant's true state
-  double yaw_rad = 0.0;                   // heading psi, the plant's true state (wrapped or not)
-  double ds_m = 0.0;                      // progress along the road since the previous sample
-  int lane = -1;                          // lane of the ego's body centre, -1 off the road
-  bool off_road = false;                  // some corner of the ego's box is outside the road (eq. (3))
-  double min_gap_m = 0.0;                 // smallest box-to-box distance to any OV (inf with none)
-  std::set<std::string> colliding;        // OVs in contact: SUMO's report or our box overlap
-  std::set<std::string> sumo_colliding;   // SUMO's report alone
+  double speed_mps = 0.0;                            // of the rear-axle centre, the plant's true state
+  double yaw_rad = 0.0;                              // heading psi, the plant's true state (wrapped or not)
+  double ds_m = 0.0;                                 // progress along the road since the previous sample
+  int lane = -1;                                     // lane of the ego's body centre, -1 off the road
+  bool off_road = false;                             // some corner of the ego's box is outside the road (eq. (3))
+  double min_gap_m = 0.0;                            // smallest box-to-box distance to any OV (inf with none)
+  std::set<std::string> colliding;                   // OVs in contact: SUMO's report or our box overlap
+  std::set<std::string> sumo_colliding;              // SUMO's report alone
   std::map<std::string, std::string> not_ego_fault;  // of the colliding: contacts the ego did not cause, and why
-  double ttc_s = 0.0;                     // time to collision with the leader in the ego's lane (inf: none)
-  double accel_mps2 = 0.0;                // longitudinal acceleration of the ego over the last step
-  double lat_accel_mps2 = 0.0;            // v^2 tan(delta) / L
-  double steer_rate_rad_s = 0.0;          // over the last step
-  double lane_error_m = 0.0;              // offset from the centre of the lane the ego is in
+  double ttc_s = 0.0;                                // time to collision with the leader in the ego's lane (inf: none)
+  double accel_mps2 = 0.0;                           // longitudinal acceleration of the ego over the last step
+  double lat_accel_mps2 = 0.0;                       // v^2 tan(delta) / L
+  double steer_rate_rad_s = 0.0;                     // over the last step
+  double lane_error_m = 0.0;                         // offset from the centre of the lane the ego is in
   bool in_preferred_lane = false;
 };
 
@@ -45,11 +45,11 @@ std::optional<SsmSummary> readSsm(const std::filesystem::path& file);
 // What a planner-driven run adds to the metrics.
 struct PlannerSummary {
   int planner_cycles = 0;
-  int fallbacks = 0;          // cycles without a new safe trajectory
-  int kept_committed = 0;     // of which kept the previous plan
-  int brake_fallbacks = 0;    // of which braked in lane
-  int planner_failures = 0;   // cycles whose planner returned no usable trajectory
-  int early_cycles = 0;       // cycles started early because the executed plan met an OV
+  int fallbacks = 0;         // cycles without a new safe trajectory
+  int kept_committed = 0;    // of which kept the previous plan
+  int brake_fallbacks = 0;   // of which braked in lane
+  int planner_failures = 0;  // cycles whose planner returned no usable trajectory
+  int early_cycles = 0;      // cycles started early because the executed plan met an OV
   double plan_time_p50_ms = 0.0;
   double plan_time_p99_ms = 0.0;
   double plan_time_max_ms = 0.0;
@@ -114,17 +114,17 @@ struct RunMetrics {
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   long steps = 0;
-  int collisions = 0;          // contact episodes with an OV (either detector)
-  int sumo_collisions = 0;     // the episodes SUMO itself reported
+  int collisions = 0;               // contact episodes with an OV (either detector)
+  int sumo_collisions = 0;          // the episodes SUMO itself reported
   int collisions_ego_at_fault = 0;  // of which the ego caused (not standing, not hit from behind)
-  int road_departures = 0;     // episodes of the ego's box leaving the road
+  int road_departures = 0;          // episodes of the ego's box leaving the road
   double min_gap_m = 0.0;
   double distance_m = 0.0;
   double mean_speed_mps = 0.0;
   int lane_changes = 0;
   bool expectations_met = true;
   std::vector<std::string> expectations_failed;
-  std::string status = "ok";   // ok, or why the run stopped early
+  std::string status = "ok";  // ok, or why the run stopped early
   std::optional<PlannerSummary> planner_summary;
   TrackingErrors tracking;
   // Safety and comfort.
@@ -132,7 +132,7 @@ struct RunMetrics {
   double time_ttc_below_1_5_s = 0.0;  // [s] spent with TTC < 1.5 s
   long steps_ttc_below_1_5_s = 0;     // the steps of it
   // Comfort, raw: from one step to the next.
-  double max_long_accel_mps2 = 0.0;   // max |a|
+  double max_long_accel_mps2 = 0.0;  // max |a|
   double max_lat_accel_mps2 = 0.0;
   double max_jerk_mps3 = 0.0;
   double max_steer_rate_deg_s = 0.0;
@@ -145,12 +145,12 @@ struct RunMetrics {
   double lane_rmse_m = 0.0;           // to the lane centre, outside +-3 s of a lane change
   double time_in_preferred_lane_s = 0.0;
   double nominal_speed_mps = 0.0;
-  double progress_ratio = 0.0;        // distance / (v_nom * sim_time)
+  double progress_ratio = 0.0;  // distance / (v_nom * sim_time)
   std::optional<SsmSummary> ssm;
   std::vector<RunIncident> incidents;
   std::vector<RunIncident> collision_log;  // each collision episode: when, with whom, whose fault
   ScoreTerms score_terms;
-  double score = 0.0;                 // closed-loop score in [0, 1]: score_terms.score
+  double score = 0.0;  // closed-loop score in [0, 1]: score_terms.score
 };
 
 class MetricsRecorder {
@@ -161,7 +161,9 @@ class MetricsRecorder {
                   double step_s);
   void add(const StepSample& s);
   // Plan vs executed motion at one step (steering [rad], speed [m/s], lateral [m]).
-  void addTracking(double steer_rad, double speed_mps, double lateral_m) { m_.tracking.add(steer_rad, speed_mps, lateral_m); }
+  void addTracking(double steer_rad, double speed_mps, double lateral_m) {
+    m_.tracking.add(steer_rad, speed_mps, lateral_m);
+  }
   void addIncident(double t_s, std::string what) { m_.incidents.push_back({t_s, std::move(what)}); }
   // The metrics so far with the derived fields filled and the expectations checked; may be called again.
   RunMetrics finish(const scenario::Expectations& e, double wall_time_s) const;

@@ -8,8 +8,7 @@
 
 namespace pfdrive::eval {
 
-PlanWriter::PlanWriter(const std::filesystem::path& file, const std::filesystem::path& particles_file)
-    : out_(file) {
+PlanWriter::PlanWriter(const std::filesystem::path& file, const std::filesystem::path& particles_file) : out_(file) {
   if (!out_) {
     throw InputError(file.string() + ": cannot create file");
   }
@@ -29,9 +28,9 @@ void PlanWriter::write(double t_cycle_s, const planner::PlanResult& r) {
     const model::State& x = t.x[k];
     const model::Input u = k < t.u.size() ? t.u[k] : model::Input::Zero();
     std::snprintf(buf, sizeof(buf), "%d,%.3f,%s,%s,%d,%d,%d,%.4f,%zu,%.3f,%.4f,%.4f,%.6f,%.4f,%.6f,%.4f,%.6f\n", cycle_,
-                  t_cycle_s, planner::statusName(r.status), planner::modeName(r.mode), r.diag.calls,
-                  r.diag.calls_added, r.diag.tree_nodes, t.cost, k, t.t0_s + t.dt_s * static_cast<double>(k), x[0],
-                  x[1], x[2], x[3], x[4], u[0], u[1]);
+                  t_cycle_s, planner::statusName(r.status), planner::modeName(r.mode), r.diag.calls, r.diag.calls_added,
+                  r.diag.tree_nodes, t.cost, k, t.t0_s + t.dt_s * static_cast<double>(k), x[0], x[1], x[2], x[3], x[4],
+                  u[0], u[1]);
     out_ << buf;
   }
   out_.flush();

@@ -19,8 +19,8 @@ TraceWriter::TraceWriter(const std::filesystem::path& file, int flush_every_rows
 
 void TraceWriter::write(const TraceRow& r) {
   char buf[512];
-  std::snprintf(buf, sizeof(buf), "%.3f,%.4f,%.4f,%.6f,%.4f,%.6f,%.4f,%.6f,%d,%.3f,%.4f,%.3f,", r.t_s, r.x[0],
-                r.x[1], r.x[2], r.x[3], r.x[4], r.u[0], r.u[1], r.lane, r.s_m, r.d_m, r.distance_m);
+  std::snprintf(buf, sizeof(buf), "%.3f,%.4f,%.4f,%.6f,%.4f,%.6f,%.4f,%.6f,%d,%.3f,%.4f,%.3f,", r.t_s, r.x[0], r.x[1],
+                r.x[2], r.x[3], r.x[4], r.u[0], r.u[1], r.lane, r.s_m, r.d_m, r.distance_m);
   out_ << buf << r.nearest_ov << ',';
   if (!r.nearest_ov.empty() && std::isfinite(r.gap_m)) {
     std::snprintf(buf, sizeof(buf), "%.4f", r.gap_m);

@@ -35,7 +35,7 @@ enum InputIndex : int { kAccel = 0, kSteerRate = 1 };
 
 // Geometry of the ego vehicle. The model's reference point is the rear-axle centre.
 struct VehicleGeometry {
-  double length_m = 4.5;         // bumper to bumper
+  double length_m = 4.5;  // bumper to bumper
   double width_m = 1.8;
   double wheelbase_m = 2.7;      // rear axle to front axle
   double rear_overhang_m = 0.9;  // rear bumper to rear axle
@@ -48,11 +48,11 @@ struct VehicleGeometry {
 
 // Box limits of eq. (2) plus the state limits on delta and vx.
 struct VehicleLimits {
-  double max_steer_rad = 15.0 * M_PI / 180.0;       // |delta|
+  double max_steer_rad = 15.0 * M_PI / 180.0;         // |delta|
   double max_steer_rate_rad_s = 10.5 * M_PI / 180.0;  // |delta_dot|
-  double max_accel_mps2 = 3.6;                       // a <= max_accel
-  double max_decel_mps2 = 3.6;                       // a >= -max_decel
-  double max_speed_mps = 20.0;                       // 0 <= vx <= max_speed
+  double max_accel_mps2 = 3.6;                        // a <= max_accel
+  double max_decel_mps2 = 3.6;                        // a >= -max_decel
+  double max_speed_mps = 20.0;                        // 0 <= vx <= max_speed
   // |v^2 tan(delta) / wheelbase| <= max_lat_accel: the moderate manoeuvres under which the kinematic model
   // holds (paper, Sec. II). At speed it is the binding steering limit: 5 m/s^2 at 14 m/s allows 3.9 deg.
   double max_lat_accel_mps2 = 5.0;
@@ -111,8 +111,6 @@ Input clampInput(const State& x, const Input& u, double dt, const VehicleParams&
 bool isAdmissible(const State& x, const VehicleParams& p);
 
 // Yaw rate [rad/s] of state x.
-inline double yawRate(const State& x, const VehicleGeometry& g) {
-  return x[kVx] * std::tan(x[kDelta]) / g.wheelbase_m;
-}
+inline double yawRate(const State& x, const VehicleGeometry& g) { return x[kVx] * std::tan(x[kDelta]) / g.wheelbase_m; }
 
 }  // namespace pfdrive::model

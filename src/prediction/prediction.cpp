@@ -18,8 +18,8 @@ double speedAt(double v0, double a, double t) { return std::max(0.0, v0 + a * t)
 
 // Arc length of the reference line an OV covers in `duration` at speed v while at offset d: on a curve a
 // lane left of the reference is shorter by (1 - kappa d). Integrated in sub-steps of at most 0.1 s.
-double advance(const road::Road& road, double s, double d_of_t0, double d_lane, double tau, double t0,
-               double duration, double v0, double a) {
+double advance(const road::Road& road, double s, double d_of_t0, double d_lane, double tau, double t0, double duration,
+               double v0, double a) {
   const int n = std::max(1, static_cast<int>(std::ceil(duration / 0.1)));
   const double h = duration / n;
   for (int i = 0; i < n; ++i) {
@@ -32,8 +32,8 @@ double advance(const road::Road& road, double s, double d_of_t0, double d_lane, 
 
 }  // namespace
 
-ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& obstacles, double dt_s,
-                     int steps, const PredictionParams& params, double t_offset_s) {
+ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& obstacles, double dt_s, int steps,
+                     const PredictionParams& params, double t_offset_s) {
   ObstacleSets sets(steps, static_cast<int>(obstacles.size()), dt_s);
   const double tau = params.lateral_time_constant_s;
   for (int o = 0; o < sets.count(); ++o) {

@@ -42,8 +42,8 @@ class ObstacleSets {
   ObstacleSets() = default;
   ObstacleSets(int steps, int count, double dt_s);
 
-  int steps() const { return steps_; }        // number of time steps held (k = 0 .. steps-1)
-  int count() const { return count_; }        // number of OVs M
+  int steps() const { return steps_; }  // number of time steps held (k = 0 .. steps-1)
+  int count() const { return count_; }  // number of OVs M
   double dt() const { return dt_s_; }
   const geometry::OrientedBox& at(int k, int o) const { return boxes_[k * count_ + o]; }
   geometry::OrientedBox& at(int k, int o) { return boxes_[k * count_ + o]; }
@@ -62,7 +62,7 @@ class ObstacleSets {
 // Predicts `steps` time steps k = 0 .. steps-1 at t_offset_s + k dt_s after the observation (with the
 // default offset 0, k = 0 is the observed state itself). The OV's speed is kept along its lane: on a
 // curve the reference arc length advances by v dt / (1 - kappa d).
-ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& obstacles, double dt_s,
-                     int steps, const PredictionParams& params = {}, double t_offset_s = 0.0);
+ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& obstacles, double dt_s, int steps,
+                     const PredictionParams& params = {}, double t_offset_s = 0.0);
 
 }  // namespace pfdrive::prediction

@@ -23,12 +23,12 @@ namespace pfdrive::road {
 
 namespace {
 
-constexpr double kMinSegment = 1e-6;    // points closer than this are merged [m]
-constexpr int kHintWindow = 8;          // segments searched either side of a hint
+constexpr double kMinSegment = 1e-6;        // points closer than this are merged [m]
+constexpr int kHintWindow = 8;              // segments searched either side of a hint
 constexpr double kHintFarSq = 10.0 * 10.0;  // hinted result farther than 10 m: search globally [m^2]
-constexpr int kMaxCellWalk = 8;         // neighbour steps from the nearest segment to the cell holding p
-constexpr double kCurvatureWindow = 5.0;  // s window the curvature is averaged over [m]
-constexpr double kCurvatureGrid = 0.5;    // spacing of the curvature samples [m]
+constexpr int kMaxCellWalk = 8;             // neighbour steps from the nearest segment to the cell holding p
+constexpr double kCurvatureWindow = 5.0;    // s window the curvature is averaged over [m]
+constexpr double kCurvatureGrid = 0.5;      // spacing of the curvature samples [m]
 
 double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
 Vec2 leftOf(const Vec2& u) { return {-u.y(), u.x()}; }
@@ -364,9 +364,7 @@ double Road::curvatureAtOffset(double s, double d) const { return curvatureAt(s)
 
 double Road::laneCurvature(double s, int lane) const { return curvatureAtOffset(s, laneOffset(lane)); }
 
-double Road::laneOffset(int lane) const {
-  return lane_offset_[std::clamp(lane, 0, laneCount() - 1)];
-}
+double Road::laneOffset(int lane) const { return lane_offset_[std::clamp(lane, 0, laneCount() - 1)]; }
 
 double Road::laneWidth(int lane) const { return lane_width_[std::clamp(lane, 0, laneCount() - 1)]; }
 
@@ -424,8 +422,7 @@ double Road::deltaS(double s_to, double s_from) const {
 
 int Road::segmentAt(double s) const {
   // Last segment starting at or before s.
-  const auto it = std::upper_bound(ref_.begin(), ref_.end(), s,
-                                   [](double v, const Segment& g) { return v < g.s0; });
+  const auto it = std::upper_bound(ref_.begin(), ref_.end(), s, [](double v, const Segment& g) { return v < g.s0; });
   const int i = static_cast<int>(it - ref_.begin()) - 1;
   return std::clamp(i, 0, static_cast<int>(ref_.size()) - 1);
 }

@@ -28,8 +28,8 @@ struct EdgeShape {
 };
 
 struct FrenetPoint {
-  double s = 0.0;  // arc length along the reference line, in [0, length) on a closed road [m]
-  double d = 0.0;  // signed lateral offset, left positive [m]
+  double s = 0.0;   // arc length along the reference line, in [0, length) on a closed road [m]
+  double d = 0.0;   // signed lateral offset, left positive [m]
   double nx = 0.0;  // unit left normal of the reference line at the foot point; its tangent is (ny, -nx)
   double ny = 1.0;
 };
@@ -40,8 +40,8 @@ struct Pose {
 };
 
 struct EdgePosition {
-  int edge = 0;            // index into edges()
-  double pos_m = 0.0;      // position along the edge in the simulator's units (EdgeShape::length_m)
+  int edge = 0;        // index into edges()
+  double pos_m = 0.0;  // position along the edge in the simulator's units (EdgeShape::length_m)
 };
 
 class Road {
@@ -108,7 +108,7 @@ class Road {
  private:
   struct Segment {
     Vec2 a, b;
-    double s0 = 0.0;     // arc length at a
+    double s0 = 0.0;  // arc length at a
     double len = 0.0;
     double heading = 0.0;
     int edge = 0;
@@ -120,8 +120,8 @@ class Road {
   };
   std::vector<EdgeShape> edges_;
   bool closed_ = false;
-  std::vector<Segment> ref_;           // reference polyline segments
-  std::vector<double> edge_s0_;        // reference s where each edge starts (size edges+1)
+  std::vector<Segment> ref_;     // reference polyline segments
+  std::vector<double> edge_s0_;  // reference s where each edge starts (size edges+1)
   std::vector<double> lane_offset_;
   std::vector<double> lane_width_;
   double length_ = 0.0;

@@ -118,8 +118,8 @@ std::string generateEpisode(const EpisodeSpec& spec, const EpisodeBounds& b) {
         if (resume < spec.duration_s) ev << "      - {t_s: " << num(resume) << ", action: resume}\n";
         free_from = resume + 1.0;
       } else {
-        ev << "      - {t_s: " << num(t) << ", action: set_speed, speed_mps: "
-           << num(draw.uniform(b.min_speed_mps, b.max_speed_mps)) << "}\n";
+        ev << "      - {t_s: " << num(t)
+           << ", action: set_speed, speed_mps: " << num(draw.uniform(b.min_speed_mps, b.max_speed_mps)) << "}\n";
         free_from = t;
       }
     }

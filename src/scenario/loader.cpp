@@ -212,8 +212,8 @@ class Field {
   }
 
   int smallInteger(const Range& range) const {
-    return static_cast<int>(integer(range.atMost(std::numeric_limits<int>::max())
-                                        .atLeast(std::numeric_limits<int>::min())));
+    return static_cast<int>(
+        integer(range.atMost(std::numeric_limits<int>::max()).atLeast(std::numeric_limits<int>::min())));
   }
 
   // Only true and false: YAML 1.1's yes/no/on/off are too easy to write by accident.
@@ -307,8 +307,7 @@ class Field {
 // more than one key.
 class MapField {
  public:
-  MapField(Field self, std::vector<std::pair<std::string, YAML::Node>> entries,
-           std::vector<std::string_view> schema)
+  MapField(Field self, std::vector<std::pair<std::string, YAML::Node>> entries, std::vector<std::string_view> schema)
       : self_(std::move(self)), entries_(std::move(entries)), schema_(std::move(schema)) {}
 
   std::optional<Field> optional(std::string_view key) const {
@@ -463,9 +462,8 @@ model::VehicleParams parseVehicle(const Field& f) {
                               ", length_m = " + formatNumber(g.length_m) + ")");
   }
   if (g.rear_overhang_m + g.wheelbase_m > g.length_m + kLengthTolerance_m) {
-    m.fail("rear_overhang_m", "rear_overhang_m + wheelbase_m must be <= length_m (" +
-                                  formatNumber(g.rear_overhang_m) + " + " + formatNumber(g.wheelbase_m) + " > " +
-                                  formatNumber(g.length_m) + ")");
+    m.fail("rear_overhang_m", "rear_overhang_m + wheelbase_m must be <= length_m (" + formatNumber(g.rear_overhang_m) +
+                                  " + " + formatNumber(g.wheelbase_m) + " > " + formatNumber(g.length_m) + ")");
   }
   return p;
 }
@@ -508,11 +506,13 @@ planner::LaneEntryRule parseLaneEntry(const Field& f, planner::LaneEntryRule rul
 
 planner::Budget parseBudget(const Field& f, planner::Budget budget) {
   f.map({
-      key("mode", [&](const Field& mode) {
-        // The modes are spelled as for --budget; the old spelling is refused with its fix.
-        if (mode.text() == "real_time") mode.fail("write realtime, as for --budget (real_time is no longer accepted)");
-        budget.kind = planner::findBudgetMode(mode.choice(planner::namesOf(planner::kBudgetModes)))->kind;
-      }),
+      key("mode",
+          [&](const Field& mode) {
+            // The modes are spelled as for --budget; the old spelling is refused with its fix.
+            if (mode.text() == "real_time")
+              mode.fail("write realtime, as for --budget (real_time is no longer accepted)");
+            budget.kind = planner::findBudgetMode(mode.choice(planner::namesOf(planner::kBudgetModes)))->kind;
+          }),
       integer("calls", Range::any().atLeast(1.0).atMost(kMaxCallsPerCycle), budget.calls),
       number("wall_s", Range::positive().atMost(10.0), budget.wall_s),
   });
@@ -763,8 +763,7 @@ Fault parseFault(const Field& f, double duration_s, std::optional<double> previo
 }
 
 bool isValidIdChar(char c) {
-  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.' ||
-         c == '-';
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.' || c == '-';
 }
 
 // The id is unique among the OVs listed before this one (`earlier`).
@@ -1106,8 +1105,8 @@ void checkOvAgainstRoad(const RoadCheck& road, const Scenario& s, std::size_t i)
 Scenario parseScenario(const std::string& yaml_text, const std::string& display_name,
                        const std::filesystem::path& base_dir) {
   if (yaml_text.size() > kMaxScenarioBytes) {
-    throw InputError(display_name + ": " + std::to_string(yaml_text.size()) + " bytes is too large for a scenario (at most " +
-                     std::to_string(kMaxScenarioBytes) + ")");
+    throw InputError(display_name + ": " + std::to_string(yaml_text.size()) +
+                     " bytes is too large for a scenario (at most " + std::to_string(kMaxScenarioBytes) + ")");
   }
   checkText(yaml_text, display_name);
   YAML::Node root;
@@ -1125,9 +1124,9 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& display_
       throw InputError(display_name + ": expected one YAML document, got more than one");
     }
   } catch (const YAML::Exception& e) {
-    const std::string where = e.mark.is_null() ? std::string()
-                                               : ":" + std::to_string(e.mark.line + 1) + ":" +
-                                                     std::to_string(e.mark.column + 1);
+    const std::string where = e.mark.is_null()
+                                  ? std::string()
+                                  : ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
     throw InputError(display_name + where + ": invalid YAML: " + e.msg);
   }
   checkSize(root, display_name);

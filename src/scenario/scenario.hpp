@@ -32,9 +32,9 @@ struct Placement {
 struct DriverParams {
   std::string name = "lanekeep";  // the default planner when --planner is not given: a planner::kPlanners name
   driver::LanekeepParams lanekeep;
-  std::string controller = "nmpc";         // what tracks a planner's plan: nmpc or feedforward
-  control::NmpcParams nmpc;               // the NMPC tracker (ego.driver.nmpc)
-  planner::PfParams pf;                   // the PF planner (ego.driver.pf); default = fullScalePreset()
+  std::string controller = "nmpc";          // what tracks a planner's plan: nmpc or feedforward
+  control::NmpcParams nmpc;                 // the NMPC tracker (ego.driver.nmpc)
+  planner::PfParams pf;                     // the PF planner (ego.driver.pf); default = fullScalePreset()
   prediction::PredictionParams prediction;  // how the planner predicts the OVs (ego.driver.prediction)
 };
 
@@ -126,8 +126,8 @@ struct OvSpec {
 struct Expectations {
   std::optional<bool> no_collision;
   std::optional<bool> no_road_departure;
-  std::optional<double> min_distance_m;    // ego progress along the road at the end
-  std::optional<double> min_gap_m;         // smallest box-to-box distance ego-OV over the run
+  std::optional<double> min_distance_m;  // ego progress along the road at the end
+  std::optional<double> min_gap_m;       // smallest box-to-box distance ego-OV over the run
   std::optional<double> min_mean_speed_mps;
   std::optional<int> min_lane_changes;
   std::optional<int> max_lane_changes;
@@ -135,10 +135,10 @@ struct Expectations {
 
 struct Scenario {
   std::string name;
-  std::filesystem::path file;        // where it was loaded from ("<embedded>/..." for the built-in one)
-  std::filesystem::path net;         // resolved path of the .net.xml
-  std::vector<std::string> route;    // edges of the circuit in driving order; empty = follow the links
-  int preferred_lane = 1;            // lane index the ego prefers (the inner lane of the circuit)
+  std::filesystem::path file;      // where it was loaded from ("<embedded>/..." for the built-in one)
+  std::filesystem::path net;       // resolved path of the .net.xml
+  std::vector<std::string> route;  // edges of the circuit in driving order; empty = follow the links
+  int preferred_lane = 1;          // lane index the ego prefers (the inner lane of the circuit)
   double duration_s = 60.0;
   double step_s = 0.025;
   std::uint64_t seed = 1;

@@ -47,7 +47,10 @@ class StderrCapture {
     saved_ = dup(STDERR_FILENO);
     if (file_ != nullptr && saved_ >= 0) dup2(fileno(file_), STDERR_FILENO);
   }
-  ~StderrCapture() { restore(); if (file_ != nullptr) std::fclose(file_); }
+  ~StderrCapture() {
+    restore();
+    if (file_ != nullptr) std::fclose(file_);
+  }
   StderrCapture(const StderrCapture&) = delete;
   StderrCapture& operator=(const StderrCapture&) = delete;
 
@@ -99,23 +102,35 @@ std::string sumoReason(const std::string& printed) {
 }  // namespace
 
 std::vector<std::string> detail::sumoArguments(const SumoOptions& options) {
-  std::vector<std::string> args = {"--net-file", options.net.string(),
-                                   "--step-length", num(options.step_s),
-                                   "--seed", std::to_string(options.seed),
-                                   "--collision.action", "warn",
-                                   "--collision.mingap-factor", "0",
-                                   "--time-to-teleport", "-1",
-                                   "--no-warnings", "true",
-                                   "--no-step-log", "true",
-                                   "--duration-log.disable", "true",
-                                   "--xml-validation", "never",
-                                   "--xml-validation.net", "never"};
+  std::vector<std::string> args = {"--net-file",
+                                   options.net.string(),
+                                   "--step-length",
+                                   num(options.step_s),
+                                   "--seed",
+                                   std::to_string(options.seed),
+                                   "--collision.action",
+                                   "warn",
+                                   "--collision.mingap-factor",
+                                   "0",
+                                   "--time-to-teleport",
+                                   "-1",
+                                   "--no-warnings",
+                                   "true",
+                                   "--no-step-log",
+                                   "true",
+                                   "--duration-log.disable",
+                                   "true",
+                                   "--xml-validation",
+                                   "never",
+                                   "--xml-validation.net",
+                                   "never"};
   if (!options.fcd_output.empty()) {
     args.insert(args.end(), {"--fcd-output", options.fcd_output.string()});
   }
   if (!options.ssm_output.empty()) {
-    args.insert(args.end(), {"--device.ssm.explicit", SumoBridge::kEgoId, "--device.ssm.file", options.ssm_output.string(),
-                             "--device.ssm.measures", "TTC DRAC PET", "--device.ssm.trajectories", "false"});
+    args.insert(args.end(),
+                {"--device.ssm.explicit", SumoBridge::kEgoId, "--device.ssm.file", options.ssm_output.string(),
+                 "--device.ssm.measures", "TTC DRAC PET", "--device.ssm.trajectories", "false"});
   }
   if (!options.log_file.empty()) {
     args.insert(args.end(), {"--log", options.log_file.string()});

@@ -22,7 +22,7 @@ namespace pfdrive::sim {
 
 struct SumoOptions {
   std::filesystem::path net;
-  std::string net_display;          // how the net is named in error messages (scenario file + key)
+  std::string net_display;  // how the net is named in error messages (scenario file + key)
   double step_s = 0.025;
   std::uint64_t seed = 1;
   std::filesystem::path fcd_output;  // empty: none
@@ -44,7 +44,7 @@ struct OvObservation {
   geometry::Vec2 centre = geometry::Vec2::Zero();  // body-box centre, world frame [m]
   double heading_rad = 0.0;
   double speed_mps = 0.0;
-  int lane = -1;                                   // SUMO lane index, -1 when not on a lane
+  int lane = -1;  // SUMO lane index, -1 when not on a lane
   double length_m = 0.0;
   double width_m = 0.0;
 };
@@ -100,8 +100,8 @@ class SumoBridge {
   virtual void drawLine(const std::string& /*id*/, const std::vector<geometry::Vec2>& /*points*/, Colour /*c*/,
                         double /*width_m*/, int /*layer*/) {}
   // Dots of diameter `size_m` at `points`: the group's dots of the last call are moved, added or removed.
-  virtual void drawPoints(const std::string& /*group*/, const std::vector<geometry::Vec2>& /*points*/,
-                          Colour /*c*/, double /*size_m*/, int /*layer*/) {}
+  virtual void drawPoints(const std::string& /*group*/, const std::vector<geometry::Vec2>& /*points*/, Colour /*c*/,
+                          double /*size_m*/, int /*layer*/) {}
   // Asks sumo-gui for a PNG of its view; it is written during the next step().
   virtual void screenshot(const std::filesystem::path& /*png*/) {}
 

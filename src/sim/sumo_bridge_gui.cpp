@@ -232,8 +232,8 @@ std::unique_ptr<SumoBridge> detail::startGui(const SumoOptions& options) {
   std::vector<std::string> cmd = {"sumo-gui"};
   const std::vector<std::string> args = sumoArguments(options);
   cmd.insert(cmd.end(), args.begin(), args.end());
-  cmd.insert(cmd.end(), {"--remote-port", std::to_string(port), "--start", "--quit-on-end",
-                         "--delay", num(options.gui_delay_ms), "--window-size", kWindowSize});
+  cmd.insert(cmd.end(), {"--remote-port", std::to_string(port), "--start", "--quit-on-end", "--delay",
+                         num(options.gui_delay_ms), "--window-size", kWindowSize});
   auto process = std::make_unique<GuiProcess>(cmd);
 
   // Connect, polling; never for ever: give up when sumo-gui exits or has not answered by the deadline.

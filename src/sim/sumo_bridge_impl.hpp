@@ -2,8 +2,9 @@
 // The SUMO bridge's one implementation, a template over the API: `Api` names the classes of libsumo or of
 // libtraci (`using Simulation = libsumo::Simulation;` and so on), which share their signatures and data
 // types, and has `static std::vector<std::string> collidedWith(id)`: the vehicles `id` collided with in the
-// last step (the one query the two answer differently). Included only by src/sim, after <libsumo/libsumo.h> or <libsumo/libtraci.h> (one per file: the
-// two headers cannot meet in one translation unit). Starting SUMO is left to the back end.
+// last step (the one query the two answer differently). Included only by src/sim, after <libsumo/libsumo.h> or
+// <libsumo/libtraci.h> (one per file: the two headers cannot meet in one translation unit). Starting SUMO is left to
+// the back end.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -132,7 +133,7 @@ void BridgeImpl<Api>::close() {
 
 template <class Api>
 std::vector<std::string> BridgeImpl<Api>::circuitEdges(const std::vector<std::string>& route,
-                                                      const std::string& key) const {
+                                                       const std::string& key) const {
   std::vector<std::string> all = detail::sumoCall("Edge.getIDList", [] { return Api::Edge::getIDList(); });
   std::erase_if(all, [](const std::string& e) { return !e.empty() && e[0] == ':'; });
   if (all.empty()) {
@@ -154,7 +155,8 @@ std::vector<std::string> BridgeImpl<Api>::circuitEdges(const std::vector<std::st
     if (links.empty()) {
       break;
     }
-    const std::string next = detail::sumoCall("Lane.getEdgeID", [&] { return Api::Lane::getEdgeID(links.front().approachedLane); });
+    const std::string next =
+        detail::sumoCall("Lane.getEdgeID", [&] { return Api::Lane::getEdgeID(links.front().approachedLane); });
     if (next == chain.front()) {
       break;
     }
@@ -191,7 +193,8 @@ road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges, con
   bool closed = false;
   const auto links = detail::sumoCall("Lane.getLinks", [&] { return Api::Lane::getLinks(edges.back() + "_0"); });
   for (const auto& link : links) {
-    if (detail::sumoCall("Lane.getEdgeID", [&] { return Api::Lane::getEdgeID(link.approachedLane); }) == edges.front()) {
+    if (detail::sumoCall("Lane.getEdgeID", [&] { return Api::Lane::getEdgeID(link.approachedLane); }) ==
+        edges.front()) {
       closed = true;
     }
   }
@@ -229,10 +232,10 @@ void BridgeImpl<Api>::addOvs(const road::Road& road, const std::vector<scenario:
     detail::sumoCall("adding " + ov.id, [&] {
       Api::Route::add(route, detail::lapsFrom(circuit_, ep.edge, laps));
       Api::Vehicle::add(ov.id, route, type, "now", std::to_string(ov.start.lane), detail::num(ep.pos_m),
-                            detail::num(ov.start.speed_mps));
+                        detail::num(ov.start.speed_mps));
       Api::Vehicle::setMaxSpeed(ov.id, std::max(ov.start.speed_mps, 0.0));
-      Api::Vehicle::setLaneChangeMode(ov.id, t.sumo_lane_changes ? detail::kLaneChangeSumoDefault
-                                                                     : detail::kLaneChangeOnlyRequested);
+      Api::Vehicle::setLaneChangeMode(
+          ov.id, t.sumo_lane_changes ? detail::kLaneChangeSumoDefault : detail::kLaneChangeOnlyRequested);
     });
     ov_cache_.push_back({ov.id, {t.length_m, t.width_m}});
     ov_cruise_speed_.push_back({ov.id, ov.start.speed_mps});
@@ -255,8 +258,8 @@ void BridgeImpl<Api>::addEgo(const road::Road& road, const model::State& x, cons
     Api::VehicleType::setColor(detail::kEgoType, libsumo::TraCIColor(255, 0, 0, 255));
     Api::Route::add("pfdrive_route_ego", ego_route_);
     Api::Vehicle::add(kEgoId, "pfdrive_route_ego", detail::kEgoType, "now",
-                          std::to_string(std::max(0, road.nearestLane(f.d))), detail::num(ep.pos_m),
-                          detail::num(x[model::kVx]));
+                      std::to_string(std::max(0, road.nearestLane(f.d))), detail::num(ep.pos_m),
+                      detail::num(x[model::kVx]));
     Api::Vehicle::setSpeedMode(kEgoId, 0);
     Api::Vehicle::setLaneChangeMode(kEgoId, 0);
   });
@@ -271,8 +274,8 @@ void BridgeImpl<Api>::extendEgoRoute(int current_edge_index) {
   }
   const int n = static_cast<int>(circuit_.size());
   // How far along the current route the ego is, in edges.
-  const int start = static_cast<int>(std::find(circuit_.begin(), circuit_.end(), ego_route_.front()) -
-                                     circuit_.begin());
+  const int start =
+      static_cast<int>(std::find(circuit_.begin(), circuit_.end(), ego_route_.front()) - circuit_.begin());
   const int passed = ((current_edge_index - start) % n + n) % n;
   ego_route_edge_ = current_edge_index;
   if (passed == 0) {
@@ -300,7 +303,7 @@ void BridgeImpl<Api>::placeEgo(const road::Road& road, const model::State& x, co
   // keepRoute 3: stay on the route, keep the exact lateral position.
   detail::sumoCall("moveToXY(ego)", [&] {
     Api::Vehicle::moveToXY(kEgoId, circuit_[static_cast<std::size_t>(edge)], lane, front.x(), front.y(),
-                               detail::toNavigationalDeg(x[model::kPsi]), 3);
+                           detail::toNavigationalDeg(x[model::kPsi]), 3);
   });
 }
 
@@ -309,39 +312,41 @@ bool BridgeImpl<Api>::applyEvent(const road::Road& road, const scenario::OvSpec&
   if (!present(ov.id)) {
     return false;
   }
-  auto cruise = std::find_if(ov_cruise_speed_.begin(), ov_cruise_speed_.end(),
-                             [&](const auto& p) { return p.first == ov.id; });
-  detail::sumoCall([&] { return "event of " + ov.id; }, [&] {
-    switch (event.action) {
-      case scenario::EventAction::kSetSpeed:
-        Api::Vehicle::setMaxSpeed(ov.id, event.speed_mps);
-        if (cruise != ov_cruise_speed_.end()) {
-          cruise->second = event.speed_mps;
-        }
-        break;
-      case scenario::EventAction::kStop:
-        // setSpeed(0) brakes at the vehicle's decel and holds; the decel is the event's.
-        Api::Vehicle::setDecel(ov.id, event.decel_mps2);
-        Api::Vehicle::setSpeed(ov.id, 0.0);
-        break;
-      case scenario::EventAction::kResume:
-        Api::Vehicle::setDecel(ov.id, ov.type.decel_mps2);
-        Api::Vehicle::setSpeed(ov.id, -1.0);
-        break;
-      case scenario::EventAction::kChangeLane:
-        Api::Vehicle::changeLane(ov.id, event.lane, event.duration_s);
-        break;
-      case scenario::EventAction::kRemove:
-        Api::Vehicle::remove(ov.id);
-        break;
-      case scenario::EventAction::kTeleport: {
-        // Like addOvs: SUMO's position is the front bumper, s_m the body centre.
-        const road::EdgePosition ep = road.edgePositionAt(road.wrap(event.s_m + 0.5 * ov.type.length_m));
-        Api::Vehicle::moveTo(ov.id, circuit_[ep.edge] + "_" + std::to_string(event.lane), ep.pos_m);
-        break;
-      }
-    }
-  });
+  auto cruise =
+      std::find_if(ov_cruise_speed_.begin(), ov_cruise_speed_.end(), [&](const auto& p) { return p.first == ov.id; });
+  detail::sumoCall([&] { return "event of " + ov.id; },
+                   [&] {
+                     switch (event.action) {
+                       case scenario::EventAction::kSetSpeed:
+                         Api::Vehicle::setMaxSpeed(ov.id, event.speed_mps);
+                         if (cruise != ov_cruise_speed_.end()) {
+                           cruise->second = event.speed_mps;
+                         }
+                         break;
+                       case scenario::EventAction::kStop:
+                         // setSpeed(0) brakes at the vehicle's decel and holds; the decel is the event's.
+                         Api::Vehicle::setDecel(ov.id, event.decel_mps2);
+                         Api::Vehicle::setSpeed(ov.id, 0.0);
+                         break;
+                       case scenario::EventAction::kResume:
+                         Api::Vehicle::setDecel(ov.id, ov.type.decel_mps2);
+                         Api::Vehicle::setSpeed(ov.id, -1.0);
+                         break;
+                       case scenario::EventAction::kChangeLane:
+                         Api::Vehicle::changeLane(ov.id, event.lane, event.duration_s);
+                         break;
+                       case scenario::EventAction::kRemove:
+                         Api::Vehicle::remove(ov.id);
+                         break;
+                       case scenario::EventAction::kTeleport: {
+                         // Like addOvs: SUMO's position is the front bumper, s_m the body centre.
+                         const road::EdgePosition ep =
+                             road.edgePositionAt(road.wrap(event.s_m + 0.5 * ov.type.length_m));
+                         Api::Vehicle::moveTo(ov.id, circuit_[ep.edge] + "_" + std::to_string(event.lane), ep.pos_m);
+                         break;
+                       }
+                     }
+                   });
   return true;
 }
 
@@ -365,12 +370,18 @@ void BridgeImpl<Api>::step() {
 }
 
 template <class Api>
-double BridgeImpl<Api>::time() const { return Api::Simulation::getTime(); }
+double BridgeImpl<Api>::time() const {
+  return Api::Simulation::getTime();
+}
 
 template <class Api>
 void BridgeImpl<Api>::readOvs(std::vector<OvObservation>& out) const {
   std::size_t n = 0;
-  for (const auto& [id, cache] : ov_cache_) {
+  for (const auto& entry : ov_cache_) {
+    // Named references, not a structured binding: the lambdas below capture them (clang 14 refuses
+    // capturing a binding).
+    const std::string& id = entry.first;
+    const OvCache& cache = entry.second;
     if (!present(id)) {
       continue;
     }
@@ -379,24 +390,30 @@ void BridgeImpl<Api>::readOvs(std::vector<OvObservation>& out) const {
     o.id = id;
     o.length_m = cache.length_m;
     o.width_m = cache.width_m;
-    detail::sumoCall([&] { return "reading " + id; }, [&] {
-      const libsumo::TraCIPosition p = Api::Vehicle::getPosition(id);
-      o.heading_rad = detail::fromNavigationalDeg(Api::Vehicle::getAngle(id));
-      o.speed_mps = Api::Vehicle::getSpeed(id);
-      o.lane = Api::Vehicle::getLaneIndex(id);
-      // SUMO's position is the front-bumper centre.
-      o.centre = geometry::Vec2(p.x, p.y) -
-                 0.5 * cache.length_m * geometry::Vec2(std::cos(o.heading_rad), std::sin(o.heading_rad));
-    });
+    detail::sumoCall([&] { return "reading " + id; },
+                     [&] {
+                       const libsumo::TraCIPosition p = Api::Vehicle::getPosition(id);
+                       o.heading_rad = detail::fromNavigationalDeg(Api::Vehicle::getAngle(id));
+                       o.speed_mps = Api::Vehicle::getSpeed(id);
+                       o.lane = Api::Vehicle::getLaneIndex(id);
+                       // SUMO's position is the front-bumper centre.
+                       o.centre =
+                           geometry::Vec2(p.x, p.y) -
+                           0.5 * cache.length_m * geometry::Vec2(std::cos(o.heading_rad), std::sin(o.heading_rad));
+                     });
   }
   out.resize(n);
 }
 
 template <class Api>
-std::vector<std::string> BridgeImpl<Api>::egoCollisions() const { return last_collisions_; }
+std::vector<std::string> BridgeImpl<Api>::egoCollisions() const {
+  return last_collisions_;
+}
 
 template <class Api>
-bool BridgeImpl<Api>::egoPresent() const { return present(kEgoId); }
+bool BridgeImpl<Api>::egoPresent() const {
+  return present(kEgoId);
+}
 
 template <class Api>
 bool BridgeImpl<Api>::present(const std::string& id) const {
