@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace pfdrive::baselines::detail {
 
@@ -16,8 +17,6 @@ constexpr double kEps = 1e-9;
 constexpr double kLaneRefSpacingM = 1.0;
 // The tracker looks for the nearest reference point this many points ahead of the last one.
 constexpr std::size_t kNearestWindow = 60;
-// Body-box clearance across the road below which an OV beside the lane still counts as ahead [m].
-constexpr double kGapLateralSlackM = 0.5;
 }  // namespace
 
 double goalDistance(const Context& c, const GoalStretch& g, const road::FrenetPoint& f) {
@@ -196,21 +195,23 @@ void OmplPlannerBase::track(const Context& c, const Reference& ref, int steps, T
     std::size_t kn = idx;
     while (kn + 1 < ref.p.size() && ref.s[kn] - ref.s[idx] < std::max(v, 0.5) * T) ++kn;
     double a = op_.speed_gain_1_s * (ref.v[idx] - v) + (ref.v[kn] - ref.v[idx]) / T;
-    // The predicted leader: keep d_min(v) of eq. (9) to the nearest OV ahead in the ego's strip or in the
-    // lane of the look-ahead point.
+    // The predicted leaders: keep d_min(v) of eq. (9) to every OV that leads the ego in its own strip or in
+    // the lane of the look-ahead point. The path is fixed, so the own strip's slack is the obstacle margin:
+    // an OV closer than that across the road is one the ego cannot pass.
     if (of.steps > 0 && of.count > 0) {
       const double t_rel = t.t0_s + T * static_cast<double>(t.u.size()) - c.problem->t0_s;
       const int kk = std::clamp(static_cast<int>(std::lround(t_rel / obs_dt)), 0, of.steps - 1);
       const road::FrenetPoint fe = road.toFrenet(planner::egoBox(x, geo).centre, &hint);
-      const int lane_target = road.nearestLane(road.toFrenet(ref.p[k]).d);
+      const planner::LateralStrip own = planner::bodyStrip(fe.d, 0.5 * geo.width_m, p_.margins.obstacle_m);
+      const planner::LateralStrip target = planner::laneStrip(road, road.nearestLane(road.toFrenet(ref.p[k]).d));
       for (int o = 0; o < of.count; ++o) {
-        const std::size_t i = static_cast<std::size_t>(kk) * of.count + o;
-        const bool in_strip = std::abs(of.d[i] - fe.d) < 0.5 * geo.width_m + of.half_width[i] + kGapLateralSlackM;
-        if (!in_strip && road.nearestLane(of.d[i]) != lane_target) continue;
-        const double ahead = road.deltaS(of.s[i], fe.s);
-        if (ahead <= 0.0) continue;
-        const double gap = ahead - 0.5 * geo.length_m - of.half_length[i];
-        a = std::min(a, op_.gap_gain_1_s2 * (gap - cost_.safetyDistance(v)) + op_.rel_speed_gain_1_s * (of.speed[i] - v));
+        const planner::RoadBox ov = of.box(kk, o);
+        std::optional<planner::Lead> lead = planner::leads(road, fe.s, 0.5 * geo.length_m, own, ov);
+        if (!lead) lead = planner::leads(road, fe.s, 0.5 * geo.length_m, target, ov);
+        if (!lead) continue;
+        const double v_o = of.speed[static_cast<std::size_t>(kk) * of.count + o];
+        a = std::min(a,
+                     op_.gap_gain_1_s2 * (lead->gap_m - cost_.safetyDistance(v)) + op_.rel_speed_gain_1_s * (v_o - v));
       }
     }
     model::Input u;
@@ -227,12 +228,14 @@ bool OmplPlannerBase::goalBlocked(const Context& c, const GoalStretch& g) const 
   const road::Road& road = *c.road;
   const double dt = c.obstacles->dt() > 0.0 ? c.obstacles->dt() : c.step_s;
   const int k_end = std::clamp(static_cast<int>(std::floor(c.horizon_s / dt + 1e-6)), 0, of.steps - 1);
+  // The OVs in the lane's strip, as the leader searches see it (planner::leads), ahead of the ego's rear
+  // bumper and not past the stretch: the ego would have to pass one of them in the lane.
+  const planner::LateralStrip strip = planner::laneStrip(road, g.lane);
   for (int o = 0; o < of.count; ++o) {
-    const std::size_t i = static_cast<std::size_t>(k_end) * of.count + o;
-    if (road.nearestLane(of.d[i]) != g.lane) continue;
-    const double ahead = road.deltaS(of.s[i], c.s0);
-    // Ahead of the ego's rear bumper and not past the stretch: the ego would have to pass it in the lane.
-    if (ahead + of.half_length[i] > -0.5 * vehicle_.geometry.length_m && ahead < g.s_hi + of.half_length[i]) {
+    const planner::RoadBox ov = of.box(k_end, o);
+    if (!strip.reaches(ov.d_m, ov.half_width_m)) continue;
+    const double ahead = road.deltaS(ov.s_m, c.s0);
+    if (ahead + ov.half_length_m > -0.5 * vehicle_.geometry.length_m && ahead < g.s_hi + ov.half_length_m) {
       return true;
     }
   }

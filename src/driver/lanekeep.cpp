@@ -9,25 +9,31 @@
 
 namespace pfdrive::driver {
 
+namespace {
+planner::IdmParams idmParams(const LanekeepParams& p, const model::VehicleParams& vehicle) {
+  planner::IdmParams idm;
+  idm.max_accel_mps2 = vehicle.limits.max_accel_mps2;
+  idm.comfort_decel_mps2 = p.comfort_decel_mps2;
+  idm.desired_speed_mps = std::min(p.desired_speed_mps, vehicle.limits.max_speed_mps);
+  idm.accel_exponent = p.accel_exponent;
+  idm.min_gap_m = p.min_gap_m;
+  idm.time_headway_s = p.time_headway_s;
+  return idm;
+}
+}  // namespace
+
 LaneKeep::LaneKeep(const road::Road& road, const model::VehicleParams& vehicle,
                    const LanekeepParams& params, int preferred_lane)
     : road_(road),
       vehicle_(vehicle),
       params_(params),
+      idm_(idmParams(params, vehicle)),
       lane_(std::clamp(preferred_lane, 0, road.laneCount() - 1)) {}
 
-double LaneKeep::freeRoadAccel(double v) const {
-  const double v0 = std::min(params_.desired_speed_mps, vehicle_.limits.max_speed_mps);
-  return vehicle_.limits.max_accel_mps2 * (1.0 - std::pow(std::max(v, 0.0) / v0, params_.accel_exponent));
-}
+double LaneKeep::freeRoadAccel(double v) const { return idm_.freeRoad(v); }
 
 double LaneKeep::idmAccel(double v, double gap_m, double lead_speed_mps) const {
-  const double a_max = vehicle_.limits.max_accel_mps2;
-  const double s_star = params_.min_gap_m +
-                        std::max(0.0, v * params_.time_headway_s +
-                                          v * (v - lead_speed_mps) / (2.0 * std::sqrt(a_max * params_.comfort_decel_mps2)));
-  const double gap = std::max(gap_m, 0.1);
-  return freeRoadAccel(v) - a_max * (s_star / gap) * (s_star / gap);
+  return idm_.accel(v, gap_m, lead_speed_mps);
 }
 
 model::Input LaneKeep::act(const Observation& obs) {

@@ -6,10 +6,12 @@
 // look-ahead L_d = lookahead_min + lookahead_time * v: delta_target = atan(L kappa) + atan(2 L sin(alpha) /
 // L_d), alpha = atan2(d_lane - d, L_d) - heading error, plus the integral of the lateral error (a steering
 // offset of the real vehicle leaves none); delta_dot = gain (delta_target - delta).
-// Longitudinal: the Intelligent Driver Model,
+// Longitudinal: the Intelligent Driver Model (planner::Idm, the PF proposal's too),
 //   a = a_max [1 - (v / v0)^exp - (s* / gap)^2],  s* = s0 + v T + v (v - v_lead) / (2 sqrt(a_max b)),
-// on the nearest OV ahead whose box reaches into the ego's lane or the lane it drives to.
+// on the nearest OV ahead whose box reaches into the ego's lane or the lane it drives to; a_max is the
+// vehicle's, v0 at most its top speed.
 #include "driver/driver.hpp"
+#include "planner/lane_following.hpp"
 #include "road/road.hpp"
 
 namespace pfdrive::driver {
@@ -43,6 +45,7 @@ class LaneKeep final : public Driver {
   const road::Road& road_;
   model::VehicleParams vehicle_;
   LanekeepParams params_;
+  planner::Idm idm_;
   int lane_;
   int hint_ = -1;
   double integral_rad_ = 0.0;  // integral term of the steering target

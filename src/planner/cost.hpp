@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "model/vehicle_model.hpp"
+#include "planner/lane_following.hpp"
 #include "planner/pf_params.hpp"
 #include "planner/planner.hpp"
 #include "prediction/prediction.hpp"
@@ -22,6 +23,11 @@ struct ObstacleFrenet {
   std::vector<double> s, d, speed, half_length, half_width;  // [k * count + o]
   double reach_m = 0.0;  // largest OV half-diagonal: beyond ego + this no box test is needed
   void build(const road::Road& road, const prediction::ObstacleSets& sets);
+  // OV o's box at step k.
+  RoadBox box(int k, int o) const {
+    const std::size_t i = static_cast<std::size_t>(k) * count + o;
+    return {s[i], d[i], half_length[i], half_width[i]};
+  }
 };
 
 // g of eq. (9): 0 beyond d_min, d_min - d inside.

@@ -33,12 +33,11 @@ Leader nearestLeader(const road::Road& road, double s, double half_length_m, con
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const prediction::ObstacleState& ov = obstacles[i];
     const road::FrenetPoint f = road.toFrenet(ov.centre);
-    if (!strip.reaches(f.d, 0.5 * ov.width_m)) continue;
-    const double ahead = road.deltaS(f.s, s);
-    const double gap = ahead - half_length_m - 0.5 * ov.length_m;
-    if (ahead > 0.0 && gap < best.gap_m) {
+    const std::optional<Lead> lead =
+        leads(road, s, half_length_m, strip, {f.s, f.d, 0.5 * ov.length_m, 0.5 * ov.width_m});
+    if (lead && lead->gap_m < best.gap_m) {
       best.index = static_cast<int>(i);
-      best.gap_m = gap;
+      best.gap_m = lead->gap_m;
       best.speed_mps = ov.speed_mps;
     }
   }

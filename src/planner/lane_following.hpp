@@ -1,9 +1,11 @@
 #pragma once
 // Lane following shared by the drivers and the planners: the lane steering law (lanekeep, the brake
-// fallback) and the nearest leader in a lateral strip of the road (lanekeep's IDM, the run's TTC). The
-// PF proposal (pf_kernel.cpp) applies the same steering law in a form without trigonometry of s, and
-// the same strip test.
+// fallback, the PF proposal in a form without trigonometry of s), the leader test of every leader search
+// (lanekeep, the run's TTC, the PF proposal, the PF mode model, the OMPL tracker) and the Intelligent
+// Driver Model (lanekeep, the PF proposal).
+#include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "model/vehicle_model.hpp"
@@ -25,6 +27,29 @@ double laneSteeringTarget(const road::Road& road, const road::FrenetPoint& body,
 // beta above [rad].
 double bodySlipAngle(const model::State& x, const model::VehicleGeometry& g);
 
+// The same law for the PF proposal's hot loop, from what a particle carries: the road frame at the body centre
+// (`body`, its normal (nx, ny) giving the road heading), cos and sin of the heading psi, tan(beta) of the slip
+// angle, the lane's offset d_lane [m]. No trigonometry of s: the course error's cosine and sine come from the
+// normal, sin(alpha) from the angle-difference identity. Agrees with laneSteeringTarget to rounding
+// (test_lane_following.cpp).
+inline double laneSteeringTargetFromNormal(const road::Road& road, const road::FrenetPoint& body, double cos_psi,
+                                           double sin_psi, double tan_beta, double d_lane, double lookahead_m,
+                                           double wheelbase_m) {
+  // Heading relative to the road, then turned by beta: the body centre's course relative to the road.
+  const double cos_head = cos_psi * body.ny - sin_psi * body.nx;
+  const double sin_head = sin_psi * body.ny + cos_psi * body.nx;
+  const double cos_beta = 1.0 / std::sqrt(1.0 + tan_beta * tan_beta);
+  const double sin_beta = tan_beta * cos_beta;
+  const double cos_rel = cos_head * cos_beta - sin_head * sin_beta;
+  const double sin_rel = sin_head * cos_beta + cos_head * sin_beta;
+  // alpha = atan2(d_lane - d, L_d) - course error.
+  const double to_lane = d_lane - body.d;
+  const double inv_hyp = 1.0 / std::sqrt(to_lane * to_lane + lookahead_m * lookahead_m);
+  const double sin_alpha = (to_lane * cos_rel - lookahead_m * sin_rel) * inv_hyp;
+  const double kappa = road.curvatureAtOffset(body.s, d_lane);
+  return std::atan(wheelbase_m * kappa) + std::atan(2.0 * wheelbase_m * sin_alpha / lookahead_m);
+}
+
 // A band of lateral offsets [lo_m, hi_m] of the road frame.
 struct LateralStrip {
   double lo_m = 0.0;
@@ -35,15 +60,89 @@ struct LateralStrip {
 // The strip of `lane`, and the same widened to also cover offset d (a car between lanes sees both).
 LateralStrip laneStrip(const road::Road& road, int lane);
 LateralStrip laneStrip(const road::Road& road, int lane, double d);
+// The strip of a body at offset d of half width half_width_m (across the road), widened by slack_m on each
+// side: what it cannot pass without coming closer than slack_m.
+inline LateralStrip bodyStrip(double d, double half_width_m, double slack_m) {
+  return {d - half_width_m - slack_m, d + half_width_m + slack_m};
+}
+
+// A box in the road frame: centre arc length and offset, half extents along and across the road [m].
+struct RoadBox {
+  double s_m = 0.0;
+  double d_m = 0.0;
+  double half_length_m = 0.0;
+  double half_width_m = 0.0;
+};
+
+// How far an OV leads the ego along the road: centre to centre (> 0) and bumper to bumper.
+struct Lead {
+  double ahead_m = 0.0;
+  double gap_m = 0.0;
+};
+// The leader test of every leader search: the OV `ov` leads the ego (body centre at arc length s, half length
+// half_length_m) when its box reaches into `strip` and its centre is ahead, the shortest way round; nullopt
+// when it does not.
+inline std::optional<Lead> leads(const road::Road& road, double s, double half_length_m, const LateralStrip& strip,
+                                 const RoadBox& ov) {
+  if (!strip.reaches(ov.d_m, ov.half_width_m)) return std::nullopt;
+  const double ahead = road.deltaS(ov.s_m, s);
+  if (ahead <= 0.0) return std::nullopt;
+  return Lead{ahead, ahead - half_length_m - ov.half_length_m};
+}
 
 struct Leader {
   int index = -1;  // into the obstacles; -1 when there is none
   double gap_m = std::numeric_limits<double>::infinity();  // bumper to bumper along the road
   double speed_mps = 0.0;
 };
-// The nearest obstacle ahead of the ego (body centre at arc length s, half length half_length_m) whose box
-// reaches into the strip; ahead means its centre is further along the road (the shortest way round).
+// The nearest obstacle that leads() the ego (body centre at arc length s, half length half_length_m) in the
+// strip: the smallest gap.
 Leader nearestLeader(const road::Road& road, double s, double half_length_m, const LateralStrip& strip,
                      const std::vector<prediction::ObstacleState>& obstacles);
+
+// The Intelligent Driver Model (Treiber, Hennecke and Helbing, 2000):
+//   a = a_max [1 - (v / v0)^delta] - sum over the leaders of a_max (s* / gap)^2,
+//   s* = s0 + max(0, v T + v (v - v_lead) / (2 sqrt(a_max b))),
+// with gap bumper to bumper (at least 0.1 m). lanekeep counts its nearest leader, the PF proposal every OV
+// that leads it in the target lane.
+struct IdmParams {
+  // Defaults: Treiber's highway values.
+  double max_accel_mps2 = 1.0;      // a_max
+  double comfort_decel_mps2 = 1.5;  // b
+  double desired_speed_mps = 33.3;  // v0, > 0
+  double accel_exponent = 4.0;      // delta (4, the usual value, is computed by squaring)
+  double min_gap_m = 2.0;           // s0
+  double time_headway_s = 1.5;      // T
+};
+class Idm {
+ public:
+  explicit Idm(const IdmParams& p)
+      : p_(p),
+        inv_v0_(1.0 / p.desired_speed_mps),
+        two_sqrt_ab_(2.0 * std::sqrt(p.max_accel_mps2 * p.comfort_decel_mps2)) {}
+  // a_max [1 - (v / v0)^delta], a negative v counted as 0 [m/s^2].
+  double freeRoad(double v) const {
+    const double r = std::max(v, 0.0) * inv_v0_;
+    return p_.max_accel_mps2 * (1.0 - (p_.accel_exponent == 4.0 ? (r * r) * (r * r) : std::pow(r, p_.accel_exponent)));
+  }
+  // s* [m] behind a leader at lead_speed_mps.
+  double desiredGap(double v, double lead_speed_mps) const {
+    return p_.min_gap_m + std::max(0.0, v * p_.time_headway_s + v * (v - lead_speed_mps) / two_sqrt_ab_);
+  }
+  // One leader's term a_max (s* / gap)^2 [m/s^2] for a desired gap s* and the gap.
+  double interaction(double desired_gap_m, double gap_m) const {
+    const double q = desired_gap_m / std::max(gap_m, 0.1);
+    return p_.max_accel_mps2 * q * q;
+  }
+  // The acceleration behind one leader [m/s^2].
+  double accel(double v, double gap_m, double lead_speed_mps) const {
+    return freeRoad(v) - interaction(desiredGap(v, lead_speed_mps), gap_m);
+  }
+
+ private:
+  IdmParams p_;
+  double inv_v0_;       // 1 / v0
+  double two_sqrt_ab_;  // 2 sqrt(a_max b)
+};
 
 }  // namespace pfdrive::planner

@@ -8,11 +8,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace pfdrive::planner {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The slack of the particle's own strip in the car-following feedback [m]: an OV closer across the road than
+// this to the body leads it. Smaller than the OMPL tracker's (ompl_common.cpp), which has no other way of
+// keeping clear of an OV beside its path: here the particles steer round it and eq. (16), with its margin of
+// SafetyMargins::obstacle_m, removes those that come too close.
+constexpr double kOwnStripSlackM = 0.3;
 }  // namespace
 
 PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle)
@@ -80,13 +86,13 @@ void PfKernel::resample(std::mt19937_64& rng) {
   std::fill(w_.begin(), w_.end(), 1.0 / n_);
 }
 
+// NOLINTNEXTLINE(readability-function-size): Algorithm 2 in one loop until it is split into its stages
 PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
                            const prediction::ObstacleSets& obstacles, const ObstacleFrenet& of,
                            std::mt19937_64& rng) {
   PfCallResult out;
   const int steps = std::max(0, in.steps);
   const int m = obstacles.count();
-// NOLINTNEXTLINE(readability-function-size): Algorithm 2 in one loop until it is split into its stages
   ensureCapacity(steps, m);
   last_steps_ = 0;
   const model::VehicleGeometry& g = vehicle_.geometry;
@@ -100,7 +106,6 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
   // Eq. (3) in the road frame: the body's lateral extent inside the edges less the margin; a start already
   // beyond that may be left only inwards (the same tolerance as trajectoryIsSafe).
   const double road_tolerance = startTolerance(road, in.x0, g, p_.margins.road_m);
-  const double a_comfort = std::sqrt(lim.max_accel_mps2 * lim.max_decel_mps2);
   const double lateral_reserve = lim.max_lat_accel_mps2 * std::clamp(p_.lateral_accel_fraction, 0.0, 1.0);
   const LateralStrip target_strip = laneStrip(road, in.target_lane);
   FastNoise noise(rng());
@@ -141,8 +146,15 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
   }
   out.min_ess = n_;
   const bool changing = in.mode == Mode::kChangeLeft || in.mode == Mode::kChangeRight;
-  const double v0 = std::max(in.v_target_mps, 0.1);
-  const double inv_v0 = 1.0 / v0;
+  // The IDM of the longitudinal feedback: towards v_target, d_min of eq. (9) (safety_distance + headway * v)
+  // as its desired gap, comfortable braking sqrt(a_max b_max).
+  IdmParams idm_params;
+  idm_params.max_accel_mps2 = lim.max_accel_mps2;
+  idm_params.comfort_decel_mps2 = lim.max_decel_mps2;
+  idm_params.desired_speed_mps = std::max(in.v_target_mps, 0.1);
+  idm_params.min_gap_m = p_.safety_distance_m;
+  idm_params.time_headway_s = p_.safety_headway_s;
+  const Idm idm(idm_params);
 
   for (int k = 0; k < steps; ++k) {
     const int k_now = std::min(in.k0 + k, obstacles.steps() - 1);
@@ -153,54 +165,35 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
       const double fs = fs_[i];
       const double fd = fd_[i];
 
-      // Longitudinal feedback: IDM towards v_target behind the nearest OV reaching into the target lane.
+      // Longitudinal feedback: the IDM of lane_following.hpp towards v_target.
       double a_fb;
       if (in.mode == Mode::kStop) {
         a_fb = -std::min(lim.max_decel_mps2, std::max(p_.speed_gain_1_s * v, 0.5 * v));
       } else {
-        const double r = std::max(v, 0.0) * inv_v0;
-        double a = lim.max_accel_mps2 * (1.0 - (r * r) * (r * r));
-        // The leader is the nearest OV ahead in the target lane. While changing lanes an OV still ahead in
-        // the ego's own strip only counts at close range (no headway): the particle is meant to steer
-        // round it, and eq. (16) removes those that cannot.
-        const LateralStrip own_strip{fd - half_w - 0.3, fd + half_w + 0.3};
+        // The IDM behind every OV that leads the particle in the target lane. While changing lanes an OV
+        // that leads it only in its own strip counts at close range (no headway): the particle is meant to
+        // steer round it, and eq. (16) removes those that cannot.
+        double a = idm.freeRoad(v);
+        const LateralStrip own_strip = bodyStrip(fd, half_w, kOwnStripSlackM);
         for (int o = 0; o < m; ++o) {
           const std::size_t oi = static_cast<std::size_t>(k_now) * m + o;
-          const bool in_target = target_strip.reaches(of.d[oi], of.half_width[oi]);
-          const bool in_own = own_strip.reaches(of.d[oi], of.half_width[oi]);
-          if (!in_target && !in_own) continue;
-          const double ahead = road.deltaS(of.s[oi], fs);
-          if (ahead <= 0.0) continue;
-          const double gap = ahead - half_l - of.half_length[oi];
+          const RoadBox ov = of.box(k_now, o);
+          const bool in_target = target_strip.reaches(ov.d_m, ov.half_width_m);
+          const std::optional<Lead> lead = leads(road, fs, half_l, in_target ? target_strip : own_strip, ov);
+          if (!lead) continue;
           const bool close_only = changing && !in_target;
-          const double s_star =
-              close_only ? 2.0
-                         : p_.safety_distance_m +
-                               std::max(0.0, v * p_.safety_headway_s + v * (v - of.speed[oi]) / (2.0 * a_comfort));
-          const double ratio = s_star / std::max(gap, 0.1);
-          a -= lim.max_accel_mps2 * ratio * ratio;
+          const double s_star = close_only ? 2.0 : idm.desiredGap(v, of.speed[oi]);
+          a -= idm.interaction(s_star, lead->gap_m);
         }
         a_fb = a;
       }
-      // Lateral feedback: the lane steering law of lane_following.hpp towards the target lane's centre
-      // (its curvature as feed-forward plus pure pursuit). The heading error comes from the road frame's
-      // normal at the body centre (no trigonometry of s).
+      // Lateral feedback: the lane steering law of lane_following.hpp towards the target lane's centre (its
+      // curvature as feed-forward plus pure pursuit), in its form without trigonometry of s. The body
+      // centre's course is the heading turned by the slip angle beta, tan(beta) = c tan(delta) / L.
       const double lookahead = p_.lookahead_min_m + p_.lookahead_time_s * v;
-      const double cos_head = cos_[i] * fny_[i] - sin_[i] * fnx_[i];
-      const double sin_head = sin_[i] * fny_[i] + cos_[i] * fnx_[i];
-      // The body centre's course: the heading turned by the slip angle beta, tan(beta) = c tan(delta) / L.
-      const double tan_beta = slip_per_tan * std::tan(delta_[i]);
-      const double cos_beta = 1.0 / std::sqrt(1.0 + tan_beta * tan_beta);
-      const double sin_beta = tan_beta * cos_beta;
-      const double cos_rel = cos_head * cos_beta - sin_head * sin_beta;
-      const double sin_rel = sin_head * cos_beta + cos_head * sin_beta;
-      // alpha = atan2(d_target - d, L_d) - heading error; sin(alpha) by the angle-difference identity.
-      const double to_lane = d_target - fd;
-      const double inv_hyp = 1.0 / std::sqrt(to_lane * to_lane + lookahead * lookahead);
-      const double sin_alpha = (to_lane * cos_rel - lookahead * sin_rel) * inv_hyp;
-      const double kappa = road.curvatureAtOffset(fs, d_target);
-      const double delta_target =
-          std::atan(g.wheelbase_m * kappa) + std::atan(2.0 * g.wheelbase_m * sin_alpha / lookahead);
+      const double delta_target = laneSteeringTargetFromNormal(
+          road, {fs, fd, fnx_[i], fny_[i]}, cos_[i], sin_[i], slip_per_tan * std::tan(delta_[i]), d_target, lookahead,
+          g.wheelbase_m);
       const double dd_fb = p_.steer_gain_1_s * (delta_target - delta_[i]);
 
       model::State x;

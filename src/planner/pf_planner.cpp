@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "planner/lane_entry.hpp"
 
@@ -69,16 +70,15 @@ std::array<double, kModeCount> PfPlanner::modeProbabilities(Mode current, int la
 }
 
 bool PfPlanner::blockedAhead(const model::State& x, int lane, const road::Road& road) const {
-  // An OV ahead in the lane within the distance covered in 3 s, slower than the nominal speed.
+  // An OV that leads the ego in the lane, centre within the distance covered in 3 s, slower than the nominal
+  // speed.
   if (frenet_.steps == 0) return false;
   const road::FrenetPoint f = road.toFrenet(egoBox(x, vehicle_.geometry).centre);
   const double reach = p_.safety_distance_m + 3.0 * std::max(x[model::kVx], p_.nominal_speed_mps);
+  const LateralStrip strip = laneStrip(road, lane);
   for (int o = 0; o < frenet_.count; ++o) {
-    const double ahead = road.deltaS(frenet_.s[o], f.s);
-    if (road.nearestLane(frenet_.d[o]) == lane && ahead > 0.0 && ahead < reach &&
-        frenet_.speed[o] < p_.nominal_speed_mps - 1.0) {
-      return true;
-    }
+    const std::optional<Lead> lead = leads(road, f.s, 0.5 * vehicle_.geometry.length_m, strip, frenet_.box(0, o));
+    if (lead && lead->ahead_m < reach && frenet_.speed[o] < p_.nominal_speed_mps - 1.0) return true;
   }
   return false;
 }

@@ -1,9 +1,10 @@
-// The shared lane following: the lane steering law and the nearest leader in a strip, on the synthetic
-// stadium of stadium.hpp (2 lanes of 3.5 m; lane 0, the reference, at radius 61.75 m on the arcs, lane 1
-// at 58.25 m).
+// The shared lane following: the lane steering law (and the PF proposal's form of it), the leader test, the
+// nearest leader in a strip and the IDM, on the synthetic stadium of stadium.hpp (2 lanes of 3.5 m; lane 0,
+// the reference, at radius 61.75 m on the arcs, lane 1 at 58.25 m).
 #include "planner/lane_following.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -55,6 +56,85 @@ TEST(LaneSteering, PurePursuitOnAStraight) {
   EXPECT_NEAR(laneSteeringTarget(road, f, headingAndSteer(0.0, 0.0), 1, 10.0, g),
               std::atan(5.4 * std::sin(std::atan2(1.0, 10.0)) / 10.0), 1e-5);
   EXPECT_NEAR(laneSteeringTarget(road, f, headingAndSteer(std::atan2(1.0, 10.0), 0.0), 1, 10.0, g), 0.0, 1e-5);
+}
+
+TEST(LaneSteering, TheProposalsFormAgreesWithTheLaw) {
+  // The PF proposal's form (no trigonometry of s) against laneSteeringTarget, on the straight, on the east
+  // arc and across the join, in both lanes and between them, with heading errors and steering of either sign:
+  // the same angle to rounding.
+  const road::Road road = test::stadiumRoad();
+  const model::VehicleGeometry g;
+  const double slip_per_tan = g.centreOffset() / g.wheelbase_m;
+  int cases = 0;
+  for (const geometry::Vec2& p : {geometry::Vec2(100.0, -1.75), geometry::Vec2(100.0, 0.4), geometry::Vec2(199.0, 1.75),
+                                  geometry::Vec2(200.0 + 61.75 * std::cos(0.7), 60.0 + 61.75 * std::sin(0.7)),
+                                  geometry::Vec2(200.0 + 57.0 * std::cos(-0.2), 60.0 + 57.0 * std::sin(-0.2))}) {
+    const road::FrenetPoint f = road.toFrenet(p);
+    for (double psi_err : {-0.2, 0.0, 0.05, 0.3}) {
+      for (double delta : {-0.1, 0.0, 0.04}) {
+        for (int lane : {0, 1}) {
+          for (double lookahead : {8.0, 22.0}) {
+            model::State x = model::State::Zero();
+            x[model::kPsi] = road.headingAt(f.s) + psi_err;
+            x[model::kDelta] = delta;
+            const double fast = laneSteeringTargetFromNormal(road, f, std::cos(x[model::kPsi]),
+                                                             std::sin(x[model::kPsi]), slip_per_tan * std::tan(delta),
+                                                             road.laneOffset(lane), lookahead, g.wheelbase_m);
+            EXPECT_NEAR(fast, laneSteeringTarget(road, f, x, lane, lookahead, g), 1e-12)
+                << "s " << f.s << " d " << f.d << " psi_err " << psi_err << " delta " << delta << " lane " << lane;
+            ++cases;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(cases, 240);
+}
+
+TEST(LaneLeader, AnOvLeadsWhenItsBoxReachesIntoTheStripAndItsCentreIsAhead) {
+  const road::Road road = test::stadiumRoad();
+  // Ego body centre at s = 100, half length 2.25; the strip of a body at d = 3.5, half width 1, slack 0.25:
+  // d in [2.25, 4.75].
+  const LateralStrip strip = bodyStrip(3.5, 1.0, 0.25);
+  EXPECT_EQ(strip.lo_m, 2.25);
+  EXPECT_EQ(strip.hi_m, 4.75);
+  // 20 m ahead, half length 2.25: gap 20 - 2.25 - 2.25 = 15.5 m.
+  const std::optional<Lead> a = leads(road, 100.0, 2.25, strip, {120.0, 3.5, 2.25, 1.0});
+  ASSERT_TRUE(a.has_value());
+  EXPECT_NEAR(a->ahead_m, 20.0, 1e-12);
+  EXPECT_NEAR(a->gap_m, 15.5, 1e-12);
+  // Touching the strip counts: d = 1.25 + 1 = 2.25; 1 cm further out does not.
+  EXPECT_TRUE(leads(road, 100.0, 2.25, strip, {120.0, 1.25, 2.25, 1.0}).has_value());
+  EXPECT_FALSE(leads(road, 100.0, 2.25, strip, {120.0, 1.24, 2.25, 1.0}).has_value());
+  // Behind, and level with the ego, is no leader; ahead the shortest way round is (across s = 0).
+  EXPECT_FALSE(leads(road, 100.0, 2.25, strip, {99.0, 3.5, 2.25, 1.0}).has_value());
+  EXPECT_FALSE(leads(road, 100.0, 2.25, strip, {100.0, 3.5, 2.25, 1.0}).has_value());
+  const std::optional<Lead> round = leads(road, road.length() - 5.0, 2.25, strip, {5.0, 3.5, 2.25, 1.0});
+  ASSERT_TRUE(round.has_value());
+  EXPECT_NEAR(round->ahead_m, 10.0, 1e-9);
+}
+
+TEST(Idm, FreeRoadDesiredGapAndInteraction) {
+  IdmParams p;
+  p.max_accel_mps2 = 1.0;
+  p.comfort_decel_mps2 = 4.0;  // 2 sqrt(a_max b) = 4
+  p.desired_speed_mps = 10.0;
+  p.min_gap_m = 2.0;
+  p.time_headway_s = 1.5;
+  const Idm idm(p);
+  // At half the desired speed: 1 - 0.5^4 = 0.9375; standing (or a negative speed): a_max.
+  EXPECT_DOUBLE_EQ(idm.freeRoad(5.0), 0.9375);
+  EXPECT_DOUBLE_EQ(idm.freeRoad(-1.0), 1.0);
+  // s* at 5 m/s behind a leader at 3 m/s: 2 + 5 * 1.5 + 5 * 2 / 4 = 12 m; never below s0 (closing away fast).
+  EXPECT_DOUBLE_EQ(idm.desiredGap(5.0, 3.0), 12.0);
+  EXPECT_DOUBLE_EQ(idm.desiredGap(5.0, 50.0), 2.0);
+  // At a gap of 24 m: (12 / 24)^2 = 0.25, so 0.9375 - 0.25 = 0.6875; the gap counts as at least 0.1 m.
+  EXPECT_DOUBLE_EQ(idm.interaction(12.0, 24.0), 0.25);
+  EXPECT_DOUBLE_EQ(idm.accel(5.0, 24.0, 3.0), 0.6875);
+  EXPECT_DOUBLE_EQ(idm.interaction(1.0, 0.0), 100.0);
+  // Another exponent: 1 - 0.5^2 = 0.75.
+  p.accel_exponent = 2.0;
+  EXPECT_DOUBLE_EQ(Idm(p).freeRoad(5.0), 0.75);
 }
 
 TEST(LaneLeader, NearestAheadWhoseBoxReachesIntoTheStrip) {
