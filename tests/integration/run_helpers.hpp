@@ -88,6 +88,16 @@ class CpuHog {
   std::vector<std::thread> threads_;
 };
 
+// A file of tests/data, as a path string.
+inline std::string testData(const std::string& rel) { return (kTestData / rel).string(); }
+
+// The last line of a command's output (pfdrive's own error line).
+inline std::string lastLine(const std::string& text) {
+  std::string t = text;
+  while (!t.empty() && t.back() == '\n') t.pop_back();
+  return t.substr(t.find_last_of('\n') + 1);
+}
+
 // The whole file as a string.
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p);

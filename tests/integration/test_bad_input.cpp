@@ -7,28 +7,19 @@
 namespace pfdrive::test {
 namespace {
 
-std::string data(const std::string& rel) { return (kTestData / rel).string(); }
-
-// The last line pfdrive printed (its own error line).
-std::string lastLine(const std::string& text) {
-  std::string t = text;
-  while (!t.empty() && t.back() == '\n') t.pop_back();
-  return t.substr(t.find_last_of('\n') + 1);
-}
-
 TEST(BadInput, NetWithANanInALaneShapeIsRefusedBeforeSumoSeesAVehicle) {
   // moveToXY on such a net aborts the whole process inside libsumo (assertion !ISNAN(lanePos)).
-  const RunOutput r = runPfdrive("run " + data("scenarios/nan_shape_net.yaml"), "bad_nan_net");
+  const RunOutput r = runPfdrive("run " + testData("scenarios/nan_shape_net.yaml"), "bad_nan_net");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_EQ(lastLine(r.output),
-            "pfdrive: error: " + data("scenarios/nan_shape_net.yaml") +
+            "pfdrive: error: " + testData("scenarios/nan_shape_net.yaml") +
                 ": net: road: lane 0 of edge 'east': point 1 of its shape is not finite")
       << r.output;
 }
 
 TEST(BadInput, SumosOwnReasonIsOnPfdrivesLine) {
   // SUMO prints why it cannot load the net on stderr and throws "Process Error"-like messages.
-  const RunOutput r = runPfdrive("run " + data("scenarios/corrupt_net.yaml"), "bad_corrupt_reason");
+  const RunOutput r = runPfdrive("run " + testData("scenarios/corrupt_net.yaml"), "bad_corrupt_reason");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   const std::string line = lastLine(r.output);
   EXPECT_NE(line.find("corrupt_net.yaml: net: SUMO cannot load the net"), std::string::npos) << line;

@@ -10,15 +10,6 @@
 namespace pfdrive::test {
 namespace {
 
-std::string data(const std::string& rel) { return (kTestData / rel).string(); }
-
-// The last line pfdrive printed (its own error line).
-std::string lastLine(const std::string& text) {
-  std::string t = text;
-  while (!t.empty() && t.back() == '\n') t.pop_back();
-  return t.substr(t.find_last_of('\n') + 1);
-}
-
 TEST(ScenarioInput, ANamedPipeIsRefusedWithoutWaitingForAWriter) {
   const auto dir = freshDir("scenario_fifo");
   const auto fifo = dir / "scenario.yaml";
@@ -41,9 +32,9 @@ TEST(ScenarioInput, NetChecksAreBadInput) {
        "ego.vehicle.width_m: must be <= the width of the narrowest lane (lane 0, 3.5 m), got 3.6"},
   };
   for (const Case& c : cases) {
-    const RunOutput r = runPfdrive("run " + data(c.file) + " --duration 1", "scenario_net_check");
+    const RunOutput r = runPfdrive("run " + testData(c.file) + " --duration 1", "scenario_net_check");
     EXPECT_EQ(r.exit_code, 2) << c.file << "\n" << r.output;
-    EXPECT_EQ(lastLine(r.output), "pfdrive: error: " + data(c.file) + ": " + c.message) << r.output;
+    EXPECT_EQ(lastLine(r.output), "pfdrive: error: " + testData(c.file) + ": " + c.message) << r.output;
   }
 }
 
