@@ -26,6 +26,10 @@
 
 namespace {
 
+// Runs at a time for bench and sweep: at least one, and no more processes than a machine can hold.
+constexpr int kMaxJobs = 1024;
+
+
 void printSummary(const pfdrive::app::RunResult& r) {
   const auto& m = r.metrics;
   const double speedup = m.wall_time_s > 0.0 ? m.sim_time_s / m.wall_time_s : 0.0;
@@ -222,7 +226,8 @@ void addBenchCommand(CLI::App& app, BenchArgs& a) {
                     "Comma-separated planners, of " + pfdrive::planner::joinedNames(pfdrive::planner::kPlanners) +
                         " (default: pf,lanekeep)");
   bench->add_option("--seeds", a.seeds, "Seeds: a list and ranges, e.g. 1-20 or 1,3,5-7 (default: 1)");
-  bench->add_option("--jobs,-j", a.bo.jobs, "Runs at a time (default: the number of cores)");
+  bench->add_option("--jobs,-j", a.bo.jobs, "Runs at a time (default: the number of cores)")
+      ->check(CLI::Range(1, kMaxJobs));
   bench->add_option("--out", a.out, "Bench directory (default: bench); finished runs in it are not redone");
   bench->add_option("--duration", a.duration, "Simulated seconds of every run (default: each scenario's)");
   bench->add_option("--budget", a.budget,
@@ -305,7 +310,8 @@ void addSweepCommand(CLI::App& app, SweepArgs& a) {
       "--planners", a.planners,
       "Comma-separated planners, of " + pfdrive::planner::joinedNames(pfdrive::planner::kPlanners) + " (default: pf)");
   sweep->add_option("--duration", a.so.duration_s, "Simulated seconds of every episode (default: 60)");
-  sweep->add_option("--jobs,-j", a.so.bench.jobs, "Runs at a time (default: the number of cores)");
+  sweep->add_option("--jobs,-j", a.so.bench.jobs, "Runs at a time (default: the number of cores)")
+      ->check(CLI::Range(1, kMaxJobs));
   sweep->add_option("--controller", a.controller, "nmpc or feedforward, for every run");
   sweep->add_option("--shard", a.shard, "K/N: run only the K-th of N slices (cluster array jobs)");
   sweep->add_option("--out", a.out, "Sweep directory (default: sweep); finished runs in it are not redone");

@@ -43,5 +43,16 @@ TEST(BadInput, CommandLineIsHeldToTheScenariosRanges) {
   }
 }
 
+TEST(BadInput, BenchAndSweepNeedAtLeastOneJob) {
+  for (const std::string cmd : {"bench " + (kSourceRoot / "scenarios/cut_in.yaml").string(), std::string("sweep")}) {
+    for (const char* jobs : {"0", "-3"}) {
+      const CommandOutput c = runShell(std::string(PFDRIVE_BINARY) + " " + cmd + " --jobs " + jobs + " --out " +
+                                       freshDir("bad_jobs").string());
+      EXPECT_EQ(c.exit_code, 2) << cmd << " --jobs " << jobs << "\n" << c.text;
+      EXPECT_NE(c.text.find("--jobs"), std::string::npos) << c.text;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pfdrive::test
