@@ -29,7 +29,6 @@ namespace {
 // Runs at a time for bench and sweep: at least one, and no more processes than a machine can hold.
 constexpr int kMaxJobs = 1024;
 
-
 void printSummary(const pfdrive::app::RunResult& r) {
   const auto& m = r.metrics;
   const double speedup = m.wall_time_s > 0.0 ? m.sim_time_s / m.wall_time_s : 0.0;
