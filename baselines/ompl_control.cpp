@@ -148,6 +148,7 @@ class ControlPlanner final : public OmplPlannerBase {
   bool sst_;
 };
 
+// NOLINTNEXTLINE(readability-function-size): set-up, solve and read-back of one OMPL attempt, to be split
 ControlPlanner::Attempt ControlPlanner::solve(const Context& c, const GoalStretch& g,
                                               const ob::PlannerTerminationCondition& first,
                                               const ob::PlannerTerminationCondition& all, std::uint32_t seed) {
