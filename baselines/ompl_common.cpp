@@ -5,6 +5,8 @@
 #include <limits>
 #include <optional>
 
+#include <ompl/base/PlannerData.h>
+
 namespace pfdrive::baselines::detail {
 
 using planner::PlanResult;
@@ -26,17 +28,58 @@ double goalDistance(const Context& c, const GoalStretch& g, const road::FrenetPo
   return es + ed;
 }
 
+double goalPoseDistance(const Context& c, const GoalStretch& g, const model::VehicleGeometry& geo, double x, double y,
+                        double psi, double yaw_tol_rad) {
+  const road::FrenetPoint f = bodyCentreFrenet(c, geo, x, y, psi);
+  const double e_yaw = std::abs(geometry::wrapAngle(psi - c.road->headingAt(f.s)));
+  return goalDistance(c, g, f) + 10.0 * std::max(0.0, e_yaw - yaw_tol_rad);
+}
+
+road::Pose sampleGoalPose(const Context& c, const GoalStretch& g, const model::VehicleGeometry& geo, ompl::RNG& rng,
+                          double* s_rel) {
+  const road::Road& road = *c.road;
+  const double sr = rng.uniformReal(g.s_lo, g.s_hi);
+  const road::Pose centre = road.toWorld(road.wrap(c.s0 + sr), g.d_centre + rng.uniformReal(-0.8, 0.8) * g.half_width);
+  if (s_rel != nullptr) *s_rel = sr;
+  return rearAxlePose(centre.position, centre.heading_rad, geo);
+}
+
+road::Pose rearAxlePose(const road::Vec2& centre, double heading_rad, const model::VehicleGeometry& g) {
+  return {centre - g.centreOffset() * road::Vec2(std::cos(heading_rad), std::sin(heading_rad)), heading_rad};
+}
+
 road::Pose sampleRoadPose(const Context& c, const model::VehicleGeometry& g, ompl::RNG& rng, double s_lo,
                           double s_hi, double spread_rad) {
   const road::Road& road = *c.road;
   const double sr = rng.uniformReal(s_lo, s_hi);
   const double d = rng.uniformReal(road.rightEdge() + 0.5 * g.width_m, road.leftEdge() - 0.5 * g.width_m);
   const road::Pose centre = road.toWorld(road.wrap(c.s0 + sr), d);
-  road::Pose rear;
-  rear.heading_rad = centre.heading_rad + rng.uniformReal(-spread_rad, spread_rad);
-  rear.position = centre.position -
-                  g.centreOffset() * road::Vec2(std::cos(rear.heading_rad), std::sin(rear.heading_rad));
-  return rear;
+  return rearAxlePose(centre.position, centre.heading_rad + rng.uniformReal(-spread_rad, spread_rad), g);
+}
+
+RoadSampler::RoadSampler(const ompl::base::StateSpace* space, const Context& c, const model::VehicleGeometry& g,
+                         double s_lo, double s_hi, double spread_rad, std::uint32_t seed, PutFn put, ShiftFn shift)
+    : ompl::base::StateSampler(space), c_(c), g_(g), s_lo_(s_lo), s_hi_(s_hi), spread_(spread_rad),
+      put_(std::move(put)), shift_(std::move(shift)) {
+  rng_.setLocalSeed(seed);
+}
+
+void RoadSampler::sampleUniform(ompl::base::State* s) {
+  put_(sampleRoadPose(c_, g_, rng_, s_lo_, s_hi_, spread_), rng_, s);
+}
+
+void RoadSampler::sampleUniformNear(ompl::base::State* s, const ompl::base::State* near, double distance) {
+  const double dx = rng_.uniformReal(-distance, distance);
+  const double dy = rng_.uniformReal(-distance, distance);
+  shift_(near, dx, dy, s);
+  space_->enforceBounds(s);
+}
+
+void RoadSampler::sampleGaussian(ompl::base::State* s, const ompl::base::State* mean, double std_dev) {
+  const double dx = rng_.gaussian(0.0, std_dev);
+  const double dy = rng_.gaussian(0.0, std_dev);
+  shift_(mean, dx, dy, s);
+  space_->enforceBounds(s);
 }
 
 road::FrenetPoint bodyCentreFrenet(const Context& c, const model::VehicleGeometry& geo, double x, double y,
@@ -126,6 +169,19 @@ OmplPlannerBase::OmplPlannerBase(std::string name, const planner::PfParams& para
       iterations_per_call_(iterations_per_call) {}
 
 void OmplPlannerBase::clear() { committed_ = Trajectory(); }
+
+OmplPlannerBase::Attempt OmplPlannerBase::grow(ompl::base::Planner& planner, const ompl::base::ProblemDefinition& pdef,
+                                               bool anytime, const ompl::base::PlannerTerminationCondition& first,
+                                               const ompl::base::PlannerTerminationCondition& all) {
+  planner.solve(first);
+  if (anytime && pdef.hasExactSolution()) planner.solve(all);
+  Attempt a;
+  ompl::base::PlannerData pd(planner.getSpaceInformation());
+  planner.getPlannerData(pd);
+  a.tree_nodes = static_cast<int>(pd.numVertices());
+  a.exact = pdef.hasExactSolution();
+  return a;
+}
 
 double OmplPlannerBase::profileTime(double v0, double v_nom, double dist) const {
   // Constant acceleration a towards v_nom, then v_nom.

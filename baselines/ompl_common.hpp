@@ -1,7 +1,8 @@
 #pragma once
 // Internal to baselines/: what the three OMPL planners share — the per-cycle context, the goal stretch
-// and the lane rule, the iteration/time budget as OMPL termination conditions, a road-frame sampler
-// range, the tracker (pure pursuit + speed + gap keeping) and the plan() flow with the PF fallback.
+// and the lane rule, the iteration/time budget as OMPL termination conditions, the road-frame state
+// sampler and the goal's test and sampler, the tracker (pure pursuit + speed + gap keeping) and the plan()
+// flow with the PF fallback.
 // See ompl_planners.hpp for the rules.
 #include <array>
 #include <chrono>
@@ -13,7 +14,10 @@
 
 #include <functional>
 
+#include <ompl/base/Planner.h>
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/StateSampler.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -47,10 +51,42 @@ struct GoalStretch {
 
 // 0 inside the stretch, else the Frenet distance to it [m].
 double goalDistance(const Context& c, const GoalStretch& g, const road::FrenetPoint& f);
+// The goal test of a rear-axle pose (x, y, psi): goalDistance of its body centre plus 10 per rad of heading
+// error beyond yaw_tol_rad (so that the end state can settle in the lane).
+double goalPoseDistance(const Context& c, const GoalStretch& g, const model::VehicleGeometry& geo, double x, double y,
+                        double psi, double yaw_tol_rad);
+// A rear-axle pose in the goal stretch: body centre at s0 + s_rel, s_rel uniform in [s_lo, s_hi], within 80 % of
+// the half width of the stretch's centre, heading along the road. `s_rel` (if given) gets the arc length drawn.
+road::Pose sampleGoalPose(const Context& c, const GoalStretch& g, const model::VehicleGeometry& geo, ompl::RNG& rng,
+                          double* s_rel = nullptr);
+// The rear-axle pose of the ego whose body centre is at `centre` with heading heading_rad.
+road::Pose rearAxlePose(const road::Vec2& centre, double heading_rad, const model::VehicleGeometry& g);
 // A rear-axle pose whose body centre lies on the road ahead (s0 + [s_lo, s_hi], d across the road less
 // half the ego's width), heading within +-spread of the road's: what the samplers draw from.
 road::Pose sampleRoadPose(const Context& c, const model::VehicleGeometry& g, ompl::RNG& rng, double s_lo,
                           double s_hi, double spread_rad);
+
+// The state sampler of every planner here: the road ahead in road coordinates (a uniform box around the
+// stadium would mostly miss the thin annulus of the road). sampleUniform draws a pose by sampleRoadPose and
+// hands it to `put`, which writes it into the planner's state and draws what else that holds from the same
+// generator; sampleUniformNear and sampleGaussian move a state's (x, y) through `shift` and keep the rest.
+class RoadSampler : public ompl::base::StateSampler {
+ public:
+  using PutFn = std::function<void(const road::Pose& rear, ompl::RNG& rng, ompl::base::State* out)>;
+  using ShiftFn = std::function<void(const ompl::base::State* from, double dx_m, double dy_m, ompl::base::State* out)>;
+  RoadSampler(const ompl::base::StateSpace* space, const Context& c, const model::VehicleGeometry& g, double s_lo,
+              double s_hi, double spread_rad, std::uint32_t seed, PutFn put, ShiftFn shift);
+  void sampleUniform(ompl::base::State* s) override;
+  void sampleUniformNear(ompl::base::State* s, const ompl::base::State* near, double distance) override;
+  void sampleGaussian(ompl::base::State* s, const ompl::base::State* mean, double std_dev) override;
+
+ private:
+  const Context& c_;
+  model::VehicleGeometry g_;
+  double s_lo_, s_hi_, spread_;
+  PutFn put_;
+  ShiftFn shift_;
+};
 // Frenet point of the body centre of the ego at rear-axle pose (x, y, psi) (planner::bodyFrenet is more: the
 // whole body in the road frame, with its extent across the road and its lateral speed).
 road::FrenetPoint bodyCentreFrenet(const Context& c, const model::VehicleGeometry& geo, double x, double y, double psi);
@@ -122,6 +158,12 @@ class OmplPlannerBase : public planner::Planner {
   // improve until `all`. `seed` is the attempt's local seed for every RNG the planner owns.
   virtual Attempt solve(const Context& c, const GoalStretch& g, const ompl::base::PlannerTerminationCondition& first,
                         const ompl::base::PlannerTerminationCondition& all, std::uint32_t seed) = 0;
+  // What solve() does with its planner, set up on `pdef`: grow until `first`; an anytime planner that reached
+  // the goal goes on improving until `all`. The attempt's tree size and whether it reached the goal (the
+  // path is the caller's to read).
+  static Attempt grow(ompl::base::Planner& planner, const ompl::base::ProblemDefinition& pdef, bool anytime,
+                      const ompl::base::PlannerTerminationCondition& first,
+                      const ompl::base::PlannerTerminationCondition& all);
 
   // Appends `steps` steps to t (from t.x.back()) tracking `ref`, with the gap law on the OVs.
   void track(const Context& c, const Reference& ref, int steps, planner::Trajectory& t) const;

@@ -7,7 +7,6 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/control/PathControl.h>
-#include <ompl/control/PlannerData.h>
 #include <ompl/control/SimpleDirectedControlSampler.h>
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/control/planners/rrt/RRT.h>
@@ -49,42 +48,27 @@ void fromModel(const model::State& x, double t, ob::State* s) {
   cs->as<ob::RealVectorStateSpace::StateType>(kTime)->values[0] = t;
 }
 
-// Samples the road ahead in road coordinates (a uniform box around the stadium would mostly miss the
-// thin annulus of the road): s, d uniform, heading near the road's, v, delta, t uniform in their limits.
-class RoadStateSampler : public ob::StateSampler {
- public:
-  RoadStateSampler(const ob::StateSpace* space, const Context& c, const model::VehicleParams& vp, double s_lo,
-                   double s_hi, double heading_spread, std::uint32_t seed)
-      : ob::StateSampler(space), c_(c), vp_(vp), s_lo_(s_lo), s_hi_(s_hi), spread_(heading_spread) {
-    rng_.setLocalSeed(seed);
-  }
-  void sampleUniform(ob::State* s) override {
-    const road::Pose rear = sampleRoadPose(c_, vp_.geometry, rng_, s_lo_, s_hi_, spread_);
-    model::State x;
-    x << rear.position.x(), rear.position.y(), rear.heading_rad, rng_.uniformReal(0.0, vp_.limits.max_speed_mps),
-        rng_.uniformReal(-vp_.limits.max_steer_rad, vp_.limits.max_steer_rad);
-    fromModel(x, rng_.uniformReal(0.0, c_.horizon_s), s);
-  }
-  void sampleUniformNear(ob::State* s, const ob::State* near, double distance) override {
-    model::State x = toModel(near);
-    x[0] += rng_.uniformReal(-distance, distance);
-    x[1] += rng_.uniformReal(-distance, distance);
-    fromModel(x, timeOf(near), s);
-    space_->enforceBounds(s);
-  }
-  void sampleGaussian(ob::State* s, const ob::State* mean, double std_dev) override {
-    model::State x = toModel(mean);
-    x[0] += rng_.gaussian(0.0, std_dev);
-    x[1] += rng_.gaussian(0.0, std_dev);
-    fromModel(x, timeOf(mean), s);
-    space_->enforceBounds(s);
-  }
-
- private:
-  const Context& c_;
-  model::VehicleParams vp_;
-  double s_lo_, s_hi_, spread_;
-};
+// The road sampler for (x, y, psi, v, delta, t): the pose on the road, v, delta and t uniform in their limits.
+std::shared_ptr<ob::StateSampler> roadStateSampler(const ob::StateSpace* space, const Context& c,
+                                                   const model::VehicleParams& vp, double s_lo, double s_hi,
+                                                   double heading_spread, std::uint32_t seed) {
+  const model::VehicleLimits lim = vp.limits;
+  const double horizon_s = c.horizon_s;
+  return std::make_shared<RoadSampler>(
+      space, c, vp.geometry, s_lo, s_hi, heading_spread, seed,
+      [lim, horizon_s](const road::Pose& rear, ompl::RNG& rng, ob::State* s) {
+        model::State x;
+        x << rear.position.x(), rear.position.y(), rear.heading_rad, rng.uniformReal(0.0, lim.max_speed_mps),
+            rng.uniformReal(-lim.max_steer_rad, lim.max_steer_rad);
+        fromModel(x, rng.uniformReal(0.0, horizon_s), s);
+      },
+      [](const ob::State* from, double dx, double dy, ob::State* s) {
+        model::State x = toModel(from);
+        x[0] += dx;
+        x[1] += dy;
+        fromModel(x, timeOf(from), s);
+      });
+}
 
 // Uniform controls in the box of eq. (2), from a generator with our seed.
 class SeededControlSampler : public oc::ControlSampler {
@@ -148,7 +132,6 @@ class ControlPlanner final : public OmplPlannerBase {
   bool sst_;
 };
 
-// NOLINTNEXTLINE(readability-function-size): set-up, solve and read-back of one OMPL attempt, to be split
 ControlPlanner::Attempt ControlPlanner::solve(const Context& c, const GoalStretch& g,
                                               const ob::PlannerTerminationCondition& first,
                                               const ob::PlannerTerminationCondition& all, std::uint32_t seed) {
@@ -181,8 +164,7 @@ ControlPlanner::Attempt ControlPlanner::solve(const Context& c, const GoalStretc
   space->lock();
   const double sample_hi = g.s_hi + 20.0;
   space->setStateSamplerAllocator([&c, &vp, sample_hi, this, seed](const ob::StateSpace* sp) {
-    return std::make_shared<RoadStateSampler>(sp, c, vp, -2.0, sample_hi, op_.sample_heading_spread_rad,
-                                              mixSeed(seed, 1, 0));
+    return roadStateSampler(sp, c, vp, -2.0, sample_hi, op_.sample_heading_spread_rad, mixSeed(seed, 1, 0));
   });
 
   auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 2);
@@ -247,19 +229,14 @@ ControlPlanner::Attempt ControlPlanner::solve(const Context& c, const GoalStretc
       si,
       [&c, &g, &vp, yaw_tol = op_.goal_yaw_tol_rad](const ob::State* s) {
         const model::State x = toModel(s);
-        const road::FrenetPoint f = bodyCentreFrenet(c, vp.geometry, x[0], x[1], x[2]);
-        const double e_yaw = std::abs(geometry::wrapAngle(x[model::kPsi] - c.road->headingAt(f.s)));
-        return goalDistance(c, g, f) + 10.0 * std::max(0.0, e_yaw - yaw_tol);
+        return goalPoseDistance(c, g, vp.geometry, x[0], x[1], x[2], yaw_tol);
       },
       [&c, &g, &vp, v_nom](ompl::RNG& rng, ob::State* s) {
-        const road::Road& road = *c.road;
-        const double sr = rng.uniformReal(g.s_lo, g.s_hi);
-        const road::Pose pose =
-            road.toWorld(road.wrap(c.s0 + sr), g.d_centre + rng.uniformReal(-0.8, 0.8) * g.half_width);
-        const double psi = pose.heading_rad;
-        const road::Vec2 rear = pose.position - vp.geometry.centreOffset() * road::Vec2(std::cos(psi), std::sin(psi));
+        double sr = 0.0;
+        const road::Pose rear = sampleGoalPose(c, g, vp.geometry, rng, &sr);
         model::State x;
-        x << rear.x(), rear.y(), psi, std::clamp(v_nom, 0.0, vp.limits.max_speed_mps), 0.0;
+        x << rear.position.x(), rear.position.y(), rear.heading_rad, std::clamp(v_nom, 0.0, vp.limits.max_speed_mps),
+            0.0;
         fromModel(x, std::min(c.horizon_s, sr / std::max(v_nom, 0.5)), s);
       },
       mixSeed(seed, 3, 0));
@@ -281,17 +258,8 @@ ControlPlanner::Attempt ControlPlanner::solve(const Context& c, const GoalStretc
   }
   planner->setProblemDefinition(pdef);
   planner->setup();
-  planner->solve(first);
   // SST is anytime: with the goal reached it keeps improving until the whole budget is spent.
-  if (sst_ && pdef->hasExactSolution()) planner->solve(all);
-
-  Attempt a;
-  {
-    oc::PlannerData pd(si);
-    planner->getPlannerData(pd);
-    a.tree_nodes = static_cast<int>(pd.numVertices());
-  }
-  a.exact = pdef->hasExactSolution();
+  Attempt a = grow(*planner, *pdef, sst_, first, all);
   if (pdef->hasSolution()) {
     const auto* path = pdef->getSolutionPath()->as<oc::PathControl>();
     // Re-simulate from the exact start on the T_s grid: each control held for its whole steps.

@@ -22,40 +22,26 @@ namespace {
 
 using Pose2 = ob::SE2StateSpace::StateType;
 
-// Rear-axle poses on the road ahead, in road coordinates, headings near the road's.
-class RoadPoseSampler : public ob::StateSampler {
- public:
-  RoadPoseSampler(const ob::StateSpace* space, const Context& c, const model::VehicleGeometry& g, double s_lo,
-                  double s_hi, double spread, std::uint32_t seed)
-      : ob::StateSampler(space), c_(c), g_(g), s_lo_(s_lo), s_hi_(s_hi), spread_(spread) {
-    rng_.setLocalSeed(seed);
-  }
-  void sampleUniform(ob::State* s) override {
-    const road::Pose rear = sampleRoadPose(c_, g_, rng_, s_lo_, s_hi_, spread_);
-    auto* p = s->as<Pose2>();
-    p->setXY(rear.position.x(), rear.position.y());
-    p->setYaw(geometry::wrapAngle(rear.heading_rad));
-  }
-  void sampleUniformNear(ob::State* s, const ob::State* near, double distance) override {
-    const auto* n = near->as<Pose2>();
-    auto* p = s->as<Pose2>();
-    p->setXY(n->getX() + rng_.uniformReal(-distance, distance), n->getY() + rng_.uniformReal(-distance, distance));
-    p->setYaw(n->getYaw());
-    space_->enforceBounds(s);
-  }
-  void sampleGaussian(ob::State* s, const ob::State* mean, double std_dev) override {
-    const auto* n = mean->as<Pose2>();
-    auto* p = s->as<Pose2>();
-    p->setXY(n->getX() + rng_.gaussian(0.0, std_dev), n->getY() + rng_.gaussian(0.0, std_dev));
-    p->setYaw(n->getYaw());
-    space_->enforceBounds(s);
-  }
+// Writes a rear-axle pose into an SE(2) state.
+void setPose(const road::Pose& rear, ob::State* s) {
+  auto* p = s->as<Pose2>();
+  p->setXY(rear.position.x(), rear.position.y());
+  p->setYaw(geometry::wrapAngle(rear.heading_rad));
+}
 
- private:
-  const Context& c_;
-  model::VehicleGeometry g_;
-  double s_lo_, s_hi_, spread_;
-};
+// The road sampler for rear-axle poses.
+std::shared_ptr<ob::StateSampler> roadPoseSampler(const ob::StateSpace* space, const Context& c,
+                                                  const model::VehicleGeometry& g, double s_lo, double s_hi,
+                                                  double spread, std::uint32_t seed) {
+  return std::make_shared<RoadSampler>(
+      space, c, g, s_lo, s_hi, spread, seed, [](const road::Pose& rear, ompl::RNG&, ob::State* s) { setPose(rear, s); },
+      [](const ob::State* from, double dx, double dy, ob::State* s) {
+        const auto* n = from->as<Pose2>();
+        auto* p = s->as<Pose2>();
+        p->setXY(n->getX() + dx, n->getY() + dy);
+        p->setYaw(n->getYaw());
+      });
+}
 
 // Valid interpolated states every `resolution` metres, and driving forwards: a Reeds-Shepp edge may
 // contain reversing segments, which our forward-only car cannot follow.
@@ -175,8 +161,7 @@ RrtStarPlanner::Attempt RrtStarPlanner::solve(const Context& c, const GoalStretc
   space->setBounds(b);
   const double sample_hi = g.s_hi + 15.0;
   space->setStateSamplerAllocator([&c, &geo, sample_hi, this, seed](const ob::StateSpace* sp) {
-    return std::make_shared<RoadPoseSampler>(sp, c, geo, 0.0, sample_hi, op_.sample_heading_spread_rad,
-                                             mixSeed(seed, 1, 0));
+    return roadPoseSampler(sp, c, geo, 0.0, sample_hi, op_.sample_heading_spread_rad, mixSeed(seed, 1, 0));
   });
 
   auto si = std::make_shared<ob::SpaceInformation>(space);
@@ -208,22 +193,11 @@ RrtStarPlanner::Attempt RrtStarPlanner::solve(const Context& c, const GoalStretc
   const double yaw_tol = op_.goal_yaw_tol_rad;
   auto goal = std::make_shared<LaneGoal>(
       si,
-      [&c, &g, &geo, &road, yaw_tol](const ob::State* s) {
+      [&c, &g, &geo, yaw_tol](const ob::State* s) {
         const auto* p = s->as<Pose2>();
-        const road::FrenetPoint f = bodyCentreFrenet(c, geo, p->getX(), p->getY(), p->getYaw());
-        const double e_yaw = std::abs(geometry::wrapAngle(p->getYaw() - road.headingAt(f.s)));
-        return goalDistance(c, g, f) + 10.0 * std::max(0.0, e_yaw - yaw_tol);
+        return goalPoseDistance(c, g, geo, p->getX(), p->getY(), p->getYaw(), yaw_tol);
       },
-      [&c, &g, &geo, &road](ompl::RNG& rng, ob::State* s) {
-        const double sr = rng.uniformReal(g.s_lo, g.s_hi);
-        const road::Pose pose =
-            road.toWorld(road.wrap(c.s0 + sr), g.d_centre + rng.uniformReal(-0.8, 0.8) * g.half_width);
-        const double yaw = pose.heading_rad;
-        const road::Vec2 rear = pose.position - geo.centreOffset() * road::Vec2(std::cos(yaw), std::sin(yaw));
-        auto* p = s->as<Pose2>();
-        p->setXY(rear.x(), rear.y());
-        p->setYaw(geometry::wrapAngle(yaw));
-      },
+      [&c, &g, &geo](ompl::RNG& rng, ob::State* s) { setPose(sampleGoalPose(c, g, geo, rng), s); },
       mixSeed(seed, 3, 0));
   pdef->setGoal(goal);
   pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
@@ -233,17 +207,8 @@ RrtStarPlanner::Attempt RrtStarPlanner::solve(const Context& c, const GoalStretc
   planner->setGoalBias(op_.goal_bias);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  planner->solve(first);
   // RRT* is anytime: with the goal reached it keeps shortening the path until the whole budget is spent.
-  if (pdef->hasExactSolution()) planner->solve(all);
-
-  Attempt a;
-  {
-    ob::PlannerData pd(si);
-    planner->getPlannerData(pd);
-    a.tree_nodes = static_cast<int>(pd.numVertices());
-  }
-  a.exact = pdef->hasExactSolution();
+  Attempt a = grow(*planner, *pdef, true, first, all);
   if (pdef->hasSolution()) {
     og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
     if (path.getStateCount() >= 2 && path.length() > 1e-3) {
