@@ -127,7 +127,7 @@ bool trajectoryIsSafe(const Trajectory& t, const road::Road& road, const predict
   }
   const int sub = std::max(1, m.substeps);
   // A start already beyond the margin (the plant is not the model) may be planned back from, never further.
-  const double tolerance = t.x.empty() ? 0.0 : roadViolation(road, t.x.front(), p.geometry, m.road_m) + 1e-6;
+  const double tolerance = t.x.empty() ? 0.0 : startTolerance(road, t.x.front(), p.geometry, m.road_m);
   for (std::size_t i = 0; i < t.x.size(); ++i) {
     const model::State& x = t.x[i];
     if (!model::isAdmissible(x, p) || !onRoad(road, x, p.geometry, m.road_m, tolerance)) return false;
