@@ -88,7 +88,7 @@ road::FrenetPoint bodyCentreFrenet(const Context& c, const model::VehicleGeometr
   return c.road->toFrenet(centre);
 }
 
-std::array<double, 4> localBox(const Context& c, double s_from, double s_to, double pad_m) {
+ompl::base::RealVectorBounds localBounds(const Context& c, double s_from, double s_to, double pad_m) {
   std::array<double, 4> b = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
                              std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   const road::Road& road = *c.road;
@@ -101,11 +101,12 @@ std::array<double, 4> localBox(const Context& c, double s_from, double s_to, dou
       b[3] = std::max(b[3], q.y());
     }
   }
-  b[0] -= pad_m;
-  b[1] += pad_m;
-  b[2] -= pad_m;
-  b[3] += pad_m;
-  return b;
+  ompl::base::RealVectorBounds bounds(2);
+  bounds.setLow(0, b[0] - pad_m);
+  bounds.setHigh(0, b[1] + pad_m);
+  bounds.setLow(1, b[2] - pad_m);
+  bounds.setHigh(1, b[3] + pad_m);
+  return bounds;
 }
 
 BudgetMeter::BudgetMeter(const planner::Budget& b, int total_iterations)

@@ -19,6 +19,7 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/spaces/RealVectorBounds.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include "baselines/ompl_planners.hpp"
@@ -91,8 +92,9 @@ class RoadSampler : public ompl::base::StateSampler {
 // whole body in the road frame, with its extent across the road and its lateral speed).
 road::FrenetPoint bodyCentreFrenet(const Context& c, const model::VehicleGeometry& geo, double x, double y, double psi);
 
-// Axis-aligned box {xmin, xmax, ymin, ymax} around the road between s_from and s_to (relative to s0), padded.
-std::array<double, 4> localBox(const Context& c, double s_from, double s_to, double pad_m);
+// The (x, y) bounds of a state space: the axis-aligned box around the road between s_from and s_to (relative
+// to s0), padded by pad_m.
+ompl::base::RealVectorBounds localBounds(const Context& c, double s_from, double s_to, double pad_m);
 
 // The deterministic iteration count or the wall clock, as cumulative OMPL termination conditions.
 class BudgetMeter {

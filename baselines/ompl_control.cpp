@@ -142,13 +142,7 @@ ControlPlanner::Attempt ControlPlanner::solve(const Context& c, const GoalStretc
 
   // State space: (x, y) [m], psi, (v, delta), t [s since t0] with weight 0 in the distance.
   auto xy = std::make_shared<ob::RealVectorStateSpace>(2);
-  const std::array<double, 4> box = localBox(c, -20.0, s_reach + 20.0, 10.0);
-  ob::RealVectorBounds bxy(2);
-  bxy.setLow(0, box[0]);
-  bxy.setHigh(0, box[1]);
-  bxy.setLow(1, box[2]);
-  bxy.setHigh(1, box[3]);
-  xy->setBounds(bxy);
+  xy->setBounds(localBounds(c, -20.0, s_reach + 20.0, 10.0));
   auto speed = std::make_shared<ob::RealVectorStateSpace>(1);
   speed->setBounds(0.0, lim.max_speed_mps);
   auto steer = std::make_shared<ob::RealVectorStateSpace>(1);

@@ -152,13 +152,7 @@ RrtStarPlanner::Attempt RrtStarPlanner::solve(const Context& c, const GoalStretc
   // Reeds-Shepp: a symmetric distance (RRT* rewires both ways); the motion validator keeps the car moving
   // forwards. (OMPL 1.5.2's DubinsStateSpace aborts on numerical assertions on this road.)
   auto space = std::make_shared<ob::ReedsSheppStateSpace>(r_min);
-  const std::array<double, 4> box = localBox(c, -10.0, g.s_hi + 30.0, 10.0);
-  ob::RealVectorBounds b(2);
-  b.setLow(0, box[0]);
-  b.setHigh(0, box[1]);
-  b.setLow(1, box[2]);
-  b.setHigh(1, box[3]);
-  space->setBounds(b);
+  space->setBounds(localBounds(c, -10.0, g.s_hi + 30.0, 10.0));
   const double sample_hi = g.s_hi + 15.0;
   space->setStateSamplerAllocator([&c, &geo, sample_hi, this, seed](const ob::StateSpace* sp) {
     return roadPoseSampler(sp, c, geo, 0.0, sample_hi, op_.sample_heading_spread_rad, mixSeed(seed, 1, 0));
