@@ -163,10 +163,14 @@ std::uint32_t mixSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
   return out == 0 ? 1u : out;
 }
 
-OmplPlannerBase::OmplPlannerBase(std::string name, const planner::PfParams& params,
-                                 const model::VehicleParams& vehicle, const OmplParams& ompl, std::uint64_t seed,
-                                 int iterations_per_call)
-    : p_(params), vehicle_(vehicle), op_(ompl), cost_(params, vehicle), seed_(seed), name_(std::move(name)),
+OmplPlannerBase::OmplPlannerBase(std::string name, const planner::PfParams& params, const model::VehicleParams& vehicle,
+                                 const OmplParams& ompl, std::uint64_t seed, int iterations_per_call)
+    : p_(params),
+      vehicle_(vehicle),
+      op_(ompl),
+      cost_(params, params.step_s, vehicle),
+      seed_(seed),
+      name_(std::move(name)),
       iterations_per_call_(iterations_per_call) {}
 
 void OmplPlannerBase::clear() { committed_ = Trajectory(); }

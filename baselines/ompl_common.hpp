@@ -23,8 +23,8 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "baselines/ompl_planners.hpp"
-#include "planner/cost.hpp"
-#include "planner/safety.hpp"
+#include "planner/common/cost.hpp"
+#include "planner/common/safety.hpp"
 
 namespace pfdrive::baselines::detail {
 

@@ -67,7 +67,7 @@
 #include <vector>
 
 #include "model/vehicle_model.hpp"
-#include "planner/pf_params.hpp"
+#include "planner/pf/pf_params.hpp"
 #include "planner/planner.hpp"
 
 namespace pfdrive::baselines {

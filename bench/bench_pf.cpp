@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "planner/pf_kernel.hpp"
-#include "planner/pf_planner.hpp"
+#include "planner/pf/pf_kernel.hpp"
+#include "planner/pf/pf_planner.hpp"
 #include "stadium.hpp"
 
 namespace {

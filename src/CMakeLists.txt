@@ -16,17 +16,24 @@ add_library(pfdrive_scenario scenario/loader.cpp scenario/generator.cpp)
 target_link_libraries(pfdrive_scenario PUBLIC pfdrive_core pfdrive_planner PRIVATE yaml-cpp)
 target_compile_options(pfdrive_scenario PRIVATE ${PFDRIVE_WARNINGS})
 
-# The particle-filter planner (Algorithms 1 and 2) and what every planner shares. Eigen only.
+# The planner interface and what every planner shares (safety checks and the fallback, the cost C, lane
+# following, the lane-entry rule). Eigen only.
+add_library(pfdrive_planner_common
+  planner/planner.cpp
+  planner/common/safety.cpp
+  planner/common/lane_following.cpp
+  planner/common/lane_entry.cpp
+  planner/common/cost.cpp)
+target_link_libraries(pfdrive_planner_common PUBLIC pfdrive_core)
+target_compile_options(pfdrive_planner_common PRIVATE ${PFDRIVE_WARNINGS})
+
+# The particle-filter planner (Algorithms 1 and 2), on the common part. Eigen only.
 add_library(pfdrive_planner
-  planner/safety.cpp
-  planner/lane_following.cpp
-  planner/lane_entry.cpp
-  planner/cost.cpp
-  planner/pf_params.cpp
-  planner/pf_kernel.cpp
-  planner/tree.cpp
-  planner/pf_planner.cpp)
-target_link_libraries(pfdrive_planner PUBLIC pfdrive_core)
+  planner/pf/pf_params.cpp
+  planner/pf/pf_kernel.cpp
+  planner/pf/tree.cpp
+  planner/pf/pf_planner.cpp)
+target_link_libraries(pfdrive_planner PUBLIC pfdrive_planner_common)
 target_compile_options(pfdrive_planner PRIVATE ${PFDRIVE_WARNINGS})
 
 # The NMPC tracker: the only code that includes Ipopt.

@@ -9,7 +9,7 @@
 #include "app/embedded.hpp"
 #include "common/errors.hpp"
 #include "eval/events.hpp"
-#include "planner/safety.hpp"
+#include "planner/common/safety.hpp"
 #include "scenario/loader.hpp"
 
 namespace pfdrive::app {

@@ -6,7 +6,7 @@
 #include "app/fault_injection.hpp"
 #include "baselines/ompl_planners.hpp"
 #include "driver/lanekeep.hpp"
-#include "planner/pf_planner.hpp"
+#include "planner/pf/pf_planner.hpp"
 
 // A planner kind of the table without its case in makeDriver is a compile error, not a warning.
 #pragma GCC diagnostic error "-Wswitch"

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "planner/lane_following.hpp"
-#include "planner/safety.hpp"
+#include "planner/common/lane_following.hpp"
+#include "planner/common/safety.hpp"
 
 namespace pfdrive::driver {
 

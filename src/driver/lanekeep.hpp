@@ -11,7 +11,7 @@
 // on the nearest OV ahead whose box reaches into the ego's lane or the lane it drives to; a_max is the
 // vehicle's, v0 at most its top speed.
 #include "driver/driver.hpp"
-#include "planner/lane_following.hpp"
+#include "planner/common/lane_following.hpp"
 #include "road/road.hpp"
 
 namespace pfdrive::driver {

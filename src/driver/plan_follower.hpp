@@ -11,11 +11,10 @@
 #include <memory>
 #include <optional>
 
-#include "driver/driver.hpp"
 #include "control/tracker.hpp"
-#include "planner/pf_params.hpp"
+#include "driver/driver.hpp"
+#include "planner/common/safety.hpp"
 #include "planner/planner.hpp"
-#include "planner/safety.hpp"
 
 namespace pfdrive::driver {
 

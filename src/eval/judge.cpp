@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "planner/safety.hpp"
+#include "planner/common/safety.hpp"
 
 namespace pfdrive::eval {
 

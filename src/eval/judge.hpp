@@ -12,7 +12,7 @@
 #include "eval/metrics.hpp"
 #include "geometry/box.hpp"
 #include "model/vehicle_model.hpp"
-#include "planner/lane_following.hpp"
+#include "planner/common/lane_following.hpp"
 #include "prediction/prediction.hpp"
 #include "road/road.hpp"
 

@@ -17,6 +17,15 @@ enum class Mode : int { kStop = 0, kStayLane = 1, kChangeLeft = 2, kChangeRight 
 inline constexpr int kModeCount = 4;
 const char* modeName(Mode m);
 
+// The receding-horizon schedule of Table I (Sec. IV-B): how often a planner plans, how far ahead, on which
+// grid. Every planner is run on it (driver::PlanSchedule holds it), so PfParams is one.
+struct RecedingHorizon {
+  double exec_s = 0.6;     // Delta-t: how long a plan is executed before the next cycle
+  double compute_s = 0.1;  // delta-t: allocated computation time; the plan starts this far ahead
+  double step_s = 0.3;     // T_s: sampling period of the planner
+  double horizon_s = 5.0;  // T_f: planning horizon (T = T_f / T_s steps)
+};
+
 // How much a planning cycle may compute.
 struct Budget {
   enum class Kind { kDeterministic, kRealTime };

@@ -15,7 +15,7 @@
 #include "driver/lanekeep.hpp"
 #include "model/plant.hpp"
 #include "model/vehicle_model.hpp"
-#include "planner/pf_params.hpp"
+#include "planner/pf/pf_params.hpp"
 #include "planner/registry.hpp"
 #include "prediction/prediction.hpp"
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "planner/pf_params.hpp"
+#include "planner/common/safety.hpp"
+#include "planner/pf/pf_params.hpp"
 #include "planner/planner.hpp"
-#include "planner/safety.hpp"
 #include "prediction/prediction.hpp"
 #include "stadium.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "planner/safety.hpp"
+#include "planner/common/safety.hpp"
 #include "stadium.hpp"
 
 namespace pfdrive::planner {

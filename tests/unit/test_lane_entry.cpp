@@ -1,9 +1,9 @@
-// The lane-entry rule (planner/lane_entry.hpp) on the synthetic stadium's bottom straight: lane 0 at
+// The lane-entry rule (planner/common/lane_entry.hpp) on the synthetic stadium's bottom straight: lane 0 at
 // d = 0 (y = -1.75), lane 1 at d = 3.5 (y = +1.75), heading east, arc length s = x.
 #include <gtest/gtest.h>
 
-#include "planner/lane_entry.hpp"
-#include "planner/pf_planner.hpp"
+#include "planner/common/lane_entry.hpp"
+#include "planner/pf/pf_planner.hpp"
 #include "planning_scene.hpp"
 
 namespace pfdrive::planner {

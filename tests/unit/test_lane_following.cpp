@@ -1,7 +1,7 @@
 // The shared lane following: the lane steering law (and the PF proposal's form of it), the leader test, the
 // nearest leader in a strip and the IDM, on the synthetic stadium of stadium.hpp (2 lanes of 3.5 m; lane 0,
 // the reference, at radius 61.75 m on the arcs, lane 1 at 58.25 m).
-#include "planner/lane_following.hpp"
+#include "planner/common/lane_following.hpp"
 
 #include <cmath>
 #include <optional>

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <random>
 
-#include "planner/pf_kernel.hpp"
-#include "planner/pf_planner.hpp"
-#include "planner/tree.hpp"
+#include "planner/pf/pf_kernel.hpp"
+#include "planner/pf/pf_planner.hpp"
+#include "planner/pf/tree.hpp"
 #include "planning_scene.hpp"
 
 namespace pfdrive::planner {

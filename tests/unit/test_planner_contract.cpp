@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "baselines/ompl_planners.hpp"
-#include "planner/pf_planner.hpp"
-#include "planner/pf_params.hpp"
-#include "planner/safety.hpp"
+#include "planner/common/safety.hpp"
+#include "planner/pf/pf_params.hpp"
+#include "planner/pf/pf_planner.hpp"
 #include "planning_scene.hpp"
 
 namespace pfdrive::baselines {

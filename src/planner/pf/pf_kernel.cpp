@@ -1,9 +1,9 @@
-#include "planner/pf_kernel.hpp"
+#include "planner/pf/pf_kernel.hpp"
 
-#include "planner/fast_noise.hpp"
-#include "planner/lane_entry.hpp"
-#include "planner/lane_following.hpp"
-#include "planner/safety.hpp"
+#include "planner/common/lane_entry.hpp"
+#include "planner/common/lane_following.hpp"
+#include "planner/common/safety.hpp"
+#include "planner/pf/fast_noise.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +22,7 @@ constexpr double kOwnStripSlackM = 0.3;
 }  // namespace
 
 PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle)
-    : p_(params), vehicle_(vehicle), cost_(params, vehicle), n_(std::max(1, params.particles)) {
+    : p_(params), vehicle_(vehicle), cost_(params, params.step_s, vehicle), n_(std::max(1, params.particles)) {
   px_.resize(n_);
   py_.resize(n_);
   psi_.resize(n_);
@@ -165,7 +165,7 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
       const double fs = fs_[i];
       const double fd = fd_[i];
 
-      // Longitudinal feedback: the IDM of lane_following.hpp towards v_target.
+      // Longitudinal feedback: the IDM of common/lane_following.hpp towards v_target.
       double a_fb;
       if (in.mode == Mode::kStop) {
         a_fb = -std::min(lim.max_decel_mps2, std::max(p_.speed_gain_1_s * v, 0.5 * v));
@@ -187,8 +187,8 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
         }
         a_fb = a;
       }
-      // Lateral feedback: the lane steering law of lane_following.hpp towards the target lane's centre (its
-      // curvature as feed-forward plus pure pursuit), in its form without trigonometry of s. The body
+      // Lateral feedback: the lane steering law of common/lane_following.hpp towards the target lane's centre
+      // (its curvature as feed-forward plus pure pursuit), in its form without trigonometry of s. The body
       // centre's course is the heading turned by the slip angle beta, tan(beta) = c tan(delta) / L.
       const double lookahead = p_.lookahead_min_m + p_.lookahead_time_s * v;
       const double delta_target = laneSteeringTargetFromNormal(
@@ -258,8 +258,8 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
           violated = geometry::overlaps(body.inflated(p_.margins.obstacle_m), obstacles.at(k_next, o));
         }
       }
-      // ... and the lane-entry rule (lane_entry.hpp): no move into the band of an OV ahead that could brake
-      // harder than the ego can stop behind it, nor of one behind that would have no room to stop.
+      // ... and the lane-entry rule (common/lane_entry.hpp): no move into the band of an OV ahead that could
+      // brake harder than the ego can stop behind it, nor of one behind that would have no room to stop.
       violated = violated || !laneEntryClear(road, of, k_next, k_commit, body_f, start_band, lim.max_decel_mps2,
                                              p_.margins.obstacle_m, p_.lane_entry);
       if (violated) {

@@ -1,4 +1,4 @@
-#include "planner/pf_params.hpp"
+#include "planner/pf/pf_params.hpp"
 
 namespace pfdrive::planner {
 

@@ -17,7 +17,7 @@ struct SafetyMargins {
   int substeps = 3;         // a trajectory is also checked at this many points inside each step
 };
 
-// The worst-case braking rule for moving into the path of an OV (planner/lane_entry.hpp).
+// The worst-case braking rule for moving into the path of an OV (planner/common/lane_entry.hpp).
 struct LaneEntryRule {
   bool enabled = true;
   double ov_decel_mps2 = 6.0;  // b_o: the braking assumed possible for any OV at any moment

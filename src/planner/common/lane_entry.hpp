@@ -16,9 +16,9 @@
 //     gap >= margin + max(0, rho_f v_o + v_o^2 / (2 b_f) - v_e^2 / (2 b_e)),
 //   so that, among other things, the ego never squeezes in beside an OV it has not yet passed.
 // OVs whose band the body already reached are left to the car-following feedback and the obstacle set (5).
-#include "planner/cost.hpp"
-#include "planner/lane_following.hpp"
-#include "planner/safety.hpp"
+#include "planner/common/cost.hpp"
+#include "planner/common/lane_following.hpp"
+#include "planner/common/safety.hpp"
 #include "road/road.hpp"
 
 namespace pfdrive::planner {

@@ -1,4 +1,4 @@
-#include "planner/tree.hpp"
+#include "planner/pf/tree.hpp"
 
 #include <algorithm>
 

@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "model/vehicle_model.hpp"
-#include "planner/cost.hpp"
-#include "planner/pf_params.hpp"
+#include "planner/common/cost.hpp"
+#include "planner/pf/pf_params.hpp"
 #include "planner/planner.hpp"
 #include "prediction/prediction.hpp"
 #include "road/road.hpp"

@@ -1,4 +1,4 @@
-#include "planner/lane_following.hpp"
+#include "planner/common/lane_following.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,11 @@
-#include "planner/pf_planner.hpp"
+#include "planner/pf/pf_planner.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
 
-#include "planner/lane_entry.hpp"
+#include "planner/common/lane_entry.hpp"
 
 namespace pfdrive::planner {
 
@@ -32,7 +32,7 @@ PfPlanner::PfPlanner(const PfParams& params, const model::VehicleParams& vehicle
     : p_(params),
       vehicle_(planningVehicle(params, vehicle)),
       kernel_(params, vehicle_),
-      cost_(params, vehicle_),
+      cost_(params, params.step_s, vehicle_),
       rng_(seed),
       lateral_reserve_mps2_(vehicle_.limits.max_lat_accel_mps2 * std::clamp(params.lateral_accel_fraction, 0.0, 1.0)) {}
 

@@ -1,34 +1,25 @@
 #pragma once
 // Parameters of the particle-filter planner (paper, Table I and Sec. II-B), plain data with units.
 // Loaded and validated from the scenario (ego.driver.pf); presets below.
+#include "planner/common/cost.hpp"
+#include "planner/common/safety.hpp"
 #include "planner/planner.hpp"
-#include "planner/safety.hpp"
 
 namespace pfdrive::planner {
 
-// The receding-horizon schedule of Table I (Sec. IV-B): how often a planner plans, how far ahead, on which
-// grid. Every planner is run on it (driver::PlanSchedule holds it), so PfParams is one.
-struct RecedingHorizon {
-  double exec_s = 0.6;     // Delta-t: how long a plan is executed before the next cycle
-  double compute_s = 0.1;  // delta-t: allocated computation time; the plan starts this far ahead
-  double step_s = 0.3;     // T_s: sampling period of the planner
-  double horizon_s = 5.0;  // T_f: planning horizon (T = T_f / T_s steps)
-};
-
-struct PfParams : RecedingHorizon {
-  // Table I (Delta-t, delta-t, T_s and T_f are RecedingHorizon's)
+// Delta-t, delta-t, T_s and T_f are RecedingHorizon's (planner.hpp); the requirements that price a trajectory
+// (sigma_speed_mps, sigma_gap_m, d_min of eq. (9)) and the weights of the cost C, summed over the steps (the
+// tree keeps the lowest), are CostParams' (common/cost.hpp).
+struct PfParams : RecedingHorizon, CostParams {
+  // Table I
   int particles = 100;                 // N
   double resample_threshold = 0.5;     // gamma: resample when N_eff <= gamma N
   Budget budget;                       // deterministic calls per cycle, or wall-clock delta-t
 
-  // Driving requirements y_k = [v_nom, 0, g_1..g_M] (eq. (8)) and the slack covariance R (eq. (10)):
+  // Driving requirements y_k = [v_nom, 0, g_1..g_M] (eq. (8)) and the slack covariance R (eq. (10)); sqrt(R)
+  // on v_x - v_nom and on g_o, and d_min, are CostParams':
   double nominal_speed_mps = 14.0;     // v_nom
-  double sigma_speed_mps = 1.5;        // sqrt(R) on v_x - v_nom
   double sigma_lateral_m = 0.4;        // sqrt(R) on p_e, deviation from the centre of the mode's lane
-  double sigma_gap_m = 1.5;            // sqrt(R) on g_o (eq. (9))
-  double safety_distance_m = 8.0;      // d_min of eq. (9), bumper to bumper along the road
-  double safety_headway_s = 1.0;       // d_min grows by this time times the ego speed
-  double safety_lateral_m = 1.0;       // d_min across the road, for an OV beside the ego
 
   // Proposal (14): inputs drawn around a feedback law that tracks the requirements (see pf_kernel.hpp).
   double sigma_accel_mps2 = 0.8;       // spread of a around the feedback
@@ -45,10 +36,6 @@ struct PfParams : RecedingHorizon {
   // the lateral motion: a lane change planned at the limit, towards the outside of a curve, leaves a
   // tracker that lags behind it no room before the edge.
   double lateral_accel_fraction = 0.6;
-
-  // Trajectory cost C, summed over the steps (the tree keeps the lowest):
-  double cost_sigma_preferred_lane_m = 2.0;  // deviation from the preferred lane's centre
-  double cost_mode_change = 2.0;             // added once per change of mode along a branch
 
   // Mode transitions (7): probability of keeping the current mode when the context says nothing.
   double mode_keep_prob = 0.4;

@@ -1,4 +1,4 @@
-#include "planner/lane_entry.hpp"
+#include "planner/common/lane_entry.hpp"
 
 #include <algorithm>
 

@@ -4,17 +4,28 @@
 //
 // C = sum over the steps k of T_s * [ ((v_k - v_nom) / sigma_v)^2 + ((d_k - d_pref) / sigma_pref)^2
 //                                    + sum_o (g_o,k / sigma_g)^2 ]  + cost_mode_change per change of mode,
-// with g of eq. (9) (PfKernel::safetyTermFrenet) and d_pref the preferred lane's centre.
+// with g of eq. (9) (safetyTermFrenet) and d_pref the preferred lane's centre.
 #include <vector>
 
 #include "model/vehicle_model.hpp"
-#include "planner/lane_following.hpp"
-#include "planner/pf_params.hpp"
+#include "planner/common/lane_following.hpp"
 #include "planner/planner.hpp"
 #include "prediction/prediction.hpp"
 #include "road/road.hpp"
 
 namespace pfdrive::planner {
+
+// What C weighs, and d_min of eq. (9). They are the PF planner's driving requirements (eqs. (8)-(10)), by
+// which every planner is priced: PfParams is a CostParams.
+struct CostParams {
+  double sigma_speed_mps = 1.5;              // sqrt(R) on v_x - v_nom
+  double sigma_gap_m = 1.5;                  // sqrt(R) on g_o (eq. (9))
+  double safety_distance_m = 8.0;            // d_min of eq. (9), bumper to bumper along the road
+  double safety_headway_s = 1.0;             // d_min grows by this time times the ego speed
+  double safety_lateral_m = 1.0;             // d_min across the road, for an OV beside the ego
+  double cost_sigma_preferred_lane_m = 2.0;  // C only: deviation from the preferred lane's centre
+  double cost_mode_change = 2.0;             // C only: added once per change of mode along a branch
+};
 
 // Per-OV quantities along the road at each step of the obstacle sets, computed once per cycle.
 struct ObstacleFrenet {
@@ -39,7 +50,8 @@ double safetyTermFrenet(double gs_m, double gd_m, double d_min_long_m, double d_
 
 class TrajectoryCost {
  public:
-  TrajectoryCost(const PfParams& params, const model::VehicleParams& vehicle);
+  // step_s: T_s, the time one step of C stands for.
+  TrajectoryCost(const CostParams& params, double step_s, const model::VehicleParams& vehicle);
   // The term of step k: the ego at x, the OVs at step k of `of` (clamped to the last step).
   double stage(const model::State& x, int k, const road::Road& road, const ObstacleFrenet& of,
                int preferred_lane, double v_nom) const;
@@ -51,7 +63,8 @@ class TrajectoryCost {
   double modeChangeCost() const { return p_.cost_mode_change; }
 
  private:
-  PfParams p_;
+  CostParams p_;
+  double step_s_;
   model::VehicleGeometry g_;
 };
 

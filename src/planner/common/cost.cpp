@@ -1,9 +1,9 @@
-#include "planner/cost.hpp"
+#include "planner/common/cost.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "planner/safety.hpp"
+#include "planner/common/safety.hpp"
 
 namespace pfdrive::planner {
 
@@ -43,8 +43,8 @@ double safetyTermFrenet(double gs_m, double gd_m, double d_min_long_m, double d_
   return std::max(longitudinal, lateral);
 }
 
-TrajectoryCost::TrajectoryCost(const PfParams& params, const model::VehicleParams& vehicle)
-    : p_(params), g_(vehicle.geometry) {}
+TrajectoryCost::TrajectoryCost(const CostParams& params, double step_s, const model::VehicleParams& vehicle)
+    : p_(params), step_s_(step_s), g_(vehicle.geometry) {}
 
 double TrajectoryCost::safetyDistance(double v) const {
   return p_.safety_distance_m + p_.safety_headway_s * std::max(v, 0.0);
@@ -67,7 +67,7 @@ double TrajectoryCost::stage(const model::State& x, int k, const road::Road& roa
       c += eg * eg;
     }
   }
-  return p_.step_s * c;
+  return step_s_ * c;
 }
 
 double TrajectoryCost::total(const Trajectory& t, int k0, const road::Road& road, const ObstacleFrenet& of,

@@ -12,11 +12,11 @@
 #include <cstdint>
 #include <random>
 
-#include "planner/lane_following.hpp"
-#include "planner/pf_kernel.hpp"
-#include "planner/pf_params.hpp"
+#include "planner/common/lane_following.hpp"
+#include "planner/pf/pf_kernel.hpp"
+#include "planner/pf/pf_params.hpp"
+#include "planner/pf/tree.hpp"
 #include "planner/planner.hpp"
-#include "planner/tree.hpp"
 
 namespace pfdrive::planner {
 
