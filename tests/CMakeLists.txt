@@ -6,7 +6,9 @@ add_executable(pfdrive_unit_tests ${UNIT_TEST_SOURCES} ${PFDRIVE_SANITIZER_SOURC
 target_link_libraries(pfdrive_unit_tests PRIVATE pfdrive_core pfdrive_scenario pfdrive_planner pfdrive_control pfdrive_baselines pfdrive_driver pfdrive_eval
   GTest::gtest GTest::gtest_main)
 target_compile_definitions(pfdrive_unit_tests PRIVATE
-  PFDRIVE_SOURCE_ROOT="${PFDRIVE_SOURCE_ROOT}" PFDRIVE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  PFDRIVE_SOURCE_ROOT="${PFDRIVE_SOURCE_ROOT}" PFDRIVE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  PFDRIVE_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
+target_include_directories(pfdrive_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(pfdrive_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Integration tests: the real pfdrive binary on real headless SUMO.
@@ -16,6 +18,7 @@ target_link_libraries(pfdrive_integration_tests PRIVATE pfdrive_core pfdrive_sce
   nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_definitions(pfdrive_integration_tests PRIVATE
   PFDRIVE_SOURCE_ROOT="${PFDRIVE_SOURCE_ROOT}" PFDRIVE_BINARY="$<TARGET_FILE:pfdrive>"
-  PFDRIVE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  PFDRIVE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" PFDRIVE_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
+target_include_directories(pfdrive_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(pfdrive_integration_tests pfdrive)
 gtest_discover_tests(pfdrive_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)

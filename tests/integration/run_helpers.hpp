@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -11,12 +12,13 @@
 #include <map>
 #include <regex>
 #include <sstream>
-#include <atomic>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "support/test_dirs.hpp"
 
 namespace pfdrive::test {
 
@@ -28,14 +30,6 @@ struct RunOutput {
   std::string output;  // stdout and stderr
   std::filesystem::path out_dir;
 };
-
-// A fresh, empty directory for one test's outputs.
-inline std::filesystem::path freshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("pfdrive_it_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 struct CommandOutput {
   int exit_code = -1;
@@ -57,8 +51,8 @@ inline CommandOutput runShell(const std::string& cmd, const std::string& redirec
 inline RunOutput runPfdrive(const std::string& args, const std::string& name, const std::string& wrapper = "") {
   RunOutput r;
   r.out_dir = freshDir(name) / "run";
-  const CommandOutput c = runShell((wrapper.empty() ? "" : wrapper + " ") + std::string(PFDRIVE_BINARY) + " " +
-                                   args + " --out " + r.out_dir.string());
+  const CommandOutput c = runShell((wrapper.empty() ? "" : wrapper + " ") + std::string(PFDRIVE_BINARY) + " " + args +
+                                   " --out " + r.out_dir.string());
   r.exit_code = c.exit_code;
   r.output = c.text;
   return r;

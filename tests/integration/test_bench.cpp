@@ -96,11 +96,13 @@ void fakeBench(const std::filesystem::path& dir,
       const std::string id = scenario + "__" + planner + "__seed" + std::to_string(i + 1);
       const auto run = dir / "runs" / id;
       std::filesystem::create_directories(run);
-      std::ofstream(run / "done.json") << nlohmann::json{{"id", id}, {"scenario", scenario}, {"planner", planner},
-                                                         {"seed", i + 1}, {"exit_code", 0}, {"wall_s", 1.5}}.dump();
-      nlohmann::json m = {{"scenario", scenario}, {"planner", planner}, {"seed", i + 1}, {"status", "ok"},
-                          {"collisions", 0}, {"road_departures", 0}, {"mean_speed_mps", 13.0},
-                          {"expectations_met", true}, {"expectations_failed", nlohmann::json::array()}};
+      std::ofstream(run / "done.json") << nlohmann::json{{"id", id},      {"scenario", scenario}, {"planner", planner},
+                                                         {"seed", i + 1}, {"exit_code", 0},       {"wall_s", 1.5}}
+                                              .dump();
+      nlohmann::json m = {
+          {"scenario", scenario},   {"planner", planner},       {"seed", i + 1},
+          {"status", "ok"},         {"collisions", 0},          {"road_departures", 0},
+          {"mean_speed_mps", 13.0}, {"expectations_met", true}, {"expectations_failed", nlohmann::json::array()}};
       if (std::isfinite(scores[i])) m["score"] = scores[i];
       std::ofstream(run / "metrics.json") << m.dump();
     }
@@ -196,8 +198,8 @@ TEST(Bench, KilledRunIsReportedAsFailedAndResumeRedoesNothingElse) {
                             "  printf 'dying \\033[31m<&>\\377\\n' >&2; kill -9 $$;;\nesac\nexec \"$@\"\n";
   std::filesystem::permissions(wrapper, std::filesystem::perms::owner_all);
   const std::string cmd = std::string(PFDRIVE_BINARY) + " bench " + kScenario +
-                          " --planners lanekeep --seeds 1-3 --duration 3 --out " + (dir / "b").string() +
-                          " --junit " + (dir / "junit.xml").string();
+                          " --planners lanekeep --seeds 1-3 --duration 3 --out " + (dir / "b").string() + " --junit " +
+                          (dir / "junit.xml").string();
   // A run that crashed: exit 3, whatever the others did.
   EXPECT_EQ(shell(cmd + " --runner " + wrapper.string()), 3);
   const Csv csv = readCsv(dir / "b/results.csv");
@@ -237,8 +239,8 @@ TEST(Bench, KilledRunIsReportedAsFailedAndResumeRedoesNothingElse) {
 
 TEST(Bench, ShardsSplitTheSweepAndMergeRejoinsIt) {
   const auto dir = freshDir("bench_shard");
-  const std::string base = std::string(PFDRIVE_BINARY) + " bench " + kScenario +
-                           " --planners lanekeep --seeds 1-3 --duration 2 --out ";
+  const std::string base =
+      std::string(PFDRIVE_BINARY) + " bench " + kScenario + " --planners lanekeep --seeds 1-3 --duration 2 --out ";
   ASSERT_EQ(shell(base + (dir / "all").string()), 0);
   ASSERT_EQ(shell(base + (dir / "s1").string() + " --shard 1/2"), 0);
   ASSERT_EQ(shell(base + (dir / "s2").string() + " --shard 2/2"), 0);
@@ -274,8 +276,8 @@ TEST(Bench, MinScoreGatesTheMeanScoreOfEachScenarioAndPlanner) {
   EXPECT_EQ(summary.find("Score gate"), std::string::npos) << summary;
 
   // 0.5: a x lanekeep is below, b x pf has no score; stderr and summary.md name both, not a x pf.
-  const CommandOutput low = runShell(merge + (dir / "m1").string() + " --min-score 0.5 --junit " +
-                                     (dir / "m1/junit.xml").string());
+  const CommandOutput low =
+      runShell(merge + (dir / "m1").string() + " --min-score 0.5 --junit " + (dir / "m1/junit.xml").string());
   EXPECT_EQ(low.exit_code, 1) << low.text;
   const std::string gated = slurp(dir / "m1/summary.md");
   for (const std::string& text : {low.text, gated}) {
@@ -298,14 +300,14 @@ TEST(Bench, MinScoreGatesTheMeanScoreOfEachScenarioAndPlanner) {
 }
 
 TEST(Bench, MinScoreOutsideZeroToOneIsBadInput) {
-  std::filesystem::remove_all("/tmp/pfdrive_it_x");
+  const std::filesystem::path out = freshPath("min_score_bad");
   for (const char* x : {"-0.1", "1.5", "nan", "inf", "abc"}) {
     const CommandOutput c = runShell(std::string(PFDRIVE_BINARY) + " bench " + kScenario +
-                                     " --planners lanekeep --duration 1 --min-score " + x + " --out /tmp/pfdrive_it_x");
+                                     " --planners lanekeep --duration 1 --min-score " + x + " --out " + out.string());
     EXPECT_EQ(c.exit_code, 2) << x << ": " << c.text;
     EXPECT_NE(c.text.find("--min-score"), std::string::npos) << x << ": " << c.text;
   }
-  EXPECT_FALSE(std::filesystem::exists("/tmp/pfdrive_it_x/runs"));  // nothing ran
+  EXPECT_FALSE(std::filesystem::exists(out / "runs"));  // nothing ran
 }
 
 TEST(Bench, RunJunitIsOneTestCase) {
@@ -355,8 +357,8 @@ TEST(Bench, RunJunitIsOneTestCase) {
 TEST(Bench, SweepJunitHasOneTestCasePerEpisodeAndPlanner) {
   const auto dir = freshDir("sweep_junit");
   const CommandOutput c = runShell(std::string(PFDRIVE_BINARY) + " sweep --episodes 2 --duration 15 " +
-                                   "--planners lanekeep --jobs 2 --quiet --out " + (dir / "s").string() +
-                                   " --junit " + (dir / "junit.xml").string());
+                                   "--planners lanekeep --jobs 2 --quiet --out " + (dir / "s").string() + " --junit " +
+                                   (dir / "junit.xml").string());
   EXPECT_EQ(c.exit_code, 0) << c.text;
   const nlohmann::json x = parseJunit(dir / "junit.xml");
   ASSERT_FALSE(x.contains("parse_error")) << x.dump(2);
@@ -381,8 +383,9 @@ TEST(Bench, BrokenScenarioIsBadInputBeforeAnyRun) {
 }
 
 TEST(Bench, BadSeedsAreBadInput) {
-  EXPECT_EQ(shell(std::string(PFDRIVE_BINARY) + " bench " + kScenario + " --seeds 5-1 --out /tmp/x"), 2);
-  EXPECT_EQ(shell(std::string(PFDRIVE_BINARY) + " bench " + kScenario + " --shard 3/2 --out /tmp/x"), 2);
+  const std::string out = " --out " + freshPath("bad_seeds").string();
+  EXPECT_EQ(shell(std::string(PFDRIVE_BINARY) + " bench " + kScenario + " --seeds 5-1" + out), 2);
+  EXPECT_EQ(shell(std::string(PFDRIVE_BINARY) + " bench " + kScenario + " --shard 3/2" + out), 2);
 }
 
 }  // namespace

@@ -74,8 +74,8 @@ TEST(Gui, DisplayThatDoesNotAnswerIsASimulatorErrorAtOnce) {
   if (!haveCommand("sumo-gui")) GTEST_SKIP() << "sumo-gui is not installed (Debian package sumo)";
   // No X server listens on display 9999: sumo-gui ends at once, and so must the run.
   const auto start = std::chrono::steady_clock::now();
-  const RunOutput r = runPfdrive("run " + kScenario + " --duration 1 --gui", "gui_bad_display",
-                                 "timeout 60 env DISPLAY=:9999");
+  const RunOutput r =
+      runPfdrive("run " + kScenario + " --duration 1 --gui", "gui_bad_display", "timeout 60 env DISPLAY=:9999");
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("sumo-gui ended"), std::string::npos) << r.output;
@@ -83,7 +83,8 @@ TEST(Gui, DisplayThatDoesNotAnswerIsASimulatorErrorAtOnce) {
 }
 
 TEST(Gui, ScreenshotNeedsGui) {
-  const RunOutput r = runPfdrive("run " + kScenario + " --duration 1 --screenshot /tmp/x.png", "gui_shot_only");
+  const RunOutput r =
+      runPfdrive("run " + kScenario + " --duration 1 --screenshot " + freshPath("x.png").string(), "gui_shot_only");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--screenshot: needs --gui"), std::string::npos) << r.output;
 }

@@ -14,7 +14,8 @@ int shell(const std::string& cmd) {
 
 TEST(Sweep, SmallSliceRunsAndReportsPerPlanner) {
   const auto dir = freshDir("sweep");
-  const std::string base = std::string(PFDRIVE_BINARY) + " sweep --episodes 3 --duration 20 --jobs 2 --planners pf,lanekeep";
+  const std::string base =
+      std::string(PFDRIVE_BINARY) + " sweep --episodes 3 --duration 20 --jobs 2 --planners pf,lanekeep";
   ASSERT_EQ(shell(base + " --out " + (dir / "a").string()), 0);
   const std::string md = slurp(dir / "a/sweep.md");
   EXPECT_NE(md.find("| pf | 3 | 0 |"), std::string::npos) << md;
@@ -37,9 +38,10 @@ TEST(Sweep, SmallSliceRunsAndReportsPerPlanner) {
 }
 
 TEST(Sweep, BadOptionsAreBadInput) {
-  EXPECT_EQ(shell(std::string(PFDRIVE_BINARY) + " sweep --episodes 0 --out /tmp/pfdrive_sweep_bad"), 2);
-  EXPECT_EQ(shell(std::string(PFDRIVE_BINARY) + " sweep --duration 5 --out /tmp/pfdrive_sweep_bad"), 2);
-  EXPECT_EQ(shell(std::string(PFDRIVE_BINARY) + " sweep --planners nope --out /tmp/pfdrive_sweep_bad"), 2);
+  const std::string out = " --out " + freshPath("sweep_bad").string();
+  EXPECT_EQ(shell(std::string(PFDRIVE_BINARY) + " sweep --episodes 0" + out), 2);
+  EXPECT_EQ(shell(std::string(PFDRIVE_BINARY) + " sweep --duration 5" + out), 2);
+  EXPECT_EQ(shell(std::string(PFDRIVE_BINARY) + " sweep --planners nope" + out), 2);
 }
 
 }  // namespace

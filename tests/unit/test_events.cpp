@@ -7,6 +7,7 @@
 
 #include "common/errors.hpp"
 #include "eval/events.hpp"
+#include "support/test_dirs.hpp"
 
 namespace pfdrive::eval {
 namespace {
@@ -186,9 +187,8 @@ TEST(Events, FindInOrderMatchesASubsequenceAndRejectsTheWrongOrder) {
   e[2].kind = EventKind::kPassed;
   e[2].ov = "a";
   e[3].kind = EventKind::kReturnedToPreferred;
-  const auto ok = findInOrder(e, {{EventKind::kSlowedBehind, "a"},
-                                  {EventKind::kLaneChange, "", 1, 0},
-                                  {EventKind::kReturnedToPreferred}});
+  const auto ok = findInOrder(
+      e, {{EventKind::kSlowedBehind, "a"}, {EventKind::kLaneChange, "", 1, 0}, {EventKind::kReturnedToPreferred}});
   ASSERT_TRUE(ok.has_value());
   EXPECT_EQ(*ok, (std::vector<std::size_t>{0, 1, 3}));
   // Passing before slowing down did not happen; nor a lane change 0 -> 1; nor passing "b".
@@ -199,8 +199,7 @@ TEST(Events, FindInOrderMatchesASubsequenceAndRejectsTheWrongOrder) {
 }
 
 TEST(Events, CsvRoundTripAndTraceColumns) {
-  const auto dir = std::filesystem::temp_directory_path() / "pfdrive_unit_events";
-  std::filesystem::create_directories(dir);
+  const auto dir = pfdrive::test::freshDir("unit_events");
   // A trace with the columns the extractor reads, in another order and among others, empty cells
   // included: lane 1 -> 0 at t = 0.1 behind "a".
   {

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <limits>
 
+#include "support/test_dirs.hpp"
+
 namespace pfdrive::eval {
 namespace {
 
@@ -162,7 +164,7 @@ TEST(Junit, EscapingReachesEveryFieldOfTheDocument) {
 }
 
 TEST(Junit, FileTailKeepsTheLastLines) {
-  const auto file = std::filesystem::temp_directory_path() / "pfdrive_junit_tail.txt";
+  const auto file = pfdrive::test::freshPath("junit_tail.txt");
   {
     std::ofstream out(file);
     for (int i = 1; i <= 100; ++i) out << "line " << i << "\n";
@@ -175,8 +177,7 @@ TEST(Junit, FileTailKeepsTheLastLines) {
 }
 
 TEST(Junit, WriteJunitCreatesTheDirectoryAndRefusesAnUnwritablePath) {
-  const auto dir = std::filesystem::temp_directory_path() / "pfdrive_junit_write";
-  std::filesystem::remove_all(dir);
+  const auto dir = pfdrive::test::freshPath("junit_write");
   writeJunit(dir / "sub/junit.xml", {"pfdrive run", {junitCase(ranReport(0))}, {}});
   EXPECT_TRUE(std::filesystem::is_regular_file(dir / "sub/junit.xml"));
   EXPECT_THROW(writeJunit(dir / "sub/junit.xml/inside", {"x", {}, {}}), std::runtime_error);

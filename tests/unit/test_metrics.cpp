@@ -11,6 +11,7 @@
 
 #include "eval/comfort.hpp"
 #include "eval/metrics.hpp"
+#include "support/test_dirs.hpp"
 
 namespace pfdrive::eval {
 namespace {
@@ -165,12 +166,12 @@ TEST(Comfort, EachBoundExceededFlipsComfortable) {
   inside.yaw_accel_max_abs_rad_s2 = 1.92;
   EXPECT_TRUE(exceededComfortBounds(inside).empty());
   const std::vector<std::pair<double ComfortSummary::*, double>> past = {
-      {&ComfortSummary::lon_accel_min_mps2, -4.06},    {&ComfortSummary::lon_accel_max_mps2, 2.41},
-      {&ComfortSummary::lat_accel_max_abs_mps2, 4.90}, {&ComfortSummary::lon_jerk_max_abs_mps3, 4.14},
-      {&ComfortSummary::jerk_max_abs_mps3, 8.38},      {&ComfortSummary::yaw_rate_max_abs_rad_s, 0.96},
+      {&ComfortSummary::lon_accel_min_mps2, -4.06},     {&ComfortSummary::lon_accel_max_mps2, 2.41},
+      {&ComfortSummary::lat_accel_max_abs_mps2, 4.90},  {&ComfortSummary::lon_jerk_max_abs_mps3, 4.14},
+      {&ComfortSummary::jerk_max_abs_mps3, 8.38},       {&ComfortSummary::yaw_rate_max_abs_rad_s, 0.96},
       {&ComfortSummary::yaw_accel_max_abs_rad_s2, 1.94}};
-  const std::vector<std::string> keys = {"lon_accel_min_mps2",    "lon_accel_max_mps2",     "lat_accel_max_abs_mps2",
-                                         "lon_jerk_max_abs_mps3", "jerk_max_abs_mps3",      "yaw_rate_max_abs_rad_s",
+  const std::vector<std::string> keys = {"lon_accel_min_mps2",      "lon_accel_max_mps2", "lat_accel_max_abs_mps2",
+                                         "lon_jerk_max_abs_mps3",   "jerk_max_abs_mps3",  "yaw_rate_max_abs_rad_s",
                                          "yaw_accel_max_abs_rad_s2"};
   for (std::size_t i = 0; i < past.size(); ++i) {
     ComfortSummary s = inside;
@@ -288,7 +289,7 @@ TEST(Score, RecorderCountsSpeedLimitAndTtcSteps) {
 }
 
 TEST(Metrics, ReadsSumoSsmOutput) {
-  const auto file = std::filesystem::temp_directory_path() / "pfdrive_ssm_test.xml";
+  const auto file = pfdrive::test::freshPath("ssm_test.xml");
   std::ofstream(file) << R"(<SSMLog>
     <conflict begin="1.0" end="5.0" ego="ego" foe="a">
         <minTTC time="2.0" position="0,0" type="2" value="2.50"/>

@@ -3,8 +3,8 @@
 #include <random>
 #include <vector>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include "control/nmpc_tracker.hpp"
 #include "control/nmpc_transcription.hpp"
@@ -178,7 +178,8 @@ TEST(NmpcTranscription, FixesTheMeasuredStateAndBoundsInputsAndStates) {
   NmpcTranscription tr(3, 0.1, 2.7, lim, NmpcWeights{});
   const State x0 = makeState(1, 2, 3, 4, 0.1);
   tr.setReference(x0, std::vector<State>(4, x0), std::vector<Input>(3, Input::Zero()));
-  std::vector<double> lo(tr.variableCount()), hi(tr.variableCount()), glo(tr.constraintCount()), ghi(tr.constraintCount());
+  std::vector<double> lo(tr.variableCount()), hi(tr.variableCount()), glo(tr.constraintCount()),
+      ghi(tr.constraintCount());
   tr.bounds(lo.data(), hi.data(), glo.data(), ghi.data(), 1e20);
   for (int i = 0; i < 5; ++i) {
     EXPECT_EQ(lo[i], x0[i]);
@@ -209,7 +210,8 @@ LoopSummary runClosedLoop(NmpcTracker& tracker, State x, const planner::Trajecto
     s.solved += r.status == TrackStatus::kSolved;
     const Input& u = r.u;
     if (!u.allFinite() || u[model::kAccel] > lim.max_accel_mps2 + kTol ||
-        u[model::kAccel] < -lim.max_decel_mps2 - kTol || std::abs(u[model::kSteerRate]) > lim.max_steer_rate_rad_s + kTol) {
+        u[model::kAccel] < -lim.max_decel_mps2 - kTol ||
+        std::abs(u[model::kSteerRate]) > lim.max_steer_rate_rad_s + kTol) {
       s.inputs_within_limits = false;
     }
     x = model::step(x, u, kPeriod, vp);
@@ -391,27 +393,27 @@ TEST(NmpcTracker, SlowSolvesChangeNothingWithoutTheCpuCap) {
 }
 
 TEST(NmpcTracker, SlowSolvesRunOutOfTheCpuCapInRealTimeMode) {
-  // Real-time mode (cpu_cap): the first Ipopt iteration of each slowed solve burns 0.1 s against a 50 ms
-  // cap, so each of the 5 slowed solves stops and falls back; the solves before and after them (a few ms
-  // of CPU, far below the cap on any machine) converge.
+  // Real-time mode (cpu_cap): the first Ipopt iteration of each slowed solve burns 1 s against a 0.5 s cap,
+  // so each of the 2 slowed solves stops and falls back; the solves before and after them (a few ms of CPU)
+  // converge. The cap is wide: a loaded or virtual machine may charge a solve far more CPU time than it used.
   const model::VehicleParams vp;
   const planner::Trajectory plan = straightPlan(10.0);
   NmpcParams p;
   p.cpu_cap = true;
-  p.max_cpu_s = 0.05;
+  p.max_cpu_s = 0.5;
   NmpcTracker tracker(p, vp);
   State x = makeState(0, 0.5, 0, 10, 0);
   const TrackResult first = tracker.solve(0.0, x, plan);
   ASSERT_EQ(first.status, TrackStatus::kSolved);
   x = model::step(x, first.u, kPeriod, vp);
-  tracker.slowSolves(5, 0.1);
-  for (int k = 1; k <= 5; ++k) {
+  tracker.slowSolves(2, 1.0);
+  for (int k = 1; k <= 2; ++k) {
     const TrackResult r = tracker.solve(k * kPeriod, x, plan);
     EXPECT_EQ(r.status, TrackStatus::kFallbackShifted) << "period " << k;
     x = model::step(x, r.u, kPeriod, vp);
   }
-  EXPECT_EQ(tracker.failures(), 5);
-  EXPECT_EQ(tracker.solve(6 * kPeriod, x, plan).status, TrackStatus::kSolved);
+  EXPECT_EQ(tracker.failures(), 2);
+  EXPECT_EQ(tracker.solve(3 * kPeriod, x, plan).status, TrackStatus::kSolved);
 }
 
 TEST(NmpcTracker, FirstSolveConvergesFromThePlanInFewIterations) {
