@@ -8,6 +8,7 @@
 
 #include "app/embedded.hpp"
 #include "common/errors.hpp"
+#include "control/controllers.hpp"
 #include "eval/events.hpp"
 #include "planner/common/safety.hpp"
 #include "scenario/loader.hpp"
@@ -143,8 +144,9 @@ model::State startState(const scenario::Scenario& s, const road::Road& road) {
 
 std::string controllerFor(const RunOptions& options, const scenario::Scenario& s) {
   const std::string controller = options.controller.value_or(s.ego.driver.controller);
-  if (controller != "nmpc" && controller != "feedforward") {
-    throw InputError("--controller: must be nmpc or feedforward, got \"" + controller + "\"");
+  if (control::findController(controller) == nullptr) {
+    throw InputError("--controller: must be " + joinedNames(control::kControllers, " or ") + ", got \"" + controller +
+                     "\"");
   }
   return controller;
 }

@@ -1,6 +1,7 @@
 #include "app/fault_injection.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace pfdrive::app {
 
@@ -33,7 +34,9 @@ control::TrackOutput FaultyNmpc::track(double t_s, const model::State& measured,
 }
 
 std::unique_ptr<control::Tracker> makeTracker(const std::string& controller, const scenario::Scenario& s) {
-  if (controller != "nmpc") return std::make_unique<control::FeedforwardTracker>();
+  const control::ControllerInfo* info = control::findController(controller);
+  if (info == nullptr) throw std::invalid_argument("makeTracker: no controller \"" + controller + "\"");
+  if (info->kind == control::ControllerKind::kFeedforward) return std::make_unique<control::FeedforwardTracker>();
   control::NmpcParams np = s.ego.driver.nmpc;
   np.control_period_s = s.step_s;
   // Only a real-time run caps a solve's CPU time; a deterministic one is bounded by iterations alone.

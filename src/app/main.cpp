@@ -20,6 +20,7 @@
 #include "app/runner.hpp"
 #include "app/sweep.hpp"
 #include "common/errors.hpp"
+#include "control/controllers.hpp"
 #include "eval/junit.hpp"
 #include "planner/registry.hpp"
 #include "scenario/loader.hpp"
@@ -57,16 +58,6 @@ std::vector<std::string> parsePlanners(const std::string& text) {
   }
   if (planners.empty()) throw pfdrive::InputError("--planners: no planner given");
   return planners;
-}
-
-// "lanekeep (lane following ...), pf (...), ..." for --help: each name of a table with its description.
-template <typename Table>
-std::string describedNames(const Table& table, const std::string& separator = ", ") {
-  std::string out;
-  for (const auto& e : table) {
-    out += (out.empty() ? "" : separator) + std::string(e.name) + " (" + std::string(e.description) + ")";
-  }
-  return out;
 }
 
 // `run --junit`: the run as one test case, with the figures of the metrics.json it wrote.
@@ -141,7 +132,7 @@ void addRunCommand(CLI::App& app, RunArgs& a) {
   a.command = run;
   run->add_option("SCENARIO", a.scenario, "Scenario YAML file (default: the embedded scenarios/traffic_jam.yaml)");
   run->add_option("--planner", a.planner,
-                  "Ego planner/driver: " + describedNames(pfdrive::planner::kPlanners) +
+                  "Ego planner/driver: " + pfdrive::describedNames(pfdrive::planner::kPlanners) +
                       " (default: the scenario's ego.driver.name)");
   run->add_option("--seed", a.seed, "Random seed for SUMO and the planner (default: the scenario's seed)");
   run->add_option("--out", a.out,
@@ -149,10 +140,10 @@ void addRunCommand(CLI::App& app, RunArgs& a) {
                   "(default: runs/<scenario>-<planner>-seed<N>)");
   run->add_option("--duration", a.duration, "Simulated seconds (default: the scenario's duration_s)");
   run->add_option("--controller", a.controller,
-                  "What tracks a planner's plan: nmpc (Ipopt, every step) or feedforward (the plan's own "
-                  "inputs) (default: the scenario's ego.driver.controller, nmpc)");
+                  "What tracks a planner's plan: " + pfdrive::describedNames(pfdrive::control::kControllers, " or ") +
+                      " (default: the scenario's ego.driver.controller, nmpc)");
   run->add_option("--budget", a.budget,
-                  "Planner budget: " + describedNames(pfdrive::planner::kBudgetModes, " or ") +
+                  "Planner budget: " + pfdrive::describedNames(pfdrive::planner::kBudgetModes, " or ") +
                       " (default: the scenario's ego.driver.pf.budget.mode)");
   run->add_flag("--particles", a.ro.particles,
                 "Also write particles.csv: each cycle's particles of the PF call behind the chosen plan (large)");
@@ -231,7 +222,8 @@ void addBenchCommand(CLI::App& app, BenchArgs& a) {
   bench->add_option("--duration", a.duration, "Simulated seconds of every run (default: each scenario's)");
   bench->add_option("--budget", a.budget,
                     pfdrive::planner::joinedNames(pfdrive::planner::kBudgetModes, " or ") + ", for every run");
-  bench->add_option("--controller", a.controller, "nmpc or feedforward, for every run");
+  bench->add_option("--controller", a.controller,
+                    pfdrive::joinedNames(pfdrive::control::kControllers, " or ") + ", for every run");
   bench->add_option("--shard", a.shard, "K/N: run only the K-th of N slices of the sweep (cluster array jobs)");
   bench->add_option("--merge", a.merge_dirs, "Combine these bench directories into --out instead of running");
   bench->add_option("--runner", a.runner,
@@ -311,7 +303,8 @@ void addSweepCommand(CLI::App& app, SweepArgs& a) {
   sweep->add_option("--duration", a.so.duration_s, "Simulated seconds of every episode (default: 60)");
   sweep->add_option("--jobs,-j", a.so.bench.jobs, "Runs at a time (default: the number of cores)")
       ->check(CLI::Range(1, kMaxJobs));
-  sweep->add_option("--controller", a.controller, "nmpc or feedforward, for every run");
+  sweep->add_option("--controller", a.controller,
+                    pfdrive::joinedNames(pfdrive::control::kControllers, " or ") + ", for every run");
   sweep->add_option("--shard", a.shard, "K/N: run only the K-th of N slices (cluster array jobs)");
   sweep->add_option("--out", a.out, "Sweep directory (default: sweep); finished runs in it are not redone");
   sweep->add_flag("--generate-only", a.so.generate_only, "Write the episodes, run nothing");

@@ -57,7 +57,7 @@ class NmpcTracker final : public Tracker {
   // the solve found.
   TrackResult solve(double t_s, const model::State& measured, const planner::Trajectory& plan);
   // Tracker: solve(), as the plan follower needs it.
-  std::string name() const override { return "nmpc"; }
+  std::string name() const override { return std::string(controllerName(ControllerKind::kNmpc)); }
   TrackOutput track(double t_s, const model::State& measured, const planner::Trajectory& plan) override;
   // Forgets the warm start (the next solve is cold, and no shifted fallback is available).
   void reset();

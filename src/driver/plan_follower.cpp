@@ -40,8 +40,8 @@ void PlanFollower::cycle(const Observation& obs) {
   model::State x = obs.ego;
   for (double t = obs.t_s; t + kEps < t0; t += schedule_.sim_step_s) {
     const double h = std::min(schedule_.sim_step_s, t0 - t);
-    const model::Input u = model::clampInput(x, active_.empty() ? model::Input::Zero() : active_.inputAt(t), h,
-                                             vehicle_);
+    const model::Input u =
+        model::clampInput(x, active_.empty() ? model::Input::Zero() : active_.inputAt(t), h, vehicle_);
     x = model::step(x, u, h, vehicle_);
   }
   // The obstacle sets S_k at t0 + k T_s, from what is seen now (and the accelerations estimated so far).
@@ -143,7 +143,7 @@ model::Input PlanFollower::act(const Observation& obs) {
   last_.reference = active_.stateAt(obs.t_s);
   last_.output = tracker_->track(obs.t_s, obs.ego, active_);
   if (!last_.output.solved) ++stats_.tracker_failures;
-  if (tracker_->name() != "feedforward" && last_.output.solve_ran) stats_.track_time_ms.push_back(last_.output.solve_ms);
+  if (last_.output.solve_ran) stats_.track_time_ms.push_back(last_.output.solve_ms);
   return last_.output.u;
 }
 

@@ -19,27 +19,25 @@ std::string describe(const char* key, double value, const char* op, double bound
 }  // namespace
 
 std::vector<std::string> exceededComfortBounds(const ComfortSummary& s, const ComfortBounds& b) {
+  struct Check {
+    const char* key;
+    double value;
+    bool below;  // the bound is a minimum
+    double bound;
+  };
+  const Check checks[] = {
+      {"lon_accel_min_mps2", s.lon_accel_min_mps2, true, b.min_lon_accel_mps2},
+      {"lon_accel_max_mps2", s.lon_accel_max_mps2, false, b.max_lon_accel_mps2},
+      {"lat_accel_max_abs_mps2", s.lat_accel_max_abs_mps2, false, b.max_abs_lat_accel_mps2},
+      {"lon_jerk_max_abs_mps3", s.lon_jerk_max_abs_mps3, false, b.max_abs_lon_jerk_mps3},
+      {"jerk_max_abs_mps3", s.jerk_max_abs_mps3, false, b.max_abs_jerk_mps3},
+      {"yaw_rate_max_abs_rad_s", s.yaw_rate_max_abs_rad_s, false, b.max_abs_yaw_rate_rad_s},
+      {"yaw_accel_max_abs_rad_s2", s.yaw_accel_max_abs_rad_s2, false, b.max_abs_yaw_accel_rad_s2},
+  };
   std::vector<std::string> out;
-  if (s.lon_accel_min_mps2 < b.min_lon_accel_mps2) {
-    out.push_back(describe("lon_accel_min_mps2", s.lon_accel_min_mps2, "<", b.min_lon_accel_mps2));
-  }
-  if (s.lon_accel_max_mps2 > b.max_lon_accel_mps2) {
-    out.push_back(describe("lon_accel_max_mps2", s.lon_accel_max_mps2, ">", b.max_lon_accel_mps2));
-  }
-  if (s.lat_accel_max_abs_mps2 > b.max_abs_lat_accel_mps2) {
-    out.push_back(describe("lat_accel_max_abs_mps2", s.lat_accel_max_abs_mps2, ">", b.max_abs_lat_accel_mps2));
-  }
-  if (s.lon_jerk_max_abs_mps3 > b.max_abs_lon_jerk_mps3) {
-    out.push_back(describe("lon_jerk_max_abs_mps3", s.lon_jerk_max_abs_mps3, ">", b.max_abs_lon_jerk_mps3));
-  }
-  if (s.jerk_max_abs_mps3 > b.max_abs_jerk_mps3) {
-    out.push_back(describe("jerk_max_abs_mps3", s.jerk_max_abs_mps3, ">", b.max_abs_jerk_mps3));
-  }
-  if (s.yaw_rate_max_abs_rad_s > b.max_abs_yaw_rate_rad_s) {
-    out.push_back(describe("yaw_rate_max_abs_rad_s", s.yaw_rate_max_abs_rad_s, ">", b.max_abs_yaw_rate_rad_s));
-  }
-  if (s.yaw_accel_max_abs_rad_s2 > b.max_abs_yaw_accel_rad_s2) {
-    out.push_back(describe("yaw_accel_max_abs_rad_s2", s.yaw_accel_max_abs_rad_s2, ">", b.max_abs_yaw_accel_rad_s2));
+  for (const Check& c : checks) {
+    if (c.below ? c.value < c.bound : c.value > c.bound)
+      out.push_back(describe(c.key, c.value, c.below ? "<" : ">", c.bound));
   }
   return out;
 }

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "control/controllers.hpp"
+
 namespace pfdrive::eval {
 
 MetricsRecorder::MetricsRecorder(std::string scenario, std::string planner, std::uint64_t seed,
@@ -194,7 +196,7 @@ std::string timingJson(const RunMetrics& m) {
   if (m.planner_summary) {
     const PlannerSummary& p = *m.planner_summary;
     j["plan_time_ms"] = {{"p50", p.plan_time_p50_ms}, {"p99", p.plan_time_p99_ms}, {"max", p.plan_time_max_ms}};
-    if (p.controller == "nmpc") {
+    if (p.controller == control::controllerName(control::ControllerKind::kNmpc)) {
       j["nmpc_time_ms"] = {{"p50", p.track_time_p50_ms}, {"p99", p.track_time_p99_ms}, {"max", p.track_time_max_ms}};
     }
   }
@@ -267,7 +269,7 @@ void addPlannerJson(const RunMetrics& m, bool with_timing, Json& j) {
   j["pf_calls_per_cycle"] = {{"mean", p.calls_per_cycle_mean}};
   j["plan_cost"] = {{"mean", p.plan_cost_mean}};
   j["controller"] = p.controller;
-  if (p.controller == "nmpc") {
+  if (p.controller == control::controllerName(control::ControllerKind::kNmpc)) {
     if (with_timing) {
       j["nmpc_time_ms"] = {{"p50", p.track_time_p50_ms}, {"p99", p.track_time_p99_ms}, {"max", p.track_time_max_ms}};
     }

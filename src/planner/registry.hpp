@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/name_table.hpp"
 #include "planner/planner.hpp"
 
 namespace pfdrive::planner {
@@ -17,7 +18,7 @@ namespace pfdrive::planner {
 enum class PlannerKind { kLaneKeep, kPf, kRrt, kSst, kRrtStar };
 
 struct PlannerInfo {
-  std::string_view name;         // --planner, --planners, ego.driver.name
+  std::string_view name;  // --planner, --planners, ego.driver.name
   PlannerKind kind;
   std::string_view params;       // the scenario block that configures it
   std::string_view description;  // one line, for --help
@@ -33,12 +34,7 @@ inline constexpr std::array<PlannerInfo, 5> kPlanners = {{
 }};
 
 // The entry named `name`; nullptr when there is none.
-inline const PlannerInfo* findPlanner(std::string_view name) {
-  for (const PlannerInfo& p : kPlanners) {
-    if (p.name == name) return &p;
-  }
-  return nullptr;
-}
+inline const PlannerInfo* findPlanner(std::string_view name) { return findByName(kPlanners, name); }
 
 // How much a planning cycle may compute (Budget::Kind), by the name of --budget and
 // ego.driver.pf.budget.mode.
@@ -54,30 +50,9 @@ inline constexpr std::array<BudgetModeInfo, 2> kBudgetModes = {{
     {"realtime", Budget::Kind::kRealTime, "the paper's wall-clock delta-t per cycle"},
 }};
 
-inline const BudgetModeInfo* findBudgetMode(std::string_view name) {
-  for (const BudgetModeInfo& b : kBudgetModes) {
-    if (b.name == name) return &b;
-  }
-  return nullptr;
-}
+inline const BudgetModeInfo* findBudgetMode(std::string_view name) { return findByName(kBudgetModes, name); }
 
-// The names of a table, in its order ("lanekeep", "pf", ...).
-template <typename Info, std::size_t N>
-std::vector<std::string_view> namesOf(const std::array<Info, N>& table) {
-  std::vector<std::string_view> out;
-  for (const Info& e : table) out.push_back(e.name);
-  return out;
-}
-
-// The names joined by `separator`: "lanekeep, pf, rrt, sst, rrtstar".
-template <typename Info, std::size_t N>
-std::string joinedNames(const std::array<Info, N>& table, std::string_view separator = ", ") {
-  std::string out;
-  for (const Info& e : table) {
-    if (!out.empty()) out += separator;
-    out += e.name;
-  }
-  return out;
-}
+using pfdrive::joinedNames;
+using pfdrive::namesOf;
 
 }  // namespace pfdrive::planner

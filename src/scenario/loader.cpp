@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "common/errors.hpp"
+#include "control/controllers.hpp"
 
 namespace pfdrive::scenario {
 namespace {
@@ -628,7 +629,7 @@ DriverParams parseDriver(const Field& f, const model::VehicleLimits& vehicle) {
   DriverParams d;
   f.map({
       key("name", [&](const Field& name) { d.name = name.choice(planner::namesOf(planner::kPlanners)); }),
-      choice("controller", {"nmpc", "feedforward"}, d.controller),
+      choice("controller", namesOf(control::kControllers), d.controller),
       key("nmpc", [&](const Field& v) { d.nmpc = parseNmpc(v); }),
       key("lanekeep", [&](const Field& v) { d.lanekeep = parseLanekeep(v); }),
       key("pf", [&](const Field& v) { d.pf = parsePf(v, vehicle); }),
@@ -745,11 +746,8 @@ Fault parseFault(const Field& f, double duration_s, std::optional<double> previo
           .required(),
       keyWithMap("kind",
                  [&](const Field& v, const MapField& map) {
-                   std::vector<std::string_view> names;
-                   for (const FaultKindInfo& k : kFaultKinds) names.push_back(k.name);
-                   const std::string name = v.choice(names);
-                   kind = &*std::find_if(kFaultKinds.begin(), kFaultKinds.end(),
-                                         [&](const FaultKindInfo& k) { return k.name == name; });
+                   const std::string name = v.choice(namesOf(kFaultKinds));
+                   kind = findByName(kFaultKinds, name);
                    fault.kind = kind->kind;
                    if (!kind->has_duration) {
                      map.onlyKeys({"t_s", "kind"}, "does not apply to kind " + name + " (it takes: t_s, kind)");
