@@ -48,8 +48,8 @@ road::Pose rearAxlePose(const road::Vec2& centre, double heading_rad, const mode
   return {centre - g.centreOffset() * road::Vec2(std::cos(heading_rad), std::sin(heading_rad)), heading_rad};
 }
 
-road::Pose sampleRoadPose(const Context& c, const model::VehicleGeometry& g, ompl::RNG& rng, double s_lo,
-                          double s_hi, double spread_rad) {
+road::Pose sampleRoadPose(const Context& c, const model::VehicleGeometry& g, ompl::RNG& rng, double s_lo, double s_hi,
+                          double spread_rad) {
   const road::Road& road = *c.road;
   const double sr = rng.uniformReal(s_lo, s_hi);
   const double d = rng.uniformReal(road.rightEdge() + 0.5 * g.width_m, road.leftEdge() - 0.5 * g.width_m);
@@ -59,8 +59,14 @@ road::Pose sampleRoadPose(const Context& c, const model::VehicleGeometry& g, omp
 
 RoadSampler::RoadSampler(const ompl::base::StateSpace* space, const Context& c, const model::VehicleGeometry& g,
                          double s_lo, double s_hi, double spread_rad, std::uint32_t seed, PutFn put, ShiftFn shift)
-    : ompl::base::StateSampler(space), c_(c), g_(g), s_lo_(s_lo), s_hi_(s_hi), spread_(spread_rad),
-      put_(std::move(put)), shift_(std::move(shift)) {
+    : ompl::base::StateSampler(space),
+      c_(c),
+      g_(g),
+      s_lo_(s_lo),
+      s_hi_(s_hi),
+      spread_(spread_rad),
+      put_(std::move(put)),
+      shift_(std::move(shift)) {
   rng_.setLocalSeed(seed);
 }
 
@@ -110,7 +116,9 @@ ompl::base::RealVectorBounds localBounds(const Context& c, double s_from, double
 }
 
 BudgetMeter::BudgetMeter(const planner::Budget& b, int total_iterations)
-    : budget_(b), total_(std::max(1, total_iterations)), count_(std::make_shared<int>(0)),
+    : budget_(b),
+      total_(std::max(1, total_iterations)),
+      count_(std::make_shared<int>(0)),
       start_(std::chrono::steady_clock::now()) {}
 
 bool BudgetMeter::spent(double fraction) const {
@@ -249,9 +257,8 @@ void OmplPlannerBase::track(const Context& c, const Reference& ref, int steps, T
     const road::Vec2 rel = ref.p[k] - q;
     const double alpha = geometry::wrapAngle(std::atan2(rel.y(), rel.x()) - x[model::kPsi]);
     const double dist = std::max(rel.norm(), 1.0);
-    const double delta_target =
-        std::clamp(std::atan(2.0 * geo.wheelbase_m * std::sin(alpha) / dist), -vehicle_.limits.max_steer_rad,
-                   vehicle_.limits.max_steer_rad);
+    const double delta_target = std::clamp(std::atan(2.0 * geo.wheelbase_m * std::sin(alpha) / dist),
+                                           -vehicle_.limits.max_steer_rad, vehicle_.limits.max_steer_rad);
     // Speed tracking with the profile's slope as feed-forward.
     std::size_t kn = idx;
     while (kn + 1 < ref.p.size() && ref.s[kn] - ref.s[idx] < std::max(v, 0.5) * T) ++kn;
@@ -341,8 +348,8 @@ std::optional<Trajectory> OmplPlannerBase::finish(const Context& c, const GoalSt
     // Continue to the horizon on the goal lane so that C sums over the same steps as the PF planner's.
     const model::State& xe = t.x.back();
     const double s_end = road.deltaS(bodyCentreFrenet(c, vehicle_.geometry, xe[0], xe[1], xe[2]).s, c.s0);
-    const Reference ref = laneReference(c, g.lane, s_end - 5.0, 3.0 * pb.nominal_speed_mps * c.horizon_s + 20.0,
-                                        pb.nominal_speed_mps);
+    const Reference ref =
+        laneReference(c, g.lane, s_end - 5.0, 3.0 * pb.nominal_speed_mps * c.horizon_s + 20.0, pb.nominal_speed_mps);
     Trajectory ext = t;
     track(c, ref, c.steps - static_cast<int>(t.u.size()), ext);
     if (planner::trajectoryIsSafe(ext, road, *c.obstacles, pb.t0_s, vehicle_, p_.margins)) return ext;
@@ -376,8 +383,8 @@ PlanResult OmplPlannerBase::plan(const planner::PlanningProblem& problem) {
   for (std::size_t i = 0; i < goals.size(); ++i) {
     if (i > 0 && meter.spent(1.0)) break;
     const double first = (i == 0 && goals.size() > 1) ? 0.5 : 1.0;
-    const Attempt a = solve(c, goals[i], meter.until(first), meter.until(1.0),
-                            mixSeed(seed_, cycle_, static_cast<std::uint64_t>(i)));
+    const Attempt a =
+        solve(c, goals[i], meter.until(first), meter.until(1.0), mixSeed(seed_, cycle_, static_cast<std::uint64_t>(i)));
     tree_nodes += a.tree_nodes;
     if (!a.found) continue;
     std::optional<Trajectory> t = finish(c, goals[i], a);
@@ -413,8 +420,7 @@ PlanResult OmplPlannerBase::plan(const planner::PlanningProblem& problem) {
   result.diag.calls = meter.iterations();
   result.diag.calls_added = reached;
   result.diag.tree_nodes = tree_nodes;
-  result.diag.plan_time_ms =
-      1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  result.diag.plan_time_ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return result;
 }
 

@@ -34,11 +34,11 @@ struct Context {
   const road::Road* road = nullptr;
   const prediction::ObstacleSets* obstacles = nullptr;  // never null (an empty set when the problem has none)
   planner::ObstacleFrenet frenet;
-  double s0 = 0.0;       // Frenet s of the ego's body centre at t0
+  double s0 = 0.0;  // Frenet s of the ego's body centre at t0
   int start_lane = 0;
-  int steps = 0;         // K = floor(T_f / T_s)
-  double horizon_s = 0;  // T_f
-  double step_s = 0;     // T_s
+  int steps = 0;                  // K = floor(T_f / T_s)
+  double horizon_s = 0;           // T_f
+  double step_s = 0;              // T_s
   double road_tolerance_m = 0.0;  // planner::startTolerance of the start: states may not go further off the road
 };
 
@@ -64,8 +64,8 @@ road::Pose sampleGoalPose(const Context& c, const GoalStretch& g, const model::V
 road::Pose rearAxlePose(const road::Vec2& centre, double heading_rad, const model::VehicleGeometry& g);
 // A rear-axle pose whose body centre lies on the road ahead (s0 + [s_lo, s_hi], d across the road less
 // half the ego's width), heading within +-spread of the road's: what the samplers draw from.
-road::Pose sampleRoadPose(const Context& c, const model::VehicleGeometry& g, ompl::RNG& rng, double s_lo,
-                          double s_hi, double spread_rad);
+road::Pose sampleRoadPose(const Context& c, const model::VehicleGeometry& g, ompl::RNG& rng, double s_lo, double s_hi,
+                          double spread_rad);
 
 // The state sampler of every planner here: the road ahead in road coordinates (a uniform box around the
 // stadium would mostly miss the thin annulus of the road). sampleUniform draws a pose by sampleRoadPose and
@@ -151,8 +151,8 @@ class OmplPlannerBase : public planner::Planner {
 
  protected:
   struct Attempt {
-    bool found = false;  // some path (exact or approximate) with at least one step
-    bool exact = false;  // it reaches the goal
+    bool found = false;       // some path (exact or approximate) with at least one step
+    bool exact = false;       // it reaches the goal
     planner::Trajectory raw;  // from problem.start at T_s, re-simulated with model::step
     int tree_nodes = 0;
   };

@@ -97,9 +97,9 @@ class StageCostObjective : public ob::OptimizationObjective {
     const double dt = std::max(0.0, timeOf(b) - timeOf(a));
     const double obs_dt = c_.obstacles->dt() > 0.0 ? c_.obstacles->dt() : c_.step_s;
     const int k = static_cast<int>(std::lround(timeOf(b) / obs_dt));
-    return ob::Cost(dt / c_.step_s *
-                    cost_.stage(toModel(b), k, *c_.road, c_.frenet, c_.problem->preferred_lane,
-                                c_.problem->nominal_speed_mps));
+    return ob::Cost(
+        dt / c_.step_s *
+        cost_.stage(toModel(b), k, *c_.road, c_.frenet, c_.problem->preferred_lane, c_.problem->nominal_speed_mps));
   }
 
  private:
@@ -119,8 +119,8 @@ class SeededSST : public oc::SST {
 
 class ControlPlanner final : public OmplPlannerBase {
  public:
-  ControlPlanner(bool sst, const planner::PfParams& params, const model::VehicleParams& vehicle,
-                 const OmplParams& ompl, std::uint64_t seed)
+  ControlPlanner(bool sst, const planner::PfParams& params, const model::VehicleParams& vehicle, const OmplParams& ompl,
+                 std::uint64_t seed)
       : OmplPlannerBase(sst ? "sst" : "rrt", params, vehicle, ompl, seed, ompl.iterations_per_call_control),
         sst_(sst) {}
 
@@ -185,33 +185,32 @@ ControlPlanner::Attempt ControlPlanner::solve(const Context& c, const GoalStretc
   // model::step over whole steps of T_s, the control projected by clampInput first (as in the re-simulation
   // below); the points inside each step are checked as trajectoryIsSafe does, t = -1 marks a failure.
   const int sub = std::max(1, m.substeps);
-  si->setStatePropagator([&, T, sub](const ob::State* from, const oc::Control* control, double duration,
-                                     ob::State* result) {
-    const double* cu = control->as<oc::RealVectorControlSpace::ControlType>()->values;
-    const model::Input u_raw(cu[0], cu[1]);
-    model::State x = toModel(from);
-    double t = timeOf(from);
-    bool ok = t >= 0.0;
-    const int n = std::max(1, static_cast<int>(std::lround(duration / T)));
-    for (int i = 0; i < n; ++i) {
-      const model::Input u = model::clampInput(x, u_raw, T, vp);
-      for (int j = 1; ok && j < sub; ++j) {
-        const double h = T * j / sub;
-        const model::State xj = model::step(x, u, h, vp);
-        ok = planner::onRoad(*c.road, xj, vp.geometry, m.road_m, c.road_tolerance_m) &&
-             planner::obstacleFreeAt(obs, t + h, xj, vp.geometry, m.obstacle_m);
-      }
-      x = model::step(x, u, T, vp);
-      t += T;
-    }
-    fromModel(x, ok ? t : -1.0, result);
-  });
+  si->setStatePropagator(
+      [&, T, sub](const ob::State* from, const oc::Control* control, double duration, ob::State* result) {
+        const double* cu = control->as<oc::RealVectorControlSpace::ControlType>()->values;
+        const model::Input u_raw(cu[0], cu[1]);
+        model::State x = toModel(from);
+        double t = timeOf(from);
+        bool ok = t >= 0.0;
+        const int n = std::max(1, static_cast<int>(std::lround(duration / T)));
+        for (int i = 0; i < n; ++i) {
+          const model::Input u = model::clampInput(x, u_raw, T, vp);
+          for (int j = 1; ok && j < sub; ++j) {
+            const double h = T * j / sub;
+            const model::State xj = model::step(x, u, h, vp);
+            ok = planner::onRoad(*c.road, xj, vp.geometry, m.road_m, c.road_tolerance_m) &&
+                 planner::obstacleFreeAt(obs, t + h, xj, vp.geometry, m.obstacle_m);
+          }
+          x = model::step(x, u, T, vp);
+          t += T;
+        }
+        fromModel(x, ok ? t : -1.0, result);
+      });
   si->setPropagationStepSize(T);
   si->setMinMaxControlDuration(1, static_cast<unsigned>(std::max(1, op_.max_control_steps)));
   const unsigned k = static_cast<unsigned>(std::max(1, op_.directed_control_samples));
-  si->setDirectedControlSamplerAllocator([k](const oc::SpaceInformation* s) {
-    return std::make_shared<oc::SimpleDirectedControlSampler>(s, k);
-  });
+  si->setDirectedControlSamplerAllocator(
+      [k](const oc::SpaceInformation* s) { return std::make_shared<oc::SimpleDirectedControlSampler>(s, k); });
   si->setup();
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);

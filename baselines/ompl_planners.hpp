@@ -73,27 +73,27 @@
 namespace pfdrive::baselines {
 
 struct OmplParams {
-  int iterations_per_call_control = 150;   // deterministic: iterations per Budget::calls (rrt, sst)
-  int iterations_per_call_rrtstar = 40;    // deterministic: iterations per Budget::calls (rrtstar)
-  int max_control_steps = 4;               // control durations 1..this many steps of T_s
-  int directed_control_samples = 8;        // SimpleDirectedControlSampler k: best of k random controls
-  double goal_bias = 0.1;                  // probability of sampling the goal region
-  double goal_near_fraction = 0.6;         // goal stretch starts at this fraction of v_nom * T_f ahead
-  double goal_half_width_m = 1.0;          // |d - lane centre| below this
-  double goal_yaw_tol_rad = 0.1;           // |yaw - road heading| below this at the goal
-  double sample_heading_spread_rad = 0.15; // sampled headings: road heading +- this
-  double sst_selection_radius = 1.5;       // SST delta_BN (distance units: m, rad x heading_weight, ...)
-  double sst_pruning_radius = 0.75;        // SST delta_s
-  double heading_weight_m = 4.0;           // distance weight of psi (m per rad)
-  double speed_weight_s = 0.3;             // distance weight of v (m per m/s)
-  double steer_weight_m = 4.0;             // distance weight of delta (m per rad)
-  double rrtstar_range_m = 15.0;           // RRT* maximum edge length
-  double motion_resolution_m = 1.0;        // RRT* edge checking / path interpolation spacing
-  double time_slack_s = 0.4;               // RRT* obstacle check also at t_est +- this
-  double profile_accel_mps2 = 1.5;         // speed profile acceleration / deceleration
-  double lateral_accel_max_mps2 = 2.0;     // speed profile cap v <= sqrt(a_lat / |kappa|)
-  double speed_gain_1_s = 1.0;             // tracker: a = gain (v_ref - v) + feed-forward
-  double gap_gain_1_s2 = 0.3;              // tracker gap law: a = gap_gain (gap - d_min) + rel_gain dv
+  int iterations_per_call_control = 150;    // deterministic: iterations per Budget::calls (rrt, sst)
+  int iterations_per_call_rrtstar = 40;     // deterministic: iterations per Budget::calls (rrtstar)
+  int max_control_steps = 4;                // control durations 1..this many steps of T_s
+  int directed_control_samples = 8;         // SimpleDirectedControlSampler k: best of k random controls
+  double goal_bias = 0.1;                   // probability of sampling the goal region
+  double goal_near_fraction = 0.6;          // goal stretch starts at this fraction of v_nom * T_f ahead
+  double goal_half_width_m = 1.0;           // |d - lane centre| below this
+  double goal_yaw_tol_rad = 0.1;            // |yaw - road heading| below this at the goal
+  double sample_heading_spread_rad = 0.15;  // sampled headings: road heading +- this
+  double sst_selection_radius = 1.5;        // SST delta_BN (distance units: m, rad x heading_weight, ...)
+  double sst_pruning_radius = 0.75;         // SST delta_s
+  double heading_weight_m = 4.0;            // distance weight of psi (m per rad)
+  double speed_weight_s = 0.3;              // distance weight of v (m per m/s)
+  double steer_weight_m = 4.0;              // distance weight of delta (m per rad)
+  double rrtstar_range_m = 15.0;            // RRT* maximum edge length
+  double motion_resolution_m = 1.0;         // RRT* edge checking / path interpolation spacing
+  double time_slack_s = 0.4;                // RRT* obstacle check also at t_est +- this
+  double profile_accel_mps2 = 1.5;          // speed profile acceleration / deceleration
+  double lateral_accel_max_mps2 = 2.0;      // speed profile cap v <= sqrt(a_lat / |kappa|)
+  double speed_gain_1_s = 1.0;              // tracker: a = gain (v_ref - v) + feed-forward
+  double gap_gain_1_s2 = 0.3;               // tracker gap law: a = gap_gain (gap - d_min) + rel_gain dv
   double rel_speed_gain_1_s = 0.8;
 };
 

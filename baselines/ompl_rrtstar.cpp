@@ -49,9 +49,7 @@ class ForwardMotionValidator : public ob::MotionValidator {
  public:
   ForwardMotionValidator(ob::SpaceInformation* si, double resolution_m)
       : ob::MotionValidator(si), resolution_(resolution_m) {}
-  bool checkMotion(const ob::State* a, const ob::State* b) const override {
-    return check(a, b, nullptr);
-  }
+  bool checkMotion(const ob::State* a, const ob::State* b) const override { return check(a, b, nullptr); }
   bool checkMotion(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>& last_valid) const override {
     return check(a, b, &last_valid);
   }

@@ -73,7 +73,8 @@ void BM_NmpcTrackCold(benchmark::State& state) {
     failed += r.status != TrackStatus::kSolved;
     benchmark::DoNotOptimize(r.u);
   }
-  state.counters["ipopt_iter"] = benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
+  state.counters["ipopt_iter"] =
+      benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
   state.counters["failed"] = static_cast<double>(failed);
 }
 BENCHMARK(BM_NmpcTrackCold)->Arg(10)->Arg(15)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond);
@@ -100,10 +101,14 @@ void BM_NmpcFirstSolve(benchmark::State& state) {
     tracker.reset();
     state.ResumeTiming();
   }
-  state.counters["ipopt_iter"] = benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
+  state.counters["ipopt_iter"] =
+      benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
   state.counters["failed"] = static_cast<double>(failed);
 }
-BENCHMARK(BM_NmpcFirstSolve)->ArgsProduct({{10, 20}, {0, 5}})->ArgNames({"N", "extra_off_dm"})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NmpcFirstSolve)
+    ->ArgsProduct({{10, 20}, {0, 5}})
+    ->ArgNames({"N", "extra_off_dm"})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_NmpcTrackWarm(benchmark::State& state) {
   const VehicleParams vp;
@@ -123,7 +128,8 @@ void BM_NmpcTrackWarm(benchmark::State& state) {
     failed += r.status != TrackStatus::kSolved || !r.warm_started;
     benchmark::DoNotOptimize(r.u);
   }
-  state.counters["ipopt_iter"] = benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
+  state.counters["ipopt_iter"] =
+      benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
   state.counters["failed"] = static_cast<double>(failed);
 }
 BENCHMARK(BM_NmpcTrackWarm)->Arg(8)->Arg(10)->Arg(15)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond);

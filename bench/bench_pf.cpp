@@ -46,9 +46,9 @@ void BM_PfCall(benchmark::State& state) {
   }
   state.counters["particle_steps/s"] =
       benchmark::Counter(static_cast<double>(n) * steps, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["ns/particle_step"] = benchmark::Counter(static_cast<double>(n) * steps * 1e-9,
-                                                          benchmark::Counter::kIsIterationInvariantRate |
-                                                              benchmark::Counter::kInvert);
+  state.counters["ns/particle_step"] =
+      benchmark::Counter(static_cast<double>(n) * steps * 1e-9,
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_PfCall)->ArgsProduct({{100, 1000, 10000}, {0, 2, 8}})->Unit(benchmark::kMicrosecond);
 

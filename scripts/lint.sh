@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
-# Static checks run by .ci/run: clang-tidy with the repository's .clang-tidy (function size: no function
-# over 80 lines; the PF kernel's hot loop is the one exception, see src/planner/.clang-tidy) over every
-# source file of ours, and clang-format's layout (.clang-format). Needs a configured build/ (its
-# compile_commands.json): scripts/setup.sh build.
+# Static checks run by .ci/run: clang-tidy with the repository's .clang-tidy (function size: see there) over
+# every source file of ours, and clang-format's layout (.clang-format) over every C++ file. Needs a
+# configured build/ (its compile_commands.json): scripts/setup.sh build.
 #
 #   scripts/lint.sh          # both checks; exit 1 on any finding
 set -euo pipefail
@@ -22,11 +21,7 @@ if grep -E "(warning|error):" "$tidy_out" | sort -u; then status=1; fi
 rm -f "$tidy_out"
 
 if [[ "${PFDRIVE_LINT_FORMAT:-1}" == 1 ]]; then
-  # The folders laid out by clang-format so far; src/planner, src/driver, baselines, tests and bench join
-  # them once reformatted.
-  mapfile -t formatted < <(git ls-files 'src/app/*.[ch]pp' 'src/eval/*.[ch]pp' 'src/control/*.[ch]pp' 'src/sim/*.[ch]pp' \
-    'src/road/*.[ch]pp' 'src/scenario/*.[ch]pp' 'src/model/*.[ch]pp' 'src/geometry/*.[ch]pp' 'src/prediction/*.[ch]pp' \
-    'src/common/*.[ch]pp')
+  mapfile -t formatted < <(git ls-files 'src/*.[ch]pp' 'baselines/*.[ch]pp' 'bench/*.[ch]pp' 'tests/*.[ch]pp')
   echo "lint: clang-format on ${#formatted[@]} files"
   if ! clang-format --dry-run --Werror "${formatted[@]}" 2>/tmp/pfdrive_lint_format.$$; then
     grep -E "error:" /tmp/pfdrive_lint_format.$$ | cut -d: -f1 | sort -u | sed 's/^/lint: not formatted: /'

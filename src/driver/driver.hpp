@@ -12,9 +12,9 @@
 namespace pfdrive::driver {
 
 struct Observation {
-  double t_s = 0.0;                                   // time since the run started
-  model::State ego = model::State::Zero();            // rear-axle reference
-  std::vector<prediction::ObstacleState> ovs;         // every OV SUMO has now
+  double t_s = 0.0;                            // time since the run started
+  model::State ego = model::State::Zero();     // rear-axle reference
+  std::vector<prediction::ObstacleState> ovs;  // every OV SUMO has now
 };
 
 class Driver {

@@ -22,8 +22,8 @@ planner::IdmParams idmParams(const LanekeepParams& p, const model::VehicleParams
 }
 }  // namespace
 
-LaneKeep::LaneKeep(const road::Road& road, const model::VehicleParams& vehicle,
-                   const LanekeepParams& params, int preferred_lane)
+LaneKeep::LaneKeep(const road::Road& road, const model::VehicleParams& vehicle, const LanekeepParams& params,
+                   int preferred_lane)
     : road_(road),
       vehicle_(vehicle),
       params_(params),
@@ -48,12 +48,12 @@ model::Input LaneKeep::act(const Observation& obs) {
   if (last_t_s_ >= 0.0 && obs.t_s > last_t_s_) {
     // Integral action with a clamp against wind-up (1 degree covers any plausible offset).
     constexpr double kIntegralLimitRad = M_PI / 180.0;
-    integral_rad_ = std::clamp(integral_rad_ + params_.steer_integral_gain * (d_lane - f_centre.d) * (obs.t_s - last_t_s_),
-                               -kIntegralLimitRad, kIntegralLimitRad);
+    integral_rad_ =
+        std::clamp(integral_rad_ + params_.steer_integral_gain * (d_lane - f_centre.d) * (obs.t_s - last_t_s_),
+                   -kIntegralLimitRad, kIntegralLimitRad);
   }
   last_t_s_ = obs.t_s;
-  const double delta_target =
-      planner::laneSteeringTarget(road_, f_centre, x, lane_, lookahead, g) + integral_rad_;
+  const double delta_target = planner::laneSteeringTarget(road_, f_centre, x, lane_, lookahead, g) + integral_rad_;
   const double steer_rate = params_.steer_gain_1_s * (delta_target - x[model::kDelta]);
 
   // IDM on the nearest OV ahead that reaches into the ego's current or target lane strip.

@@ -18,14 +18,14 @@ namespace pfdrive::driver {
 
 // Parameters of the lanekeep driver: pure-pursuit lane following on the preferred lane and IDM car following.
 struct LanekeepParams {
-  double desired_speed_mps = 15.0;   // IDM v0
-  double time_headway_s = 1.5;       // IDM T
-  double min_gap_m = 2.0;            // IDM s0 (bumper to bumper at standstill)
-  double comfort_decel_mps2 = 2.0;   // IDM b
-  double accel_exponent = 4.0;       // IDM delta
-  double lookahead_min_m = 6.0;      // pure-pursuit look-ahead at standstill
-  double lookahead_time_s = 0.8;     // look-ahead grows with speed by this time
-  double steer_gain_1_s = 4.0;       // delta_dot = gain * (delta_target - delta), then limited
+  double desired_speed_mps = 15.0;    // IDM v0
+  double time_headway_s = 1.5;        // IDM T
+  double min_gap_m = 2.0;             // IDM s0 (bumper to bumper at standstill)
+  double comfort_decel_mps2 = 2.0;    // IDM b
+  double accel_exponent = 4.0;        // IDM delta
+  double lookahead_min_m = 6.0;       // pure-pursuit look-ahead at standstill
+  double lookahead_time_s = 0.8;      // look-ahead grows with speed by this time
+  double steer_gain_1_s = 4.0;        // delta_dot = gain * (delta_target - delta), then limited
   double steer_integral_gain = 0.01;  // [rad/(m s)] integral of the lateral error: removes a steering offset
 };
 

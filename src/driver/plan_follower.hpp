@@ -47,12 +47,12 @@ struct StepTracking {
 
 struct PlannerStats {
   int cycles = 0;
-  int fallbacks = 0;          // cycles whose status was not kOk
-  int planner_failures = 0;   // cycles whose planner returned no usable trajectory (the follower fell back)
-  int early_cycles = 0;       // cycles started early by the monitor
+  int fallbacks = 0;         // cycles whose status was not kOk
+  int planner_failures = 0;  // cycles whose planner returned no usable trajectory (the follower fell back)
+  int early_cycles = 0;      // cycles started early by the monitor
   int kept_committed = 0;
   int brake_fallbacks = 0;
-  long calls = 0;             // Algorithm-2 calls (or planner iterations), summed over cycles
+  long calls = 0;  // Algorithm-2 calls (or planner iterations), summed over cycles
   std::vector<double> plan_time_ms;
   std::vector<double> plan_cost;  // the chosen trajectory's cost C, per cycle
   long tracker_failures = 0;

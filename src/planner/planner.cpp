@@ -9,19 +9,26 @@ namespace pfdrive::planner {
 
 const char* modeName(Mode m) {
   switch (m) {
-    case Mode::kStop: return "S";
-    case Mode::kStayLane: return "SL";
-    case Mode::kChangeLeft: return "CLL";
-    case Mode::kChangeRight: return "CLR";
+    case Mode::kStop:
+      return "S";
+    case Mode::kStayLane:
+      return "SL";
+    case Mode::kChangeLeft:
+      return "CLL";
+    case Mode::kChangeRight:
+      return "CLR";
   }
   return "?";
 }
 
 const char* statusName(PlanStatus s) {
   switch (s) {
-    case PlanStatus::kOk: return "ok";
-    case PlanStatus::kKeptCommitted: return "kept_committed";
-    case PlanStatus::kFallbackBrake: return "fallback_brake";
+    case PlanStatus::kOk:
+      return "ok";
+    case PlanStatus::kKeptCommitted:
+      return "kept_committed";
+    case PlanStatus::kFallbackBrake:
+      return "fallback_brake";
   }
   return "?";
 }

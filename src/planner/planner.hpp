@@ -35,8 +35,8 @@ struct Budget {
 };
 
 struct PlanningProblem {
-  double t0_s = 0.0;                                   // time of the plan's first state
-  model::State start = model::State::Zero();           // ego state at t0 (predicted delta-t ahead)
+  double t0_s = 0.0;                          // time of the plan's first state
+  model::State start = model::State::Zero();  // ego state at t0 (predicted delta-t ahead)
   const road::Road* road = nullptr;
   const prediction::ObstacleSets* obstacles = nullptr;  // S_k at t0 + k * obstacles->dt()
   int preferred_lane = 0;
@@ -61,17 +61,17 @@ struct Trajectory {
 };
 
 enum class PlanStatus {
-  kOk,                 // a new safe trajectory
-  kKeptCommitted,      // no new safe trajectory: the previous safe one is kept
-  kFallbackBrake,      // nothing safe known: braking in lane
+  kOk,             // a new safe trajectory
+  kKeptCommitted,  // no new safe trajectory: the previous safe one is kept
+  kFallbackBrake,  // nothing safe known: braking in lane
 };
 const char* statusName(PlanStatus s);
 
 struct PlanDiagnostics {
-  int calls = 0;             // Algorithm-2 calls (or planner iterations) this cycle
-  int calls_added = 0;       // of which gave an obstacle-free trajectory added to the tree
-  int tree_nodes = 0;        // after the cycle
-  double plan_time_ms = 0.0; // wall-clock time of plan()
+  int calls = 0;              // Algorithm-2 calls (or planner iterations) this cycle
+  int calls_added = 0;        // of which gave an obstacle-free trajectory added to the tree
+  int tree_nodes = 0;         // after the cycle
+  double plan_time_ms = 0.0;  // wall-clock time of plan()
 };
 
 // One particle of Algorithm 2 at step k (rear-axle position), for plots.

@@ -11,9 +11,8 @@ TEST(BadInput, NetWithANanInALaneShapeIsRefusedBeforeSumoSeesAVehicle) {
   // moveToXY on such a net aborts the whole process inside libsumo (assertion !ISNAN(lanePos)).
   const RunOutput r = runPfdrive("run " + testData("scenarios/nan_shape_net.yaml"), "bad_nan_net");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_EQ(lastLine(r.output),
-            "pfdrive: error: " + testData("scenarios/nan_shape_net.yaml") +
-                ": net: road: lane 0 of edge 'east': point 1 of its shape is not finite")
+  EXPECT_EQ(lastLine(r.output), "pfdrive: error: " + testData("scenarios/nan_shape_net.yaml") +
+                                    ": net: road: lane 0 of edge 'east': point 1 of its shape is not finite")
       << r.output;
 }
 

@@ -89,9 +89,8 @@ TEST(ClosedLoop, EmbeddedDefaultScenarioRunsAndWritesEveryOutput) {
     EXPECT_TRUE(std::filesystem::exists(r.out_dir / f)) << f;
   }
   const auto m = readMetrics(r);
-  for (const char* key : {"scenario", "planner", "seed", "sim_time_s", "collisions", "road_departures",
-                          "min_gap_m", "distance_m", "mean_speed_mps", "lane_changes", "expectations_met",
-                          "incidents"}) {
+  for (const char* key : {"scenario", "planner", "seed", "sim_time_s", "collisions", "road_departures", "min_gap_m",
+                          "distance_m", "mean_speed_mps", "lane_changes", "expectations_met", "incidents"}) {
     EXPECT_TRUE(m.contains(key)) << key;
   }
   // A deterministic run keeps the wall-clock figures in timing.json, so that metrics.json repeats.

@@ -15,8 +15,8 @@ std::string scenario(const std::string& name) { return (kSourceRoot / "scenarios
 
 TEST(PfLoop, OvertakesTheStandstillOvAndReturnsToTheInnerLane) {
   // ov_a brakes to standstill at t = 20 s in the inner lane ahead of the ego.
-  const RunOutput r = runPfdrive("run " + scenario("overtaking_standstill.yaml") + " --planner pf --duration 60",
-                                 "pf_overtaking");
+  const RunOutput r =
+      runPfdrive("run " + scenario("overtaking_standstill.yaml") + " --planner pf --duration 60", "pf_overtaking");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto m = readMetrics(r);
   EXPECT_EQ(m["collisions"], 0);

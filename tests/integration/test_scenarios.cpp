@@ -82,7 +82,8 @@ TEST(Scenarios, DenseTrafficWithSumoLaneChangesIsSafeAndKeepsMoving) {
   // The traffic is really around the ego: it passed OVs, it had a leader in its lane closer than 25 m,
   // and the OVs changed lanes by themselves (SUMO's model: fcd.xml shows each OV's lane).
   const std::vector<eval::Event> events = eval::readEventsCsv(r.out_dir / "events.csv");
-  const auto passes = std::count_if(events.begin(), events.end(), [](const auto& e) { return e.kind == EventKind::kPassed; });
+  const auto passes =
+      std::count_if(events.begin(), events.end(), [](const auto& e) { return e.kind == EventKind::kPassed; });
   EXPECT_GE(passes, 2);
   const std::vector<eval::TraceSample> rows = eval::readTraceSamples(r.out_dir / "trace.csv");
   EXPECT_TRUE(std::any_of(rows.begin(), rows.end(), [](const auto& s) { return s.lead_gap_m < 25.0; }));

@@ -32,9 +32,9 @@ TEST(WrapAngle, MapsIntoHalfOpenInterval) {
 TEST(OrientedBox, CornersCounterClockwiseFromFrontLeft) {
   // heading 90 deg (north), 2 x 1 half extents at (10, 0): front is +y, left is -x
   const auto c = box(10, 0, M_PI / 2, 2, 1).corners();
-  EXPECT_NEAR(c[0].x(), 9.0, kTol);   // FL = (10 - 1, 0 + 2)
+  EXPECT_NEAR(c[0].x(), 9.0, kTol);  // FL = (10 - 1, 0 + 2)
   EXPECT_NEAR(c[0].y(), 2.0, kTol);
-  EXPECT_NEAR(c[1].x(), 9.0, kTol);   // RL = (9, -2)
+  EXPECT_NEAR(c[1].x(), 9.0, kTol);  // RL = (9, -2)
   EXPECT_NEAR(c[1].y(), -2.0, kTol);
   EXPECT_NEAR(c[2].x(), 11.0, kTol);  // RR = (11, -2)
   EXPECT_NEAR(c[2].y(), -2.0, kTol);
@@ -60,9 +60,9 @@ TEST(OrientedBox, InflatedGrowsEverySide) {
 
 TEST(Overlaps, AxisAlignedSeparatedAndOverlapping) {
   const OrientedBox a = box(0, 0, 0, 2, 1);
-  EXPECT_TRUE(overlaps(a, box(3, 0, 0, 2, 1)));    // x-extents [-2, 2] and [1, 5] intersect
-  EXPECT_FALSE(overlaps(a, box(4.5, 0, 0, 2, 1)));  // [2.5, 6.5]: 0.5 m gap
-  EXPECT_FALSE(overlaps(a, box(0, 2.5, 0, 2, 1)));  // y-extents [-1, 1] and [1.5, 3.5]
+  EXPECT_TRUE(overlaps(a, box(3, 0, 0, 2, 1)));      // x-extents [-2, 2] and [1, 5] intersect
+  EXPECT_FALSE(overlaps(a, box(4.5, 0, 0, 2, 1)));   // [2.5, 6.5]: 0.5 m gap
+  EXPECT_FALSE(overlaps(a, box(0, 2.5, 0, 2, 1)));   // y-extents [-1, 1] and [1.5, 3.5]
   EXPECT_TRUE(overlaps(a, box(0, 0, 0, 0.5, 0.5)));  // contained
 }
 
@@ -115,17 +115,15 @@ TEST(Distance, RotatedCornerToSide) {
   EXPECT_NEAR(distance(box(4, 0, M_PI / 4, 1, 1), box(0, 0, 0, 1, 1)), 3.0 - std::sqrt(2.0), 1e-12);
 }
 
-TEST(Distance, ZeroWhenOverlapping) {
-  EXPECT_EQ(distance(box(0, 0, 0.4, 2, 1), box(1, 0.5, -0.3, 2, 1)), 0.0);
-}
+TEST(Distance, ZeroWhenOverlapping) { EXPECT_EQ(distance(box(0, 0, 0.4, 2, 1), box(1, 0.5, -0.3, 2, 1)), 0.0); }
 
 TEST(PointSegmentDistance, InteriorEndsAndDegenerate) {
   const Vec2 a(0, 0);
   const Vec2 b(4, 0);
-  EXPECT_NEAR(pointSegmentDistance(Vec2(2, 3), a, b), 3.0, kTol);   // foot inside
-  EXPECT_NEAR(pointSegmentDistance(Vec2(7, 4), a, b), 5.0, kTol);   // beyond b: |(3, 4)|
-  EXPECT_NEAR(pointSegmentDistance(Vec2(-3, -4), a, b), 5.0, kTol); // before a
-  EXPECT_NEAR(pointSegmentDistance(Vec2(3, 4), a, a), 5.0, kTol);   // zero-length segment
+  EXPECT_NEAR(pointSegmentDistance(Vec2(2, 3), a, b), 3.0, kTol);    // foot inside
+  EXPECT_NEAR(pointSegmentDistance(Vec2(7, 4), a, b), 5.0, kTol);    // beyond b: |(3, 4)|
+  EXPECT_NEAR(pointSegmentDistance(Vec2(-3, -4), a, b), 5.0, kTol);  // before a
+  EXPECT_NEAR(pointSegmentDistance(Vec2(3, 4), a, a), 5.0, kTol);    // zero-length segment
 }
 
 }  // namespace

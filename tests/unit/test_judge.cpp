@@ -41,8 +41,8 @@ TEST(TimeToCollision, IsTheGapOverTheClosingSpeed) {
   l.gap_m = 10.0;
   l.speed_mps = 5.0;
   EXPECT_DOUBLE_EQ(timeToCollision(l, 15.0), 1.0);  // 10 m / (15 - 5) m/s
-  EXPECT_EQ(timeToCollision(l, 5.0), kInf);          // not closing
-  l.gap_m = -0.3;                                    // boxes overlapping along the road
+  EXPECT_EQ(timeToCollision(l, 5.0), kInf);         // not closing
+  l.gap_m = -0.3;                                   // boxes overlapping along the road
   EXPECT_DOUBLE_EQ(timeToCollision(l, 15.0), 0.0);
   EXPECT_EQ(timeToCollision(planner::Leader{}, 15.0), kInf);  // no leader
 }

@@ -164,11 +164,10 @@ TEST_F(Stadium, RoundTripOnStraightsAndCurves) {
   // world -> Frenet -> world is the identity inside the tube, including the outer side of the curves
   // (where a plain nearest-segment projection would snap a wedge of points onto each vertex).
   const Vec2 points[] = {
-      Vec2(100, 0), Vec2(10, -3), Vec2(199.9, 4), Vec2(0.05, 1),           // bottom straight and gaps
-      Vec2(150, 120), Vec2(199.95, 118), Vec2(3, 125),                     // top straight
-      east(-87.3, 61.75), east(1.1, 58.25), east(44.0, 66.0), east(89.9, 55.0),  // east curve
-      east(32.5, 63.0), east(-90.0, 60.0),
-      west(91.2, 61.75), west(180.0, 57.0), west(269.9, 64.0)};           // west curve
+      Vec2(100, 0),       Vec2(10, -3),      Vec2(199.9, 4),    Vec2(0.05, 1),     // bottom straight and gaps
+      Vec2(150, 120),     Vec2(199.95, 118), Vec2(3, 125),                         // top straight
+      east(-87.3, 61.75), east(1.1, 58.25),  east(44.0, 66.0),  east(89.9, 55.0),  // east curve
+      east(32.5, 63.0),   east(-90.0, 60.0), west(91.2, 61.75), west(180.0, 57.0), west(269.9, 64.0)};  // west curve
   for (const Vec2& p : points) {
     const FrenetPoint f = road.toFrenet(p);
     const Pose back = road.toWorld(f.s, f.d);
@@ -377,8 +376,10 @@ TEST(RoadOtherShapes, LaneStripsLeaveNoGapWhenCentresAreNotAWidthApart) {
   // Three lanes of 3.5 m with centres 3.6 m apart (y = 0, 3.6, 7.2), on a straight: strips of
   // centre +- 1.75 m would leave d in (1.75, 1.85) and (5.35, 5.45) in no lane. They meet halfway
   // instead, at 1.8 and 5.4; the paved strip is [-1.75, 7.2 + 1.75 = 8.95].
-  EdgeShape e{"a", 50.0, {LaneShape{3.5, {Vec2(0, 0), Vec2(50, 0)}}, LaneShape{3.5, {Vec2(0, 3.6), Vec2(50, 3.6)}},
-                          LaneShape{3.5, {Vec2(0, 7.2), Vec2(50, 7.2)}}}};
+  EdgeShape e{"a",
+              50.0,
+              {LaneShape{3.5, {Vec2(0, 0), Vec2(50, 0)}}, LaneShape{3.5, {Vec2(0, 3.6), Vec2(50, 3.6)}},
+               LaneShape{3.5, {Vec2(0, 7.2), Vec2(50, 7.2)}}}};
   const Road road({e}, false);
   EXPECT_EQ(road.laneAt(1.78), 0);
   EXPECT_EQ(road.laneAt(1.8), 0);  // a shared edge: the right lane
@@ -396,8 +397,8 @@ TEST(RoadValidation, RejectsMalformedChains) {
   EdgeShape ok{"a", 10.0, {LaneShape{3.5, {Vec2(0, 0), Vec2(10, 0)}}}};
   EdgeShape no_lane{"b", 10.0, {}};
   EXPECT_THROW(Road({ok, no_lane}, false), std::invalid_argument);
-  EdgeShape two_lanes{"c", 10.0, {LaneShape{3.5, {Vec2(10, 0), Vec2(20, 0)}},
-                                  LaneShape{3.5, {Vec2(10, 3.5), Vec2(20, 3.5)}}}};
+  EdgeShape two_lanes{
+      "c", 10.0, {LaneShape{3.5, {Vec2(10, 0), Vec2(20, 0)}}, LaneShape{3.5, {Vec2(10, 3.5), Vec2(20, 3.5)}}}};
   EXPECT_THROW(Road({ok, two_lanes}, false), std::invalid_argument);
   EdgeShape one_point{"d", 10.0, {LaneShape{3.5, {Vec2(10, 0)}}}};
   EXPECT_THROW(Road({ok, one_point}, false), std::invalid_argument);

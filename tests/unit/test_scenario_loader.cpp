@@ -197,7 +197,8 @@ TEST(ParseScenario, MinimalScenarioTakesTheDefaults) {
   EXPECT_EQ(s.ego.driver.name, "lanekeep");
   EXPECT_DOUBLE_EQ(s.ego.driver.lanekeep.desired_speed_mps, driver::LanekeepParams{}.desired_speed_mps);
   expectSamePf(s.ego.driver.pf, planner::fullScalePreset());
-  EXPECT_DOUBLE_EQ(s.ego.driver.prediction.lateral_time_constant_s, prediction::PredictionParams{}.lateral_time_constant_s);
+  EXPECT_DOUBLE_EQ(s.ego.driver.prediction.lateral_time_constant_s,
+                   prediction::PredictionParams{}.lateral_time_constant_s);
   EXPECT_DOUBLE_EQ(s.ego.driver.prediction.growth_mps, prediction::PredictionParams{}.growth_mps);
   EXPECT_TRUE(s.ovs.empty());
   EXPECT_FALSE(s.expectations.no_collision);
@@ -323,8 +324,8 @@ TEST(ParseScenario, FullScenarioSetsEveryPfAndPredictionField) {
 }
 
 Scenario withDriver(const std::string& driver_yaml) {
-  return parseScenario("name: t\nnet: n.xml\nduration_s: 60\nego:\n  lane: 0\n  driver:\n" + driver_yaml,
-                       "pf.yaml", ".");
+  return parseScenario("name: t\nnet: n.xml\nduration_s: 60\nego:\n  lane: 0\n  driver:\n" + driver_yaml, "pf.yaml",
+                       ".");
 }
 
 TEST(ParsePf, PaperPresetGivesThePaperValues) {
@@ -401,19 +402,21 @@ TEST(ParseScenario, SeedAndDurationShareTheCommandLinesRanges) {
               parseScenario("name: t\nnet: n.xml\nduration_s: 60\nseed: 2147483648\nego: {lane: 0}\n", "x.yaml", ".");
             }),
             "x.yaml: seed: must be <= 2147483647");
-  EXPECT_EQ(parseScenario("name: t\nnet: n.xml\nduration_s: 86400\nseed: 2147483647\nego: {lane: 0}\n", "x.yaml", ".")
-                .seed,
-            2147483647u);
+  EXPECT_EQ(
+      parseScenario("name: t\nnet: n.xml\nduration_s: 86400\nseed: 2147483647\nego: {lane: 0}\n", "x.yaml", ".").seed,
+      2147483647u);
 }
 
 TEST(ParsePf, NominalSpeedIsBoundedByTheVehicle) {
-  const std::string yaml = "name: t\nnet: n.xml\nduration_s: 60\nego:\n  lane: 0\n"
-                           "  driver: {pf: {nominal_speed_mps: 12}}\n  vehicle: {max_speed_mps: 10}\n";
+  const std::string yaml =
+      "name: t\nnet: n.xml\nduration_s: 60\nego:\n  lane: 0\n"
+      "  driver: {pf: {nominal_speed_mps: 12}}\n  vehicle: {max_speed_mps: 10}\n";
   EXPECT_EQ(inputErrorOf([&] { parseScenario(yaml, "pf.yaml", "."); }),
             "pf.yaml: ego.driver.pf.nominal_speed_mps: must be <= ego.vehicle.max_speed_mps (10)");
   // The full-scale preset's 14 m/s is too fast for that vehicle too: the message says where it came from.
-  const std::string preset_yaml = "name: t\nnet: n.xml\nduration_s: 60\nego:\n  lane: 0\n"
-                                  "  vehicle: {max_speed_mps: 10}\n  driver: {pf: {particles: 50}}\n";
+  const std::string preset_yaml =
+      "name: t\nnet: n.xml\nduration_s: 60\nego:\n  lane: 0\n"
+      "  vehicle: {max_speed_mps: 10}\n  driver: {pf: {particles: 50}}\n";
   EXPECT_EQ(inputErrorOf([&] { parseScenario(preset_yaml, "pf.yaml", "."); }),
             "pf.yaml: ego.driver.pf.nominal_speed_mps: must be <= ego.vehicle.max_speed_mps (10), but it is 14 "
             "from the full_scale preset: set it");
@@ -485,16 +488,14 @@ TEST(ParseScenario, MessagesShowInvisibleAndNonAsciiCharactersEscaped) {
 TEST(ParseScenario, LongValuesAreCutInMessages) {
   // A 200 KB value: 80 characters of it, then its length.
   const std::string value(200 * 1024, 'a');
-  const std::string message = inputErrorOf([&] {
-    parseScenario("name: t\nnet: n.xml\nduration_s: " + value + "\nego: {lane: 0}\n", "x.yaml", ".");
-  });
+  const std::string message = inputErrorOf(
+      [&] { parseScenario("name: t\nnet: n.xml\nduration_s: " + value + "\nego: {lane: 0}\n", "x.yaml", "."); });
   EXPECT_EQ(message,
             "x.yaml: duration_s: expected a number, got \"" + std::string(80, 'a') + "…\" (204800 characters)");
   // A long key likewise (YAML itself refuses a plain key over 1024 characters).
   const std::string key = std::string(1000, 'a');
-  const std::string key_message = inputErrorOf([&] {
-    parseScenario("name: t\nnet: n.xml\nduration_s: 60\nego: {lane: 0}\n" + key + ": 1\n", "x.yaml", ".");
-  });
+  const std::string key_message = inputErrorOf(
+      [&] { parseScenario("name: t\nnet: n.xml\nduration_s: 60\nego: {lane: 0}\n" + key + ": 1\n", "x.yaml", "."); });
   EXPECT_EQ(key_message.rfind("x.yaml: " + std::string(80, 'a') + "… (1000 characters): unknown key", 0), 0u)
       << key_message;
   EXPECT_LT(key_message.size(), 400u);
@@ -508,8 +509,7 @@ TEST(ParseScenario, MalformedYamlNamesTheLineAndColumn) {
 
 TEST(ParseScenario, TopLevelMustBeAMap) {
   EXPECT_EQ(inputErrorOf([] { parseScenario("", "x.yaml", "."); }), "x.yaml: expected a map at the top level");
-  EXPECT_EQ(inputErrorOf([] { parseScenario("[1, 2]", "x.yaml", "."); }),
-            "x.yaml: expected a map at the top level");
+  EXPECT_EQ(inputErrorOf([] { parseScenario("[1, 2]", "x.yaml", "."); }), "x.yaml: expected a map at the top level");
 }
 
 TEST(ParseScenario, NumbersMayBeWrittenAsIntegersWithAnExponentOrTagged) {
@@ -560,15 +560,14 @@ TEST(ParseScenario, StepIsAWholeNumberOfMillisecondsFromOneMillisecondToOneSecon
 }
 
 TEST(ParseScenario, AnEmptyRouteIsRefused) {
-  EXPECT_EQ(inputErrorOf([] { parseScenario("name: t\nnet: n.xml\nduration_s: 60\nroute: []\nego: {lane: 0}\n",
-                                            "x.yaml", "."); }),
+  EXPECT_EQ(inputErrorOf([] {
+              parseScenario("name: t\nnet: n.xml\nduration_s: 60\nroute: []\nego: {lane: 0}\n", "x.yaml", ".");
+            }),
             "x.yaml: route: must not be empty (leave route out to follow the lanes' links)");
 }
 
 TEST(ParseScenario, EgoStartSpeedIsBoundedByItsVehicle) {
-  const auto withEgo = [](const std::string& ego) {
-    return "name: t\nnet: n.xml\nduration_s: 60\nego: " + ego + "\n";
-  };
+  const auto withEgo = [](const std::string& ego) { return "name: t\nnet: n.xml\nduration_s: 60\nego: " + ego + "\n"; };
   // The default vehicle's max_speed_mps is 20.
   EXPECT_EQ(inputErrorOf([&] { parseScenario(withEgo("{lane: 0, speed_mps: 25}"), "x.yaml", "."); }),
             "x.yaml: ego.speed_mps: must be <= vehicle.max_speed_mps (20)");
@@ -708,7 +707,8 @@ TEST(ValidateAgainstRoad, LaneIndicesMustExist) {
   // kMinimal leaves preferred_lane at its default 1, which a 1-lane net lacks.
   EXPECT_EQ(inputErrorOf([] { validateAgainstRoad(parseScenario(kMinimal, "road.yaml", "."), 1, kCircuit_m); }),
             "road.yaml: preferred_lane: lane 1 does not exist (the net has 1 lane)");
-  const Scenario s = withOvs("  - id: a\n    lane: 0\n    s_m: 50\n    events: [{t_s: 1, action: change_lane, lane: 2}]\n");
+  const Scenario s =
+      withOvs("  - id: a\n    lane: 0\n    s_m: 50\n    events: [{t_s: 1, action: change_lane, lane: 2}]\n");
   EXPECT_EQ(inputErrorOf([&] { validateAgainstRoad(s, kLanes, kCircuit_m); }),
             "road.yaml: ovs[0].events[0].lane: lane 2 does not exist (the net has 2 lanes)");
 }
@@ -736,8 +736,9 @@ TEST(ValidateAgainstRoad, AnOvTeleportedOntoTheEgoInTheFirstStepIsRefused) {
                    ", action: teleport, lane: 0, s_m: 398}]\n");
   };
   const std::string message = inputErrorOf([&] { validateAgainstRoad(withTeleport("0"), kLanes, kCircuit_m); });
-  EXPECT_EQ(message, "road.yaml: ovs[0].events[0].s_m: overlaps the ego at the start (2 m apart on lane 0, at least "
-                     "5.5 m needed)");
+  EXPECT_EQ(message,
+            "road.yaml: ovs[0].events[0].s_m: overlaps the ego at the start (2 m apart on lane 0, at least "
+            "5.5 m needed)");
   // Later, the ego has moved on: where it is then is not known here.
   EXPECT_NO_THROW(validateAgainstRoad(withTeleport("5"), kLanes, kCircuit_m));
 }
@@ -746,8 +747,8 @@ TEST(ValidateAgainstRoad, VehiclesMustFitTheNarrowestLane) {
   // Lane 0 is 3.5 m wide, lane 1 3.2 m; the default ego is 1.8 m wide.
   const auto widths = [](int lane) { return lane == 0 ? 3.5 : 3.2; };
   EXPECT_NO_THROW(validateAgainstRoad(withOvs("  - {id: a, lane: 0, s_m: 50}\n"), kLanes, kCircuit_m, widths));
-  const Scenario wide_ego = parseScenario(
-      "name: t\nnet: n.xml\nduration_s: 60\nego: {lane: 0, vehicle: {width_m: 3.4}}\n", "road.yaml", ".");
+  const Scenario wide_ego =
+      parseScenario("name: t\nnet: n.xml\nduration_s: 60\nego: {lane: 0, vehicle: {width_m: 3.4}}\n", "road.yaml", ".");
   EXPECT_EQ(inputErrorOf([&] { validateAgainstRoad(wide_ego, kLanes, kCircuit_m, widths); }),
             "road.yaml: ego.vehicle.width_m: must be <= the width of the narrowest lane (lane 1, 3.2 m), got 3.4");
   const Scenario wide_ov = withOvs("  - {id: a, type: {width_m: 4}, lane: 0, s_m: 50}\n");
@@ -759,8 +760,9 @@ TEST(ValidateAgainstRoad, VehiclesMustFitTheNarrowestLane) {
 
 TEST(ValidateAgainstRoad, OvsMustNotOverlapEachOther) {
   // 10 m OV at 100 and 4.5 m OV at 107: 7 m apart, < (10 + 4.5) / 2 + 1 = 8.25 m.
-  const Scenario s = withOvs("  - {id: truck, type: {length_m: 10}, lane: 1, s_m: 100}\n"
-                             "  - {id: car, lane: 1, s_m: 107}\n");
+  const Scenario s = withOvs(
+      "  - {id: truck, type: {length_m: 10}, lane: 1, s_m: 100}\n"
+      "  - {id: car, lane: 1, s_m: 107}\n");
   const std::string message = inputErrorOf([&] { validateAgainstRoad(s, kLanes, kCircuit_m); });
   EXPECT_EQ(message.rfind("road.yaml: ovs[1].s_m: overlaps ovs[0] (\"truck\")", 0), 0u) << message;
 }
@@ -805,7 +807,8 @@ TEST_P(BadScenario, IsRejectedNamingTheFileAndTheProblem) {
 INSTANTIATE_TEST_SUITE_P(Corpus, BadScenario, testing::ValuesIn(badScenarioFiles()),
                          [](const testing::TestParamInfo<fs::path>& info) {
                            std::string name = info.param.stem().string();
-                           std::replace_if(name.begin(), name.end(), [](unsigned char c) { return !std::isalnum(c); }, '_');
+                           std::replace_if(
+                               name.begin(), name.end(), [](unsigned char c) { return !std::isalnum(c); }, '_');
                            return name;
                          });
 

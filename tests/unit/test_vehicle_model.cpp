@@ -180,8 +180,7 @@ TEST_F(ClampInput, StateOutsideTheLimitsIsSteeredBackWithinTheBox) {
   const Input u = clampInput(makeState(0, 0, 0, -1.0, 0), makeInput(-2.0, 0), h, p);
   EXPECT_DOUBLE_EQ(u[kAccel], lim.max_accel_mps2);
   // v = 21 m/s (above 20): full braking, -3.6
-  EXPECT_DOUBLE_EQ(clampInput(makeState(0, 0, 0, 21.0, 0), makeInput(2.0, 0), h, p)[kAccel],
-                   -lim.max_decel_mps2);
+  EXPECT_DOUBLE_EQ(clampInput(makeState(0, 0, 0, 21.0, 0), makeInput(2.0, 0), h, p)[kAccel], -lim.max_decel_mps2);
   // delta = -(max + 0.1): back at +max rate (reaching -max would need 0.1 / 0.1 = 1 rad/s)
   const Input w = clampInput(makeState(0, 0, 0, 5, -lim.max_steer_rad - 0.1), makeInput(0, -1.0), h, p);
   EXPECT_DOUBLE_EQ(w[kSteerRate], lim.max_steer_rate_rad_s);

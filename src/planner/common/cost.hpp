@@ -53,8 +53,8 @@ class TrajectoryCost {
   // step_s: T_s, the time one step of C stands for.
   TrajectoryCost(const CostParams& params, double step_s, const model::VehicleParams& vehicle);
   // The term of step k: the ego at x, the OVs at step k of `of` (clamped to the last step).
-  double stage(const model::State& x, int k, const road::Road& road, const ObstacleFrenet& of,
-               int preferred_lane, double v_nom) const;
+  double stage(const model::State& x, int k, const road::Road& road, const ObstacleFrenet& of, int preferred_lane,
+               double v_nom) const;
   // C of a whole trajectory whose state i is at obstacle step i + k0 (mode changes are not counted).
   double total(const Trajectory& t, int k0, const road::Road& road, const ObstacleFrenet& of, int preferred_lane,
                double v_nom) const;

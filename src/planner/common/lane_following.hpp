@@ -91,7 +91,7 @@ inline std::optional<Lead> leads(const road::Road& road, double s, double half_l
 }
 
 struct Leader {
-  int index = -1;  // into the obstacles; -1 when there is none
+  int index = -1;                                          // into the obstacles; -1 when there is none
   double gap_m = std::numeric_limits<double>::infinity();  // bumper to bumper along the road
   double speed_mps = 0.0;
 };

@@ -14,8 +14,7 @@ geometry::OrientedBox egoBox(const model::State& x, const model::VehicleGeometry
   return {c, psi, 0.5 * g.length_m, 0.5 * g.width_m};
 }
 
-double roadViolation(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
-                     double margin_m) {
+double roadViolation(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, double margin_m) {
   double worst = -std::numeric_limits<double>::infinity();
   for (const geometry::Vec2& c : egoBox(x, g).corners()) worst = std::max(worst, road.boundary(c) + margin_m);
   return worst;
@@ -36,8 +35,8 @@ BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model
   const double v = x[model::kVx];
   // The body centre moves at the heading turned by the slip angle, tan(beta) = c tan(delta) / L.
   const double v_lat = v * (sin_rel + g.centreOffset() / g.wheelbase_m * std::tan(x[model::kDelta]) * cos_rel);
-  return {f.s, f.d, acrossRoadExtent(box.half_length_m, box.half_width_m, cos_rel, sin_rel), box.half_length_m, v,
-          v_lat};
+  return {f.s, f.d,  acrossRoadExtent(box.half_length_m, box.half_width_m, cos_rel, sin_rel), box.half_length_m,
+          v,   v_lat};
 }
 
 bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m,
@@ -51,8 +50,8 @@ bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, do
   return std::max(road.rightEdge() + margin_m - lo, hi - (road.leftEdge() - margin_m)) <= std::max(0.0, tolerance_m);
 }
 
-bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& x,
-                  const model::VehicleGeometry& g, double margin_m) {
+bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& x, const model::VehicleGeometry& g,
+                  double margin_m) {
   if (s.steps() == 0) return true;
   const int kk = std::clamp(k, 0, s.steps() - 1);
   const geometry::OrientedBox box = egoBox(x, g).inflated(margin_m);

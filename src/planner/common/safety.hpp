@@ -32,8 +32,7 @@ struct LaneEntryRule {
 geometry::OrientedBox egoBox(const model::State& x, const model::VehicleGeometry& g);
 
 // How far the body's worst corner is beyond the road edge less the margin [m] (<= 0 on the road).
-double roadViolation(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
-                     double margin_m);
+double roadViolation(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, double margin_m);
 // Eq. (3) for the whole body: every corner at least margin inside the road. `tolerance_m` admits a
 // violation up to that much, so that an ego already off the road (mismatch, noise) may plan its way back
 // as long as it does not go further out.
@@ -74,8 +73,8 @@ bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, do
 
 // Eq. (5) at step k: the body (grown by margin) overlaps no OV box of S_k. Steps past the prediction use
 // its last step.
-bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& x,
-                  const model::VehicleGeometry& g, double margin_m);
+bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& x, const model::VehicleGeometry& g,
+                  double margin_m);
 
 // The same at any time t_rel after the first obstacle step, with the OV boxes interpolated in time.
 bool obstacleFreeAt(const prediction::ObstacleSets& s, double t_rel_s, const model::State& x,

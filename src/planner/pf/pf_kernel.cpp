@@ -75,8 +75,8 @@ void systematicResample(const double* weights, int n, double u0, int* out_indice
 void PfKernel::resample(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> uni(0.0, 1.0 / n_);
   systematicResample(w_.data(), n_, uni(rng), scratch_idx_.data());
-  double* arrays[kCarried] = {px_.data(),  py_.data(),  psi_.data(), v_.data(),   delta_.data(),
-                              cos_.data(), sin_.data(), fs_.data(),  fd_.data(),  fnx_.data(), fny_.data()};
+  double* arrays[kCarried] = {px_.data(),  py_.data(), psi_.data(), v_.data(),   delta_.data(), cos_.data(),
+                              sin_.data(), fs_.data(), fd_.data(),  fnx_.data(), fny_.data()};
   for (int a = 0; a < kCarried; ++a) {
     for (int i = 0; i < n_; ++i) scratch_[a][i] = arrays[a][scratch_idx_[i]];
     std::copy(scratch_[a].begin(), scratch_[a].end(), arrays[a]);
@@ -87,9 +87,8 @@ void PfKernel::resample(std::mt19937_64& rng) {
 }
 
 // NOLINTNEXTLINE(readability-function-size): Algorithm 2 in one loop until it is split into its stages
-PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
-                           const prediction::ObstacleSets& obstacles, const ObstacleFrenet& of,
-                           std::mt19937_64& rng) {
+PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const prediction::ObstacleSets& obstacles,
+                           const ObstacleFrenet& of, std::mt19937_64& rng) {
   PfCallResult out;
   const int steps = std::max(0, in.steps);
   const int m = obstacles.count();
@@ -119,9 +118,9 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
   // The band the body covers at the start: entering an OV's band beyond it is held to the lane-entry rule.
   const double cos_h0 = c0 * f0.ny - s0 * f0.nx;
   const double sin_h0 = s0 * f0.ny + c0 * f0.nx;
-  const LateralStrip start_band = bodyBand(
-      {f0.s, f0.d, acrossRoadExtent(half_l, half_w, cos_h0, sin_h0), half_l, in.x0[model::kVx], 0.0},
-      p_.margins.obstacle_m);
+  const LateralStrip start_band =
+      bodyBand({f0.s, f0.d, acrossRoadExtent(half_l, half_w, cos_h0, sin_h0), half_l, in.x0[model::kVx], 0.0},
+               p_.margins.obstacle_m);
   const int k_commit = static_cast<int>(std::lround(p_.lane_entry.commit_s / dt));
   for (int i = 0; i < n_; ++i) {
     px_[i] = in.x0[model::kPX];
@@ -191,9 +190,9 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road,
       // (its curvature as feed-forward plus pure pursuit), in its form without trigonometry of s. The body
       // centre's course is the heading turned by the slip angle beta, tan(beta) = c tan(delta) / L.
       const double lookahead = p_.lookahead_min_m + p_.lookahead_time_s * v;
-      const double delta_target = laneSteeringTargetFromNormal(
-          road, {fs, fd, fnx_[i], fny_[i]}, cos_[i], sin_[i], slip_per_tan * std::tan(delta_[i]), d_target, lookahead,
-          g.wheelbase_m);
+      const double delta_target =
+          laneSteeringTargetFromNormal(road, {fs, fd, fnx_[i], fny_[i]}, cos_[i], sin_[i],
+                                       slip_per_tan * std::tan(delta_[i]), d_target, lookahead, g.wheelbase_m);
       const double dd_fb = p_.steer_gain_1_s * (delta_target - delta_[i]);
 
       model::State x;

@@ -33,19 +33,19 @@ namespace pfdrive::planner {
 // What one call needs to know.
 struct PfCallInput {
   model::State x0 = model::State::Zero();
-  int k0 = 0;                 // step index of x0 in the obstacle sets
-  int steps = 0;              // T: steps to generate
+  int k0 = 0;     // step index of x0 in the obstacle sets
+  int steps = 0;  // T: steps to generate
   Mode mode = Mode::kStayLane;
   int target_lane = 0;        // the lane the mode drives to
   double v_target_mps = 0.0;  // v_nom, or 0 for the stop mode
 };
 
 struct PfCallResult {
-  bool ok = false;               // false when every weight became zero (Algorithm 2, line 9)
+  bool ok = false;  // false when every weight became zero (Algorithm 2, line 9)
   int steps_done = 0;
-  std::vector<model::State> x;   // MMSE trajectory, steps + 1 states (x[0] = x0)
-  std::vector<model::Input> u;   // MMSE inputs, steps
-  double min_ess = 0.0;          // smallest N_eff seen
+  std::vector<model::State> x;  // MMSE trajectory, steps + 1 states (x[0] = x0)
+  std::vector<model::Input> u;  // MMSE inputs, steps
+  double min_ess = 0.0;         // smallest N_eff seen
   int resamples = 0;
 };
 

@@ -12,22 +12,22 @@ namespace pfdrive::planner {
 // tree keeps the lowest), are CostParams' (common/cost.hpp).
 struct PfParams : RecedingHorizon, CostParams {
   // Table I
-  int particles = 100;                 // N
-  double resample_threshold = 0.5;     // gamma: resample when N_eff <= gamma N
-  Budget budget;                       // deterministic calls per cycle, or wall-clock delta-t
+  int particles = 100;              // N
+  double resample_threshold = 0.5;  // gamma: resample when N_eff <= gamma N
+  Budget budget;                    // deterministic calls per cycle, or wall-clock delta-t
 
   // Driving requirements y_k = [v_nom, 0, g_1..g_M] (eq. (8)) and the slack covariance R (eq. (10)); sqrt(R)
   // on v_x - v_nom and on g_o, and d_min, are CostParams':
-  double nominal_speed_mps = 14.0;     // v_nom
-  double sigma_lateral_m = 0.4;        // sqrt(R) on p_e, deviation from the centre of the mode's lane
+  double nominal_speed_mps = 14.0;  // v_nom
+  double sigma_lateral_m = 0.4;     // sqrt(R) on p_e, deviation from the centre of the mode's lane
 
   // Proposal (14): inputs drawn around a feedback law that tracks the requirements (see pf_kernel.hpp).
-  double sigma_accel_mps2 = 0.8;       // spread of a around the feedback
+  double sigma_accel_mps2 = 0.8;         // spread of a around the feedback
   double sigma_steer_rate_rad_s = 0.05;  // spread of delta_dot around the feedback
-  double lookahead_min_m = 8.0;        // pure-pursuit look-ahead of the lateral feedback
+  double lookahead_min_m = 8.0;          // pure-pursuit look-ahead of the lateral feedback
   double lookahead_time_s = 1.0;
   double steer_gain_1_s = 2.5;
-  double speed_gain_1_s = 0.6;         // a = gain (v_target - v) on a free road
+  double speed_gain_1_s = 0.6;  // a = gain (v_target - v) on a free road
   // The planner plans with this fraction of the vehicle's steering-rate limit; the rest is the tracker's,
   // to catch up with what the plan asks while the real steering lags (a plan at the full rate cannot be
   // tracked through a lag, and a lane change on a curve that falls behind cannot be recovered in the lane).

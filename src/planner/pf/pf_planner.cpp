@@ -127,8 +127,8 @@ void PfPlanner::rerootAt(const PlanningProblem& problem) {
 
 bool PfPlanner::entryClear(const road::Road& road, const BodyFrenet& body, int k, const LateralStrip& start) const {
   const int k_commit = static_cast<int>(std::lround(p_.lane_entry.commit_s / p_.step_s));
-  return laneEntryClear(road, frenet_, k, k_commit, body, start,
-                        vehicle_.limits.max_decel_mps2, p_.margins.obstacle_m, p_.lane_entry);
+  return laneEntryClear(road, frenet_, k, k_commit, body, start, vehicle_.limits.max_decel_mps2, p_.margins.obstacle_m,
+                        p_.lane_entry);
 }
 
 void PfPlanner::revalidate(const PlanningProblem& problem) {
@@ -159,8 +159,8 @@ bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& can
   const TreeNode& root = tree_.node(Tree::kRoot);
   const int root_lane = laneOfState(road, root.x, vehicle_.geometry);
   // Line 8: a mode from (7).
-  const auto probs = modeProbabilities(root.mode, root_lane, road.laneCount(),
-                                       blockedAhead(root.x, root_lane, road), problem.preferred_lane);
+  const auto probs = modeProbabilities(root.mode, root_lane, road.laneCount(), blockedAhead(root.x, root_lane, road),
+                                       problem.preferred_lane);
   std::discrete_distribution<int> pick_mode(probs.begin(), probs.end());
   const Mode mode = static_cast<Mode>(pick_mode(rng_));
   // Algorithm 2, line 1: a node consistent with the mode (the root, or a node of the same mode) with
@@ -240,8 +240,8 @@ bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& can
     n.target_lane = target;
     n.call = record_particles_ ? call : -1;
     const TreeNode& pn = tree_.node(parent);
-    n.cost = pn.cost + cost_.stage(n.x, in.k0 + k + 1, road, frenet_, problem.preferred_lane,
-                                       problem.nominal_speed_mps) +
+    n.cost = pn.cost +
+             cost_.stage(n.x, in.k0 + k + 1, road, frenet_, problem.preferred_lane, problem.nominal_speed_mps) +
              (n.mode != pn.mode ? cost_.modeChangeCost() : 0.0);
     parent = tree_.add(n);
   }
@@ -270,7 +270,7 @@ PlanResult PfPlanner::plan(const PlanningProblem& problem) {
   const road::Road& road = *problem.road;
   frenet_.build(road, *problem.obstacles);
 
-  rerootAt(problem);  // lines 2-4
+  rerootAt(problem);    // lines 2-4
   revalidate(problem);  // line 5
   call_particles_.clear();
   for (int i = 0; i < tree_.size(); ++i) tree_.node(i).call = -1;

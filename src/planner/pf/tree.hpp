@@ -13,12 +13,12 @@ namespace pfdrive::planner {
 struct TreeNode {
   model::State x = model::State::Zero();
   double t_s = 0.0;
-  double cost = 0.0;           // C: accumulated from the root
-  int parent = -1;             // -1 for the root
+  double cost = 0.0;                         // C: accumulated from the root
+  int parent = -1;                           // -1 for the root
   model::Input u_in = model::Input::Zero();  // the edge from the parent
   Mode mode = Mode::kStayLane;
   int target_lane = 0;
-  int call = -1;               // the Algorithm-2 call of this cycle that added the node (-1 if older)
+  int call = -1;  // the Algorithm-2 call of this cycle that added the node (-1 if older)
 };
 
 class Tree {
