@@ -51,6 +51,7 @@ scenario::Scenario configuredScenario(const RunOptions& options) {
       throw InputError(fmt::format("--duration: must be at least one step (step_s = {:g} s)", s.step_s));
     }
     s.duration_s = *options.duration_s;
+    scenario::checkRunWork(s, "--duration");
   }
   if (options.budget) s.ego.driver.pf.budget.kind = budgetOption(*options.budget);
   if (options.screenshot && !options.gui) {
@@ -80,8 +81,29 @@ void writeFileAtomically(const std::filesystem::path& file, const std::string& t
   if (ec) spdlog::error("{}: cannot write: {}", file.string(), ec.message());
 }
 
-// Creates the run directory (default runs/<scenario>-<planner>-seed<N>); the embedded default's net is
-// written there and s.net names it.
+}  // namespace
+
+void clearRunOutputs(const std::filesystem::path& out_dir) {
+  static constexpr const char* kRunOutputs[] = {"metrics.json", "timing.json",   "trace.csv",
+                                                "plans.csv",    "particles.csv", "events.csv",
+                                                "fcd.xml",      "sumo.log",      "ssm.xml"};
+  std::error_code ec;
+  if (!std::filesystem::is_directory(out_dir, ec)) return;
+  int removed = 0;
+  for (const char* name : kRunOutputs) {
+    for (const std::string& file : {std::string(name), std::string(name) + ".tmp"}) {
+      ec.clear();
+      if (std::filesystem::remove(out_dir / file, ec)) ++removed;
+      if (ec) throw InputError(out_dir.string() + ": cannot clear the earlier run's " + file + ": " + ec.message());
+    }
+  }
+  if (removed > 0) spdlog::info("{}: removed {} files of an earlier run", out_dir.string(), removed);
+}
+
+namespace {
+
+// Creates the run directory (default runs/<scenario>-<planner>-seed<N>), without an earlier run's outputs;
+// the embedded default's net is written there and s.net names it.
 std::filesystem::path openRunDirectory(const RunOptions& options, scenario::Scenario& s, std::string_view planner) {
   const std::filesystem::path out_dir = options.out_dir.value_or(
       std::filesystem::path("runs") / (s.name + "-" + std::string(planner) + "-seed" + std::to_string(s.seed)));
@@ -90,6 +112,7 @@ std::filesystem::path openRunDirectory(const RunOptions& options, scenario::Scen
   if (ec) {
     throw InputError(out_dir.string() + ": cannot create the run directory: " + ec.message());
   }
+  clearRunOutputs(out_dir);
   if (!options.scenario) {
     const EmbeddedScenario& e = embeddedDefault();
     s.net = out_dir / e.net_name;
@@ -300,10 +323,20 @@ void ClosedLoop::record(double t, const model::Input& u) {
 
 // The trace and metrics.json so far, every kSnapshotEvery_s.
 void ClosedLoop::snapshot(double t) {
+  reportProgress(t);
   if (t + kTimeEps < next_snapshot_s_) return;
   trace_.flush();
   writeMetrics("running", false);
   next_snapshot_s_ += kSnapshotEvery_s;
+}
+
+void ClosedLoop::reportProgress(double t) {
+  if (options_.quiet || s_.duration_s < kProgressFrom_s || t + kTimeEps < next_progress_s_) return;
+  next_progress_s_ += 0.1 * s_.duration_s;
+  if (t < kTimeEps) return;
+  const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start_).count();
+  spdlog::info("{}: t = {:.0f} of {:.0f} s ({:.0f} %), {:.0f} s of wall time, about {:.0f} s to go", s_.name, t,
+               s_.duration_s, 100.0 * t / s_.duration_s, wall_s, wall_s * (s_.duration_s - t) / t);
 }
 
 // Advance from t: what is scheduled now, the plant under u, the ego placed in SUMO, faults due, SUMO's step.

@@ -29,6 +29,11 @@
 
 namespace pfdrive::app {
 
+// The files a run writes into its directory (metrics.json, trace.csv, ...), and their ".tmp" siblings.
+// Each run removes those of an earlier run first, so that what it leaves is its own alone: an earlier
+// success is never read as the result of a run that failed. Nothing else in the directory is touched.
+void clearRunOutputs(const std::filesystem::path& out_dir);
+
 class ClosedLoop {
  public:
   // Sets the run up: the scenario with the options applied, the run directory, SUMO and the road, the
@@ -50,6 +55,9 @@ class ClosedLoop {
   // metrics.json is rewritten this often [s of simulated time] while the run goes (status "running"), so
   // that whatever stops the process leaves the metrics up to then.
   static constexpr double kSnapshotEvery_s = 5.0;
+  // A run of at least this many simulated seconds says how far it is at every tenth of its duration
+  // (not with --quiet). The points are in simulated time: no clock decides what is printed.
+  static constexpr double kProgressFrom_s = 60.0;
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -77,6 +85,7 @@ class ClosedLoop {
   std::vector<std::size_t> next_event_;  // per OV: its next scheduled event
   std::size_t next_fault_ = 0;
   double next_snapshot_s_ = kSnapshotEvery_s;
+  double next_progress_s_ = 0.0;
 
   // Refilled every step.
   std::vector<sim::OvObservation> ovs_;  // as SUMO reports them
@@ -93,6 +102,7 @@ class ClosedLoop {
   model::Input act(double t);
   void record(double t, const model::Input& u);
   void snapshot(double t);
+  void reportProgress(double t);
   void advance(double t, const model::Input& u);
 
   void readOvs();

@@ -29,6 +29,8 @@ planner::Budget::Kind budgetOption(const std::string& name) {
 }
 
 RunResult runScenario(const RunOptions& options) {
+  // Before anything can fail: a bad scenario must not leave an earlier run's success in --out.
+  if (options.out_dir) clearRunOutputs(*options.out_dir);
   ClosedLoop loop(options);
   try {
     loop.run();

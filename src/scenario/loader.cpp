@@ -418,6 +418,8 @@ constexpr double kMaxParticles = 10000.0;
 constexpr double kMaxCallsPerCycle = 10000.0;
 constexpr double kMaxParticleCallsPerCycle = 1e6;
 constexpr double kMaxStepsPerCall = 100.0;
+// And a whole run: the cycles of duration_s / exec_s at that work, at most about 3 hours.
+constexpr double kMaxParticleStepsPerRun = 3.6e10;
 
 // The actions an OV event can take, the keys each one takes besides t_s and action, and those of them it
 // must have.
@@ -534,6 +536,29 @@ void checkPfWork(const MapField& m, const planner::PfParams& p) {
                             formatNumber(p.horizon_s) + " / " + formatNumber(p.step_s) + " = " + formatNumber(steps));
   }
 }
+
+}  // namespace
+
+double planningWork(const Scenario& s) {
+  const planner::PfParams& p = s.ego.driver.pf;
+  const double cycles = std::ceil(s.duration_s / p.exec_s);
+  return static_cast<double>(p.particles) * p.budget.calls * std::ceil(p.horizon_s / p.step_s) * cycles;
+}
+
+void checkRunWork(const Scenario& s, const std::string& duration_key) {
+  const double work = planningWork(s);
+  if (work <= kMaxParticleStepsPerRun) return;
+  const planner::PfParams& p = s.ego.driver.pf;
+  throw InputError(
+      (duration_key.rfind("--", 0) == 0 ? "" : s.file.string() + ": ") + duration_key +
+      ": the run's planning work, particles x budget.calls x horizon steps x cycles (duration_s / exec_s) = " +
+      std::to_string(p.particles) + " x " + std::to_string(p.budget.calls) + " x " +
+      formatNumber(std::ceil(p.horizon_s / p.step_s)) + " x " + formatNumber(std::ceil(s.duration_s / p.exec_s)) +
+      " = " + formatNumber(work) + " particle-steps, must be <= " + formatNumber(kMaxParticleStepsPerRun) +
+      " (about 3 hours): shorten the run or lower the work of a cycle");
+}
+
+namespace {
 
 // The preset comes first in the table: it gives every value, and the other keys override single fields,
 // whatever their order in the file. A bound between two fields is checked on the key the file gave; when
@@ -900,6 +925,7 @@ Scenario parseRoot(const Field& root, const std::string& display_name, const std
             }
           }),
   });
+  checkRunWork(s, "duration_s");
   return s;
 }
 

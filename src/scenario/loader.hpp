@@ -17,6 +17,13 @@ Scenario loadScenario(const std::filesystem::path& file);
 Scenario parseScenario(const std::string& yaml_text, const std::string& display_name,
                        const std::filesystem::path& base_dir);
 
+// The PF planner's work over the whole run [particle-steps]: particles x budget.calls x the horizon's steps
+// x the cycles of duration_s / exec_s.
+double planningWork(const Scenario& s);
+// Throws InputError when that work is past what a run can do in about 3 hours; the message names
+// `duration_key` ("duration_s" in the file, or "--duration").
+void checkRunWork(const Scenario& s, const std::string& duration_key);
+
 // Checks that need the net, called once the road is known: lane indices within `lane_count`, arc lengths
 // within the circuit length; no two vehicles overlapping at the start (nor an OV teleported onto the ego in
 // the first step), along the circuit; and, when `lane_width_m` is given (the width of a lane by its

@@ -2,6 +2,9 @@
 // the key, never a crash of SUMO or a run that silently does something else.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "run_helpers.hpp"
 
 namespace pfdrive::test {
@@ -23,6 +26,25 @@ TEST(BadInput, SumosOwnReasonIsOnPfdrivesLine) {
   const std::string line = lastLine(r.output);
   EXPECT_NE(line.find("corrupt_net.yaml: net: SUMO cannot load the net"), std::string::npos) << line;
   EXPECT_NE(line.find("At line/column"), std::string::npos) << line;
+}
+
+TEST(BadInput, ABadRunLeavesNoEarlierSuccessInItsDirectory) {
+  // A good run, then a bad scenario (exit 2) and a run refused by SUMO, each into the same --out: neither
+  // leaves the good run's metrics.json (status ok) beside its own partial files; other files stay.
+  const RunOutput good = runPfdrive("run --planner lanekeep --duration 1", "stale_outputs");
+  ASSERT_EQ(good.exit_code, 0) << good.output;
+  ASSERT_TRUE(std::filesystem::exists(good.out_dir / "metrics.json"));
+  std::ofstream(good.out_dir / "notes.txt") << "the user's own file\n";
+  for (const std::string scenario :
+       {testData("bad_scenarios/duration_zero.yaml"), testData("scenarios/corrupt_net.yaml")}) {
+    const CommandOutput bad =
+        runShell(std::string(PFDRIVE_BINARY) + " run " + scenario + " --out " + good.out_dir.string());
+    EXPECT_EQ(bad.exit_code, 2) << bad.text;
+    for (const char* f : {"metrics.json", "timing.json", "trace.csv", "plans.csv", "events.csv"}) {
+      EXPECT_FALSE(std::filesystem::exists(good.out_dir / f)) << scenario << ": " << f;
+    }
+    EXPECT_TRUE(std::filesystem::exists(good.out_dir / "notes.txt"));
+  }
 }
 
 TEST(BadInput, CommandLineIsHeldToTheScenariosRanges) {

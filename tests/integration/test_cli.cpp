@@ -31,6 +31,21 @@ TEST(Cli, HelpOfBenchAndSweepGivesTheCiOptionsAndTheExitCodes) {
   EXPECT_NE(bench.output.find("crashed"), std::string::npos) << bench.output;
 }
 
+TEST(Cli, ALongRunSaysHowFarItIsAtEveryTenthUnlessQuiet) {
+  // Runs of 60 s and more: a line at t = 6, 12, ... 54 s; shorter runs and --quiet print none.
+  const auto progressLines = [](const std::string& text) {
+    int n = 0;
+    for (std::size_t at = 0; (at = text.find(": t = ", at)) != std::string::npos; ++at) ++n;
+    return n;
+  };
+  const RunOutput r = runPfdrive("run --planner lanekeep --duration 60", "progress");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(progressLines(r.output), 9) << r.output;
+  EXPECT_NE(r.output.find("t = 30 of 60 s (50 %)"), std::string::npos) << r.output;
+  EXPECT_EQ(progressLines(runPfdrive("run --planner lanekeep --duration 60 --quiet", "progress_quiet").output), 0);
+  EXPECT_EQ(progressLines(runPfdrive("run --planner lanekeep --duration 30", "progress_short").output), 0);
+}
+
 TEST(Cli, MissingNetIsBadInputNamingTheFileAndKey) {
   const RunOutput r = runPfdrive("run " + data("scenarios/no_such_net.yaml"), "no_net");
   EXPECT_EQ(r.exit_code, 2) << r.output;

@@ -791,6 +791,24 @@ std::string expectedSubstring(const fs::path& file) {
   return first_line.rfind(prefix, 0) == 0 ? first_line.substr(prefix.size()) : std::string();
 }
 
+TEST(ScenarioLoader, TheRunsPlanningWorkIsBoundedAndADurationOnTheCommandLineIsHeldToIt) {
+  // 10^6 particle-calls of 17 steps a cycle: a minute (100 cycles) is fine, a day (144 000) is not.
+  const Scenario s = parseScenario(
+      "name: t\nnet: c.net.xml\nduration_s: 60\nego:\n  lane: 1\n  driver:\n    pf: {particles: 10000, budget: {calls: "
+      "100}}\n",
+      "heavy.yaml", "/data");
+  EXPECT_DOUBLE_EQ(planningWork(s), 1e6 * 17 * 100);
+  EXPECT_NO_THROW(checkRunWork(s, "--duration"));
+  Scenario day = s;
+  day.duration_s = 86400;
+  try {
+    checkRunWork(day, "--duration");
+    FAIL() << "a day at 1.7e7 particle-steps a cycle was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("--duration: the run's planning work", 0), 0u) << e.what();
+  }
+}
+
 TEST(BadScenarioCorpus, HasAtLeastFortyFiles) { EXPECT_GE(badScenarioFiles().size(), 40u); }
 
 class BadScenario : public testing::TestWithParam<fs::path> {};
