@@ -12,8 +12,9 @@ endif()
 option(PFDRIVE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PFDRIVE_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
 option(PFDRIVE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# libFuzzer target on the scenario loader (clang only; README, "Fuzzing"): everything is instrumented.
-option(PFDRIVE_FUZZ "Build the libFuzzer target on the scenario loader (needs clang)" OFF)
+# libFuzzer targets on the scenario loader and on the net path (clang only; README, "Fuzzing"): everything
+# is instrumented.
+option(PFDRIVE_FUZZ "Build the libFuzzer targets on the scenario loader and the net path (needs clang)" OFF)
 if(PFDRIVE_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
@@ -58,6 +59,11 @@ if(PFDRIVE_FUZZ)
   add_executable(pfdrive_fuzz_scenario tests/fuzz/fuzz_scenario_loader.cpp)
   target_link_libraries(pfdrive_fuzz_scenario PRIVATE pfdrive_scenario)
   target_link_options(pfdrive_fuzz_scenario PRIVATE -fsanitize=fuzzer)
+  # The net path: SUMO through the bridge, the circuit, the road, the ego placed (leak suppressions built in).
+  add_executable(pfdrive_fuzz_net tests/fuzz/fuzz_net.cpp tests/sanitizers/sanitizer_options.cpp)
+  target_link_libraries(pfdrive_fuzz_net PRIVATE pfdrive_sim pfdrive_core)
+  target_include_directories(pfdrive_fuzz_net PRIVATE src)
+  target_link_options(pfdrive_fuzz_net PRIVATE -fsanitize=fuzzer)
 endif()
 
 if(PFDRIVE_BUILD_BENCHMARKS)

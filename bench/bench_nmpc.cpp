@@ -59,23 +59,34 @@ State representativeState(const pfdrive::planner::Trajectory& plan) {
   return x;
 }
 
+// Ipopt's iterations and the failed solves of a benchmark's loop, reported as its counters.
+struct SolveCounts {
+  long iterations = 0;
+  long failed = 0;
+  void add(const TrackResult& r, bool ok) {
+    iterations += r.iterations;
+    failed += !ok;
+    benchmark::DoNotOptimize(r.u);
+  }
+  void report(benchmark::State& state) const {
+    state.counters["ipopt_iter"] =
+        benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
+    state.counters["failed"] = static_cast<double>(failed);
+  }
+};
+
 void BM_NmpcTrackCold(benchmark::State& state) {
   const VehicleParams vp;
   const auto plan = laneChangePlan(vp);
   const State x = representativeState(plan);
   NmpcTracker tracker(paramsFor(static_cast<int>(state.range(0))), vp);
-  long iterations = 0;
-  long failed = 0;
+  SolveCounts counts;
   for (auto _ : state) {
     tracker.reset();
     const TrackResult r = tracker.solve(kT, x, plan);
-    iterations += r.iterations;
-    failed += r.status != TrackStatus::kSolved;
-    benchmark::DoNotOptimize(r.u);
+    counts.add(r, r.status == TrackStatus::kSolved);
   }
-  state.counters["ipopt_iter"] =
-      benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
-  state.counters["failed"] = static_cast<double>(failed);
+  counts.report(state);
 }
 BENCHMARK(BM_NmpcTrackCold)->Arg(10)->Arg(15)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond);
 
@@ -87,23 +98,18 @@ void BM_NmpcFirstSolve(benchmark::State& state) {
   State x = representativeState(plan);
   x[pfdrive::model::kPY] -= 0.1 * static_cast<double>(state.range(1));
   const NmpcParams params = paramsFor(static_cast<int>(state.range(0)));
-  long iterations = 0;
-  long failed = 0;
+  SolveCounts counts;
   for (auto _ : state) {
     state.PauseTiming();
     auto tracker = std::make_unique<NmpcTracker>(params, vp);
     state.ResumeTiming();
     const TrackResult r = tracker->solve(kT, x, plan);
-    iterations += r.iterations;
-    failed += r.status != TrackStatus::kSolved;
-    benchmark::DoNotOptimize(r.u);
+    counts.add(r, r.status == TrackStatus::kSolved);
     state.PauseTiming();
     tracker.reset();
     state.ResumeTiming();
   }
-  state.counters["ipopt_iter"] =
-      benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
-  state.counters["failed"] = static_cast<double>(failed);
+  counts.report(state);
 }
 BENCHMARK(BM_NmpcFirstSolve)
     ->ArgsProduct({{10, 20}, {0, 5}})
@@ -115,8 +121,7 @@ void BM_NmpcTrackWarm(benchmark::State& state) {
   const auto plan = laneChangePlan(vp);
   const State x = representativeState(plan);
   NmpcTracker tracker(paramsFor(static_cast<int>(state.range(0))), vp);
-  long iterations = 0;
-  long failed = 0;
+  SolveCounts counts;
   for (auto _ : state) {
     state.PauseTiming();
     tracker.reset();
@@ -124,13 +129,9 @@ void BM_NmpcTrackWarm(benchmark::State& state) {
     const State x_next = pfdrive::model::step(x, first.u, kPeriod, vp);
     state.ResumeTiming();
     const TrackResult r = tracker.solve(kT + kPeriod, x_next, plan);
-    iterations += r.iterations;
-    failed += r.status != TrackStatus::kSolved || !r.warm_started;
-    benchmark::DoNotOptimize(r.u);
+    counts.add(r, r.status == TrackStatus::kSolved && r.warm_started);
   }
-  state.counters["ipopt_iter"] =
-      benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kAvgIterations);
-  state.counters["failed"] = static_cast<double>(failed);
+  counts.report(state);
 }
 BENCHMARK(BM_NmpcTrackWarm)->Arg(8)->Arg(10)->Arg(15)->Arg(20)->Arg(30)->Unit(benchmark::kMillisecond);
 

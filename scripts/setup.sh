@@ -4,7 +4,7 @@
 #   scripts/setup.sh run     # install + build + `pfdrive run` on the embedded default scenario
 #   scripts/setup.sh test    # install + build + the whole test suite (ctest)
 #   scripts/setup.sh build   # install + build only
-#   scripts/setup.sh sanitize  # install + build with ASan and UBSan in build-asan/ + the whole test suite
+#   scripts/setup.sh sanitize  # install + build with ASan and UBSan in build-asan/ + the suite but its long tests
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 action="${1:-build}"
@@ -43,6 +43,9 @@ cmake --build "$build_dir" -j "$jobs"
 case "$action" in
   build) ;;
   run) shift || true; "$build_dir/pfdrive" run "$@" ;;
-  test | sanitize) ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" ;;
+  test) ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" ;;
+  # The sanitized suite leaves out the tests labelled long (tests/long_tests.cmake): minutes of driving
+  # each, whose code the shorter runs already take through the sanitizers.
+  sanitize) ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" -LE long ;;
   *) echo "usage: scripts/setup.sh [build|run|test|sanitize]" >&2; exit 2 ;;
 esac

@@ -22,3 +22,5 @@ target_compile_definitions(pfdrive_integration_tests PRIVATE
 target_include_directories(pfdrive_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(pfdrive_integration_tests pfdrive)
 gtest_discover_tests(pfdrive_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
+# After the discovered tests: the long ones labelled (tests/long_tests.cmake).
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/long_tests.cmake)

@@ -97,7 +97,7 @@ void clearRunOutputs(const std::filesystem::path& out_dir) {
       if (ec) throw InputError(out_dir.string() + ": cannot clear the earlier run's " + file + ": " + ec.message());
     }
   }
-  if (removed > 0) spdlog::info("{}: removed {} files of an earlier run", out_dir.string(), removed);
+  if (removed > 0) spdlog::info("{}: removed {} output file(s) of an earlier run", out_dir.string(), removed);
 }
 
 namespace {

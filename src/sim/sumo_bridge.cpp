@@ -3,7 +3,13 @@
 
 #include <libsumo/libsumo.h>
 
+#include <fcntl.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
 
 #include <cstdio>
 #include <cstdlib>
@@ -99,6 +105,78 @@ std::string sumoReason(const std::string& printed) {
   return reason;
 }
 
+// The line of SUMO's output that says which assertion failed ("... Assertion `x' failed."), from
+// "Assertion" on; empty when there is none.
+std::string failedAssertion(const std::string& printed) {
+  std::istringstream in(printed);
+  std::string found;
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t at = line.find("Assertion");
+    if (at != std::string::npos) found = line.substr(at);
+  }
+  return found;
+}
+
+// Debian's SUMO is built with assertions, and some broken nets fail one while SUMO loads them (a junction
+// whose request table does not match its logic fails NLJunctionControlBuilder::addLogicItem's), which
+// aborts the whole process. So libsumo loads the net once in a child process first, without outputs: a
+// child that dies by a signal means a net SUMO cannot load, refused with what it printed. Anything else
+// (a net it loads, or refuses with an error) is left to the real start.
+void refuseNetsThatAbortSumo(const SumoOptions& options) {
+  SumoOptions bare = options;
+  bare.fcd_output.clear();
+  bare.log_file.clear();
+  bare.ssm_output.clear();
+  std::vector<std::string> cmd = {"sumo"};
+  const std::vector<std::string> args = detail::sumoArguments(bare);
+  cmd.insert(cmd.end(), args.begin(), args.end());
+  int fds[2];
+  if (pipe(fds) != 0) return;  // no child to try it in: the start will tell
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    return;
+  }
+  if (pid == 0) {
+    close(fds[0]);
+    dup2(fds[1], STDERR_FILENO);
+    const int null_fd = open("/dev/null", O_WRONLY);
+    if (null_fd >= 0) dup2(null_fd, STDOUT_FILENO);
+    int code = 0;
+    try {
+      libsumo::Simulation::start(cmd);
+    } catch (...) {
+      code = 1;
+    }
+    _exit(code);
+  }
+  close(fds[1]);
+  std::string printed;
+  char buf[4096];
+  for (;;) {
+    const ssize_t n = read(fds[0], buf, sizeof(buf));
+    if (n > 0) {
+      printed.append(buf, static_cast<std::size_t>(n));
+    } else if (n == 0 || errno != EINTR) {
+      break;
+    }
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFSIGNALED(status)) return;
+  const std::string reason = sumoReason(printed);
+  const std::string assertion = failedAssertion(printed);
+  std::string why = reason;
+  if (!assertion.empty()) why += (why.empty() ? "" : "; ") + assertion;
+  throw InputError(options.net_display + ": SUMO cannot load the net " + options.net.string() + ": it aborts (" +
+                   strsignal(WTERMSIG(status)) + ")" + (why.empty() ? "" : ": " + why));
+}
+
 }  // namespace
 
 std::vector<std::string> detail::sumoArguments(const SumoOptions& options) {
@@ -145,6 +223,7 @@ std::unique_ptr<SumoBridge> SumoBridge::start(const SumoOptions& options) {
   if (!std::filesystem::is_regular_file(options.net)) {
     throw InputError(options.net_display + ": net file not found: " + options.net.string());
   }
+  refuseNetsThatAbortSumo(options);
   if (options.gui) {
     return detail::startGui(options);
   }

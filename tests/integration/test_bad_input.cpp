@@ -19,6 +19,21 @@ TEST(BadInput, NetWithANanInALaneShapeIsRefusedBeforeSumoSeesAVehicle) {
       << r.output;
 }
 
+TEST(BadInput, NetOnWhichSumoAbortsIsRefusedAndPfdriveLivesOn) {
+  // Debian's SUMO fails an assertion loading this net (found by tests/fuzz/fuzz_net.cpp): SIGABRT, exit
+  // 134 with no message, before the net was first loaded in a child process.
+  const RunOutput r = runPfdrive("run " + testData("scenarios/junction_abort_net.yaml"), "bad_junction_abort");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  const std::string line = lastLine(r.output);
+  EXPECT_EQ(
+      line.rfind(
+          "pfdrive: error: " + testData("scenarios/junction_abort_net.yaml") + ": net: SUMO cannot load the net ", 0),
+      0u)
+      << line;
+  EXPECT_NE(line.find("it aborts"), std::string::npos) << line;
+  EXPECT_NE(line.find("Assertion"), std::string::npos) << line;
+}
+
 TEST(BadInput, SumosOwnReasonIsOnPfdrivesLine) {
   // SUMO prints why it cannot load the net on stderr and throws "Process Error"-like messages.
   const RunOutput r = runPfdrive("run " + testData("scenarios/corrupt_net.yaml"), "bad_corrupt_reason");
