@@ -6,6 +6,9 @@ extern "C" {
 // A UBSan finding stops the process like an ASan one.
 const char* __asan_default_options() { return "detect_leaks=1"; }
 const char* __ubsan_default_options() { return "print_stacktrace=1:halt_on_error=1"; }
+// No table of the suppressed leaks at exit: after a net SUMO refused (its suppressed leaks below) it would
+// be printed after pfdrive's own error line, which must stay the last one.
+const char* __lsan_default_options() { return "print_suppressions=0"; }
 
 // Allocations the dependencies never free, reached through their own code paths.
 const char* __lsan_default_suppressions() {
