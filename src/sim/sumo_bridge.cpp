@@ -120,9 +120,12 @@ std::string failedAssertion(const std::string& printed) {
 // Debian's SUMO is built with assertions, and some broken nets fail one while SUMO loads them (a junction
 // whose request table does not match its logic fails NLJunctionControlBuilder::addLogicItem's), which
 // aborts the whole process. So libsumo loads the net once in a child process first, without outputs: a
-// child that dies by a signal means a net SUMO cannot load, refused with what it printed. Anything else
-// (a net it loads, or refuses with an error) is left to the real start.
+// child that does not end by loading it or by SUMO's own error (it dies by a signal, or a handler of the
+// parent's, a sanitizer's or a fuzzer's, ends it otherwise) means a net SUMO cannot load, refused with what
+// it printed. A net it loads, or refuses with an error, is left to the real start.
 void refuseNetsThatAbortSumo(const SumoOptions& options) {
+  constexpr int kLoaded = 0;
+  constexpr int kRefused = 64;
   SumoOptions bare = options;
   bare.fcd_output.clear();
   bare.log_file.clear();
@@ -141,15 +144,16 @@ void refuseNetsThatAbortSumo(const SumoOptions& options) {
     return;
   }
   if (pid == 0) {
+    for (const int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL}) std::signal(sig, SIG_DFL);
     close(fds[0]);
     dup2(fds[1], STDERR_FILENO);
     const int null_fd = open("/dev/null", O_WRONLY);
     if (null_fd >= 0) dup2(null_fd, STDOUT_FILENO);
-    int code = 0;
+    int code = kLoaded;
     try {
       libsumo::Simulation::start(cmd);
     } catch (...) {
-      code = 1;
+      code = kRefused;
     }
     _exit(code);
   }
@@ -168,13 +172,15 @@ void refuseNetsThatAbortSumo(const SumoOptions& options) {
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  if (!WIFSIGNALED(status)) return;
+  if (WIFEXITED(status) && (WEXITSTATUS(status) == kLoaded || WEXITSTATUS(status) == kRefused)) return;
   const std::string reason = sumoReason(printed);
   const std::string assertion = failedAssertion(printed);
   std::string why = reason;
   if (!assertion.empty()) why += (why.empty() ? "" : "; ") + assertion;
-  throw InputError(options.net_display + ": SUMO cannot load the net " + options.net.string() + ": it aborts (" +
-                   strsignal(WTERMSIG(status)) + ")" + (why.empty() ? "" : ": " + why));
+  const std::string how = WIFSIGNALED(status) ? std::string("it aborts (") + strsignal(WTERMSIG(status)) + ")"
+                                              : "it crashes (exit code " + std::to_string(WEXITSTATUS(status)) + ")";
+  throw InputError(options.net_display + ": SUMO cannot load the net " + options.net.string() + ": " + how +
+                   (why.empty() ? "" : ": " + why));
 }
 
 }  // namespace
