@@ -102,8 +102,9 @@ void clearRunOutputs(const std::filesystem::path& out_dir) {
 
 namespace {
 
-// Creates the run directory (default runs/<scenario>-<planner>-seed<N>), without an earlier run's outputs;
-// the embedded default's net is written there and s.net names it.
+// Creates the run directory (default runs/<scenario>-<planner>-seed<N>), without an earlier run's outputs
+// (a --out directory runScenario has cleared before the scenario was read); the embedded default's net is
+// written there and s.net names it.
 std::filesystem::path openRunDirectory(const RunOptions& options, scenario::Scenario& s, std::string_view planner) {
   const std::filesystem::path out_dir = options.out_dir.value_or(
       std::filesystem::path("runs") / (s.name + "-" + std::string(planner) + "-seed" + std::to_string(s.seed)));
@@ -112,7 +113,7 @@ std::filesystem::path openRunDirectory(const RunOptions& options, scenario::Scen
   if (ec) {
     throw InputError(out_dir.string() + ": cannot create the run directory: " + ec.message());
   }
-  clearRunOutputs(out_dir);
+  if (!options.out_dir) clearRunOutputs(out_dir);
   if (!options.scenario) {
     const EmbeddedScenario& e = embeddedDefault();
     s.net = out_dir / e.net_name;

@@ -537,25 +537,33 @@ void checkPfWork(const MapField& m, const planner::PfParams& p) {
   }
 }
 
-}  // namespace
+// The factors of planningWork.
+struct RunWork {
+  int particles;
+  int calls;
+  double steps;   // of the horizon
+  double cycles;  // duration_s / exec_s
+  double total() const { return static_cast<double>(particles) * calls * steps * cycles; }
+};
 
-double planningWork(const Scenario& s) {
+RunWork runWork(const Scenario& s) {
   const planner::PfParams& p = s.ego.driver.pf;
-  const double cycles = std::ceil(s.duration_s / p.exec_s);
-  return static_cast<double>(p.particles) * p.budget.calls * std::ceil(p.horizon_s / p.step_s) * cycles;
+  return {p.particles, p.budget.calls, std::ceil(p.horizon_s / p.step_s), std::ceil(s.duration_s / p.exec_s)};
 }
 
+}  // namespace
+
+double planningWork(const Scenario& s) { return runWork(s).total(); }
+
 void checkRunWork(const Scenario& s, const std::string& duration_key) {
-  const double work = planningWork(s);
-  if (work <= kMaxParticleStepsPerRun) return;
-  const planner::PfParams& p = s.ego.driver.pf;
+  const RunWork w = runWork(s);
+  if (w.total() <= kMaxParticleStepsPerRun) return;
   throw InputError(
       (duration_key.rfind("--", 0) == 0 ? "" : s.file.string() + ": ") + duration_key +
       ": the run's planning work, particles x budget.calls x horizon steps x cycles (duration_s / exec_s) = " +
-      std::to_string(p.particles) + " x " + std::to_string(p.budget.calls) + " x " +
-      formatNumber(std::ceil(p.horizon_s / p.step_s)) + " x " + formatNumber(std::ceil(s.duration_s / p.exec_s)) +
-      " = " + formatNumber(work) + " particle-steps, must be <= " + formatNumber(kMaxParticleStepsPerRun) +
-      " (about 3 hours): shorten the run or lower the work of a cycle");
+      std::to_string(w.particles) + " x " + std::to_string(w.calls) + " x " + formatNumber(w.steps) + " x " +
+      formatNumber(w.cycles) + " = " + formatNumber(w.total()) + " particle-steps, must be <= " +
+      formatNumber(kMaxParticleStepsPerRun) + " (about 3 hours): shorten the run or lower the work of a cycle");
 }
 
 namespace {

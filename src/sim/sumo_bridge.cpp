@@ -105,6 +105,14 @@ std::string sumoReason(const std::string& printed) {
   return reason;
 }
 
+// libsumo's command line: "sumo" and the bridge's arguments.
+std::vector<std::string> sumoCommand(const SumoOptions& options) {
+  std::vector<std::string> cmd = {"sumo"};
+  const std::vector<std::string> args = detail::sumoArguments(options);
+  cmd.insert(cmd.end(), args.begin(), args.end());
+  return cmd;
+}
+
 // The line of SUMO's output that says which assertion failed ("... Assertion `x' failed."), from
 // "Assertion" on; empty when there is none.
 std::string failedAssertion(const std::string& printed) {
@@ -130,9 +138,7 @@ void refuseNetsThatAbortSumo(const SumoOptions& options) {
   bare.fcd_output.clear();
   bare.log_file.clear();
   bare.ssm_output.clear();
-  std::vector<std::string> cmd = {"sumo"};
-  const std::vector<std::string> args = detail::sumoArguments(bare);
-  cmd.insert(cmd.end(), args.begin(), args.end());
+  const std::vector<std::string> cmd = sumoCommand(bare);
   int fds[2];
   if (pipe(fds) != 0) return;  // no child to try it in: the start will tell
   std::fflush(stdout);
@@ -233,9 +239,7 @@ std::unique_ptr<SumoBridge> SumoBridge::start(const SumoOptions& options) {
   if (options.gui) {
     return detail::startGui(options);
   }
-  std::vector<std::string> cmd = {"sumo"};
-  const std::vector<std::string> args = detail::sumoArguments(options);
-  cmd.insert(cmd.end(), args.begin(), args.end());
+  const std::vector<std::string> cmd = sumoCommand(options);
   StderrCapture capture;
   try {
     libsumo::Simulation::start(cmd);

@@ -9,20 +9,19 @@ namespace pfdrive::test {
 
 inline const std::filesystem::path kTestOut = PFDRIVE_TEST_OUT;
 
-// A fresh, empty directory `name` for one test's outputs.
-inline std::filesystem::path freshDir(const std::string& name) {
-  const auto dir = kTestOut / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
 // A path `name` in the tests' folder, with nothing there.
 inline std::filesystem::path freshPath(const std::string& name) {
   std::filesystem::create_directories(kTestOut);
   const auto path = kTestOut / name;
   std::filesystem::remove_all(path);
   return path;
+}
+
+// A fresh, empty directory `name` for one test's outputs.
+inline std::filesystem::path freshDir(const std::string& name) {
+  const auto dir = freshPath(name);
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 }  // namespace pfdrive::test
