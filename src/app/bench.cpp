@@ -133,11 +133,11 @@ void writeResults(const std::vector<BenchRecord>& records, const fs::path& out_d
   std::ofstream md(out_dir / "summary.md");
   md << "| scenario | planner | runs | success | failed | collisions | min gap [m] | mean speed [m/s] | "
         "progress [m] | lane changes | fallbacks | plan time p50 [ms] | plan time p99 [ms] | trajectory cost C | "
-        "min TTC [s] | max lat. accel [m/s²] | max jerk [m/s³] | score |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "min TTC [s] | max lat. accel [m/s²] | max lon. jerk [m/s³] | comfortable | comfort exceptions | score |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [key, rs] : byGroup(records)) {
     int success = 0, failed = 0;
-    std::vector<double> coll, gap, speed, dist, lc, fb, p50, p99, cost, ttc, lat, jerk;
+    std::vector<double> coll, gap, speed, dist, lc, fb, p50, p99, cost, ttc, lat, jerk, comfortable, exceptions;
     for (const BenchRecord* r : rs) {
       if (r->outcome == "failed") {
         ++failed;
@@ -156,8 +156,12 @@ void writeResults(const std::vector<BenchRecord>& records, const fs::path& out_d
       p99.push_back(numPath(m, "plan_time_ms", "p99"));
       cost.push_back(numPath(m, "plan_cost", "mean"));
       ttc.push_back(numPath(m, "ttc", "min_s"));
-      lat.push_back(numPath(m, "comfort", "max_lat_accel_mps2"));
-      jerk.push_back(numPath(m, "comfort", "max_jerk_mps3"));
+      lat.push_back(numPath(m, "comfort", "lat_accel_max_abs_mps2"));
+      jerk.push_back(numPath(m, "comfort", "lon_jerk_max_abs_mps3"));
+      const bool has_comfort = m.contains("comfort") && m["comfort"].is_object() &&
+                               m["comfort"].contains("comfortable") && m["comfort"]["comfortable"].is_boolean();
+      comfortable.push_back(has_comfort ? (m["comfort"]["comfortable"].get<bool>() ? 1.0 : 0.0) : std::nan(""));
+      exceptions.push_back(num(m, "comfort_exceptions"));
     }
     const int ran = static_cast<int>(rs.size()) - failed;
     char rate[32];
@@ -165,13 +169,17 @@ void writeResults(const std::vector<BenchRecord>& records, const fs::path& out_d
     md << "| " << key.first << " | " << key.second << " | " << rs.size() << " | " << rate << " | " << failed << " | "
        << meanStd(coll, 2) << " | " << meanStd(gap, 2) << " | " << meanStd(speed, 2) << " | " << meanStd(dist, 0)
        << " | " << meanStd(lc, 1) << " | " << meanStd(fb, 1) << " | " << meanStd(p50, 2) << " | " << meanStd(p99, 2)
-       << " | " << meanStd(cost, 1) << " | " << meanStd(ttc, 2) << " | " << meanStd(lat, 2) << " | " << meanStd(jerk, 1)
-       << " | " << meanStd(scores(rs), 3) << " |\n";
+       << " | " << meanStd(cost, 1) << " | " << meanStd(ttc, 2) << " | " << meanStd(lat, 2) << " | " << meanStd(jerk, 2)
+       << " | " << meanStd(comfortable, 2) << " | " << meanStd(exceptions, 1) << " | " << meanStd(scores(rs), 3)
+       << " |\n";
   }
   md << "\nsuccess: exit 0 (expectations met), no collision, no road departure; failed: the run's process "
         "crashed or could not run (its stderr is kept in runs/<id>/stderr.txt). Mean ± standard deviation "
         "over seeds. Trajectory cost: the mean over cycles of the chosen plan's cost C (planner/cost.hpp), the "
-        "same for every planner. Score: metrics.json's score in [0, 1] (– where the runs have none).\n";
+        "same for every planner. Comfort (eval/comfort.hpp): filtered over 0.5 s, outside the comfort "
+        "exceptions (brake fallbacks, cut-ins the ego could not avoid, each with 1 s of recovery); comfortable: the "
+        "share of runs within nuPlan's bounds. Score: metrics.json's score in [0, 1] (– where the runs have "
+        "none).\n";
   if (min_score) {
     char bound[32];
     std::snprintf(bound, sizeof(bound), "%.3f", *min_score);

@@ -305,6 +305,9 @@ void ClosedLoop::measure(double t) {
   readOvs();
   incidents_.notice(obs_.ovs, t, s_.step_s, recorder_);
   sample_ = judge_.measure(t, x_, obs_.ovs, ov_lanes_, bridge_->egoCollisions());
+  if (sample_.emergency.empty() && driver_.follower && driver_.follower->brakingInFallback()) {
+    sample_.emergency = "brake fallback";
+  }
   recorder_.add(sample_);
 }
 

@@ -19,6 +19,14 @@ struct NmpcParams {
   double w_steer = 1.0;       // [1/rad^2] delta against the plan's steering angle
   double w_accel = 0.1;       // [1/(m/s^2)^2]
   double w_steer_rate = 1.0;  // [1/(rad/s)^2]
+  // On the change of the input between successive intervals, and from the input applied last to u_0: a
+  // tracker that re-solves every period from a noisy, lagging measurement otherwise moves its input to and
+  // fro to chase the residuals.
+  double w_accel_change = 10.0;       // [1/(m/s^2)^2]
+  double w_steer_rate_change = 10.0;  // [1/(rad/s)^2]
+  // The lateral acceleration the tracker may steer to (v_ref^2 tan(delta) / L), below the vehicle's limit:
+  // the plans keep the PF planner's comfort limit (3.8 m/s^2), and the tracker's corrections stay near it.
+  double max_lat_accel_mps2 = 4.0;
   int max_iterations = 30;    // Ipopt max_iter; 0 makes every solve fail (test hook for the fallback)
   // Real-time mode only: a solve also stops once it has used max_cpu_s of process CPU time (checked
   // between Ipopt iterations). Off (the deterministic mode), max_iterations alone bounds a solve and no

@@ -174,6 +174,17 @@ void check(bool ok, const std::string& what) {
   if (!ok) throw std::runtime_error("NmpcTracker: Ipopt rejected option " + what);
 }
 
+NmpcWeights weightsOf(const NmpcParams& p) {
+  return {p.w_position, p.w_heading, p.w_speed, p.w_steer, p.w_accel, p.w_steer_rate, p.w_accel_change,
+          p.w_steer_rate_change};
+}
+
+// The vehicle's limits with the tracker's lateral-acceleration limit, where it is the lower.
+model::VehicleLimits trackingLimits(const NmpcParams& p, model::VehicleLimits limits) {
+  limits.max_lat_accel_mps2 = std::min(limits.max_lat_accel_mps2, p.max_lat_accel_mps2);
+  return limits;
+}
+
 }  // namespace
 
 struct NmpcTracker::Impl {
@@ -187,6 +198,8 @@ struct NmpcTracker::Impl {
   double previous_plan_t0_s = 0.0;  // the plan the previous solution tracked (its start and length)
   std::size_t previous_plan_size = 0;
   bool have_previous = false;
+  model::Input last_u = model::Input::Zero();  // the input the last period applied
+  bool have_last_u = false;
   bool warm_ok = false;  // false after a failure: the next solve starts cold
   long failures = 0;
   int forced_failures = 0;  // test hook: solves still to run with max_iter 0
@@ -202,8 +215,7 @@ struct NmpcTracker::Impl {
   Impl(const NmpcParams& p, const model::VehicleParams& v)
       : params(p),
         vehicle(v),
-        tr(p.horizon_steps, p.step_s, v.geometry.wheelbase_m, v.limits,
-           NmpcWeights{p.w_position, p.w_heading, p.w_speed, p.w_steer, p.w_accel, p.w_steer_rate}) {
+        tr(p.horizon_steps, p.step_s, v.geometry.wheelbase_m, trackingLimits(p, v.limits), weightsOf(p)) {
     const int n = tr.variableCount();
     const int m = tr.constraintCount();
     start.resize(n, m);
@@ -380,6 +392,8 @@ struct NmpcTracker::Impl {
       const model::State x_now = measured.allFinite() ? measured : model::State::Zero();
       res.u = model::clampInput(x_now, res.u, params.control_period_s, vehicle);
     }
+    last_u = res.u;
+    have_last_u = true;
     res.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
     return res;
   }
@@ -394,6 +408,8 @@ struct NmpcTracker::Impl {
       if (j < n_steps) u_ref[static_cast<std::size_t>(j)] = plan.inputAt(tj);
     }
     tr.setReference(measured, x_ref, u_ref);
+    // Before the first period, the plan's own input stands for the one applied.
+    tr.setPreviousInput(have_last_u ? last_u : u_ref.front());
     res.warm_started = params.warm_start && warm_ok && previous_usable;
     if (res.warm_started) {
       warmStart(shift_s, measured);
@@ -470,10 +486,11 @@ NmpcTracker::NmpcTracker(const NmpcParams& params, const model::VehicleParams& v
   if (!(params.solve_period_s >= 0.0)) throw std::invalid_argument("NmpcParams::solve_period_s must be >= 0");
   if (params.max_iterations < 0) throw std::invalid_argument("NmpcParams::max_iterations must be >= 0");
   if (!(params.max_cpu_s > 0.0)) throw std::invalid_argument("NmpcParams::max_cpu_s must be > 0");
+  if (!(params.max_lat_accel_mps2 > 0.0)) throw std::invalid_argument("NmpcParams::max_lat_accel_mps2 must be > 0");
   if (!(params.tolerance > 0.0)) throw std::invalid_argument("NmpcParams::tolerance must be > 0");
-  for (double w :
-       {params.w_position, params.w_heading, params.w_speed, params.w_steer, params.w_accel, params.w_steer_rate}) {
-    if (!(w >= 0.0)) throw std::invalid_argument("NmpcParams: cost weights must be >= 0");
+  const NmpcWeights w = weightsOf(params);
+  for (double v : {w.position, w.heading, w.speed, w.steer, w.accel, w.steer_rate, w.accel_change, w.steer_rate_change}) {
+    if (!(v >= 0.0)) throw std::invalid_argument("NmpcParams: cost weights must be >= 0");
   }
   impl_ = std::make_unique<Impl>(params, vehicle);
 }
@@ -503,6 +520,7 @@ TrackOutput NmpcTracker::track(double t_s, const model::State& measured, const p
 
 void NmpcTracker::reset() {
   impl_->have_previous = false;
+  impl_->have_last_u = false;
   impl_->warm_ok = false;
 }
 

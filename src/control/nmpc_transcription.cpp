@@ -35,6 +35,7 @@ using model::kPY;
 using model::kSteerRate;
 using model::kVx;
 constexpr int kNx = model::kStateDim;
+constexpr int kNu = model::kInputDim;
 constexpr int kNz = NmpcTranscription::kNodeDim;
 
 // Derivatives w.r.t. the stage vector (x_j, u_j); second derivatives by AutoDiff of the AutoDiff type.
@@ -157,7 +158,14 @@ void NmpcTranscription::bounds(double* z_lo, double* z_hi, double* g_lo, double*
       // A measured state outside the limits (sensor noise, a plant that overshoots) must not make the
       // problem infeasible: widen the bound to what the fastest admissible input can reach by node j.
       const double tj = h_ * j;
-      const double steer = std::max(limits_.max_steer_rad, std::abs(x0_[kDelta]) - tj * limits_.max_steer_rate_rad_s);
+      // |delta| within the lateral-acceleration limit at the reference speed (a box bound; the speed is
+      // the plan's, close to the NMPC's own).
+      const double v_ref = std::max(x_ref_[static_cast<std::size_t>(j)][kVx], 0.0);
+      const double lateral = v_ref * v_ref > 1e-9
+                                 ? std::atan(limits_.max_lat_accel_mps2 * wheelbase_m_ / (v_ref * v_ref))
+                                 : limits_.max_steer_rad;
+      const double steer = std::max(std::min(limits_.max_steer_rad, lateral),
+                                    std::abs(x0_[kDelta]) - tj * limits_.max_steer_rate_rad_s);
       z_lo[o + kPX] = -inf, z_hi[o + kPX] = inf;
       z_lo[o + kPY] = -inf, z_hi[o + kPY] = inf;
       z_lo[o + kPsi] = -inf, z_hi[o + kPsi] = inf;
@@ -175,6 +183,14 @@ void NmpcTranscription::bounds(double* z_lo, double* z_hi, double* g_lo, double*
   std::fill(g_hi, g_hi + constraintCount(), 0.0);
 }
 
+model::Input NmpcTranscription::weightedInputChange(const double* z, int j) const {
+  const double* u = z + inputOffset(j);
+  const double* before = j == 0 ? u_prev_.data() : z + inputOffset(j - 1);
+  model::Input d;
+  d << w_.accel_change * (u[kAccel] - before[kAccel]), w_.steer_rate_change * (u[kSteerRate] - before[kSteerRate]);
+  return d;
+}
+
 double NmpcTranscription::objective(const double* z) const {
   double f = 0.0;
   for (int j = 1; j <= n_steps_; ++j) {
@@ -189,6 +205,10 @@ double NmpcTranscription::objective(const double* z) const {
     const model::Input& r = u_ref_[j];
     f += w_.accel * (u[kAccel] - r[kAccel]) * (u[kAccel] - r[kAccel]) +
          w_.steer_rate * (u[kSteerRate] - r[kSteerRate]) * (u[kSteerRate] - r[kSteerRate]);
+    const double* before = j == 0 ? u_prev_.data() : z + inputOffset(j - 1);
+    const double da = u[kAccel] - before[kAccel];
+    const double dr = u[kSteerRate] - before[kSteerRate];
+    f += w_.accel_change * da * da + w_.steer_rate_change * dr * dr;
   }
   return f;
 }
@@ -209,6 +229,14 @@ void NmpcTranscription::objectiveGradient(const double* z, double* grad) const {
     const model::Input& r = u_ref_[j];
     grad[q + kAccel] = 2.0 * w_.accel * (z[q + kAccel] - r[kAccel]);
     grad[q + kSteerRate] = 2.0 * w_.steer_rate * (z[q + kSteerRate] - r[kSteerRate]);
+  }
+  // The input-change terms: + on u_j, - on u_j-1.
+  for (int j = 0; j < n_steps_; ++j) {
+    const model::Input d = 2.0 * weightedInputChange(z, j);
+    for (int i = 0; i < kNu; ++i) {
+      grad[inputOffset(j) + i] += d[i];
+      if (j > 0) grad[inputOffset(j - 1) + i] -= d[i];
+    }
   }
 }
 
@@ -261,6 +289,13 @@ void NmpcTranscription::hessianStructure(int* rows, int* cols) const {
     rows[k] = cols[k] = stateOffset(n_steps_) + i;
     ++k;
   }
+  for (int j = 1; j < n_steps_; ++j) {
+    for (int i = 0; i < kNu; ++i) {
+      rows[k] = inputOffset(j) + i;
+      cols[k] = inputOffset(j - 1) + i;
+      ++k;
+    }
+  }
 }
 
 void NmpcTranscription::hessianValues(const double* z, double obj_factor, const double* lambda, double* values) const {
@@ -268,15 +303,24 @@ void NmpcTranscription::hessianValues(const double* z, double obj_factor, const 
   Vec7 stage_cost;
   stage_cost << w_.position, w_.position, w_.heading, w_.speed, w_.steer, w_.accel, w_.steer_rate;
   stage_cost *= 2.0 * obj_factor;
+  // The input-change terms: 2 w on u_j's diagonal from its own change, 2 w more from the next one's (every
+  // u_j but the last), -2 w between neighbours.
+  model::Input change;
+  change << w_.accel_change, w_.steer_rate_change;
+  change *= 2.0 * obj_factor;
   int k = 0;
   for (int j = 0; j < n_steps_; ++j) {
     const Eigen::Matrix<double, kNx, 1> mu = Eigen::Map<const Eigen::Matrix<double, kNx, 1>>(lambda + kNx * j);
     // g_j = x_{j+1} - step(x_j, u_j): the constraint part is minus the Hessian of mu^T step.
     Eigen::Matrix<double, kNz, kNz> hess = -stepWeightedHessian(stageVector(z, j), h_, wheelbase_m_, mu);
     for (int i = (j == 0 ? kNx : 0); i < kNz; ++i) hess(i, i) += stage_cost[i];
+    for (int i = 0; i < kNu; ++i) hess(kNx + i, kNx + i) += (j + 1 < n_steps_ ? 2.0 : 1.0) * change[i];
     for (int e = 0; e < kHessNnzPerStage; ++e) values[k++] = hess(kHessPattern.row[e], kHessPattern.col[e]);
   }
   for (int i = 0; i < kNx; ++i) values[k++] = stage_cost[i];
+  for (int j = 1; j < n_steps_; ++j) {
+    for (int i = 0; i < kNu; ++i) values[k++] = -change[i];
+  }
 }
 
 }  // namespace pfdrive::control

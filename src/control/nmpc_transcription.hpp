@@ -7,10 +7,12 @@
 //   min        sum_{j=1..N} w_p |p_j - p_ref,j|^2 + w_psi (psi_j - psi_ref,j)^2 + w_v (v_j - v_ref,j)^2
 //                           + w_delta (delta_j - delta_ref,j)^2
 //            + sum_{j=0..N-1} w_a (a_j - a_ref,j)^2 + w_rate (ddot_j - ddot_ref,j)^2
+//                           + w_da (a_j - a_j-1)^2 + w_dddot (ddot_j - ddot_j-1)^2     (u_-1: the input applied
+//                                                                                       before, fixed)
 //   s.t.       x_{j+1} - model::step(x_j, u_j, h, wheelbase) = 0      j = 0..N-1   (5N rows)
 //              x_0 = measured                     (as equal lower and upper bounds)
 //              |ddot_j| <= max_steer_rate,  -max_decel <= a_j <= max_accel
-//              |delta_j| <= max_steer,  0 <= v_j <= max_speed                 j = 1..N
+//              |delta_j| <= min(max_steer, atan(max_lat_accel L / v_ref,j^2)),  0 <= v_j <= max_speed   j = 1..N
 //
 // The heading reference is unwrapped beforehand (see setReference), so the heading residual is a plain
 // difference: smooth, and equal to the wrapped difference near the solution.
@@ -32,6 +34,9 @@ struct NmpcWeights {
   double steer = 1.0;       // per rad^2 (delta against the plan's steering angle)
   double accel = 0.1;       // per (m/s^2)^2
   double steer_rate = 1.0;  // per (rad/s)^2
+  // On the change of the input from one interval to the next (and from the input applied before u_0).
+  double accel_change = 0.0;       // per (m/s^2)^2
+  double steer_rate_change = 0.0;  // per (rad/s)^2
 };
 
 class NmpcTranscription {
@@ -39,6 +44,8 @@ class NmpcTranscription {
   static constexpr int kNodeDim = model::kStateDim + model::kInputDim;  // 7
   static constexpr int kJacNnzPerStage = 26;   // 21 dynamics entries + 5 for the identity on x_{j+1}
   static constexpr int kHessNnzPerStage = 17;  // lower triangle of the (psi, v, delta, a, ddot) block + px, py
+  // The input-change terms couple u_j with u_j-1: one entry per input and pair of neighbouring intervals.
+  static constexpr int kHessNnzPerInputPair = model::kInputDim;
 
   NmpcTranscription(int horizon_steps, double step_s, double wheelbase_m, const model::VehicleLimits& limits,
                     const NmpcWeights& weights);
@@ -48,7 +55,9 @@ class NmpcTranscription {
   int variableCount() const { return kNodeDim * n_steps_ + model::kStateDim; }
   int constraintCount() const { return model::kStateDim * n_steps_; }
   int jacobianNnz() const { return kJacNnzPerStage * n_steps_; }
-  int hessianNnz() const { return kHessNnzPerStage * n_steps_ + model::kStateDim; }
+  int hessianNnz() const {
+    return kHessNnzPerStage * n_steps_ + model::kStateDim + kHessNnzPerInputPair * (n_steps_ - 1);
+  }
 
   // Offsets of x_j (j = 0..N) and u_j (j = 0..N-1) in z.
   static int stateOffset(int j) { return kNodeDim * j; }
@@ -58,6 +67,8 @@ class NmpcTranscription {
   // unwrapped into one continuous sequence starting within pi of measured[kPsi].
   void setReference(const model::State& measured, const std::vector<model::State>& x_ref,
                     const std::vector<model::Input>& u_ref);
+  // The input applied before u_0 (the input-change term of u_0); zero until set.
+  void setPreviousInput(const model::Input& u) { u_prev_ = u; }
   const model::State& measured() const { return x0_; }
   const std::vector<model::State>& stateReference() const { return x_ref_; }
 
@@ -84,6 +95,10 @@ class NmpcTranscription {
   model::State x0_ = model::State::Zero();
   std::vector<model::State> x_ref_;
   std::vector<model::Input> u_ref_;
+  model::Input u_prev_ = model::Input::Zero();
+
+  // The input change u_j - u_j-1 (u_-1 = u_prev_), weighted: (w_da (a_j - a_j-1), w_dddot (...)).
+  model::Input weightedInputChange(const double* z, int j) const;
 };
 
 }  // namespace pfdrive::control

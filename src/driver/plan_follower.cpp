@@ -53,6 +53,7 @@ void PlanFollower::cycle(const Observation& obs) {
   planner::PlanningProblem problem;
   problem.t0_s = t0;
   problem.start = x;
+  problem.start_input = active_.empty() ? model::Input::Zero() : active_.inputAt(t0 - 1e-6);
   problem.road = &road_;
   problem.obstacles = &sets;
   problem.preferred_lane = preferred_lane_;
@@ -74,6 +75,7 @@ void PlanFollower::cycle(const Observation& obs) {
   if (r.status == planner::PlanStatus::kFallbackBrake) ++stats_.brake_fallbacks;
   if (on_plan_) on_plan_(obs.t_s, r);
   pending_ = r.trajectory;
+  pending_status_ = r.status;
   next_cycle_s_ = obs.t_s + schedule_.exec_s;
 }
 
@@ -135,6 +137,7 @@ model::Input PlanFollower::act(const Observation& obs) {
   }
   if (pending_ && obs.t_s + kEps >= pending_->t0_s) {
     active_ = std::move(*pending_);
+    active_status_ = pending_status_;
     pending_.reset();
   }
   last_ = StepTracking{};

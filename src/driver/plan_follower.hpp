@@ -74,6 +74,8 @@ class PlanFollower final : public Driver {
   const PlannerStats& stats() const { return stats_; }
   // The plan being executed (empty before the first one starts).
   const planner::Trajectory& activePlan() const { return active_; }
+  // The plan being executed is the brake fallback (planner::PlanStatus::kFallbackBrake).
+  bool brakingInFallback() const { return active_status_ == planner::PlanStatus::kFallbackBrake; }
   const StepTracking& lastStep() const { return last_; }
   std::string trackerName() const { return tracker_->name(); }
 
@@ -88,6 +90,8 @@ class PlanFollower final : public Driver {
   prediction::PredictionParams prediction_;
   planner::Trajectory active_;
   std::optional<planner::Trajectory> pending_;
+  planner::PlanStatus pending_status_ = planner::PlanStatus::kOk;
+  planner::PlanStatus active_status_ = planner::PlanStatus::kOk;
   double next_cycle_s_ = 0.0;
   PlannerStats stats_;
   PlanCallback on_plan_;

@@ -21,6 +21,10 @@
 // values. A window's difference is the mean of the derivative over it: an acceleration step of Δa reads as a
 // ramp over 0.5 s, a jerk of Δa / 0.5 s.
 //
+// Emergencies (a brake fallback, a cut-in the ego could not have avoided) may exceed the bounds: a sample
+// marked exempt puts every derivative whose window reaches it (within h of a first derivative's centre, 2h of
+// a second one's) into exceptions() instead of summary(). total() has them all.
+//
 // Memory: a ring buffer of the last 4n + 1 samples, sized once; nothing is allocated per sample.
 #include <string>
 #include <vector>
@@ -60,9 +64,14 @@ class ComfortFilter {
  public:
   static constexpr double kWindowS = 0.5;
   explicit ComfortFilter(double step_s);
-  // One sample of the executed motion: time [s], speed [m/s], heading [rad] (wrapped or not).
-  void add(double t_s, double speed_mps, double yaw_rad);
+  // One sample of the executed motion: time [s], speed [m/s], heading [rad] (wrapped or not); exempt: in an
+  // emergency.
+  void add(double t_s, double speed_mps, double yaw_rad, bool exempt = false);
+  // Outside the emergencies: what the bounds are held to.
   const ComfortSummary& summary() const { return s_; }
+  // Inside them, and over the whole run.
+  const ComfortSummary& exceptions() const { return exempt_; }
+  const ComfortSummary& total() const { return total_; }
   int halfWindowSteps() const { return n_; }
 
  private:
@@ -77,7 +86,12 @@ class ComfortFilter {
   long count_ = 0;
   double last_raw_psi_ = 0.0;
   double psi_unwrapped_ = 0.0;
-  ComfortSummary s_;
+  double last_exempt_t_s_ = -1e300;  // the newest exempt sample's time
+  ComfortSummary s_, exempt_, total_;
+
+  // Into `into`: a first-derivative sample (a, a_lat, r), or a second-derivative one (j_lon, |J|, r').
+  static void addFirst(ComfortSummary& into, double a, double a_lat, double r);
+  static void addSecond(ComfortSummary& into, double j_lon, double j_abs, double r_dot);
 
   // The sample k steps before the newest (k < count_, k <= 4n).
   const Sample& ago(int k) const;

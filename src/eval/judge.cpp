@@ -35,6 +35,13 @@ void FaultJudge::observe(double t_s, const road::Road& road, const road::FrenetP
   }
 }
 
+std::string FaultJudge::recentCutIn(double t_s) const {
+  for (const auto& [id, c] : cut_in_) {
+    if (t_s - c.t_s < kCutInWindow_s && c.ttc_s < kCutInTtc_s) return "cut-in by " + id;
+  }
+  return {};
+}
+
 std::string FaultJudge::notEgoFault(double t_s, const geometry::OrientedBox& ego, double ego_speed_mps,
                                     const prediction::ObstacleState& ov) const {
   constexpr double kStandingMps = 0.5;
@@ -114,6 +121,7 @@ StepSample StepJudge::measure(double t_s, const model::State& x, const std::vect
   s.lat_accel_mps2 = x[model::kVx] * x[model::kVx] * std::tan(x[model::kDelta]) / g_.wheelbase_m;
   s.lane_error_m = f_.d - road_.laneOffset(ego_lane);
   s.in_preferred_lane = s.lane == preferred_lane_;
+  s.emergency = faults_.recentCutIn(t_s);
   x_prev_ = x;
   return s;
 }

@@ -34,6 +34,10 @@ class FaultJudge {
                double ego_half_length_m, const std::vector<prediction::ObstacleState>& ovs,
                const std::vector<int>& lanes);
 
+  // An OV that cut in ahead of the ego within the last kCutInWindow_s with a TTC below kCutInTtc_s (what
+  // the ego could not have avoided, as for a contact): "cut-in by <id>"; empty when none.
+  std::string recentCutIn(double t_s) const;
+
   // Empty when the ego is at fault for its contact with `ov`, else why it is not.
   std::string notEgoFault(double t_s, const geometry::OrientedBox& ego, double ego_speed_mps,
                           const prediction::ObstacleState& ov) const;

@@ -68,7 +68,16 @@ void MetricsRecorder::add(const StepSample& s) {
     }
   }
   if (s.speed_mps <= m_.speed_limit_mps) ++m_.steps_within_speed_limit;
-  comfort_.add(s.t_s, s.speed_mps, s.yaw_rad);
+  // An emergency, and the recovery after it, is a comfort exception: one episode while the flagged steps
+  // follow each other within kComfortRecoveryS.
+  if (!s.emergency.empty()) {
+    if (m_.comfort_exceptions.empty() || s.t_s > m_.comfort_exceptions.back().t_end_s) {
+      m_.comfort_exceptions.push_back({s.t_s, s.t_s + kComfortRecoveryS, s.emergency});
+    }
+    m_.comfort_exceptions.back().t_end_s = s.t_s + kComfortRecoveryS;
+    last_emergency_t_s_ = s.t_s;
+  }
+  comfort_.add(s.t_s, s.speed_mps, s.yaw_rad, s.t_s <= last_emergency_t_s_ + kComfortRecoveryS);
   if (m_.steps > 1) {
     m_.max_long_accel_mps2 = std::max(m_.max_long_accel_mps2, std::abs(s.accel_mps2));
     if (have_accel_) m_.max_jerk_mps3 = std::max(m_.max_jerk_mps3, std::abs(s.accel_mps2 - last_accel_) / step_s_);
@@ -104,6 +113,8 @@ RunMetrics MetricsRecorder::finish(const scenario::Expectations& e, double wall_
   m.progress_ratio =
       m.nominal_speed_mps > 0.0 && m.sim_time_s > 0.0 ? m.distance_m / (m.nominal_speed_mps * m.sim_time_s) : 0.0;
   m.comfort = comfort_.summary();
+  m.comfort_in_exceptions = comfort_.exceptions();
+  m.comfort_total = comfort_.total();
   m.comfort_exceeded = exceededComfortBounds(m.comfort);
   m.comfortable = m.comfort_exceeded.empty();
   m.score_terms = closedLoopScore(m);
@@ -222,23 +233,36 @@ Json safetyJson(const RunMetrics& m) {
   return j;
 }
 
-// Raw step-to-step figures first, then the filtered ones held to nuPlan's bounds (eval/comfort.hpp).
-Json comfortJson(const RunMetrics& m) {
-  const ComfortSummary& c = m.comfort;
-  return {{"max_long_accel_mps2", m.max_long_accel_mps2},
-          {"max_lat_accel_mps2", m.max_lat_accel_mps2},
-          {"max_jerk_mps3", m.max_jerk_mps3},
-          {"max_steer_rate_deg_s", m.max_steer_rate_deg_s},
-          {"window_s", c.window_s},
-          {"lon_accel_min_mps2", c.lon_accel_min_mps2},
+// The filtered extremes of one ComfortSummary, under the keys the bounds are named by.
+Json comfortExtremesJson(const ComfortSummary& c) {
+  return {{"lon_accel_min_mps2", c.lon_accel_min_mps2},
           {"lon_accel_max_mps2", c.lon_accel_max_mps2},
           {"lat_accel_max_abs_mps2", c.lat_accel_max_abs_mps2},
           {"lon_jerk_max_abs_mps3", c.lon_jerk_max_abs_mps3},
           {"jerk_max_abs_mps3", c.jerk_max_abs_mps3},
           {"yaw_rate_max_abs_rad_s", c.yaw_rate_max_abs_rad_s},
-          {"yaw_accel_max_abs_rad_s2", c.yaw_accel_max_abs_rad_s2},
-          {"comfortable", m.comfortable},
-          {"exceeded", m.comfort_exceeded}};
+          {"yaw_accel_max_abs_rad_s2", c.yaw_accel_max_abs_rad_s2}};
+}
+
+// Raw step-to-step figures first, then the filtered ones held to nuPlan's bounds (eval/comfort.hpp) outside
+// the comfort exceptions, the exceptions themselves, and the filtered extremes inside them and over the run.
+Json comfortJson(const RunMetrics& m) {
+  Json j = {{"max_long_accel_mps2", m.max_long_accel_mps2},
+            {"max_lat_accel_mps2", m.max_lat_accel_mps2},
+            {"max_jerk_mps3", m.max_jerk_mps3},
+            {"max_steer_rate_deg_s", m.max_steer_rate_deg_s},
+            {"window_s", m.comfort.window_s}};
+  j.update(comfortExtremesJson(m.comfort));
+  j["comfortable"] = m.comfortable;
+  j["exceeded"] = m.comfort_exceeded;
+  Json exceptions = Json::array();
+  for (const ComfortException& e : m.comfort_exceptions) {
+    exceptions.push_back({{"t_start_s", e.t_start_s}, {"t_end_s", e.t_end_s}, {"reason", e.reason}});
+  }
+  j["comfort_exceptions"] = std::move(exceptions);
+  j["in_exceptions"] = comfortExtremesJson(m.comfort_in_exceptions);
+  j["whole_run"] = comfortExtremesJson(m.comfort_total);
+  return j;
 }
 
 Json scoreTermsJson(const RunMetrics& m) {
@@ -316,6 +340,7 @@ std::string toJson(const RunMetrics& m, bool with_timing) {
   j["expectations_failed"] = m.expectations_failed;
   j.update(safetyJson(m));
   j["comfort"] = comfortJson(m);
+  j["comfort_exceptions"] = m.comfort_exceptions.size();
   j["lane_keeping"] = {{"lateral_rmse_m", m.lane_rmse_m}, {"time_in_preferred_lane_s", m.time_in_preferred_lane_s}};
   j["progress_ratio"] = m.progress_ratio;
   j["score"] = m.score;

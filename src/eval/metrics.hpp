@@ -30,7 +30,19 @@ struct StepSample {
   double steer_rate_rad_s = 0.0;                     // over the last step
   double lane_error_m = 0.0;                         // offset from the centre of the lane the ego is in
   bool in_preferred_lane = false;
+  // Why the ego is in an emergency now (a brake fallback, a cut-in it could not have avoided); empty: none.
+  // The comfort bounds are not held in one (ComfortException).
+  std::string emergency;
 };
+
+// An episode the comfort bounds were not held in: the emergency's first flagged step to its last plus
+// kComfortRecoveryS, and its reason.
+struct ComfortException {
+  double t_start_s = 0.0;
+  double t_end_s = 0.0;
+  std::string reason;
+};
+constexpr double kComfortRecoveryS = 1.0;
 
 // The safety figures of SUMO's SSM device for the ego (ssm.xml).
 struct SsmSummary {
@@ -136,8 +148,12 @@ struct RunMetrics {
   double max_lat_accel_mps2 = 0.0;
   double max_jerk_mps3 = 0.0;
   double max_steer_rate_deg_s = 0.0;
-  // Comfort as nuPlan judges it: filtered over 0.5 s (eval/comfort.hpp), held to its bounds.
+  // Comfort as nuPlan judges it: filtered over 0.5 s (eval/comfort.hpp), held to its bounds outside the
+  // comfort exceptions (comfort); inside them (comfort_in_exceptions) and over the run (comfort_total).
   ComfortSummary comfort;
+  ComfortSummary comfort_in_exceptions;
+  ComfortSummary comfort_total;
+  std::vector<ComfortException> comfort_exceptions;
   std::vector<std::string> comfort_exceeded;  // the bounds exceeded; empty: comfortable
   bool comfortable = true;
   double speed_limit_mps = 0.0;       // nominal speed + kSpeedToleranceMps
@@ -180,6 +196,7 @@ class MetricsRecorder {
   double last_accel_ = 0.0;
   bool have_accel_ = false;
   ComfortFilter comfort_;
+  double last_emergency_t_s_ = -1e300;
   std::vector<double> lane_change_times_;
   std::vector<std::pair<double, double>> lane_errors_;  // (t, error)
 };

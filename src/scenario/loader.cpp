@@ -507,6 +507,20 @@ planner::LaneEntryRule parseLaneEntry(const Field& f, planner::LaneEntryRule rul
   return rule;
 }
 
+// Zero would freeze the acceleration or the steering: every limit is positive.
+planner::RideComfort parseComfort(const Field& f, planner::RideComfort c) {
+  f.map({
+      number("max_accel_mps2", Range::positive().atMost(20.0), c.max_accel_mps2),
+      number("max_decel_mps2", Range::positive().atMost(20.0), c.max_decel_mps2),
+      number("max_jerk_mps3", Range::positive().atMost(100.0), c.max_jerk_mps3),
+      number("max_lat_accel_mps2", Range::positive().atMost(20.0), c.max_lat_accel_mps2),
+      number("max_lat_jerk_mps3", Range::positive().atMost(100.0), c.max_lat_jerk_mps3),
+      number("curve_share", Range::positive().atMost(1.0), c.curve_share),
+      number("noise_correlation_s", Range::nonNegative().atMost(60.0), c.noise_correlation_s),
+  });
+  return c;
+}
+
 planner::Budget parseBudget(const Field& f, planner::Budget budget) {
   f.map({
       key("mode",
@@ -610,6 +624,7 @@ planner::PfParams parsePf(const Field& f, const model::VehicleLimits& vehicle) {
       number("mode_keep_prob", Range::nonNegative().atMost(10.0), p.mode_keep_prob),
       key("margins", [&](const Field& v) { p.margins = parseMargins(v, p.margins); }),
       key("lane_entry", [&](const Field& v) { p.lane_entry = parseLaneEntry(v, p.lane_entry); }),
+      key("comfort", [&](const Field& v) { p.comfort = parseComfort(v, p.comfort); }),
       integer("max_tree_nodes", Range::any().atLeast(10.0).atMost(1000000.0), p.max_tree_nodes),
   });
 
@@ -650,6 +665,9 @@ control::NmpcParams parseNmpc(const Field& f) {
       number("w_steer", weight, p.w_steer),
       number("w_accel", weight, p.w_accel),
       number("w_steer_rate", weight, p.w_steer_rate),
+      number("w_accel_change", weight, p.w_accel_change),
+      number("w_steer_rate_change", weight, p.w_steer_rate_change),
+      number("max_lat_accel_mps2", Range::positive().atMost(50.0), p.max_lat_accel_mps2),
       integer("max_iterations", Range::any().atLeast(1).atMost(1000), p.max_iterations),
       number("max_cpu_s", Range::positive().atMost(10.0), p.max_cpu_s),
       number("tolerance", Range::positive().atMost(1.0), p.tolerance),

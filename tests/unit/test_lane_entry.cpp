@@ -111,6 +111,9 @@ TEST_F(LaneEntryTest, ThePlannerDoesNotSlipInBehindAnOvAlongside) {
     for (bool enabled : {false, true}) {
       PfParams p = params;
       p.lane_entry.enabled = enabled;
+      // The vehicle's own limits, not the comfort ones: a plan that brakes at once is what slips in.
+      p.comfort.max_accel_mps2 = p.comfort.max_decel_mps2 = p.comfort.max_lat_accel_mps2 = 100.0;
+      p.comfort.max_jerk_mps3 = p.comfort.max_lat_jerk_mps3 = 100.0;
       PfPlanner planner(p, vehicle, seed);
       const PlanResult r = planner.plan(problem(egoAt(50.0, 0, 10.0), s));
       ASSERT_FALSE(r.trajectory.empty());

@@ -121,10 +121,9 @@ class Idm {
         inv_v0_(1.0 / p.desired_speed_mps),
         two_sqrt_ab_(2.0 * std::sqrt(p.max_accel_mps2 * p.comfort_decel_mps2)) {}
   // a_max [1 - (v / v0)^delta], a negative v counted as 0 [m/s^2].
-  double freeRoad(double v) const {
-    const double r = std::max(v, 0.0) * inv_v0_;
-    return p_.max_accel_mps2 * (1.0 - (p_.accel_exponent == 4.0 ? (r * r) * (r * r) : std::pow(r, p_.accel_exponent)));
-  }
+  double freeRoad(double v) const { return freeRoadRatio(std::max(v, 0.0) * inv_v0_); }
+  // The same towards a desired speed of its own, v0 > 0 (a curve's, below the model's).
+  double freeRoad(double v, double v0) const { return freeRoadRatio(std::max(v, 0.0) / v0); }
   // s* [m] behind a leader at lead_speed_mps.
   double desiredGap(double v, double lead_speed_mps) const {
     return p_.min_gap_m + std::max(0.0, v * p_.time_headway_s + v * (v - lead_speed_mps) / two_sqrt_ab_);
@@ -143,6 +142,11 @@ class Idm {
   IdmParams p_;
   double inv_v0_;       // 1 / v0
   double two_sqrt_ab_;  // 2 sqrt(a_max b)
+
+  // a_max [1 - r^delta], r = v / v0.
+  double freeRoadRatio(double r) const {
+    return p_.max_accel_mps2 * (1.0 - (p_.accel_exponent == 4.0 ? (r * r) * (r * r) : std::pow(r, p_.accel_exponent)));
+  }
 };
 
 }  // namespace pfdrive::planner

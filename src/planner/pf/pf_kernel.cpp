@@ -22,14 +22,14 @@ constexpr double kOwnStripSlackM = 0.3;
 }  // namespace
 
 PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle)
-    : p_(params), vehicle_(vehicle), cost_(params, params.step_s, vehicle), n_(std::max(1, params.particles)) {
-  px_.resize(n_);
-  py_.resize(n_);
-  psi_.resize(n_);
-  v_.resize(n_);
-  delta_.resize(n_);
-  w_.resize(n_);
-  for (auto* a : {&cos_, &sin_, &fs_, &fd_, &fnx_, &fny_, &dist_}) a->resize(n_);
+    : p_(params),
+      vehicle_(planningVehicle(params, vehicle)),
+      lateral_reserve_mps2_(lateralReserve(params, vehicle)),
+      cost_(params, params.step_s, vehicle_),
+      n_(std::max(1, params.particles)) {
+  for (auto* a : {&px_, &py_, &psi_, &v_, &delta_, &cos_, &sin_, &fs_, &fd_, &fnx_, &fny_, &a_, &na_, &ndd_, &w_, &dist_}) {
+    a->resize(n_);
+  }
   hint_.resize(n_);
   scratch_idx_.resize(n_);
   for (auto& s : scratch_) s.resize(n_);
@@ -75,8 +75,9 @@ void systematicResample(const double* weights, int n, double u0, int* out_indice
 void PfKernel::resample(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> uni(0.0, 1.0 / n_);
   systematicResample(w_.data(), n_, uni(rng), scratch_idx_.data());
-  double* arrays[kCarried] = {px_.data(),  py_.data(), psi_.data(), v_.data(),   delta_.data(), cos_.data(),
-                              sin_.data(), fs_.data(), fd_.data(),  fnx_.data(), fny_.data()};
+  double* arrays[kCarried] = {px_.data(), py_.data(), psi_.data(), v_.data(),   delta_.data(),
+                              cos_.data(), sin_.data(), fs_.data(),  fd_.data(),  fnx_.data(),
+                              fny_.data(), a_.data(),   na_.data(),  ndd_.data()};
   for (int a = 0; a < kCarried; ++a) {
     for (int i = 0; i < n_; ++i) scratch_[a][i] = arrays[a][scratch_idx_[i]];
     std::copy(scratch_[a].begin(), scratch_[a].end(), arrays[a]);
@@ -105,9 +106,15 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
   // Eq. (3) in the road frame: the body's lateral extent inside the edges less the margin; a start already
   // beyond that may be left only inwards (the same tolerance as trajectoryIsSafe).
   const double road_tolerance = startTolerance(road, in.x0, g, p_.margins.road_m);
-  const double lateral_reserve = lim.max_lat_accel_mps2 * std::clamp(p_.lateral_accel_fraction, 0.0, 1.0);
+  const double lateral_reserve = lateral_reserve_mps2_;
   const LateralStrip target_strip = laneStrip(road, in.target_lane);
   FastNoise noise(rng());
+  // The proposal noise, AR(1) across steps, and the comfort limits on how the inputs move.
+  const RideComfort& comfort = p_.comfort;
+  const double rho = comfort.noise_correlation_s > 0.0 ? std::exp(-dt / comfort.noise_correlation_s) : 0.0;
+  const double innovation = std::sqrt(1.0 - rho * rho);
+  const double max_accel_step = comfort.max_jerk_mps3 * dt;
+  const double lat_jerk_l = comfort.max_lat_jerk_mps3 * g.wheelbase_m;
 
   // The body centre's road frame at the start, shared by every particle.
   const double c0 = std::cos(in.x0[model::kPsi]);
@@ -134,6 +141,9 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
     fd_[i] = f0.d;
     fnx_[i] = f0.nx;
     fny_[i] = f0.ny;
+    a_[i] = in.u0[model::kAccel];
+    na_[i] = noise.normal();
+    ndd_[i] = noise.normal();
     w_[i] = 1.0 / n_;
     hint_[i] = hint0;
     hx_[idx(0, i)] = px_[i];
@@ -154,6 +164,8 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
   idm_params.min_gap_m = p_.safety_distance_m;
   idm_params.time_headway_s = p_.safety_headway_s;
   const Idm idm(idm_params);
+  const double v_free = idm_params.desired_speed_mps;
+  const double curve_lat_accel = comfort.curve_share * lim.max_lat_accel_mps2;
 
   for (int k = 0; k < steps; ++k) {
     const int k_now = std::min(in.k0 + k, obstacles.steps() - 1);
@@ -164,15 +176,19 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
       const double fs = fs_[i];
       const double fd = fd_[i];
 
+      const double lookahead = p_.lookahead_min_m + p_.lookahead_time_s * v;
       // Longitudinal feedback: the IDM of common/lane_following.hpp towards v_target.
       double a_fb;
       if (in.mode == Mode::kStop) {
         a_fb = -std::min(lim.max_decel_mps2, std::max(p_.speed_gain_1_s * v, 0.5 * v));
       } else {
-        // The IDM behind every OV that leads the particle in the target lane. While changing lanes an OV
-        // that leads it only in its own strip counts at close range (no headway): the particle is meant to
-        // steer round it, and eq. (16) removes those that cannot.
-        double a = idm.freeRoad(v);
+        // The IDM behind every OV that leads the particle in the target lane, towards v_target or the
+        // curve's comfortable speed at the look-ahead point. While changing lanes an OV that leads it only
+        // in its own strip counts at close range (no headway): the particle is meant to steer round it, and
+        // eq. (16) removes those that cannot.
+        const double kappa = std::abs(road.curvatureAtOffset(fs + lookahead, d_target));
+        double a = kappa * v_free * v_free > curve_lat_accel ? idm.freeRoad(v, std::sqrt(curve_lat_accel / kappa))
+                                                              : idm.freeRoad(v);
         const LateralStrip own_strip = bodyStrip(fd, half_w, kOwnStripSlackM);
         for (int o = 0; o < m; ++o) {
           const std::size_t oi = static_cast<std::size_t>(k_now) * m + o;
@@ -189,7 +205,6 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
       // Lateral feedback: the lane steering law of common/lane_following.hpp towards the target lane's centre
       // (its curvature as feed-forward plus pure pursuit), in its form without trigonometry of s. The body
       // centre's course is the heading turned by the slip angle beta, tan(beta) = c tan(delta) / L.
-      const double lookahead = p_.lookahead_min_m + p_.lookahead_time_s * v;
       const double delta_target =
           laneSteeringTargetFromNormal(road, {fs, fd, fnx_[i], fny_[i]}, cos_[i], sin_[i],
                                        slip_per_tan * std::tan(delta_[i]), d_target, lookahead, g.wheelbase_m);
@@ -197,9 +212,15 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
 
       model::State x;
       x << px_[i], py_[i], psi_[i], v, delta_[i];
+      na_[i] = rho * na_[i] + innovation * noise.normal();
+      ndd_[i] = rho * ndd_[i] + innovation * noise.normal();
+      const double a_wanted = a_fb + p_.sigma_accel_mps2 * na_[i];
+      const double dd_cap = lat_jerk_l / std::max(v * v, 1e-6);
       model::Input u_raw;
-      u_raw << a_fb + p_.sigma_accel_mps2 * noise.normal(), dd_fb + p_.sigma_steer_rate_rad_s * noise.normal();
+      u_raw << a_[i] + std::clamp(a_wanted - a_[i], -max_accel_step, max_accel_step),
+          std::clamp(dd_fb + p_.sigma_steer_rate_rad_s * ndd_[i], -dd_cap, dd_cap);
       const model::Input u = model::clampInput(x, u_raw, dt, vehicle_);
+      a_[i] = u[model::kAccel];
       const model::State xn = model::step(x, u, dt, vehicle_);
       px_[i] = xn[model::kPX];
       py_[i] = xn[model::kPY];

@@ -11,7 +11,10 @@
 // Proposal. The process noise of the planning model sits on the inputs around a feedback law that
 // tracks the requirements: a_fb from the Intelligent Driver Model towards v_target behind the nearest
 // predicted OV in the target lane (safety distance), delta_dot_fb from pure pursuit towards the centre of
-// the mode's lane. u = clamp(u_fb + w), w ~ N(0, diag(sigma_a^2, sigma_delta_dot^2)). Because the
+// the mode's lane. u = clamp(u_fb + w), w ~ N(0, diag(sigma_a^2, sigma_delta_dot^2)), correlated across steps
+// (w_k = rho w_k-1 + sqrt(1 - rho^2) e_k, rho = exp(-T_s / tau), PfParams::comfort), the acceleration moving
+// from the previous step's by at most the comfort jerk times T_s, and the steering rate held to the comfort
+// lateral jerk: |delta_dot| <= j_lat L / v^2. Because the
 // proposal is this transition density itself, p(x_k | x_k-1) / pi(x_k | ...) = 1 and eq. (15) reduces to
 // q_k = p(y_k | x_k) q_k-1: the weights stay the likelihood of the requirements. Sampling the inputs
 // blindly in the box (2) wastes almost every particle on a road 7 m wide.
@@ -33,6 +36,7 @@ namespace pfdrive::planner {
 // What one call needs to know.
 struct PfCallInput {
   model::State x0 = model::State::Zero();
+  model::Input u0 = model::Input::Zero();  // the input applied up to x0: the proposal's acceleration starts there
   int k0 = 0;     // step index of x0 in the obstacle sets
   int steps = 0;  // T: steps to generate
   Mode mode = Mode::kStayLane;
@@ -55,6 +59,7 @@ void systematicResample(const double* weights, int n, double u0, int* out_indice
 
 class PfKernel {
  public:
+  // `vehicle` is the vehicle itself: the kernel plans with planningVehicle(params, vehicle).
   PfKernel(const PfParams& params, const model::VehicleParams& vehicle);
 
   // Runs Algorithm 2. `obstacles` and `frenet` describe the same S_k.
@@ -74,14 +79,16 @@ class PfKernel {
  private:
   PfParams p_;
   model::VehicleParams vehicle_;
+  double lateral_reserve_mps2_;
   TrajectoryCost cost_;
   int n_ = 0;
   int cap_steps_ = 0;
   int last_steps_ = 0;
   // Current particles (struct-of-arrays): state, cos/sin of the heading, the body centre's road frame
-  // (s, d, normal), weight, and the last step's requirement distance.
-  std::vector<double> px_, py_, psi_, v_, delta_, cos_, sin_, fs_, fd_, fnx_, fny_, w_, dist_;
-  static constexpr int kCarried = 11;  // arrays that resampling copies
+  // (s, d, normal), the last step's acceleration, the proposal noise on a and delta_dot (in units of sigma),
+  // weight, and the last step's requirement distance.
+  std::vector<double> px_, py_, psi_, v_, delta_, cos_, sin_, fs_, fd_, fnx_, fny_, a_, na_, ndd_, w_, dist_;
+  static constexpr int kCarried = 14;  // arrays that resampling copies
   std::vector<int> hint_;
   // Histories [k * n + i] and ancestors.
   std::vector<double> hx_, hy_, hpsi_, hv_, hdelta_, ha_, hdd_;

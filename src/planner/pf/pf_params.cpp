@@ -1,5 +1,7 @@
 #include "planner/pf/pf_params.hpp"
 
+#include <algorithm>
+
 namespace pfdrive::planner {
 
 PfParams scaled(const PfParams& p, double k) {
@@ -17,7 +19,25 @@ PfParams scaled(const PfParams& p, double k) {
   s.margins.obstacle_m *= k;
   s.lane_entry.ov_decel_mps2 *= k;
   s.lane_entry.follower_decel_mps2 *= k;
+  s.comfort.max_accel_mps2 *= k;
+  s.comfort.max_decel_mps2 *= k;
+  s.comfort.max_jerk_mps3 *= k;
+  s.comfort.max_lat_accel_mps2 *= k;
+  s.comfort.max_lat_jerk_mps3 *= k;
   return s;
+}
+
+model::VehicleParams planningVehicle(const PfParams& p, model::VehicleParams vehicle) {
+  model::VehicleLimits& lim = vehicle.limits;
+  lim.max_steer_rate_rad_s *= std::clamp(p.steer_rate_fraction, 0.0, 1.0);
+  lim.max_accel_mps2 = std::min(lim.max_accel_mps2, p.comfort.max_accel_mps2);
+  lim.max_decel_mps2 = std::min(lim.max_decel_mps2, p.comfort.max_decel_mps2);
+  lim.max_lat_accel_mps2 = std::min(lim.max_lat_accel_mps2, p.comfort.max_lat_accel_mps2);
+  return vehicle;
+}
+
+double lateralReserve(const PfParams& p, const model::VehicleParams& vehicle) {
+  return vehicle.limits.max_lat_accel_mps2 * std::clamp(p.lateral_accel_fraction, 0.0, 1.0);
 }
 
 PfParams fullScalePreset() { return PfParams{}; }

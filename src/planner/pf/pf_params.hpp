@@ -7,6 +7,19 @@
 
 namespace pfdrive::planner {
 
+// The comfort limits of a plan (PfParams::comfort). A limit above the vehicle's leaves the vehicle's.
+struct RideComfort {
+  double max_accel_mps2 = 2.0;       // a <= this
+  double max_decel_mps2 = 3.6;       // a >= -this
+  double max_jerk_mps3 = 2.0;        // |a_k - a_k-1| <= this T_s
+  double max_lat_accel_mps2 = 3.8;   // |v^2 tan(delta) / L| <= this
+  // The proposal's speed on a curve: no faster than v^2 kappa = curve_share max_lat_accel at the look-ahead
+  // point, the rest left for the steering that keeps the lane.
+  double curve_share = 0.9;
+  double max_lat_jerk_mps3 = 4.0;    // |v^2 delta_dot / L| <= this
+  double noise_correlation_s = 1.0;  // tau of the proposal noise, rho = exp(-T_s / tau) per step (0: white)
+};
+
 // Delta-t, delta-t, T_s and T_f are RecedingHorizon's (planner.hpp); the requirements that price a trajectory
 // (sigma_speed_mps, sigma_gap_m, d_min of eq. (9)) and the weights of the cost C, summed over the steps (the
 // tree keeps the lowest), are CostParams' (common/cost.hpp).
@@ -22,7 +35,7 @@ struct PfParams : RecedingHorizon, CostParams {
   double sigma_lateral_m = 0.4;     // sqrt(R) on p_e, deviation from the centre of the mode's lane
 
   // Proposal (14): inputs drawn around a feedback law that tracks the requirements (see pf_kernel.hpp).
-  double sigma_accel_mps2 = 0.8;         // spread of a around the feedback
+  double sigma_accel_mps2 = 0.3;         // spread of a around the feedback
   double sigma_steer_rate_rad_s = 0.05;  // spread of delta_dot around the feedback
   double lookahead_min_m = 8.0;          // pure-pursuit look-ahead of the lateral feedback
   double lookahead_time_s = 1.0;
@@ -36,6 +49,12 @@ struct PfParams : RecedingHorizon, CostParams {
   // the lateral motion: a lane change planned at the limit, towards the outside of a curve, leaves a
   // tracker that lags behind it no room before the edge.
   double lateral_accel_fraction = 0.6;
+
+  // Ride comfort: a plan stays inside these limits, below the vehicle's own (eval/comfort.hpp holds the run to
+  // nuPlan's bounds); the vehicle's limits are left to emergencies, the brake fallback. The proposal's noise
+  // is correlated across steps and its acceleration changes at most at the jerk limit, from the input being
+  // applied when the plan starts: the MMSE of eq. (17) averages inputs that already move smoothly.
+  RideComfort comfort;
 
   // Mode transitions (7): probability of keeping the current mode when the context says nothing.
   double mode_keep_prob = 0.4;
@@ -53,5 +72,12 @@ PfParams paperPreset();
 PfParams fullScalePreset();
 // Scales every length, speed and acceleration of p by k (times and angles stay).
 PfParams scaled(const PfParams& p, double k);
+
+// The vehicle as the PF planner plans with it: steer_rate_fraction of its steering rate, its acceleration and
+// lateral acceleration limited to the comfort limits.
+model::VehicleParams planningVehicle(const PfParams& p, model::VehicleParams vehicle);
+// The lateral acceleration the lateral-motion check of eq. (16) counts on: lateral_accel_fraction of the
+// vehicle's own limit (an emergency's, not the comfort limit).
+double lateralReserve(const PfParams& p, const model::VehicleParams& vehicle);
 
 }  // namespace pfdrive::planner

@@ -20,21 +20,13 @@ int laneOfState(const road::Road& road, const model::State& x, const model::Vehi
 }
 }  // namespace
 
-namespace {
-// The vehicle as the planner sees it: PfParams::steer_rate_fraction of its steering rate.
-model::VehicleParams planningVehicle(const PfParams& params, model::VehicleParams vehicle) {
-  vehicle.limits.max_steer_rate_rad_s *= std::clamp(params.steer_rate_fraction, 0.0, 1.0);
-  return vehicle;
-}
-}  // namespace
-
 PfPlanner::PfPlanner(const PfParams& params, const model::VehicleParams& vehicle, std::uint64_t seed)
     : p_(params),
       vehicle_(planningVehicle(params, vehicle)),
-      kernel_(params, vehicle_),
+      kernel_(params, vehicle),
       cost_(params, params.step_s, vehicle_),
       rng_(seed),
-      lateral_reserve_mps2_(vehicle_.limits.max_lat_accel_mps2 * std::clamp(params.lateral_accel_fraction, 0.0, 1.0)) {}
+      lateral_reserve_mps2_(lateralReserve(params, vehicle)) {}
 
 void PfPlanner::clear() {
   tree_ = Tree();
@@ -99,6 +91,7 @@ void PfPlanner::rerootAt(const PlanningProblem& problem) {
   TreeNode root;
   root.x = x;
   root.t_s = problem.t0_s;
+  root.u_in = problem.start_input;
   if (best >= 0 && best_dist < kRerootDistanceM) {
     const Mode mode = tree_.node(best).mode;
     const int target = tree_.node(best).target_lane;
@@ -109,6 +102,7 @@ void PfPlanner::rerootAt(const PlanningProblem& problem) {
     // state in the tree is what its inputs produce.
     r.x = x;
     r.t_s = problem.t0_s;
+    r.u_in = problem.start_input;
     r.mode = mode;
     r.target_lane = target;
     for (int i = 1; i < tree_.size(); ++i) {
@@ -190,6 +184,7 @@ bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& can
 
   PfCallInput in;
   in.x0 = start.x;
+  in.u0 = start.u_in;
   in.k0 = static_cast<int>(std::lround((start.t_s - problem.t0_s) / p_.step_s));
   in.steps = std::min(horizonSteps(), static_cast<int>(std::floor((horizon_end - start.t_s) / p_.step_s + kEps)));
   in.mode = mode;
