@@ -608,6 +608,7 @@ planner::PfParams parsePf(const Field& f, const model::VehicleLimits& vehicle) {
       number("sigma_speed_mps", Range::positive(), p.sigma_speed_mps),
       number("sigma_lateral_m", Range::positive(), p.sigma_lateral_m),
       number("sigma_gap_m", Range::positive(), p.sigma_gap_m),
+      number("sigma_comfort_accel_mps2", Range::nonNegative(), p.sigma_comfort_accel_mps2),
       number("safety_distance_m", Range::nonNegative().atMost(200.0), p.safety_distance_m),
       number("safety_headway_s", Range::nonNegative().atMost(10.0), p.safety_headway_s),
       number("sigma_accel_mps2", Range::nonNegative().atMost(20.0), p.sigma_accel_mps2),

@@ -288,7 +288,8 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
         continue;
       }
       // Eq. (15) with the proposal equal to the transition density: q_k = p(y_k | x_k) q_k-1.
-      dist_[i] = requirementDistance(v_[i] - in.v_target_mps, f2.d - d_target, gbuf_.data(), m);
+      const double e_accel = p_.sigma_comfort_accel_mps2 > 0.0 ? a_[i] / p_.sigma_comfort_accel_mps2 : 0.0;
+      dist_[i] = requirementDistance(v_[i] - in.v_target_mps, f2.d - d_target, gbuf_.data(), m) + e_accel * e_accel;
       min_dist = std::min(min_dist, dist_[i]);
     }
     last_steps_ = k + 1;

@@ -13,6 +13,7 @@ PfParams scaled(const PfParams& p, double k) {
   s.safety_distance_m *= k;
   s.safety_lateral_m *= k;
   s.sigma_accel_mps2 *= k;
+  s.sigma_comfort_accel_mps2 *= k;
   s.lookahead_min_m *= k;
   s.cost_sigma_preferred_lane_m *= k;
   s.margins.road_m *= k;

@@ -11,7 +11,7 @@ namespace pfdrive::planner {
 struct RideComfort {
   double max_accel_mps2 = 2.0;       // a <= this
   double max_decel_mps2 = 3.6;       // a >= -this
-  double max_jerk_mps3 = 2.0;        // |a_k - a_k-1| <= this T_s
+  double max_jerk_mps3 = 1.5;        // |a_k - a_k-1| <= this T_s
   double max_lat_accel_mps2 = 3.8;   // |v^2 tan(delta) / L| <= this
   // The proposal's speed on a curve: no faster than v^2 kappa = curve_share max_lat_accel at the look-ahead
   // point, the rest left for the steering that keeps the lane.
@@ -33,6 +33,10 @@ struct PfParams : RecedingHorizon, CostParams {
   // on v_x - v_nom and on g_o, and d_min, are CostParams':
   double nominal_speed_mps = 14.0;  // v_nom
   double sigma_lateral_m = 0.4;     // sqrt(R) on p_e, deviation from the centre of the mode's lane
+  // sqrt(R) on the acceleration a (requirement 0): a ride without needless speed changes. Among particles
+  // that meet the other requirements alike, the steadier weigh more, and the MMSE of eq. (17) no longer
+  // wanders around a = 0 with the proposal noise. 0: no such requirement.
+  double sigma_comfort_accel_mps2 = 0.5;
 
   // Proposal (14): inputs drawn around a feedback law that tracks the requirements (see pf_kernel.hpp).
   double sigma_accel_mps2 = 0.3;         // spread of a around the feedback
