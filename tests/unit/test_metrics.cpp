@@ -201,6 +201,38 @@ TEST(Comfort, BrakingHarderThanTheBoundMakesTheRunUncomfortable) {
   }
 }
 
+TEST(Comfort, AnEmergencyIsAnExceptionNotAViolation) {
+  // 20 m/s; from t = 2 s to 3 s braking at 6 m/s^2 (beyond nuPlan's -4.05) flagged as a brake fallback, then
+  // constant speed. The filtered values whose window reaches the flagged steps or the 1 s of recovery go
+  // to the exception; outside it the run is comfortable. The same braking unflagged is not.
+  for (const bool flagged : {true, false}) {
+    MetricsRecorder r("s", "p", 1, 20.0, kLoopDt);
+    for (int k = 0; k <= 320; ++k) {
+      const double t = k * kLoopDt;
+      StepSample s = sample(t, 20.0 - 6.0 * std::clamp(t - 2.0, 0.0, 1.0));
+      if (flagged && t >= 2.0 && t <= 3.0) s.emergency = "brake fallback";
+      r.add(s);
+    }
+    const RunMetrics m = r.finish({}, 0.0);
+    EXPECT_LT(m.comfort_total.lon_accel_min_mps2, -5.9);
+    if (!flagged) {
+      EXPECT_FALSE(m.comfortable);
+      EXPECT_TRUE(m.comfort_exceptions.empty());
+      continue;
+    }
+    EXPECT_TRUE(m.comfortable) << (m.comfort_exceeded.empty() ? "" : m.comfort_exceeded.front());
+    EXPECT_NEAR(m.comfort.lon_accel_min_mps2, 0.0, 1e-9);
+    EXPECT_LT(m.comfort_in_exceptions.lon_accel_min_mps2, -5.9);
+    ASSERT_EQ(m.comfort_exceptions.size(), 1u);
+    EXPECT_NEAR(m.comfort_exceptions[0].t_start_s, 2.0, 1e-9);
+    EXPECT_NEAR(m.comfort_exceptions[0].t_end_s, 3.0 + kComfortRecoveryS, 1e-9);
+    EXPECT_EQ(m.comfort_exceptions[0].reason, "brake fallback");
+    const std::string json = toJson(m, false);
+    EXPECT_NE(json.find("\"comfort_exceptions\": 1"), std::string::npos);
+    EXPECT_NE(json.find("\"reason\": \"brake fallback\""), std::string::npos);
+  }
+}
+
 // A run that the score should rate perfect: no contact, on the road, progress, TTC, speed and comfort in.
 RunMetrics goodRun() {
   RunMetrics m;

@@ -63,13 +63,15 @@ RandomPoint randomPoint(const NmpcTranscription& tr, std::mt19937& rng, bool str
 
 NmpcTranscription randomTranscription(std::mt19937& rng) {
   const int n_steps = 4;
-  NmpcTranscription tr(n_steps, 0.1, 2.7, model::VehicleLimits{}, NmpcWeights{1.3, 0.7, 0.9, 2.1, 0.3, 1.7});
+  // Every weight different and non-zero, the input-change terms included (from a previous input of their own).
+  NmpcTranscription tr(n_steps, 0.1, 2.7, model::VehicleLimits{}, NmpcWeights{1.3, 0.7, 0.9, 2.1, 0.3, 1.7, 0.8, 2.4});
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<State> x_ref;
   std::vector<Input> u_ref;
   for (int j = 0; j <= n_steps; ++j) x_ref.push_back(makeState(10.0 * j, u(rng), 0.3 * u(rng), 10.0, 0.1 * u(rng)));
   for (int j = 0; j < n_steps; ++j) u_ref.push_back(Input(u(rng), 0.1 * u(rng)));
   tr.setReference(x_ref.front(), x_ref, u_ref);
+  tr.setPreviousInput(Input(u(rng), 0.1 * u(rng)));
   return tr;
 }
 

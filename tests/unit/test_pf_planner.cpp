@@ -54,6 +54,40 @@ TEST(PfKernelTerms, SystematicResamplingKeepsTheDistribution) {
   }
 }
 
+TEST_F(PfPlannerTest, TheProposalStartsFromTheAppliedInputAndKeepsTheComfortLimits) {
+  // Braking at 2 m/s^2 when the call starts, on a free road below v_nom: the MMSE acceleration moves from
+  // there by at most the comfort jerk per step, never above the comfort acceleration, and the steering
+  // rate keeps the comfort lateral jerk.
+  PfKernel kernel(params, vehicle);
+  const auto s = sets({});
+  ObstacleFrenet of;
+  of.build(road, s);
+  PfCallInput in;
+  in.x0 = egoAt(50, 1, 10.0);
+  in.u0 = model::Input(-2.0, 0.0);
+  in.steps = 16;
+  in.target_lane = 0;  // a lane change: steering too
+  in.v_target_mps = 14.0;
+  std::mt19937_64 rng(3);
+  const PfCallResult r = kernel.run(in, road, s, of, rng);
+  ASSERT_TRUE(r.ok);
+  const double step = params.comfort.max_jerk_mps3 * params.step_s;
+  double before = in.u0[model::kAccel];
+  bool accelerated = false;
+  for (int k = 0; k < in.steps; ++k) {
+    const double a = r.u[k][model::kAccel];
+    EXPECT_LE(std::abs(a - before), step + 1e-9) << k;
+    EXPECT_LE(a, params.comfort.max_accel_mps2 + 1e-9) << k;
+    const double v = r.x[k][model::kVx];
+    EXPECT_LE(v * v * std::abs(r.u[k][model::kSteerRate]) / vehicle.geometry.wheelbase_m,
+              params.comfort.max_lat_jerk_mps3 + 1e-6)
+        << k;
+    accelerated = accelerated || a > 0.5;
+    before = a;
+  }
+  EXPECT_TRUE(accelerated) << "the test proves nothing if the plan never leaves the braking";
+}
+
 TEST_F(PfPlannerTest, MmseOfIdenticalParticlesIsThatParticle) {
   // Without input noise every particle follows the same feedback law: the MMSE trajectory (17) is the
   // deterministic rollout of that law.
