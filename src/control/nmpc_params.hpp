@@ -27,7 +27,7 @@ struct NmpcParams {
   // The lateral acceleration the tracker may steer to (v_ref^2 tan(delta) / L), below the vehicle's limit:
   // the plans keep the PF planner's comfort limit (3.8 m/s^2), and the tracker's corrections stay near it.
   double max_lat_accel_mps2 = 4.0;
-  int max_iterations = 30;    // Ipopt max_iter; 0 makes every solve fail (test hook for the fallback)
+  int max_iterations = 30;  // Ipopt max_iter; 0 makes every solve fail (test hook for the fallback)
   // Real-time mode only: a solve also stops once it has used max_cpu_s of process CPU time (checked
   // between Ipopt iterations). Off (the deterministic mode), max_iterations alone bounds a solve and no
   // clock takes part in any decision, so a run does the same on any machine under any load.

@@ -175,8 +175,8 @@ void check(bool ok, const std::string& what) {
 }
 
 NmpcWeights weightsOf(const NmpcParams& p) {
-  return {p.w_position, p.w_heading, p.w_speed, p.w_steer, p.w_accel, p.w_steer_rate, p.w_accel_change,
-          p.w_steer_rate_change};
+  return {p.w_position, p.w_heading,    p.w_speed,        p.w_steer,
+          p.w_accel,    p.w_steer_rate, p.w_accel_change, p.w_steer_rate_change};
 }
 
 // The vehicle's limits with the tracker's lateral-acceleration limit, where it is the lower.
@@ -489,7 +489,8 @@ NmpcTracker::NmpcTracker(const NmpcParams& params, const model::VehicleParams& v
   if (!(params.max_lat_accel_mps2 > 0.0)) throw std::invalid_argument("NmpcParams::max_lat_accel_mps2 must be > 0");
   if (!(params.tolerance > 0.0)) throw std::invalid_argument("NmpcParams::tolerance must be > 0");
   const NmpcWeights w = weightsOf(params);
-  for (double v : {w.position, w.heading, w.speed, w.steer, w.accel, w.steer_rate, w.accel_change, w.steer_rate_change}) {
+  for (double v :
+       {w.position, w.heading, w.speed, w.steer, w.accel, w.steer_rate, w.accel_change, w.steer_rate_change}) {
     if (!(v >= 0.0)) throw std::invalid_argument("NmpcParams: cost weights must be >= 0");
   }
   impl_ = std::make_unique<Impl>(params, vehicle);

@@ -164,8 +164,8 @@ void NmpcTranscription::bounds(double* z_lo, double* z_hi, double* g_lo, double*
       const double lateral = v_ref * v_ref > 1e-9
                                  ? std::atan(limits_.max_lat_accel_mps2 * wheelbase_m_ / (v_ref * v_ref))
                                  : limits_.max_steer_rad;
-      const double steer = std::max(std::min(limits_.max_steer_rad, lateral),
-                                    std::abs(x0_[kDelta]) - tj * limits_.max_steer_rate_rad_s);
+      const double steer =
+          std::max(std::min(limits_.max_steer_rad, lateral), std::abs(x0_[kDelta]) - tj * limits_.max_steer_rate_rad_s);
       z_lo[o + kPX] = -inf, z_hi[o + kPX] = inf;
       z_lo[o + kPY] = -inf, z_hi[o + kPY] = inf;
       z_lo[o + kPsi] = -inf, z_hi[o + kPsi] = inf;

@@ -35,8 +35,8 @@ struct Budget {
 };
 
 struct PlanningProblem {
-  double t0_s = 0.0;                          // time of the plan's first state
-  model::State start = model::State::Zero();  // ego state at t0 (predicted delta-t ahead)
+  double t0_s = 0.0;                                // time of the plan's first state
+  model::State start = model::State::Zero();        // ego state at t0 (predicted delta-t ahead)
   model::Input start_input = model::Input::Zero();  // the input the executed plan applies up to t0
   const road::Road* road = nullptr;
   const prediction::ObstacleSets* obstacles = nullptr;  // S_k at t0 + k * obstacles->dt()

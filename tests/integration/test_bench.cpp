@@ -128,7 +128,8 @@ TEST(Bench, TinySweepWritesResultsAndSummary) {
   const std::string summary(std::istreambuf_iterator<char>(md), {});
   EXPECT_NE(summary.find("| overtaking_standstill | pf | 2 | 100 % |"), std::string::npos) << summary;
   EXPECT_NE(summary.find("| overtaking_standstill | lanekeep | 2 | 100 % |"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("| max lon. jerk [m/s³] | comfortable | comfort exceptions | score |"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("| max lon. jerk [m/s³] | comfortable | comfort exceptions | score |"), std::string::npos)
+      << summary;
 }
 
 TEST(Bench, JunitHasOneTestCasePerRun) {

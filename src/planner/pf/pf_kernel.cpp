@@ -27,7 +27,8 @@ PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle)
       lateral_reserve_mps2_(lateralReserve(params, vehicle)),
       cost_(params, params.step_s, vehicle_),
       n_(std::max(1, params.particles)) {
-  for (auto* a : {&px_, &py_, &psi_, &v_, &delta_, &cos_, &sin_, &fs_, &fd_, &fnx_, &fny_, &a_, &na_, &ndd_, &w_, &dist_}) {
+  for (auto* a :
+       {&px_, &py_, &psi_, &v_, &delta_, &cos_, &sin_, &fs_, &fd_, &fnx_, &fny_, &a_, &na_, &ndd_, &w_, &dist_}) {
     a->resize(n_);
   }
   hint_.resize(n_);
@@ -75,8 +76,8 @@ void systematicResample(const double* weights, int n, double u0, int* out_indice
 void PfKernel::resample(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> uni(0.0, 1.0 / n_);
   systematicResample(w_.data(), n_, uni(rng), scratch_idx_.data());
-  double* arrays[kCarried] = {px_.data(), py_.data(), psi_.data(), v_.data(),   delta_.data(),
-                              cos_.data(), sin_.data(), fs_.data(),  fd_.data(),  fnx_.data(),
+  double* arrays[kCarried] = {px_.data(),  py_.data(),  psi_.data(), v_.data(),  delta_.data(),
+                              cos_.data(), sin_.data(), fs_.data(),  fd_.data(), fnx_.data(),
                               fny_.data(), a_.data(),   na_.data(),  ndd_.data()};
   for (int a = 0; a < kCarried; ++a) {
     for (int i = 0; i < n_; ++i) scratch_[a][i] = arrays[a][scratch_idx_[i]];
@@ -188,7 +189,7 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
         // eq. (16) removes those that cannot.
         const double kappa = std::abs(road.curvatureAtOffset(fs + lookahead, d_target));
         double a = kappa * v_free * v_free > curve_lat_accel ? idm.freeRoad(v, std::sqrt(curve_lat_accel / kappa))
-                                                              : idm.freeRoad(v);
+                                                             : idm.freeRoad(v);
         const LateralStrip own_strip = bodyStrip(fd, half_w, kOwnStripSlackM);
         for (int o = 0; o < m; ++o) {
           const std::size_t oi = static_cast<std::size_t>(k_now) * m + o;

@@ -37,8 +37,8 @@ namespace pfdrive::planner {
 struct PfCallInput {
   model::State x0 = model::State::Zero();
   model::Input u0 = model::Input::Zero();  // the input applied up to x0: the proposal's acceleration starts there
-  int k0 = 0;     // step index of x0 in the obstacle sets
-  int steps = 0;  // T: steps to generate
+  int k0 = 0;                              // step index of x0 in the obstacle sets
+  int steps = 0;                           // T: steps to generate
   Mode mode = Mode::kStayLane;
   int target_lane = 0;        // the lane the mode drives to
   double v_target_mps = 0.0;  // v_nom, or 0 for the stop mode

@@ -9,10 +9,10 @@ namespace pfdrive::planner {
 
 // The comfort limits of a plan (PfParams::comfort). A limit above the vehicle's leaves the vehicle's.
 struct RideComfort {
-  double max_accel_mps2 = 2.0;       // a <= this
-  double max_decel_mps2 = 3.6;       // a >= -this
-  double max_jerk_mps3 = 1.5;        // |a_k - a_k-1| <= this T_s
-  double max_lat_accel_mps2 = 3.8;   // |v^2 tan(delta) / L| <= this
+  double max_accel_mps2 = 2.0;      // a <= this
+  double max_decel_mps2 = 3.6;      // a >= -this
+  double max_jerk_mps3 = 1.5;       // |a_k - a_k-1| <= this T_s
+  double max_lat_accel_mps2 = 3.8;  // |v^2 tan(delta) / L| <= this
   // The proposal's speed on a curve: no faster than v^2 kappa = curve_share max_lat_accel at the look-ahead
   // point, the rest left for the steering that keeps the lane.
   double curve_share = 0.9;
