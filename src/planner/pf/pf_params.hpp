@@ -36,7 +36,7 @@ struct PfParams : RecedingHorizon, CostParams {
   // sqrt(R) on the acceleration a (requirement 0): a ride without needless speed changes. Among particles
   // that meet the other requirements alike, the steadier weigh more, and the MMSE of eq. (17) no longer
   // wanders around a = 0 with the proposal noise. 0: no such requirement.
-  double sigma_comfort_accel_mps2 = 0.5;
+  double sigma_comfort_accel_mps2 = 1.0;
 
   // Proposal (14): inputs drawn around a feedback law that tracks the requirements (see pf_kernel.hpp).
   double sigma_accel_mps2 = 0.3;         // spread of a around the feedback
