@@ -65,6 +65,13 @@ double numPath(const json& m, const char* a, const char* b) {
   if (!m.is_object() || !m.contains(a) || !m[a].is_object()) return std::nan("");
   return num(m[a], b);
 }
+// A flag m[a][b] as 1 or 0, NaN where it is missing.
+double flagPath(const json& m, const char* a, const char* b) {
+  if (!m.is_object() || !m.contains(a) || !m[a].is_object() || !m[a].contains(b) || !m[a][b].is_boolean()) {
+    return std::nan("");
+  }
+  return m[a][b].get<bool>() ? 1.0 : 0.0;
+}
 
 std::string meanStd(const std::vector<double>& v, int digits) {
   std::vector<double> x;
@@ -106,8 +113,7 @@ std::vector<double> scores(const std::vector<const BenchRecord*>& rs) {
   return v;
 }
 
-void writeResults(const std::vector<BenchRecord>& records, const fs::path& out_dir, bool with_summary,
-                  const std::optional<double>& min_score, const std::vector<std::string>& gate_failures) {
+void writeResultsCsv(const std::vector<BenchRecord>& records, const fs::path& out_dir) {
   // results.csv: the run's identity and outcome, then every metrics field in first-seen order.
   std::vector<std::string> columns;
   std::set<std::string> seen;
@@ -127,52 +133,54 @@ void writeResults(const std::vector<BenchRecord>& records, const fs::path& out_d
     for (const auto& c : columns) csv << ',' << csvCell(f.count(c) ? f[c] : "");
     csv << '\n';
   }
+}
 
-  // summary.md: per scenario and planner.
-  if (!with_summary) return;
+// One row of summary.md: a scenario x planner group's runs.
+void writeSummaryRow(std::ostream& md, const Group& key, const std::vector<const BenchRecord*>& rs) {
+  int success = 0, failed = 0;
+  std::vector<double> coll, gap, speed, dist, lc, fb, p50, p99, cost, ttc, lat, jerk, comfortable, exceptions;
+  for (const BenchRecord* r : rs) {
+    if (r->outcome == "failed") {
+      ++failed;
+      continue;
+    }
+    const json& m = r->metrics;
+    const bool ok = num(m, "collisions") == 0 && num(m, "road_departures") == 0 && m.value("expectations_met", false);
+    success += ok ? 1 : 0;
+    coll.push_back(num(m, "collisions"));
+    gap.push_back(num(m, "min_gap_m"));
+    speed.push_back(num(m, "mean_speed_mps"));
+    dist.push_back(num(m, "distance_m"));
+    lc.push_back(num(m, "lane_changes"));
+    fb.push_back(num(m, "fallbacks"));
+    p50.push_back(numPath(m, "plan_time_ms", "p50"));
+    p99.push_back(numPath(m, "plan_time_ms", "p99"));
+    cost.push_back(numPath(m, "plan_cost", "mean"));
+    ttc.push_back(numPath(m, "ttc", "min_s"));
+    lat.push_back(numPath(m, "comfort", "lat_accel_max_abs_mps2"));
+    jerk.push_back(numPath(m, "comfort", "lon_jerk_max_abs_mps3"));
+    comfortable.push_back(flagPath(m, "comfort", "comfortable"));
+    exceptions.push_back(num(m, "comfort_exceptions"));
+  }
+  const int ran = static_cast<int>(rs.size()) - failed;
+  char rate[32];
+  std::snprintf(rate, sizeof(rate), "%.0f %%", ran > 0 ? 100.0 * success / ran : 0.0);
+  md << "| " << key.first << " | " << key.second << " | " << rs.size() << " | " << rate << " | " << failed << " | "
+     << meanStd(coll, 2) << " | " << meanStd(gap, 2) << " | " << meanStd(speed, 2) << " | " << meanStd(dist, 0) << " | "
+     << meanStd(lc, 1) << " | " << meanStd(fb, 1) << " | " << meanStd(p50, 2) << " | " << meanStd(p99, 2) << " | "
+     << meanStd(cost, 1) << " | " << meanStd(ttc, 2) << " | " << meanStd(lat, 2) << " | " << meanStd(jerk, 2) << " | "
+     << meanStd(comfortable, 2) << " | " << meanStd(exceptions, 1) << " | " << meanStd(scores(rs), 3) << " |\n";
+}
+
+// summary.md: per scenario and planner.
+void writeSummary(const std::vector<BenchRecord>& records, const fs::path& out_dir,
+                  const std::optional<double>& min_score, const std::vector<std::string>& gate_failures) {
   std::ofstream md(out_dir / "summary.md");
   md << "| scenario | planner | runs | success | failed | collisions | min gap [m] | mean speed [m/s] | "
         "progress [m] | lane changes | fallbacks | plan time p50 [ms] | plan time p99 [ms] | trajectory cost C | "
         "min TTC [s] | max lat. accel [m/s²] | max lon. jerk [m/s³] | comfortable | comfort exceptions | score |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& [key, rs] : byGroup(records)) {
-    int success = 0, failed = 0;
-    std::vector<double> coll, gap, speed, dist, lc, fb, p50, p99, cost, ttc, lat, jerk, comfortable, exceptions;
-    for (const BenchRecord* r : rs) {
-      if (r->outcome == "failed") {
-        ++failed;
-        continue;
-      }
-      const json& m = r->metrics;
-      const bool ok = num(m, "collisions") == 0 && num(m, "road_departures") == 0 && m.value("expectations_met", false);
-      success += ok ? 1 : 0;
-      coll.push_back(num(m, "collisions"));
-      gap.push_back(num(m, "min_gap_m"));
-      speed.push_back(num(m, "mean_speed_mps"));
-      dist.push_back(num(m, "distance_m"));
-      lc.push_back(num(m, "lane_changes"));
-      fb.push_back(num(m, "fallbacks"));
-      p50.push_back(numPath(m, "plan_time_ms", "p50"));
-      p99.push_back(numPath(m, "plan_time_ms", "p99"));
-      cost.push_back(numPath(m, "plan_cost", "mean"));
-      ttc.push_back(numPath(m, "ttc", "min_s"));
-      lat.push_back(numPath(m, "comfort", "lat_accel_max_abs_mps2"));
-      jerk.push_back(numPath(m, "comfort", "lon_jerk_max_abs_mps3"));
-      const bool has_comfort = m.contains("comfort") && m["comfort"].is_object() &&
-                               m["comfort"].contains("comfortable") && m["comfort"]["comfortable"].is_boolean();
-      comfortable.push_back(has_comfort ? (m["comfort"]["comfortable"].get<bool>() ? 1.0 : 0.0) : std::nan(""));
-      exceptions.push_back(num(m, "comfort_exceptions"));
-    }
-    const int ran = static_cast<int>(rs.size()) - failed;
-    char rate[32];
-    std::snprintf(rate, sizeof(rate), "%.0f %%", ran > 0 ? 100.0 * success / ran : 0.0);
-    md << "| " << key.first << " | " << key.second << " | " << rs.size() << " | " << rate << " | " << failed << " | "
-       << meanStd(coll, 2) << " | " << meanStd(gap, 2) << " | " << meanStd(speed, 2) << " | " << meanStd(dist, 0)
-       << " | " << meanStd(lc, 1) << " | " << meanStd(fb, 1) << " | " << meanStd(p50, 2) << " | " << meanStd(p99, 2)
-       << " | " << meanStd(cost, 1) << " | " << meanStd(ttc, 2) << " | " << meanStd(lat, 2) << " | " << meanStd(jerk, 2)
-       << " | " << meanStd(comfortable, 2) << " | " << meanStd(exceptions, 1) << " | " << meanStd(scores(rs), 3)
-       << " |\n";
-  }
+  for (const auto& [key, rs] : byGroup(records)) writeSummaryRow(md, key, rs);
   md << "\nsuccess: exit 0 (expectations met), no collision, no road departure; failed: the run's process "
         "crashed or could not run (its stderr is kept in runs/<id>/stderr.txt). Mean ± standard deviation "
         "over seeds. Trajectory cost: the mean over cycles of the chosen plan's cost C (planner/cost.hpp), the "
@@ -193,6 +201,12 @@ void writeResults(const std::vector<BenchRecord>& records, const fs::path& out_d
       for (const std::string& f : gate_failures) md << "* " << f << "\n";
     }
   }
+}
+
+void writeResults(const std::vector<BenchRecord>& records, const fs::path& out_dir, bool with_summary,
+                  const std::optional<double>& min_score, const std::vector<std::string>& gate_failures) {
+  writeResultsCsv(records, out_dir);
+  if (with_summary) writeSummary(records, out_dir, min_score, gate_failures);
 }
 
 std::vector<BenchRecord> collect(const std::vector<fs::path>& dirs) {

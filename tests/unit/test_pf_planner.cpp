@@ -19,6 +19,14 @@ using prediction::ObstacleState;
 // runs east along y = -1.75 (lane 0) and y = +1.75 (lane 1).
 class PfPlannerTest : public ::testing::Test, protected test::PlanningScene {
  protected:
+  // Algorithm 2 from `in` on the road without OVs.
+  PfCallResult runOnFreeRoad(PfKernel& kernel, const PfCallInput& in, std::uint64_t seed) {
+    const auto s = sets({});
+    ObstacleFrenet of;
+    of.build(road, s);
+    std::mt19937_64 rng(seed);
+    return kernel.run(in, road, s, of, rng);
+  }
 };
 
 TEST(PfKernelTerms, SafetyTermIsZeroBeyondDminAndGrowsInside) {
@@ -59,17 +67,13 @@ TEST_F(PfPlannerTest, TheProposalStartsFromTheAppliedInputAndKeepsTheComfortLimi
   // there by at most the comfort jerk per step, never above the comfort acceleration, and the steering
   // rate keeps the comfort lateral jerk.
   PfKernel kernel(params, vehicle);
-  const auto s = sets({});
-  ObstacleFrenet of;
-  of.build(road, s);
   PfCallInput in;
   in.x0 = egoAt(50, 1, 10.0);
   in.u0 = model::Input(-2.0, 0.0);
   in.steps = 16;
   in.target_lane = 0;  // a lane change: steering too
   in.v_target_mps = 14.0;
-  std::mt19937_64 rng(3);
-  const PfCallResult r = kernel.run(in, road, s, of, rng);
+  const PfCallResult r = runOnFreeRoad(kernel, in, 3);
   ASSERT_TRUE(r.ok);
   const double step = params.comfort.max_jerk_mps3 * params.step_s;
   double before = in.u0[model::kAccel];
@@ -95,16 +99,12 @@ TEST_F(PfPlannerTest, MmseOfIdenticalParticlesIsThatParticle) {
   params.sigma_steer_rate_rad_s = 0.0;
   params.particles = 50;
   PfKernel kernel(params, vehicle);
-  const auto s = sets({});
-  ObstacleFrenet of;
-  of.build(road, s);
   PfCallInput in;
   in.x0 = egoAt(50, 1, 12.0);
   in.steps = 10;
   in.target_lane = 1;
   in.v_target_mps = 14.0;
-  std::mt19937_64 rng(1);
-  const PfCallResult r = kernel.run(in, road, s, of, rng);
+  const PfCallResult r = runOnFreeRoad(kernel, in, 1);
   ASSERT_TRUE(r.ok);
   for (int k = 0; k <= 10; ++k) {
     EXPECT_NEAR(r.x[k][0], kernel.particleX(k, 0), 1e-9) << k;
@@ -180,17 +180,13 @@ TEST_F(PfPlannerTest, FreeRoadPlanKeepsTheLaneAndApproachesNominalSpeed) {
 TEST_F(PfPlannerTest, ChangeLeftModeTargetsTheLeftLane) {
   // From lane 0 the CLL particles aim at lane 1's centre (d = 3.5).
   PfKernel kernel(params, vehicle);
-  const auto s = sets({});
-  ObstacleFrenet of;
-  of.build(road, s);
   PfCallInput in;
   in.x0 = egoAt(20, 0, 12.0);
   in.steps = 16;
   in.mode = Mode::kChangeLeft;
   in.target_lane = 1;
   in.v_target_mps = 12.0;
-  std::mt19937_64 rng(3);
-  const PfCallResult r = kernel.run(in, road, s, of, rng);
+  const PfCallResult r = runOnFreeRoad(kernel, in, 3);
   ASSERT_TRUE(r.ok);
   const double d_end = road.toFrenet(egoBox(r.x.back(), vehicle.geometry).centre).d;
   EXPECT_NEAR(d_end, 3.5, 0.5);
