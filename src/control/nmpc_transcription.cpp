@@ -161,11 +161,8 @@ void NmpcTranscription::bounds(double* z_lo, double* z_hi, double* g_lo, double*
       // |delta| within the lateral-acceleration limit at the reference speed (a box bound; the speed is
       // the plan's, close to the NMPC's own).
       const double v_ref = std::max(x_ref_[static_cast<std::size_t>(j)][kVx], 0.0);
-      const double lateral = v_ref * v_ref > 1e-9
-                                 ? std::atan(limits_.max_lat_accel_mps2 * wheelbase_m_ / (v_ref * v_ref))
-                                 : limits_.max_steer_rad;
-      const double steer =
-          std::max(std::min(limits_.max_steer_rad, lateral), std::abs(x0_[kDelta]) - tj * limits_.max_steer_rate_rad_s);
+      const double steer = std::max(model::steerLimit(v_ref, limits_, wheelbase_m_),
+                                    std::abs(x0_[kDelta]) - tj * limits_.max_steer_rate_rad_s);
       z_lo[o + kPX] = -inf, z_hi[o + kPX] = inf;
       z_lo[o + kPY] = -inf, z_hi[o + kPY] = inf;
       z_lo[o + kPsi] = -inf, z_hi[o + kPsi] = inf;
@@ -183,12 +180,10 @@ void NmpcTranscription::bounds(double* z_lo, double* z_hi, double* g_lo, double*
   std::fill(g_hi, g_hi + constraintCount(), 0.0);
 }
 
-model::Input NmpcTranscription::weightedInputChange(const double* z, int j) const {
+model::Input NmpcTranscription::inputChange(const double* z, int j) const {
   const double* u = z + inputOffset(j);
   const double* before = j == 0 ? u_prev_.data() : z + inputOffset(j - 1);
-  model::Input d;
-  d << w_.accel_change * (u[kAccel] - before[kAccel]), w_.steer_rate_change * (u[kSteerRate] - before[kSteerRate]);
-  return d;
+  return model::Input(u[kAccel] - before[kAccel], u[kSteerRate] - before[kSteerRate]);
 }
 
 double NmpcTranscription::objective(const double* z) const {
@@ -205,10 +200,8 @@ double NmpcTranscription::objective(const double* z) const {
     const model::Input& r = u_ref_[j];
     f += w_.accel * (u[kAccel] - r[kAccel]) * (u[kAccel] - r[kAccel]) +
          w_.steer_rate * (u[kSteerRate] - r[kSteerRate]) * (u[kSteerRate] - r[kSteerRate]);
-    const double* before = j == 0 ? u_prev_.data() : z + inputOffset(j - 1);
-    const double da = u[kAccel] - before[kAccel];
-    const double dr = u[kSteerRate] - before[kSteerRate];
-    f += w_.accel_change * da * da + w_.steer_rate_change * dr * dr;
+    const model::Input d = inputChange(z, j);
+    f += w_.accel_change * d[kAccel] * d[kAccel] + w_.steer_rate_change * d[kSteerRate] * d[kSteerRate];
   }
   return f;
 }
@@ -231,8 +224,9 @@ void NmpcTranscription::objectiveGradient(const double* z, double* grad) const {
     grad[q + kSteerRate] = 2.0 * w_.steer_rate * (z[q + kSteerRate] - r[kSteerRate]);
   }
   // The input-change terms: + on u_j, - on u_j-1.
+  const model::Input change_weight(w_.accel_change, w_.steer_rate_change);
   for (int j = 0; j < n_steps_; ++j) {
-    const model::Input d = 2.0 * weightedInputChange(z, j);
+    const model::Input d = 2.0 * change_weight.cwiseProduct(inputChange(z, j));
     for (int i = 0; i < kNu; ++i) {
       grad[inputOffset(j) + i] += d[i];
       if (j > 0) grad[inputOffset(j - 1) + i] -= d[i];

@@ -97,8 +97,8 @@ class NmpcTranscription {
   std::vector<model::Input> u_ref_;
   model::Input u_prev_ = model::Input::Zero();
 
-  // The input change u_j - u_j-1 (u_-1 = u_prev_), weighted: (w_da (a_j - a_j-1), w_dddot (...)).
-  model::Input weightedInputChange(const double* z, int j) const;
+  // The input change u_j - u_j-1 (u_-1 = u_prev_).
+  model::Input inputChange(const double* z, int j) const;
 };
 
 }  // namespace pfdrive::control

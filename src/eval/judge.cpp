@@ -37,7 +37,7 @@ void FaultJudge::observe(double t_s, const road::Road& road, const road::FrenetP
 
 std::string FaultJudge::recentCutIn(double t_s) const {
   for (const auto& [id, c] : cut_in_) {
-    if (t_s - c.t_s < kCutInWindow_s && c.ttc_s < kCutInTtc_s) return "cut-in by " + id;
+    if (c.unavoidableAt(t_s)) return "cut-in by " + id;
   }
   return {};
 }
@@ -50,7 +50,7 @@ std::string FaultJudge::notEgoFault(double t_s, const geometry::OrientedBox& ego
   const double behind_m = -(ov.centre - ego.centre).dot(heading);
   if (behind_m > ego.half_length_m && ov.speed_mps >= ego_speed_mps) return "hit from behind";
   const auto c = cut_in_.find(ov.id);
-  if (c != cut_in_.end() && t_s - c->second.t_s < kCutInWindow_s && c->second.ttc_s < kCutInTtc_s) {
+  if (c != cut_in_.end() && c->second.unavoidableAt(t_s)) {
     char why[96];
     std::snprintf(why, sizeof(why), "cut in at t = %.2f s with a TTC of %.2f s", c->second.t_s, c->second.ttc_s);
     return why;

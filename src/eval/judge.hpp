@@ -48,6 +48,8 @@ class FaultJudge {
   struct CutIn {
     double t_s = 0.0;
     double ttc_s = 0.0;
+    // Within kCutInWindow_s of t_s, with a TTC below kCutInTtc_s: the ego could not have avoided it.
+    bool unavoidableAt(double now_s) const { return now_s - t_s < kCutInWindow_s && ttc_s < kCutInTtc_s; }
   };
   std::map<std::string, int> lane_;  // simulator lane index of each OV at the last call
   std::map<std::string, CutIn> cut_in_;

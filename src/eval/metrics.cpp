@@ -75,9 +75,9 @@ void MetricsRecorder::add(const StepSample& s) {
       m_.comfort_exceptions.push_back({s.t_s, s.t_s + kComfortRecoveryS, s.emergency});
     }
     m_.comfort_exceptions.back().t_end_s = s.t_s + kComfortRecoveryS;
-    last_emergency_t_s_ = s.t_s;
   }
-  comfort_.add(s.t_s, s.speed_mps, s.yaw_rad, s.t_s <= last_emergency_t_s_ + kComfortRecoveryS);
+  const bool exempt = !m_.comfort_exceptions.empty() && s.t_s <= m_.comfort_exceptions.back().t_end_s;
+  comfort_.add(s.t_s, s.speed_mps, s.yaw_rad, exempt);
   if (m_.steps > 1) {
     m_.max_long_accel_mps2 = std::max(m_.max_long_accel_mps2, std::abs(s.accel_mps2));
     if (have_accel_) m_.max_jerk_mps3 = std::max(m_.max_jerk_mps3, std::abs(s.accel_mps2 - last_accel_) / step_s_);

@@ -196,7 +196,6 @@ class MetricsRecorder {
   double last_accel_ = 0.0;
   bool have_accel_ = false;
   ComfortFilter comfort_;
-  double last_emergency_t_s_ = -1e300;
   std::vector<double> lane_change_times_;
   std::vector<std::pair<double, double>> lane_errors_;  // (t, error)
 };

@@ -8,10 +8,10 @@ namespace {
 double finiteOr(double v, double fallback) { return std::isfinite(v) ? v : fallback; }
 }  // namespace
 
-double steerLimit(double v, const VehicleParams& p) {
+double steerLimit(double v, const VehicleLimits& limits, double wheelbase_m) {
   const double v_sq = v * v;
-  if (v_sq <= 1e-9) return p.limits.max_steer_rad;
-  return std::min(p.limits.max_steer_rad, std::atan(p.limits.max_lat_accel_mps2 * p.geometry.wheelbase_m / v_sq));
+  if (v_sq <= 1e-9) return limits.max_steer_rad;
+  return std::min(limits.max_steer_rad, std::atan(limits.max_lat_accel_mps2 * wheelbase_m / v_sq));
 }
 
 Input clampInput(const State& x, const Input& u, double dt, const VehicleParams& p) {

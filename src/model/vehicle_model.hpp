@@ -101,7 +101,8 @@ inline State step(const State& x, const Input& u, double dt, const VehicleParams
 }
 
 // The steering limit at speed v [rad]: max_steer, or less where the lateral-acceleration limit binds.
-double steerLimit(double v, const VehicleParams& p);
+double steerLimit(double v, const VehicleLimits& limits, double wheelbase_m);
+inline double steerLimit(double v, const VehicleParams& p) { return steerLimit(v, p.limits, p.geometry.wheelbase_m); }
 
 // Projects u onto the admissible set over one step from x: the box (2), and the rates that keep
 // |delta| <= steerLimit(v) and 0 <= vx <= max_speed at the end of the step. Non-finite entries become 0.
