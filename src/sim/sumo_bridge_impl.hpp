@@ -304,6 +304,10 @@ void BridgeImpl<Api>::placeEgo(const road::Road& road, const model::State& x, co
   detail::sumoCall("moveToXY(ego)", [&] {
     Api::Vehicle::moveToXY(kEgoId, circuit_[static_cast<std::size_t>(edge)], lane, front.x(), front.y(),
                            detail::toNavigationalDeg(x[model::kPsi]), 3);
+    // Without a speed of its own (speed mode 0: exactly this one), SUMO would take the distance it finds between
+    // the two positions along its lanes, which jumps at lane changes and edge ends and is off on curves. fcd.xml,
+    // the SSM device and every follower's car following read the ego's true speed instead.
+    Api::Vehicle::setSpeed(kEgoId, std::max(0.0, x[model::kVx]));
   });
 }
 

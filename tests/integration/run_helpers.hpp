@@ -154,21 +154,38 @@ inline Trace readTrace(const RunOutput& r) {
   return t;
 }
 
-// Speed of vehicle `id` at each SUMO time step of fcd.xml: (time, speed).
-inline std::vector<std::pair<double, double>> fcdSpeeds(const RunOutput& r, const std::string& id) {
+// Vehicle `id` at one SUMO time step of fcd.xml.
+struct FcdRecord {
+  double time = 0.0;
+  double speed = 0.0;
+  std::string lane;
+};
+
+// Vehicle `id` at each SUMO time step of fcd.xml (one <vehicle .../> line per vehicle and step).
+inline std::vector<FcdRecord> fcdRecords(const RunOutput& r, const std::string& id) {
   std::ifstream in(r.out_dir / "fcd.xml");
-  std::vector<std::pair<double, double>> out;
+  std::vector<FcdRecord> out;
   const std::regex ts(R"(<timestep time="([0-9.]+)\")");
   const std::regex veh("<vehicle id=\"" + id + "\"[^>]* speed=\"([0-9.\\-]+)\"");
+  const std::regex lane(R"( lane="([^"]*)\")");
   double time = 0.0;
   std::smatch m;
   for (std::string line; std::getline(in, line);) {
     if (std::regex_search(line, m, ts)) {
       time = std::stod(m[1]);
     } else if (std::regex_search(line, m, veh)) {
-      out.emplace_back(time, std::stod(m[1]));
+      FcdRecord rec{time, std::stod(m[1]), ""};
+      if (std::regex_search(line, m, lane)) rec.lane = m[1];
+      out.push_back(std::move(rec));
     }
   }
+  return out;
+}
+
+// Speed of vehicle `id` at each SUMO time step of fcd.xml: (time, speed).
+inline std::vector<std::pair<double, double>> fcdSpeeds(const RunOutput& r, const std::string& id) {
+  std::vector<std::pair<double, double>> out;
+  for (const FcdRecord& rec : fcdRecords(r, id)) out.emplace_back(rec.time, rec.speed);
   return out;
 }
 

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "run_helpers.hpp"
 
@@ -111,6 +114,32 @@ TEST(ClosedLoop, NetSurvivesEightMinutesOfLaneChangingTraffic) {
   const auto m = readMetrics(r);
   EXPECT_EQ(m["status"], "ok");
   EXPECT_NEAR(m["sim_time_s"].get<double>(), 480.0, 0.03);
+}
+
+// SUMO holds the ego's own speed at every step (what fcd.xml, the SSM device and every follower's car following
+// read), also at the steps where it changes lanes or edges: there a speed from the distance SUMO finds between two
+// positions on different lanes would jump.
+TEST(ClosedLoop, SumoSeesTheEgosOwnSpeedAtEveryStep) {
+  const RunOutput r = runPfdrive("run --planner pf --duration 60", "sumo_speed");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Trace t = readTrace(r);
+  std::map<long, double> trace_speed;  // by the step's time in ms
+  for (std::size_t i = 0; i < t.rows; ++i) trace_speed[std::lround(t["t_s"][i] * 1000.0)] = t["v_mps"][i];
+  const std::vector<FcdRecord> fcd = fcdRecords(r, "ego");
+  ASSERT_GE(fcd.size() + 1, t.rows);
+  int lane_switches = 0, edge_switches = 0;
+  for (std::size_t i = 0; i < fcd.size(); ++i) {
+    const auto it = trace_speed.find(std::lround(fcd[i].time * 1000.0));
+    ASSERT_NE(it, trace_speed.end()) << "fcd.xml time " << fcd[i].time << " is not a step of trace.csv";
+    EXPECT_NEAR(fcd[i].speed, it->second, 0.01) << "t = " << fcd[i].time << " on " << fcd[i].lane;
+    if (i > 0 && fcd[i].lane != fcd[i - 1].lane) {
+      const auto edge = [](const std::string& lane) { return lane.substr(0, lane.rfind('_')); };
+      ++(edge(fcd[i].lane) == edge(fcd[i - 1].lane) ? lane_switches : edge_switches);
+    }
+  }
+  // The minute holds both kinds of switch, at which the speed used to jump.
+  EXPECT_GE(lane_switches, 2);
+  EXPECT_GE(edge_switches, 2);
 }
 
 TEST(ClosedLoop, SameSeedGivesTheSameTrace) {
