@@ -132,6 +132,8 @@ sim::SumoOptions sumoOptions(const RunOptions& options, const scenario::Scenario
   so.fcd_output = out_dir / "fcd.xml";
   so.log_file = out_dir / "sumo.log";
   so.ssm_output = out_dir / "ssm.xml";
+  so.demand = s.sumo;
+  so.demand_display = s.file.string() + ": sumo";
   so.gui = options.gui;
   so.gui_delay_ms = options.gui_delay_ms;
   return so;
@@ -239,6 +241,8 @@ ClosedLoop::ClosedLoop(const RunOptions& options)
       repeatable_(repeatable(planner_, s_)),
       judge_(road_, s_.ego.vehicle.geometry, s_.preferred_lane, s_.step_s, x_),
       next_event_(s_.ovs.size(), 0) {
+  for (const scenario::OvSpec& ov : s_.ovs) scenario_ids_.push_back(ov.id);
+  std::sort(scenario_ids_.begin(), scenario_ids_.end());
   if (driver_.follower) {
     driver_.follower->onPlan([this](double t, const planner::PlanResult& r) {
       plans_->write(t, r);
@@ -258,7 +262,7 @@ std::optional<eval::PlanWriter> ClosedLoop::openPlanWriter() const {
 // SUMO's time then: the run's t = 0.
 double ClosedLoop::placeVehicles() {
   bridge_->addOvs(road_, s_.ovs, s_.duration_s);
-  bridge_->addEgo(road_, x_, s_.ego.vehicle.geometry);
+  bridge_->addEgo(road_, x_, s_.ego.vehicle.geometry, s_.ego.sensing_range_m);
   bridge_->step();
   std::vector<sim::OvObservation> inserted;
   bridge_->readOvs(inserted);
@@ -303,8 +307,8 @@ void ClosedLoop::measure(double t) {
     throw SimulatorError("SUMO no longer has the ego at t = " + std::to_string(t) + " s");
   }
   readOvs();
-  incidents_.notice(obs_.ovs, t, s_.step_s, recorder_);
-  sample_ = judge_.measure(t, x_, obs_.ovs, ov_lanes_, bridge_->egoCollisions());
+  incidents_.notice(scenario_obstacles_, t, s_.step_s, recorder_);
+  sample_ = judge_.measure(t, x_, judged_, judged_lanes_, bridge_->egoCollisions());
   if (sample_.emergency.empty() && driver_.follower && driver_.follower->brakingInFallback()) {
     sample_.emergency = "brake fallback";
   }
@@ -358,13 +362,24 @@ void ClosedLoop::advance(double t, const model::Input& u) {
 }
 
 void ClosedLoop::readOvs() {
-  bridge_->readOvs(ovs_);
+  bridge_->readOvs(scenario_ovs_);
+  bridge_->readTraffic(ovs_);
   obs_.ovs.resize(ovs_.size());
-  ov_lanes_.resize(ovs_.size());
-  for (std::size_t i = 0; i < ovs_.size(); ++i) {
-    toObstacle(ovs_[i], obs_.ovs[i]);
-    ov_lanes_[i] = ovs_[i].lane;
+  for (std::size_t i = 0; i < ovs_.size(); ++i) toObstacle(ovs_[i], obs_.ovs[i]);
+  std::size_t n = 0;
+  const auto judge = [&](const sim::OvObservation& o) {
+    if (n == judged_.size()) judged_.emplace_back();
+    toObstacle(o, judged_[n]);
+    if (n == judged_lanes_.size()) judged_lanes_.emplace_back();
+    judged_lanes_[n++] = o.lane;
+  };
+  for (const sim::OvObservation& o : scenario_ovs_) judge(o);
+  scenario_obstacles_.assign(judged_.begin(), judged_.begin() + static_cast<std::ptrdiff_t>(n));
+  for (const sim::OvObservation& o : ovs_) {
+    if (!std::binary_search(scenario_ids_.begin(), scenario_ids_.end(), o.id)) judge(o);
   }
+  judged_.resize(n);
+  judged_lanes_.resize(n);
 }
 
 eval::TraceRow ClosedLoop::traceRow(double t, const model::Input& u) const {
@@ -382,12 +397,12 @@ eval::TraceRow ClosedLoop::traceRow(double t, const model::Input& u) const {
   row.off_road = sample_.off_road;
   // Where the nearest OV is along the road, and the leader in the ego's lane (the one of the TTC).
   if (const int n = judge_.nearestIndex(); n >= 0) {
-    const prediction::ObstacleState& o = obs_.ovs[static_cast<std::size_t>(n)];
+    const prediction::ObstacleState& o = judged_[static_cast<std::size_t>(n)];
     row.nearest_ov = o.id;
     row.nearest_ds_m = road_.deltaS(road_.toFrenet(o.centre).s, f.s);
   }
   if (const planner::Leader& leader = judge_.leader(); leader.index >= 0) {
-    row.lead_ov = obs_.ovs[static_cast<std::size_t>(leader.index)].id;
+    row.lead_ov = judged_[static_cast<std::size_t>(leader.index)].id;
     row.lead_gap_m = leader.gap_m;
     row.lead_v_mps = leader.speed_mps;
   }

@@ -88,9 +88,16 @@ class ClosedLoop {
   double next_progress_s_ = 0.0;
 
   // Refilled every step.
-  std::vector<sim::OvObservation> ovs_;  // as SUMO reports them
-  std::vector<int> ov_lanes_;            // SUMO's lane index of each
-  driver::Observation obs_;              // what the driver sees; obs_.ovs: the OVs, as the judge sees them too
+  std::vector<sim::OvObservation> scenario_ovs_;  // the scenario's OVs, wherever they are
+  std::vector<sim::OvObservation> ovs_;           // the vehicles within the ego's sensing range
+  std::vector<std::string> scenario_ids_;         // the scenario's OV ids, sorted
+  // What the judge and the incident watch follow: the scenario's OVs first (all of them: the judge knows who
+  // changed lanes into the ego's), then the other vehicles within the ego's sensing range; SUMO's lane index of
+  // each.
+  std::vector<prediction::ObstacleState> judged_;
+  std::vector<prediction::ObstacleState> scenario_obstacles_;  // judged_'s first part: the incident watch's
+  std::vector<int> judged_lanes_;
+  driver::Observation obs_;  // what the driver sees; obs_.ovs: the vehicles within its sensing range
   eval::StepSample sample_;
 
   // Set-up steps that need the members declared before them (and only those: they run in the initializer list).

@@ -244,6 +244,8 @@ class Field {
     return t;
   }
 
+  bool isList() const { return node_.IsSequence(); }
+
   std::vector<Field> list() const {
     if (!node_.IsSequence()) fail("expected a list, got " + describe());
     std::vector<Field> items;
@@ -411,6 +413,7 @@ constexpr double kMaxSpeed_mps = 100.0;  // max_speed_mps of the ego and of an O
 // SUMO's step has a resolution of 1 ms: a step_s of 0.0125 would run as 0.013, one under 1 ms as 0.
 constexpr double kMinStep_s = 0.001;
 constexpr double kMaxStep_s = 1.0;
+constexpr double kMaxSensingRangeM = 10000.0;  // ego.sensing_range_m: beyond any sensor, still a finite query
 // The PF planner's work in one cycle is budget.calls runs of Algorithm 2 over `particles` particles and up
 // to horizon_s / step_s steps, about 300 ns a particle-step (README, "Kernels"). Bounded so that a cycle at
 // the maxima, 10^6 particle-calls of 100 steps, takes about 30 s, and a run at them finishes in hours.
@@ -716,6 +719,7 @@ EgoSpec parseEgo(const Field& f) {
       integer("lane", kLane, ego.start.lane).required(),
       number("s_m", Range::nonNegative(), ego.start.s_m),
       number("speed_mps", Range::nonNegative(), ego.start.speed_mps),
+      number("sensing_range_m", Range::positive().atMost(kMaxSensingRangeM), ego.sensing_range_m),
       key("vehicle", [&](const Field& v) { ego.vehicle = parseVehicle(v); }),
       // After the vehicle, whatever the order in the file: the driver's speeds are bounded by the vehicle's.
       key("driver", [&](const Field& v) { ego.driver = parseDriver(v, ego.vehicle.limits); }),
@@ -870,6 +874,33 @@ std::vector<std::string> parseRoute(const Field& f) {
   return route;
 }
 
+// A file named relative to the scenario's folder (the folder SUMO resolves nothing against: it runs here).
+std::filesystem::path scenarioRelative(const Field& f, const std::filesystem::path& base_dir) {
+  const std::filesystem::path p = f.text();
+  return p.is_relative() && !base_dir.empty() ? (base_dir / p).lexically_normal() : p;
+}
+
+// One file or a list of them.
+std::vector<std::filesystem::path> parseFiles(const Field& f, const std::filesystem::path& base_dir) {
+  if (!f.isList()) return {scenarioRelative(f, base_dir)};
+  const std::vector<Field> items = f.list();
+  if (items.empty()) f.fail("must name at least one file");
+  std::vector<std::filesystem::path> files;
+  for (const Field& item : items) files.push_back(scenarioRelative(item, base_dir));
+  return files;
+}
+
+SumoInputs parseSumo(const Field& f, const std::filesystem::path& base_dir) {
+  SumoInputs in;
+  f.map({
+      key("config", [&](const Field& v) { in.config = scenarioRelative(v, base_dir); }),
+      key("routes", [&](const Field& v) { in.routes = parseFiles(v, base_dir); }),
+      key("additional", [&](const Field& v) { in.additional = parseFiles(v, base_dir); }),
+  });
+  if (in.empty()) f.fail("must name a config, routes or additional files");
+  return in;
+}
+
 Expectations parseExpectations(const Field& f) {
   Expectations e;
   f.map({
@@ -942,6 +973,7 @@ Scenario parseRoot(const Field& root, const std::string& display_name, const std
           }),
       key("ego", [&](const Field& v) { s.ego = parseEgo(v); }).required(),
       key("ovs", [&](const Field& v) { s.ovs = parseOvs(v, s.duration_s); }),
+      key("sumo", [&](const Field& v) { s.sumo = parseSumo(v, base_dir); }),
       key("expectations", [&](const Field& v) { s.expectations = parseExpectations(v); }),
       key("faults",
           [&](const Field& v) {

@@ -40,6 +40,9 @@ struct DriverParams {
 
 struct EgoSpec {
   Placement start;
+  // The ego sees the vehicles within this distance of it (SUMO's context subscription on the ego: front bumper
+  // to front bumper); the planner and the judge know no others.
+  double sensing_range_m = 150.0;
   model::VehicleParams vehicle;
   DriverParams driver;
   model::PlantMismatch plant;  // the real vehicle vs the planner's model; none by default
@@ -133,6 +136,15 @@ struct Expectations {
   std::optional<int> max_lane_changes;
 };
 
+// SUMO's own traffic (key `sumo`): what SUMO loads besides the net. Its vehicles (flows, vTypes,
+// vTypeDistributions, routes) drive by SUMO's models; the ego sees them within its sensing range.
+struct SumoInputs {
+  std::filesystem::path config;                   // a .sumocfg: its route and additional files, its other options
+  std::vector<std::filesystem::path> routes;      // SUMO's --route-files (replacing the config's)
+  std::vector<std::filesystem::path> additional;  // SUMO's --additional-files (replacing the config's)
+  bool empty() const { return config.empty() && routes.empty() && additional.empty(); }
+};
+
 struct Scenario {
   std::string name;
   std::filesystem::path file;      // where it was loaded from ("<embedded>/..." for the built-in one)
@@ -144,6 +156,7 @@ struct Scenario {
   std::uint64_t seed = 1;
   EgoSpec ego;
   std::vector<OvSpec> ovs;
+  SumoInputs sumo;
   Expectations expectations;
   std::vector<Fault> faults;  // sorted by t_s
 };

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -105,6 +106,45 @@ std::string sumoReason(const std::string& printed) {
   return reason;
 }
 
+// Text of SUMO's on one line: its line breaks become spaces, runs of them one.
+std::string oneLine(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  text.erase(std::unique(text.begin(), text.end(), [](char a, char b) { return a == ' ' && b == ' '; }), text.end());
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+// The start of the message when SUMO refuses what it was given: the net, and the demand files when there are any
+// (SUMO's own reason, which follows, names the file at fault).
+std::string cannotLoad(const SumoOptions& options) {
+  if (options.demand.empty()) return options.net_display + ": SUMO cannot load the net " + options.net.string();
+  const scenario::SumoInputs& d = options.demand;
+  std::string files;
+  for (const auto* list : {&d.routes, &d.additional}) {
+    for (const auto& f : *list) files += (files.empty() ? "" : ", ") + f.string();
+  }
+  if (!d.config.empty()) files = d.config.string() + (files.empty() ? "" : " and " + files);
+  return options.demand_display + ": SUMO cannot load " + files + " with the net " + options.net.string();
+}
+
+// Every file of the demand exists: "<scenario>: sumo.routes[1]: file not found: <path>".
+void checkDemandFiles(const SumoOptions& options) {
+  const auto check = [&](const std::filesystem::path& file, const std::string& key) {
+    if (!std::filesystem::is_regular_file(file)) {
+      throw InputError(options.demand_display + "." + key + ": file not found: " + file.string());
+    }
+  };
+  const scenario::SumoInputs& d = options.demand;
+  if (!d.config.empty()) check(d.config, "config");
+  const bool many_routes = d.routes.size() > 1, many_additional = d.additional.size() > 1;
+  for (std::size_t i = 0; i < d.routes.size(); ++i) {
+    check(d.routes[i], many_routes ? "routes[" + std::to_string(i) + "]" : "routes");
+  }
+  for (std::size_t i = 0; i < d.additional.size(); ++i) {
+    check(d.additional[i], many_additional ? "additional[" + std::to_string(i) + "]" : "additional");
+  }
+}
+
 // libsumo's command line: "sumo" and the bridge's arguments.
 std::vector<std::string> sumoCommand(const SumoOptions& options) {
   std::vector<std::string> cmd = {"sumo"};
@@ -185,8 +225,7 @@ void refuseNetsThatAbortSumo(const SumoOptions& options) {
   if (!assertion.empty()) why += (why.empty() ? "" : "; ") + assertion;
   const std::string how = WIFSIGNALED(status) ? std::string("it aborts (") + strsignal(WTERMSIG(status)) + ")"
                                               : "it crashes (exit code " + std::to_string(WEXITSTATUS(status)) + ")";
-  throw InputError(options.net_display + ": SUMO cannot load the net " + options.net.string() + ": " + how +
-                   (why.empty() ? "" : ": " + why));
+  throw InputError(cannotLoad(options) + ": " + how + (why.empty() ? "" : ": " + oneLine(why)));
 }
 
 }  // namespace
@@ -214,6 +253,16 @@ std::vector<std::string> detail::sumoArguments(const SumoOptions& options) {
                                    "never",
                                    "--xml-validation.net",
                                    "never"};
+  // The config first: the options after it replace its own.
+  const scenario::SumoInputs& demand = options.demand;
+  if (!demand.config.empty()) args.insert(args.begin(), {"--configuration-file", demand.config.string()});
+  const auto joined = [](const std::vector<std::filesystem::path>& files) {
+    std::string list;
+    for (const auto& f : files) list += (list.empty() ? "" : ",") + f.string();
+    return list;
+  };
+  if (!demand.routes.empty()) args.insert(args.end(), {"--route-files", joined(demand.routes)});
+  if (!demand.additional.empty()) args.insert(args.end(), {"--additional-files", joined(demand.additional)});
   if (!options.fcd_output.empty()) {
     args.insert(args.end(), {"--fcd-output", options.fcd_output.string()});
   }
@@ -235,6 +284,7 @@ std::unique_ptr<SumoBridge> SumoBridge::start(const SumoOptions& options) {
   if (!std::filesystem::is_regular_file(options.net)) {
     throw InputError(options.net_display + ": net file not found: " + options.net.string());
   }
+  checkDemandFiles(options);
   refuseNetsThatAbortSumo(options);
   if (options.gui) {
     return detail::startGui(options);
@@ -245,12 +295,11 @@ std::unique_ptr<SumoBridge> SumoBridge::start(const SumoOptions& options) {
     libsumo::Simulation::start(cmd);
   } catch (const std::exception& e) {
     const std::string reason = sumoReason(capture.release());
-    throw InputError(options.net_display + ": SUMO cannot load the net " + options.net.string() + ": " +
-                     (reason.empty() ? e.what() : reason));
+    throw InputError(cannotLoad(options) + ": " + oneLine(reason.empty() ? e.what() : reason));
   }
   capture.release();
   if (!libsumo::Simulation::isLoaded()) {
-    throw InputError(options.net_display + ": SUMO cannot load the net " + options.net.string());
+    throw InputError(cannotLoad(options));
   }
   return std::make_unique<BridgeImpl<LibsumoApi>>();
 }

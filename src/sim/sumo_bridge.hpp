@@ -28,6 +28,8 @@ struct SumoOptions {
   std::filesystem::path fcd_output;  // empty: none
   std::filesystem::path log_file;    // SUMO's own messages; empty: none
   std::filesystem::path ssm_output;  // SUMO's SSM device on the ego (TTC, DRAC, PET); empty: none
+  scenario::SumoInputs demand;       // SUMO's own traffic: a config, route and additional files
+  std::string demand_display;        // how their key is named in error messages ("<scenario file>: sumo")
   bool gui = false;                  // run sumo-gui (needs an X display) instead of headless libsumo
   double gui_delay_ms = 0.0;         // sumo-gui's --delay: per simulated second [ms]
 };
@@ -71,8 +73,10 @@ class SumoBridge {
 
   // Inserts the OVs at their starts (inserted by the next step()).
   virtual void addOvs(const road::Road& road, const std::vector<scenario::OvSpec>& ovs, double duration_s) = 0;
-  // Inserts the ego at state x (rear-axle reference) and forces it in place.
-  virtual void addEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) = 0;
+  // Inserts the ego at state x (rear-axle reference) and forces it in place; from the next step() on it sees the
+  // vehicles within sensing_range_m (readTraffic).
+  virtual void addEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
+                      double sensing_range_m) = 0;
   // Moves the ego to x for the next step (front-bumper point, navigational angle); keeps its route short.
   virtual void placeEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) = 0;
 
@@ -85,9 +89,13 @@ class SumoBridge {
   virtual void step() = 0;
   virtual double time() const = 0;  // SUMO's simulation time [s]
 
-  // Every OV currently in the simulation (ids in a stable order), into `out` (resized to their number; its
-  // elements and their strings are reused, so a loop that keeps one vector allocates nothing per step).
+  // Every OV of the scenario currently in the simulation (ids in a stable order), into `out` (resized to their
+  // number; its elements and their strings are reused, so a loop that keeps one vector allocates nothing per step).
   virtual void readOvs(std::vector<OvObservation>& out) const = 0;
+  // Every vehicle but the ego within the ego's sensing range at the last step, the scenario's OVs and SUMO's own
+  // traffic alike (sorted by id), into `out` as readOvs does. Its cost grows with the vehicles in range, not with
+  // those in the network.
+  virtual void readTraffic(std::vector<OvObservation>& out) const = 0;
   // OV ids SUMO reported in a collision with the ego during the last step.
   virtual std::vector<std::string> egoCollisions() const = 0;
   // False when SUMO no longer has the ego.

@@ -52,6 +52,11 @@ auto sumoCall(const What& what, F&& f) -> decltype(f()) {
   }
 }
 
+// The body-box centre of a vehicle SUMO places by its front-bumper centre.
+inline geometry::Vec2 bodyCentre(const libsumo::TraCIPosition& front, double heading_rad, double length_m) {
+  return geometry::Vec2(front.x, front.y) - 0.5 * length_m * geometry::Vec2(std::cos(heading_rad), std::sin(heading_rad));
+}
+
 // SUMO's navigational angle: degrees, 0 = north, clockwise.
 inline double toNavigationalDeg(double yaw_rad) { return 90.0 - yaw_rad * kRadToDeg; }
 inline double fromNavigationalDeg(double angle_deg) { return geometry::wrapAngle((90.0 - angle_deg) / kRadToDeg); }
@@ -92,7 +97,8 @@ class BridgeImpl : public SumoBridge {
   std::vector<std::string> circuitEdges(const std::vector<std::string>& route, const std::string& key) const override;
   road::Road buildRoad(const std::vector<std::string>& edges, const std::string& key) override;
   void addOvs(const road::Road& road, const std::vector<scenario::OvSpec>& ovs, double duration_s) override;
-  void addEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) override;
+  void addEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
+              double sensing_range_m) override;
   void placeEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) override;
   bool applyEvent(const road::Road& road, const scenario::OvSpec& ov, const scenario::OvEvent& event) override;
   void removeEgo() override;
@@ -100,6 +106,7 @@ class BridgeImpl : public SumoBridge {
   void step() override;
   double time() const override;
   void readOvs(std::vector<OvObservation>& out) const override;
+  void readTraffic(std::vector<OvObservation>& out) const override;
   std::vector<std::string> egoCollisions() const override;
   bool egoPresent() const override;
 
@@ -243,7 +250,8 @@ void BridgeImpl<Api>::addOvs(const road::Road& road, const std::vector<scenario:
 }
 
 template <class Api>
-void BridgeImpl<Api>::addEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) {
+void BridgeImpl<Api>::addEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
+                             double sensing_range_m) {
   const geometry::Vec2 heading(std::cos(x[model::kPsi]), std::sin(x[model::kPsi]));
   const geometry::Vec2 front = x.head<2>() + g.frontOffset() * heading;
   const road::FrenetPoint f = road.toFrenet(front);
@@ -262,6 +270,10 @@ void BridgeImpl<Api>::addEgo(const road::Road& road, const model::State& x, cons
                       detail::num(x[model::kVx]));
     Api::Vehicle::setSpeedMode(kEgoId, 0);
     Api::Vehicle::setLaneChangeMode(kEgoId, 0);
+    // What the ego sees: SUMO finds the vehicles near it in its own spatial index, whatever the network holds.
+    Api::Vehicle::subscribeContext(kEgoId, libsumo::CMD_GET_VEHICLE_VARIABLE, sensing_range_m,
+                                   {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_SPEED,
+                                    libsumo::VAR_LANE_INDEX, libsumo::VAR_LENGTH, libsumo::VAR_WIDTH});
   });
   // Insertion is delayed silently while the spot is blocked; a moveToXY before the next step forces it.
   placeEgo(road, x, g);
@@ -356,7 +368,11 @@ bool BridgeImpl<Api>::applyEvent(const road::Road& road, const scenario::OvSpec&
 
 template <class Api>
 void BridgeImpl<Api>::removeEgo() {
-  detail::sumoCall("removing the ego", [] { Api::Vehicle::remove(kEgoId); });
+  // Its context subscription first: SUMO fails the next step on a subscription whose vehicle is gone.
+  detail::sumoCall("removing the ego", [] {
+    Api::Vehicle::unsubscribeContext(kEgoId, libsumo::CMD_GET_VEHICLE_VARIABLE, 0.0);
+    Api::Vehicle::remove(kEgoId);
+  });
 }
 
 template <class Api>
@@ -400,11 +416,45 @@ void BridgeImpl<Api>::readOvs(std::vector<OvObservation>& out) const {
                        o.heading_rad = detail::fromNavigationalDeg(Api::Vehicle::getAngle(id));
                        o.speed_mps = Api::Vehicle::getSpeed(id);
                        o.lane = Api::Vehicle::getLaneIndex(id);
-                       // SUMO's position is the front-bumper centre.
-                       o.centre =
-                           geometry::Vec2(p.x, p.y) -
-                           0.5 * cache.length_m * geometry::Vec2(std::cos(o.heading_rad), std::sin(o.heading_rad));
+                       o.centre = detail::bodyCentre(p, o.heading_rad, cache.length_m);
                      });
+  }
+  out.resize(n);
+}
+
+namespace detail {
+
+// One variable of a subscription's results; throws when SUMO did not deliver it as a T.
+template <typename T>
+const T& subscribed(const libsumo::TraCIResults& results, int variable) {
+  const auto it = results.find(variable);
+  const T* value = it == results.end() ? nullptr : dynamic_cast<const T*>(it->second.get());
+  if (value == nullptr) {
+    throw SimulatorError("SUMO: the ego's context subscription lacks variable " + std::to_string(variable));
+  }
+  return *value;
+}
+
+}  // namespace detail
+
+template <class Api>
+void BridgeImpl<Api>::readTraffic(std::vector<OvObservation>& out) const {
+  const libsumo::SubscriptionResults seen = detail::sumoCall(
+      "the ego's context subscription", [] { return Api::Vehicle::getContextSubscriptionResults(kEgoId); });
+  std::size_t n = 0;
+  for (const auto& [id, results] : seen) {
+    if (id == kEgoId) continue;
+    if (n == out.size()) out.emplace_back();
+    OvObservation& o = out[n++];
+    o.id = id;
+    const libsumo::TraCIPosition& p = detail::subscribed<libsumo::TraCIPosition>(results, libsumo::VAR_POSITION);
+    o.heading_rad =
+        detail::fromNavigationalDeg(detail::subscribed<libsumo::TraCIDouble>(results, libsumo::VAR_ANGLE).value);
+    o.speed_mps = detail::subscribed<libsumo::TraCIDouble>(results, libsumo::VAR_SPEED).value;
+    o.lane = detail::subscribed<libsumo::TraCIInt>(results, libsumo::VAR_LANE_INDEX).value;
+    o.length_m = detail::subscribed<libsumo::TraCIDouble>(results, libsumo::VAR_LENGTH).value;
+    o.width_m = detail::subscribed<libsumo::TraCIDouble>(results, libsumo::VAR_WIDTH).value;
+    o.centre = detail::bodyCentre(p, o.heading_rad, o.length_m);
   }
   out.resize(n);
 }

@@ -49,7 +49,7 @@ void takeNet(const std::filesystem::path& file) {
   }
   const model::VehicleGeometry g;
   const model::State x = startOnLaneZero(road, g);
-  bridge->addEgo(road, x, g);
+  bridge->addEgo(road, x, g, 150.0);
   bridge->step();
   bridge->placeEgo(road, x, g);
   bridge->step();
