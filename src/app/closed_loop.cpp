@@ -240,7 +240,7 @@ ClosedLoop::ClosedLoop(const RunOptions& options)
       recorder_(s_.name, std::string(planner_.name), s_.seed, nominalSpeedMps(planner_, s_), s_.step_s),
       repeatable_(repeatable(planner_, s_)),
       judge_(road_, s_.ego.vehicle.geometry, s_.preferred_lane, s_.step_s, x_),
-      next_event_(s_.ovs.size(), 0) {
+      next_event_(s_.ovs.size() + s_.sumo.vehicles.size(), 0) {
   for (const scenario::OvSpec& ov : s_.ovs) scenario_ids_.push_back(ov.id);
   std::sort(scenario_ids_.begin(), scenario_ids_.end());
   if (driver_.follower) {
@@ -426,8 +426,10 @@ void ClosedLoop::recordTracking(eval::TraceRow& row) {
 
 // Scheduled OV events due now take effect in this step.
 void ClosedLoop::applyOvEvents(double t) {
-  for (std::size_t i = 0; i < s_.ovs.size(); ++i) {
-    const scenario::OvSpec& ov = s_.ovs[i];
+  const std::size_t listed = s_.ovs.size();
+  for (std::size_t i = 0; i < next_event_.size(); ++i) {
+    // The scenario's OVs, then the vehicles of SUMO's demand with events.
+    const scenario::OvSpec& ov = i < listed ? s_.ovs[i] : s_.sumo.vehicles[i - listed];
     for (; next_event_[i] < ov.events.size() && ov.events[next_event_[i]].t_s <= t + kTimeEps; ++next_event_[i]) {
       const scenario::OvEvent& ev = ov.events[next_event_[i]];
       if (!bridge_->applyEvent(road_, ov, ev)) {

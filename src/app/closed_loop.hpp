@@ -82,7 +82,7 @@ class ClosedLoop {
   bool repeatable_;  // metrics.json without wall-clock figures
   eval::StepJudge judge_;
   eval::IncidentWatch incidents_;
-  std::vector<std::size_t> next_event_;  // per OV: its next scheduled event
+  std::vector<std::size_t> next_event_;  // per OV, then per vehicle of sumo.vehicles: its next scheduled event
   std::size_t next_fault_ = 0;
   double next_snapshot_s_ = kSnapshotEvery_s;
   double next_progress_s_ = 0.0;

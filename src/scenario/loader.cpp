@@ -821,14 +821,16 @@ bool isValidIdChar(char c) {
 }
 
 // The id is unique among the OVs listed before this one (`earlier`).
-std::string parseOvId(const Field& f, const std::vector<OvSpec>& earlier) {
+std::string parseOvId(const Field& f, const std::vector<OvSpec>& earlier, std::string_view list_key = "ovs") {
   std::string id = f.text();
   if (id == "ego") f.fail("must not be \"ego\" (the name of the ego vehicle)");
   if (!std::all_of(id.begin(), id.end(), isValidIdChar)) {
     f.fail("may contain only letters, digits, '_', '.' and '-' (got " + inQuotes(id) + ")");
   }
   for (std::size_t k = 0; k < earlier.size(); ++k) {
-    if (earlier[k].id == id) f.fail("duplicate id " + inQuotes(id) + " (also ovs[" + std::to_string(k) + "].id)");
+    if (earlier[k].id == id) {
+      f.fail("duplicate id " + inQuotes(id) + " (also " + std::string(list_key) + "[" + std::to_string(k) + "].id)");
+    }
   }
   return id;
 }
@@ -890,12 +892,45 @@ std::vector<std::filesystem::path> parseFiles(const Field& f, const std::filesys
   return files;
 }
 
-SumoInputs parseSumo(const Field& f, const std::filesystem::path& base_dir) {
+// sumo.vehicles[]: a vehicle of SUMO's demand, by id, and its events. Its type is SUMO's: speeds are bounded
+// by the loader's limit only.
+OvSpec parseDemandVehicle(const Field& f, double duration_s, const std::vector<OvSpec>& ovs,
+                          const std::vector<OvSpec>& earlier) {
+  OvSpec v;
+  v.type.max_speed_mps = kMaxSpeed_mps;
+  f.map({
+      key("id",
+          [&](const Field& id) {
+            v.id = parseOvId(id, earlier, "sumo.vehicles");
+            for (std::size_t k = 0; k < ovs.size(); ++k) {
+              if (ovs[k].id == v.id) id.fail("is ovs[" + std::to_string(k) + "].id, which pfdrive inserts itself");
+            }
+          })
+          .required(),
+      key("events",
+          [&](const Field& list) {
+            std::optional<double> previous_t_s;
+            for (const Field& e : list.list()) {
+              v.events.push_back(parseEvent(e, v.type, duration_s, previous_t_s));
+              previous_t_s = v.events.back().t_s;
+            }
+          })
+          .required(),
+  });
+  return v;
+}
+
+SumoInputs parseSumo(const Field& f, const std::filesystem::path& base_dir, double duration_s,
+                     const std::vector<OvSpec>& ovs) {
   SumoInputs in;
   f.map({
       key("config", [&](const Field& v) { in.config = scenarioRelative(v, base_dir); }),
       key("routes", [&](const Field& v) { in.routes = parseFiles(v, base_dir); }),
       key("additional", [&](const Field& v) { in.additional = parseFiles(v, base_dir); }),
+      key("vehicles",
+          [&](const Field& v) {
+            for (const Field& item : v.list()) in.vehicles.push_back(parseDemandVehicle(item, duration_s, ovs, in.vehicles));
+          }),
   });
   if (in.empty()) f.fail("must name a config, routes or additional files");
   return in;
@@ -973,7 +1008,7 @@ Scenario parseRoot(const Field& root, const std::string& display_name, const std
           }),
       key("ego", [&](const Field& v) { s.ego = parseEgo(v); }).required(),
       key("ovs", [&](const Field& v) { s.ovs = parseOvs(v, s.duration_s); }),
-      key("sumo", [&](const Field& v) { s.sumo = parseSumo(v, base_dir); }),
+      key("sumo", [&](const Field& v) { s.sumo = parseSumo(v, base_dir, s.duration_s, s.ovs); }),
       key("expectations", [&](const Field& v) { s.expectations = parseExpectations(v); }),
       key("faults",
           [&](const Field& v) {
@@ -1155,13 +1190,8 @@ class RoadCheck {
 
 // ovs[i]: its lanes and arc lengths, its width, and no overlap with the ego or an OV listed before it, at
 // the start or by a teleport in the first step (t_s < step_s), while the ego is still where it started.
-void checkOvAgainstRoad(const RoadCheck& road, const Scenario& s, std::size_t i) {
-  const OvSpec& ov = s.ovs[i];
-  const double ego_length_m = s.ego.vehicle.geometry.length_m;
-  const std::string path = "ovs[" + std::to_string(i) + "]";
-  road.lane(path + ".lane", ov.start.lane);
-  road.arcLength(path + ".s_m", ov.start.s_m);
-  road.width(path + ".type.width_m", ov.type.width_m);
+// The lanes and arc lengths of the events of `ov` (at `path`), and no teleport onto the ego in the first step.
+void checkEventsAgainstRoad(const RoadCheck& road, const Scenario& s, const OvSpec& ov, const std::string& path) {
   for (std::size_t j = 0; j < ov.events.size(); ++j) {
     const OvEvent& ev = ov.events[j];
     const std::string event_path = path + ".events[" + std::to_string(j) + "]";
@@ -1171,11 +1201,21 @@ void checkOvAgainstRoad(const RoadCheck& road, const Scenario& s, std::size_t i)
     if (ev.action == EventAction::kTeleport) {
       road.arcLength(event_path + ".s_m", ev.s_m);
       if (ev.t_s < s.step_s) {
-        road.clear(event_path + ".s_m", Placement{ev.lane, ev.s_m}, ov.type.length_m, s.ego.start, ego_length_m,
-                   "the ego at the start");
+        road.clear(event_path + ".s_m", Placement{ev.lane, ev.s_m}, ov.type.length_m, s.ego.start,
+                   s.ego.vehicle.geometry.length_m, "the ego at the start");
       }
     }
   }
+}
+
+void checkOvAgainstRoad(const RoadCheck& road, const Scenario& s, std::size_t i) {
+  const OvSpec& ov = s.ovs[i];
+  const double ego_length_m = s.ego.vehicle.geometry.length_m;
+  const std::string path = "ovs[" + std::to_string(i) + "]";
+  road.lane(path + ".lane", ov.start.lane);
+  road.arcLength(path + ".s_m", ov.start.s_m);
+  road.width(path + ".type.width_m", ov.type.width_m);
+  checkEventsAgainstRoad(road, s, ov, path);
   road.clear(path + ".s_m", ov.start, ov.type.length_m, s.ego.start, ego_length_m, "the ego");
   for (std::size_t k = 0; k < i; ++k) {
     road.clear(path + ".s_m", ov.start, ov.type.length_m, s.ovs[k].start, s.ovs[k].type.length_m,
@@ -1248,6 +1288,9 @@ void validateAgainstRoad(const Scenario& s, int lane_count, double circuit_lengt
   road.arcLength("ego.s_m", s.ego.start.s_m);
   road.width("ego.vehicle.width_m", s.ego.vehicle.geometry.width_m);
   for (std::size_t i = 0; i < s.ovs.size(); ++i) checkOvAgainstRoad(road, s, i);
+  for (std::size_t i = 0; i < s.sumo.vehicles.size(); ++i) {
+    checkEventsAgainstRoad(road, s, s.sumo.vehicles[i], "sumo.vehicles[" + std::to_string(i) + "]");
+  }
 }
 
 }  // namespace pfdrive::scenario

@@ -143,6 +143,9 @@ struct SumoInputs {
   std::vector<std::filesystem::path> routes;      // SUMO's --route-files (replacing the config's)
   std::vector<std::filesystem::path> additional;  // SUMO's --additional-files (replacing the config's)
   bool empty() const { return config.empty() && routes.empty() && additional.empty(); }
+  // Scheduled events for vehicles of that demand, by SUMO's id (a flow's vehicles are "<flow id>.<n>"): only
+  // `id` and `events` of an OvSpec are used; an event finds its vehicle only while it is in the simulation.
+  std::vector<OvSpec> vehicles;
 };
 
 struct Scenario {

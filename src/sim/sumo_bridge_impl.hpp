@@ -123,6 +123,7 @@ class BridgeImpl : public SumoBridge {
   std::vector<std::string> last_collisions_;
   std::vector<std::pair<std::string, OvCache>> ov_cache_;
   std::vector<std::pair<std::string, double>> ov_cruise_speed_;
+  std::vector<std::pair<std::string, double>> stopped_decel_;  // vehicles held by a stop event: their own decel
   void extendEgoRoute(int current_edge_index);
   bool present(const std::string& id) const;
 };
@@ -330,6 +331,8 @@ bool BridgeImpl<Api>::applyEvent(const road::Road& road, const scenario::OvSpec&
   }
   auto cruise =
       std::find_if(ov_cruise_speed_.begin(), ov_cruise_speed_.end(), [&](const auto& p) { return p.first == ov.id; });
+  auto stopped =
+      std::find_if(stopped_decel_.begin(), stopped_decel_.end(), [&](const auto& p) { return p.first == ov.id; });
   detail::sumoCall([&] { return "event of " + ov.id; },
                    [&] {
                      switch (event.action) {
@@ -340,12 +343,19 @@ bool BridgeImpl<Api>::applyEvent(const road::Road& road, const scenario::OvSpec&
                          }
                          break;
                        case scenario::EventAction::kStop:
-                         // setSpeed(0) brakes at the vehicle's decel and holds; the decel is the event's.
+                         // setSpeed(0) brakes at the vehicle's decel and holds; the decel is the event's,
+                         // its own (its type's, SUMO's for a vehicle of the demand) comes back on resume.
+                         if (stopped == stopped_decel_.end()) {
+                           stopped_decel_.emplace_back(ov.id, Api::Vehicle::getDecel(ov.id));
+                         }
                          Api::Vehicle::setDecel(ov.id, event.decel_mps2);
                          Api::Vehicle::setSpeed(ov.id, 0.0);
                          break;
                        case scenario::EventAction::kResume:
-                         Api::Vehicle::setDecel(ov.id, ov.type.decel_mps2);
+                         if (stopped != stopped_decel_.end()) {
+                           Api::Vehicle::setDecel(ov.id, stopped->second);
+                           stopped_decel_.erase(stopped);
+                         }
                          Api::Vehicle::setSpeed(ov.id, -1.0);
                          break;
                        case scenario::EventAction::kChangeLane:

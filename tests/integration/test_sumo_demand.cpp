@@ -22,8 +22,17 @@ TEST(SumoDemand, TheEgoDrivesThroughAFlowAndSeesItOnlyWithinItsRange) {
   EXPECT_EQ(m["collisions"], 0);
   EXPECT_EQ(m["road_departures"], 0);
   // SUMO inserted the flow's vehicles (slow.0, slow.1, ...): fcd.xml has them.
-  EXPECT_FALSE(fcdRecords(r, "slow.0").empty());
   EXPECT_FALSE(fcdRecords(r, "slow.2").empty());
+  // slow.0's events: it stops from t = 10 s at 3 m/s^2 (from at most 10 m/s: standing by 13.4 s) until 20 s.
+  const std::vector<FcdRecord> first = fcdRecords(r, "slow.0");
+  ASSERT_FALSE(first.empty());
+  bool moved_again = false;
+  for (const FcdRecord& f : first) {
+    if (f.time >= 14.0 && f.time <= 20.0) EXPECT_LT(f.speed, 0.01) << "t = " << f.time;
+    if (f.time >= 9.0 && f.time < 10.0) EXPECT_GT(f.speed, 5.0) << "t = " << f.time;
+    if (f.time > 25.0 && f.speed > 3.0) moved_again = true;
+  }
+  EXPECT_TRUE(moved_again);
   // The ego saw some of them, none farther than its 60 m, and at times none at all.
   const std::vector<eval::TraceSample> rows = eval::readTraceSamples(r.out_dir / "trace.csv");
   std::set<std::string> seen;

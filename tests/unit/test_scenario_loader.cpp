@@ -713,6 +713,17 @@ TEST(ValidateAgainstRoad, LaneIndicesMustExist) {
             "road.yaml: ovs[0].events[0].lane: lane 2 does not exist (the net has 2 lanes)");
 }
 
+TEST(ValidateAgainstRoad, EventsOfSumosVehiclesMustFitTheRoadToo) {
+  const Scenario s = parseScenario(std::string(kMinimal) +
+                                       "sumo:\n  routes: f.rou.xml\n  vehicles:\n    - id: f.0\n      events: [{t_s: 1, "
+                                       "action: stop, decel_mps2: 2}, {t_s: 3, action: teleport, lane: 5, s_m: 10}]\n",
+                                   "road.yaml", ".");
+  ASSERT_EQ(s.sumo.vehicles.size(), 1u);
+  EXPECT_EQ(s.sumo.routes, std::vector<std::filesystem::path>{"f.rou.xml"});
+  EXPECT_EQ(inputErrorOf([&] { validateAgainstRoad(s, kLanes, kCircuit_m); }),
+            "road.yaml: sumo.vehicles[0].events[1].lane: lane 5 does not exist (the net has 2 lanes)");
+}
+
 TEST(ValidateAgainstRoad, StartsMustLieOnTheCircuit) {
   const std::string message =
       inputErrorOf([] { validateAgainstRoad(withOvs("  - {id: a, lane: 1, s_m: 400}\n"), kLanes, kCircuit_m); });
