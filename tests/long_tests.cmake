@@ -13,5 +13,6 @@ set(pfdrive_long_tests
   Scenarios.StopAndGoWaveStopsTheEgoAndItDrivesOffAgain
   Scenarios.CutInCloseAheadIsAbsorbedWithoutCollision
   Sweep.SmallSliceRunsAndReportsPerPlanner
-  Plot.RunOfThePfPlannerGivesReadablePngs)
+  Plot.RunOfThePfPlannerGivesReadablePngs
+  OpenRoutes.EveryBaselineArrivesWithoutCollisionOrDeparture)
 set_tests_properties(${pfdrive_long_tests} PROPERTIES LABELS "integration;long")

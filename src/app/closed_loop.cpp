@@ -274,16 +274,23 @@ double ClosedLoop::placeVehicles() {
   return bridge_->time();
 }
 
-void ClosedLoop::run() {
+std::string ClosedLoop::run() {
   for (;;) {
     const double t = bridge_->time() - t0_;
     measure(t);
     const model::Input u = act(t);
     record(t, u);
-    if (t >= s_.duration_s - 0.5 * s_.step_s) return;
+    if (arrived()) return std::string(eval::kStatusArrived);
+    if (t >= s_.duration_s - 0.5 * s_.step_s) return std::string(eval::kStatusOk);
     snapshot(t);
     advance(t, u);
   }
+}
+
+// On an open road: the ego's front bumper has reached the end of its route.
+bool ClosedLoop::arrived() const {
+  if (road_.closed()) return false;
+  return judge_.frenet().s + 0.5 * s_.ego.vehicle.geometry.length_m >= road_.length();
 }
 
 RunResult ClosedLoop::finish(const std::string& status) {
@@ -293,7 +300,7 @@ RunResult ClosedLoop::finish(const std::string& status) {
   result.out_dir = out_dir_;
   result.metrics = writeMetrics(status, true);
   writeEvents(out_dir_, s_.preferred_lane, nominalSpeedMps(planner_, s_));
-  if (status != "ok") {
+  if (!eval::succeeded(status)) {
     result.exit_code = kExitSimulatorFailure;
   } else {
     result.exit_code = result.metrics.expectations_met ? kExitOk : kExitExpectationMissed;
@@ -307,6 +314,8 @@ void ClosedLoop::measure(double t) {
     throw SimulatorError("SUMO no longer has the ego at t = " + std::to_string(t) + " s");
   }
   readOvs();
+  // An OV at the end of its route leaves the simulation as it should (on an open road).
+  for (const std::string& id : bridge_->arrived()) incidents_.expectGone(id);
   incidents_.notice(scenario_obstacles_, t, s_.step_s, recorder_);
   sample_ = judge_.measure(t, x_, judged_, judged_lanes_, bridge_->egoCollisions());
   if (sample_.emergency.empty() && driver_.follower && driver_.follower->brakingInFallback()) {
@@ -466,9 +475,9 @@ eval::RunMetrics ClosedLoop::writeMetrics(const std::string& status, bool with_s
     m.planner_summary = summarize(driver_.follower->stats());
     m.planner_summary->controller = driver_.follower->trackerName();
   }
-  if (status != "ok") {
+  if (status != eval::kStatusOk) {
     m.status = status;
-    m.expectations_met = false;
+    if (!eval::succeeded(status)) m.expectations_met = false;
   }
   writeFileAtomically(out_dir_ / "metrics.json", eval::toJson(m, !repeatable_));
   writeFileAtomically(out_dir_ / "timing.json", eval::timingJson(m));

@@ -43,9 +43,10 @@ class ClosedLoop {
   ClosedLoop(const ClosedLoop&) = delete;
   ClosedLoop& operator=(const ClosedLoop&) = delete;
 
-  // Steps until the scenario's duration. Throws what fails on the way (SimulatorError when SUMO fails or
-  // loses the ego); everything measured until then stays for finish().
-  void run();
+  // Steps until the scenario's duration ("ok") or, on an open road, until the ego reaches the end of its route
+  // ("arrived"), and returns which. Throws what fails on the way (SimulatorError when SUMO fails or loses the
+  // ego); everything measured until then stays for finish().
+  std::string run();
 
   // Ends the run with `status` ("ok", or why it stopped): trace.csv flushed, SUMO closed (its outputs
   // complete), metrics.json (status, expectations), timing.json and events.csv written. The exit code is
@@ -113,6 +114,7 @@ class ClosedLoop {
   void advance(double t, const model::Input& u);
 
   void readOvs();
+  bool arrived() const;
   eval::TraceRow traceRow(double t, const model::Input& u) const;
   void recordTracking(eval::TraceRow& row);
   void applyOvEvents(double t);

@@ -32,15 +32,16 @@ RunResult runScenario(const RunOptions& options) {
   // Before anything can fail: a bad scenario must not leave an earlier run's success in --out.
   if (options.out_dir) clearRunOutputs(*options.out_dir);
   ClosedLoop loop(options);
+  std::string status;
   try {
-    loop.run();
+    status = loop.run();
   } catch (const std::exception& e) {
     // SUMO failed or lost the ego (or something else went wrong mid-run): keep what was measured.
     spdlog::error("{}", e.what());
     const bool simulator = dynamic_cast<const SimulatorError*>(&e) != nullptr;
     return loop.finish(std::string(simulator ? "simulator_error: " : "error: ") + e.what());
   }
-  return loop.finish("ok");
+  return loop.finish(status);
 }
 
 }  // namespace pfdrive::app

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "common/errors.hpp"
+#include "eval/metrics.hpp"
 
 namespace pfdrive::eval {
 
@@ -45,7 +46,7 @@ std::string errorMessage(const RunReport& r) {
     if (r.exit_code == 3) m += " (the simulator failed)";
   }
   if (!r.has_metrics) m += "; no metrics.json";
-  if (r.has_metrics && !r.status.empty() && r.status != "ok") m += ": " + r.status;
+  if (r.has_metrics && !r.status.empty() && !succeeded(r.status)) m += ": " + r.status;
   return m;
 }
 
@@ -173,7 +174,9 @@ JunitCase junitCase(const RunReport& r) {
     std::string missed;
     for (const std::string& e : r.expectations_failed) missed += (missed.empty() ? "" : "; ") + e;
     // expectations_met also needs status ok: a run that stopped early misses without a named expectation.
-    if (missed.empty()) missed = r.status.empty() || r.status == "ok" ? "an expectation" : "stopped early: " + r.status;
+    if (missed.empty()) {
+      missed = r.status.empty() || succeeded(r.status) ? "an expectation" : "stopped early: " + r.status;
+    }
     c.message = "missed: " + missed;
     c.details = "expectations missed:\n";
     for (const std::string& e : r.expectations_failed) c.details += "  " + e + "\n";

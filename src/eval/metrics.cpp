@@ -120,7 +120,7 @@ RunMetrics MetricsRecorder::finish(const scenario::Expectations& e, double wall_
   m.score_terms = closedLoopScore(m);
   m.score = m.score_terms.score;
   m.expectations_failed = checkExpectations(e, m);
-  m.expectations_met = m.expectations_failed.empty() && m.status == "ok";
+  m.expectations_met = m.expectations_failed.empty() && succeeded(m.status);
   return m;
 }
 

@@ -5,6 +5,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "eval/comfort.hpp"
@@ -119,6 +120,12 @@ struct ScoreTerms {
 // The ego may exceed the run's nominal speed by this much before a step counts against its speed-limit term.
 constexpr double kSpeedToleranceMps = 1.0;
 
+// How a run ended: its duration was up, or the ego reached the end of its (open) route; both are a
+// success. Any other status says why it stopped early.
+inline constexpr std::string_view kStatusOk = "ok";
+inline constexpr std::string_view kStatusArrived = "arrived";
+inline bool succeeded(std::string_view status) { return status == kStatusOk || status == kStatusArrived; }
+
 struct RunMetrics {
   std::string scenario;
   std::string planner;
@@ -136,7 +143,7 @@ struct RunMetrics {
   int lane_changes = 0;
   bool expectations_met = true;
   std::vector<std::string> expectations_failed;
-  std::string status = "ok";  // ok, or why the run stopped early
+  std::string status = "ok";  // ok, arrived (the end of an open route), or why the run stopped early
   std::optional<PlannerSummary> planner_summary;
   TrackingErrors tracking;
   // Safety and comfort.

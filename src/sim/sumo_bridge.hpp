@@ -63,12 +63,12 @@ class SumoBridge {
   // Ends the simulation and flushes SUMO's outputs (fcd.xml, ssm.xml); the destructor does it otherwise.
   virtual void close() = 0;
 
-  // The circuit's edges in driving order: `route` when given (each must exist), else found by following
+  // The road's edges in driving order: `route` when given (each must exist), else found by following
   // lane 0's links from the first edge until it closes (or ends). Throws InputError naming `key`.
   virtual std::vector<std::string> circuitEdges(const std::vector<std::string>& route,
                                                 const std::string& key) const = 0;
-  // Lane shapes of the chain; closed when the last edge leads into the first. The chain becomes the
-  // circuit the vehicles' routes go round.
+  // Lane shapes of the chain; closed when the last edge leads into the first. The chain becomes the road the
+  // vehicles' routes follow: round it in laps when it is closed, to its end when it is open.
   virtual road::Road buildRoad(const std::vector<std::string>& edges, const std::string& key) = 0;
 
   // Inserts the OVs at their starts (inserted by the next step()).
@@ -98,6 +98,9 @@ class SumoBridge {
   virtual void readTraffic(std::vector<OvObservation>& out) const = 0;
   // OV ids SUMO reported in a collision with the ego during the last step.
   virtual std::vector<std::string> egoCollisions() const = 0;
+  // The vehicles that reached the end of their route during the last step (on an open road, and those an
+  // event removed), and left the simulation.
+  virtual const std::vector<std::string>& arrived() const = 0;
   // False when SUMO no longer has the ego.
   virtual bool egoPresent() const = 0;
 

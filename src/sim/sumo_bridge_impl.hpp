@@ -67,13 +67,15 @@ inline std::string num(double v) {
   return buf;
 }
 
-// The circuit rotated to start at `first` and repeated `laps` times.
-inline std::vector<std::string> lapsFrom(const std::vector<std::string>& circuit, int first, int laps) {
+// A vehicle's route from edge `first` of the road: a closed road's edges rotated to start there and repeated
+// `laps` times; an open road's from there to its end.
+inline std::vector<std::string> routeFrom(const std::vector<std::string>& road, bool closed, int first, int laps) {
+  const int n = static_cast<int>(road.size());
+  if (!closed) return {road.begin() + first, road.end()};
   std::vector<std::string> out;
-  const int n = static_cast<int>(circuit.size());
   out.reserve(static_cast<std::size_t>(n * laps));
   for (int i = 0; i < n * laps; ++i) {
-    out.push_back(circuit[static_cast<std::size_t>((first + i) % n)]);
+    out.push_back(road[static_cast<std::size_t>((first + i) % n)]);
   }
   return out;
 }
@@ -108,6 +110,7 @@ class BridgeImpl : public SumoBridge {
   void readOvs(std::vector<OvObservation>& out) const override;
   void readTraffic(std::vector<OvObservation>& out) const override;
   std::vector<std::string> egoCollisions() const override;
+  const std::vector<std::string>& arrived() const override { return arrived_; }
   bool egoPresent() const override;
 
  private:
@@ -115,12 +118,14 @@ class BridgeImpl : public SumoBridge {
     double length_m = 0.0;
     double width_m = 0.0;
   };
-  std::vector<std::string> circuit_;
+  std::vector<std::string> circuit_;  // the road's edges in driving order
+  bool closed_ = true;                 // the road is a circuit: routes go round it in laps
   std::vector<std::string> ego_route_;
   int ego_route_edge_ = 0;  // index into circuit_ of the ego's current edge
   bool open_ = true;
   std::vector<std::string> present_;  // vehicle ids SUMO had after the last step, sorted
   std::vector<std::string> last_collisions_;
+  std::vector<std::string> arrived_;  // vehicles that reached the end of their route in the last step
   std::vector<std::pair<std::string, OvCache>> ov_cache_;
   std::vector<std::pair<std::string, double>> ov_cruise_speed_;
   std::vector<std::pair<std::string, double>> stopped_decel_;  // vehicles held by a stop event: their own decel
@@ -209,6 +214,7 @@ road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges, con
   try {
     road::Road road(std::move(shapes), closed);
     circuit_ = edges;
+    closed_ = closed;
     return road;
   } catch (const std::invalid_argument& e) {
     throw InputError(key + ": " + e.what());
@@ -238,7 +244,7 @@ void BridgeImpl<Api>::addOvs(const road::Road& road, const std::vector<scenario:
     const int laps = static_cast<int>(std::ceil(duration_s * t.max_speed_mps / road.length())) + 2;
     const std::string route = "pfdrive_route_" + ov.id;
     detail::sumoCall("adding " + ov.id, [&] {
-      Api::Route::add(route, detail::lapsFrom(circuit_, ep.edge, laps));
+      Api::Route::add(route, detail::routeFrom(circuit_, closed_, ep.edge, laps));
       Api::Vehicle::add(ov.id, route, type, "now", std::to_string(ov.start.lane), detail::num(ep.pos_m),
                         detail::num(ov.start.speed_mps));
       Api::Vehicle::setMaxSpeed(ov.id, std::max(ov.start.speed_mps, 0.0));
@@ -258,7 +264,7 @@ void BridgeImpl<Api>::addEgo(const road::Road& road, const model::State& x, cons
   const road::FrenetPoint f = road.toFrenet(front);
   const road::EdgePosition ep = road.edgePositionAt(f.s);
   ego_route_edge_ = ep.edge;
-  ego_route_ = detail::lapsFrom(circuit_, ep.edge, detail::kEgoRouteLaps);
+  ego_route_ = detail::routeFrom(circuit_, closed_, ep.edge, detail::kEgoRouteLaps);
   detail::sumoCall("adding the ego", [&] {
     Api::VehicleType::copy("DEFAULT_VEHTYPE", detail::kEgoType);
     Api::VehicleType::setLength(detail::kEgoType, g.length_m);
@@ -282,7 +288,7 @@ void BridgeImpl<Api>::addEgo(const road::Road& road, const model::State& x, cons
 
 template <class Api>
 void BridgeImpl<Api>::extendEgoRoute(int current_edge_index) {
-  if (current_edge_index == ego_route_edge_) {
+  if (!closed_ || current_edge_index == ego_route_edge_) {
     return;
   }
   const int n = static_cast<int>(circuit_.size());
@@ -293,7 +299,7 @@ void BridgeImpl<Api>::extendEgoRoute(int current_edge_index) {
   ego_route_edge_ = current_edge_index;
   if (passed == 0) {
     // A full lap since the route was set: renew it from the current edge.
-    ego_route_ = detail::lapsFrom(circuit_, current_edge_index, detail::kEgoRouteLaps);
+    ego_route_ = detail::routeFrom(circuit_, closed_, current_edge_index, detail::kEgoRouteLaps);
     try {
       Api::Vehicle::setRoute(kEgoId, ego_route_);
     } catch (const libsumo::TraCIException&) {
@@ -397,6 +403,7 @@ void BridgeImpl<Api>::step() {
   present_.assign(ids.begin(), ids.end());  // the strings of the last step keep their storage
   std::sort(present_.begin(), present_.end());
   last_collisions_ = detail::sumoCall("collisions", [] { return Api::collidedWith(kEgoId); });
+  arrived_ = detail::sumoCall("Simulation.getArrivedIDList", [] { return Api::Simulation::getArrivedIDList(); });
 }
 
 template <class Api>

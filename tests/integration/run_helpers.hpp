@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -187,6 +188,39 @@ inline std::vector<std::pair<double, double>> fcdSpeeds(const RunOutput& r, cons
   std::vector<std::pair<double, double>> out;
   for (const FcdRecord& rec : fcdRecords(r, id)) out.emplace_back(rec.time, rec.speed);
   return out;
+}
+
+// The ego's speed as SUMO holds it (fcd.xml) against its own (trace.csv), step by step.
+struct EgoSpeedInSumo {
+  std::size_t steps = 0;      // fcd.xml rows of the ego
+  std::size_t unmatched = 0;  // of which at a time trace.csv has no row for
+  double max_abs_dv = 0.0;    // the largest |fcd - trace| [m/s]
+  double worst_t_s = 0.0;     // where it was
+  int lane_switches = 0;      // steps where SUMO's lane of the ego changed within an edge
+  int edge_switches = 0;      // steps where its edge changed
+};
+
+inline EgoSpeedInSumo egoSpeedInSumo(const RunOutput& r) {
+  const Trace t = readTrace(r);
+  std::map<long, double> trace_speed;  // by the step's time in ms
+  for (std::size_t i = 0; i < t.rows; ++i) trace_speed[std::lround(t["t_s"][i] * 1000.0)] = t["v_mps"][i];
+  const std::vector<FcdRecord> fcd = fcdRecords(r, "ego");
+  const auto edge = [](const std::string& lane) { return lane.substr(0, lane.rfind('_')); };
+  EgoSpeedInSumo e;
+  e.steps = fcd.size();
+  for (std::size_t i = 0; i < fcd.size(); ++i) {
+    const auto it = trace_speed.find(std::lround(fcd[i].time * 1000.0));
+    if (it == trace_speed.end()) {
+      ++e.unmatched;
+    } else if (std::abs(fcd[i].speed - it->second) > e.max_abs_dv) {
+      e.max_abs_dv = std::abs(fcd[i].speed - it->second);
+      e.worst_t_s = fcd[i].time;
+    }
+    if (i > 0 && fcd[i].lane != fcd[i - 1].lane) {
+      ++(edge(fcd[i].lane) == edge(fcd[i - 1].lane) ? e.lane_switches : e.edge_switches);
+    }
+  }
+  return e;
 }
 
 }  // namespace pfdrive::test

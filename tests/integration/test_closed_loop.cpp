@@ -122,24 +122,13 @@ TEST(ClosedLoop, NetSurvivesEightMinutesOfLaneChangingTraffic) {
 TEST(ClosedLoop, SumoSeesTheEgosOwnSpeedAtEveryStep) {
   const RunOutput r = runPfdrive("run --planner pf --duration 60", "sumo_speed");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const Trace t = readTrace(r);
-  std::map<long, double> trace_speed;  // by the step's time in ms
-  for (std::size_t i = 0; i < t.rows; ++i) trace_speed[std::lround(t["t_s"][i] * 1000.0)] = t["v_mps"][i];
-  const std::vector<FcdRecord> fcd = fcdRecords(r, "ego");
-  ASSERT_GE(fcd.size() + 1, t.rows);
-  int lane_switches = 0, edge_switches = 0;
-  for (std::size_t i = 0; i < fcd.size(); ++i) {
-    const auto it = trace_speed.find(std::lround(fcd[i].time * 1000.0));
-    ASSERT_NE(it, trace_speed.end()) << "fcd.xml time " << fcd[i].time << " is not a step of trace.csv";
-    EXPECT_NEAR(fcd[i].speed, it->second, 0.01) << "t = " << fcd[i].time << " on " << fcd[i].lane;
-    if (i > 0 && fcd[i].lane != fcd[i - 1].lane) {
-      const auto edge = [](const std::string& lane) { return lane.substr(0, lane.rfind('_')); };
-      ++(edge(fcd[i].lane) == edge(fcd[i - 1].lane) ? lane_switches : edge_switches);
-    }
-  }
+  const EgoSpeedInSumo e = egoSpeedInSumo(r);
+  EXPECT_GE(e.steps, 2400u);
+  EXPECT_EQ(e.unmatched, 0u);
+  EXPECT_LE(e.max_abs_dv, 0.01) << "at t = " << e.worst_t_s;
   // The minute holds both kinds of switch, at which the speed used to jump.
-  EXPECT_GE(lane_switches, 2);
-  EXPECT_GE(edge_switches, 2);
+  EXPECT_GE(e.lane_switches, 2);
+  EXPECT_GE(e.edge_switches, 2);
 }
 
 TEST(ClosedLoop, SameSeedGivesTheSameTrace) {
