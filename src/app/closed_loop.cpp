@@ -23,6 +23,11 @@ constexpr std::uint64_t kPlantSeedSalt = 0x5eed0f9a1a47ULL;  // the plant's nois
 // Loads the scenario named by the options, or the embedded default (whose net is written to the run
 // directory once that is known).
 scenario::Scenario loadRequested(const RunOptions& options) {
+  if (options.sumocfg) {
+    if (options.scenario) throw InputError("--sumocfg: takes no SCENARIO file (the configuration is the scenario)");
+    return scenario::sumocfgScenario(*options.sumocfg, options.ego_route);
+  }
+  if (!options.ego_route.empty()) throw InputError("--ego-route: needs --sumocfg");
   if (options.scenario) {
     return scenario::loadScenario(*options.scenario);
   }
@@ -114,7 +119,7 @@ std::filesystem::path openRunDirectory(const RunOptions& options, scenario::Scen
     throw InputError(out_dir.string() + ": cannot create the run directory: " + ec.message());
   }
   if (!options.out_dir) clearRunOutputs(out_dir);
-  if (!options.scenario) {
+  if (!options.scenario && !options.sumocfg) {
     const EmbeddedScenario& e = embeddedDefault();
     s.net = out_dir / e.net_name;
     writeText(s.net, e.net_xml);
@@ -142,7 +147,7 @@ sim::SumoOptions sumoOptions(const RunOptions& options, const scenario::Scenario
 // The circuit as SUMO has it, checked against the scenario.
 road::Road circuitRoad(sim::SumoBridge& bridge, const scenario::Scenario& s) {
   const std::string file = s.file.string();
-  const std::vector<std::string> edges = bridge.circuitEdges(s.route, file + ": route");
+  const std::vector<std::string> edges = bridge.circuitEdges(s.route, file + ": " + s.route_key);
   road::Road road = bridge.buildRoad(edges, file + ": net");
   if (road.laneCount() < 2) {
     throw InputError(file + ": net: the circuit needs at least two lanes; " + s.net.string() + " has " +
@@ -262,6 +267,14 @@ std::optional<eval::PlanWriter> ClosedLoop::openPlanWriter() const {
 // SUMO's time then: the run's t = 0.
 double ClosedLoop::placeVehicles() {
   bridge_->addOvs(road_, s_.ovs, s_.duration_s);
+  // SUMO's own traffic runs until the ego departs.
+  if (options_.ego_depart_s) {
+    const double depart_s = *options_.ego_depart_s;
+    if (!(std::isfinite(depart_s) && depart_s >= 0.0 && depart_s <= scenario::kMaxDurationS)) {
+      throw InputError(fmt::format("--ego-depart: must be a finite time from 0 to {:g} s", scenario::kMaxDurationS));
+    }
+    while (bridge_->time() + 0.5 * s_.step_s < depart_s) bridge_->step();
+  }
   bridge_->addEgo(road_, x_, s_.ego.vehicle.geometry, s_.ego.sensing_range_m);
   bridge_->step();
   std::vector<sim::OvObservation> inserted;

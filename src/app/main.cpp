@@ -121,9 +121,10 @@ int withExitCodes(F&& subcommand) {
 struct RunArgs {
   CLI::App* command = nullptr;
   pfdrive::app::RunOptions ro;
-  std::string scenario, planner, out, controller, budget, screenshot, junit;
+  std::string scenario, planner, out, controller, budget, screenshot, junit, sumocfg, ego_route;
   std::uint64_t seed = 0;
   double duration = 0.0;
+  double ego_depart = 0.0;
 };
 
 void addRunCommand(CLI::App& app, RunArgs& a) {
@@ -131,6 +132,13 @@ void addRunCommand(CLI::App& app, RunArgs& a) {
       app.add_subcommand("run", "Run one scenario in closed loop with SUMO (headless, or sumo-gui with --gui)");
   a.command = run;
   run->add_option("SCENARIO", a.scenario, "Scenario YAML file (default: the embedded scenarios/traffic_jam.yaml)");
+  run->add_option("--sumocfg", a.sumocfg,
+                  "Instead of SCENARIO: a SUMO configuration (its net and traffic), with the ego on --ego-route");
+  run->add_option("--ego-route", a.ego_route,
+                  "With --sumocfg: the ego's route, edges separated by spaces as in SUMO's edges attribute "
+                  "(\"E1 E2 E3\"); the ego starts at its beginning, standing, in lane 0");
+  run->add_option("--ego-depart", a.ego_depart,
+                  "SUMO's time at which the ego enters [s]; the traffic runs before (default: at once)");
   run->add_option("--planner", a.planner,
                   "Ego planner/driver: " + pfdrive::describedNames(pfdrive::planner::kPlanners) +
                       " (default: the scenario's ego.driver.name)");
@@ -165,6 +173,13 @@ void addRunCommand(CLI::App& app, RunArgs& a) {
 int runCommand(RunArgs& a) {
   pfdrive::app::RunOptions& ro = a.ro;
   if (!a.scenario.empty()) ro.scenario = a.scenario;
+  if (!a.sumocfg.empty()) ro.sumocfg = a.sumocfg;
+  if (a.command->count("--ego-route") > 0) {
+    std::istringstream edges(a.ego_route);
+    for (std::string e; edges >> e;) ro.ego_route.push_back(e);
+    if (ro.ego_route.empty()) throw pfdrive::InputError("--ego-route: must name at least one edge");
+  }
+  if (a.command->count("--ego-depart") > 0) ro.ego_depart_s = a.ego_depart;
   if (!a.planner.empty()) ro.planner = a.planner;
   if (a.command->count("--seed") > 0) ro.seed = a.seed;
   if (a.command->count("--duration") > 0) ro.duration_s = a.duration;

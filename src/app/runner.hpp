@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "eval/metrics.hpp"
 #include "planner/registry.hpp"
@@ -12,14 +13,18 @@
 namespace pfdrive::app {
 
 struct RunOptions {
-  std::optional<std::filesystem::path> scenario;  // empty: the embedded default
-  std::optional<std::string> planner;             // overrides ego.driver.name: a planner::kPlanners name
-  std::optional<std::uint64_t> seed;              // overrides seed
-  std::optional<double> duration_s;               // overrides duration_s
-  std::optional<std::filesystem::path> out_dir;   // default runs/<scenario>-<planner>-seed<N>
-  std::optional<std::string> controller;          // "nmpc" or "feedforward": overrides ego.driver.controller
-  std::optional<std::string> budget;              // a planner::kBudgetModes name: overrides ego.driver.pf.budget.mode
-  bool particles = false;                         // write particles.csv (the PF planner's particles of every cycle)
+  std::optional<std::filesystem::path> scenario;  // empty: the embedded default (or sumocfg's)
+  // Instead of a scenario: a SUMO configuration, and the ego's route through its net (scenario::sumocfgScenario).
+  std::optional<std::filesystem::path> sumocfg;
+  std::vector<std::string> ego_route;
+  std::optional<double> ego_depart_s;            // SUMO's time at which the ego enters (the traffic runs before) [s]
+  std::optional<std::string> planner;            // overrides ego.driver.name: a planner::kPlanners name
+  std::optional<std::uint64_t> seed;             // overrides seed
+  std::optional<double> duration_s;              // overrides duration_s
+  std::optional<std::filesystem::path> out_dir;  // default runs/<scenario>-<planner>-seed<N>
+  std::optional<std::string> controller;         // "nmpc" or "feedforward": overrides ego.driver.controller
+  std::optional<std::string> budget;             // a planner::kBudgetModes name: overrides ego.driver.pf.budget.mode
+  bool particles = false;                        // write particles.csv (the PF planner's particles of every cycle)
   bool quiet = false;
   bool gui = false;           // run in sumo-gui with the live view (plan and particles drawn every cycle)
   double gui_delay_ms = 0.0;  // sumo-gui's delay per simulated second [ms] (1000: about real time)

@@ -19,6 +19,7 @@
 #include <iomanip>
 #include <limits>
 #include <optional>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -929,7 +930,8 @@ SumoInputs parseSumo(const Field& f, const std::filesystem::path& base_dir, doub
       key("additional", [&](const Field& v) { in.additional = parseFiles(v, base_dir); }),
       key("vehicles",
           [&](const Field& v) {
-            for (const Field& item : v.list()) in.vehicles.push_back(parseDemandVehicle(item, duration_s, ovs, in.vehicles));
+            for (const Field& item : v.list())
+              in.vehicles.push_back(parseDemandVehicle(item, duration_s, ovs, in.vehicles));
           }),
   });
   if (in.empty()) f.fail("must name a config, routes or additional files");
@@ -1256,7 +1258,10 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& display_
   return parseRoot(Field(root, "", display_name), display_name, base_dir);
 }
 
-Scenario loadScenario(const std::filesystem::path& file) {
+namespace {
+
+// The text of a regular file of at most kMaxScenarioBytes; `what` names it in the message when it is larger.
+std::string readInputFile(const std::filesystem::path& file, const std::string& what) {
   // Checked before the file is opened: opening a named pipe waits for a writer, and /dev/zero never ends.
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(file, ec);  // through symlinks
@@ -1271,10 +1276,58 @@ Scenario loadScenario(const std::filesystem::path& file) {
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
   if (text.size() > kMaxScenarioBytes) {
-    throw InputError(file.string() + ": more than " + std::to_string(kMaxScenarioBytes) +
-                     " bytes, too large for a scenario");
+    throw InputError(file.string() + ": more than " + std::to_string(kMaxScenarioBytes) + " bytes, too large for " +
+                     what);
   }
-  return parseScenario(text, file.string(), file.parent_path());
+  return text;
+}
+
+// A run directory's name from a file's: its characters outside [A-Za-z0-9_.-] become '_'.
+std::string nameFrom(const std::filesystem::path& file) {
+  std::string name = file.stem().string();
+  for (char& c : name) {
+    if (!isValidIdChar(c)) c = '_';
+  }
+  if (name.empty() || name == "." || name == "..") name = "sumocfg";
+  return name.substr(0, kMaxNameChars);
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::filesystem::path& file) {
+  return parseScenario(readInputFile(file, "a scenario"), file.string(), file.parent_path());
+}
+
+Scenario sumocfgScenario(const std::filesystem::path& config, const std::vector<std::string>& route) {
+  const std::string text = readInputFile(config, "a SUMO configuration");
+  // <net-file value="..."/>, as SUMO writes and reads it; SUMO itself reads the rest of the file.
+  static const std::regex kNetFile(R"re(<net-file\s+value\s*=\s*"([^"]*)")re");
+  std::smatch m;
+  if (!std::regex_search(text, m, kNetFile) || m[1].str().empty()) {
+    throw InputError(config.string() + ": no <net-file value=\"...\"/> in the configuration");
+  }
+  const std::string net = m[1].str();
+  if (net.find(',') != std::string::npos) {
+    throw InputError(config.string() + ": net-file: one net, got " + inQuotes(net));
+  }
+  if (route.empty()) throw InputError("--ego-route: must name at least one edge");
+  Scenario s;
+  s.file = config.string();
+  s.name = nameFrom(config);
+  const std::filesystem::path net_path = net;
+  s.net = net_path.is_relative() ? (config.parent_path() / net_path).lexically_normal() : net_path;
+  s.route = route;
+  s.route_key = "--ego-route";
+  s.preferred_lane = 0;
+  s.duration_s = 3600.0;
+  s.ego.start.lane = 0;
+  s.ego.start.s_m = 0.5 * s.ego.vehicle.geometry.length_m + 0.5;
+  s.ego.start.speed_mps = 0.0;
+  s.ego.driver.name = "pf";
+  s.sumo.config = config;
+  s.expectations.no_collision = true;
+  s.expectations.no_road_departure = true;
+  return s;
 }
 
 void validateAgainstRoad(const Scenario& s, int lane_count, double circuit_length_m,

@@ -150,10 +150,11 @@ struct SumoInputs {
 
 struct Scenario {
   std::string name;
-  std::filesystem::path file;      // where it was loaded from ("<embedded>/..." for the built-in one)
-  std::filesystem::path net;       // resolved path of the .net.xml
-  std::vector<std::string> route;  // edges of the circuit in driving order; empty = follow the links
-  int preferred_lane = 1;          // lane index the ego prefers (the inner lane of the circuit)
+  std::filesystem::path file;       // where it was loaded from ("<embedded>/..." for the built-in one)
+  std::filesystem::path net;        // resolved path of the .net.xml
+  std::vector<std::string> route;   // edges of the road in driving order; empty = follow the links
+  std::string route_key = "route";  // how errors name it (--ego-route when it came from the command line)
+  int preferred_lane = 1;           // lane index the ego prefers (the inner lane of the circuit)
   double duration_s = 60.0;
   double step_s = 0.025;
   std::uint64_t seed = 1;

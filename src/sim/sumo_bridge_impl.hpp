@@ -54,7 +54,8 @@ auto sumoCall(const What& what, F&& f) -> decltype(f()) {
 
 // The body-box centre of a vehicle SUMO places by its front-bumper centre.
 inline geometry::Vec2 bodyCentre(const libsumo::TraCIPosition& front, double heading_rad, double length_m) {
-  return geometry::Vec2(front.x, front.y) - 0.5 * length_m * geometry::Vec2(std::cos(heading_rad), std::sin(heading_rad));
+  return geometry::Vec2(front.x, front.y) -
+         0.5 * length_m * geometry::Vec2(std::cos(heading_rad), std::sin(heading_rad));
 }
 
 // SUMO's navigational angle: degrees, 0 = north, clockwise.
@@ -119,7 +120,7 @@ class BridgeImpl : public SumoBridge {
     double width_m = 0.0;
   };
   std::vector<std::string> circuit_;  // the road's edges in driving order
-  bool closed_ = true;                 // the road is a circuit: routes go round it in laps
+  bool closed_ = true;                // the road is a circuit: routes go round it in laps
   std::vector<std::string> ego_route_;
   int ego_route_edge_ = 0;  // index into circuit_ of the ego's current edge
   bool open_ = true;
@@ -130,6 +131,8 @@ class BridgeImpl : public SumoBridge {
   std::vector<std::pair<std::string, double>> ov_cruise_speed_;
   std::vector<std::pair<std::string, double>> stopped_decel_;  // vehicles held by a stop event: their own decel
   void extendEgoRoute(int current_edge_index);
+  // Some lane of edge `from` links into edge `to`.
+  bool leadsInto(const std::string& from, const std::string& to) const;
   bool present(const std::string& id) const;
 };
 
@@ -157,6 +160,10 @@ std::vector<std::string> BridgeImpl<Api>::circuitEdges(const std::vector<std::st
       if (std::find(all.begin(), all.end(), route[i]) == all.end()) {
         throw InputError(key + "[" + std::to_string(i) + "]: edge \"" + route[i] + "\" is not in the net");
       }
+      if (i > 0 && !leadsInto(route[i - 1], route[i])) {
+        throw InputError(key + "[" + std::to_string(i) + "]: edge \"" + route[i] + "\" does not follow \"" +
+                         route[i - 1] + "\" (no lane of \"" + route[i - 1] + "\" leads into it)");
+      }
     }
     return route;
   }
@@ -182,6 +189,20 @@ std::vector<std::string> BridgeImpl<Api>::circuitEdges(const std::vector<std::st
 }
 
 template <class Api>
+bool BridgeImpl<Api>::leadsInto(const std::string& from, const std::string& to) const {
+  const int lanes = detail::sumoCall("Edge.getLaneNumber", [&] { return Api::Edge::getLaneNumber(from); });
+  for (int i = 0; i < lanes; ++i) {
+    const std::string lane = from + "_" + std::to_string(i);
+    for (const auto& link : detail::sumoCall("Lane.getLinks", [&] { return Api::Lane::getLinks(lane); })) {
+      if (detail::sumoCall("Lane.getEdgeID", [&] { return Api::Lane::getEdgeID(link.approachedLane); }) == to) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+template <class Api>
 road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges, const std::string& key) {
   std::vector<road::EdgeShape> shapes;
   for (const std::string& edge : edges) {
@@ -203,14 +224,7 @@ road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges, con
     shapes.push_back(std::move(es));
   }
   // Closed when the last edge leads into the first.
-  bool closed = false;
-  const auto links = detail::sumoCall("Lane.getLinks", [&] { return Api::Lane::getLinks(edges.back() + "_0"); });
-  for (const auto& link : links) {
-    if (detail::sumoCall("Lane.getEdgeID", [&] { return Api::Lane::getEdgeID(link.approachedLane); }) ==
-        edges.front()) {
-      closed = true;
-    }
-  }
+  const bool closed = edges.size() > 1 && leadsInto(edges.back(), edges.front());
   try {
     road::Road road(std::move(shapes), closed);
     circuit_ = edges;

@@ -48,5 +48,43 @@ TEST(OpenRoutes, EveryBaselineArrivesWithoutCollisionOrDeparture) {
   }
 }
 
+// A SUMO user's configuration, no YAML written: the config's net and flow, the ego on --ego-route.
+TEST(OpenRoutes, ASumocfgAndAnEgoRouteRunWithoutAScenarioFile) {
+  const std::string cfg = testData("demand/open2.sumocfg");
+  const RunOutput r =
+      runPfdrive("run --sumocfg " + cfg + " --ego-route \"in curve out\" --ego-depart 20 -q", "sumocfg_cli");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto m = readMetrics(r);
+  EXPECT_EQ(m["scenario"], "open2");
+  EXPECT_EQ(m["planner"], "pf");
+  EXPECT_EQ(m["status"], "arrived");
+  EXPECT_EQ(m["collisions"], 0);
+  EXPECT_EQ(m["road_departures"], 0);
+  // The flow ran for 20 s before the ego entered: its first vehicle is ahead, and fcd.xml has the ego from then.
+  const std::vector<FcdRecord> ego = fcdRecords(r, "ego");
+  ASSERT_FALSE(ego.empty());
+  EXPECT_NEAR(ego.front().time, 20.0, 0.05);
+  EXPECT_FALSE(fcdRecords(r, "cars.0").empty());
+}
+
+TEST(OpenRoutes, ABadEgoRouteOrConfigIsBadInputNamingIt) {
+  const std::string cfg = testData("demand/open2.sumocfg");
+  const CommandOutput gap = runShell(std::string(PFDRIVE_BINARY) + " run -q --sumocfg " + cfg +
+                                     " --ego-route \"in out\" --out " + (freshDir("sumocfg_gap") / "run").string());
+  EXPECT_EQ(gap.exit_code, 2) << gap.text;
+  EXPECT_EQ(lastLine(gap.text),
+            "pfdrive: error: " + cfg +
+                ": --ego-route[1]: edge \"out\" does not follow \"in\" (no lane of \"in\" leads into it)");
+  const CommandOutput alone = runShell(std::string(PFDRIVE_BINARY) + " run -q --ego-route in");
+  EXPECT_EQ(alone.exit_code, 2) << alone.text;
+  EXPECT_EQ(lastLine(alone.text), "pfdrive: error: --ego-route: needs --sumocfg");
+  const std::string not_a_config = testData("demand/open2_flows.rou.xml");
+  const CommandOutput no_net =
+      runShell(std::string(PFDRIVE_BINARY) + " run -q --sumocfg " + not_a_config + " --ego-route in");
+  EXPECT_EQ(no_net.exit_code, 2) << no_net.text;
+  EXPECT_EQ(lastLine(no_net.text),
+            "pfdrive: error: " + not_a_config + ": no <net-file value=\"...\"/> in the configuration");
+}
+
 }  // namespace
 }  // namespace pfdrive::test

@@ -714,10 +714,11 @@ TEST(ValidateAgainstRoad, LaneIndicesMustExist) {
 }
 
 TEST(ValidateAgainstRoad, EventsOfSumosVehiclesMustFitTheRoadToo) {
-  const Scenario s = parseScenario(std::string(kMinimal) +
-                                       "sumo:\n  routes: f.rou.xml\n  vehicles:\n    - id: f.0\n      events: [{t_s: 1, "
-                                       "action: stop, decel_mps2: 2}, {t_s: 3, action: teleport, lane: 5, s_m: 10}]\n",
-                                   "road.yaml", ".");
+  const Scenario s =
+      parseScenario(std::string(kMinimal) +
+                        "sumo:\n  routes: f.rou.xml\n  vehicles:\n    - id: f.0\n      events: [{t_s: 1, "
+                        "action: stop, decel_mps2: 2}, {t_s: 3, action: teleport, lane: 5, s_m: 10}]\n",
+                    "road.yaml", ".");
   ASSERT_EQ(s.sumo.vehicles.size(), 1u);
   EXPECT_EQ(s.sumo.routes, std::vector<std::filesystem::path>{"f.rou.xml"});
   EXPECT_EQ(inputErrorOf([&] { validateAgainstRoad(s, kLanes, kCircuit_m); }),
