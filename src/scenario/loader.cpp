@@ -836,6 +836,17 @@ std::string parseOvId(const Field& f, const std::vector<OvSpec>& earlier, std::s
   return id;
 }
 
+// A vehicle's events, sorted by t_s.
+std::vector<OvEvent> parseEvents(const Field& f, const OvType& type, double duration_s) {
+  std::vector<OvEvent> events;
+  std::optional<double> previous_t_s;
+  for (const Field& e : f.list()) {
+    events.push_back(parseEvent(e, type, duration_s, previous_t_s));
+    previous_t_s = events.back().t_s;
+  }
+  return events;
+}
+
 OvSpec parseOv(const Field& f, double duration_s, const std::vector<OvSpec>& earlier) {
   OvSpec ov;
   f.map({
@@ -847,14 +858,7 @@ OvSpec parseOv(const Field& f, double duration_s, const std::vector<OvSpec>& ear
           [&](const Field& v) {
             ov.start.speed_mps = v.number(Range::nonNegative().atMost(ov.type.max_speed_mps, "type.max_speed_mps"));
           }),
-      key("events",
-          [&](const Field& v) {
-            std::optional<double> previous_t_s;
-            for (const Field& e : v.list()) {
-              ov.events.push_back(parseEvent(e, ov.type, duration_s, previous_t_s));
-              previous_t_s = ov.events.back().t_s;
-            }
-          }),
+      key("events", [&](const Field& v) { ov.events = parseEvents(v, ov.type, duration_s); }),
   });
   return ov;
 }
@@ -908,15 +912,7 @@ OvSpec parseDemandVehicle(const Field& f, double duration_s, const std::vector<O
             }
           })
           .required(),
-      key("events",
-          [&](const Field& list) {
-            std::optional<double> previous_t_s;
-            for (const Field& e : list.list()) {
-              v.events.push_back(parseEvent(e, v.type, duration_s, previous_t_s));
-              previous_t_s = v.events.back().t_s;
-            }
-          })
-          .required(),
+      key("events", [&](const Field& list) { v.events = parseEvents(list, v.type, duration_s); }).required(),
   });
   return v;
 }
