@@ -25,9 +25,9 @@ constexpr std::uint64_t kPlantSeedSalt = 0x5eed0f9a1a47ULL;  // the plant's nois
 scenario::Scenario loadRequested(const RunOptions& options) {
   if (options.sumocfg) {
     if (options.scenario) throw InputError("--sumocfg: takes no SCENARIO file (the configuration is the scenario)");
-    return scenario::sumocfgScenario(*options.sumocfg, options.ego_route);
+    return scenario::sumocfgScenario(*options.sumocfg, options.ego_route.value_or(std::vector<std::string>{}));
   }
-  if (!options.ego_route.empty()) throw InputError("--ego-route: needs --sumocfg");
+  if (options.ego_route) throw InputError("--ego-route: needs --sumocfg");
   if (options.scenario) {
     return scenario::loadScenario(*options.scenario);
   }

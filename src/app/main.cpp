@@ -176,8 +176,8 @@ int runCommand(RunArgs& a) {
   if (!a.sumocfg.empty()) ro.sumocfg = a.sumocfg;
   if (a.command->count("--ego-route") > 0) {
     std::istringstream edges(a.ego_route);
-    for (std::string e; edges >> e;) ro.ego_route.push_back(e);
-    if (ro.ego_route.empty()) throw pfdrive::InputError("--ego-route: must name at least one edge");
+    ro.ego_route.emplace();
+    for (std::string e; edges >> e;) ro.ego_route->push_back(e);
   }
   if (a.command->count("--ego-depart") > 0) ro.ego_depart_s = a.ego_depart;
   if (!a.planner.empty()) ro.planner = a.planner;

@@ -16,7 +16,7 @@ struct RunOptions {
   std::optional<std::filesystem::path> scenario;  // empty: the embedded default (or sumocfg's)
   // Instead of a scenario: a SUMO configuration, and the ego's route through its net (scenario::sumocfgScenario).
   std::optional<std::filesystem::path> sumocfg;
-  std::vector<std::string> ego_route;
+  std::optional<std::vector<std::string>> ego_route;  // --ego-route's edges, as given (maybe none)
   std::optional<double> ego_depart_s;            // SUMO's time at which the ego enters (the traffic runs before) [s]
   std::optional<std::string> planner;            // overrides ego.driver.name: a planner::kPlanners name
   std::optional<std::uint64_t> seed;             // overrides seed

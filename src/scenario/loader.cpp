@@ -817,6 +817,11 @@ Fault parseFault(const Field& f, double duration_s, std::optional<double> previo
   return fault;
 }
 
+// `p` as named in a file of folder `base_dir`: a relative path is taken from there (an empty folder is here).
+std::filesystem::path resolvedAgainst(const std::filesystem::path& p, const std::filesystem::path& base_dir) {
+  return p.is_relative() && !base_dir.empty() ? (base_dir / p).lexically_normal() : p;
+}
+
 bool isValidIdChar(char c) {
   return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.' || c == '-';
 }
@@ -883,8 +888,7 @@ std::vector<std::string> parseRoute(const Field& f) {
 
 // A file named relative to the scenario's folder (the folder SUMO resolves nothing against: it runs here).
 std::filesystem::path scenarioRelative(const Field& f, const std::filesystem::path& base_dir) {
-  const std::filesystem::path p = f.text();
-  return p.is_relative() && !base_dir.empty() ? (base_dir / p).lexically_normal() : p;
+  return resolvedAgainst(f.text(), base_dir);
 }
 
 // One file or a list of them.
@@ -987,8 +991,7 @@ Scenario parseRoot(const Field& root, const std::string& display_name, const std
       key("net",
           [&](const Field& v) {
             // Existence is the runner's to check: it knows whether the net comes from disk or is embedded.
-            const std::filesystem::path net = v.text();
-            s.net = net.is_relative() && !base_dir.empty() ? (base_dir / net).lexically_normal() : net;
+            s.net = resolvedAgainst(v.text(), base_dir);
           })
           .required(),
       key("route", [&](const Field& v) { s.route = parseRoute(v); }),
@@ -1310,8 +1313,7 @@ Scenario sumocfgScenario(const std::filesystem::path& config, const std::vector<
   Scenario s;
   s.file = config.string();
   s.name = nameFrom(config);
-  const std::filesystem::path net_path = net;
-  s.net = net_path.is_relative() ? (config.parent_path() / net_path).lexically_normal() : net_path;
+  s.net = resolvedAgainst(net, config.parent_path());
   s.route = route;
   s.route_key = "--ego-route";
   s.preferred_lane = 0;

@@ -114,15 +114,21 @@ std::string oneLine(std::string text) {
   return text;
 }
 
+// The files' paths, `separator` between them.
+std::string joinedPaths(const std::vector<std::filesystem::path>& files, const std::string& separator) {
+  std::string list;
+  for (const auto& f : files) list += (list.empty() ? "" : separator) + f.string();
+  return list;
+}
+
 // The start of the message when SUMO refuses what it was given: the net, and the demand files when there are any
 // (SUMO's own reason, which follows, names the file at fault).
 std::string cannotLoad(const SumoOptions& options) {
   if (options.demand.empty()) return options.net_display + ": SUMO cannot load the net " + options.net.string();
   const scenario::SumoInputs& d = options.demand;
-  std::string files;
-  for (const auto* list : {&d.routes, &d.additional}) {
-    for (const auto& f : *list) files += (files.empty() ? "" : ", ") + f.string();
-  }
+  std::vector<std::filesystem::path> all = d.routes;
+  all.insert(all.end(), d.additional.begin(), d.additional.end());
+  std::string files = joinedPaths(all, ", ");
   if (!d.config.empty()) files = d.config.string() + (files.empty() ? "" : " and " + files);
   return options.demand_display + ": SUMO cannot load " + files + " with the net " + options.net.string();
 }
@@ -256,13 +262,10 @@ std::vector<std::string> detail::sumoArguments(const SumoOptions& options) {
   // The config first: the options after it replace its own.
   const scenario::SumoInputs& demand = options.demand;
   if (!demand.config.empty()) args.insert(args.begin(), {"--configuration-file", demand.config.string()});
-  const auto joined = [](const std::vector<std::filesystem::path>& files) {
-    std::string list;
-    for (const auto& f : files) list += (list.empty() ? "" : ",") + f.string();
-    return list;
-  };
-  if (!demand.routes.empty()) args.insert(args.end(), {"--route-files", joined(demand.routes)});
-  if (!demand.additional.empty()) args.insert(args.end(), {"--additional-files", joined(demand.additional)});
+  if (!demand.routes.empty()) args.insert(args.end(), {"--route-files", joinedPaths(demand.routes, ",")});
+  if (!demand.additional.empty()) {
+    args.insert(args.end(), {"--additional-files", joinedPaths(demand.additional, ",")});
+  }
   if (!options.fcd_output.empty()) {
     args.insert(args.end(), {"--fcd-output", options.fcd_output.string()});
   }
