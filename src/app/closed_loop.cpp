@@ -150,7 +150,7 @@ road::Road circuitRoad(sim::SumoBridge& bridge, const scenario::Scenario& s) {
   const std::vector<std::string> edges = bridge.circuitEdges(s.route, file + ": " + s.route_key);
   road::Road road = bridge.buildRoad(edges, file + ": net");
   if (road.laneCount() < 2) {
-    throw InputError(file + ": net: the circuit needs at least two lanes; " + s.net.string() + " has " +
+    throw InputError(file + ": net: the road needs at least two lanes; " + s.net.string() + " has " +
                      std::to_string(road.laneCount()));
   }
   scenario::validateAgainstRoad(s, road.laneCount(), road.length(), [&road](int lane) { return road.laneWidth(lane); });
