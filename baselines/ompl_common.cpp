@@ -52,7 +52,8 @@ road::Pose sampleRoadPose(const Context& c, const model::VehicleGeometry& g, omp
                           double spread_rad) {
   const road::Road& road = *c.road;
   const double sr = rng.uniformReal(s_lo, s_hi);
-  const double d = rng.uniformReal(road.rightEdge() + 0.5 * g.width_m, road.leftEdge() - 0.5 * g.width_m);
+  const road::Strip paved = road.paved(road.wrap(c.s0 + sr));
+  const double d = rng.uniformReal(paved.right_m + 0.5 * g.width_m, paved.left_m - 0.5 * g.width_m);
   const road::Pose centre = road.toWorld(road.wrap(c.s0 + sr), d);
   return rearAxlePose(centre.position, centre.heading_rad + rng.uniformReal(-spread_rad, spread_rad), g);
 }
@@ -99,7 +100,8 @@ ompl::base::RealVectorBounds localBounds(const Context& c, double s_from, double
                              std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   const road::Road& road = *c.road;
   for (double s = s_from; s <= s_to + kEps; s += 2.0) {
-    for (double d : {road.rightEdge(), road.leftEdge()}) {
+    const road::Strip paved = road.paved(road.wrap(c.s0 + s));
+    for (double d : {paved.right_m, paved.left_m}) {
       const road::Vec2 q = road.toWorld(road.wrap(c.s0 + s), d).position;
       b[0] = std::min(b[0], q.x());
       b[1] = std::max(b[1], q.x());
@@ -218,7 +220,8 @@ Reference OmplPlannerBase::laneReference(const Context& c, int lane, double s_fr
   const double co = vehicle_.geometry.centreOffset();
   for (double s = s_from; s <= s_from + length + kEps; s += kLaneRefSpacingM) {
     // The lane centre is where the body centre should be; the rear axle sits centreOffset behind it.
-    const road::Pose pose = road.toWorld(road.wrap(c.s0 + s), road.laneOffset(lane));
+    const double sw = road.wrap(c.s0 + s);
+    const road::Pose pose = road.toWorld(sw, road.laneOffset(sw, lane));
     ref.push(pose.position - co * road::Vec2(std::cos(pose.heading_rad), std::sin(pose.heading_rad)), v);
   }
   return ref;
@@ -271,7 +274,8 @@ void OmplPlannerBase::track(const Context& c, const Reference& ref, int steps, T
       const int kk = std::clamp(static_cast<int>(std::lround(t_rel / obs_dt)), 0, of.steps - 1);
       const road::FrenetPoint fe = road.toFrenet(planner::egoBox(x, geo).centre, &hint);
       const planner::LateralStrip own = planner::bodyStrip(fe.d, 0.5 * geo.width_m, p_.margins.obstacle_m);
-      const planner::LateralStrip target = planner::laneStrip(road, road.nearestLane(road.toFrenet(ref.p[k]).d));
+      const road::FrenetPoint fr = road.toFrenet(ref.p[k]);
+      const planner::LateralStrip target = planner::laneStrip(road, fr.s, road.nearestLane(fr.s, fr.d));
       for (int o = 0; o < of.count; ++o) {
         const planner::RoadBox ov = of.box(kk, o);
         std::optional<planner::Lead> lead = planner::leads(road, fe.s, 0.5 * geo.length_m, own, ov);
@@ -298,7 +302,7 @@ bool OmplPlannerBase::goalBlocked(const Context& c, const GoalStretch& g) const 
   const int k_end = std::clamp(static_cast<int>(std::floor(c.horizon_s / dt + 1e-6)), 0, of.steps - 1);
   // The OVs in the lane's strip, as the leader searches see it (planner::leads), ahead of the ego's rear
   // bumper and not past the stretch: the ego would have to pass one of them in the lane.
-  const planner::LateralStrip strip = planner::laneStrip(road, g.lane);
+  const planner::LateralStrip strip = planner::laneStrip(road, c.s0, g.lane);
   for (int o = 0; o < of.count; ++o) {
     const planner::RoadBox ov = of.box(k_end, o);
     if (!strip.reaches(ov.d_m, ov.half_width_m)) continue;
@@ -320,15 +324,21 @@ std::vector<GoalStretch> OmplPlannerBase::goalOrder(const Context& c) const {
     g.lane = lane;
     g.s_lo = op_.goal_near_fraction * v_nom * c.horizon_s;
     g.s_hi = v_nom * c.horizon_s;
-    g.d_centre = road.laneOffset(lane);
+    g.d_centre = road.laneOffset(road.wrap(c.s0 + 0.5 * (g.s_lo + g.s_hi)), lane);
     g.half_width = op_.goal_half_width_m;
     return g;
   };
   std::vector<GoalStretch> out = {stretch(pref)};
   // The other lane: the preferred lane's neighbour on the ego's side (either on a two-lane road).
+  // Only a lane that is there at the stretch's end and leads on (where lanes end or appear) is a goal.
+  const double need_m = planner::laneRunNeeded(v_nom);
+  auto usable = [&](int lane) {
+    return lane >= 0 && lane < n && road.laneExists(road.wrap(c.s0 + v_nom * c.horizon_s), lane) &&
+           planner::laneWorthEntering(road, c.s0, c.start_lane, lane, need_m);
+  };
   int other = c.start_lane > pref ? pref + 1 : pref - 1;
-  if (other < 0 || other >= n) other = c.start_lane >= pref ? pref - 1 : pref + 1;
-  if (other >= 0 && other < n && other != pref) {
+  if (!usable(other)) other = c.start_lane >= pref ? pref - 1 : pref + 1;
+  if (usable(other) && other != pref) {
     out.push_back(stretch(other));
     if (goalBlocked(c, out[0]) && !goalBlocked(c, out[1])) std::swap(out[0], out[1]);
   }
@@ -369,7 +379,7 @@ PlanResult OmplPlannerBase::plan(const planner::PlanningProblem& problem) {
   c.frenet.build(road, *c.obstacles);
   const road::FrenetPoint f0 = road.toFrenet(planner::egoBox(problem.start, vehicle_.geometry).centre);
   c.s0 = road.wrap(f0.s);
-  c.start_lane = road.nearestLane(f0.d);
+  c.start_lane = road.nearestLane(f0.s, f0.d);
   c.step_s = p_.step_s;
   c.horizon_s = p_.horizon_s;
   c.steps = static_cast<int>(std::floor(p_.horizon_s / p_.step_s + 1e-6));
@@ -405,7 +415,8 @@ PlanResult OmplPlannerBase::plan(const planner::PlanningProblem& problem) {
   if (best) {
     result.trajectory = std::move(*best);
     const model::State& xe = result.trajectory.x.back();
-    const int end_lane = road.nearestLane(bodyCentreFrenet(c, vehicle_.geometry, xe[0], xe[1], xe[2]).d);
+    const road::FrenetPoint fe = bodyCentreFrenet(c, vehicle_.geometry, xe[0], xe[1], xe[2]);
+    const int end_lane = road.nearestLane(fe.s, fe.d);
     result.mode = end_lane > c.start_lane   ? planner::Mode::kChangeLeft
                   : end_lane < c.start_lane ? planner::Mode::kChangeRight
                                             : planner::Mode::kStayLane;

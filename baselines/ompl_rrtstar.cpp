@@ -217,7 +217,8 @@ RrtStarPlanner::Attempt RrtStarPlanner::solve(const Context& c, const GoalStretc
       // Then on along the end lane, so that the tracker always has a look-ahead point.
       const road::Vec2 qe = ref.p.back();
       const double s_end = road.deltaS(bodyCentreFrenet(c, geo, qe.x(), qe.y(), yaw.back()).s, c.s0);
-      const int end_lane = road.nearestLane(bodyCentreFrenet(c, geo, qe.x(), qe.y(), yaw.back()).d);
+      const road::FrenetPoint fe = bodyCentreFrenet(c, geo, qe.x(), qe.y(), yaw.back());
+      const int end_lane = road.nearestLane(fe.s, fe.d);
       const Reference tail = laneReference(c, end_lane, s_end + 1.0, 2.0 * v_nom * c.horizon_s + 30.0, 0.0);
       for (const road::Vec2& q : tail.p) {
         const road::FrenetPoint f = road.toFrenet(q);

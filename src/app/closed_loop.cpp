@@ -153,14 +153,16 @@ road::Road circuitRoad(sim::SumoBridge& bridge, const scenario::Scenario& s) {
     throw InputError(file + ": net: the road needs at least two lanes; " + s.net.string() + " has " +
                      std::to_string(road.laneCount()));
   }
-  scenario::validateAgainstRoad(s, road.laneCount(), road.length(), [&road](int lane) { return road.laneWidth(lane); });
+  scenario::validateAgainstRoad(
+      s, road.laneCount(), road.length(), [&road](int lane) { return road.narrowestLaneWidth(lane); },
+      [&road](double s_m) { return std::pair<int, int>(road.firstLane(s_m), road.lastLane(s_m)); });
   return road;
 }
 
 // The ego's start: body centre on the lane centre at s, heading along the lane, steering on its curvature.
 model::State startState(const scenario::Scenario& s, const road::Road& road) {
   const model::VehicleGeometry& g = s.ego.vehicle.geometry;
-  const double d = road.laneOffset(s.ego.start.lane);
+  const double d = road.laneOffset(road.wrap(s.ego.start.s_m), s.ego.start.lane);
   const road::Pose centre = road.toWorld(road.wrap(s.ego.start.s_m), d);
   const double kappa_lane = road.laneCurvature(road.wrap(s.ego.start.s_m), s.ego.start.lane);
   model::State x;
@@ -268,8 +270,8 @@ std::optional<eval::PlanWriter> ClosedLoop::openPlanWriter() const {
 double ClosedLoop::placeVehicles() {
   bridge_->addOvs(road_, s_.ovs, s_.duration_s);
   // SUMO's own traffic runs until the ego departs.
-  if (options_.ego_depart_s) {
-    const double depart_s = *options_.ego_depart_s;
+  if (const std::optional<double> depart = options_.ego_depart_s ? options_.ego_depart_s : s_.ego.depart_s) {
+    const double depart_s = *depart;
     if (!(std::isfinite(depart_s) && depart_s >= 0.0 && depart_s <= scenario::kMaxDurationS)) {
       throw InputError(fmt::format("--ego-depart: must be a finite time from 0 to {:g} s", scenario::kMaxDurationS));
     }

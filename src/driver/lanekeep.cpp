@@ -28,7 +28,8 @@ LaneKeep::LaneKeep(const road::Road& road, const model::VehicleParams& vehicle, 
       vehicle_(vehicle),
       params_(params),
       idm_(idmParams(params, vehicle)),
-      lane_(std::clamp(preferred_lane, 0, road.laneCount() - 1)) {}
+      preferred_lane_(std::clamp(preferred_lane, 0, road.laneCount() - 1)),
+      lane_(preferred_lane_) {}
 
 double LaneKeep::freeRoadAccel(double v) const { return idm_.freeRoad(v); }
 
@@ -44,7 +45,9 @@ model::Input LaneKeep::act(const Observation& obs) {
 
   // The shared lane steering law (curvature feed-forward plus pure pursuit) plus integral action.
   const double lookahead = params_.lookahead_min_m + params_.lookahead_time_s * v;
-  const double d_lane = road_.laneOffset(lane_);
+  // The preferred lane, or the nearest one that goes on where it ends.
+  lane_ = planner::continuingLane(road_, f_centre.s, preferred_lane_, planner::laneRunNeeded(v));
+  const double d_lane = road_.laneOffset(f_centre.s, lane_);
   if (last_t_s_ >= 0.0 && obs.t_s > last_t_s_) {
     // Integral action with a clamp against wind-up (1 degree covers any plausible offset).
     constexpr double kIntegralLimitRad = M_PI / 180.0;
@@ -58,7 +61,7 @@ model::Input LaneKeep::act(const Observation& obs) {
 
   // IDM on the nearest OV ahead that reaches into the ego's current or target lane strip.
   const planner::Leader leader = planner::nearestLeader(road_, f_centre.s, 0.5 * g.length_m,
-                                                        planner::laneStrip(road_, lane_, f_centre.d), obs.ovs);
+                                                        planner::laneStrip(road_, f_centre.s, lane_, f_centre.d), obs.ovs);
   const double accel = leader.index >= 0 ? idmAccel(v, leader.gap_m, leader.speed_mps) : freeRoadAccel(v);
 
   model::Input u;

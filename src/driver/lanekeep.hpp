@@ -46,7 +46,8 @@ class LaneKeep final : public Driver {
   model::VehicleParams vehicle_;
   LanekeepParams params_;
   planner::Idm idm_;
-  int lane_;
+  int preferred_lane_;
+  int lane_;  // the lane kept now: the preferred one unless it ends ahead
   int hint_ = -1;
   double integral_rad_ = 0.0;  // integral term of the steering target
   double last_t_s_ = -1.0;

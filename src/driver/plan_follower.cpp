@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "planner/common/lane_following.hpp"
+
 namespace pfdrive::driver {
 
 namespace {
@@ -56,7 +58,9 @@ void PlanFollower::cycle(const Observation& obs) {
   problem.start_input = active_.empty() ? model::Input::Zero() : active_.inputAt(t0 - 1e-6);
   problem.road = &road_;
   problem.obstacles = &sets;
-  problem.preferred_lane = preferred_lane_;
+  // Where the preferred lane ends ahead (or has not begun), the nearest one that goes on.
+  problem.preferred_lane = planner::continuingLane(road_, road_.toFrenet(planner::egoBox(x, vehicle_.geometry).centre).s,
+                                                   preferred_lane_, planner::laneRunNeeded(x[model::kVx]));
   problem.nominal_speed_mps = nominal_speed_;
   problem.budget = budget_;
   planner::PlanResult r = planner_->plan(problem);

@@ -100,12 +100,12 @@ StepSample StepJudge::measure(double t_s, const model::State& x, const std::vect
   s.yaw_rad = x[model::kPsi];
   s.ds_m = road_.deltaS(f_.s, last_s_);
   last_s_ = f_.s;
-  s.lane = road_.laneAt(f_.d);
+  s.lane = road_.laneAt(f_.s, f_.d);
   for (const geometry::Vec2& c : ego_box.corners()) {
     s.off_road = s.off_road || road_.boundary(c) > 0.0;
   }
   contacts(ego_box, ovs, sumo_colliding, s);
-  const int ego_lane = road_.nearestLane(f_.d);
+  const int ego_lane = road_.nearestLane(f_.s, f_.d);
   faults_.observe(t_s, road_, f_, ego_lane, x[model::kVx], 0.5 * g_.length_m, ovs, lanes);
   for (const prediction::ObstacleState& o : ovs) {
     if (!s.colliding.count(o.id)) continue;
@@ -114,12 +114,12 @@ StepSample StepJudge::measure(double t_s, const model::State& x, const std::vect
     }
   }
   // The leader: the nearest OV ahead whose box reaches into the ego's lane.
-  leader_ = planner::nearestLeader(road_, f_.s, 0.5 * g_.length_m, planner::laneStrip(road_, ego_lane), ovs);
+  leader_ = planner::nearestLeader(road_, f_.s, 0.5 * g_.length_m, planner::laneStrip(road_, f_.s, ego_lane), ovs);
   s.ttc_s = timeToCollision(leader_, x[model::kVx]);
   s.accel_mps2 = (x[model::kVx] - x_prev_[model::kVx]) / dt_s_;
   s.steer_rate_rad_s = (x[model::kDelta] - x_prev_[model::kDelta]) / dt_s_;
   s.lat_accel_mps2 = x[model::kVx] * x[model::kVx] * std::tan(x[model::kDelta]) / g_.wheelbase_m;
-  s.lane_error_m = f_.d - road_.laneOffset(ego_lane);
+  s.lane_error_m = f_.d - road_.laneOffset(f_.s, ego_lane);
   s.in_preferred_lane = s.lane == preferred_lane_;
   s.emergency = faults_.recentCutIn(t_s);
   x_prev_ = x;

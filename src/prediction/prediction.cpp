@@ -39,7 +39,7 @@ ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& o
   for (int o = 0; o < sets.count(); ++o) {
     const ObstacleState& ov = obstacles[o];
     const road::FrenetPoint f0 = road.toFrenet(ov.centre);
-    const double d_lane = road.laneOffset(road.nearestLane(f0.d));
+    const double d_lane = road.laneOffset(f0.s, road.nearestLane(f0.s, f0.d));
     const double v = ov.speed_mps;
     double s = f0.s;
     double t_prev = 0.0;

@@ -33,20 +33,15 @@ constexpr double kCurvatureGrid = 0.5;      // spacing of the curvature samples 
 double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
 Vec2 leftOf(const Vec2& u) { return {-u.y(), u.x()}; }
 
-// The shapes SUMO gave: at least one edge, the same lane count on each, every lane a polyline of two or
-// more finite points with a finite positive width. Throws std::invalid_argument naming the edge and lane.
+// The shapes SUMO gave: at least one edge, a lane on each, every lane a polyline of two or more finite
+// points with a finite positive width. Throws std::invalid_argument naming the edge and lane.
 void checkShapes(const std::vector<EdgeShape>& edges) {
   if (edges.empty()) {
     throw std::invalid_argument("road: the edge chain is empty");
   }
-  const std::size_t lanes = edges.front().lanes.size();
   for (const EdgeShape& e : edges) {
     if (e.lanes.empty()) {
-      throw std::invalid_argument("road: edge '" + e.id + "' has no lane");
-    }
-    if (e.lanes.size() != lanes) {
-      throw std::invalid_argument("road: edge '" + e.id + "' has " + std::to_string(e.lanes.size()) +
-                                  " lanes, the first edge has " + std::to_string(lanes));
+      throw std::invalid_argument("road: edge '" + e.id + "' has no lane the ego may use");
     }
     for (std::size_t l = 0; l < e.lanes.size(); ++l) {
       const LaneShape& lane = e.lanes[l];
@@ -70,33 +65,141 @@ void checkShapes(const std::vector<EdgeShape>& edges) {
   }
 }
 
+// How far the lanes of `to` are shifted against those of `from` where the two meet: the k for which lane
+// i of `from` continues as lane i + k of `to`, the one whose pairs' ends and starts lie closest on
+// average (k = 0 first on a tie, then the smaller |k|).
+int laneShift(const EdgeShape& from, const EdgeShape& to) {
+  const int n_from = static_cast<int>(from.lanes.size());
+  const int n_to = static_cast<int>(to.lanes.size());
+  int best = 0;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int k : [&] {
+         std::vector<int> ks = {0};
+         for (int m = 1; m < std::max(n_from, n_to); ++m) {
+           ks.push_back(-m);
+           ks.push_back(m);
+         }
+         return ks;
+       }()) {
+    double sum = 0.0;
+    int pairs = 0;
+    for (int i = 0; i < n_from; ++i) {
+      const int j = i + k;
+      if (j < 0 || j >= n_to) continue;
+      sum += (from.lanes[i].centre.back() - to.lanes[j].centre.front()).norm();
+      ++pairs;
+    }
+    if (pairs > 0 && sum / pairs < best_cost - 1e-9) {
+      best_cost = sum / pairs;
+      best = k;
+    }
+  }
+  return best;
+}
+
+// The polyline at lateral offset d (left positive) from `pts`, each point moved along its vertex's
+// bisector normal.
+std::vector<Vec2> offsetPolyline(const std::vector<Vec2>& pts, double d) {
+  const std::size_t n = pts.size();
+  std::vector<Vec2> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec2 normal = Vec2::Zero();
+    if (i > 0) normal += leftOf((pts[i] - pts[i - 1]).normalized());
+    if (i + 1 < n) normal += leftOf((pts[i + 1] - pts[i]).normalized());
+    out[i] = pts[i] + (normal.norm() > 1e-9 ? Vec2(d * normal.normalized()) : Vec2::Zero());
+  }
+  return out;
+}
+
+constexpr double kKinkRad = 10.0 * M_PI / 180.0;  // a vertex turning more than this is rounded
+constexpr double kArcStepRad = 5.0 * M_PI / 180.0;
+
+// Rounds every vertex of `pts` (with owners owner[k] for the segment ending at pts[k]) that turns by more
+// than kKinkRad: an arc of radius `radius`, tangent to both segments, replaces it, its tangent points kept
+// within 45 % of either segment. SUMO's lane shapes turn at junctions and where OSM's do; a vertex would
+// give the frame no room across the road (the normals of its neighbours cross within the paved strip).
+void roundKinks(std::vector<Vec2>* pts, std::vector<int>* owner, double radius, bool closed) {
+  const std::size_t n = pts->size();
+  if (n < 3) return;
+  std::vector<Vec2> out = {pts->front()};
+  std::vector<int> out_owner;
+  for (std::size_t v = 1; v + 1 < n; ++v) {
+    const Vec2 a = (*pts)[v - 1];
+    const Vec2 p = (*pts)[v];
+    const Vec2 b = (*pts)[v + 1];
+    const double l1 = (p - a).norm();
+    const double l2 = (b - p).norm();
+    const Vec2 u1 = (p - a) / l1;
+    const Vec2 u2 = (b - p) / l2;
+    const double turn = std::atan2(cross(u1, u2), u1.dot(u2));
+    const double t = std::min({radius * std::tan(0.5 * std::abs(turn)), 0.45 * l1, 0.45 * l2});
+    if (std::abs(turn) <= kKinkRad || t <= kMinSegment) {
+      out.push_back(p);
+      out_owner.push_back((*owner)[v - 1]);
+      continue;
+    }
+    // The arc from p - t u1 to p + t u2, of radius t / tan(|turn| / 2).
+    const int steps = std::max(2, static_cast<int>(std::ceil(std::abs(turn) / kArcStepRad)));
+    const double r = t / std::tan(0.5 * std::abs(turn));
+    const Vec2 start = p - t * u1;
+    const Vec2 centre = start + std::copysign(r, turn) * leftOf(u1);
+    out.push_back(start);
+    out_owner.push_back((*owner)[v - 1]);
+    for (int k = 1; k <= steps; ++k) {
+      const double phi = turn * k / steps;
+      const Vec2 rel = start - centre;
+      const double c = std::cos(phi);
+      const double s = std::sin(phi);
+      out.emplace_back(centre + Vec2(c * rel.x() - s * rel.y(), s * rel.x() + c * rel.y()));
+      out_owner.push_back((*owner)[v]);
+    }
+  }
+  out.push_back(pts->back());
+  out_owner.push_back(owner->back());
+  (void)closed;
+  *pts = std::move(out);
+  *owner = std::move(out_owner);
+}
+
 }  // namespace
 
 Road::Road(std::vector<EdgeShape> edges, bool closed) : edges_(std::move(edges)), closed_(closed) {
   checkShapes(edges_);
-  const std::size_t lanes = edges_.front().lanes.size();
+  lineUpLanes();
 
-  // Reference polyline: lane 0 of every edge in order. Each edge's range opens with the straight bridge
-  // from the previous edge's last point (SUMO leaves the junction gap between lane shapes); on a closed
-  // road edge 0 bridges from the last edge, so s = 0 sits at the end of the last edge's lane shape.
+  // The reference lane: the lowest road lane on every edge, else the one on the most edges.
   const int n_edges = static_cast<int>(edges_.size());
-  std::vector<Vec2> pts;
-  std::vector<int> owner;  // edge of the segment ending at pts[k] (k >= 1)
-  if (closed_) {
-    pts.push_back(edges_.back().lanes[0].centre.back());
+  ref_lane_ = 0;
+  int ref_edges = -1;
+  for (int lane = 0; lane < lane_count_; ++lane) {
+    int on = 0;
+    for (int e = 0; e < n_edges; ++e) {
+      const int local = lane - edge_lane0_[e];
+      on += local >= 0 && local < static_cast<int>(edges_[e].lanes.size()) ? 1 : 0;
+    }
+    if (on > ref_edges) {
+      ref_lane_ = lane;
+      ref_edges = on;
+    }
+    if (on == n_edges) break;
   }
-  edge_s0_.assign(n_edges + 1, 0.0);
-  double s = 0.0;
+
+  // Reference polyline: the reference lane of every edge in order. Each edge's range opens with the
+  // straight bridge from the previous edge's last point (SUMO leaves the junction gap between lane
+  // shapes); on a closed road edge 0 bridges from the last edge, so s = 0 sits at the end of the last
+  // edge's lane shape.
+  std::vector<Vec2> pts;
+  std::vector<int> owner;  // owner[k]: the edge of the segment from pts[k] to pts[k + 1]
+  if (closed_) {
+    pts.push_back(referencePoints(ref_lane_, n_edges - 1).back());
+  }
   for (int e = 0; e < n_edges; ++e) {
-    edge_s0_[e] = s;
-    for (const Vec2& q : edges_[e].lanes[0].centre) {
+    for (const Vec2& q : referencePoints(ref_lane_, e)) {
       if (pts.empty()) {
         pts.push_back(q);
         continue;
       }
-      const double len = (q - pts.back()).norm();
-      if (len > kMinSegment) {
-        s += len;
+      if ((q - pts.back()).norm() > kMinSegment) {
         pts.push_back(q);
         owner.push_back(e);
       }
@@ -105,11 +208,29 @@ Road::Road(std::vector<EdgeShape> edges, bool closed) : edges_(std::move(edges))
   if (closed_ && pts.size() >= 2) {
     pts.back() = pts.front();  // the closing point is the start point, bit for bit
   }
+  // Kinks are rounded with the radius that keeps the frame invertible across the widest side of the
+  // road, plus a metre.
+  double reach = 0.0;
+  for (const EdgeShape& e : edges_) {
+    double width = 0.0;
+    for (const LaneShape& l : e.lanes) width += l.width_m;
+    reach = std::max(reach, width);
+  }
+  roundKinks(&pts, &owner, reach + 1.0, closed_);
+  double s = 0.0;
+  edge_s0_.assign(n_edges + 1, -1.0);
+  for (std::size_t k = 0; k < owner.size(); ++k) {
+    if (edge_s0_[owner[k]] < 0.0) edge_s0_[owner[k]] = s;
+    s += (pts[k + 1] - pts[k]).norm();
+  }
   if (owner.empty() || s <= 0.0) {
     throw std::invalid_argument("road: the reference line has zero length");
   }
   length_ = s;
   edge_s0_[n_edges] = length_;
+  for (int e = n_edges - 1; e >= 0; --e) {
+    if (edge_s0_[e] < 0.0) edge_s0_[e] = edge_s0_[e + 1];  // an edge shorter than kMinSegment
+  }
 
   const int n = static_cast<int>(owner.size());
   ref_.resize(n);
@@ -168,35 +289,87 @@ Road::Road(std::vector<EdgeShape> edges, bool closed) : edges_(std::move(edges))
     kappa_grid_[n_grid] = kappa_grid_[0];
   }
 
-  // Lanes: each lane's offset is the mean d of its centre points (lanes are parallel); widths averaged.
-  lane_offset_.assign(lanes, 0.0);
-  lane_width_.assign(lanes, 0.0);
-  for (std::size_t l = 0; l < lanes; ++l) {
-    double sum_d = 0.0;
-    int count = 0;
-    for (const EdgeShape& e : edges_) {
-      lane_width_[l] += e.lanes[l].width_m / static_cast<double>(n_edges);
-      if (l == 0) {
-        continue;
-      }
-      for (const Vec2& q : e.lanes[l].centre) {
-        sum_d += toFrenet(q).d;
-        ++count;
-      }
-    }
-    lane_offset_[l] = count > 0 ? sum_d / count : 0.0;
+  buildSections();
+}
+
+void Road::lineUpLanes() {
+  const int n_edges = static_cast<int>(edges_.size());
+  edge_lane0_.assign(n_edges, 0);
+  for (int e = 1; e < n_edges; ++e) {
+    edge_lane0_[e] = edge_lane0_[e - 1] - laneShift(edges_[e - 1], edges_[e]);
   }
-  right_edge_ = std::numeric_limits<double>::infinity();
-  left_edge_ = -std::numeric_limits<double>::infinity();
-  for (std::size_t l = 0; l < lanes; ++l) {
-    right_edge_ = std::min(right_edge_, lane_offset_[l] - 0.5 * lane_width_[l]);
-    left_edge_ = std::max(left_edge_, lane_offset_[l] + 0.5 * lane_width_[l]);
+  if (closed_ && n_edges > 1 &&
+      edge_lane0_.back() - laneShift(edges_.back(), edges_.front()) != edge_lane0_.front()) {
+    throw std::invalid_argument("road: the lanes of edge '" + edges_.front().id +
+                                "' do not line up with themselves after a lap of the circuit");
+  }
+  const int lowest = *std::min_element(edge_lane0_.begin(), edge_lane0_.end());
+  lane_count_ = 0;
+  for (int e = 0; e < n_edges; ++e) {
+    edge_lane0_[e] -= lowest;
+    lane_count_ = std::max(lane_count_, edge_lane0_[e] + static_cast<int>(edges_[e].lanes.size()));
   }
 }
 
-int Road::laneCount() const { return static_cast<int>(lane_offset_.size()); }
+std::vector<Vec2> Road::referencePoints(int ref_lane, int edge) const {
+  const std::vector<LaneShape>& lanes = edges_[edge].lanes;
+  const int count = static_cast<int>(lanes.size());
+  const int local = ref_lane - edge_lane0_[edge];
+  if (local >= 0 && local < count) return lanes[local].centre;
+  // Missing here: parallel to the nearest lane, as many of its widths away as lanes lie between.
+  const int nearest = std::clamp(local, 0, count - 1);
+  return offsetPolyline(lanes[nearest].centre, (local - nearest) * lanes[nearest].width_m);
+}
+
+void Road::buildSections() {
+  const int n_edges = static_cast<int>(edges_.size());
+  edge_section_.assign(n_edges, 0);
+  sections_.clear();
+  for (int e = 0; e < n_edges; ++e) {
+    const bool same = !sections_.empty() && sections_.back().first_lane == edge_lane0_[e] &&
+                      sections_.back().offset.size() == edges_[e].lanes.size();
+    if (!same) {
+      Section sec;
+      sec.first_edge = e;
+      sec.first_lane = edge_lane0_[e];
+      sec.offset.assign(edges_[e].lanes.size(), 0.0);
+      sec.width.assign(edges_[e].lanes.size(), 0.0);
+      sections_.push_back(std::move(sec));
+    }
+    sections_.back().end_edge = e + 1;
+    edge_section_[e] = static_cast<int>(sections_.size()) - 1;
+  }
+  // Each lane's offset is the mean d of its centre points over the section (lanes are parallel); widths
+  // averaged. The reference lane's offset is 0 by definition.
+  for (Section& sec : sections_) {
+    const int lanes = static_cast<int>(sec.offset.size());
+    const int n_sec = sec.end_edge - sec.first_edge;
+    for (int l = 0; l < lanes; ++l) {
+      double sum_d = 0.0;
+      int count = 0;
+      for (int e = sec.first_edge; e < sec.end_edge; ++e) {
+        const LaneShape& lane = edges_[e].lanes[l];
+        sec.width[l] += lane.width_m / static_cast<double>(n_sec);
+        if (sec.first_lane + l == ref_lane_) continue;
+        for (const Vec2& q : lane.centre) {
+          sum_d += toFrenet(q).d;
+          ++count;
+        }
+      }
+      sec.offset[l] = count > 0 ? sum_d / count : 0.0;
+    }
+    sec.paved = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (int l = 0; l < lanes; ++l) {
+      sec.paved.right_m = std::min(sec.paved.right_m, sec.offset[l] - 0.5 * sec.width[l]);
+      sec.paved.left_m = std::max(sec.paved.left_m, sec.offset[l] + 0.5 * sec.width[l]);
+    }
+  }
+}
+
+int Road::laneCount() const { return lane_count_; }
 bool Road::closed() const { return closed_; }
 double Road::length() const { return length_; }
+bool Road::uniform() const { return sections_.size() == 1; }
 const std::vector<EdgeShape>& Road::edges() const { return edges_; }
 
 int Road::nearestSegment(const Vec2& p, int first, int count, double* dist2) const {
@@ -362,39 +535,134 @@ double Road::offsetScale(double s, double d) const {
 
 double Road::curvatureAtOffset(double s, double d) const { return curvatureAt(s) / offsetScale(s, d); }
 
-double Road::laneCurvature(double s, int lane) const { return curvatureAtOffset(s, laneOffset(lane)); }
+double Road::laneCurvature(double s, int lane) const { return curvatureAtOffset(s, laneOffset(s, lane)); }
 
-double Road::laneOffset(int lane) const { return lane_offset_[std::clamp(lane, 0, laneCount() - 1)]; }
+const Road::Section& Road::sectionAt(double s) const {
+  return sections_.size() == 1 ? sections_.front() : sections_[edge_section_[edgeAt(s)]];
+}
 
-double Road::laneWidth(int lane) const { return lane_width_[std::clamp(lane, 0, laneCount() - 1)]; }
+int Road::firstLane(double s) const { return sectionAt(s).first_lane; }
 
-int Road::laneAt(double d) const {
-  if (d < right_edge_ || d > left_edge_) return -1;
+int Road::lastLane(double s) const {
+  const Section& sec = sectionAt(s);
+  return sec.first_lane + static_cast<int>(sec.offset.size()) - 1;
+}
+
+bool Road::laneExists(double s, int lane) const {
+  const Section& sec = sectionAt(s);
+  return lane >= sec.first_lane && lane < sec.first_lane + static_cast<int>(sec.offset.size());
+}
+
+double Road::laneRunAhead(double s, int lane) const {
+  constexpr double kForever = std::numeric_limits<double>::infinity();
+  const double sw = wrap(s);
+  if (!laneExists(sw, lane)) return 0.0;
+  if (sections_.size() == 1) return kForever;
+  const int n = static_cast<int>(sections_.size());
+  int k = edge_section_[edgeAt(sw)];
+  double ahead = edge_s0_[sections_[k].end_edge] - sw;  // to the end of the current section
+  for (int visited = 1; visited < n; ++visited) {
+    if (k + 1 == n && !closed_) return kForever;
+    k = (k + 1) % n;
+    const Section& next = sections_[k];
+    if (lane < next.first_lane || lane >= next.first_lane + static_cast<int>(next.offset.size())) return ahead;
+    ahead += edge_s0_[next.end_edge] - edge_s0_[next.first_edge];
+  }
+  return kForever;  // round a closed road, or to the end of an open one
+}
+
+double Road::laneOffset(double s, int lane) const {
+  const Section& sec = sectionAt(s);
+  return sec.offset[std::clamp(lane - sec.first_lane, 0, static_cast<int>(sec.offset.size()) - 1)];
+}
+
+double Road::laneWidth(double s, int lane) const {
+  const Section& sec = sectionAt(s);
+  return sec.width[std::clamp(lane - sec.first_lane, 0, static_cast<int>(sec.width.size()) - 1)];
+}
+
+double Road::narrowestLaneWidth(int lane) const {
+  double narrowest = std::numeric_limits<double>::infinity();
+  for (const Section& sec : sections_) {
+    const int local = lane - sec.first_lane;
+    if (local >= 0 && local < static_cast<int>(sec.width.size())) narrowest = std::min(narrowest, sec.width[local]);
+  }
+  return narrowest;
+}
+
+int Road::laneAt(double s, double d) const {
+  const Section& sec = sectionAt(s);
+  if (d < sec.paved.right_m || d > sec.paved.left_m) return -1;
   // Neighbouring strips meet halfway between the lane centres. The centres are mean offsets, not exactly
   // a lane width apart (the chords of a curved lane), and strips of centre +- width/2 would leave slivers
   // between lanes that belong to none. On a shared edge the lower (right) lane wins.
-  for (int l = 0; l + 1 < laneCount(); ++l) {
-    if (d <= 0.5 * (lane_offset_[l] + lane_offset_[l + 1])) return l;
+  const int lanes = static_cast<int>(sec.offset.size());
+  for (int l = 0; l + 1 < lanes; ++l) {
+    if (d <= 0.5 * (sec.offset[l] + sec.offset[l + 1])) return sec.first_lane + l;
   }
-  return laneCount() - 1;
+  return sec.first_lane + lanes - 1;
 }
 
-int Road::nearestLane(double d) const {
+int Road::nearestLane(double s, double d) const {
+  const Section& sec = sectionAt(s);
   int best = 0;
-  for (int l = 1; l < laneCount(); ++l) {
-    if (std::abs(d - lane_offset_[l]) < std::abs(d - lane_offset_[best])) {
+  for (int l = 1; l < static_cast<int>(sec.offset.size()); ++l) {
+    if (std::abs(d - sec.offset[l]) < std::abs(d - sec.offset[best])) {
       best = l;
     }
   }
-  return best;
+  return sec.first_lane + best;
 }
 
-double Road::boundary(const Vec2& p) const { return boundaryAtOffset(toFrenet(p).d); }
+double Road::boundary(const Vec2& p) const {
+  const FrenetPoint f = toFrenet(p);
+  return boundaryAt(f.s, f.d);
+}
 
-double Road::boundaryAtOffset(double d) const { return std::max(right_edge_ - d, d - left_edge_); }
+double Road::boundaryAt(double s, double d) const {
+  const Strip& strip = sectionAt(s).paved;
+  return std::max(strip.right_m - d, d - strip.left_m);
+}
 
-double Road::rightEdge() const { return right_edge_; }
-double Road::leftEdge() const { return left_edge_; }
+Strip Road::paved(double s) const { return sectionAt(s).paved; }
+
+Strip Road::pavedOver(double s_from, double s_to) const {
+  if (sections_.size() == 1) return sections_.front().paved;
+  const int n = static_cast<int>(sections_.size());
+  const double from = wrap(s_from);
+  const double span = closed_ ? std::min(std::max(0.0, s_to - s_from), length_) : std::max(0.0, wrap(s_to) - from);
+  int k = edge_section_[edgeAt(from)];
+  Strip strip = sections_[k].paved;
+  double covered = edge_s0_[sections_[k].end_edge] - from;
+  for (int visited = 1; visited < n && covered < span; ++visited) {
+    if (k + 1 == n && !closed_) break;
+    k = (k + 1) % n;
+    const Section& next = sections_[k];
+    strip.right_m = std::max(strip.right_m, next.paved.right_m);
+    strip.left_m = std::min(strip.left_m, next.paved.left_m);
+    covered += edge_s0_[next.end_edge] - edge_s0_[next.first_edge];
+  }
+  return strip;
+}
+
+int Road::simLaneIndex(int edge, int lane) const {
+  if (edge < 0 || edge >= static_cast<int>(edges_.size())) return -1;
+  const std::vector<LaneShape>& lanes = edges_[edge].lanes;
+  const int local = lane - edge_lane0_[edge];
+  if (local < 0 || local >= static_cast<int>(lanes.size())) return -1;
+  return lanes[local].sim_index >= 0 ? lanes[local].sim_index : local;
+}
+
+int Road::laneOfSimIndex(int edge, int sim_index) const {
+  if (edge < 0 || edge >= static_cast<int>(edges_.size())) return -1;
+  const std::vector<LaneShape>& lanes = edges_[edge].lanes;
+  for (int local = 0; local < static_cast<int>(lanes.size()); ++local) {
+    if ((lanes[local].sim_index >= 0 ? lanes[local].sim_index : local) == sim_index) {
+      return edge_lane0_[edge] + local;
+    }
+  }
+  return -1;
+}
 
 double Road::wrap(double s) const {
   if (!closed_) {

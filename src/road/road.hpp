@@ -3,10 +3,15 @@
 // frame with arc length s and lateral offset d, the lane index at a point, and the road-boundary
 // test Gamma(pX, pY) <= 0 of eq. (3).
 //
-// The road is a chain of edges in driving order (closed when the last one leads into the first), every
-// edge with the same number of lanes; lane 0 is the rightmost, as in SUMO. The reference line of the
-// frame is the centre line of lane 0 concatenated over the chain; d is positive to the left of it.
-// Nothing here knows SUMO: src/sim fills EdgeShape from libsumo.
+// The road is a chain of edges in driving order (closed when the last one leads into the first). Edges may
+// have different lane counts (lane drops, merges, ramps): the lanes of consecutive edges are lined up by
+// where they meet, and numbered across the whole road from the rightmost lane that appears anywhere (road
+// lane 0); a road lane exists on a stretch of edges and may end or appear at an edge boundary. The stretch
+// of consecutive edges with the same lanes is a section; lane offsets, widths and the paved strip are
+// constant over a section. The reference line of the frame is the centre line of the lowest road lane
+// that exists on every edge (lane 0 on a road of one lane count), continued by a parallel offset of a
+// neighbouring lane where it is missing, and with kinks too sharp for the paved strip rounded; d is
+// positive to the left of it. Nothing here knows SUMO: src/sim fills EdgeShape from libsumo.
 #include <string>
 #include <vector>
 
@@ -19,12 +24,19 @@ using geometry::Vec2;
 struct LaneShape {
   double width_m = 3.5;
   std::vector<Vec2> centre;  // polyline in driving direction, >= 2 points
+  int sim_index = -1;        // the simulator's index of this lane on its edge; -1: its index in EdgeShape::lanes
 };
 
 struct EdgeShape {
   std::string id;
   double length_m = 0.0;         // the simulator's own edge length (positions along the edge use it)
-  std::vector<LaneShape> lanes;  // index 0 = rightmost
+  std::vector<LaneShape> lanes;  // the lanes the ego may use, rightmost first, adjacent
+};
+
+// The paved strip across the road: the offsets of its right and left edges [m].
+struct Strip {
+  double right_m = 0.0;
+  double left_m = 0.0;
 };
 
 struct FrenetPoint {
@@ -46,14 +58,17 @@ struct EdgePosition {
 
 class Road {
  public:
-  // Throws std::invalid_argument when the chain is empty, an edge has no lane, the lane counts differ
-  // or a lane has fewer than two points.
+  // Throws std::invalid_argument when the chain is empty, an edge has no lane, a lane has fewer than two
+  // points or a non-finite one, or the lanes of a circuit do not line up with themselves after a lap.
   Road(std::vector<EdgeShape> edges, bool closed);
 
+  // Road lanes over the whole road (on a road of one lane count, that count).
   int laneCount() const;
   bool closed() const;
   double length() const;  // of the reference line [m]
   const std::vector<EdgeShape>& edges() const;
+  // Every edge has the same lanes.
+  bool uniform() const;
 
   // Projection onto the reference line. `hint` (optional, in/out) is a segment index to start a local
   // search from; pass the value returned last time for a moving point. The hinted result equals the
@@ -77,22 +92,38 @@ class Road {
   // curvatureAtOffset at the centre of `lane` [1/m].
   double laneCurvature(double s, int lane) const;
 
-  // Lateral offset of the centre of `lane` from the reference line [m] (0 for lane 0): the mean d of
-  // the lane's centre-line points. `lane` is clamped to [0, laneCount()) here and in laneWidth.
-  double laneOffset(int lane) const;
-  double laneWidth(int lane) const;
-  // The lane whose strip contains offset d, or -1 when d is off the road. Strips split the paved strip
-  // without gaps: neighbouring ones meet halfway between the lane centres.
-  int laneAt(double d) const;
-  // Lane index of the lane centre closest to d (clamped to the road).
-  int nearestLane(double d) const;
+  // The lanes at reference arc length s are firstLane(s) .. lastLane(s), road lane numbers.
+  int firstLane(double s) const;
+  int lastLane(double s) const;
+  bool laneExists(double s, int lane) const;
+  // How far ahead of s `lane` goes on [m]: to its last point before it ends, 0 when it does not exist at
+  // s, +inf when it runs to the end of an open road or round a closed one.
+  double laneRunAhead(double s, int lane) const;
+
+  // Lateral offset of the centre of `lane` from the reference line at s [m] (0 for the reference lane):
+  // the mean d of the lane's centre-line points over its section. `lane` is clamped to the lanes at s
+  // here and in laneWidth.
+  double laneOffset(double s, int lane) const;
+  double laneWidth(double s, int lane) const;
+  // The narrowest width of `lane` wherever it exists [m].
+  double narrowestLaneWidth(int lane) const;
+  // The lane at s whose strip contains offset d, or -1 when d is off the road. Strips split the paved
+  // strip without gaps: neighbouring ones meet halfway between the lane centres.
+  int laneAt(double s, double d) const;
+  // The lane at s whose centre is closest to d.
+  int nearestLane(double s, double d) const;
 
   // Eq. (3): Gamma <= 0 on the road; Gamma is the signed lateral distance outside the paved strip [m].
   double boundary(const Vec2& p) const;
-  double boundaryAtOffset(double d) const;
-  // Offsets of the right and left road edges [m].
-  double rightEdge() const;
-  double leftEdge() const;
+  double boundaryAt(double s, double d) const;
+  // The paved strip at s, and the narrowest one over [s_from, s_to] (a body's length along the road).
+  Strip paved(double s) const;
+  Strip pavedOver(double s_from, double s_to) const;
+
+  // The simulator's index of road lane `lane` on edge `edge` (-1 when the edge does not have it), and
+  // the road lane of the simulator's lane `sim_index` on `edge` (-1 when the road does not have it).
+  int simLaneIndex(int edge, int lane) const;
+  int laneOfSimIndex(int edge, int sim_index) const;
 
   // s wrapped into [0, length) on a closed road (clamped on an open one).
   double wrap(double s) const;
@@ -118,19 +149,34 @@ class Road {
     Vec2 na = Vec2::UnitY();
     Vec2 nb = Vec2::UnitY();
   };
+  // Consecutive edges with the same road lanes.
+  struct Section {
+    int first_edge = 0;
+    int end_edge = 0;  // one past the last
+    int first_lane = 0;
+    std::vector<double> offset;  // per lane of the section, first_lane upwards
+    std::vector<double> width;
+    Strip paved;
+  };
   std::vector<EdgeShape> edges_;
   bool closed_ = false;
   std::vector<Segment> ref_;     // reference polyline segments
   std::vector<double> edge_s0_;  // reference s where each edge starts (size edges+1)
-  std::vector<double> lane_offset_;
-  std::vector<double> lane_width_;
+  std::vector<int> edge_lane0_;  // road lane of each edge's lanes[0]
+  std::vector<int> edge_section_;
+  std::vector<Section> sections_;
+  int lane_count_ = 0;
+  int ref_lane_ = 0;  // the road lane the reference line follows
   double length_ = 0.0;
-  double right_edge_ = 0.0;  // added: cached rightEdge() / leftEdge()
-  double left_edge_ = 0.0;
   std::vector<double> kappa_grid_;  // added: smoothed curvature sampled every kappa_ds_ of s [1/m]
   double kappa_ds_ = 1.0;
 
   int segmentAt(double s) const;
+  const Section& sectionAt(double s) const;
+  // Road lane numbers for every edge's lanes, and the reference lane (see the top of this file).
+  void lineUpLanes();
+  std::vector<Vec2> referencePoints(int ref_lane, int edge) const;
+  void buildSections();
   // Added helpers. Index of the segment nearest to p (plain point-segment distance) among `count`
   // segments starting at `first` (wrapping on a closed road); squared distance in *dist2.
   int nearestSegment(const Vec2& p, int first, int count, double* dist2) const;

@@ -721,6 +721,7 @@ EgoSpec parseEgo(const Field& f) {
       number("s_m", Range::nonNegative(), ego.start.s_m),
       number("speed_mps", Range::nonNegative(), ego.start.speed_mps),
       number("sensing_range_m", Range::positive().atMost(kMaxSensingRangeM), ego.sensing_range_m),
+      number("depart_s", Range::nonNegative().atMost(kMaxDurationS), ego.depart_s),
       key("vehicle", [&](const Field& v) { ego.vehicle = parseVehicle(v); }),
       // After the vehicle, whatever the order in the file: the driver's speeds are bounded by the vehicle's.
       key("driver", [&](const Field& v) { ego.driver = parseDriver(v, ego.vehicle.limits); }),
@@ -1133,8 +1134,12 @@ class DiscardEvents final : public YAML::EventHandler {
 class RoadCheck {
  public:
   RoadCheck(std::string display_name, int lane_count, double circuit_length_m,
-            const std::function<double(int lane)>& lane_width_m)
-      : display_name_(std::move(display_name)), lane_count_(lane_count), circuit_length_m_(circuit_length_m) {
+            const std::function<double(int lane)>& lane_width_m,
+            std::function<std::pair<int, int>(double s_m)> lanes_at)
+      : display_name_(std::move(display_name)),
+        lane_count_(lane_count),
+        circuit_length_m_(circuit_length_m),
+        lanes_at_(std::move(lanes_at)) {
     for (int lane = 0; lane_width_m && lane < lane_count; ++lane) {
       if (!narrowest_lane_ || lane_width_m(lane) < narrowest_width_m_) {
         narrowest_lane_ = lane;
@@ -1151,6 +1156,17 @@ class RoadCheck {
     if (lane >= lane_count_) {
       fail(path, "lane " + std::to_string(lane) + " does not exist (the net has " + std::to_string(lane_count_) +
                      (lane_count_ == 1 ? " lane)" : " lanes)"));
+    }
+  }
+
+  // A start on `lane` at s_m: the lane exists there (where the road's lanes vary).
+  void laneThere(const std::string& path, int lane, double s_m) const {
+    this->lane(path, lane);
+    if (!lanes_at_) return;
+    const auto [first, last] = lanes_at_(s_m);
+    if (lane < first || lane > last) {
+      fail(path, "lane " + std::to_string(lane) + " does not exist at s_m " + formatNumber(s_m) + " (lanes " +
+                     std::to_string(first) + "-" + std::to_string(last) + " there)");
     }
   }
 
@@ -1185,6 +1201,7 @@ class RoadCheck {
   std::string display_name_;
   int lane_count_;
   double circuit_length_m_;
+  std::function<std::pair<int, int>(double s_m)> lanes_at_;
   std::optional<int> narrowest_lane_;
   double narrowest_width_m_ = 0.0;
 };
@@ -1196,11 +1213,12 @@ void checkEventsAgainstRoad(const RoadCheck& road, const Scenario& s, const OvSp
   for (std::size_t j = 0; j < ov.events.size(); ++j) {
     const OvEvent& ev = ov.events[j];
     const std::string event_path = path + ".events[" + std::to_string(j) + "]";
-    if (ev.action == EventAction::kChangeLane || ev.action == EventAction::kTeleport) {
+    if (ev.action == EventAction::kChangeLane) {
       road.lane(event_path + ".lane", ev.lane);
     }
     if (ev.action == EventAction::kTeleport) {
       road.arcLength(event_path + ".s_m", ev.s_m);
+      road.laneThere(event_path + ".lane", ev.lane, ev.s_m);
       if (ev.t_s < s.step_s) {
         road.clear(event_path + ".s_m", Placement{ev.lane, ev.s_m}, ov.type.length_m, s.ego.start,
                    s.ego.vehicle.geometry.length_m, "the ego at the start");
@@ -1213,8 +1231,8 @@ void checkOvAgainstRoad(const RoadCheck& road, const Scenario& s, std::size_t i)
   const OvSpec& ov = s.ovs[i];
   const double ego_length_m = s.ego.vehicle.geometry.length_m;
   const std::string path = "ovs[" + std::to_string(i) + "]";
-  road.lane(path + ".lane", ov.start.lane);
   road.arcLength(path + ".s_m", ov.start.s_m);
+  road.laneThere(path + ".lane", ov.start.lane, ov.start.s_m);
   road.width(path + ".type.width_m", ov.type.width_m);
   checkEventsAgainstRoad(road, s, ov, path);
   road.clear(path + ".s_m", ov.start, ov.type.length_m, s.ego.start, ego_length_m, "the ego");
@@ -1329,14 +1347,15 @@ Scenario sumocfgScenario(const std::filesystem::path& config, const std::vector<
 }
 
 void validateAgainstRoad(const Scenario& s, int lane_count, double circuit_length_m,
-                         const std::function<double(int lane)>& lane_width_m) {
+                         const std::function<double(int lane)>& lane_width_m,
+                         const std::function<std::pair<int, int>(double s_m)>& lanes_at) {
   if (lane_count < 1 || !(circuit_length_m > 0.0)) {
     throw std::invalid_argument("validateAgainstRoad: the road needs at least one lane and a positive length");
   }
-  const RoadCheck road(s.file.string(), lane_count, circuit_length_m, lane_width_m);
+  const RoadCheck road(s.file.string(), lane_count, circuit_length_m, lane_width_m, lanes_at);
   road.lane("preferred_lane", s.preferred_lane);
-  road.lane("ego.lane", s.ego.start.lane);
   road.arcLength("ego.s_m", s.ego.start.s_m);
+  road.laneThere("ego.lane", s.ego.start.lane, s.ego.start.s_m);
   road.width("ego.vehicle.width_m", s.ego.vehicle.geometry.width_m);
   for (std::size_t i = 0; i < s.ovs.size(); ++i) checkOvAgainstRoad(road, s, i);
   for (std::size_t i = 0; i < s.sumo.vehicles.size(); ++i) {

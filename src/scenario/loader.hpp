@@ -35,8 +35,10 @@ void checkRunWork(const Scenario& s, const std::string& duration_key);
 // Checks that need the net, called once the road is known: lane indices within `lane_count`, arc lengths
 // within the circuit length; no two vehicles overlapping at the start (nor an OV teleported onto the ego in
 // the first step), along the circuit; and, when `lane_width_m` is given (the width of a lane by its
-// index [m]), every vehicle no wider than the narrowest lane.
+// index [m]), every vehicle no wider than the narrowest lane. When `lanes_at` is given (the first and last
+// lane at an arc length, on a road whose lanes vary), every vehicle starts on a lane that exists there.
 void validateAgainstRoad(const Scenario& s, int lane_count, double circuit_length_m,
-                         const std::function<double(int lane)>& lane_width_m = {});
+                         const std::function<double(int lane)>& lane_width_m = {},
+                         const std::function<std::pair<int, int>(double s_m)>& lanes_at = {});
 
 }  // namespace pfdrive::scenario

@@ -43,6 +43,8 @@ struct EgoSpec {
   // The ego sees the vehicles within this distance of it (SUMO's context subscription on the ego: front bumper
   // to front bumper); the planner and the judge know no others.
   double sensing_range_m = 150.0;
+  // SUMO's time at which the ego enters; SUMO's own traffic runs before (--ego-depart replaces it) [s].
+  std::optional<double> depart_s;
   model::VehicleParams vehicle;
   DriverParams driver;
   model::PlantMismatch plant;  // the real vehicle vs the planner's model; none by default

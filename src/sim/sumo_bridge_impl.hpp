@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -120,6 +121,9 @@ class BridgeImpl : public SumoBridge {
     double width_m = 0.0;
   };
   std::vector<std::string> circuit_;  // the road's edges in driving order
+  // Per edge of circuit_: SUMO's lane index -> road lane (-1: a lane the ego may not use).
+  std::vector<std::vector<int>> road_lane_of_sim_;
+  std::unordered_map<std::string, int> edge_index_;  // index into circuit_ by edge id
   bool closed_ = true;                // the road is a circuit: routes go round it in laps
   std::vector<std::string> ego_route_;
   int ego_route_edge_ = 0;  // index into circuit_ of the ego's current edge
@@ -131,6 +135,12 @@ class BridgeImpl : public SumoBridge {
   std::vector<std::pair<std::string, double>> ov_cruise_speed_;
   std::vector<std::pair<std::string, double>> stopped_decel_;  // vehicles held by a stop event: their own decel
   void extendEgoRoute(int current_edge_index);
+  // The road lane of SUMO's lane `sim_index` on edge `edge_id`; SUMO's index itself off the road's edges
+  // (a junction's internal edge), where the two agree on every road of one lane count.
+  int roadLane(const std::string& edge_id, int sim_index) const;
+  // SUMO's index of road lane `lane` on the road's edge `edge`, or on the edge a vehicle is on.
+  int simLane(const road::Road& road, int edge, int lane) const;
+  int simLaneOfVehicle(const road::Road& road, const std::string& id, int lane) const;
   // Some lane of edge `from` links into edge `to`.
   bool leadsInto(const std::string& from, const std::string& to) const;
   bool present(const std::string& id) const;
@@ -202,22 +212,44 @@ bool BridgeImpl<Api>::leadsInto(const std::string& from, const std::string& to) 
   return false;
 }
 
+namespace detail {
+
+// The ego is a passenger car: a lane whose permissions leave out that class (a sidewalk, a bus lane, a
+// rail track) is no lane of its road.
+template <class Api>
+bool egoMayUse(const std::string& lane) {
+  const auto has = [](const std::vector<std::string>& classes) {
+    return std::find(classes.begin(), classes.end(), "passenger") != classes.end();
+  };
+  const std::vector<std::string> allowed = sumoCall("Lane.getAllowed", [&] { return Api::Lane::getAllowed(lane); });
+  if (!allowed.empty()) return has(allowed);
+  return !has(sumoCall("Lane.getDisallowed", [&] { return Api::Lane::getDisallowed(lane); }));
+}
+
+}  // namespace detail
+
 template <class Api>
 road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges, const std::string& key) {
   std::vector<road::EdgeShape> shapes;
+  std::vector<std::vector<int>> road_lane_of_sim;
   for (const std::string& edge : edges) {
     road::EdgeShape es;
     es.id = edge;
     const int lanes = detail::sumoCall("Edge.getLaneNumber", [&] { return Api::Edge::getLaneNumber(edge); });
     for (int i = 0; i < lanes; ++i) {
       const std::string lane = edge + "_" + std::to_string(i);
+      if (!detail::egoMayUse<Api>(lane)) continue;
       road::LaneShape ls;
       ls.width_m = detail::sumoCall("Lane.getWidth", [&] { return Api::Lane::getWidth(lane); });
       for (const auto& p : detail::sumoCall("Lane.getShape", [&] { return Api::Lane::getShape(lane).value; })) {
         ls.centre.emplace_back(p.x, p.y);
       }
-      if (i == 0) {
+      ls.sim_index = i;
+      if (es.lanes.empty()) {
         es.length_m = detail::sumoCall("Lane.getLength", [&] { return Api::Lane::getLength(lane); });
+      } else if (es.lanes.back().sim_index != i - 1) {
+        throw InputError(key + ": edge \"" + edge + "\": lane " + std::to_string(es.lanes.back().sim_index + 1) +
+                         " between lanes the ego may use is closed to passenger cars");
       }
       es.lanes.push_back(std::move(ls));
     }
@@ -229,6 +261,15 @@ road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges, con
     road::Road road(std::move(shapes), closed);
     circuit_ = edges;
     closed_ = closed;
+    road_lane_of_sim_.assign(edges.size(), {});
+    edge_index_.clear();
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      edge_index_.emplace(edges[e], static_cast<int>(e));
+      const int lanes = detail::sumoCall("Edge.getLaneNumber", [&] { return Api::Edge::getLaneNumber(edges[e]); });
+      for (int i = 0; i < lanes; ++i) {
+        road_lane_of_sim_[e].push_back(road.laneOfSimIndex(static_cast<int>(e), i));
+      }
+    }
     return road;
   } catch (const std::invalid_argument& e) {
     throw InputError(key + ": " + e.what());
@@ -259,7 +300,7 @@ void BridgeImpl<Api>::addOvs(const road::Road& road, const std::vector<scenario:
     const std::string route = "pfdrive_route_" + ov.id;
     detail::sumoCall("adding " + ov.id, [&] {
       Api::Route::add(route, detail::routeFrom(circuit_, closed_, ep.edge, laps));
-      Api::Vehicle::add(ov.id, route, type, "now", std::to_string(ov.start.lane), detail::num(ep.pos_m),
+      Api::Vehicle::add(ov.id, route, type, "now", std::to_string(simLane(road, ep.edge, ov.start.lane)), detail::num(ep.pos_m),
                         detail::num(ov.start.speed_mps));
       Api::Vehicle::setMaxSpeed(ov.id, std::max(ov.start.speed_mps, 0.0));
       Api::Vehicle::setLaneChangeMode(
@@ -287,14 +328,15 @@ void BridgeImpl<Api>::addEgo(const road::Road& road, const model::State& x, cons
     Api::VehicleType::setColor(detail::kEgoType, libsumo::TraCIColor(255, 0, 0, 255));
     Api::Route::add("pfdrive_route_ego", ego_route_);
     Api::Vehicle::add(kEgoId, "pfdrive_route_ego", detail::kEgoType, "now",
-                      std::to_string(std::max(0, road.nearestLane(f.d))), detail::num(ep.pos_m),
+                      std::to_string(simLane(road, ep.edge, road.nearestLane(f.s, f.d))), detail::num(ep.pos_m),
                       detail::num(x[model::kVx]));
     Api::Vehicle::setSpeedMode(kEgoId, 0);
     Api::Vehicle::setLaneChangeMode(kEgoId, 0);
     // What the ego sees: SUMO finds the vehicles near it in its own spatial index, whatever the network holds.
     Api::Vehicle::subscribeContext(kEgoId, libsumo::CMD_GET_VEHICLE_VARIABLE, sensing_range_m,
                                    {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_SPEED,
-                                    libsumo::VAR_LANE_INDEX, libsumo::VAR_LENGTH, libsumo::VAR_WIDTH});
+                                    libsumo::VAR_LANE_INDEX, libsumo::VAR_ROAD_ID, libsumo::VAR_LENGTH,
+                                    libsumo::VAR_WIDTH});
   });
   // Insertion is delayed silently while the spot is blocked; a moveToXY before the next step forces it.
   placeEgo(road, x, g);
@@ -332,7 +374,7 @@ void BridgeImpl<Api>::placeEgo(const road::Road& road, const model::State& x, co
   const road::FrenetPoint f = road.toFrenet(front);
   const int edge = road.edgeAt(f.s);
   extendEgoRoute(edge);
-  const int lane = std::clamp(road.nearestLane(f.d), 0, road.laneCount() - 1);
+  const int lane = simLane(road, edge, road.nearestLane(f.s, f.d));
   // keepRoute 3: stay on the route, keep the exact lateral position.
   detail::sumoCall("moveToXY(ego)", [&] {
     Api::Vehicle::moveToXY(kEgoId, circuit_[static_cast<std::size_t>(edge)], lane, front.x(), front.y(),
@@ -379,7 +421,7 @@ bool BridgeImpl<Api>::applyEvent(const road::Road& road, const scenario::OvSpec&
                          Api::Vehicle::setSpeed(ov.id, -1.0);
                          break;
                        case scenario::EventAction::kChangeLane:
-                         Api::Vehicle::changeLane(ov.id, event.lane, event.duration_s);
+                         Api::Vehicle::changeLane(ov.id, simLaneOfVehicle(road, ov.id, event.lane), event.duration_s);
                          break;
                        case scenario::EventAction::kRemove:
                          Api::Vehicle::remove(ov.id);
@@ -388,7 +430,8 @@ bool BridgeImpl<Api>::applyEvent(const road::Road& road, const scenario::OvSpec&
                          // Like addOvs: SUMO's position is the front bumper, s_m the body centre.
                          const road::EdgePosition ep =
                              road.edgePositionAt(road.wrap(event.s_m + 0.5 * ov.type.length_m));
-                         Api::Vehicle::moveTo(ov.id, circuit_[ep.edge] + "_" + std::to_string(event.lane), ep.pos_m);
+                         Api::Vehicle::moveTo(ov.id, circuit_[ep.edge] + "_" + std::to_string(simLane(road, ep.edge, event.lane)),
+                                              ep.pos_m);
                          break;
                        }
                      }
@@ -446,7 +489,7 @@ void BridgeImpl<Api>::readOvs(std::vector<OvObservation>& out) const {
                        const libsumo::TraCIPosition p = Api::Vehicle::getPosition(id);
                        o.heading_rad = detail::fromNavigationalDeg(Api::Vehicle::getAngle(id));
                        o.speed_mps = Api::Vehicle::getSpeed(id);
-                       o.lane = Api::Vehicle::getLaneIndex(id);
+                       o.lane = roadLane(Api::Vehicle::getRoadID(id), Api::Vehicle::getLaneIndex(id));
                        o.centre = detail::bodyCentre(p, o.heading_rad, cache.length_m);
                      });
   }
@@ -482,12 +525,37 @@ void BridgeImpl<Api>::readTraffic(std::vector<OvObservation>& out) const {
     o.heading_rad =
         detail::fromNavigationalDeg(detail::subscribed<libsumo::TraCIDouble>(results, libsumo::VAR_ANGLE).value);
     o.speed_mps = detail::subscribed<libsumo::TraCIDouble>(results, libsumo::VAR_SPEED).value;
-    o.lane = detail::subscribed<libsumo::TraCIInt>(results, libsumo::VAR_LANE_INDEX).value;
+    o.lane = roadLane(detail::subscribed<libsumo::TraCIString>(results, libsumo::VAR_ROAD_ID).value,
+                      detail::subscribed<libsumo::TraCIInt>(results, libsumo::VAR_LANE_INDEX).value);
     o.length_m = detail::subscribed<libsumo::TraCIDouble>(results, libsumo::VAR_LENGTH).value;
     o.width_m = detail::subscribed<libsumo::TraCIDouble>(results, libsumo::VAR_WIDTH).value;
     o.centre = detail::bodyCentre(p, o.heading_rad, o.length_m);
   }
   out.resize(n);
+}
+
+template <class Api>
+int BridgeImpl<Api>::roadLane(const std::string& edge_id, int sim_index) const {
+  const auto it = edge_index_.find(edge_id);
+  if (it == edge_index_.end()) return sim_index;
+  const std::vector<int>& lanes = road_lane_of_sim_[it->second];
+  return sim_index >= 0 && sim_index < static_cast<int>(lanes.size()) ? lanes[sim_index] : -1;
+}
+
+template <class Api>
+int BridgeImpl<Api>::simLane(const road::Road& road, int edge, int lane) const {
+  const int sim = road.simLaneIndex(edge, lane);
+  if (sim >= 0) return sim;
+  // Not on this edge: its nearest lane that is.
+  const int first = road.laneOfSimIndex(edge, road.edges()[edge].lanes.front().sim_index);
+  const int count = static_cast<int>(road.edges()[edge].lanes.size());
+  return road.simLaneIndex(edge, std::clamp(lane, first, first + count - 1));
+}
+
+template <class Api>
+int BridgeImpl<Api>::simLaneOfVehicle(const road::Road& road, const std::string& id, int lane) const {
+  const auto it = edge_index_.find(Api::Vehicle::getRoadID(id));
+  return it == edge_index_.end() ? lane : simLane(road, it->second, lane);
 }
 
 template <class Api>

@@ -43,7 +43,7 @@ void takeNet(const std::filesystem::path& file) {
   const road::Road road = bridge->buildRoad(edges, "fuzz.yaml: net");
   // What the planners ask of a road, at points along it.
   for (double s = 0.0; s < road.length(); s += std::max(1.0, 0.1 * road.length())) {
-    const road::Pose p = road.toWorld(s, 0.5 * road.laneOffset(road.laneCount() - 1));
+    const road::Pose p = road.toWorld(s, 0.5 * road.laneOffset(s, road.lastLane(s)));
     const road::FrenetPoint f = road.toFrenet(p.position);
     if (!std::isfinite(f.s) || !std::isfinite(f.d) || !std::isfinite(road.curvatureAt(s))) __builtin_trap();
   }

@@ -41,7 +41,7 @@ TEST(BrakeFallback, StaysInItsLaneOnTheCurve) {
     double worst_d = 0.0;
     for (const model::State& x : t.x) {
       const road::FrenetPoint f = road.toFrenet(egoBox(x, p.geometry).centre);
-      worst_d = std::max(worst_d, std::abs(f.d - road.laneOffset(lane)));
+      worst_d = std::max(worst_d, std::abs(f.d - road.laneOffset(f.s, lane)));
       EXPECT_LE(roadViolation(road, x, p.geometry, 0.25), 0.0) << "lane " << lane;
     }
     EXPECT_LT(worst_d, 0.08) << "lane " << lane;

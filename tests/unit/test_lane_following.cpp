@@ -79,7 +79,7 @@ TEST(LaneSteering, TheProposalsFormAgreesWithTheLaw) {
             x[model::kDelta] = delta;
             const double fast = laneSteeringTargetFromNormal(road, f, std::cos(x[model::kPsi]),
                                                              std::sin(x[model::kPsi]), slip_per_tan * std::tan(delta),
-                                                             road.laneOffset(lane), lookahead, g.wheelbase_m);
+                                                             road.laneOffset(f.s, lane), lookahead, g.wheelbase_m);
             EXPECT_NEAR(fast, laneSteeringTarget(road, f, x, lane, lookahead, g), 1e-12)
                 << "s " << f.s << " d " << f.d << " psi_err " << psi_err << " delta " << delta << " lane " << lane;
             ++cases;
@@ -152,17 +152,17 @@ TEST(LaneLeader, NearestAheadWhoseBoxReachesIntoTheStrip) {
       ov(120.0, -1.75, 6.0),  // lane 0: its box (d in [-0.9, 0.9]) stays out of lane 1's strip
       ov(90.0, 1.75, 7.0),    // behind
       ov(150.0, 1.75, 8.0)};  // further ahead in lane 1
-  const Leader l = nearestLeader(road, s, 2.25, laneStrip(road, 1), ovs);
+  const Leader l = nearestLeader(road, s, 2.25, laneStrip(road, s, 1), ovs);
   EXPECT_EQ(l.index, 0);
   EXPECT_NEAR(l.gap_m, 25.5, 1e-9);
   EXPECT_EQ(l.speed_mps, 5.0);
   // The strip widened to the ego's own offset (d = 1.0, between the lanes: [-0.75, 5.25]) sees the
   // lane-0 OV, whose box reaches up to d = 0.9: 20 - 4.5 = 15.5 m.
-  const Leader l2 = nearestLeader(road, s, 2.25, laneStrip(road, 1, 1.0), ovs);
+  const Leader l2 = nearestLeader(road, s, 2.25, laneStrip(road, s, 1, 1.0), ovs);
   EXPECT_EQ(l2.index, 1);
   EXPECT_NEAR(l2.gap_m, 15.5, 1e-9);
   // No one ahead in the strip.
-  EXPECT_EQ(nearestLeader(road, 160.0, 2.25, laneStrip(road, 1), ovs).index, -1);
+  EXPECT_EQ(nearestLeader(road, 160.0, 2.25, laneStrip(road, 160.0, 1), ovs).index, -1);
 }
 
 }  // namespace

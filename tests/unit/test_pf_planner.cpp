@@ -243,9 +243,9 @@ TEST_F(PfPlannerThreeLanes, ModeModelOffersBothLaneChangesOnlyFromTheMiddle) {
   // Eq. (7) over the lanes that exist: from lane 0 no CLR, from lane 2 no CLL, from lane 1 both.
   PfPlanner planner(params, vehicle, 1);
   const int cll = static_cast<int>(Mode::kChangeLeft), clr = static_cast<int>(Mode::kChangeRight);
-  const auto p0 = planner.modeProbabilities(Mode::kStayLane, 0, 3, false, 1);
-  const auto p1 = planner.modeProbabilities(Mode::kStayLane, 1, 3, true, 1);
-  const auto p2 = planner.modeProbabilities(Mode::kStayLane, 2, 3, false, 1);
+  const auto p0 = planner.modeProbabilities(Mode::kStayLane, 0, true, false, false, 1);
+  const auto p1 = planner.modeProbabilities(Mode::kStayLane, 1, true, true, true, 1);
+  const auto p2 = planner.modeProbabilities(Mode::kStayLane, 2, false, true, false, 1);
   EXPECT_GT(p0[cll], 0.0);
   EXPECT_EQ(p0[clr], 0.0);
   EXPECT_GT(p1[cll], 0.0);

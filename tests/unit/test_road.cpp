@@ -58,37 +58,37 @@ TEST_F(Stadium, LanesAndEdges) {
   // pull the mean by ~0.1 mm, so "within discretisation" is 1e-3.
   constexpr double kLaneTol = 1e-3;
   EXPECT_EQ(road.laneCount(), 2);
-  EXPECT_DOUBLE_EQ(road.laneOffset(0), 0.0);
-  EXPECT_NEAR(road.laneOffset(1), 3.5, kLaneTol);
-  EXPECT_DOUBLE_EQ(road.laneWidth(0), 3.5);
-  EXPECT_DOUBLE_EQ(road.laneWidth(1), 3.5);
+  EXPECT_DOUBLE_EQ(road.laneOffset(0.0, 0), 0.0);
+  EXPECT_NEAR(road.laneOffset(0.0, 1), 3.5, kLaneTol);
+  EXPECT_DOUBLE_EQ(road.laneWidth(0.0, 0), 3.5);
+  EXPECT_DOUBLE_EQ(road.laneWidth(0.0, 1), 3.5);
   // paved strip: [0 - 1.75, 3.5 + 1.75]
-  EXPECT_NEAR(road.rightEdge(), -1.75, 1e-9);
-  EXPECT_NEAR(road.leftEdge(), 5.25, kLaneTol);
+  EXPECT_NEAR(road.paved(0.0).right_m, -1.75, 1e-9);
+  EXPECT_NEAR(road.paved(0.0).left_m, 5.25, kLaneTol);
 }
 
 TEST_F(Stadium, LaneAtAndNearestLane) {
   // strips: lane 0 [-1.75, 1.75], lane 1 [1.75, 5.25]
-  EXPECT_EQ(road.laneAt(0.0), 0);
-  EXPECT_EQ(road.laneAt(-1.7), 0);
-  EXPECT_EQ(road.laneAt(1.8), 1);
-  EXPECT_EQ(road.laneAt(5.2), 1);
-  EXPECT_EQ(road.laneAt(-1.8), -1);
-  EXPECT_EQ(road.laneAt(5.3), -1);
-  EXPECT_EQ(road.nearestLane(-9.0), 0);
-  EXPECT_EQ(road.nearestLane(1.7), 0);
-  EXPECT_EQ(road.nearestLane(1.8), 1);
-  EXPECT_EQ(road.nearestLane(40.0), 1);
+  EXPECT_EQ(road.laneAt(0.0, 0.0), 0);
+  EXPECT_EQ(road.laneAt(0.0, -1.7), 0);
+  EXPECT_EQ(road.laneAt(0.0, 1.8), 1);
+  EXPECT_EQ(road.laneAt(0.0, 5.2), 1);
+  EXPECT_EQ(road.laneAt(0.0, -1.8), -1);
+  EXPECT_EQ(road.laneAt(0.0, 5.3), -1);
+  EXPECT_EQ(road.nearestLane(0.0, -9.0), 0);
+  EXPECT_EQ(road.nearestLane(0.0, 1.7), 0);
+  EXPECT_EQ(road.nearestLane(0.0, 1.8), 1);
+  EXPECT_EQ(road.nearestLane(0.0, 40.0), 1);
 }
 
 TEST_F(Stadium, BoundaryAtOffset) {
   // Gamma = max(-1.75 - d, d - 5.25): -1.75 in the middle of lane 0, 0 on the edges, +1 one metre out
   // (the left edge carries lane 1's 1e-3 offset tolerance, see LanesAndEdges)
-  EXPECT_NEAR(road.boundaryAtOffset(0.0), -1.75, 1e-9);
-  EXPECT_NEAR(road.boundaryAtOffset(-1.75), 0.0, 1e-9);
-  EXPECT_NEAR(road.boundaryAtOffset(-2.75), 1.0, 1e-9);
-  EXPECT_NEAR(road.boundaryAtOffset(6.25), 1.0, 1e-3);
-  EXPECT_NEAR(road.boundaryAtOffset(1.75), -3.5, 1e-3);  // the road centre: 3.5 m from both edges
+  EXPECT_NEAR(road.boundaryAt(0.0, 0.0), -1.75, 1e-9);
+  EXPECT_NEAR(road.boundaryAt(0.0, -1.75), 0.0, 1e-9);
+  EXPECT_NEAR(road.boundaryAt(0.0, -2.75), 1.0, 1e-9);
+  EXPECT_NEAR(road.boundaryAt(0.0, 6.25), 1.0, 1e-3);
+  EXPECT_NEAR(road.boundaryAt(0.0, 1.75), -3.5, 1e-3);  // the road centre: 3.5 m from both edges
 }
 
 TEST_F(Stadium, FrenetOnTheStraights) {
@@ -149,7 +149,7 @@ TEST_F(Stadium, LaneCurvatureIsThatOfTheOffsetLine) {
   const double s_apex = 200.0 + 18.0 * kChord;
   const double kappa = road.curvatureAt(s_apex);
   EXPECT_DOUBLE_EQ(road.laneCurvature(s_apex, 0), kappa);
-  EXPECT_DOUBLE_EQ(road.laneCurvature(s_apex, 1), kappa / (1.0 - road.laneOffset(1) * kappa));
+  EXPECT_DOUBLE_EQ(road.laneCurvature(s_apex, 1), kappa / (1.0 - road.laneOffset(0.0, 1) * kappa));
   EXPECT_NEAR(road.laneCurvature(s_apex, 1), 1.0 / 58.25, 1e-5);
   EXPECT_NEAR(road.offsetScale(s_apex, 3.5), 1.0 - 3.5 / 61.75, 1e-4);
   // On a straight every offset line is straight and as long as the reference.
@@ -207,14 +207,14 @@ TEST_F(Stadium, SIsContinuousAcrossVerticesAndExactOnThem) {
 TEST_F(Stadium, LaneIndexAndBoundaryOnACurve) {
   // East curve at 33 deg (between vertices 24 and 25 at 30 and 35 deg).
   // Radius 58.25 is lane 1's centre: d ~ 3.5 (at mid-chord up to 0.06 m less) -> lane 1.
-  EXPECT_EQ(road.laneAt(road.toFrenet(east(33.0, 58.25)).d), 1);
+  EXPECT_EQ(road.laneAt(250.0, road.toFrenet(east(33.0, 58.25)).d), 1);
   EXPECT_NEAR(road.toFrenet(east(33.0, 58.25)).d, 3.5, kSag);
   // Radius 61.75 is lane 0's centre.
-  EXPECT_EQ(road.laneAt(road.toFrenet(east(33.0, 61.75)).d), 0);
+  EXPECT_EQ(road.laneAt(250.0, road.toFrenet(east(33.0, 61.75)).d), 0);
   // Radius 66 is off the road: the paved strip's outer edge is at 60 + 3.5 = 63.5, so 2.5 m outside:
   // d ~ 61.75 - 66 = -4.25, Gamma = -1.75 - (-4.25) = +2.5 (within the 0.06 m chord sag).
   const double d66 = road.toFrenet(east(33.0, 66.0)).d;
-  EXPECT_EQ(road.laneAt(d66), -1);
+  EXPECT_EQ(road.laneAt(250.0, d66), -1);
   EXPECT_NEAR(road.boundary(east(33.0, 66.0)), 2.5, kSag);
   // exactly 2.5 on a vertex bisector (30 deg), where d is radial
   EXPECT_NEAR(road.boundary(east(30.0, 66.0)), 2.5, 1e-9);
@@ -337,11 +337,11 @@ TEST(RoadOtherShapes, ThreeLanesAndOpenRoad) {
   // at +3 and +6 from lane 0 (to 1e-3, see Stadium.LanesAndEdges).
   const Road three = test::stadiumRoad(3, 100.0, 50.0, 3.0);
   EXPECT_EQ(three.laneCount(), 3);
-  EXPECT_NEAR(three.laneOffset(1), 3.0, 1e-3);
-  EXPECT_NEAR(three.laneOffset(2), 6.0, 1e-3);
-  EXPECT_NEAR(three.rightEdge(), -1.5, 1e-9);
-  EXPECT_NEAR(three.leftEdge(), 7.5, 1e-3);
-  EXPECT_EQ(three.laneAt(three.toFrenet(Vec2(50, 3.1)).d), 2);  // y = 3: lane 2's centre (-3 + 6)
+  EXPECT_NEAR(three.laneOffset(0.0, 1), 3.0, 1e-3);
+  EXPECT_NEAR(three.laneOffset(0.0, 2), 6.0, 1e-3);
+  EXPECT_NEAR(three.paved(0.0).right_m, -1.5, 1e-9);
+  EXPECT_NEAR(three.paved(0.0).left_m, 7.5, 1e-3);
+  EXPECT_EQ(three.laneAt(50.0, three.toFrenet(Vec2(50, 3.1)).d), 2);  // y = 3: lane 2's centre (-3 + 6)
   EXPECT_NEAR(three.length(), 200.0 + 2.0 * 36.0 * 2.0 * 53.0 * std::sin(2.5 * kDeg), 1e-9);
 
   // Open road: the bottom straight then the east curve, no bridge before edge 0: it starts at its first
@@ -381,15 +381,15 @@ TEST(RoadOtherShapes, LaneStripsLeaveNoGapWhenCentresAreNotAWidthApart) {
               {LaneShape{3.5, {Vec2(0, 0), Vec2(50, 0)}}, LaneShape{3.5, {Vec2(0, 3.6), Vec2(50, 3.6)}},
                LaneShape{3.5, {Vec2(0, 7.2), Vec2(50, 7.2)}}}};
   const Road road({e}, false);
-  EXPECT_EQ(road.laneAt(1.78), 0);
-  EXPECT_EQ(road.laneAt(1.8), 0);  // a shared edge: the right lane
-  EXPECT_EQ(road.laneAt(1.82), 1);
-  EXPECT_EQ(road.laneAt(5.38), 1);
-  EXPECT_EQ(road.laneAt(5.42), 2);
-  EXPECT_EQ(road.laneAt(8.9), 2);
-  EXPECT_EQ(road.laneAt(-1.76), -1);
-  EXPECT_EQ(road.laneAt(8.96), -1);
-  for (double d = -1.75; d <= 8.95; d += 0.001) EXPECT_GE(road.laneAt(d), 0) << "d = " << d;
+  EXPECT_EQ(road.laneAt(0.0, 1.78), 0);
+  EXPECT_EQ(road.laneAt(0.0, 1.8), 0);  // a shared edge: the right lane
+  EXPECT_EQ(road.laneAt(0.0, 1.82), 1);
+  EXPECT_EQ(road.laneAt(0.0, 5.38), 1);
+  EXPECT_EQ(road.laneAt(0.0, 5.42), 2);
+  EXPECT_EQ(road.laneAt(0.0, 8.9), 2);
+  EXPECT_EQ(road.laneAt(0.0, -1.76), -1);
+  EXPECT_EQ(road.laneAt(0.0, 8.96), -1);
+  for (double d = -1.75; d <= 8.95; d += 0.001) EXPECT_GE(road.laneAt(0.0, d), 0) << "d = " << d;
 }
 
 TEST(RoadValidation, RejectsMalformedChains) {
@@ -397,12 +397,120 @@ TEST(RoadValidation, RejectsMalformedChains) {
   EdgeShape ok{"a", 10.0, {LaneShape{3.5, {Vec2(0, 0), Vec2(10, 0)}}}};
   EdgeShape no_lane{"b", 10.0, {}};
   EXPECT_THROW(Road({ok, no_lane}, false), std::invalid_argument);
-  EdgeShape two_lanes{
-      "c", 10.0, {LaneShape{3.5, {Vec2(10, 0), Vec2(20, 0)}}, LaneShape{3.5, {Vec2(10, 3.5), Vec2(20, 3.5)}}}};
-  EXPECT_THROW(Road({ok, two_lanes}, false), std::invalid_argument);
   EdgeShape one_point{"d", 10.0, {LaneShape{3.5, {Vec2(10, 0)}}}};
   EXPECT_THROW(Road({ok, one_point}, false), std::invalid_argument);
   EXPECT_NO_THROW(Road({ok}, false));
+}
+
+// --- Roads whose lanes vary ------------------------------------------------------------------------------
+// Straight edges along x, lanes of 3.5 m at the given y of their centres (rightmost first).
+EdgeShape straight(const std::string& id, double x0, double x1, std::vector<double> ys) {
+  EdgeShape e{id, x1 - x0, {}};
+  for (double y : ys) e.lanes.push_back(LaneShape{3.5, {Vec2(x0, y), Vec2(x1, y)}});
+  return e;
+}
+
+TEST(VaryingLanes, ALaneDropEndsTheLeftLaneAndNarrowsTheRoad) {
+  // 3 lanes for 200 m, then 2 (the left one ends), 300 m.
+  const Road road({straight("three", 0, 200, {0, 3.5, 7}), straight("two", 200, 500, {0, 3.5})}, false);
+  EXPECT_EQ(road.laneCount(), 3);
+  EXPECT_FALSE(road.uniform());
+  EXPECT_EQ(road.firstLane(50), 0);
+  EXPECT_EQ(road.lastLane(50), 2);
+  EXPECT_EQ(road.lastLane(250), 1);
+  EXPECT_TRUE(road.laneExists(199, 2));
+  EXPECT_FALSE(road.laneExists(201, 2));
+  EXPECT_NEAR(road.laneRunAhead(50, 2), 150.0, 1e-9);
+  EXPECT_EQ(road.laneRunAhead(250, 2), 0.0);
+  EXPECT_TRUE(std::isinf(road.laneRunAhead(50, 1)));  // to the end of the open road
+  EXPECT_NEAR(road.laneOffset(50, 2), 7.0, 1e-12);
+  EXPECT_NEAR(road.paved(50).left_m, 8.75, 1e-12);
+  EXPECT_NEAR(road.paved(250).left_m, 5.25, 1e-12);
+  EXPECT_NEAR(road.paved(250).right_m, -1.75, 1e-12);
+  // A body across the end sees the narrower strip; Gamma of a point in the ended lane is positive.
+  EXPECT_NEAR(road.pavedOver(197, 203).left_m, 5.25, 1e-12);
+  EXPECT_NEAR(road.pavedOver(190, 195).left_m, 8.75, 1e-12);
+  EXPECT_EQ(road.laneAt(250, 7.0), -1);
+  EXPECT_EQ(road.laneAt(150, 7.0), 2);
+  EXPECT_NEAR(road.boundary(Vec2(250, 7)), 1.75, 1e-9);
+  EXPECT_LT(road.boundary(Vec2(150, 7)), 0.0);
+  EXPECT_EQ(road.nearestLane(250, 7.0), 1);
+  EXPECT_EQ(road.narrowestLaneWidth(2), 3.5);
+}
+
+TEST(VaryingLanes, AMergeNumbersTheAccelerationLaneBelowTheMainLanes) {
+  // Main road of 2 lanes (y = 0, 3.5); the merge edge adds an acceleration lane on the right (y = -3.5);
+  // then 2 lanes again. The main lanes line up across both junctions: road lanes 1 and 2 throughout, the
+  // acceleration lane is road lane 0, and the reference (lane 1, on every edge) is y = 0.
+  const Road road({straight("main", 0, 300, {0, 3.5}), straight("merge", 300, 500, {-3.5, 0, 3.5}),
+                   straight("after", 500, 800, {0, 3.5})},
+                  false);
+  EXPECT_EQ(road.laneCount(), 3);
+  EXPECT_EQ(road.firstLane(100), 1);
+  EXPECT_EQ(road.firstLane(400), 0);
+  EXPECT_EQ(road.firstLane(600), 1);
+  EXPECT_EQ(road.laneOffset(100, 1), 0.0);
+  EXPECT_NEAR(road.laneOffset(400, 0), -3.5, 1e-12);
+  EXPECT_NEAR(road.laneOffset(600, 2), 3.5, 1e-12);
+  EXPECT_NEAR(road.toWorld(650, 0).position.y(), 0.0, 1e-12);
+  EXPECT_NEAR(road.laneRunAhead(350, 0), 150.0, 1e-9);
+  EXPECT_EQ(road.laneRunAhead(100, 0), 0.0);  // not begun yet
+  // The simulator's indices: lane 0 of "main" is road lane 1.
+  EXPECT_EQ(road.simLaneIndex(0, 1), 0);
+  EXPECT_EQ(road.simLaneIndex(0, 0), -1);
+  EXPECT_EQ(road.simLaneIndex(1, 0), 0);
+  EXPECT_EQ(road.laneOfSimIndex(2, 1), 2);
+  EXPECT_EQ(road.laneOfSimIndex(2, 2), -1);
+}
+
+TEST(VaryingLanes, TheReferenceRunsParallelWhereItsLaneIsMissing) {
+  // The ego's route from an on-ramp: the ramp's one lane becomes the acceleration lane, which ends. Lanes
+  // 0 (ramp, acceleration lane) and 1 (the main road's right lane) each exist on two of three edges: the
+  // reference follows lane 0 and goes on at its offset, 3.5 m right of lane 1, where it has ended.
+  const Road road({straight("ramp", 0, 300, {-3.5}), straight("merge", 300, 500, {-3.5, 0, 3.5}),
+                   straight("after", 500, 800, {0, 3.5})},
+                  false);
+  EXPECT_EQ(road.laneCount(), 3);
+  EXPECT_NEAR(road.length(), 800.0, 1e-9);
+  for (double s = 0; s <= 800; s += 10) {
+    EXPECT_NEAR(road.toWorld(s, 0).position.y(), -3.5, 1e-12) << "s = " << s;
+    EXPECT_NEAR(road.headingAt(s), 0.0, 1e-12);
+  }
+  EXPECT_NEAR(road.laneOffset(650, 1), 3.5, 1e-12);
+  EXPECT_NEAR(road.paved(650).right_m, 1.75, 1e-12);
+  EXPECT_NEAR(road.boundary(Vec2(650, -3.5)), 1.75, 1e-9);  // the ended acceleration lane is off the road
+}
+
+TEST(VaryingLanes, UnusableLanesKeepTheSimulatorsIndices) {
+  // A sidewalk as SUMO's lane 0 is left out: the road's lane 0 is SUMO's lane 1.
+  EdgeShape e{"street", 100.0, {LaneShape{3.5, {Vec2(0, 0), Vec2(100, 0)}, 1}, LaneShape{3.5, {Vec2(0, 3.5), Vec2(100, 3.5)}, 2}}};
+  const Road road({e}, false);
+  EXPECT_EQ(road.laneCount(), 2);
+  EXPECT_EQ(road.simLaneIndex(0, 0), 1);
+  EXPECT_EQ(road.simLaneIndex(0, 1), 2);
+  EXPECT_EQ(road.laneOfSimIndex(0, 0), -1);
+  EXPECT_EQ(road.laneOfSimIndex(0, 2), 1);
+}
+
+TEST(VaryingLanes, ASharpCornerIsRoundedSoTheFrameCoversTheRoad) {
+  // Two 2-lane edges meeting at a right angle (a left turn at a junction without internal lanes). The
+  // corner becomes an arc of radius 8 m (the road's 7 m width plus 1 m): curvature stays near 1/8 and the
+  // frame inverts across the whole paved strip around the corner.
+  EdgeShape south{"south", 100.0, {LaneShape{3.5, {Vec2(0, 0), Vec2(100, 0)}}, LaneShape{3.5, {Vec2(0, 3.5), Vec2(96.5, 3.5)}}}};
+  EdgeShape north{"north", 100.0, {LaneShape{3.5, {Vec2(100, 0), Vec2(100, 100)}}, LaneShape{3.5, {Vec2(96.5, 3.5), Vec2(96.5, 100)}}}};
+  const Road road({south, north}, false);
+  double max_kappa = 0.0;
+  for (double s = 0; s <= road.length(); s += 0.25) max_kappa = std::max(max_kappa, std::abs(road.curvatureAt(s)));
+  EXPECT_LT(max_kappa, 1.0 / 7.9);
+  EXPECT_GT(max_kappa, 1.0 / 8.6);
+  for (double s = 80; s <= 120; s += 0.5) {
+    for (double d = -1.75; d <= 5.25; d += 0.5) {
+      const Vec2 p = road.toWorld(s, d).position;
+      const FrenetPoint f = road.toFrenet(p);
+      ASSERT_NEAR(f.s, s, 1e-6) << "s " << s << " d " << d;
+      ASSERT_NEAR(f.d, d, 1e-6) << "s " << s << " d " << d;
+    }
+  }
 }
 
 }  // namespace

@@ -453,7 +453,7 @@ TEST(ParseScenario, AMisspeltRequiredKeyIsUnknownNotMissing) {
   // allowed keys in the table's order, and not "ego.lane: required key is missing".
   const std::string head = "name: t\nnet: n.xml\nduration_s: 60\n";
   EXPECT_EQ(inputErrorOf([&] { parseScenario(head + "ego: {lnae: 0}\n", "x.yaml", "."); }),
-            "x.yaml: ego.lnae: unknown key (allowed: lane, s_m, speed_mps, sensing_range_m, vehicle, driver, plant)");
+            "x.yaml: ego.lnae: unknown key (allowed: lane, s_m, speed_mps, sensing_range_m, depart_s, vehicle, driver, plant)");
   // The same at the top level, where the required keys come after a value that is read.
   EXPECT_EQ(inputErrorOf([&] { parseScenario(head + "egoo: {lane: 0}\n", "x.yaml", "."); }),
             "x.yaml: egoo: unknown key (allowed: name, net, route, preferred_lane, step_s, duration_s, seed, ego, ovs, "

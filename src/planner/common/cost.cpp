@@ -54,7 +54,7 @@ double TrajectoryCost::stage(const model::State& x, int k, const road::Road& roa
                              int preferred_lane, double v_nom) const {
   const road::FrenetPoint f = road.toFrenet(egoBox(x, g_).centre);
   const double ev = (x[model::kVx] - v_nom) / p_.sigma_speed_mps;
-  const double ed = (f.d - road.laneOffset(preferred_lane)) / p_.cost_sigma_preferred_lane_m;
+  const double ed = (f.d - road.laneOffset(f.s, preferred_lane)) / p_.cost_sigma_preferred_lane_m;
   double c = ev * ev + ed * ed;
   if (of.steps > 0) {
     const int kk = std::clamp(k, 0, of.steps - 1);

@@ -14,17 +14,42 @@ double bodySlipAngle(const model::State& x, const model::VehicleGeometry& g) {
 double laneSteeringTarget(const road::Road& road, const road::FrenetPoint& body, const model::State& x, int lane,
                           double lookahead_m, const model::VehicleGeometry& g) {
   const double course_err = geometry::wrapAngle(x[model::kPsi] + bodySlipAngle(x, g) - road.headingAt(body.s));
-  const double alpha = std::atan2(road.laneOffset(lane) - body.d, lookahead_m) - course_err;
+  const double alpha = std::atan2(road.laneOffset(body.s, lane) - body.d, lookahead_m) - course_err;
   return std::atan(g.wheelbase_m * road.laneCurvature(body.s, lane)) +
          std::atan(2.0 * g.wheelbase_m * std::sin(alpha) / lookahead_m);
 }
 
-LateralStrip laneStrip(const road::Road& road, int lane) { return laneStrip(road, lane, road.laneOffset(lane)); }
+LateralStrip laneStrip(const road::Road& road, double s, int lane) {
+  return laneStrip(road, s, lane, road.laneOffset(s, lane));
+}
 
-LateralStrip laneStrip(const road::Road& road, int lane, double d) {
-  const double centre = road.laneOffset(lane);
-  const double half = 0.5 * road.laneWidth(lane);
+LateralStrip laneStrip(const road::Road& road, double s, int lane, double d) {
+  const double centre = road.laneOffset(s, lane);
+  const double half = 0.5 * road.laneWidth(s, lane);
   return {std::min(centre, d) - half, std::max(centre, d) + half};
+}
+
+int continuingLane(const road::Road& road, double s, int wanted, double need_m) {
+  if (road.laneRunAhead(s, wanted) >= need_m) return wanted;
+  int best = -1;
+  double best_run = -1.0;
+  for (int lane = road.firstLane(s); lane <= road.lastLane(s); ++lane) {
+    const double run = road.laneRunAhead(s, lane);
+    const bool long_enough = run >= need_m;
+    const bool best_long_enough = best >= 0 && best_run >= need_m;
+    if (best < 0 || (long_enough && !best_long_enough) ||
+        (long_enough == best_long_enough &&
+         (long_enough ? std::abs(lane - wanted) < std::abs(best - wanted) : run > best_run))) {
+      best = lane;
+      best_run = run;
+    }
+  }
+  return best;
+}
+
+bool laneWorthEntering(const road::Road& road, double s, int from, int to, double need_m) {
+  const double run = road.laneRunAhead(s, to);
+  return run > 0.0 && (run >= need_m || run > road.laneRunAhead(s, from));
 }
 
 Leader nearestLeader(const road::Road& road, double s, double half_length_m, const LateralStrip& strip,

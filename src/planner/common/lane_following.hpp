@@ -50,6 +50,16 @@ inline double laneSteeringTargetFromNormal(const road::Road& road, const road::F
   return std::atan(wheelbase_m * kappa) + std::atan(2.0 * wheelbase_m * sin_alpha / lookahead_m);
 }
 
+// The lane to keep at arc length s for a driver who wants `wanted`: `wanted` when it exists at s and runs
+// on for at least need_m, else the lane nearest to it that does (the one running farthest when none does).
+// Where lanes end (a lane drop, the end of an acceleration lane), this is the lane to be in before.
+int continuingLane(const road::Road& road, double s, int wanted, double need_m);
+// How far ahead a lane must go on to be kept or entered at speed v: ten seconds of driving, at least 150 m.
+inline double laneRunNeeded(double v_mps) { return std::max(150.0, 10.0 * v_mps); }
+// A change from lane `from` into `to` at s leads somewhere: `to` exists at s and runs on for need_m, or
+// farther than `from` does.
+bool laneWorthEntering(const road::Road& road, double s, int from, int to, double need_m);
+
 // A band of lateral offsets [lo_m, hi_m] of the road frame.
 struct LateralStrip {
   double lo_m = 0.0;
@@ -57,9 +67,10 @@ struct LateralStrip {
   // True when a body at offset d with half width half_width_m reaches into the strip (touching counts).
   bool reaches(double d, double half_width_m) const { return d + half_width_m >= lo_m && d - half_width_m <= hi_m; }
 };
-// The strip of `lane`, and the same widened to also cover offset d (a car between lanes sees both).
-LateralStrip laneStrip(const road::Road& road, int lane);
-LateralStrip laneStrip(const road::Road& road, int lane, double d);
+// The strip of `lane` at arc length s, and the same widened to also cover offset d (a car between lanes
+// sees both).
+LateralStrip laneStrip(const road::Road& road, double s, int lane);
+LateralStrip laneStrip(const road::Road& road, double s, int lane, double d);
 // The strip of a body at offset d of half width half_width_m (across the road), widened by slack_m on each
 // side: what it cannot pass without coming closer than slack_m.
 inline LateralStrip bodyStrip(double d, double half_width_m, double slack_m) {

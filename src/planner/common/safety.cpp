@@ -47,7 +47,8 @@ bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, do
   const double drift = v_lat * std::abs(v_lat) / (2.0 * reserve);
   const double lo = body.d_m - body.half_extent_m + std::min(0.0, drift);
   const double hi = body.d_m + body.half_extent_m + std::max(0.0, drift);
-  return std::max(road.rightEdge() + margin_m - lo, hi - (road.leftEdge() - margin_m)) <= std::max(0.0, tolerance_m);
+  const road::Strip paved = road.pavedOver(body.s_m - body.half_length_m, body.s_m + body.half_length_m);
+  return std::max(paved.right_m + margin_m - lo, hi - (paved.left_m - margin_m)) <= std::max(0.0, tolerance_m);
 }
 
 bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& x, const model::VehicleGeometry& g,
@@ -139,7 +140,8 @@ Trajectory brakeTowards(const road::Road& road, const model::State& start, doubl
 
 Trajectory brakeInLane(const road::Road& road, const model::State& start, double t0_s, double dt_s, int steps,
                        const model::VehicleParams& p) {
-  const int lane = road.nearestLane(road.toFrenet(egoBox(start, p.geometry).centre).d);
+  const road::FrenetPoint f = road.toFrenet(egoBox(start, p.geometry).centre);
+  const int lane = road.nearestLane(f.s, f.d);
   return brakeTowards(road, start, t0_s, dt_s, steps, p, lane, 1.0, p.limits.max_decel_mps2);
 }
 
@@ -169,9 +171,10 @@ PlanResult fallbackPlan(const Trajectory& committed, const PlanningProblem& prob
   // braking in the nearest lane when none does).
   result.status = PlanStatus::kFallbackBrake;
   const road::Road& road = *problem.road;
-  const int nearest = road.nearestLane(road.toFrenet(egoBox(problem.start, p.geometry).centre).d);
+  const road::FrenetPoint f = road.toFrenet(egoBox(problem.start, p.geometry).centre);
+  const int nearest = road.nearestLane(f.s, f.d);
   std::vector<int> lanes = {nearest};
-  for (int l = 0; l < road.laneCount(); ++l) {
+  for (int l = road.firstLane(f.s); l <= road.lastLane(f.s); ++l) {
     if (l != nearest) lanes.push_back(l);
   }
   double best_violation = std::numeric_limits<double>::infinity();

@@ -103,12 +103,10 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
   const double slip_per_tan = c_off / g.wheelbase_m;
   const double half_l = 0.5 * g.length_m;
   const double half_w = 0.5 * g.width_m;
-  const double d_target = road.laneOffset(in.target_lane);
   // Eq. (3) in the road frame: the body's lateral extent inside the edges less the margin; a start already
   // beyond that may be left only inwards (the same tolerance as trajectoryIsSafe).
   const double road_tolerance = startTolerance(road, in.x0, g, p_.margins.road_m);
   const double lateral_reserve = lateral_reserve_mps2_;
-  const LateralStrip target_strip = laneStrip(road, in.target_lane);
   FastNoise noise(rng());
   // The proposal noise, AR(1) across steps, and the comfort limits on how the inputs move.
   const RideComfort& comfort = p_.comfort;
@@ -123,6 +121,13 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
   int hint0 = -1;
   const road::FrenetPoint f0 =
       road.toFrenet(geometry::Vec2(in.x0[model::kPX] + c_off * c0, in.x0[model::kPY] + c_off * s0), &hint0);
+  // The target lane where the call starts, and where it ends ahead (a lane drop, an acceleration lane): the
+  // IDM stops short of that end as behind a standing car, and eq. (3) ends the lane's strip there.
+  const double d_target = road.laneOffset(f0.s, in.target_lane);
+  const LateralStrip target_strip = laneStrip(road, f0.s, in.target_lane);
+  const double target_run = road.laneRunAhead(f0.s, in.target_lane);
+  const bool target_ends = std::isfinite(target_run);
+  const double target_end_s = f0.s + target_run;
   // The band the body covers at the start: entering an OV's band beyond it is held to the lane-entry rule.
   const double cos_h0 = c0 * f0.ny - s0 * f0.nx;
   const double sin_h0 = s0 * f0.ny + c0 * f0.nx;
@@ -200,6 +205,10 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
           const bool close_only = changing && !in_target;
           const double s_star = close_only ? 2.0 : idm.desiredGap(v, of.speed[oi]);
           a -= idm.interaction(s_star, lead->gap_m);
+        }
+        if (target_ends) {
+          const double gap = road.deltaS(target_end_s, fs) - half_l - p_.margins.road_m;
+          a -= idm.interaction(idm.desiredGap(v, 0.0), std::max(gap, 0.1));
         }
         a_fb = a;
       }

@@ -15,8 +15,14 @@ constexpr double kEps = 1e-6;
 constexpr double kRerootDistanceM = 1.0;
 constexpr double kRerootSpeedMps = 1.0;
 
-int laneOfState(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) {
-  return road.nearestLane(road.toFrenet(egoBox(x, g).centre).d);
+struct LaneOfState {
+  int lane = 0;
+  double s = 0.0;  // of the body centre
+};
+
+LaneOfState laneOfState(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) {
+  const road::FrenetPoint f = road.toFrenet(egoBox(x, g).centre);
+  return {road.nearestLane(f.s, f.d), f.s};
 }
 }  // namespace
 
@@ -35,13 +41,13 @@ void PfPlanner::clear() {
 
 int PfPlanner::horizonSteps() const { return static_cast<int>(std::lround(p_.horizon_s / p_.step_s)); }
 
-std::array<double, kModeCount> PfPlanner::modeProbabilities(Mode current, int lane, int lane_count, bool blocked,
-                                                            int preferred_lane) const {
+std::array<double, kModeCount> PfPlanner::modeProbabilities(Mode current, int lane, bool left_ok, bool right_ok,
+                                                            bool blocked, int preferred_lane) const {
   std::array<double, kModeCount> w{};
   w[static_cast<int>(Mode::kStop)] = 1.0;
   w[static_cast<int>(Mode::kStayLane)] = 1.0;
-  w[static_cast<int>(Mode::kChangeLeft)] = lane + 1 < lane_count ? 1.0 : 0.0;
-  w[static_cast<int>(Mode::kChangeRight)] = lane - 1 >= 0 ? 1.0 : 0.0;
+  w[static_cast<int>(Mode::kChangeLeft)] = left_ok ? 1.0 : 0.0;
+  w[static_cast<int>(Mode::kChangeRight)] = right_ok ? 1.0 : 0.0;
   // Context from the obstacle sets and the route: a slow OV ahead favours changing lane (or stopping);
   // being out of the preferred lane favours changing back; a free preferred lane favours staying.
   if (blocked) {
@@ -67,7 +73,7 @@ bool PfPlanner::blockedAhead(const model::State& x, int lane, const road::Road& 
   if (frenet_.steps == 0) return false;
   const road::FrenetPoint f = road.toFrenet(egoBox(x, vehicle_.geometry).centre);
   const double reach = p_.safety_distance_m + 3.0 * std::max(x[model::kVx], p_.nominal_speed_mps);
-  const LateralStrip strip = laneStrip(road, lane);
+  const LateralStrip strip = laneStrip(road, f.s, lane);
   for (int o = 0; o < frenet_.count; ++o) {
     const std::optional<Lead> lead = leads(road, f.s, 0.5 * vehicle_.geometry.length_m, strip, frenet_.box(0, o));
     if (lead && lead->ahead_m < reach && frenet_.speed[o] < p_.nominal_speed_mps - 1.0) return true;
@@ -114,7 +120,7 @@ void PfPlanner::rerootAt(const PlanningProblem& problem) {
     return;
   }
   root.mode = tree_.empty() ? Mode::kStayLane : tree_.node(Tree::kRoot).mode;
-  root.target_lane = laneOfState(*problem.road, x, vehicle_.geometry);
+  root.target_lane = laneOfState(*problem.road, x, vehicle_.geometry).lane;
   if (root.mode == Mode::kChangeLeft || root.mode == Mode::kChangeRight) root.mode = Mode::kStayLane;
   tree_.reset(root);
 }
@@ -151,10 +157,15 @@ void PfPlanner::revalidate(const PlanningProblem& problem) {
 bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& candidates) {
   const road::Road& road = *problem.road;
   const TreeNode& root = tree_.node(Tree::kRoot);
-  const int root_lane = laneOfState(road, root.x, vehicle_.geometry);
-  // Line 8: a mode from (7).
-  const auto probs = modeProbabilities(root.mode, root_lane, road.laneCount(), blockedAhead(root.x, root_lane, road),
-                                       problem.preferred_lane);
+  const LaneOfState root_lane = laneOfState(road, root.x, vehicle_.geometry);
+  // Line 8: a mode from (7). Only lanes that exist and lead on are offered; a lane that ends ahead counts
+  // as blocked.
+  const double need_m = laneRunNeeded(root.x[model::kVx]);
+  const int rl = root_lane.lane;
+  const bool ends = road.laneRunAhead(root_lane.s, rl) < need_m;
+  const auto probs = modeProbabilities(root.mode, rl, laneWorthEntering(road, root_lane.s, rl, rl + 1, need_m),
+                                       laneWorthEntering(road, root_lane.s, rl, rl - 1, need_m),
+                                       ends || blockedAhead(root.x, rl, road), problem.preferred_lane);
   std::discrete_distribution<int> pick_mode(probs.begin(), probs.end());
   const Mode mode = static_cast<Mode>(pick_mode(rng_));
   // Algorithm 2, line 1: a node consistent with the mode (the root, or a node of the same mode) with
@@ -171,7 +182,8 @@ bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& can
     from = candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng_)];
   }
   const TreeNode start = tree_.node(from);
-  const int lane = laneOfState(road, start.x, vehicle_.geometry);
+  const LaneOfState start_lane = laneOfState(road, start.x, vehicle_.geometry);
+  const int lane = start_lane.lane;
   int target = lane;
   if (mode == start.mode && (mode == Mode::kChangeLeft || mode == Mode::kChangeRight)) {
     target = start.target_lane;
@@ -180,7 +192,7 @@ bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& can
   } else if (mode == Mode::kChangeRight) {
     target = lane - 1;
   }
-  if (target < 0 || target >= road.laneCount()) return false;
+  if (!road.laneExists(start_lane.s, target)) return false;
 
   PfCallInput in;
   in.x0 = start.x;

@@ -34,8 +34,9 @@ class PfPlanner final : public Planner {
   const PfParams& params() const { return p_; }
 
   // Eq. (7): transition probabilities from `current` given the context; zero for modes that make no
-  // sense here (no lane on that side). Uniform over the feasible modes when the context says nothing.
-  std::array<double, kModeCount> modeProbabilities(Mode current, int lane, int lane_count, bool blocked,
+  // sense here (no lane on that side that leads on: left_ok, right_ok). Uniform over the feasible modes
+  // when the context says nothing.
+  std::array<double, kModeCount> modeProbabilities(Mode current, int lane, bool left_ok, bool right_ok, bool blocked,
                                                    int preferred_lane) const;
 
  private:
