@@ -30,6 +30,12 @@ double advance(const road::Road& road, double s, double d_of_t0, double d_lane, 
   return s;
 }
 
+// Distance covered in t from speed v0 at constant acceleration a, standing once the speed reaches zero.
+double distanceAt(double v0, double a, double t) {
+  const double t_move = a < 0.0 ? std::min(t, v0 / -a) : t;
+  return std::max(0.0, v0 * t_move + 0.5 * a * t_move * t_move);
+}
+
 }  // namespace
 
 ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& obstacles, double dt_s, int steps,
@@ -41,6 +47,9 @@ ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& o
     const road::FrenetPoint f0 = road.toFrenet(ov.centre);
     const double d_lane = road.laneOffset(f0.s, road.nearestLane(f0.s, f0.d));
     const double v = ov.speed_mps;
+    // Off the road (on the main road beside an on-ramp, on a street that crosses ours): no lane of ours holds
+    // it; it keeps its heading.
+    const bool on_road = road.laneAt(f0.s, f0.d) >= 0;
     double s = f0.s;
     double t_prev = 0.0;
     for (int k = 0; k < sets.steps(); ++k) {
@@ -55,6 +64,10 @@ ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& o
       if (t <= 0.0) {
         // The measured state itself, not its projection.
         box.centre = ov.centre;
+        box.heading_rad = ov.heading_rad;
+      } else if (!on_road) {
+        box.centre = ov.centre + distanceAt(v, ov.accel_mps2, t) *
+                                     geometry::Vec2(std::cos(ov.heading_rad), std::sin(ov.heading_rad));
         box.heading_rad = ov.heading_rad;
       } else {
         const road::Pose pose = road.toWorld(road.wrap(s), d);

@@ -50,12 +50,20 @@ double TrajectoryCost::safetyDistance(double v) const {
   return p_.safety_distance_m + p_.safety_headway_s * std::max(v, 0.0);
 }
 
+double TrajectoryCost::laneEndUrgency(const road::Road& road, const road::FrenetPoint& f, double v) const {
+  if (road.uniform()) return 1.0;
+  const double need = laneRunNeeded(v);
+  const double run = road.laneRunAhead(f.s, road.nearestLane(f.s, f.d));
+  const double urgency = run < need ? 1.0 - run / need : 0.0;
+  return 1.0 + p_.cost_lane_end_weight * urgency;
+}
+
 double TrajectoryCost::stage(const model::State& x, int k, const road::Road& road, const ObstacleFrenet& of,
                              int preferred_lane, double v_nom) const {
   const road::FrenetPoint f = road.toFrenet(egoBox(x, g_).centre);
   const double ev = (x[model::kVx] - v_nom) / p_.sigma_speed_mps;
   const double ed = (f.d - road.laneOffset(f.s, preferred_lane)) / p_.cost_sigma_preferred_lane_m;
-  double c = ev * ev + ed * ed;
+  double c = ev * ev + ed * ed * laneEndUrgency(road, f, x[model::kVx]);
   if (of.steps > 0) {
     const int kk = std::clamp(k, 0, of.steps - 1);
     const double d_min = safetyDistance(x[model::kVx]);

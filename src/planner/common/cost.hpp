@@ -2,9 +2,11 @@
 // The trajectory cost C that every planner minimises, so that costs are comparable across planners,
 // and the per-OV road-frame quantities it (and the PF kernel) reads.
 //
-// C = sum over the steps k of T_s * [ ((v_k - v_nom) / sigma_v)^2 + ((d_k - d_pref) / sigma_pref)^2
+// C = sum over the steps k of T_s * [ ((v_k - v_nom) / sigma_v)^2 + u_k ((d_k - d_pref) / sigma_pref)^2
 //                                    + sum_o (g_o,k / sigma_g)^2 ]  + cost_mode_change per change of mode,
-// with g of eq. (9) (safetyTermFrenet) and d_pref the preferred lane's centre.
+// with g of eq. (9) (safetyTermFrenet) and d_pref the preferred lane's centre. u_k = 1 + w (1 - run / need)
+// while the ego's lane ends within need = laneRunNeeded(v) (run: how far it goes on), else 1: out of a lane
+// that is running out (an acceleration lane, a lane drop) the preferred lane weighs up to 1 + w times more.
 #include <vector>
 
 #include "model/vehicle_model.hpp"
@@ -25,6 +27,7 @@ struct CostParams {
   double safety_lateral_m = 1.0;             // d_min across the road, for an OV beside the ego
   double cost_sigma_preferred_lane_m = 2.0;  // C only: deviation from the preferred lane's centre
   double cost_mode_change = 2.0;             // C only: added once per change of mode along a branch
+  double cost_lane_end_weight = 10.0;        // C only: w of u_k above
 };
 
 // Per-OV quantities along the road at each step of the obstacle sets, computed once per cycle.
@@ -61,6 +64,9 @@ class TrajectoryCost {
   // d_min of eq. (9) at speed v: safety_distance + safety_headway * v.
   double safetyDistance(double v) const;
   double modeChangeCost() const { return p_.cost_mode_change; }
+
+  // u_k above, for the body centre at f moving at v.
+  double laneEndUrgency(const road::Road& road, const road::FrenetPoint& f, double v) const;
 
  private:
   CostParams p_;

@@ -49,7 +49,7 @@ int continuingLane(const road::Road& road, double s, int wanted, double need_m) 
 
 bool laneWorthEntering(const road::Road& road, double s, int from, int to, double need_m) {
   const double run = road.laneRunAhead(s, to);
-  return run > 0.0 && (run >= need_m || run > road.laneRunAhead(s, from));
+  return run > 0.0 && (run >= road.laneRunAhead(s, from) || run >= 3.0 * need_m);
 }
 
 Leader nearestLeader(const road::Road& road, double s, double half_length_m, const LateralStrip& strip,

@@ -54,10 +54,11 @@ inline double laneSteeringTargetFromNormal(const road::Road& road, const road::F
 // on for at least need_m, else the lane nearest to it that does (the one running farthest when none does).
 // Where lanes end (a lane drop, the end of an acceleration lane), this is the lane to be in before.
 int continuingLane(const road::Road& road, double s, int wanted, double need_m);
-// How far ahead a lane must go on to be kept or entered at speed v: ten seconds of driving, at least 150 m.
-inline double laneRunNeeded(double v_mps) { return std::max(150.0, 10.0 * v_mps); }
-// A change from lane `from` into `to` at s leads somewhere: `to` exists at s and runs on for need_m, or
-// farther than `from` does.
+// How far ahead a lane must go on to be kept at speed v: fifteen seconds of driving, at least 200 m.
+inline double laneRunNeeded(double v_mps) { return std::max(200.0, 15.0 * v_mps); }
+// A change from lane `from` into `to` at s leads somewhere: `to` exists at s and runs on at least as far
+// as `from`, or for three times need_m (an acceleration lane is not worth entering from the main road; a
+// third lane that ends in two kilometres is, for an overtaking).
 bool laneWorthEntering(const road::Road& road, double s, int from, int to, double need_m);
 
 // A band of lateral offsets [lo_m, hi_m] of the road frame.

@@ -51,6 +51,21 @@ bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, do
   return std::max(paved.right_m + margin_m - lo, hi - (paved.left_m - margin_m)) <= std::max(0.0, tolerance_m);
 }
 
+bool stopsBeforeLaneEnds(const road::Road& road, const BodyFrenet& body, double decel_mps2, double room_m) {
+  if (road.uniform()) return true;
+  const double s = body.s_m;
+  const int first = road.firstLane(s);
+  const int last = road.lastLane(s);
+  const int lo = road.laneAt(s, body.d_m - body.half_extent_m);
+  const int hi = road.laneAt(s, body.d_m + body.half_extent_m);
+  const double v = std::max(0.0, body.speed_mps);
+  const double stop = v * v / (2.0 * std::max(decel_mps2, 0.1)) + body.half_length_m + room_m;
+  for (int lane = lo >= 0 ? lo : first; lane <= (hi >= 0 ? hi : last); ++lane) {
+    if (road.laneRunAhead(s, lane) < stop) return false;
+  }
+  return true;
+}
+
 bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& x, const model::VehicleGeometry& g,
                   double margin_m) {
   if (s.steps() == 0) return true;

@@ -71,6 +71,12 @@ BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model
 bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m,
                               double tolerance_m = 0.0);
 
+// True when `body` can stop at decel_mps2 with its front room_m short of the end of every lane it covers
+// that ends ahead (a lane drop, an acceleration lane). Keeps a car in an ending lane slow enough to wait
+// for a gap there instead of running out of lane alongside the traffic; always true on a road of one lane
+// count.
+bool stopsBeforeLaneEnds(const road::Road& road, const BodyFrenet& body, double decel_mps2, double room_m);
+
 // Eq. (5) at step k: the body (grown by margin) overlaps no OV box of S_k. Steps past the prediction use
 // its last step.
 bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& x, const model::VehicleGeometry& g,

@@ -14,6 +14,10 @@ namespace pfdrive::planner {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Where a lane ends, the car following stops this far short of the end: the room a car needs to pull out
+// of the lane from a standstill (a lane's width sideways at the steering limit) [m].
+constexpr double kLaneEndRoomM = 15.0;
+constexpr double kLaneEndBrakeMps2 = 1.2;  // ... and brakes for it once it takes more than this
 // The slack of the particle's own strip in the car-following feedback [m]: an OV closer across the road than
 // this to the body leads it. Smaller than the OMPL tracker's (ompl_common.cpp), which has no other way of
 // keeping clear of an OV beside its path: here the particles steer round it and eq. (16), with its margin of
@@ -125,9 +129,17 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
   // IDM stops short of that end as behind a standing car, and eq. (3) ends the lane's strip there.
   const double d_target = road.laneOffset(f0.s, in.target_lane);
   const LateralStrip target_strip = laneStrip(road, f0.s, in.target_lane);
-  const double target_run = road.laneRunAhead(f0.s, in.target_lane);
-  const bool target_ends = std::isfinite(target_run);
-  const double target_end_s = f0.s + target_run;
+  // So does the end of the lane the call starts in, for as long as a particle changing lanes still reaches
+  // into it.
+  const double target_end_s = f0.s + road.laneRunAhead(f0.s, in.target_lane);
+  const int start_lane = road.nearestLane(f0.s, f0.d);
+  const double start_end_s = f0.s + road.laneRunAhead(f0.s, start_lane);
+  const LateralStrip start_strip = laneStrip(road, f0.s, start_lane);
+  // A change out of a lane that is about to end (an acceleration lane, a lane drop) may not wait: where a car
+  // of the target lane runs alongside, half the particles (the even ones) aim in front of it instead of
+  // behind. Else a car that yields to the ego (SUMO's cooperative drivers do) and the ego that yields to it
+  // slow down together until the lane has ended.
+  const bool forced = start_lane != in.target_lane && road.laneRunAhead(f0.s, start_lane) < laneRunNeeded(in.x0[model::kVx]);
   // The band the body covers at the start: entering an OV's band beyond it is held to the lane-entry rule.
   const double cos_h0 = c0 * f0.ny - s0 * f0.nx;
   const double sin_h0 = s0 * f0.ny + c0 * f0.nx;
@@ -202,13 +214,20 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
           const bool in_target = target_strip.reaches(ov.d_m, ov.half_width_m);
           const std::optional<Lead> lead = leads(road, fs, half_l, in_target ? target_strip : own_strip, ov);
           if (!lead) continue;
+          if (forced && in_target && lead->gap_m < 0.0 && i % 2 == 0) continue;
           const bool close_only = changing && !in_target;
           const double s_star = close_only ? 2.0 : idm.desiredGap(v, of.speed[oi]);
           a -= idm.interaction(s_star, lead->gap_m);
         }
-        if (target_ends) {
-          const double gap = road.deltaS(target_end_s, fs) - half_l - p_.margins.road_m;
-          a -= idm.interaction(idm.desiredGap(v, 0.0), std::max(gap, 0.1));
+        // Short of a lane's end by the room to pull out of the lane from a standstill: braking at what it takes
+        // to stop there once that is more than kLaneEndBrakeMps2. Not the IDM's braking behind a standing car,
+        // which begins far earlier (its desired gap) and takes most of an acceleration lane from the merge.
+        double end_s = target_end_s;
+        if (start_lane != in.target_lane && start_strip.reaches(fd, half_w)) end_s = std::min(end_s, start_end_s);
+        if (std::isfinite(end_s)) {
+          const double gap = road.deltaS(end_s, fs) - half_l - kLaneEndRoomM;
+          const double needed = gap > 0.1 ? v * v / (2.0 * gap) : lim.max_decel_mps2;
+          if (needed > kLaneEndBrakeMps2) a = std::min(a, -needed);
         }
         a_fb = a;
       }
@@ -273,7 +292,10 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
       // of 3 m/s that no tracker (nor the brake fallback) could stop before the edge once it fell behind.
       const double v_lat = v_[i] * (sin_h + slip_per_tan * std::tan(delta_[i]) * cos_h);
       const BodyFrenet body_f{f2.s, f2.d, extent, half_l, v_[i], v_lat};
-      bool violated = !lateralMotionRecoverable(road, body_f, lateral_reserve, p_.margins.road_m, road_tolerance);
+      // ... and a body in a lane that ends ahead must still be able to stop before the end at half the braking
+      // limit.
+      bool violated = !lateralMotionRecoverable(road, body_f, lateral_reserve, p_.margins.road_m, road_tolerance) ||
+                      !stopsBeforeLaneEnds(road, body_f, 0.5 * lim.max_decel_mps2, p_.margins.road_m);
       const double d_min = cost_.safetyDistance(v_[i]);
       for (int o = 0; o < m && !violated; ++o) {
         const std::size_t oi = static_cast<std::size_t>(k_next) * m + o;
