@@ -147,7 +147,10 @@ sim::SumoOptions sumoOptions(const RunOptions& options, const scenario::Scenario
 // The circuit as SUMO has it, checked against the scenario.
 road::Road circuitRoad(sim::SumoBridge& bridge, const scenario::Scenario& s) {
   const std::string file = s.file.string();
-  const std::vector<std::string> edges = bridge.circuitEdges(s.route, file + ": " + s.route_key);
+  const std::vector<std::string> route =
+      s.route_from.empty() ? s.route : bridge.findRoute(s.route_from, s.route_to, file);
+  const std::vector<std::string> edges =
+      bridge.circuitEdges(route, file + ": " + (s.route_from.empty() ? s.route_key : std::string("from")));
   road::Road road = bridge.buildRoad(edges, file + ": net");
   if (road.laneCount() < 2) {
     throw InputError(file + ": net: the road needs at least two lanes; " + s.net.string() + " has " +

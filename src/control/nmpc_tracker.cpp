@@ -508,6 +508,15 @@ TrackOutput NmpcTracker::track(double t_s, const model::State& measured, const p
   const TrackResult r = impl_->track(t_s, measured, plan);
   TrackOutput out;
   out.u = r.u;
+  // A plan that stands for the next second, with the car (nearly) standing: the brake is held. The solver's
+  // interior point keeps the speed a few mm/s above its bound v >= 0 otherwise, and a car waiting for a
+  // gap at the end of a lane crept into it.
+  constexpr double kStandingMps = 0.05;
+  constexpr double kHoldDecelMps2 = 1.0;
+  if (!plan.empty() && measured[model::kVx] <= kStandingMps && plan.stateAt(t_s)[model::kVx] <= kStandingMps &&
+      plan.stateAt(t_s + 1.0)[model::kVx] <= kStandingMps) {
+    out.u[model::kAccel] = -std::min(kHoldDecelMps2, impl_->vehicle.limits.max_decel_mps2);
+  }
   out.solved = r.status == TrackStatus::kSolved || r.status == TrackStatus::kHeld;
   out.solve_ran = r.status != TrackStatus::kHeld;
   out.solve_ms = r.solve_ms;

@@ -111,14 +111,20 @@ std::vector<Vec2> offsetPolyline(const std::vector<Vec2>& pts, double d) {
   return out;
 }
 
-constexpr double kKinkRad = 10.0 * M_PI / 180.0;  // a vertex turning more than this is rounded
+constexpr double kKinkRad = 10.0 * M_PI / 180.0;       // a vertex turning more than this is rounded, and
+constexpr double kSmallKinkRad = 1.0 * M_PI / 180.0;   // one turning more than this between long segments
+constexpr double kLongSegmentM = 20.0;                 // (a chord polygon of an arc has short ones)
+constexpr double kKinkDeviationM = 0.25;               // how far the arc may pass from the vertex
+constexpr double kMaxKinkRadiusM = 500.0;
 constexpr double kArcStepRad = 5.0 * M_PI / 180.0;
 
-// Rounds every vertex of `pts` (with owners owner[k] for the segment ending at pts[k]) that turns by more
-// than kKinkRad: an arc of radius `radius`, tangent to both segments, replaces it, its tangent points kept
-// within 45 % of either segment. SUMO's lane shapes turn at junctions and where OSM's do; a vertex would
-// give the frame no room across the road (the normals of its neighbours cross within the paved strip).
-void roundKinks(std::vector<Vec2>* pts, std::vector<int>* owner, double radius, bool closed) {
+// Rounds the kinks of `pts` (owner[k]: the edge of the segment from pts[k] to pts[k + 1]): an arc tangent to
+// both segments replaces the vertex, with the largest radius that passes within kKinkDeviationM of it (up to
+// kMaxKinkRadiusM), at least min_radius, and its tangent points within 45 % of either segment. SUMO's lane
+// shapes turn at junctions and where OSM's do. At a sharp vertex the frame has no room across the road (the
+// normals of its neighbours cross within the paved strip); at a small one between long segments its
+// heading, blended over both, is off the lane's by half the turn along them.
+void roundKinks(std::vector<Vec2>* pts, std::vector<int>* owner, double min_radius, bool closed) {
   const std::size_t n = pts->size();
   if (n < 3) return;
   std::vector<Vec2> out = {pts->front()};
@@ -132,8 +138,13 @@ void roundKinks(std::vector<Vec2>* pts, std::vector<int>* owner, double radius, 
     const Vec2 u1 = (p - a) / l1;
     const Vec2 u2 = (b - p) / l2;
     const double turn = std::atan2(cross(u1, u2), u1.dot(u2));
-    const double t = std::min({radius * std::tan(0.5 * std::abs(turn)), 0.45 * l1, 0.45 * l2});
-    if (std::abs(turn) <= kKinkRad || t <= kMinSegment) {
+    const double half = 0.5 * std::abs(turn);
+    const bool kink = std::abs(turn) > kKinkRad ||
+                      (std::abs(turn) > kSmallKinkRad && std::min(l1, l2) >= kLongSegmentM);
+    const double radius =
+        std::clamp(kKinkDeviationM / std::max(1.0 / std::cos(half) - 1.0, 1e-12), min_radius, kMaxKinkRadiusM);
+    const double t = std::min({radius * std::tan(half), 0.45 * l1, 0.45 * l2});
+    if (!kink || t <= kMinSegment) {
       out.push_back(p);
       out_owner.push_back((*owner)[v - 1]);
       continue;

@@ -987,7 +987,7 @@ double parseStep(const Field& f) {
 Scenario parseRoot(const Field& root, const std::string& display_name, const std::filesystem::path& base_dir) {
   Scenario s;
   s.file = display_name;
-  root.map({
+  const MapField m = root.map({
       key("name", [&](const Field& v) { s.name = parseName(v); }).required(),
       key("net",
           [&](const Field& v) {
@@ -996,6 +996,8 @@ Scenario parseRoot(const Field& root, const std::string& display_name, const std
           })
           .required(),
       key("route", [&](const Field& v) { s.route = parseRoute(v); }),
+      key("from", [&](const Field& v) { s.route_from = v.text(); }),
+      key("to", [&](const Field& v) { s.route_to = v.text(); }),
       integer("preferred_lane", kLane, s.preferred_lane),
       // step_s before duration_s, which must last at least one step.
       key("step_s", [&](const Field& v) { s.step_s = parseStep(v); }),
@@ -1021,6 +1023,8 @@ Scenario parseRoot(const Field& root, const std::string& display_name, const std
             }
           }),
   });
+  if (m.has("from") != m.has("to")) m.fail(m.has("from") ? "from" : "to", m.has("from") ? "needs to" : "needs from");
+  if (m.has("from") && m.has("route")) m.fail("from", "give either route or from and to");
   checkRunWork(s, "duration_s");
   return s;
 }

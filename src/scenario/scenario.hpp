@@ -156,6 +156,9 @@ struct Scenario {
   std::filesystem::path net;        // resolved path of the .net.xml
   std::vector<std::string> route;   // edges of the road in driving order; empty = follow the links
   std::string route_key = "route";  // how errors name it (--ego-route when it came from the command line)
+  // Instead of `route`: its first and last edge, with SUMO finding the edges between (both or neither).
+  std::string route_from;
+  std::string route_to;
   int preferred_lane = 1;           // lane index the ego prefers (the inner lane of the circuit)
   double duration_s = 60.0;
   double step_s = 0.025;

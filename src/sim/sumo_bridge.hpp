@@ -65,6 +65,10 @@ class SumoBridge {
 
   // The road's edges in driving order: `route` when given (each must exist), else found by following
   // lane 0's links from the first edge until it closes (or ends). Throws InputError naming `key`.
+  // The edges SUMO's router finds from edge `from` to edge `to` for a passenger car; InputError naming `key`
+  // when an edge is not in the net or no route joins them.
+  virtual std::vector<std::string> findRoute(const std::string& from, const std::string& to,
+                                             const std::string& key) const = 0;
   virtual std::vector<std::string> circuitEdges(const std::vector<std::string>& route,
                                                 const std::string& key) const = 0;
   // Lane shapes of the chain; closed when the last edge leads into the first. The chain becomes the road the

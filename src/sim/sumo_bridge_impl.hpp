@@ -98,6 +98,8 @@ class BridgeImpl : public SumoBridge {
   ~BridgeImpl() override { BridgeImpl::close(); }
 
   void close() override;
+  std::vector<std::string> findRoute(const std::string& from, const std::string& to,
+                                     const std::string& key) const override;
   std::vector<std::string> circuitEdges(const std::vector<std::string>& route, const std::string& key) const override;
   road::Road buildRoad(const std::vector<std::string>& edges, const std::string& key) override;
   void addOvs(const road::Road& road, const std::vector<scenario::OvSpec>& ovs, double duration_s) override;
@@ -196,6 +198,23 @@ std::vector<std::string> BridgeImpl<Api>::circuitEdges(const std::vector<std::st
     chain.push_back(next);
   }
   return chain;
+}
+
+template <class Api>
+std::vector<std::string> BridgeImpl<Api>::findRoute(const std::string& from, const std::string& to,
+                                                    const std::string& key) const {
+  const std::vector<std::string> all = detail::sumoCall("Edge.getIDList", [] { return Api::Edge::getIDList(); });
+  for (const auto& [name, edge] : {std::pair<std::string, std::string>{"from", from}, {"to", to}}) {
+    if (edge.empty() || edge[0] == ':' || std::find(all.begin(), all.end(), edge) == all.end()) {
+      throw InputError(key + ": " + name + ": edge \"" + edge + "\" is not in the net");
+    }
+  }
+  const libsumo::TraCIStage stage =
+      detail::sumoCall("Simulation.findRoute", [&] { return Api::Simulation::findRoute(from, to, "DEFAULT_VEHTYPE"); });
+  if (stage.edges.empty()) {
+    throw InputError(key + ": SUMO finds no route from \"" + from + "\" to \"" + to + "\" for a passenger car");
+  }
+  return stage.edges;
 }
 
 template <class Api>

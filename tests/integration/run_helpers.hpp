@@ -208,8 +208,11 @@ inline EgoSpeedInSumo egoSpeedInSumo(const RunOutput& r) {
   const auto edge = [](const std::string& lane) { return lane.substr(0, lane.rfind('_')); };
   EgoSpeedInSumo e;
   e.steps = fcd.size();
+  // SUMO's clock runs ahead of the run's by the time SUMO's traffic ran before the ego entered.
+  const long offset_ms = fcd.empty() || t.rows == 0 ? 0 : std::lround(fcd.front().time * 1000.0) -
+                                                              std::lround(t["t_s"].front() * 1000.0);
   for (std::size_t i = 0; i < fcd.size(); ++i) {
-    const auto it = trace_speed.find(std::lround(fcd[i].time * 1000.0));
+    const auto it = trace_speed.find(std::lround(fcd[i].time * 1000.0) - offset_ms);
     if (it == trace_speed.end()) {
       ++e.unmatched;
     } else if (std::abs(fcd[i].speed - it->second) > e.max_abs_dv) {

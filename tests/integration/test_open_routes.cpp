@@ -2,6 +2,7 @@
 // planner drives to its end, where the run ends with status arrived (a success).
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 
 #include "run_helpers.hpp"
@@ -46,6 +47,26 @@ TEST(OpenRoutes, EveryBaselineArrivesWithoutCollisionOrDeparture) {
       EXPECT_TRUE(m["incidents"].empty()) << m["incidents"].dump();
     }
   }
+}
+
+TEST(OpenRoutes, FromAndToLetSumoFindTheRoute) {
+  const RunOutput r = runPfdrive("run " + testData("scenarios/open_from_to.yaml") + " -q", "open_from_to");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto m = readMetrics(r);
+  EXPECT_EQ(m["status"], "arrived");
+  EXPECT_GT(m["distance_m"].get<double>(), kRouteEndS_m - 10.0 - 5.0);  // along in, curve and out
+  // Backwards there is none: bad input naming the key, exit 2.
+  const auto dir = freshDir("open_from_to_back");
+  const std::string back = (dir / "back.yaml").string();
+  std::string text = slurp(testData("scenarios/open_from_to.yaml"));
+  text.replace(text.find("from: in\n"), 9, "from: out\n");
+  text.replace(text.find("to: out\n"), 8, "to: in\n");
+  text.replace(text.find("../../../sumo_nets"), 18, (kSourceRoot / "sumo_nets").string());
+  std::ofstream(back) << text;
+  const CommandOutput bad =
+      runShell(std::string(PFDRIVE_BINARY) + " run -q " + back + " --out " + (dir / "run").string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.text;
+  EXPECT_EQ(lastLine(bad.text), "pfdrive: error: " + back + ": SUMO finds no route from \"out\" to \"in\" for a passenger car");
 }
 
 // A SUMO user's configuration, no YAML written: the config's net and flow, the ego on --ego-route.

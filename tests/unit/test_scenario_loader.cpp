@@ -448,6 +448,20 @@ ovs:
             "scenarios/x.yaml: ovs[1].events[0].decel_mps2: must be > 0");
 }
 
+TEST(ParseScenario, FromAndToComeTogetherAndInsteadOfARoute) {
+  const std::string head = "name: t\nnet: n.xml\nduration_s: 60\nego: {lane: 0}\n";
+  const Scenario s = parseScenario(head + "from: a\nto: b\n", "x.yaml", ".");
+  EXPECT_EQ(s.route_from, "a");
+  EXPECT_EQ(s.route_to, "b");
+  EXPECT_TRUE(s.route.empty());
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(head + "from: a\n", "x.yaml", "."); }), "x.yaml: from: needs to");
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(head + "to: b\n", "x.yaml", "."); }), "x.yaml: to: needs from");
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(head + "from: a\nto: b\nroute: [a, b]\n", "x.yaml", "."); }),
+            "x.yaml: from: give either route or from and to");
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(head + "from: ''\nto: b\n", "x.yaml", "."); }),
+            "x.yaml: from: must not be empty");
+}
+
 TEST(ParseScenario, AMisspeltRequiredKeyIsUnknownNotMissing) {
   // The keys are checked against the map's table before any is read: "lnae" is reported, with the
   // allowed keys in the table's order, and not "ego.lane: required key is missing".
@@ -456,8 +470,8 @@ TEST(ParseScenario, AMisspeltRequiredKeyIsUnknownNotMissing) {
             "x.yaml: ego.lnae: unknown key (allowed: lane, s_m, speed_mps, sensing_range_m, depart_s, vehicle, driver, plant)");
   // The same at the top level, where the required keys come after a value that is read.
   EXPECT_EQ(inputErrorOf([&] { parseScenario(head + "egoo: {lane: 0}\n", "x.yaml", "."); }),
-            "x.yaml: egoo: unknown key (allowed: name, net, route, preferred_lane, step_s, duration_s, seed, ego, ovs, "
-            "sumo, expectations, faults)");
+            "x.yaml: egoo: unknown key (allowed: name, net, route, from, to, preferred_lane, step_s, duration_s, seed, "
+            "ego, ovs, sumo, expectations, faults)");
 }
 
 TEST(ParseScenario, AKeyMissingFromItsActionIsRequiredAfterTheActionIsKnown) {

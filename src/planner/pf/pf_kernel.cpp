@@ -222,10 +222,12 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
         // Short of a lane's end by the room to pull out of the lane from a standstill: braking at what it takes
         // to stop there once that is more than kLaneEndBrakeMps2. Not the IDM's braking behind a standing car,
         // which begins far earlier (its desired gap) and takes most of an acceleration lane from the merge.
-        double end_s = target_end_s;
-        if (start_lane != in.target_lane && start_strip.reaches(fd, half_w)) end_s = std::min(end_s, start_end_s);
-        if (std::isfinite(end_s)) {
-          const double gap = road.deltaS(end_s, fs) - half_l - kLaneEndRoomM;
+        // A particle still pulling out of its ending lane brakes for that lane's very end instead.
+        double gap = std::isfinite(target_end_s) ? road.deltaS(target_end_s, fs) - half_l - kLaneEndRoomM : kInf;
+        if (start_lane != in.target_lane && std::isfinite(start_end_s) && start_strip.reaches(fd, half_w)) {
+          gap = std::min(gap, road.deltaS(start_end_s, fs) - half_l - p_.margins.road_m);
+        }
+        if (std::isfinite(gap)) {
           const double needed = gap > 0.1 ? v * v / (2.0 * gap) : lim.max_decel_mps2;
           if (needed > kLaneEndBrakeMps2) a = std::min(a, -needed);
         }
@@ -243,7 +245,10 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
       x << px_[i], py_[i], psi_[i], v, delta_[i];
       na_[i] = rho * na_[i] + innovation * noise.normal();
       ndd_[i] = rho * ndd_[i] + innovation * noise.normal();
-      const double a_wanted = a_fb + p_.sigma_accel_mps2 * na_[i];
+      // Mode S brakes: its noise never pushes a standing car forward (the plans' mean crept a few mm/s, into the
+      // end of a lane in a long wait there).
+      const double a_noisy = a_fb + p_.sigma_accel_mps2 * na_[i];
+      const double a_wanted = in.mode == Mode::kStop ? std::min(a_noisy, 0.0) : a_noisy;
       const double dd_cap = lat_jerk_l / std::max(v * v, 1e-6);
       model::Input u_raw;
       u_raw << a_[i] + std::clamp(a_wanted - a_[i], -max_accel_step, max_accel_step),
