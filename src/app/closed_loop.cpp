@@ -281,6 +281,7 @@ double ClosedLoop::placeVehicles() {
     while (bridge_->time() + 0.5 * s_.step_s < depart_s) bridge_->step();
   }
   bridge_->addEgo(road_, x_, s_.ego.vehicle.geometry, s_.ego.sensing_range_m);
+  if (driver_.sumo_drives) bridge_->handEgoToSumo(s_.ego.driver.sumo, s_.file.string() + ": ego.driver.sumo");
   bridge_->step();
   std::vector<sim::OvObservation> inserted;
   bridge_->readOvs(inserted);
@@ -295,6 +296,7 @@ double ClosedLoop::placeVehicles() {
 std::string ClosedLoop::run() {
   for (;;) {
     const double t = bridge_->time() - t0_;
+    if (sumo_arrived_) return std::string(eval::kStatusArrived);
     measure(t);
     const model::Input u = act(t);
     record(t, u);
@@ -345,6 +347,7 @@ void ClosedLoop::measure(double t) {
 // Act: the driver sees the measured ego state (the plant's sensors) and the OVs.
 model::Input ClosedLoop::act(double t) {
   obs_.t_s = t;
+  if (driver_.sumo_drives) return sumo_input_;  // what SUMO did over the last step
   obs_.ego = plant_.measured();
   return model::clampInput(obs_.ego, driver_.driver->act(obs_), s_.step_s, s_.ego.vehicle);
 }
@@ -379,6 +382,25 @@ void ClosedLoop::advance(double t, const model::Input& u) {
   applyOvEvents(t);
   if (options_.screenshot && t + 1.5 * s_.step_s >= s_.duration_s) {
     bridge_->screenshot(*options_.screenshot);  // written during the last step
+  }
+  if (driver_.sumo_drives) {
+    // SUMO's models move the ego: its state is what SUMO has after the step, the steering angle the one of
+    // a single-track car turning at SUMO's yaw rate.
+    injectFaults(t);
+    bridge_->step();
+    const std::vector<std::string>& arrived = bridge_->arrived();
+    if (std::find(arrived.begin(), arrived.end(), std::string(sim::SumoBridge::kEgoId)) != arrived.end()) {
+      sumo_arrived_ = true;  // SUMO took it off at the end of its route
+      return;
+    }
+    const model::State before = x_;
+    bridge_->readEgo(road_, x_, s_.ego.vehicle.geometry);
+    const double yaw_rate = geometry::wrapAngle(x_[model::kPsi] - before[model::kPsi]) / s_.step_s;
+    x_[model::kDelta] =
+        x_[model::kVx] > 0.1 ? std::atan(s_.ego.vehicle.geometry.wheelbase_m * yaw_rate / x_[model::kVx]) : 0.0;
+    sumo_input_ << (x_[model::kVx] - before[model::kVx]) / s_.step_s,
+        (x_[model::kDelta] - before[model::kDelta]) / s_.step_s;
+    return;
   }
   // The plant: the ego's own model moves it; SUMO only shows it to the others.
   plant_.step(u, s_.step_s);

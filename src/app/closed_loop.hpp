@@ -100,6 +100,10 @@ class ClosedLoop {
   std::vector<int> judged_lanes_;
   driver::Observation obs_;  // what the driver sees; obs_.ovs: the vehicles within its sensing range
   eval::StepSample sample_;
+  // The `sumo` driver: what SUMO did to the ego over the last step (acceleration, steering rate), and whether
+  // SUMO took it off at the end of its route.
+  model::Input sumo_input_ = model::Input::Zero();
+  bool sumo_arrived_ = false;
 
   // Set-up steps that need the members declared before them (and only those: they run in the initializer list).
   std::optional<eval::PlanWriter> openPlanWriter() const;

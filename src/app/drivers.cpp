@@ -31,6 +31,13 @@ DriverSetup following(std::unique_ptr<planner::Planner> p, const std::string& co
   return out;
 }
 
+// The `sumo` driver asks nothing of pfdrive's model: SUMO moves the ego (the loop reads it back).
+class SumoDriven final : public driver::Driver {
+ public:
+  std::string name() const override { return "sumo"; }
+  model::Input act(const driver::Observation&) override { return model::Input::Zero(); }
+};
+
 }  // namespace
 
 DriverSetup makeDriver(const planner::PlannerInfo& info, const std::string& controller, const scenario::Scenario& s,
@@ -52,6 +59,12 @@ DriverSetup makeDriver(const planner::PlannerInfo& info, const std::string& cont
       // The baselines plan the same problem on the same schedule under the same budget.
       return following(baselines::makeOmplPlanner(std::string(info.name), s.ego.driver.pf, s.ego.vehicle, s.seed),
                        controller, s, road);
+    case planner::PlannerKind::kSumo: {
+      DriverSetup out;
+      out.driver = std::make_unique<SumoDriven>();
+      out.sumo_drives = true;
+      return out;
+    }
   }
   throw std::logic_error("makeDriver: planner kind of \"" + std::string(info.name) + "\" has no factory");
 }
@@ -64,7 +77,7 @@ double nominalSpeedMps(const planner::PlannerInfo& info, const scenario::Scenari
 }
 
 bool repeatable(const planner::PlannerInfo& info, const scenario::Scenario& s) {
-  return info.kind == planner::PlannerKind::kLaneKeep ||
+  return info.kind == planner::PlannerKind::kLaneKeep || info.kind == planner::PlannerKind::kSumo ||
          s.ego.driver.pf.budget.kind == planner::Budget::Kind::kDeterministic;
 }
 

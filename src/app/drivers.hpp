@@ -17,6 +17,7 @@ namespace pfdrive::app {
 struct DriverSetup {
   std::unique_ptr<driver::Driver> driver;
   driver::PlanFollower* follower = nullptr;  // set when the driver runs a planner
+  bool sumo_drives = false;                  // the `sumo` driver: SUMO's models move the ego, not ours
 };
 
 // record_particles: the PF planner keeps each call's particles (particles.csv, the live view).

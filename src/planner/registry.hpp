@@ -15,7 +15,7 @@
 namespace pfdrive::planner {
 
 // What builds the ego's driver (app/drivers.cpp switches over it).
-enum class PlannerKind { kLaneKeep, kPf, kRrt, kSst, kRrtStar };
+enum class PlannerKind { kLaneKeep, kPf, kRrt, kSst, kRrtStar, kSumo };
 
 struct PlannerInfo {
   std::string_view name;  // --planner, --planners, ego.driver.name
@@ -24,13 +24,15 @@ struct PlannerInfo {
   std::string_view description;  // one line, for --help
 };
 
-inline constexpr std::array<PlannerInfo, 5> kPlanners = {{
+inline constexpr std::array<PlannerInfo, 6> kPlanners = {{
     {"lanekeep", PlannerKind::kLaneKeep, "ego.driver.lanekeep",
      "lane following with IDM car following; never overtakes"},
     {"pf", PlannerKind::kPf, "ego.driver.pf", "the particle-filter planner"},
     {"rrt", PlannerKind::kRrt, "ego.driver.pf", "OMPL's kinodynamic RRT on the PF planner's problem"},
     {"sst", PlannerKind::kSst, "ego.driver.pf", "OMPL's SST on the PF planner's problem"},
     {"rrtstar", PlannerKind::kRrtStar, "ego.driver.pf", "OMPL's RRT* path with a speed profile"},
+    {"sumo", PlannerKind::kSumo, "ego.driver.sumo",
+     "SUMO's own car-following and lane-change models drive the ego, as any vehicle of SUMO's"},
 }};
 
 // The entry named `name`; nullptr when there is none.

@@ -681,6 +681,23 @@ control::NmpcParams parseNmpc(const Field& f) {
   return p;
 }
 
+SumoDriverParams parseSumoDriver(const Field& f) {
+  SumoDriverParams p;
+  f.map({
+      key("type", [&](const Field& v) { p.type = v.text(); }),
+      number("accel_mps2", Range::positive().atMost(20.0), p.accel_mps2),
+      number("decel_mps2", Range::positive().atMost(20.0), p.decel_mps2),
+      number("sigma", Range::nonNegative().atMost(1.0), p.sigma),
+      number("tau_s", Range::positive().atMost(10.0), p.tau_s),
+      number("min_gap_m", Range::nonNegative().atMost(100.0), p.min_gap_m),
+      number("lc_strategic", Range::any().atLeast(-1.0).atMost(100.0), p.lc_strategic),
+      number("lc_cooperative", Range::any().atLeast(-1.0).atMost(1.0), p.lc_cooperative),
+      number("lc_speed_gain", Range::nonNegative().atMost(100.0), p.lc_speed_gain),
+      number("lc_keep_right", Range::nonNegative().atMost(100.0), p.lc_keep_right),
+  });
+  return p;
+}
+
 DriverParams parseDriver(const Field& f, const model::VehicleLimits& vehicle) {
   DriverParams d;
   f.map({
@@ -690,6 +707,7 @@ DriverParams parseDriver(const Field& f, const model::VehicleLimits& vehicle) {
       key("lanekeep", [&](const Field& v) { d.lanekeep = parseLanekeep(v); }),
       key("pf", [&](const Field& v) { d.pf = parsePf(v, vehicle); }),
       key("prediction", [&](const Field& v) { d.prediction = parsePrediction(v); }),
+      key("sumo", [&](const Field& v) { d.sumo = parseSumoDriver(v); }),
   });
   return d;
 }

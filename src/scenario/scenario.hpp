@@ -29,6 +29,14 @@ struct Placement {
   double speed_mps = 0.0;
 };
 
+// The `sumo` driver: SUMO's models drive the ego. Unset values are the type's (DEFAULT_VEHTYPE: Krauss,
+// LC2013, or `type`, a vType of the scenario's SUMO demand, for another car-following model).
+struct SumoDriverParams {
+  std::string type;  // a vType id of the demand files; empty: SUMO's default type
+  std::optional<double> accel_mps2, decel_mps2, sigma, tau_s, min_gap_m;
+  std::optional<double> lc_strategic, lc_cooperative, lc_speed_gain, lc_keep_right;  // LC2013's parameters
+};
+
 struct DriverParams {
   std::string name = "lanekeep";  // the default planner when --planner is not given: a planner::kPlanners name
   driver::LanekeepParams lanekeep;
@@ -36,6 +44,7 @@ struct DriverParams {
   control::NmpcParams nmpc;                 // the NMPC tracker (ego.driver.nmpc)
   planner::PfParams pf;                     // the PF planner (ego.driver.pf); default = fullScalePreset()
   prediction::PredictionParams prediction;  // how the planner predicts the OVs (ego.driver.prediction)
+  SumoDriverParams sumo;                    // the `sumo` driver (ego.driver.sumo)
 };
 
 struct EgoSpec {

@@ -83,6 +83,11 @@ class SumoBridge {
                       double sensing_range_m) = 0;
   // Moves the ego to x for the next step (front-bumper point, navigational angle); keeps its route short.
   virtual void placeEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) = 0;
+  // The `sumo` driver: after addEgo, SUMO's own models drive the ego (SUMO's speed and lane-change checks
+  // on, the type and parameters of `params`); placeEgo is no longer called, readEgo says where SUMO has it.
+  virtual void handEgoToSumo(const scenario::SumoDriverParams& params, const std::string& key) = 0;
+  // The ego's rear-axle position, heading and speed as SUMO has them (x's steering angle is left as it is).
+  virtual void readEgo(const road::Road& road, model::State& x, const model::VehicleGeometry& g) = 0;
 
   // Applies one scheduled event to an OV now. Returns false when the OV is not in the simulation.
   virtual bool applyEvent(const road::Road& road, const scenario::OvSpec& ov, const scenario::OvEvent& event) = 0;

@@ -106,6 +106,8 @@ class BridgeImpl : public SumoBridge {
   void addEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
               double sensing_range_m) override;
   void placeEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) override;
+  void handEgoToSumo(const scenario::SumoDriverParams& params, const std::string& key) override;
+  void readEgo(const road::Road& road, model::State& x, const model::VehicleGeometry& g) override;
   bool applyEvent(const road::Road& road, const scenario::OvSpec& ov, const scenario::OvEvent& event) override;
   void removeEgo() override;
   void raiseError() override;
@@ -403,6 +405,59 @@ void BridgeImpl<Api>::placeEgo(const road::Road& road, const model::State& x, co
     // the SSM device and every follower's car following read the ego's true speed instead.
     Api::Vehicle::setSpeed(kEgoId, std::max(0.0, x[model::kVx]));
   });
+}
+
+template <class Api>
+void BridgeImpl<Api>::handEgoToSumo(const scenario::SumoDriverParams& p, const std::string& key) {
+  if (!p.type.empty()) {
+    const std::vector<std::string> types =
+        detail::sumoCall("VehicleType.getIDList", [] { return Api::VehicleType::getIDList(); });
+    if (std::find(types.begin(), types.end(), p.type) == types.end()) {
+      throw InputError(key + ".type: \"" + p.type + "\" is not a vType of the scenario's SUMO demand");
+    }
+  }
+  detail::sumoCall("handing the ego to SUMO", [&] {
+    if (!p.type.empty()) {
+      // The demand's type with the ego's own size.
+      const double length = Api::VehicleType::getLength(detail::kEgoType);
+      const double width = Api::VehicleType::getWidth(detail::kEgoType);
+      Api::VehicleType::copy(p.type, "pfdrive_sumo_ego");
+      Api::VehicleType::setLength("pfdrive_sumo_ego", length);
+      Api::VehicleType::setWidth("pfdrive_sumo_ego", width);
+      Api::VehicleType::setColor("pfdrive_sumo_ego", libsumo::TraCIColor(255, 0, 0, 255));
+      Api::Vehicle::setType(kEgoId, "pfdrive_sumo_ego");
+    }
+    const std::string type = p.type.empty() ? detail::kEgoType : "pfdrive_sumo_ego";
+    Api::VehicleType::setMinGap(type, p.min_gap_m.value_or(2.5));
+    if (p.accel_mps2) Api::VehicleType::setAccel(type, *p.accel_mps2);
+    if (p.decel_mps2) Api::VehicleType::setDecel(type, *p.decel_mps2);
+    if (p.sigma) Api::VehicleType::setImperfection(type, *p.sigma);
+    if (p.tau_s) Api::VehicleType::setTau(type, *p.tau_s);
+    const std::pair<const char*, const std::optional<double>*> lc[] = {{"lcStrategic", &p.lc_strategic},
+                                                                        {"lcCooperative", &p.lc_cooperative},
+                                                                        {"lcSpeedGain", &p.lc_speed_gain},
+                                                                        {"lcKeepRight", &p.lc_keep_right}};
+    for (const auto& [name, value] : lc) {
+      if (*value) Api::Vehicle::setParameter(kEgoId, std::string("laneChangeModel.") + name, detail::num(**value));
+    }
+    Api::Vehicle::setSpeedMode(kEgoId, 31);  // SUMO's defaults: every check on
+    Api::Vehicle::setLaneChangeMode(kEgoId, detail::kLaneChangeSumoDefault);
+    Api::Vehicle::setSpeed(kEgoId, -1.0);
+  });
+}
+
+template <class Api>
+void BridgeImpl<Api>::readEgo(const road::Road& road, model::State& x, const model::VehicleGeometry& g) {
+  detail::sumoCall("reading the ego", [&] {
+    const libsumo::TraCIPosition p = Api::Vehicle::getPosition(kEgoId);
+    const double psi = detail::fromNavigationalDeg(Api::Vehicle::getAngle(kEgoId));
+    x[model::kPX] = p.x - g.frontOffset() * std::cos(psi);
+    x[model::kPY] = p.y - g.frontOffset() * std::sin(psi);
+    x[model::kPsi] = psi;
+    x[model::kVx] = Api::Vehicle::getSpeed(kEgoId);
+  });
+  const geometry::Vec2 front = x.head<2>() + g.frontOffset() * geometry::Vec2(std::cos(x[model::kPsi]), std::sin(x[model::kPsi]));
+  extendEgoRoute(road.edgeAt(road.toFrenet(front).s));
 }
 
 template <class Api>

@@ -63,7 +63,8 @@ TEST_P(SameSeedSameBytes, TraceMetricsAndPlansRepeat) {
   ASSERT_EQ(a.exit_code, 0) << a.output;
   ASSERT_EQ(b.exit_code, 0) << b.output;
   for (const char* f : {"trace.csv", "metrics.json", "plans.csv"}) {
-    if (planner == "lanekeep" && std::string(f) == "plans.csv") continue;
+    // lanekeep and sumo plan nothing.
+    if ((planner == "lanekeep" || planner == "sumo") && std::string(f) == "plans.csv") continue;
     const std::string bytes = slurp(a.out_dir / f);
     EXPECT_GT(bytes.size(), 100u) << f;
     EXPECT_EQ(bytes, slurp(b.out_dir / f)) << f;
