@@ -22,3 +22,4 @@ ego:
 expectations:
   no_collision: true
   no_road_departure: true
+  min_distance_m: 1100     # to the end of the road

@@ -60,8 +60,8 @@ model::Input LaneKeep::act(const Observation& obs) {
   const double steer_rate = params_.steer_gain_1_s * (delta_target - x[model::kDelta]);
 
   // IDM on the nearest OV ahead that reaches into the ego's current or target lane strip.
-  const planner::Leader leader = planner::nearestLeader(road_, f_centre.s, 0.5 * g.length_m,
-                                                        planner::laneStrip(road_, f_centre.s, lane_, f_centre.d), obs.ovs);
+  const planner::Leader leader = planner::nearestLeader(
+      road_, f_centre.s, 0.5 * g.length_m, planner::laneStrip(road_, f_centre.s, lane_, f_centre.d), obs.ovs);
   const double accel = leader.index >= 0 ? idmAccel(v, leader.gap_m, leader.speed_mps) : freeRoadAccel(v);
 
   model::Input u;

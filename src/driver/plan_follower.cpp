@@ -59,8 +59,9 @@ void PlanFollower::cycle(const Observation& obs) {
   problem.road = &road_;
   problem.obstacles = &sets;
   // Where the preferred lane ends ahead (or has not begun), the nearest one that goes on.
-  problem.preferred_lane = planner::continuingLane(road_, road_.toFrenet(planner::egoBox(x, vehicle_.geometry).centre).s,
-                                                   preferred_lane_, planner::laneRunNeeded(x[model::kVx]));
+  problem.preferred_lane =
+      planner::continuingLane(road_, road_.toFrenet(planner::egoBox(x, vehicle_.geometry).centre).s, preferred_lane_,
+                              planner::laneRunNeeded(x[model::kVx]));
   problem.nominal_speed_mps = nominal_speed_;
   problem.budget = budget_;
   planner::PlanResult r = planner_->plan(problem);

@@ -111,10 +111,10 @@ std::vector<Vec2> offsetPolyline(const std::vector<Vec2>& pts, double d) {
   return out;
 }
 
-constexpr double kKinkRad = 10.0 * M_PI / 180.0;       // a vertex turning more than this is rounded, and
-constexpr double kSmallKinkRad = 1.0 * M_PI / 180.0;   // one turning more than this between long segments
-constexpr double kLongSegmentM = 20.0;                 // (a chord polygon of an arc has short ones)
-constexpr double kKinkDeviationM = 0.25;               // how far the arc may pass from the vertex
+constexpr double kKinkRad = 10.0 * M_PI / 180.0;      // a vertex turning more than this is rounded, and
+constexpr double kSmallKinkRad = 1.0 * M_PI / 180.0;  // one turning more than this between long segments
+constexpr double kLongSegmentM = 20.0;                // (a chord polygon of an arc has short ones)
+constexpr double kKinkDeviationM = 0.25;              // how far the arc may pass from the vertex
 constexpr double kMaxKinkRadiusM = 500.0;
 constexpr double kArcStepRad = 5.0 * M_PI / 180.0;
 
@@ -139,8 +139,8 @@ void roundKinks(std::vector<Vec2>* pts, std::vector<int>* owner, double min_radi
     const Vec2 u2 = (b - p) / l2;
     const double turn = std::atan2(cross(u1, u2), u1.dot(u2));
     const double half = 0.5 * std::abs(turn);
-    const bool kink = std::abs(turn) > kKinkRad ||
-                      (std::abs(turn) > kSmallKinkRad && std::min(l1, l2) >= kLongSegmentM);
+    const bool kink =
+        std::abs(turn) > kKinkRad || (std::abs(turn) > kSmallKinkRad && std::min(l1, l2) >= kLongSegmentM);
     const double radius =
         std::clamp(kKinkDeviationM / std::max(1.0 / std::cos(half) - 1.0, 1e-12), min_radius, kMaxKinkRadiusM);
     const double t = std::min({radius * std::tan(half), 0.45 * l1, 0.45 * l2});
@@ -309,8 +309,7 @@ void Road::lineUpLanes() {
   for (int e = 1; e < n_edges; ++e) {
     edge_lane0_[e] = edge_lane0_[e - 1] - laneShift(edges_[e - 1], edges_[e]);
   }
-  if (closed_ && n_edges > 1 &&
-      edge_lane0_.back() - laneShift(edges_.back(), edges_.front()) != edge_lane0_.front()) {
+  if (closed_ && n_edges > 1 && edge_lane0_.back() - laneShift(edges_.back(), edges_.front()) != edge_lane0_.front()) {
     throw std::invalid_argument("road: the lanes of edge '" + edges_.front().id +
                                 "' do not line up with themselves after a lap of the circuit");
   }

@@ -168,7 +168,7 @@ struct Scenario {
   // Instead of `route`: its first and last edge, with SUMO finding the edges between (both or neither).
   std::string route_from;
   std::string route_to;
-  int preferred_lane = 1;           // lane index the ego prefers (the inner lane of the circuit)
+  int preferred_lane = 1;  // lane index the ego prefers (the inner lane of the circuit)
   double duration_s = 60.0;
   double step_s = 0.025;
   std::uint64_t seed = 1;

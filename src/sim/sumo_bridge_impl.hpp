@@ -128,7 +128,7 @@ class BridgeImpl : public SumoBridge {
   // Per edge of circuit_: SUMO's lane index -> road lane (-1: a lane the ego may not use).
   std::vector<std::vector<int>> road_lane_of_sim_;
   std::unordered_map<std::string, int> edge_index_;  // index into circuit_ by edge id
-  bool closed_ = true;                // the road is a circuit: routes go round it in laps
+  bool closed_ = true;                               // the road is a circuit: routes go round it in laps
   std::vector<std::string> ego_route_;
   int ego_route_edge_ = 0;  // index into circuit_ of the ego's current edge
   bool open_ = true;
@@ -321,8 +321,8 @@ void BridgeImpl<Api>::addOvs(const road::Road& road, const std::vector<scenario:
     const std::string route = "pfdrive_route_" + ov.id;
     detail::sumoCall("adding " + ov.id, [&] {
       Api::Route::add(route, detail::routeFrom(circuit_, closed_, ep.edge, laps));
-      Api::Vehicle::add(ov.id, route, type, "now", std::to_string(simLane(road, ep.edge, ov.start.lane)), detail::num(ep.pos_m),
-                        detail::num(ov.start.speed_mps));
+      Api::Vehicle::add(ov.id, route, type, "now", std::to_string(simLane(road, ep.edge, ov.start.lane)),
+                        detail::num(ep.pos_m), detail::num(ov.start.speed_mps));
       Api::Vehicle::setMaxSpeed(ov.id, std::max(ov.start.speed_mps, 0.0));
       Api::Vehicle::setLaneChangeMode(
           ov.id, t.sumo_lane_changes ? detail::kLaneChangeSumoDefault : detail::kLaneChangeOnlyRequested);
@@ -354,10 +354,10 @@ void BridgeImpl<Api>::addEgo(const road::Road& road, const model::State& x, cons
     Api::Vehicle::setSpeedMode(kEgoId, 0);
     Api::Vehicle::setLaneChangeMode(kEgoId, 0);
     // What the ego sees: SUMO finds the vehicles near it in its own spatial index, whatever the network holds.
-    Api::Vehicle::subscribeContext(kEgoId, libsumo::CMD_GET_VEHICLE_VARIABLE, sensing_range_m,
-                                   {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_SPEED,
-                                    libsumo::VAR_LANE_INDEX, libsumo::VAR_ROAD_ID, libsumo::VAR_LENGTH,
-                                    libsumo::VAR_WIDTH});
+    Api::Vehicle::subscribeContext(
+        kEgoId, libsumo::CMD_GET_VEHICLE_VARIABLE, sensing_range_m,
+        {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_SPEED, libsumo::VAR_LANE_INDEX, libsumo::VAR_ROAD_ID,
+         libsumo::VAR_LENGTH, libsumo::VAR_WIDTH});
   });
   // Insertion is delayed silently while the spot is blocked; a moveToXY before the next step forces it.
   placeEgo(road, x, g);
@@ -434,9 +434,9 @@ void BridgeImpl<Api>::handEgoToSumo(const scenario::SumoDriverParams& p, const s
     if (p.sigma) Api::VehicleType::setImperfection(type, *p.sigma);
     if (p.tau_s) Api::VehicleType::setTau(type, *p.tau_s);
     const std::pair<const char*, const std::optional<double>*> lc[] = {{"lcStrategic", &p.lc_strategic},
-                                                                        {"lcCooperative", &p.lc_cooperative},
-                                                                        {"lcSpeedGain", &p.lc_speed_gain},
-                                                                        {"lcKeepRight", &p.lc_keep_right}};
+                                                                       {"lcCooperative", &p.lc_cooperative},
+                                                                       {"lcSpeedGain", &p.lc_speed_gain},
+                                                                       {"lcKeepRight", &p.lc_keep_right}};
     for (const auto& [name, value] : lc) {
       if (*value) Api::Vehicle::setParameter(kEgoId, std::string("laneChangeModel.") + name, detail::num(**value));
     }
@@ -456,7 +456,8 @@ void BridgeImpl<Api>::readEgo(const road::Road& road, model::State& x, const mod
     x[model::kPsi] = psi;
     x[model::kVx] = Api::Vehicle::getSpeed(kEgoId);
   });
-  const geometry::Vec2 front = x.head<2>() + g.frontOffset() * geometry::Vec2(std::cos(x[model::kPsi]), std::sin(x[model::kPsi]));
+  const geometry::Vec2 front =
+      x.head<2>() + g.frontOffset() * geometry::Vec2(std::cos(x[model::kPsi]), std::sin(x[model::kPsi]));
   extendEgoRoute(road.edgeAt(road.toFrenet(front).s));
 }
 
@@ -469,47 +470,47 @@ bool BridgeImpl<Api>::applyEvent(const road::Road& road, const scenario::OvSpec&
       std::find_if(ov_cruise_speed_.begin(), ov_cruise_speed_.end(), [&](const auto& p) { return p.first == ov.id; });
   auto stopped =
       std::find_if(stopped_decel_.begin(), stopped_decel_.end(), [&](const auto& p) { return p.first == ov.id; });
-  detail::sumoCall([&] { return "event of " + ov.id; },
-                   [&] {
-                     switch (event.action) {
-                       case scenario::EventAction::kSetSpeed:
-                         Api::Vehicle::setMaxSpeed(ov.id, event.speed_mps);
-                         if (cruise != ov_cruise_speed_.end()) {
-                           cruise->second = event.speed_mps;
-                         }
-                         break;
-                       case scenario::EventAction::kStop:
-                         // setSpeed(0) brakes at the vehicle's decel and holds; the decel is the event's,
-                         // its own (its type's, SUMO's for a vehicle of the demand) comes back on resume.
-                         if (stopped == stopped_decel_.end()) {
-                           stopped_decel_.emplace_back(ov.id, Api::Vehicle::getDecel(ov.id));
-                         }
-                         Api::Vehicle::setDecel(ov.id, event.decel_mps2);
-                         Api::Vehicle::setSpeed(ov.id, 0.0);
-                         break;
-                       case scenario::EventAction::kResume:
-                         if (stopped != stopped_decel_.end()) {
-                           Api::Vehicle::setDecel(ov.id, stopped->second);
-                           stopped_decel_.erase(stopped);
-                         }
-                         Api::Vehicle::setSpeed(ov.id, -1.0);
-                         break;
-                       case scenario::EventAction::kChangeLane:
-                         Api::Vehicle::changeLane(ov.id, simLaneOfVehicle(road, ov.id, event.lane), event.duration_s);
-                         break;
-                       case scenario::EventAction::kRemove:
-                         Api::Vehicle::remove(ov.id);
-                         break;
-                       case scenario::EventAction::kTeleport: {
-                         // Like addOvs: SUMO's position is the front bumper, s_m the body centre.
-                         const road::EdgePosition ep =
-                             road.edgePositionAt(road.wrap(event.s_m + 0.5 * ov.type.length_m));
-                         Api::Vehicle::moveTo(ov.id, circuit_[ep.edge] + "_" + std::to_string(simLane(road, ep.edge, event.lane)),
-                                              ep.pos_m);
-                         break;
-                       }
-                     }
-                   });
+  detail::sumoCall(
+      [&] { return "event of " + ov.id; },
+      [&] {
+        switch (event.action) {
+          case scenario::EventAction::kSetSpeed:
+            Api::Vehicle::setMaxSpeed(ov.id, event.speed_mps);
+            if (cruise != ov_cruise_speed_.end()) {
+              cruise->second = event.speed_mps;
+            }
+            break;
+          case scenario::EventAction::kStop:
+            // setSpeed(0) brakes at the vehicle's decel and holds; the decel is the event's,
+            // its own (its type's, SUMO's for a vehicle of the demand) comes back on resume.
+            if (stopped == stopped_decel_.end()) {
+              stopped_decel_.emplace_back(ov.id, Api::Vehicle::getDecel(ov.id));
+            }
+            Api::Vehicle::setDecel(ov.id, event.decel_mps2);
+            Api::Vehicle::setSpeed(ov.id, 0.0);
+            break;
+          case scenario::EventAction::kResume:
+            if (stopped != stopped_decel_.end()) {
+              Api::Vehicle::setDecel(ov.id, stopped->second);
+              stopped_decel_.erase(stopped);
+            }
+            Api::Vehicle::setSpeed(ov.id, -1.0);
+            break;
+          case scenario::EventAction::kChangeLane:
+            Api::Vehicle::changeLane(ov.id, simLaneOfVehicle(road, ov.id, event.lane), event.duration_s);
+            break;
+          case scenario::EventAction::kRemove:
+            Api::Vehicle::remove(ov.id);
+            break;
+          case scenario::EventAction::kTeleport: {
+            // Like addOvs: SUMO's position is the front bumper, s_m the body centre.
+            const road::EdgePosition ep = road.edgePositionAt(road.wrap(event.s_m + 0.5 * ov.type.length_m));
+            Api::Vehicle::moveTo(ov.id, circuit_[ep.edge] + "_" + std::to_string(simLane(road, ep.edge, event.lane)),
+                                 ep.pos_m);
+            break;
+          }
+        }
+      });
   return true;
 }
 

@@ -209,8 +209,8 @@ inline EgoSpeedInSumo egoSpeedInSumo(const RunOutput& r) {
   EgoSpeedInSumo e;
   e.steps = fcd.size();
   // SUMO's clock runs ahead of the run's by the time SUMO's traffic ran before the ego entered.
-  const long offset_ms = fcd.empty() || t.rows == 0 ? 0 : std::lround(fcd.front().time * 1000.0) -
-                                                              std::lround(t["t_s"].front() * 1000.0);
+  const long offset_ms =
+      fcd.empty() || t.rows == 0 ? 0 : std::lround(fcd.front().time * 1000.0) - std::lround(t["t_s"].front() * 1000.0);
   for (std::size_t i = 0; i < fcd.size(); ++i) {
     const auto it = trace_speed.find(std::lround(fcd[i].time * 1000.0) - offset_ms);
     if (it == trace_speed.end()) {

@@ -66,7 +66,8 @@ TEST(OpenRoutes, FromAndToLetSumoFindTheRoute) {
   const CommandOutput bad =
       runShell(std::string(PFDRIVE_BINARY) + " run -q " + back + " --out " + (dir / "run").string());
   EXPECT_EQ(bad.exit_code, 2) << bad.text;
-  EXPECT_EQ(lastLine(bad.text), "pfdrive: error: " + back + ": SUMO finds no route from \"out\" to \"in\" for a passenger car");
+  EXPECT_EQ(lastLine(bad.text),
+            "pfdrive: error: " + back + ": SUMO finds no route from \"out\" to \"in\" for a passenger car");
 }
 
 // A SUMO user's configuration, no YAML written: the config's net and flow, the ego on --ego-route.

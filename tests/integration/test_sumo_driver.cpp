@@ -50,8 +50,9 @@ TEST(SumoDriver, AnUnknownTypeIsBadInputNamingTheKey) {
   const std::string file = testData("scenarios/sumo_driver_unknown_type.yaml");
   const RunOutput r = runPfdrive("run " + file + " -q", "sumo_unknown_type");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_EQ(lastLine(r.output), "pfdrive: error: " + file +
-                                    ": ego.driver.sumo.type: \"no_such_type\" is not a vType of the scenario's SUMO demand");
+  EXPECT_EQ(lastLine(r.output),
+            "pfdrive: error: " + file +
+                ": ego.driver.sumo.type: \"no_such_type\" is not a vType of the scenario's SUMO demand");
 }
 
 }  // namespace

@@ -63,7 +63,8 @@ TEST(VaryingLanes, ThePfPlannerLeavesTheEndingLaneInTimeAndArrives) {
 
 TEST(VaryingLanes, ASumocfgRunsOnTheLaneDropWithAnEgoRoute) {
   const std::string cfg = (kSourceRoot / "scenarios/lane_drop.sumocfg").string();
-  const RunOutput r = runPfdrive("run --sumocfg " + cfg + " --ego-route \"three two\" --ego-depart 30 -q", "lane_drop_cli");
+  const RunOutput r =
+      runPfdrive("run --sumocfg " + cfg + " --ego-route \"three two\" --ego-depart 30 -q", "lane_drop_cli");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto m = readMetrics(r);
   EXPECT_EQ(m["scenario"], "lane_drop");

@@ -483,7 +483,9 @@ TEST(VaryingLanes, TheReferenceRunsParallelWhereItsLaneIsMissing) {
 
 TEST(VaryingLanes, UnusableLanesKeepTheSimulatorsIndices) {
   // A sidewalk as SUMO's lane 0 is left out: the road's lane 0 is SUMO's lane 1.
-  EdgeShape e{"street", 100.0, {LaneShape{3.5, {Vec2(0, 0), Vec2(100, 0)}, 1}, LaneShape{3.5, {Vec2(0, 3.5), Vec2(100, 3.5)}, 2}}};
+  EdgeShape e{"street",
+              100.0,
+              {LaneShape{3.5, {Vec2(0, 0), Vec2(100, 0)}, 1}, LaneShape{3.5, {Vec2(0, 3.5), Vec2(100, 3.5)}, 2}}};
   const Road road({e}, false);
   EXPECT_EQ(road.laneCount(), 2);
   EXPECT_EQ(road.simLaneIndex(0, 0), 1);
@@ -496,8 +498,11 @@ TEST(VaryingLanes, ASharpCornerIsRoundedSoTheFrameCoversTheRoad) {
   // Two 2-lane edges meeting at a right angle (a left turn at a junction without internal lanes). The
   // corner becomes an arc of radius 8 m (the road's 7 m width plus 1 m): curvature stays near 1/8 and the
   // frame inverts across the whole paved strip around the corner.
-  EdgeShape south{"south", 100.0, {LaneShape{3.5, {Vec2(0, 0), Vec2(100, 0)}}, LaneShape{3.5, {Vec2(0, 3.5), Vec2(96.5, 3.5)}}}};
-  EdgeShape north{"north", 100.0, {LaneShape{3.5, {Vec2(100, 0), Vec2(100, 100)}}, LaneShape{3.5, {Vec2(96.5, 3.5), Vec2(96.5, 100)}}}};
+  EdgeShape south{
+      "south", 100.0, {LaneShape{3.5, {Vec2(0, 0), Vec2(100, 0)}}, LaneShape{3.5, {Vec2(0, 3.5), Vec2(96.5, 3.5)}}}};
+  EdgeShape north{"north",
+                  100.0,
+                  {LaneShape{3.5, {Vec2(100, 0), Vec2(100, 100)}}, LaneShape{3.5, {Vec2(96.5, 3.5), Vec2(96.5, 100)}}}};
   const Road road({south, north}, false);
   double max_kappa = 0.0;
   for (double s = 0; s <= road.length(); s += 0.25) max_kappa = std::max(max_kappa, std::abs(road.curvatureAt(s)));

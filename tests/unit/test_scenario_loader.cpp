@@ -467,7 +467,8 @@ TEST(ParseScenario, AMisspeltRequiredKeyIsUnknownNotMissing) {
   // allowed keys in the table's order, and not "ego.lane: required key is missing".
   const std::string head = "name: t\nnet: n.xml\nduration_s: 60\n";
   EXPECT_EQ(inputErrorOf([&] { parseScenario(head + "ego: {lnae: 0}\n", "x.yaml", "."); }),
-            "x.yaml: ego.lnae: unknown key (allowed: lane, s_m, speed_mps, sensing_range_m, depart_s, vehicle, driver, plant)");
+            "x.yaml: ego.lnae: unknown key (allowed: lane, s_m, speed_mps, sensing_range_m, depart_s, vehicle, driver, "
+            "plant)");
   // The same at the top level, where the required keys come after a value that is read.
   EXPECT_EQ(inputErrorOf([&] { parseScenario(head + "egoo: {lane: 0}\n", "x.yaml", "."); }),
             "x.yaml: egoo: unknown key (allowed: name, net, route, from, to, preferred_lane, step_s, duration_s, seed, "
@@ -493,7 +494,7 @@ TEST(ParseScenario, MessagesShowInvisibleAndNonAsciiCharactersEscaped) {
   EXPECT_EQ(message.rfind("x.yaml: seed<U+200B>: unknown key", 0), 0u) << message;
   // In a value too.
   EXPECT_EQ(errorOf("net: n.xml\nego: {lane: 0, driver: {name: \"pf\xe2\x80\x8b\"}}\n"),
-            "x.yaml: ego.driver.name: must be one of: lanekeep, pf, rrt, sst, rrtstar (got \"pf<U+200B>\")");
+            "x.yaml: ego.driver.name: must be one of: lanekeep, pf, rrt, sst, rrtstar, sumo (got \"pf<U+200B>\")");
   // A control character written as a YAML escape is refused in a string.
   EXPECT_EQ(errorOf("net: \"a\\x01b\"\nego: {lane: 0}\n"),
             "x.yaml: net: must not contain control characters (got \"a<U+0001>b\")");
