@@ -73,14 +73,9 @@ int laneShift(const EdgeShape& from, const EdgeShape& to) {
   const int n_to = static_cast<int>(to.lanes.size());
   int best = 0;
   double best_cost = std::numeric_limits<double>::infinity();
-  for (int k : [&] {
-         std::vector<int> ks = {0};
-         for (int m = 1; m < std::max(n_from, n_to); ++m) {
-           ks.push_back(-m);
-           ks.push_back(m);
-         }
-         return ks;
-       }()) {
+  // Candidates by |k|, the negative one first: 0, -1, 1, -2, 2, ...
+  for (int c = 0; c < 2 * std::max(n_from, n_to) - 1; ++c) {
+    const int k = c % 2 == 1 ? -(c + 1) / 2 : c / 2;
     double sum = 0.0;
     int pairs = 0;
     for (int i = 0; i < n_from; ++i) {
@@ -124,7 +119,7 @@ constexpr double kArcStepRad = 5.0 * M_PI / 180.0;
 // shapes turn at junctions and where OSM's do. At a sharp vertex the frame has no room across the road (the
 // normals of its neighbours cross within the paved strip); at a small one between long segments its
 // heading, blended over both, is off the lane's by half the turn along them.
-void roundKinks(std::vector<Vec2>* pts, std::vector<int>* owner, double min_radius, bool closed) {
+void roundKinks(std::vector<Vec2>* pts, std::vector<int>* owner, double min_radius) {
   const std::size_t n = pts->size();
   if (n < 3) return;
   std::vector<Vec2> out = {pts->front()};
@@ -151,7 +146,7 @@ void roundKinks(std::vector<Vec2>* pts, std::vector<int>* owner, double min_radi
     }
     // The arc from p - t u1 to p + t u2, of radius t / tan(|turn| / 2).
     const int steps = std::max(2, static_cast<int>(std::ceil(std::abs(turn) / kArcStepRad)));
-    const double r = t / std::tan(0.5 * std::abs(turn));
+    const double r = t / std::tan(half);
     const Vec2 start = p - t * u1;
     const Vec2 centre = start + std::copysign(r, turn) * leftOf(u1);
     out.push_back(start);
@@ -167,7 +162,6 @@ void roundKinks(std::vector<Vec2>* pts, std::vector<int>* owner, double min_radi
   }
   out.push_back(pts->back());
   out_owner.push_back(owner->back());
-  (void)closed;
   *pts = std::move(out);
   *owner = std::move(out_owner);
 }
@@ -184,10 +178,7 @@ Road::Road(std::vector<EdgeShape> edges, bool closed) : edges_(std::move(edges))
   int ref_edges = -1;
   for (int lane = 0; lane < lane_count_; ++lane) {
     int on = 0;
-    for (int e = 0; e < n_edges; ++e) {
-      const int local = lane - edge_lane0_[e];
-      on += local >= 0 && local < static_cast<int>(edges_[e].lanes.size()) ? 1 : 0;
-    }
+    for (int e = 0; e < n_edges; ++e) on += edgeHas(e, lane) ? 1 : 0;
     if (on > ref_edges) {
       ref_lane_ = lane;
       ref_edges = on;
@@ -219,15 +210,15 @@ Road::Road(std::vector<EdgeShape> edges, bool closed) : edges_(std::move(edges))
   if (closed_ && pts.size() >= 2) {
     pts.back() = pts.front();  // the closing point is the start point, bit for bit
   }
-  // Kinks are rounded with the radius that keeps the frame invertible across the widest side of the
-  // road, plus a metre.
+  // Kinks are rounded with at least the radius that keeps the frame invertible across the road: the width
+  // of its widest edge, plus a metre.
   double reach = 0.0;
   for (const EdgeShape& e : edges_) {
     double width = 0.0;
     for (const LaneShape& l : e.lanes) width += l.width_m;
     reach = std::max(reach, width);
   }
-  roundKinks(&pts, &owner, reach + 1.0, closed_);
+  roundKinks(&pts, &owner, reach + 1.0);
   double s = 0.0;
   edge_s0_.assign(n_edges + 1, -1.0);
   for (std::size_t k = 0; k < owner.size(); ++k) {
@@ -553,15 +544,9 @@ const Road::Section& Road::sectionAt(double s) const {
 
 int Road::firstLane(double s) const { return sectionAt(s).first_lane; }
 
-int Road::lastLane(double s) const {
-  const Section& sec = sectionAt(s);
-  return sec.first_lane + static_cast<int>(sec.offset.size()) - 1;
-}
+int Road::lastLane(double s) const { return sectionAt(s).lastLane(); }
 
-bool Road::laneExists(double s, int lane) const {
-  const Section& sec = sectionAt(s);
-  return lane >= sec.first_lane && lane < sec.first_lane + static_cast<int>(sec.offset.size());
-}
+bool Road::laneExists(double s, int lane) const { return sectionAt(s).has(lane); }
 
 double Road::laneRunAhead(double s, int lane) const {
   constexpr double kForever = std::numeric_limits<double>::infinity();
@@ -575,7 +560,7 @@ double Road::laneRunAhead(double s, int lane) const {
     if (k + 1 == n && !closed_) return kForever;
     k = (k + 1) % n;
     const Section& next = sections_[k];
-    if (lane < next.first_lane || lane >= next.first_lane + static_cast<int>(next.offset.size())) return ahead;
+    if (!next.has(lane)) return ahead;
     ahead += edge_s0_[next.end_edge] - edge_s0_[next.first_edge];
   }
   return kForever;  // round a closed road, or to the end of an open one
@@ -594,8 +579,7 @@ double Road::laneWidth(double s, int lane) const {
 double Road::narrowestLaneWidth(int lane) const {
   double narrowest = std::numeric_limits<double>::infinity();
   for (const Section& sec : sections_) {
-    const int local = lane - sec.first_lane;
-    if (local >= 0 && local < static_cast<int>(sec.width.size())) narrowest = std::min(narrowest, sec.width[local]);
+    if (sec.has(lane)) narrowest = std::min(narrowest, sec.width[lane - sec.first_lane]);
   }
   return narrowest;
 }
@@ -655,23 +639,36 @@ Strip Road::pavedOver(double s_from, double s_to) const {
   return strip;
 }
 
-int Road::simLaneIndex(int edge, int lane) const {
-  if (edge < 0 || edge >= static_cast<int>(edges_.size())) return -1;
-  const std::vector<LaneShape>& lanes = edges_[edge].lanes;
-  const int local = lane - edge_lane0_[edge];
-  if (local < 0 || local >= static_cast<int>(lanes.size())) return -1;
+namespace {
+
+// The simulator's index of lanes[local].
+int simIndexOf(const std::vector<LaneShape>& lanes, int local) {
   return lanes[local].sim_index >= 0 ? lanes[local].sim_index : local;
+}
+
+}  // namespace
+
+bool Road::edgeHas(int edge, int lane) const {
+  if (edge < 0 || edge >= static_cast<int>(edges_.size())) return false;
+  const int local = lane - edge_lane0_[edge];
+  return local >= 0 && local < static_cast<int>(edges_[edge].lanes.size());
+}
+
+int Road::simLaneIndex(int edge, int lane) const {
+  return edgeHas(edge, lane) ? simIndexOf(edges_[edge].lanes, lane - edge_lane0_[edge]) : -1;
 }
 
 int Road::laneOfSimIndex(int edge, int sim_index) const {
   if (edge < 0 || edge >= static_cast<int>(edges_.size())) return -1;
   const std::vector<LaneShape>& lanes = edges_[edge].lanes;
   for (int local = 0; local < static_cast<int>(lanes.size()); ++local) {
-    if ((lanes[local].sim_index >= 0 ? lanes[local].sim_index : local) == sim_index) {
-      return edge_lane0_[edge] + local;
-    }
+    if (simIndexOf(lanes, local) == sim_index) return edge_lane0_[edge] + local;
   }
   return -1;
+}
+
+int Road::firstLaneOfEdge(int edge) const {
+  return edge_lane0_[std::clamp(edge, 0, static_cast<int>(edges_.size()) - 1)];
 }
 
 double Road::wrap(double s) const {

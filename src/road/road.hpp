@@ -124,6 +124,8 @@ class Road {
   // the road lane of the simulator's lane `sim_index` on `edge` (-1 when the road does not have it).
   int simLaneIndex(int edge, int lane) const;
   int laneOfSimIndex(int edge, int sim_index) const;
+  // The road lanes of edge `edge`: firstLaneOfEdge(edge) upwards, as many as the edge has.
+  int firstLaneOfEdge(int edge) const;
 
   // s wrapped into [0, length) on a closed road (clamped on an open one).
   double wrap(double s) const;
@@ -157,6 +159,8 @@ class Road {
     std::vector<double> offset;  // per lane of the section, first_lane upwards
     std::vector<double> width;
     Strip paved;
+    int lastLane() const { return first_lane + static_cast<int>(offset.size()) - 1; }
+    bool has(int lane) const { return lane >= first_lane && lane <= lastLane(); }
   };
   std::vector<EdgeShape> edges_;
   bool closed_ = false;
@@ -173,6 +177,8 @@ class Road {
 
   int segmentAt(double s) const;
   const Section& sectionAt(double s) const;
+  // Edge `edge` has road lane `lane`.
+  bool edgeHas(int edge, int lane) const;
   // Road lane numbers for every edge's lanes, and the reference lane (see the top of this file).
   void lineUpLanes();
   std::vector<Vec2> referencePoints(int ref_lane, int edge) const;

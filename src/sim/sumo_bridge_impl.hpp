@@ -252,11 +252,12 @@ bool egoMayUse(const std::string& lane) {
 template <class Api>
 road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges, const std::string& key) {
   std::vector<road::EdgeShape> shapes;
-  std::vector<std::vector<int>> road_lane_of_sim;
+  std::vector<int> sim_lanes;  // SUMO's lane count of each edge, the ego's lanes among them
   for (const std::string& edge : edges) {
     road::EdgeShape es;
     es.id = edge;
     const int lanes = detail::sumoCall("Edge.getLaneNumber", [&] { return Api::Edge::getLaneNumber(edge); });
+    sim_lanes.push_back(lanes);
     for (int i = 0; i < lanes; ++i) {
       const std::string lane = edge + "_" + std::to_string(i);
       if (!detail::egoMayUse<Api>(lane)) continue;
@@ -286,8 +287,7 @@ road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges, con
     edge_index_.clear();
     for (std::size_t e = 0; e < edges.size(); ++e) {
       edge_index_.emplace(edges[e], static_cast<int>(e));
-      const int lanes = detail::sumoCall("Edge.getLaneNumber", [&] { return Api::Edge::getLaneNumber(edges[e]); });
-      for (int i = 0; i < lanes; ++i) {
+      for (int i = 0; i < sim_lanes[e]; ++i) {
         road_lane_of_sim_[e].push_back(road.laneOfSimIndex(static_cast<int>(e), i));
       }
     }
@@ -448,16 +448,16 @@ void BridgeImpl<Api>::handEgoToSumo(const scenario::SumoDriverParams& p, const s
 
 template <class Api>
 void BridgeImpl<Api>::readEgo(const road::Road& road, model::State& x, const model::VehicleGeometry& g) {
+  geometry::Vec2 front;  // SUMO's position of a vehicle is its front bumper
   detail::sumoCall("reading the ego", [&] {
     const libsumo::TraCIPosition p = Api::Vehicle::getPosition(kEgoId);
     const double psi = detail::fromNavigationalDeg(Api::Vehicle::getAngle(kEgoId));
+    front = geometry::Vec2(p.x, p.y);
     x[model::kPX] = p.x - g.frontOffset() * std::cos(psi);
     x[model::kPY] = p.y - g.frontOffset() * std::sin(psi);
     x[model::kPsi] = psi;
     x[model::kVx] = Api::Vehicle::getSpeed(kEgoId);
   });
-  const geometry::Vec2 front =
-      x.head<2>() + g.frontOffset() * geometry::Vec2(std::cos(x[model::kPsi]), std::sin(x[model::kPsi]));
   extendEgoRoute(road.edgeAt(road.toFrenet(front).s));
 }
 
@@ -619,10 +619,8 @@ int BridgeImpl<Api>::roadLane(const std::string& edge_id, int sim_index) const {
 
 template <class Api>
 int BridgeImpl<Api>::simLane(const road::Road& road, int edge, int lane) const {
-  const int sim = road.simLaneIndex(edge, lane);
-  if (sim >= 0) return sim;
   // Not on this edge: its nearest lane that is.
-  const int first = road.laneOfSimIndex(edge, road.edges()[edge].lanes.front().sim_index);
+  const int first = road.firstLaneOfEdge(edge);
   const int count = static_cast<int>(road.edges()[edge].lanes.size());
   return road.simLaneIndex(edge, std::clamp(lane, first, first + count - 1));
 }

@@ -31,15 +31,19 @@ LateralStrip laneStrip(const road::Road& road, double s, int lane, double d) {
 
 int continuingLane(const road::Road& road, double s, int wanted, double need_m) {
   if (road.laneRunAhead(s, wanted) >= need_m) return wanted;
-  int best = -1;
-  double best_run = -1.0;
-  for (int lane = road.firstLane(s); lane <= road.lastLane(s); ++lane) {
+  // Lanes that run long enough beat those that do not; among them the nearest to `wanted`, among the
+  // others the one that runs farthest. The first (rightmost) wins a tie.
+  const auto better = [&](int a, double run_a, int b, double run_b) {
+    const bool long_a = run_a >= need_m;
+    const bool long_b = run_b >= need_m;
+    if (long_a != long_b) return long_a;
+    return long_a ? std::abs(a - wanted) < std::abs(b - wanted) : run_a > run_b;
+  };
+  int best = road.firstLane(s);
+  double best_run = road.laneRunAhead(s, best);
+  for (int lane = best + 1; lane <= road.lastLane(s); ++lane) {
     const double run = road.laneRunAhead(s, lane);
-    const bool long_enough = run >= need_m;
-    const bool best_long_enough = best >= 0 && best_run >= need_m;
-    if (best < 0 || (long_enough && !best_long_enough) ||
-        (long_enough == best_long_enough &&
-         (long_enough ? std::abs(lane - wanted) < std::abs(best - wanted) : run > best_run))) {
+    if (better(lane, run, best, best_run)) {
       best = lane;
       best_run = run;
     }

@@ -133,14 +133,14 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
   // into it.
   const double target_end_s = f0.s + road.laneRunAhead(f0.s, in.target_lane);
   const int start_lane = road.nearestLane(f0.s, f0.d);
-  const double start_end_s = f0.s + road.laneRunAhead(f0.s, start_lane);
+  const double start_run = road.laneRunAhead(f0.s, start_lane);
+  const double start_end_s = f0.s + start_run;
   const LateralStrip start_strip = laneStrip(road, f0.s, start_lane);
   // A change out of a lane that is about to end (an acceleration lane, a lane drop) may not wait: where a car
   // of the target lane runs alongside, half the particles (the even ones) aim in front of it instead of
   // behind. Else a car that yields to the ego (SUMO's cooperative drivers do) and the ego that yields to it
   // slow down together until the lane has ended.
-  const bool forced =
-      start_lane != in.target_lane && road.laneRunAhead(f0.s, start_lane) < laneRunNeeded(in.x0[model::kVx]);
+  const bool forced = start_lane != in.target_lane && start_run < laneRunNeeded(in.x0[model::kVx]);
   // The band the body covers at the start: entering an OV's band beyond it is held to the lane-entry rule.
   const double cos_h0 = c0 * f0.ny - s0 * f0.nx;
   const double sin_h0 = s0 * f0.ny + c0 * f0.nx;
