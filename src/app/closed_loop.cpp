@@ -18,6 +18,7 @@ namespace pfdrive::app {
 namespace {
 
 constexpr double kTimeEps = 1e-9;
+constexpr double kStartBlockedMaxS = 60.0;  // how long the ego waits for SUMO's traffic to clear its start [s]
 constexpr std::uint64_t kPlantSeedSalt = 0x5eed0f9a1a47ULL;  // the plant's noise: its own stream of the seed
 
 // Loads the scenario named by the options, or the embedded default (whose net is written to the run
@@ -25,9 +26,13 @@ constexpr std::uint64_t kPlantSeedSalt = 0x5eed0f9a1a47ULL;  // the plant's nois
 scenario::Scenario loadRequested(const RunOptions& options) {
   if (options.sumocfg) {
     if (options.scenario) throw InputError("--sumocfg: takes no SCENARIO file (the configuration is the scenario)");
-    return scenario::sumocfgScenario(*options.sumocfg, options.ego_route.value_or(std::vector<std::string>{}));
+    if (options.ego_route && options.ego_route->empty()) throw InputError("--ego-route: must name at least one edge");
+    if (options.ego_id && options.ego_id->empty()) throw InputError("--ego-id: must name a vehicle of the demand");
+    return scenario::sumocfgScenario(*options.sumocfg, options.ego_route.value_or(std::vector<std::string>{}),
+                                     options.ego_id.value_or(std::string()));
   }
   if (options.ego_route) throw InputError("--ego-route: needs --sumocfg");
+  if (options.ego_id) throw InputError("--ego-id: needs --sumocfg (in a scenario: ego.sumo_id)");
   if (options.scenario) {
     return scenario::loadScenario(*options.scenario);
   }
@@ -59,6 +64,10 @@ scenario::Scenario configuredScenario(const RunOptions& options) {
     scenario::checkRunWork(s, "--duration");
   }
   if (options.budget) s.ego.driver.pf.budget.kind = budgetOption(*options.budget);
+  if (!s.ego.sumo_id.empty() && options.ego_depart_s) {
+    throw InputError("--ego-depart: not with " + s.ego.sumo_id_key +
+                     " (the ego departs when SUMO departs that vehicle)");
+  }
   if (options.screenshot && !options.gui) {
     throw InputError("--screenshot: needs --gui");
   }
@@ -131,6 +140,7 @@ sim::SumoOptions sumoOptions(const RunOptions& options, const scenario::Scenario
                              const std::filesystem::path& out_dir) {
   sim::SumoOptions so;
   so.net = s.net;
+  if (!s.ego.sumo_id.empty()) so.ego_id = s.ego.sumo_id;
   so.net_display = s.file.string() + ": net";
   so.step_s = s.step_s;
   so.seed = s.seed;
@@ -144,14 +154,50 @@ sim::SumoOptions sumoOptions(const RunOptions& options, const scenario::Scenario
   return so;
 }
 
-// The circuit as SUMO has it, checked against the scenario.
-road::Road circuitRoad(sim::SumoBridge& bridge, const scenario::Scenario& s) {
+// The ego's start where SUMO departed the demand's vehicle it takes over, at the start of the road.
+void startAtDeparture(const sim::SumoBridge::Departure& d, const road::Road& road, scenario::EgoSpec& ego) {
+  const double half_length = 0.5 * ego.vehicle.geometry.length_m;
+  // Its front bumper where that vehicle's was; its rear on the road.
+  ego.start.s_m = std::max(road.sAt({0, d.front_pos_m}) - half_length, half_length);
+  ego.start.lane = road.laneOfSimIndex(0, d.sim_lane);
+  ego.start.speed_mps = std::clamp(d.speed_mps, 0.0, ego.vehicle.limits.max_speed_mps);
+}
+
+// The road as SUMO has it (the route of the ego's vehicle of the demand once SUMO departs it, with the ego's
+// start there), checked against the scenario.
+road::Road circuitRoad(sim::SumoBridge& bridge, scenario::Scenario& s) {
   const std::string file = s.file.string();
-  const std::vector<std::string> route =
-      s.route_from.empty() ? s.route : bridge.findRoute(s.route_from, s.route_to, file);
-  const std::vector<std::string> edges =
-      bridge.circuitEdges(route, file + ": " + (s.route_from.empty() ? s.route_key : std::string("from")));
+  std::optional<sim::SumoBridge::Departure> departure;
+  if (!s.ego.sumo_id.empty()) {
+    spdlog::info("SUMO's traffic runs until it departs \"{}\", which the ego takes over", s.ego.sumo_id);
+    departure = bridge.awaitDeparture(file + ": " + s.ego.sumo_id_key);
+  }
+  const std::vector<std::string> route = departure              ? departure->route
+                                         : s.route_from.empty() ? s.route
+                                                                : bridge.findRoute(s.route_from, s.route_to, file);
+  const std::string route_key = departure              ? s.ego.sumo_id_key
+                                : s.route_from.empty() ? s.route_key
+                                                       : std::string("from");
+  const std::vector<std::string> edges = bridge.circuitEdges(route, file + ": " + route_key);
   road::Road road = bridge.buildRoad(edges, file + ": net");
+  if (road.closed() && s.expectations.arrive.value_or(false)) {
+    // --sumocfg expects arrival at the end of an open route; on a circuit there is none.
+    if (!s.sumo.config.empty() && s.file == s.sumo.config) {
+      s.expectations.arrive.reset();
+    } else {
+      throw InputError(file +
+                       ": expectations.arrive: the route is a circuit (its last edge leads into its first); "
+                       "the ego never arrives");
+    }
+  }
+  if (departure) {
+    if (road.laneOfSimIndex(0, departure->sim_lane) < 0) {
+      throw InputError(file + ": " + s.ego.sumo_id_key + ": \"" + s.ego.sumo_id + "\" departs on lane " +
+                       std::to_string(departure->sim_lane) + " of edge \"" + edges.front() +
+                       "\", which is closed to passenger cars");
+    }
+    startAtDeparture(*departure, road, s.ego);
+  }
   if (road.laneCount() < 2) {
     throw InputError(file + ": net: the road needs at least two lanes; " + s.net.string() + " has " +
                      std::to_string(road.laneCount()));
@@ -280,6 +326,18 @@ double ClosedLoop::placeVehicles() {
     }
     while (bridge_->time() + 0.5 * s_.step_s < depart_s) bridge_->step();
   }
+  if (!s_.sumo.empty() && s_.ego.sumo_id.empty()) {
+    // SUMO's traffic departs in its first step, maybe onto the ego's start: the ego enters once that is clear.
+    const double give_up_s = bridge_->time() + kStartBlockedMaxS;
+    if (bridge_->time() < 0.5 * s_.step_s) bridge_->step();
+    while (bridge_->egoStartBlocked(road_, x_, s_.ego.vehicle.geometry)) {
+      if (bridge_->time() > give_up_s) {
+        throw InputError(fmt::format("{}: the ego's start stays blocked by SUMO's traffic for {:g} s", s_.file.string(),
+                                     kStartBlockedMaxS));
+      }
+      bridge_->step();
+    }
+  }
   bridge_->addEgo(road_, x_, s_.ego.vehicle.geometry, s_.ego.sensing_range_m);
   if (driver_.sumo_drives) bridge_->handEgoToSumo(s_.ego.driver.sumo, s_.file.string() + ": ego.driver.sumo");
   bridge_->step();
@@ -389,7 +447,7 @@ void ClosedLoop::advance(double t, const model::Input& u) {
     injectFaults(t);
     bridge_->step();
     const std::vector<std::string>& arrived = bridge_->arrived();
-    if (std::find(arrived.begin(), arrived.end(), std::string(sim::SumoBridge::kEgoId)) != arrived.end()) {
+    if (std::find(arrived.begin(), arrived.end(), bridge_->egoId()) != arrived.end()) {
       sumo_arrived_ = true;  // SUMO took it off at the end of its route
       return;
     }
@@ -508,16 +566,12 @@ void ClosedLoop::injectFaults(double t) {
 // repeatable run keeps the wall-clock fields out of metrics.json so that reruns give the same bytes;
 // timing.json always has them.
 eval::RunMetrics ClosedLoop::writeMetrics(const std::string& status, bool with_ssm) {
-  eval::RunMetrics m = recorder_.finish(s_.expectations, 0.0);
+  eval::RunMetrics m = recorder_.finish(s_.expectations, 0.0, status);
   m.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start_).count();
   if (with_ssm) m.ssm = eval::readSsm(sumo_.ssm_output);
   if (driver_.follower) {
     m.planner_summary = summarize(driver_.follower->stats());
     m.planner_summary->controller = driver_.follower->trackerName();
-  }
-  if (status != eval::kStatusOk) {
-    m.status = status;
-    if (!eval::succeeded(status)) m.expectations_met = false;
   }
   writeFileAtomically(out_dir_ / "metrics.json", eval::toJson(m, !repeatable_));
   writeFileAtomically(out_dir_ / "timing.json", eval::timingJson(m));

@@ -121,7 +121,7 @@ int withExitCodes(F&& subcommand) {
 struct RunArgs {
   CLI::App* command = nullptr;
   pfdrive::app::RunOptions ro;
-  std::string scenario, planner, out, controller, budget, screenshot, junit, sumocfg, ego_route;
+  std::string scenario, planner, out, controller, budget, screenshot, junit, sumocfg, ego_route, ego_id;
   std::uint64_t seed = 0;
   double duration = 0.0;
   double ego_depart = 0.0;
@@ -133,10 +133,14 @@ void addRunCommand(CLI::App& app, RunArgs& a) {
   a.command = run;
   run->add_option("SCENARIO", a.scenario, "Scenario YAML file (default: the embedded scenarios/traffic_jam.yaml)");
   run->add_option("--sumocfg", a.sumocfg,
-                  "Instead of SCENARIO: a SUMO configuration (its net and traffic), with the ego on --ego-route");
+                  "Instead of SCENARIO: a SUMO configuration (its net and traffic), with the ego on --ego-route "
+                  "or in the place of --ego-id");
   run->add_option("--ego-route", a.ego_route,
                   "With --sumocfg: the ego's route, edges separated by spaces as in SUMO's edges attribute "
                   "(\"E1 E2 E3\"); the ego starts at its beginning, standing, in lane 0");
+  run->add_option("--ego-id", a.ego_id,
+                  "With --sumocfg, instead of --ego-route: a vehicle of the config's demand (a flow's are "
+                  "\"<flow id>.<n>\"); the ego takes it over where and when SUMO departs it, and drives its route");
   run->add_option("--ego-depart", a.ego_depart,
                   "SUMO's time at which the ego enters [s]; the traffic runs before (default: at once)");
   run->add_option("--planner", a.planner,
@@ -179,6 +183,7 @@ int runCommand(RunArgs& a) {
     ro.ego_route.emplace();
     for (std::string e; edges >> e;) ro.ego_route->push_back(e);
   }
+  if (a.command->count("--ego-id") > 0) ro.ego_id = a.ego_id;
   if (a.command->count("--ego-depart") > 0) ro.ego_depart_s = a.ego_depart;
   if (!a.planner.empty()) ro.planner = a.planner;
   if (a.command->count("--seed") > 0) ro.seed = a.seed;

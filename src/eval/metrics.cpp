@@ -90,8 +90,9 @@ void MetricsRecorder::add(const StepSample& s) {
   if (s.lane >= 0) lane_errors_.emplace_back(s.t_s, s.lane_error_m);
 }
 
-RunMetrics MetricsRecorder::finish(const scenario::Expectations& e, double wall_time_s) const {
+RunMetrics MetricsRecorder::finish(const scenario::Expectations& e, double wall_time_s, std::string_view status) const {
   RunMetrics m = m_;
+  m.status = std::string(status);
   m.wall_time_s = wall_time_s;
   m.mean_speed_mps = m.steps > 0 ? speed_sum_ / static_cast<double>(m.steps) : 0.0;
   if (!any_ov_) {
@@ -155,6 +156,9 @@ std::vector<std::string> checkExpectations(const scenario::Expectations& e, cons
   }
   if (e.no_road_departure.value_or(false) && m.road_departures > 0) {
     failed.push_back("no_road_departure: " + std::to_string(m.road_departures) + " departure(s)");
+  }
+  if (e.arrive.value_or(false) && m.status != kStatusArrived) {
+    failed.push_back("arrive: the ego did not reach the end of its route (status " + m.status + ")");
   }
   if (e.min_distance_m && m.distance_m < *e.min_distance_m) {
     failed.push_back("min_distance_m: travelled " + fmt(m.distance_m) + " m < " + fmt(*e.min_distance_m));

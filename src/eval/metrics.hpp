@@ -189,7 +189,7 @@ class MetricsRecorder {
   }
   void addIncident(double t_s, std::string what) { m_.incidents.push_back({t_s, std::move(what)}); }
   // The metrics so far with the derived fields filled and the expectations checked; may be called again.
-  RunMetrics finish(const scenario::Expectations& e, double wall_time_s) const;
+  RunMetrics finish(const scenario::Expectations& e, double wall_time_s, std::string_view status = kStatusOk) const;
   const RunMetrics& current() const { return m_; }
 
  private:

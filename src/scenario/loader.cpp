@@ -735,16 +735,26 @@ model::PlantMismatch parsePlant(const Field& f) {
 EgoSpec parseEgo(const Field& f) {
   EgoSpec ego;
   const MapField m = f.map({
-      integer("lane", kLane, ego.start.lane).required(),
+      integer("lane", kLane, ego.start.lane),
       number("s_m", Range::nonNegative(), ego.start.s_m),
       number("speed_mps", Range::nonNegative(), ego.start.speed_mps),
       number("sensing_range_m", Range::positive().atMost(kMaxSensingRangeM), ego.sensing_range_m),
       number("depart_s", Range::nonNegative().atMost(kMaxDurationS), ego.depart_s),
+      // SUMO's ids are any text (a flow's vehicles are "<flow id>.<n>").
+      key("sumo_id", [&](const Field& v) { ego.sumo_id = v.text(); }),
       key("vehicle", [&](const Field& v) { ego.vehicle = parseVehicle(v); }),
       // After the vehicle, whatever the order in the file: the driver's speeds are bounded by the vehicle's.
       key("driver", [&](const Field& v) { ego.driver = parseDriver(v, ego.vehicle.limits); }),
       key("plant", [&](const Field& v) { ego.plant = parsePlant(v); }),
   });
+  if (m.has("sumo_id")) {
+    // The vehicle of the demand brings its start and its departure.
+    for (const char* k : {"lane", "s_m", "speed_mps", "depart_s"}) {
+      if (m.has(k)) m.fail(k, "not with sumo_id: the ego starts where SUMO departs that vehicle");
+    }
+  } else {
+    m.require("lane");
+  }
   // As an OV's, the start speed is bounded by the vehicle's, which may be a default or come later in the file.
   const Range below_max_speed = Range::any().atMost(ego.vehicle.limits.max_speed_mps, "vehicle.max_speed_mps");
   if (const auto what = below_max_speed.violation(ego.start.speed_mps)) m.fail("speed_mps", *what);
@@ -962,6 +972,7 @@ Expectations parseExpectations(const Field& f) {
   f.map({
       boolean("no_collision", e.no_collision),
       boolean("no_road_departure", e.no_road_departure),
+      boolean("arrive", e.arrive),
       number("min_distance_m", Range::nonNegative(), e.min_distance_m),
       number("min_gap_m", Range::nonNegative(), e.min_gap_m),
       number("min_mean_speed_mps", Range::nonNegative(), e.min_mean_speed_mps),
@@ -1043,6 +1054,16 @@ Scenario parseRoot(const Field& root, const std::string& display_name, const std
   });
   if (m.has("from") != m.has("to")) m.fail(m.has("from") ? "from" : "to", m.has("from") ? "needs to" : "needs from");
   if (m.has("from") && m.has("route")) m.fail("from", "give either route or from and to");
+  if (!s.ego.sumo_id.empty()) {
+    for (const char* k : {"route", "from"}) {
+      if (m.has(k)) m.fail(k, "not with ego.sumo_id: the ego drives the route of that vehicle of the SUMO demand");
+    }
+    if (s.sumo.empty()) {
+      m.optional("ego")
+          ->child("sumo_id", YAML::Node())
+          .fail("needs SUMO's demand (sumo: config or routes) to take the vehicle from");
+    }
+  }
   checkRunWork(s, "duration_s");
   return s;
 }
@@ -1337,7 +1358,8 @@ Scenario loadScenario(const std::filesystem::path& file) {
   return parseScenario(readInputFile(file, "a scenario"), file.string(), file.parent_path());
 }
 
-Scenario sumocfgScenario(const std::filesystem::path& config, const std::vector<std::string>& route) {
+Scenario sumocfgScenario(const std::filesystem::path& config, const std::vector<std::string>& route,
+                         const std::string& ego_id) {
   const std::string text = readInputFile(config, "a SUMO configuration");
   // <net-file value="..."/>, as SUMO writes and reads it; SUMO itself reads the rest of the file.
   static const std::regex kNetFile(R"re(<net-file\s+value\s*=\s*"([^"]*)")re");
@@ -1349,7 +1371,8 @@ Scenario sumocfgScenario(const std::filesystem::path& config, const std::vector<
   if (net.find(',') != std::string::npos) {
     throw InputError(config.string() + ": net-file: one net, got " + inQuotes(net));
   }
-  if (route.empty()) throw InputError("--ego-route: must name at least one edge");
+  if (route.empty() && ego_id.empty()) throw InputError("--sumocfg: needs --ego-route or --ego-id");
+  if (!route.empty() && !ego_id.empty()) throw InputError("--ego-id: give either --ego-route or --ego-id");
   Scenario s;
   s.file = config.string();
   s.name = nameFrom(config);
@@ -1362,9 +1385,12 @@ Scenario sumocfgScenario(const std::filesystem::path& config, const std::vector<
   s.ego.start.s_m = 0.5 * s.ego.vehicle.geometry.length_m + 0.5;
   s.ego.start.speed_mps = 0.0;
   s.ego.driver.name = "pf";
+  s.ego.sumo_id = ego_id;
+  s.ego.sumo_id_key = "--ego-id";
   s.sumo.config = config;
   s.expectations.no_collision = true;
   s.expectations.no_road_departure = true;
+  s.expectations.arrive = true;  // checked on an open route only (closedLoop knows which)
   return s;
 }
 

@@ -14,12 +14,14 @@ namespace pfdrive::scenario {
 // Reads and validates `file`; a relative `net` is resolved against the file's folder.
 Scenario loadScenario(const std::filesystem::path& file);
 
-// `pfdrive run --sumocfg FILE --ego-route "E1 E2 ..."`: a scenario around a SUMO configuration, no YAML
-// written. The config's net (its net-file, relative to the config) and traffic; the ego on `route`, rear at
-// its start in lane 0 (the preferred one), standing, with the default vehicle and the PF planner; an hour of
-// simulated time, or until the ego arrives at the end of an open route; no collision and no road departure
-// expected. Errors name the config file.
-Scenario sumocfgScenario(const std::filesystem::path& config, const std::vector<std::string>& route);
+// `pfdrive run --sumocfg FILE (--ego-route "E1 E2 ..." | --ego-id ID)`: a scenario around a SUMO
+// configuration, no YAML written. The config's net (its net-file, relative to the config) and traffic; the
+// ego on `route`, rear at its start in lane 0 (the preferred one), standing, or in the place of the demand's
+// vehicle `ego_id` when SUMO departs it (exactly one of the two); the default vehicle and the PF planner; an
+// hour of simulated time, or until the ego arrives at the end of an open route; no collision and no road
+// departure expected. Errors name the config file.
+Scenario sumocfgScenario(const std::filesystem::path& config, const std::vector<std::string>& route,
+                         const std::string& ego_id);
 
 // Parses YAML text; `display_name` is used in messages, `base_dir` to resolve a relative net path.
 Scenario parseScenario(const std::string& yaml_text, const std::string& display_name,

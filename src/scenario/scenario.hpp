@@ -54,6 +54,10 @@ struct EgoSpec {
   double sensing_range_m = 150.0;
   // SUMO's time at which the ego enters; SUMO's own traffic runs before (--ego-depart replaces it) [s].
   std::optional<double> depart_s;
+  // A vehicle of SUMO's demand to take over when it departs (empty: the ego is pfdrive's own, at `start`).
+  // The ego then drives that vehicle's route from where SUMO departs it, at its speed, under its id.
+  std::string sumo_id;
+  std::string sumo_id_key = "ego.sumo_id";  // how errors name it (--ego-id when it came from the command line)
   model::VehicleParams vehicle;
   DriverParams driver;
   model::PlantMismatch plant;  // the real vehicle vs the planner's model; none by default
@@ -140,6 +144,7 @@ struct OvSpec {
 struct Expectations {
   std::optional<bool> no_collision;
   std::optional<bool> no_road_departure;
+  std::optional<bool> arrive;            // the ego reaches the end of its (open) route before duration_s
   std::optional<double> min_distance_m;  // ego progress along the road at the end
   std::optional<double> min_gap_m;       // smallest box-to-box distance ego-OV over the run
   std::optional<double> min_mean_speed_mps;

@@ -270,9 +270,8 @@ std::vector<std::string> detail::sumoArguments(const SumoOptions& options) {
     args.insert(args.end(), {"--fcd-output", options.fcd_output.string()});
   }
   if (!options.ssm_output.empty()) {
-    args.insert(args.end(),
-                {"--device.ssm.explicit", SumoBridge::kEgoId, "--device.ssm.file", options.ssm_output.string(),
-                 "--device.ssm.measures", "TTC DRAC PET", "--device.ssm.trajectories", "false"});
+    args.insert(args.end(), {"--device.ssm.explicit", options.ego_id, "--device.ssm.file", options.ssm_output.string(),
+                             "--device.ssm.measures", "TTC DRAC PET", "--device.ssm.trajectories", "false"});
   }
   if (!options.log_file.empty()) {
     args.insert(args.end(), {"--log", options.log_file.string()});
@@ -304,7 +303,7 @@ std::unique_ptr<SumoBridge> SumoBridge::start(const SumoOptions& options) {
   if (!libsumo::Simulation::isLoaded()) {
     throw InputError(cannotLoad(options));
   }
-  return std::make_unique<BridgeImpl<LibsumoApi>>();
+  return std::make_unique<BridgeImpl<LibsumoApi>>(options.ego_id);
 }
 
 }  // namespace pfdrive::sim

@@ -20,9 +20,12 @@
 
 namespace pfdrive::sim {
 
+inline constexpr const char* kDefaultEgoId = "ego";
+
 struct SumoOptions {
   std::filesystem::path net;
-  std::string net_display;  // how the net is named in error messages (scenario file + key)
+  std::string ego_id = kDefaultEgoId;  // SUMO's id of the ego: pfdrive's own, or a vehicle of the demand
+  std::string net_display;             // how the net is named in error messages (scenario file + key)
   double step_s = 0.025;
   std::uint64_t seed = 1;
   std::filesystem::path fcd_output;  // empty: none
@@ -60,6 +63,21 @@ class SumoBridge {
   SumoBridge(const SumoBridge&) = delete;
   SumoBridge& operator=(const SumoBridge&) = delete;
 
+  // SUMO's id of the ego (SumoOptions::ego_id).
+  virtual const std::string& egoId() const = 0;
+
+  // Where SUMO departs the vehicle of its demand that the ego takes over.
+  struct Departure {
+    std::vector<std::string> route;  // its edges, from the one it departs on to its route's end
+    int sim_lane = 0;                // SUMO's index of its lane
+    double front_pos_m = 0.0;        // its front bumper along that lane [m]
+    double speed_mps = 0.0;
+  };
+  // Steps SUMO until it departs the demand's vehicle egoId(); from then on that vehicle is the ego (addEgo
+  // takes it over instead of inserting one). Throws InputError naming `key` when SUMO has no such vehicle left
+  // to depart.
+  virtual Departure awaitDeparture(const std::string& key) = 0;
+
   // Ends the simulation and flushes SUMO's outputs (fcd.xml, ssm.xml); the destructor does it otherwise.
   virtual void close() = 0;
 
@@ -81,6 +99,10 @@ class SumoBridge {
   // vehicles within sensing_range_m (readTraffic).
   virtual void addEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
                       double sensing_range_m) = 0;
+  // True when a vehicle in SUMO covers the lane of the ego's start x from a metre behind its rear to a metre
+  // ahead of its front: inserting the ego there now would be a collision at the start.
+  virtual bool egoStartBlocked(const road::Road& road, const model::State& x,
+                               const model::VehicleGeometry& g) const = 0;
   // Moves the ego to x for the next step (front-bumper point, navigational angle); keeps its route short.
   virtual void placeEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) = 0;
   // The `sumo` driver: after addEgo, SUMO's own models drive the ego (SUMO's speed and lane-change checks
@@ -124,8 +146,6 @@ class SumoBridge {
                           double /*size_m*/, int /*layer*/) {}
   // Asks sumo-gui for a PNG of its view; it is written during the next step().
   virtual void screenshot(const std::filesystem::path& /*png*/) {}
-
-  static constexpr const char* kEgoId = "ego";
 
  protected:
   SumoBridge() = default;

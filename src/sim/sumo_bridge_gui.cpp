@@ -136,7 +136,8 @@ libsumo::TraCIColor traciColour(Colour c) { return libsumo::TraCIColor(c.r, c.g,
 
 class GuiBridge final : public BridgeImpl<LibtraciApi> {
  public:
-  explicit GuiBridge(std::unique_ptr<GuiProcess> process) : process_(std::move(process)) {}
+  GuiBridge(std::unique_ptr<GuiProcess> process, std::string ego_id)
+      : BridgeImpl(std::move(ego_id)), process_(std::move(process)) {}
   ~GuiBridge() override { GuiBridge::close(); }
 
   void close() override {
@@ -149,8 +150,8 @@ class GuiBridge final : public BridgeImpl<LibtraciApi> {
     if (!following_ && egoPresent()) {
       // The view follows the ego, close enough to see the plan and the particles.
       following_ = true;
-      guiCall("following the ego", [] {
-        libtraci::GUI::trackVehicle(kView, kEgoId);
+      guiCall("following the ego", [this] {
+        libtraci::GUI::trackVehicle(kView, egoId());
         libtraci::GUI::setZoom(kView, kFollowZoom);
       });
     }
@@ -257,7 +258,7 @@ std::unique_ptr<SumoBridge> detail::startGui(const SumoOptions& options) {
     }
     std::this_thread::sleep_for(kConnectPoll);
   }
-  return std::make_unique<GuiBridge>(std::move(process));
+  return std::make_unique<GuiBridge>(std::move(process), options.ego_id);
 }
 
 }  // namespace pfdrive::sim

@@ -94,8 +94,11 @@ std::unique_ptr<SumoBridge> startGui(const SumoOptions& options);
 template <class Api>
 class BridgeImpl : public SumoBridge {
  public:
-  BridgeImpl() = default;
+  explicit BridgeImpl(std::string ego_id) : ego_id_(std::move(ego_id)) {}
   ~BridgeImpl() override { BridgeImpl::close(); }
+
+  const std::string& egoId() const override { return ego_id_; }
+  Departure awaitDeparture(const std::string& key) override;
 
   void close() override;
   std::vector<std::string> findRoute(const std::string& from, const std::string& to,
@@ -105,6 +108,7 @@ class BridgeImpl : public SumoBridge {
   void addOvs(const road::Road& road, const std::vector<scenario::OvSpec>& ovs, double duration_s) override;
   void addEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
               double sensing_range_m) override;
+  bool egoStartBlocked(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) const override;
   void placeEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) override;
   void handEgoToSumo(const scenario::SumoDriverParams& params, const std::string& key) override;
   void readEgo(const road::Road& road, model::State& x, const model::VehicleGeometry& g) override;
@@ -124,6 +128,8 @@ class BridgeImpl : public SumoBridge {
     double length_m = 0.0;
     double width_m = 0.0;
   };
+  std::string ego_id_;
+  bool taken_over_ = false;           // the ego is a vehicle of SUMO's demand (awaitDeparture), not one pfdrive added
   std::vector<std::string> circuit_;  // the road's edges in driving order
   // Per edge of circuit_: SUMO's lane index -> road lane (-1: a lane the ego may not use).
   std::vector<std::vector<int>> road_lane_of_sim_;
@@ -347,20 +353,74 @@ void BridgeImpl<Api>::addEgo(const road::Road& road, const model::State& x, cons
     Api::VehicleType::setWidth(detail::kEgoType, g.width_m);
     Api::VehicleType::setMinGap(detail::kEgoType, 0.0);
     Api::VehicleType::setColor(detail::kEgoType, libsumo::TraCIColor(255, 0, 0, 255));
-    Api::Route::add("pfdrive_route_ego", ego_route_);
-    Api::Vehicle::add(kEgoId, "pfdrive_route_ego", detail::kEgoType, "now",
-                      std::to_string(simLane(road, ep.edge, road.nearestLane(f.s, f.d))), detail::num(ep.pos_m),
-                      detail::num(x[model::kVx]));
-    Api::Vehicle::setSpeedMode(kEgoId, 0);
-    Api::Vehicle::setLaneChangeMode(kEgoId, 0);
+    if (taken_over_) {
+      // The demand's vehicle, in SUMO already: the ego's size and colour, its own route on from here.
+      Api::Vehicle::setType(ego_id_, detail::kEgoType);
+      Api::Vehicle::setRoute(ego_id_, ego_route_);
+    } else {
+      Api::Route::add("pfdrive_route_ego", ego_route_);
+      Api::Vehicle::add(ego_id_, "pfdrive_route_ego", detail::kEgoType, "now",
+                        std::to_string(simLane(road, ep.edge, road.nearestLane(f.s, f.d))), detail::num(ep.pos_m),
+                        detail::num(x[model::kVx]));
+    }
+    Api::Vehicle::setSpeedMode(ego_id_, 0);
+    Api::Vehicle::setLaneChangeMode(ego_id_, 0);
     // What the ego sees: SUMO finds the vehicles near it in its own spatial index, whatever the network holds.
     Api::Vehicle::subscribeContext(
-        kEgoId, libsumo::CMD_GET_VEHICLE_VARIABLE, sensing_range_m,
+        ego_id_, libsumo::CMD_GET_VEHICLE_VARIABLE, sensing_range_m,
         {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_SPEED, libsumo::VAR_LANE_INDEX, libsumo::VAR_ROAD_ID,
          libsumo::VAR_LENGTH, libsumo::VAR_WIDTH});
   });
   // Insertion is delayed silently while the spot is blocked; a moveToXY before the next step forces it.
   placeEgo(road, x, g);
+}
+
+template <class Api>
+typename SumoBridge::Departure BridgeImpl<Api>::awaitDeparture(const std::string& key) {
+  const std::string& id = ego_id_;
+  while (!present(id)) {
+    const int expected =
+        detail::sumoCall("Simulation.getMinExpectedNumber", [] { return Api::Simulation::getMinExpectedNumber(); });
+    if (expected == 0 || time() > scenario::kMaxDurationS) {
+      char now[32];
+      std::snprintf(now, sizeof(now), "%g", time());
+      throw InputError(key + ": SUMO's demand departs no vehicle \"" + id + "\" (none is left to depart at t = " + now +
+                       " s; a flow's vehicles are \"<flow id>.<n>\")");
+    }
+    step();
+  }
+  Departure d;
+  detail::sumoCall("taking over " + id, [&] {
+    const std::vector<std::string> route = Api::Vehicle::getRoute(id);
+    const int index = std::clamp(Api::Vehicle::getRouteIndex(id), 0, static_cast<int>(route.size()) - 1);
+    d.route.assign(route.begin() + index, route.end());
+    d.sim_lane = Api::Vehicle::getLaneIndex(id);
+    d.front_pos_m = Api::Vehicle::getLanePosition(id);
+    d.speed_mps = Api::Vehicle::getSpeed(id);
+  });
+  taken_over_ = true;
+  return d;
+}
+
+template <class Api>
+bool BridgeImpl<Api>::egoStartBlocked(const road::Road& road, const model::State& x,
+                                      const model::VehicleGeometry& g) const {
+  constexpr double kClearM = 1.0;
+  const geometry::Vec2 front =
+      x.head<2>() + g.frontOffset() * geometry::Vec2(std::cos(x[model::kPsi]), std::sin(x[model::kPsi]));
+  const road::FrenetPoint f = road.toFrenet(front);
+  const road::EdgePosition ep = road.edgePositionAt(f.s);
+  const std::string lane = circuit_[static_cast<std::size_t>(ep.edge)] + "_" +
+                           std::to_string(simLane(road, ep.edge, road.nearestLane(f.s, f.d)));
+  return detail::sumoCall("checking the ego's start", [&] {
+    for (const std::string& id : Api::Lane::getLastStepVehicleIDs(lane)) {
+      if (id == ego_id_) continue;
+      const double pos = Api::Vehicle::getLanePosition(id);  // its front bumper
+      if (pos + kClearM >= ep.pos_m - g.length_m && pos - Api::Vehicle::getLength(id) - kClearM <= ep.pos_m)
+        return true;
+    }
+    return false;
+  });
 }
 
 template <class Api>
@@ -378,7 +438,7 @@ void BridgeImpl<Api>::extendEgoRoute(int current_edge_index) {
     // A full lap since the route was set: renew it from the current edge.
     ego_route_ = detail::routeFrom(circuit_, closed_, current_edge_index, detail::kEgoRouteLaps);
     try {
-      Api::Vehicle::setRoute(kEgoId, ego_route_);
+      Api::Vehicle::setRoute(ego_id_, ego_route_);
     } catch (const libsumo::TraCIException&) {
       // The route still holds two more laps; the next edge change tries again.
     }
@@ -398,12 +458,12 @@ void BridgeImpl<Api>::placeEgo(const road::Road& road, const model::State& x, co
   const int lane = simLane(road, edge, road.nearestLane(f.s, f.d));
   // keepRoute 3: stay on the route, keep the exact lateral position.
   detail::sumoCall("moveToXY(ego)", [&] {
-    Api::Vehicle::moveToXY(kEgoId, circuit_[static_cast<std::size_t>(edge)], lane, front.x(), front.y(),
+    Api::Vehicle::moveToXY(ego_id_, circuit_[static_cast<std::size_t>(edge)], lane, front.x(), front.y(),
                            detail::toNavigationalDeg(x[model::kPsi]), 3);
     // Without a speed of its own (speed mode 0: exactly this one), SUMO would take the distance it finds between
     // the two positions along its lanes, which jumps at lane changes and edge ends and is off on curves. fcd.xml,
     // the SSM device and every follower's car following read the ego's true speed instead.
-    Api::Vehicle::setSpeed(kEgoId, std::max(0.0, x[model::kVx]));
+    Api::Vehicle::setSpeed(ego_id_, std::max(0.0, x[model::kVx]));
   });
 }
 
@@ -425,7 +485,7 @@ void BridgeImpl<Api>::handEgoToSumo(const scenario::SumoDriverParams& p, const s
       Api::VehicleType::setLength("pfdrive_sumo_ego", length);
       Api::VehicleType::setWidth("pfdrive_sumo_ego", width);
       Api::VehicleType::setColor("pfdrive_sumo_ego", libsumo::TraCIColor(255, 0, 0, 255));
-      Api::Vehicle::setType(kEgoId, "pfdrive_sumo_ego");
+      Api::Vehicle::setType(ego_id_, "pfdrive_sumo_ego");
     }
     const std::string type = p.type.empty() ? detail::kEgoType : "pfdrive_sumo_ego";
     Api::VehicleType::setMinGap(type, p.min_gap_m.value_or(2.5));
@@ -438,11 +498,11 @@ void BridgeImpl<Api>::handEgoToSumo(const scenario::SumoDriverParams& p, const s
                                                                        {"lcSpeedGain", &p.lc_speed_gain},
                                                                        {"lcKeepRight", &p.lc_keep_right}};
     for (const auto& [name, value] : lc) {
-      if (*value) Api::Vehicle::setParameter(kEgoId, std::string("laneChangeModel.") + name, detail::num(**value));
+      if (*value) Api::Vehicle::setParameter(ego_id_, std::string("laneChangeModel.") + name, detail::num(**value));
     }
-    Api::Vehicle::setSpeedMode(kEgoId, 31);  // SUMO's defaults: every check on
-    Api::Vehicle::setLaneChangeMode(kEgoId, detail::kLaneChangeSumoDefault);
-    Api::Vehicle::setSpeed(kEgoId, -1.0);
+    Api::Vehicle::setSpeedMode(ego_id_, 31);  // SUMO's defaults: every check on
+    Api::Vehicle::setLaneChangeMode(ego_id_, detail::kLaneChangeSumoDefault);
+    Api::Vehicle::setSpeed(ego_id_, -1.0);
   });
 }
 
@@ -450,13 +510,13 @@ template <class Api>
 void BridgeImpl<Api>::readEgo(const road::Road& road, model::State& x, const model::VehicleGeometry& g) {
   geometry::Vec2 front;  // SUMO's position of a vehicle is its front bumper
   detail::sumoCall("reading the ego", [&] {
-    const libsumo::TraCIPosition p = Api::Vehicle::getPosition(kEgoId);
-    const double psi = detail::fromNavigationalDeg(Api::Vehicle::getAngle(kEgoId));
+    const libsumo::TraCIPosition p = Api::Vehicle::getPosition(ego_id_);
+    const double psi = detail::fromNavigationalDeg(Api::Vehicle::getAngle(ego_id_));
     front = geometry::Vec2(p.x, p.y);
     x[model::kPX] = p.x - g.frontOffset() * std::cos(psi);
     x[model::kPY] = p.y - g.frontOffset() * std::sin(psi);
     x[model::kPsi] = psi;
-    x[model::kVx] = Api::Vehicle::getSpeed(kEgoId);
+    x[model::kVx] = Api::Vehicle::getSpeed(ego_id_);
   });
   extendEgoRoute(road.edgeAt(road.toFrenet(front).s));
 }
@@ -517,9 +577,9 @@ bool BridgeImpl<Api>::applyEvent(const road::Road& road, const scenario::OvSpec&
 template <class Api>
 void BridgeImpl<Api>::removeEgo() {
   // Its context subscription first: SUMO fails the next step on a subscription whose vehicle is gone.
-  detail::sumoCall("removing the ego", [] {
-    Api::Vehicle::unsubscribeContext(kEgoId, libsumo::CMD_GET_VEHICLE_VARIABLE, 0.0);
-    Api::Vehicle::remove(kEgoId);
+  detail::sumoCall("removing the ego", [this] {
+    Api::Vehicle::unsubscribeContext(ego_id_, libsumo::CMD_GET_VEHICLE_VARIABLE, 0.0);
+    Api::Vehicle::remove(ego_id_);
   });
 }
 
@@ -534,7 +594,7 @@ void BridgeImpl<Api>::step() {
   const auto ids = detail::sumoCall("Vehicle.getIDList", [] { return Api::Vehicle::getIDList(); });
   present_.assign(ids.begin(), ids.end());  // the strings of the last step keep their storage
   std::sort(present_.begin(), present_.end());
-  last_collisions_ = detail::sumoCall("collisions", [] { return Api::collidedWith(kEgoId); });
+  last_collisions_ = detail::sumoCall("collisions", [this] { return Api::collidedWith(ego_id_); });
   arrived_ = detail::sumoCall("Simulation.getArrivedIDList", [] { return Api::Simulation::getArrivedIDList(); });
 }
 
@@ -589,10 +649,10 @@ const T& subscribed(const libsumo::TraCIResults& results, int variable) {
 template <class Api>
 void BridgeImpl<Api>::readTraffic(std::vector<OvObservation>& out) const {
   const libsumo::SubscriptionResults seen = detail::sumoCall(
-      "the ego's context subscription", [] { return Api::Vehicle::getContextSubscriptionResults(kEgoId); });
+      "the ego's context subscription", [this] { return Api::Vehicle::getContextSubscriptionResults(ego_id_); });
   std::size_t n = 0;
   for (const auto& [id, results] : seen) {
-    if (id == kEgoId) continue;
+    if (id == ego_id_) continue;
     if (n == out.size()) out.emplace_back();
     OvObservation& o = out[n++];
     o.id = id;
@@ -638,7 +698,7 @@ std::vector<std::string> BridgeImpl<Api>::egoCollisions() const {
 
 template <class Api>
 bool BridgeImpl<Api>::egoPresent() const {
-  return present(kEgoId);
+  return present(ego_id_);
 }
 
 template <class Api>

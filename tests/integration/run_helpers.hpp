@@ -167,7 +167,8 @@ inline std::vector<FcdRecord> fcdRecords(const RunOutput& r, const std::string& 
   std::ifstream in(r.out_dir / "fcd.xml");
   std::vector<FcdRecord> out;
   const std::regex ts(R"(<timestep time="([0-9.]+)\")");
-  const std::regex veh("<vehicle id=\"" + id + "\"[^>]* speed=\"([0-9.\\-]+)\"");
+  const std::regex veh("<vehicle id=\"" + std::regex_replace(id, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
+                       "\"[^>]* speed=\"([0-9.\\-]+)\"");
   const std::regex lane(R"( lane="([^"]*)\")");
   double time = 0.0;
   std::smatch m;
@@ -200,11 +201,15 @@ struct EgoSpeedInSumo {
   int edge_switches = 0;      // steps where its edge changed
 };
 
-inline EgoSpeedInSumo egoSpeedInSumo(const RunOutput& r) {
+// `before_run`: fcd.xml's first records of the ego that SUMO drove before the run began (a vehicle of the
+// demand taken over is in fcd.xml from the step SUMO departed it, one step before the run's t = 0).
+inline EgoSpeedInSumo egoSpeedInSumo(const RunOutput& r, const std::string& ego_id = "ego",
+                                     std::size_t before_run = 0) {
   const Trace t = readTrace(r);
   std::map<long, double> trace_speed;  // by the step's time in ms
   for (std::size_t i = 0; i < t.rows; ++i) trace_speed[std::lround(t["t_s"][i] * 1000.0)] = t["v_mps"][i];
-  const std::vector<FcdRecord> fcd = fcdRecords(r, "ego");
+  std::vector<FcdRecord> fcd = fcdRecords(r, ego_id);
+  fcd.erase(fcd.begin(), fcd.begin() + static_cast<std::ptrdiff_t>(std::min(before_run, fcd.size())));
   const auto edge = [](const std::string& lane) { return lane.substr(0, lane.rfind('_')); };
   EgoSpeedInSumo e;
   e.steps = fcd.size();

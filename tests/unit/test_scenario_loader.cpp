@@ -462,13 +462,31 @@ TEST(ParseScenario, FromAndToComeTogetherAndInsteadOfARoute) {
             "x.yaml: from: must not be empty");
 }
 
+TEST(ParseScenario, AVehicleOfTheDemandTakenOverBringsItsStartAndRoute) {
+  const std::string head = "name: t\nnet: n.xml\nduration_s: 60\n";
+  const std::string demand = "sumo: {routes: [r.rou.xml]}\n";
+  const Scenario s = parseScenario(head + demand + "ego: {sumo_id: flow.3}\n", "x.yaml", ".");
+  EXPECT_EQ(s.ego.sumo_id, "flow.3");
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(head + demand + "ego: {sumo_id: f.3, lane: 0}\n", "x.yaml", "."); }),
+            "x.yaml: ego.lane: not with sumo_id: the ego starts where SUMO departs that vehicle");
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(head + demand + "ego: {sumo_id: f.3, depart_s: 5}\n", "x.yaml", "."); }),
+            "x.yaml: ego.depart_s: not with sumo_id: the ego starts where SUMO departs that vehicle");
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(head + demand + "route: [a]\nego: {sumo_id: f.3}\n", "x.yaml", "."); }),
+            "x.yaml: route: not with ego.sumo_id: the ego drives the route of that vehicle of the SUMO demand");
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(head + "ego: {sumo_id: f.3}\n", "x.yaml", "."); }),
+            "x.yaml: ego.sumo_id: needs SUMO's demand (sumo: config or routes) to take the vehicle from");
+  EXPECT_EQ(inputErrorOf([&] { parseScenario(head + "ego: {s_m: 3}\n", "x.yaml", "."); }),
+            "x.yaml: ego.lane: required key is missing");
+}
+
 TEST(ParseScenario, AMisspeltRequiredKeyIsUnknownNotMissing) {
   // The keys are checked against the map's table before any is read: "lnae" is reported, with the
   // allowed keys in the table's order, and not "ego.lane: required key is missing".
   const std::string head = "name: t\nnet: n.xml\nduration_s: 60\n";
-  EXPECT_EQ(inputErrorOf([&] { parseScenario(head + "ego: {lnae: 0}\n", "x.yaml", "."); }),
-            "x.yaml: ego.lnae: unknown key (allowed: lane, s_m, speed_mps, sensing_range_m, depart_s, vehicle, driver, "
-            "plant)");
+  EXPECT_EQ(
+      inputErrorOf([&] { parseScenario(head + "ego: {lnae: 0}\n", "x.yaml", "."); }),
+      "x.yaml: ego.lnae: unknown key (allowed: lane, s_m, speed_mps, sensing_range_m, depart_s, sumo_id, vehicle, "
+      "driver, plant)");
   // The same at the top level, where the required keys come after a value that is read.
   EXPECT_EQ(inputErrorOf([&] { parseScenario(head + "egoo: {lane: 0}\n", "x.yaml", "."); }),
             "x.yaml: egoo: unknown key (allowed: name, net, route, from, to, preferred_lane, step_s, duration_s, seed, "

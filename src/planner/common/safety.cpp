@@ -35,8 +35,15 @@ BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model
   const double v = x[model::kVx];
   // The body centre moves at the heading turned by the slip angle, tan(beta) = c tan(delta) / L.
   const double v_lat = v * (sin_rel + g.centreOffset() / g.wheelbase_m * std::tan(x[model::kDelta]) * cos_rel);
-  return {f.s, f.d,  acrossRoadExtent(box.half_length_m, box.half_width_m, cos_rel, sin_rel), box.half_length_m,
-          v,   v_lat};
+  return {f.s,
+          f.d,
+          acrossRoadExtent(box.half_length_m, box.half_width_m, cos_rel, sin_rel),
+          box.half_length_m,
+          v,
+          v_lat,
+          box.half_width_m,
+          cos_rel,
+          sin_rel};
 }
 
 bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m,
@@ -53,17 +60,30 @@ bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, do
 
 bool stopsBeforeLaneEnds(const road::Road& road, const BodyFrenet& body, double decel_mps2, double room_m) {
   if (road.uniform()) return true;
-  const double s = body.s_m;
-  const int first = road.firstLane(s);
-  const int last = road.lastLane(s);
-  const int lo = road.laneAt(s, body.d_m - body.half_extent_m);
-  const int hi = road.laneAt(s, body.d_m + body.half_extent_m);
   const double v = std::max(0.0, body.speed_mps);
-  const double stop = v * v / (2.0 * std::max(decel_mps2, 0.1)) + body.half_length_m + room_m;
-  for (int lane = lo >= 0 ? lo : first; lane <= (hi >= 0 ? hi : last); ++lane) {
-    if (road.laneRunAhead(s, lane) < stop) return false;
+  const double travel = v * v / (2.0 * std::max(decel_mps2, 0.1)) + room_m;
+  const double l = body.half_length_m;
+  const double w = body.half_width_m;
+  for (const double along : {1.0, -1.0}) {
+    for (const double across : {1.0, -1.0}) {
+      const double s = body.s_m + along * l * body.cos_rel - across * w * body.sin_rel;
+      const double d = body.d_m + along * l * body.sin_rel + across * w * body.cos_rel;
+      const int lane = road.laneAt(s, d);
+      if (lane >= 0 && road.laneRunAhead(s, lane) < travel) return false;
+    }
   }
   return true;
+}
+
+bool keepsRoomBeforeLaneEnd(const road::Road& road, const BodyFrenet& start, const BodyFrenet& end) {
+  constexpr double kToleranceM = 0.25;  // what a standing car's plan moves with noise
+  if (road.uniform()) return true;
+  const double run = road.laneRunAhead(end.s_m, road.nearestLane(end.s_m, end.d_m));
+  if (!std::isfinite(run)) return true;
+  const double front_to_end = run - end.half_length_m;
+  if (front_to_end >= kLaneEndRoomM) return true;
+  const double start_to_end = road.deltaS(end.s_m + run, start.s_m) - start.half_length_m;
+  return front_to_end >= start_to_end - kToleranceM;
 }
 
 bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& x, const model::VehicleGeometry& g,

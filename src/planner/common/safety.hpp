@@ -60,6 +60,9 @@ struct BodyFrenet {
   double half_length_m = 0.0;
   double speed_mps = 0.0;
   double lateral_speed_mps = 0.0;
+  double half_width_m = 0.0;
+  double cos_rel = 1.0;  // cos and sin of the heading relative to the road
+  double sin_rel = 0.0;
 };
 // The body of the car in state x.
 BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model::VehicleGeometry& g);
@@ -71,11 +74,21 @@ BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model
 bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m,
                               double tolerance_m = 0.0);
 
-// True when `body` can stop at decel_mps2 with its front room_m short of the end of every lane it covers
-// that ends ahead (a lane drop, an acceleration lane). Keeps a car in an ending lane slow enough to wait
-// for a gap there instead of running out of lane alongside the traffic; always true on a road of one lane
-// count.
+// True when `body` can stop at decel_mps2 with each of its corners room_m short of the end of the lane the
+// corner is in, where that lane ends ahead (a lane drop, an acceleration lane). Keeps a car in an ending
+// lane slow enough to wait for a gap there instead of running out of lane alongside the traffic; a car
+// pulling out at an angle is held by the corners still in the lane (its rear), not by its whole width.
+// Always true on a road of one lane count.
 bool stopsBeforeLaneEnds(const road::Road& road, const BodyFrenet& body, double decel_mps2, double room_m);
+
+// Where a lane ends, the room a car needs to pull out of it from a standstill (a lane's width sideways at
+// the steering limit, front bumper to the lane's end) [m].
+inline constexpr double kLaneEndRoomM = 15.0;
+// True unless `end`, the body where a branch ends, is (by its centre) in a lane that ends ahead with less
+// than kLaneEndRoomM before the end, and nearer to it than `start`, the body where the branch began. A
+// change out of an ending lane that does not get out keeps the room to try again: without this the ego
+// crept towards the end with every change it began and gave up, until no change was left possible.
+bool keepsRoomBeforeLaneEnd(const road::Road& road, const BodyFrenet& start, const BodyFrenet& end);
 
 // Eq. (5) at step k: the body (grown by margin) overlaps no OV box of S_k. Steps past the prediction use
 // its last step.

@@ -14,10 +14,14 @@ namespace pfdrive::planner {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Where a lane ends, the car following stops this far short of the end: the room a car needs to pull out
-// of the lane from a standstill (a lane's width sideways at the steering limit) [m].
-constexpr double kLaneEndRoomM = 15.0;
-constexpr double kLaneEndBrakeMps2 = 1.2;  // ... and brakes for it once it takes more than this
+// Where a lane ends, the car following stops kLaneEndRoomM short of the end, and brakes for it once that
+// takes more than this [m/s^2].
+constexpr double kLaneEndBrakeMps2 = 1.2;
+// The shortest look-ahead of a particle steering out of a lane about to end [m]; below kSteerFirstBelowMps it
+// rolls on only once its steering is within kSteerFirstRad of the feedback's.
+constexpr double kEndLookaheadMinM = 3.0;
+constexpr double kSteerFirstBelowMps = 3.0;
+constexpr double kSteerFirstRad = 0.05;
 // The slack of the particle's own strip in the car-following feedback [m]: an OV closer across the road than
 // this to the body leads it. Smaller than the OMPL tracker's (ompl_common.cpp), which has no other way of
 // keeping clear of an OV beside its path: here the particles steer round it and eq. (16), with its margin of
@@ -147,6 +151,25 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
   const LateralStrip start_band =
       bodyBand({f0.s, f0.d, acrossRoadExtent(half_l, half_w, cos_h0, sin_h0), half_l, in.x0[model::kVx], 0.0},
                p_.margins.obstacle_m);
+  // The lanes the body reaches into at the start that end ahead of the target lane (an acceleration lane it
+  // is leaving), their strip and their nearest end: while a particle still reaches into them, its
+  // pure-pursuit look-ahead is at most what is left of them, so that it steers out before their end even from
+  // a standstill. With lookahead_min_m a car halfway out, stopped a few metres short of the end, had no
+  // particle that got out.
+  LateralStrip ending_strip{kInf, -kInf};
+  double ending_end_s = target_end_s;
+  {
+    const double extent0 = acrossRoadExtent(half_l, half_w, cos_h0, sin_h0);
+    const int lo = road.laneAt(f0.s, f0.d - extent0);
+    const int hi = road.laneAt(f0.s, f0.d + extent0);
+    for (int lane = lo >= 0 ? lo : road.firstLane(f0.s); lane <= (hi >= 0 ? hi : road.lastLane(f0.s)); ++lane) {
+      const double end_s = f0.s + road.laneRunAhead(f0.s, lane);
+      if (!(end_s < target_end_s)) continue;
+      const LateralStrip strip = laneStrip(road, f0.s, lane);
+      ending_strip = {std::min(ending_strip.lo_m, strip.lo_m), std::max(ending_strip.hi_m, strip.hi_m)};
+      ending_end_s = std::min(ending_end_s, end_s);
+    }
+  }
   const int k_commit = static_cast<int>(std::lround(p_.lane_entry.commit_s / dt));
   for (int i = 0; i < n_; ++i) {
     px_[i] = in.x0[model::kPX];
@@ -195,7 +218,11 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
       const double fs = fs_[i];
       const double fd = fd_[i];
 
-      const double lookahead = p_.lookahead_min_m + p_.lookahead_time_s * v;
+      double lookahead = p_.lookahead_min_m + p_.lookahead_time_s * v;
+      const bool leaving_ending_lane = ending_end_s < target_end_s && ending_strip.reaches(fd, half_w);
+      if (leaving_ending_lane) {
+        lookahead = std::min(lookahead, std::max(kEndLookaheadMinM, road.deltaS(ending_end_s, fs) - half_l));
+      }
       // Longitudinal feedback: the IDM of common/lane_following.hpp towards v_target.
       double a_fb;
       if (in.mode == Mode::kStop) {
@@ -241,6 +268,11 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
           laneSteeringTargetFromNormal(road, {fs, fd, fnx_[i], fny_[i]}, cos_[i], sin_[i],
                                        slip_per_tan * std::tan(delta_[i]), d_target, lookahead, g.wheelbase_m);
       const double dd_fb = p_.steer_gain_1_s * (delta_target - delta_[i]);
+      // Pulling out of an ending lane at walking pace: the wheels turn before the car rolls on. Rolling with
+      // them the wrong way took the few metres left of the lane before the car moved across.
+      if (leaving_ending_lane && v < kSteerFirstBelowMps && std::abs(delta_target - delta_[i]) > kSteerFirstRad) {
+        a_fb = std::min(a_fb, 0.0);
+      }
 
       model::State x;
       x << px_[i], py_[i], psi_[i], v, delta_[i];
@@ -297,7 +329,7 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
       // lost as well. Without this, lane changes towards the outside of a curve survived at lateral speeds
       // of 3 m/s that no tracker (nor the brake fallback) could stop before the edge once it fell behind.
       const double v_lat = v_[i] * (sin_h + slip_per_tan * std::tan(delta_[i]) * cos_h);
-      const BodyFrenet body_f{f2.s, f2.d, extent, half_l, v_[i], v_lat};
+      const BodyFrenet body_f{f2.s, f2.d, extent, half_l, v_[i], v_lat, half_w, cos_h, sin_h};
       // ... and a body in a lane that ends ahead must still be able to stop before the end at half the braking
       // limit.
       bool violated = !lateralMotionRecoverable(road, body_f, lateral_reserve, p_.margins.road_m, road_tolerance) ||

@@ -216,6 +216,10 @@ bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& can
   // The MMSE trajectory is an average of the survivors: held to the same lateral-motion check of eq. (16)
   // and the lane-entry rule as each of them.
   const double tolerance = startTolerance(road, start.x, vehicle_.geometry, p_.margins.road_m);
+  if (!keepsRoomBeforeLaneEnd(road, bodyFrenet(road, start.x, vehicle_.geometry),
+                              bodyFrenet(road, r.x.back(), vehicle_.geometry))) {
+    return false;
+  }
   for (int k = 1; k <= in.steps; ++k) {
     const BodyFrenet body = bodyFrenet(road, r.x[static_cast<std::size_t>(k)], vehicle_.geometry);
     if (!lateralMotionRecoverable(road, body, lateral_reserve_mps2_, p_.margins.road_m, tolerance) ||
