@@ -12,6 +12,7 @@
 #include <string>
 #include <type_traits>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -138,7 +139,9 @@ class BridgeImpl : public SumoBridge {
   std::vector<std::string> ego_route_;
   int ego_route_edge_ = 0;  // index into circuit_ of the ego's current edge
   bool open_ = true;
-  std::vector<std::string> present_;  // vehicle ids SUMO had after the last step, sorted
+  // The vehicles SUMO has after the last step: those it departed, less those that arrived or were removed
+  // (kept from SUMO's per-step lists, whose length is the step's traffic, not the network's).
+  std::unordered_set<std::string> present_;
   std::vector<std::string> last_collisions_;
   std::vector<std::string> arrived_;  // vehicles that reached the end of their route in the last step
   std::vector<std::pair<std::string, OvCache>> ov_cache_;
@@ -561,6 +564,7 @@ bool BridgeImpl<Api>::applyEvent(const road::Road& road, const scenario::OvSpec&
             break;
           case scenario::EventAction::kRemove:
             Api::Vehicle::remove(ov.id);
+            present_.erase(ov.id);  // SUMO lists a removed vehicle among the arrived ones only later
             break;
           case scenario::EventAction::kTeleport: {
             // Like addOvs: SUMO's position is the front bumper, s_m the body centre.
@@ -581,6 +585,7 @@ void BridgeImpl<Api>::removeEgo() {
     Api::Vehicle::unsubscribeContext(ego_id_, libsumo::CMD_GET_VEHICLE_VARIABLE, 0.0);
     Api::Vehicle::remove(ego_id_);
   });
+  present_.erase(ego_id_);
 }
 
 template <class Api>
@@ -591,11 +596,13 @@ void BridgeImpl<Api>::raiseError() {
 template <class Api>
 void BridgeImpl<Api>::step() {
   detail::sumoCall("simulation step", [] { Api::Simulation::step(); });
-  const auto ids = detail::sumoCall("Vehicle.getIDList", [] { return Api::Vehicle::getIDList(); });
-  present_.assign(ids.begin(), ids.end());  // the strings of the last step keep their storage
-  std::sort(present_.begin(), present_.end());
+  for (std::string& id :
+       detail::sumoCall("Simulation.getDepartedIDList", [] { return Api::Simulation::getDepartedIDList(); })) {
+    present_.insert(std::move(id));
+  }
   last_collisions_ = detail::sumoCall("collisions", [this] { return Api::collidedWith(ego_id_); });
   arrived_ = detail::sumoCall("Simulation.getArrivedIDList", [] { return Api::Simulation::getArrivedIDList(); });
+  for (const std::string& id : arrived_) present_.erase(id);
 }
 
 template <class Api>
@@ -703,7 +710,7 @@ bool BridgeImpl<Api>::egoPresent() const {
 
 template <class Api>
 bool BridgeImpl<Api>::present(const std::string& id) const {
-  return std::binary_search(present_.begin(), present_.end(), id);
+  return present_.contains(id);
 }
 
 }  // namespace pfdrive::sim
