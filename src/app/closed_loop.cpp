@@ -155,11 +155,17 @@ sim::SumoOptions sumoOptions(const RunOptions& options, const scenario::Scenario
 }
 
 // The ego's start where SUMO departed the demand's vehicle it takes over, at the start of the road.
-void startAtDeparture(const sim::SumoBridge::Departure& d, const road::Road& road, scenario::EgoSpec& ego) {
+void startAtDeparture(const sim::SumoBridge::Departure& d, const road::Road& road, scenario::Scenario& s) {
+  scenario::EgoSpec& ego = s.ego;
+  ego.start.lane = road.laneOfSimIndex(0, d.sim_lane);
+  if (ego.start.lane < 0) {
+    throw InputError(s.file.string() + ": " + ego.sumo_id_key + ": \"" + ego.sumo_id + "\" departs on lane " +
+                     std::to_string(d.sim_lane) + " of edge \"" + road.edges().front().id +
+                     "\", which is closed to passenger cars");
+  }
   const double half_length = 0.5 * ego.vehicle.geometry.length_m;
   // Its front bumper where that vehicle's was; its rear on the road.
   ego.start.s_m = std::max(road.sAt({0, d.front_pos_m}) - half_length, half_length);
-  ego.start.lane = road.laneOfSimIndex(0, d.sim_lane);
   ego.start.speed_mps = std::clamp(d.speed_mps, 0.0, ego.vehicle.limits.max_speed_mps);
 }
 
@@ -190,14 +196,7 @@ road::Road circuitRoad(sim::SumoBridge& bridge, scenario::Scenario& s) {
                        "the ego never arrives");
     }
   }
-  if (departure) {
-    if (road.laneOfSimIndex(0, departure->sim_lane) < 0) {
-      throw InputError(file + ": " + s.ego.sumo_id_key + ": \"" + s.ego.sumo_id + "\" departs on lane " +
-                       std::to_string(departure->sim_lane) + " of edge \"" + edges.front() +
-                       "\", which is closed to passenger cars");
-    }
-    startAtDeparture(*departure, road, s.ego);
-  }
+  if (departure) startAtDeparture(*departure, road, s);
   if (road.laneCount() < 2) {
     throw InputError(file + ": net: the road needs at least two lanes; " + s.net.string() + " has " +
                      std::to_string(road.laneCount()));

@@ -148,6 +148,14 @@ class BridgeImpl : public SumoBridge {
   std::vector<std::pair<std::string, double>> ov_cruise_speed_;
   std::vector<std::pair<std::string, double>> stopped_decel_;  // vehicles held by a stop event: their own decel
   void extendEgoRoute(int current_edge_index);
+  // Where SUMO has the ego in state x: its front bumper (SUMO's position of a vehicle), the road's edge and
+  // the position along it there, and SUMO's index of the lane it is nearest to.
+  struct EgoPlace {
+    geometry::Vec2 front = geometry::Vec2::Zero();
+    road::EdgePosition at;
+    int sim_lane = 0;
+  };
+  EgoPlace egoPlace(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) const;
   // The road lane of SUMO's lane `sim_index` on edge `edge_id`; SUMO's index itself off the road's edges
   // (a junction's internal edge), where the two agree on every road of one lane count.
   int roadLane(const std::string& edge_id, int sim_index) const;
@@ -344,12 +352,9 @@ void BridgeImpl<Api>::addOvs(const road::Road& road, const std::vector<scenario:
 template <class Api>
 void BridgeImpl<Api>::addEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
                              double sensing_range_m) {
-  const geometry::Vec2 heading(std::cos(x[model::kPsi]), std::sin(x[model::kPsi]));
-  const geometry::Vec2 front = x.head<2>() + g.frontOffset() * heading;
-  const road::FrenetPoint f = road.toFrenet(front);
-  const road::EdgePosition ep = road.edgePositionAt(f.s);
-  ego_route_edge_ = ep.edge;
-  ego_route_ = detail::routeFrom(circuit_, closed_, ep.edge, detail::kEgoRouteLaps);
+  const EgoPlace place = egoPlace(road, x, g);
+  ego_route_edge_ = place.at.edge;
+  ego_route_ = detail::routeFrom(circuit_, closed_, place.at.edge, detail::kEgoRouteLaps);
   detail::sumoCall("adding the ego", [&] {
     Api::VehicleType::copy("DEFAULT_VEHTYPE", detail::kEgoType);
     Api::VehicleType::setLength(detail::kEgoType, g.length_m);
@@ -362,9 +367,8 @@ void BridgeImpl<Api>::addEgo(const road::Road& road, const model::State& x, cons
       Api::Vehicle::setRoute(ego_id_, ego_route_);
     } else {
       Api::Route::add("pfdrive_route_ego", ego_route_);
-      Api::Vehicle::add(ego_id_, "pfdrive_route_ego", detail::kEgoType, "now",
-                        std::to_string(simLane(road, ep.edge, road.nearestLane(f.s, f.d))), detail::num(ep.pos_m),
-                        detail::num(x[model::kVx]));
+      Api::Vehicle::add(ego_id_, "pfdrive_route_ego", detail::kEgoType, "now", std::to_string(place.sim_lane),
+                        detail::num(place.at.pos_m), detail::num(x[model::kVx]));
     }
     Api::Vehicle::setSpeedMode(ego_id_, 0);
     Api::Vehicle::setLaneChangeMode(ego_id_, 0);
@@ -409,21 +413,28 @@ template <class Api>
 bool BridgeImpl<Api>::egoStartBlocked(const road::Road& road, const model::State& x,
                                       const model::VehicleGeometry& g) const {
   constexpr double kClearM = 1.0;
-  const geometry::Vec2 front =
-      x.head<2>() + g.frontOffset() * geometry::Vec2(std::cos(x[model::kPsi]), std::sin(x[model::kPsi]));
-  const road::FrenetPoint f = road.toFrenet(front);
-  const road::EdgePosition ep = road.edgePositionAt(f.s);
-  const std::string lane = circuit_[static_cast<std::size_t>(ep.edge)] + "_" +
-                           std::to_string(simLane(road, ep.edge, road.nearestLane(f.s, f.d)));
+  const EgoPlace place = egoPlace(road, x, g);
+  const std::string lane = circuit_[static_cast<std::size_t>(place.at.edge)] + "_" + std::to_string(place.sim_lane);
+  const double front = place.at.pos_m;
   return detail::sumoCall("checking the ego's start", [&] {
     for (const std::string& id : Api::Lane::getLastStepVehicleIDs(lane)) {
       if (id == ego_id_) continue;
       const double pos = Api::Vehicle::getLanePosition(id);  // its front bumper
-      if (pos + kClearM >= ep.pos_m - g.length_m && pos - Api::Vehicle::getLength(id) - kClearM <= ep.pos_m)
-        return true;
+      if (pos + kClearM >= front - g.length_m && pos - Api::Vehicle::getLength(id) - kClearM <= front) return true;
     }
     return false;
   });
+}
+
+template <class Api>
+typename BridgeImpl<Api>::EgoPlace BridgeImpl<Api>::egoPlace(const road::Road& road, const model::State& x,
+                                                             const model::VehicleGeometry& g) const {
+  EgoPlace p;
+  p.front = x.head<2>() + g.frontOffset() * geometry::Vec2(std::cos(x[model::kPsi]), std::sin(x[model::kPsi]));
+  const road::FrenetPoint f = road.toFrenet(p.front);
+  p.at = road.edgePositionAt(f.s);
+  p.sim_lane = simLane(road, p.at.edge, road.nearestLane(f.s, f.d));
+  return p;
 }
 
 template <class Api>
@@ -453,16 +464,12 @@ void BridgeImpl<Api>::placeEgo(const road::Road& road, const model::State& x, co
   if (!x.allFinite()) {
     throw SimulatorError("the ego state is not finite; refusing to hand it to SUMO");
   }
-  const geometry::Vec2 heading(std::cos(x[model::kPsi]), std::sin(x[model::kPsi]));
-  const geometry::Vec2 front = x.head<2>() + g.frontOffset() * heading;
-  const road::FrenetPoint f = road.toFrenet(front);
-  const int edge = road.edgeAt(f.s);
-  extendEgoRoute(edge);
-  const int lane = simLane(road, edge, road.nearestLane(f.s, f.d));
+  const EgoPlace place = egoPlace(road, x, g);
+  extendEgoRoute(place.at.edge);
   // keepRoute 3: stay on the route, keep the exact lateral position.
   detail::sumoCall("moveToXY(ego)", [&] {
-    Api::Vehicle::moveToXY(ego_id_, circuit_[static_cast<std::size_t>(edge)], lane, front.x(), front.y(),
-                           detail::toNavigationalDeg(x[model::kPsi]), 3);
+    Api::Vehicle::moveToXY(ego_id_, circuit_[static_cast<std::size_t>(place.at.edge)], place.sim_lane, place.front.x(),
+                           place.front.y(), detail::toNavigationalDeg(x[model::kPsi]), 3);
     // Without a speed of its own (speed mode 0: exactly this one), SUMO would take the distance it finds between
     // the two positions along its lanes, which jumps at lane changes and edge ends and is off on curves. fcd.xml,
     // the SSM device and every follower's car following read the ego's true speed instead.
