@@ -24,9 +24,13 @@ struct NmpcParams {
   // fro to chase the residuals.
   double w_accel_change = 10.0;       // [1/(m/s^2)^2]
   double w_steer_rate_change = 10.0;  // [1/(rad/s)^2]
-  // The lateral acceleration the tracker may steer to (v_ref^2 tan(delta) / L), below the vehicle's limit:
-  // the plans keep the PF planner's comfort limit (3.8 m/s^2), and the tracker's corrections stay near it.
-  double max_lat_accel_mps2 = 4.0;
+  // The lateral acceleration the tracker may steer to (v^2 tan(delta) / L), below the vehicle's limit: the
+  // plans keep the PF planner's comfort limit (3.8 m/s^2), and the tracker's corrections stay near it, with
+  // room for the wheels' overshoot through the noise of the measured angle and speed.
+  double max_lat_accel_mps2 = 3.9;
+  // The time constant of the steering actuator [s] (as Autoware's MPC has it): the wheels lag the command,
+  // so the lateral bound holds the angle the command will bring them to, not the angle they have now.
+  double steer_lag_s = 0.1;
   int max_iterations = 30;  // Ipopt max_iter; 0 makes every solve fail (test hook for the fallback)
   // Real-time mode only: a solve also stops once it has used max_cpu_s of process CPU time (checked
   // between Ipopt iterations). Off (the deterministic mode), max_iterations alone bounds a solve and no

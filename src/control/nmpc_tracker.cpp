@@ -200,6 +200,7 @@ struct NmpcTracker::Impl {
   bool have_previous = false;
   model::Input last_u = model::Input::Zero();  // the input the last period applied
   bool have_last_u = false;
+  bool holding = false;  // the brake is held at a standstill (track)
   bool warm_ok = false;  // false after a failure: the next solve starts cold
   long failures = 0;
   int forced_failures = 0;  // test hook: solves still to run with max_iter 0
@@ -215,7 +216,8 @@ struct NmpcTracker::Impl {
   Impl(const NmpcParams& p, const model::VehicleParams& v)
       : params(p),
         vehicle(v),
-        tr(p.horizon_steps, p.step_s, v.geometry.wheelbase_m, trackingLimits(p, v.limits), weightsOf(p)) {
+        tr(p.horizon_steps, p.step_s, v.geometry.wheelbase_m, trackingLimits(p, v.limits), weightsOf(p),
+           p.steer_lag_s) {
     const int n = tr.variableCount();
     const int m = tr.constraintCount();
     start.resize(n, m);
@@ -487,6 +489,7 @@ NmpcTracker::NmpcTracker(const NmpcParams& params, const model::VehicleParams& v
   if (params.max_iterations < 0) throw std::invalid_argument("NmpcParams::max_iterations must be >= 0");
   if (!(params.max_cpu_s > 0.0)) throw std::invalid_argument("NmpcParams::max_cpu_s must be > 0");
   if (!(params.max_lat_accel_mps2 > 0.0)) throw std::invalid_argument("NmpcParams::max_lat_accel_mps2 must be > 0");
+  if (!(params.steer_lag_s >= 0.0)) throw std::invalid_argument("NmpcParams::steer_lag_s must be >= 0");
   if (!(params.tolerance > 0.0)) throw std::invalid_argument("NmpcParams::tolerance must be > 0");
   const NmpcWeights w = weightsOf(params);
   for (double v :
@@ -510,13 +513,17 @@ TrackOutput NmpcTracker::track(double t_s, const model::State& measured, const p
   out.u = r.u;
   // A plan that stands for the next second, with the car (nearly) standing: the brake is held. The solver's
   // interior point keeps the speed a few mm/s above its bound v >= 0 otherwise, and a car waiting for a
-  // gap at the end of a lane crept into it.
+  // gap at the end of a lane crept into it. Once held, the brake stays on until the plan moves off (or the
+  // car rolls faster than a held brake lets it): with the measured speed's noise around the threshold it
+  // went on and off every few periods.
   constexpr double kStandingMps = 0.05;
+  constexpr double kReleaseMps = 0.3;
   constexpr double kHoldDecelMps2 = 1.0;
-  if (!plan.empty() && measured[model::kVx] <= kStandingMps && plan.stateAt(t_s)[model::kVx] <= kStandingMps &&
-      plan.stateAt(t_s + 1.0)[model::kVx] <= kStandingMps) {
-    out.u[model::kAccel] = -std::min(kHoldDecelMps2, impl_->vehicle.limits.max_decel_mps2);
-  }
+  const bool plan_stands = !plan.empty() && plan.stateAt(t_s)[model::kVx] <= kStandingMps &&
+                           plan.stateAt(t_s + 1.0)[model::kVx] <= kStandingMps;
+  const double v = measured[model::kVx];
+  impl_->holding = plan_stands && (v <= kStandingMps || (impl_->holding && v <= kReleaseMps));
+  if (impl_->holding) out.u[model::kAccel] = -std::min(kHoldDecelMps2, impl_->vehicle.limits.max_decel_mps2);
   out.solved = r.status == TrackStatus::kSolved || r.status == TrackStatus::kHeld;
   out.solve_ran = r.status != TrackStatus::kHeld;
   out.solve_ms = r.solve_ms;
@@ -532,6 +539,7 @@ void NmpcTracker::reset() {
   impl_->have_previous = false;
   impl_->have_last_u = false;
   impl_->warm_ok = false;
+  impl_->holding = false;
 }
 
 long NmpcTracker::failures() const { return impl_->failures; }

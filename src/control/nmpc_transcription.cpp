@@ -126,9 +126,10 @@ Vec7 stageVector(const double* z, int j) { return Eigen::Map<const Vec7>(z + Nmp
 }  // namespace
 
 NmpcTranscription::NmpcTranscription(int horizon_steps, double step_s, double wheelbase_m,
-                                     const model::VehicleLimits& limits, const NmpcWeights& weights)
+                                     const model::VehicleLimits& limits, const NmpcWeights& weights, double steer_lag_s)
     : n_steps_(std::max(1, horizon_steps)),
       h_(step_s),
+      steer_lag_s_(std::max(0.0, steer_lag_s)),
       wheelbase_m_(wheelbase_m),
       limits_(limits),
       w_(weights),
@@ -158,17 +159,23 @@ void NmpcTranscription::bounds(double* z_lo, double* z_hi, double* g_lo, double*
       // A measured state outside the limits (sensor noise, a plant that overshoots) must not make the
       // problem infeasible: widen the bound to what the fastest admissible input can reach by node j.
       const double tj = h_ * j;
-      // |delta| within the lateral-acceleration limit at the reference speed (a box bound; the speed is
-      // the plan's, close to the NMPC's own).
-      const double v_ref = std::max(x_ref_[static_cast<std::size_t>(j)][kVx], 0.0);
-      const double steer = std::max(model::steerLimit(v_ref, limits_, wheelbase_m_),
-                                    std::abs(x0_[kDelta]) - tj * limits_.max_steer_rate_rad_s);
+      // delta within the lateral-acceleration limit (a box bound) at the speed the car will have: the
+      // plan's, or the plan's speed change from the measured speed where the car is faster than the plan.
+      const double v_plan = x_ref_[static_cast<std::size_t>(j)][kVx];
+      const double v_bound = std::max({v_plan, x0_[kVx] + v_plan - x_ref_.front()[kVx], 0.0});
+      const double limit = model::steerLimit(v_bound, limits_, wheelbase_m_);
+      // The wheels lag the command: while it turns at ddot they are steer_lag ddot behind it, and they go
+      // on turning by that much once it holds. Bounding delta_j + steer_lag ddot_-1 (the angle the
+      // command holds, with the lead of the rate applied last) keeps the wheels, not just the model, inside.
+      const double lead = steer_lag_s_ * u_prev_[kSteerRate];
+      const double reach = tj * limits_.max_steer_rate_rad_s;
+      z_lo[o + kDelta] = std::min(-limit - lead, x0_[kDelta] + reach);
+      z_hi[o + kDelta] = std::max(limit - lead, x0_[kDelta] - reach);
       z_lo[o + kPX] = -inf, z_hi[o + kPX] = inf;
       z_lo[o + kPY] = -inf, z_hi[o + kPY] = inf;
       z_lo[o + kPsi] = -inf, z_hi[o + kPsi] = inf;
       z_lo[o + kVx] = std::min(0.0, x0_[kVx] + tj * limits_.max_accel_mps2);
       z_hi[o + kVx] = std::max(limits_.max_speed_mps, x0_[kVx] - tj * limits_.max_decel_mps2);
-      z_lo[o + kDelta] = -steer, z_hi[o + kDelta] = steer;
     }
     if (j < n_steps_) {
       const int q = inputOffset(j);

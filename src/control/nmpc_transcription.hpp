@@ -12,7 +12,10 @@
 //   s.t.       x_{j+1} - model::step(x_j, u_j, h, wheelbase) = 0      j = 0..N-1   (5N rows)
 //              x_0 = measured                     (as equal lower and upper bounds)
 //              |ddot_j| <= max_steer_rate,  -max_decel <= a_j <= max_accel
-//              |delta_j| <= min(max_steer, atan(max_lat_accel L / v_ref,j^2)),  0 <= v_j <= max_speed   j = 1..N
+//              |delta_j + tau ddot_-1| <= min(max_steer, atan(max_lat_accel L / v_b,j^2)),  0 <= v_j <= max_speed
+//                                                                                             j = 1..N
+//              (v_b,j = max(v_ref,j, v_0 + v_ref,j - v_ref,0); tau the steering actuator's lag, ddot_-1 the
+//              steering rate applied last: the angle the wheels come to once the command holds)
 //
 // The heading reference is unwrapped beforehand (see setReference), so the heading residual is a plain
 // difference: smooth, and equal to the wrapped difference near the solution.
@@ -47,8 +50,9 @@ class NmpcTranscription {
   // The input-change terms couple u_j with u_j-1: one entry per input and pair of neighbouring intervals.
   static constexpr int kHessNnzPerInputPair = model::kInputDim;
 
+  // steer_lag_s: the time constant of the steering actuator the bounds allow for (0: wheels follow at once).
   NmpcTranscription(int horizon_steps, double step_s, double wheelbase_m, const model::VehicleLimits& limits,
-                    const NmpcWeights& weights);
+                    const NmpcWeights& weights, double steer_lag_s = 0.0);
 
   int horizonSteps() const { return n_steps_; }
   double stepSeconds() const { return h_; }
@@ -89,6 +93,7 @@ class NmpcTranscription {
  private:
   int n_steps_;
   double h_;
+  double steer_lag_s_;
   double wheelbase_m_;
   model::VehicleLimits limits_;
   NmpcWeights w_;

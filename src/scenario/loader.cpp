@@ -673,6 +673,7 @@ control::NmpcParams parseNmpc(const Field& f) {
       number("w_accel_change", weight, p.w_accel_change),
       number("w_steer_rate_change", weight, p.w_steer_rate_change),
       number("max_lat_accel_mps2", Range::positive().atMost(50.0), p.max_lat_accel_mps2),
+      number("steer_lag_s", Range::nonNegative().atMost(2.0), p.steer_lag_s),
       integer("max_iterations", Range::any().atLeast(1).atMost(1000), p.max_iterations),
       number("max_cpu_s", Range::positive().atMost(10.0), p.max_cpu_s),
       number("tolerance", Range::positive().atMost(1.0), p.tolerance),

@@ -194,6 +194,37 @@ TEST(NmpcTranscription, FixesTheMeasuredStateAndBoundsInputsAndStates) {
   EXPECT_EQ(hi[NmpcTranscription::stateOffset(2) + model::kVx], lim.max_speed_mps);
 }
 
+// The steering bound allows for the wheels' lag behind a turning command, and for a car faster than its plan.
+TEST(NmpcTranscription, SteeringBoundHoldsTheWheelsThroughTheLagAndAtTheCarsOwnSpeed) {
+  model::VehicleLimits lim;
+  lim.max_lat_accel_mps2 = 4.0;
+  const double lag_s = 0.1;
+  const double plan_v = 14.0;
+  const double limit = model::steerLimit(plan_v, lim, 2.7);
+  auto steerBounds = [&](double measured_v, double rate_applied) {
+    NmpcTranscription tr(3, 0.1, 2.7, lim, NmpcWeights{}, lag_s);
+    tr.setReference(makeState(0, 0, 0, measured_v, 0.0), std::vector<State>(4, makeState(0, 0, 0, plan_v, 0.0)),
+                    std::vector<Input>(3, Input::Zero()));
+    Input applied = Input::Zero();
+    applied[model::kSteerRate] = rate_applied;
+    tr.setPreviousInput(applied);
+    std::vector<double> lo(tr.variableCount()), hi(tr.variableCount()), glo(tr.constraintCount()),
+        ghi(tr.constraintCount());
+    tr.bounds(lo.data(), hi.data(), glo.data(), ghi.data(), 1e20);
+    const int o = NmpcTranscription::stateOffset(2) + model::kDelta;
+    return std::pair{lo[o], hi[o]};
+  };
+  // At the plan's speed with the command holding: the limit itself.
+  EXPECT_DOUBLE_EQ(steerBounds(plan_v, 0.0).second, limit);
+  EXPECT_DOUBLE_EQ(steerBounds(plan_v, 0.0).first, -limit);
+  // Turning left at 0.05 rad/s: the wheels will go on by lag * rate, so the model's angle stops that much short.
+  EXPECT_NEAR(steerBounds(plan_v, 0.05).second, limit - lag_s * 0.05, 1e-12);
+  EXPECT_NEAR(steerBounds(plan_v, 0.05).first, -limit - lag_s * 0.05, 1e-12);
+  // 0.5 m/s faster than the plan: the limit at the car's speed, the tighter.
+  EXPECT_NEAR(steerBounds(plan_v + 0.5, 0.0).second, model::steerLimit(plan_v + 0.5, lim, 2.7), 1e-12);
+  // Slower than the plan: still the plan's.
+  EXPECT_DOUBLE_EQ(steerBounds(plan_v - 0.5, 0.0).second, limit);
+}
 struct LoopSummary {
   State final_state;
   long solved = 0;

@@ -92,6 +92,32 @@ TEST_F(PfPlannerTest, TheProposalStartsFromTheAppliedInputAndKeepsTheComfortLimi
   EXPECT_TRUE(accelerated) << "the test proves nothing if the plan never leaves the braking";
 }
 
+TEST_F(PfPlannerTest, AStopBehindAStandingOvEasesOffTheBrakeAsTheCarComesToRest) {
+  // 6 m/s, a standing OV 20 m ahead in the ego's lane, the other lane blocked beside it: the plan stops,
+  // and its deceleration falls to zero with the speed at the comfort jerk, a >= -sqrt(2 j v).
+  PfKernel kernel(params, vehicle);
+  const auto s = sets({ov("a", 70, 1, 0.0), ov("b", 70, 0, 0.0)});
+  ObstacleFrenet of;
+  of.build(road, s);
+  PfCallInput in;
+  in.x0 = egoAt(50, 1, 6.0);
+  in.steps = 16;
+  in.target_lane = 1;
+  in.v_target_mps = 14.0;
+  std::mt19937_64 rng(4);
+  const PfCallResult r = kernel.run(in, road, s, of, rng);
+  ASSERT_TRUE(r.ok);
+  bool braked = false;
+  for (int k = 0; k < in.steps; ++k) {
+    const double v = r.x[k][model::kVx];
+    const double a = r.u[k][model::kAccel];
+    EXPECT_GE(a, -std::sqrt(2.0 * params.comfort.max_jerk_mps3 * v) - 1e-9) << k;
+    braked = braked || a < -1.0;
+  }
+  EXPECT_TRUE(braked) << "the test proves nothing if the plan never brakes";
+  EXPECT_LT(r.x[static_cast<std::size_t>(in.steps)][model::kVx], 0.3);
+}
+
 TEST_F(PfPlannerTest, MmseOfIdenticalParticlesIsThatParticle) {
   // Without input noise every particle follows the same feedback law: the MMSE trajectory (17) is the
   // deterministic rollout of that law.

@@ -283,8 +283,11 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
       const double a_noisy = a_fb + p_.sigma_accel_mps2 * na_[i];
       const double a_wanted = in.mode == Mode::kStop ? std::min(a_noisy, 0.0) : a_noisy;
       const double dd_cap = lat_jerk_l / std::max(v * v, 1e-6);
+      // A stop eases off the brake as the car comes to rest, at the jerk limit: a >= -sqrt(2 j v) reaches
+      // a = 0 with v = 0 (the brake released at rest at full deceleration was a jolt of 2-3 m/s^3).
+      const double a_stop_floor = -std::sqrt(2.0 * comfort.max_jerk_mps3 * v);
       model::Input u_raw;
-      u_raw << a_[i] + std::clamp(a_wanted - a_[i], -max_accel_step, max_accel_step),
+      u_raw << std::max(a_[i] + std::clamp(a_wanted - a_[i], -max_accel_step, max_accel_step), a_stop_floor),
           std::clamp(dd_fb + p_.sigma_steer_rate_rad_s * ndd_[i], -dd_cap, dd_cap);
       const model::Input u = model::clampInput(x, u_raw, dt, vehicle_);
       a_[i] = u[model::kAccel];

@@ -9,7 +9,7 @@ namespace pfdrive::planner {
 
 // The comfort limits of a plan (PfParams::comfort). A limit above the vehicle's leaves the vehicle's.
 struct RideComfort {
-  double max_accel_mps2 = 2.0;      // a <= this
+  double max_accel_mps2 = 2.3;      // a <= this (nuPlan bounds the ride at 2.4)
   double max_decel_mps2 = 3.6;      // a >= -this
   double max_jerk_mps3 = 1.5;       // |a_k - a_k-1| <= this T_s
   double max_lat_accel_mps2 = 3.8;  // |v^2 tan(delta) / L| <= this
@@ -36,7 +36,7 @@ struct PfParams : RecedingHorizon, CostParams {
   // sqrt(R) on the acceleration a (requirement 0): a ride without needless speed changes. Among particles
   // that meet the other requirements alike, the steadier weigh more, and the MMSE of eq. (17) no longer
   // wanders around a = 0 with the proposal noise. 0: no such requirement.
-  double sigma_comfort_accel_mps2 = 1.0;
+  double sigma_comfort_accel_mps2 = 0.7;
 
   // Proposal (14): inputs drawn around a feedback law that tracks the requirements (see pf_kernel.hpp).
   double sigma_accel_mps2 = 0.3;         // spread of a around the feedback
