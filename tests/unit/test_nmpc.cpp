@@ -225,6 +225,7 @@ TEST(NmpcTranscription, SteeringBoundHoldsTheWheelsThroughTheLagAndAtTheCarsOwnS
   // Slower than the plan: still the plan's.
   EXPECT_DOUBLE_EQ(steerBounds(plan_v - 0.5, 0.0).second, limit);
 }
+
 struct LoopSummary {
   State final_state;
   long solved = 0;

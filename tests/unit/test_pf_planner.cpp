@@ -19,13 +19,18 @@ using prediction::ObstacleState;
 // runs east along y = -1.75 (lane 0) and y = +1.75 (lane 1).
 class PfPlannerTest : public ::testing::Test, protected test::PlanningScene {
  protected:
-  // Algorithm 2 from `in` on the road without OVs.
-  PfCallResult runOnFreeRoad(PfKernel& kernel, const PfCallInput& in, std::uint64_t seed) {
-    const auto s = sets({});
+  // Algorithm 2 from `in` among the OVs `ovs` (standing where they are given, or moving along their lanes).
+  PfCallResult runAmong(PfKernel& kernel, const PfCallInput& in, const std::vector<ObstacleState>& ovs,
+                        std::uint64_t seed) {
+    const auto s = sets(ovs);
     ObstacleFrenet of;
     of.build(road, s);
     std::mt19937_64 rng(seed);
     return kernel.run(in, road, s, of, rng);
+  }
+  // Algorithm 2 from `in` on the road without OVs.
+  PfCallResult runOnFreeRoad(PfKernel& kernel, const PfCallInput& in, std::uint64_t seed) {
+    return runAmong(kernel, in, {}, seed);
   }
 };
 
@@ -96,16 +101,12 @@ TEST_F(PfPlannerTest, AStopBehindAStandingOvEasesOffTheBrakeAsTheCarComesToRest)
   // 6 m/s, a standing OV 20 m ahead in the ego's lane, the other lane blocked beside it: the plan stops,
   // and its deceleration falls to zero with the speed at the comfort jerk, a >= -sqrt(2 j v).
   PfKernel kernel(params, vehicle);
-  const auto s = sets({ov("a", 70, 1, 0.0), ov("b", 70, 0, 0.0)});
-  ObstacleFrenet of;
-  of.build(road, s);
   PfCallInput in;
   in.x0 = egoAt(50, 1, 6.0);
   in.steps = 16;
   in.target_lane = 1;
   in.v_target_mps = 14.0;
-  std::mt19937_64 rng(4);
-  const PfCallResult r = kernel.run(in, road, s, of, rng);
+  const PfCallResult r = runAmong(kernel, in, {ov("a", 70, 1, 0.0), ov("b", 70, 0, 0.0)}, 4);
   ASSERT_TRUE(r.ok);
   bool braked = false;
   for (int k = 0; k < in.steps; ++k) {
@@ -144,16 +145,12 @@ TEST_F(PfPlannerTest, ZeroWeightWhenEveryParticleMustHitTheObstacleSet) {
   // A wall of standing OVs across both lanes 6 m ahead of an ego at 14 m/s: braking at 3.6 m/s^2 needs
   // 27 m, so every particle enters S_k and Algorithm 2 terminates (line 9).
   PfKernel kernel(params, vehicle);
-  const auto s = sets({ov("a", 57, 0, 0.0), ov("b", 57, 1, 0.0)});
-  ObstacleFrenet of;
-  of.build(road, s);
   PfCallInput in;
   in.x0 = egoAt(46, 1, 14.0);
   in.steps = 16;
   in.target_lane = 1;
   in.v_target_mps = 14.0;
-  std::mt19937_64 rng(2);
-  EXPECT_FALSE(kernel.run(in, road, s, of, rng).ok);
+  EXPECT_FALSE(runAmong(kernel, in, {ov("a", 57, 0, 0.0), ov("b", 57, 1, 0.0)}, 2).ok);
 }
 
 TEST_F(PfPlannerTest, ZeroWeightWhenTheLateralMotionCannotBeStoppedOnTheRoad) {
