@@ -145,6 +145,12 @@ class Idm {
     const double q = desired_gap_m / std::max(gap_m, 0.1);
     return p_.max_accel_mps2 * q * q;
   }
+  // The gap at which it follows a leader at its own speed v in equilibrium, accel(v, gap, v) = 0 [m]; +inf
+  // from v0 up.
+  double equilibriumGap(double v) const {
+    const double free = freeRoadRatio(std::max(v, 0.0) * inv_v0_) / p_.max_accel_mps2;
+    return free > 0.0 ? desiredGap(v, v) / std::sqrt(free) : std::numeric_limits<double>::infinity();
+  }
   // The acceleration behind one leader [m/s^2].
   double accel(double v, double gap_m, double lead_speed_mps) const {
     return freeRoad(v) - interaction(desiredGap(v, lead_speed_mps), gap_m);

@@ -225,6 +225,10 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
       }
       // Longitudinal feedback: the IDM of common/lane_following.hpp towards v_target.
       double a_fb;
+      // The speed its gap allows behind a leader in the target lane: v_lead + (gap - s_e(v_lead)) / headway, at
+      // least v_lead, where s_e is the gap at which the IDM below follows that leader in equilibrium. Above
+      // it the speed requirement of the weights counts the excess against the particle (see below).
+      double v_allowed = in.v_target_mps;
       if (in.mode == Mode::kStop) {
         a_fb = -std::min(lim.max_decel_mps2, std::max(p_.speed_gain_1_s * v, 0.5 * v));
       } else {
@@ -246,6 +250,11 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
           const bool close_only = changing && !in_target;
           const double s_star = close_only ? 2.0 : idm.desiredGap(v, of.speed[oi]);
           a -= idm.interaction(s_star, lead->gap_m);
+          if (in_target && p_.safety_headway_s > 0.0) {
+            const double v_lead = std::max(of.speed[oi], 0.0);
+            const double room = std::max(lead->gap_m - idm.equilibriumGap(v_lead), 0.0);
+            v_allowed = std::min(v_allowed, v_lead + room / p_.safety_headway_s);
+          }
         }
         // Short of a lane's end by the room to pull out of the lane from a standstill: braking at what it takes
         // to stop there once that is more than kLaneEndBrakeMps2. Not the IDM's braking behind a standing car,
@@ -362,7 +371,14 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
       }
       // Eq. (15) with the proposal equal to the transition density: q_k = p(y_k | x_k) q_k-1.
       const double e_accel = p_.sigma_comfort_accel_mps2 > 0.0 ? a_[i] / p_.sigma_comfort_accel_mps2 : 0.0;
-      dist_[i] = requirementDistance(v_[i] - in.v_target_mps, f2.d - d_target, gbuf_.data(), m) + e_accel * e_accel;
+      // The speed requirement: v_target, except that speed above what the gap to a leader allows counts
+      // twice, once as what is missing to v_target and once as the excess. Against v_target alone the
+      // weights favoured the followers that closed up fastest, and a follower's MMSE alternated between
+      // closing up and falling back, cycle after cycle. A slow leader still costs what it costs against
+      // v_target, so passing it keeps its reward.
+      const double speed_error = v_[i] <= v_allowed ? in.v_target_mps - v_[i]
+                                                    : (in.v_target_mps - v_allowed) + (v_[i] - v_allowed);
+      dist_[i] = requirementDistance(speed_error, f2.d - d_target, gbuf_.data(), m) + e_accel * e_accel;
       min_dist = std::min(min_dist, dist_[i]);
     }
     last_steps_ = k + 1;
