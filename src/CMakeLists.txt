@@ -42,7 +42,7 @@ target_link_libraries(pfdrive_control PUBLIC pfdrive_core pfdrive_planner PRIVAT
 target_compile_options(pfdrive_control PRIVATE ${PFDRIVE_WARNINGS})
 
 # Ego drivers that act every step: lanekeep, and the plan follower that runs a planner.
-add_library(pfdrive_driver driver/lanekeep.cpp driver/plan_follower.cpp)
+add_library(pfdrive_driver driver/lanekeep.cpp driver/plan_follower.cpp driver/right_of_way.cpp)
 target_link_libraries(pfdrive_driver PUBLIC pfdrive_core pfdrive_planner)
 target_compile_options(pfdrive_driver PRIVATE ${PFDRIVE_WARNINGS})
 

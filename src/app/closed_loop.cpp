@@ -298,6 +298,9 @@ ClosedLoop::ClosedLoop(const RunOptions& options)
       next_event_(s_.ovs.size() + s_.sumo.vehicles.size(), 0) {
   for (const scenario::OvSpec& ov : s_.ovs) scenario_ids_.push_back(ov.id);
   std::sort(scenario_ids_.begin(), scenario_ids_.end());
+  driver::RightOfWayParams rules = s_.ego.right_of_way;
+  rules.ego_length_m = s_.ego.vehicle.geometry.length_m;
+  right_of_way_ = driver::RightOfWay(rules);
   if (driver_.follower) {
     driver_.follower->onPlan([this](double t, const planner::PlanResult& r) {
       plans_->write(t, r);
@@ -406,7 +409,34 @@ model::Input ClosedLoop::act(double t) {
   obs_.t_s = t;
   if (driver_.sumo_drives) return sumo_input_;  // what SUMO did over the last step
   obs_.ego = plant_.measured();
+  addStopWalls();
   return model::clampInput(obs_.ego, driver_.driver->act(obs_), s_.step_s, s_.ego.vehicle);
+}
+
+// The stop walls of the junctions ahead, each a standing box across the paved strip from the stop line on.
+void ClosedLoop::addStopWalls() {
+  if (!s_.ego.right_of_way.enabled) return;
+  constexpr double kWallLengthM = 1.0;
+  const double half_length = 0.5 * s_.ego.vehicle.geometry.length_m;
+  const road::FrenetPoint& f = judge_.frenet();
+  const double front_s = f.s + half_length;
+  bridge_->junctionsAhead(road_, front_s, road_.nearestLane(f.s, f.d), s_.ego.right_of_way.range_m, junctions_);
+  const std::vector<driver::StopWall> walls = right_of_way_.update(junctions_, obs_.ego[model::kVx]);
+  hold_.reset();
+  if (!walls.empty()) hold_ = walls.front();
+  for (const driver::StopWall& wall : walls) {
+    const double s_wall = front_s + wall.distance_m + 0.5 * kWallLengthM;
+    const road::Strip paved = road_.paved(road_.wrap(front_s + wall.distance_m - 1.0));
+    const road::Pose pose = road_.toWorld(road_.wrap(s_wall), 0.5 * (paved.left_m + paved.right_m));
+    prediction::ObstacleState& w = obs_.ovs.emplace_back();
+    w.id = std::string("stop wall: ") + wall.reason;
+    w.centre = pose.position;
+    w.heading_rad = pose.heading_rad;
+    w.speed_mps = 0.0;
+    w.accel_mps2 = 0.0;
+    w.length_m = kWallLengthM;
+    w.width_m = paved.left_m - paved.right_m + 1.0;
+  }
 }
 
 // Record: the step's row of trace.csv, and plan against executed motion in the metrics.
@@ -511,6 +541,10 @@ eval::TraceRow ClosedLoop::traceRow(double t, const model::Input& u) const {
     row.lead_ov = judged_[static_cast<std::size_t>(leader.index)].id;
     row.lead_gap_m = leader.gap_m;
     row.lead_v_mps = leader.speed_mps;
+  }
+  if (hold_) {
+    row.hold = hold_->reason;
+    row.hold_m = hold_->distance_m;
   }
   return row;
 }

@@ -99,6 +99,11 @@ class ClosedLoop {
   std::vector<prediction::ObstacleState> scenario_obstacles_;  // judged_'s first part: the incident watch's
   std::vector<int> judged_lanes_;
   driver::Observation obs_;  // what the driver sees; obs_.ovs: the vehicles within its sensing range
+  // Right of way at junctions: the stop walls it asks for are standing obstacles in obs_.ovs (after the
+  // vehicles), seen by the driver only, never judged.
+  driver::RightOfWay right_of_way_;
+  std::vector<driver::JunctionApproach> junctions_;
+  std::optional<driver::StopWall> hold_;  // the nearest wall of the last step, for the trace
   eval::StepSample sample_;
   // The `sumo` driver: what SUMO did to the ego over the last step (acceleration, steering rate), and whether
   // SUMO took it off at the end of its route.
@@ -118,6 +123,7 @@ class ClosedLoop {
   void advance(double t, const model::Input& u);
 
   void readOvs();
+  void addStopWalls();
   bool arrived() const;
   eval::TraceRow traceRow(double t, const model::Input& u) const;
   void recordTracking(eval::TraceRow& row);

@@ -14,7 +14,7 @@ TraceWriter::TraceWriter(const std::filesystem::path& file, int flush_every_rows
   }
   out_ << "t_s,x_m,y_m,psi_rad,v_mps,delta_rad,a_mps2,delta_dot_rad_s,lane,s_m,d_m,distance_m,"
           "nearest_ov,gap_m,collision,off_road,ref_delta_rad,ref_v_mps,nmpc_delta_rad,nmpc_v_mps,"
-          "nearest_ds_m,lead_ov,lead_gap_m,lead_v_mps\n";
+          "nearest_ds_m,lead_ov,lead_gap_m,lead_v_mps,hold,hold_m\n";
 }
 
 void TraceWriter::write(const TraceRow& r) {
@@ -50,6 +50,11 @@ void TraceWriter::write(const TraceRow& r) {
     out_ << buf;
   } else {
     out_ << ',';
+  }
+  out_ << ',' << r.hold << ',';
+  if (!r.hold.empty()) {
+    std::snprintf(buf, sizeof(buf), "%.3f", r.hold_m);
+    out_ << buf;
   }
   out_ << '\n';
   if (++since_flush_ >= flush_every_) {

@@ -35,6 +35,10 @@ struct TraceRow {
   std::string lead_ov;
   double lead_gap_m = 0.0;
   double lead_v_mps = 0.0;
+  // A junction holding the ego at its stop line (driver/right_of_way.hpp): the reason ("red light", "yield",
+  // ...) and the distance from the front bumper to the line [m]; empty cells when none does.
+  std::string hold;
+  double hold_m = 0.0;
 };
 
 class TraceWriter {

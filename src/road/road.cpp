@@ -166,6 +166,50 @@ void roundKinks(std::vector<Vec2>* pts, std::vector<int>* owner, double min_radi
   *owner = std::move(out_owner);
 }
 
+constexpr double kJunctionTurnRad = 20.0 * M_PI / 180.0;  // a junction turning more than this is curved
+constexpr int kJunctionCurvePoints = 12;
+// A junction is paved beyond its lanes: across a turn the strip is this much wider on either side [m].
+constexpr double kJunctionSlackM = 1.5;
+
+// The inner points of the curve through a junction from the end of lane shape `from` to the start of `to`,
+// where the two turn by more than kJunctionTurnRad (none elsewhere: the straight bridge). Where the lanes'
+// directions meet ahead of both, the cubic Bezier curve with its handles along them at the lengths that make
+// it a circular arc when the two legs to the meeting point are equal, (4/3) tan(turn/4) / tan(turn/2) of
+// each leg (like SUMO's junction lanes, tangent to both lanes); else the one with handles a third of the gap.
+std::vector<Vec2> junctionCurve(const std::vector<Vec2>& from, const std::vector<Vec2>& to) {
+  const Vec2 a = from.back();
+  const Vec2 b = to.front();
+  const Vec2 d1 = a - from[from.size() - 2];
+  const Vec2 d2 = to[1] - b;
+  const double gap = (b - a).norm();
+  if (gap < 0.5 || d1.norm() <= kMinSegment || d2.norm() <= kMinSegment) return {};
+  const Vec2 u1 = d1.normalized();
+  const Vec2 u2 = d2.normalized();
+  const double turn = std::abs(std::atan2(cross(u1, u2), u1.dot(u2)));
+  if (turn <= kJunctionTurnRad) return {};
+  // The meeting point a + l1 u1 = b - l2 u2.
+  const double det = cross(u1, u2);
+  const Vec2 ab = b - a;
+  const double l1 = cross(ab, u2) / det;
+  const double l2 = cross(u1, ab) / det;
+  double h1 = gap / 3.0;
+  double h2 = gap / 3.0;
+  if (l1 > 0.0 && l2 > 0.0 && l1 < 2.0 * gap && l2 < 2.0 * gap && turn < 0.95 * M_PI) {
+    const double k = 4.0 / 3.0 * std::tan(0.25 * turn) / std::tan(0.5 * turn);
+    h1 = k * l1;
+    h2 = k * l2;
+  }
+  const Vec2 c1 = a + h1 * u1;
+  const Vec2 c2 = b - h2 * u2;
+  std::vector<Vec2> out;
+  for (int i = 1; i < kJunctionCurvePoints; ++i) {
+    const double t = static_cast<double>(i) / kJunctionCurvePoints;
+    const double r = 1.0 - t;
+    out.emplace_back(r * r * r * a + 3.0 * r * r * t * c1 + 3.0 * r * t * t * c2 + t * t * t * b);
+  }
+  return out;
+}
+
 }  // namespace
 
 Road::Road(std::vector<EdgeShape> edges, bool closed) : edges_(std::move(edges)), closed_(closed) {
@@ -196,7 +240,15 @@ Road::Road(std::vector<EdgeShape> edges, bool closed) : edges_(std::move(edges))
     pts.push_back(referencePoints(ref_lane_, n_edges - 1).back());
   }
   for (int e = 0; e < n_edges; ++e) {
-    for (const Vec2& q : referencePoints(ref_lane_, e)) {
+    const std::vector<Vec2> lane_pts = referencePoints(ref_lane_, e);
+    if (!pts.empty() && (e > 0 || closed_)) {
+      const std::vector<Vec2> before = referencePoints(ref_lane_, e == 0 ? n_edges - 1 : e - 1);
+      for (const Vec2& q : junctionCurve(before, lane_pts)) {
+        pts.push_back(q);
+        owner.push_back(e);
+      }
+    }
+    for (const Vec2& q : lane_pts) {
       if (pts.empty()) {
         pts.push_back(q);
         continue;
@@ -292,6 +344,14 @@ Road::Road(std::vector<EdgeShape> edges, bool closed) : edges_(std::move(edges))
   }
 
   buildSections();
+  buildLaneRuns();
+  // The turns through junctions: from the end of one edge's reference lane to the start of the next one's.
+  for (int e = closed_ ? 0 : 1; e < n_edges; ++e) {
+    const std::vector<Vec2> before = referencePoints(ref_lane_, e == 0 ? n_edges - 1 : e - 1);
+    const std::vector<Vec2> after = referencePoints(ref_lane_, e);
+    if (junctionCurve(before, after).empty()) continue;
+    junctions_.emplace_back(toFrenet(before.back()).s, toFrenet(after.front()).s);
+  }
 }
 
 void Road::lineUpLanes() {
@@ -370,7 +430,7 @@ void Road::buildSections() {
 int Road::laneCount() const { return lane_count_; }
 bool Road::closed() const { return closed_; }
 double Road::length() const { return length_; }
-bool Road::uniform() const { return sections_.size() == 1; }
+bool Road::uniform() const { return uniform_; }
 const std::vector<EdgeShape>& Road::edges() const { return edges_; }
 
 int Road::nearestSegment(const Vec2& p, int first, int count, double* dist2) const {
@@ -549,21 +609,60 @@ int Road::lastLane(double s) const { return sectionAt(s).lastLane(); }
 bool Road::laneExists(double s, int lane) const { return sectionAt(s).has(lane); }
 
 double Road::laneRunAhead(double s, int lane) const {
-  constexpr double kForever = std::numeric_limits<double>::infinity();
   const double sw = wrap(s);
   if (!laneExists(sw, lane)) return 0.0;
-  if (sections_.size() == 1) return kForever;
-  const int n = static_cast<int>(sections_.size());
-  int k = edge_section_[edgeAt(sw)];
-  double ahead = edge_s0_[sections_[k].end_edge] - sw;  // to the end of the current section
-  for (int visited = 1; visited < n; ++visited) {
-    if (k + 1 == n && !closed_) return kForever;
-    k = (k + 1) % n;
-    const Section& next = sections_[k];
-    if (!next.has(lane)) return ahead;
-    ahead += edge_s0_[next.end_edge] - edge_s0_[next.first_edge];
+  if (uniform_) return std::numeric_limits<double>::infinity();
+  const int e = edgeAt(sw);
+  return lane_run_[static_cast<std::size_t>(e) * lane_count_ + lane] - (sw - edge_s0_[e]);
+}
+
+void Road::buildLaneRuns() {
+  constexpr double kForever = std::numeric_limits<double>::infinity();
+  const int n = static_cast<int>(edges_.size());
+  bool all_continue = true;
+  for (int e = 0; e < n; ++e) {
+    // The last edge of an open road leads nowhere; its lanes run to the road's end.
+    if (!closed_ && e == n - 1) break;
+    for (const LaneShape& l : edges_[e].lanes) all_continue = all_continue && l.continues;
   }
-  return kForever;  // round a closed road, or to the end of an open one
+  uniform_ = sections_.size() == 1 && all_continue;
+  lane_run_.assign(static_cast<std::size_t>(n) * lane_count_, 0.0);
+  if (uniform_) return;
+  const auto continues = [&](int e, int lane) {
+    return edges_[e].lanes[static_cast<std::size_t>(lane - edge_lane0_[e])].continues;
+  };
+  // Lane l ends after edge e: e has it and does not lead it on, or the next edge does not have it.
+  const auto ends_after = [&](int e, int lane) {
+    if (!closed_ && e == n - 1) return false;
+    return !continues(e, lane) || !edgeHas((e + 1) % n, lane);
+  };
+  for (int lane = 0; lane < lane_count_; ++lane) {
+    // Backwards from where the lane ends (on a closed road, from any edge it ends after; one where it ends
+    // nowhere runs round for ever), each edge adding its length to the next one's run.
+    int last = n - 1;
+    if (closed_) {
+      last = -1;
+      for (int e = 0; e < n && last < 0; ++e) {
+        if (edgeHas(e, lane) && ends_after(e, lane)) last = e;
+      }
+      if (last < 0) {
+        for (int e = 0; e < n; ++e)
+          lane_run_[static_cast<std::size_t>(e) * lane_count_ + lane] = edgeHas(e, lane) ? kForever : 0.0;
+        continue;
+      }
+    }
+    double run_next = 0.0;  // the run from the start of the edge after e
+    for (int i = 0; i < n; ++i) {
+      const int e = ((last - i) % n + n) % n;
+      double run = 0.0;
+      if (edgeHas(e, lane)) {
+        const double beyond = !closed_ && e == n - 1 ? kForever : (ends_after(e, lane) ? 0.0 : run_next);
+        run = edge_s0_[e + 1] - edge_s0_[e] + beyond;
+      }
+      lane_run_[static_cast<std::size_t>(e) * lane_count_ + lane] = run;
+      run_next = run;
+    }
+  }
 }
 
 double Road::laneOffset(double s, int lane) const {
@@ -614,13 +713,36 @@ double Road::boundary(const Vec2& p) const {
 }
 
 double Road::boundaryAt(double s, double d) const {
-  const Strip& strip = sectionAt(s).paved;
+  const Strip strip = paved(s);
   return std::max(strip.right_m - d, d - strip.left_m);
 }
 
-Strip Road::paved(double s) const { return sectionAt(s).paved; }
+double Road::junctionSlack(double s_from, double s_to) const {
+  if (junctions_.empty()) return 0.0;
+  const double from = wrap(s_from);
+  const double span = std::max(0.0, s_to - s_from);
+  for (const auto& [a, b] : junctions_) {
+    // [from, from + span] meets [a, b] (round a closed road).
+    const double to_a = closed_ ? deltaS(a, from) : a - from;
+    const double to_b = closed_ ? deltaS(b, from) : b - from;
+    if (to_a <= span && to_b >= 0.0) return kJunctionSlackM;
+  }
+  return 0.0;
+}
+
+Strip Road::paved(double s) const {
+  Strip strip = sectionAt(s).paved;
+  const double slack = junctionSlack(s, s);
+  return {strip.right_m - slack, strip.left_m + slack};
+}
 
 Strip Road::pavedOver(double s_from, double s_to) const {
+  Strip strip = pavedOverSections(s_from, s_to);
+  const double slack = junctionSlack(s_from, s_to);
+  return {strip.right_m - slack, strip.left_m + slack};
+}
+
+Strip Road::pavedOverSections(double s_from, double s_to) const {
   if (sections_.size() == 1) return sections_.front().paved;
   const int n = static_cast<int>(sections_.size());
   const double from = wrap(s_from);

@@ -13,6 +13,7 @@
 // neighbouring lane where it is missing, and with kinks too sharp for the paved strip rounded; d is
 // positive to the left of it. Nothing here knows SUMO: src/sim fills EdgeShape from libsumo.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry/box.hpp"
@@ -25,6 +26,10 @@ struct LaneShape {
   double width_m = 3.5;
   std::vector<Vec2> centre;  // polyline in driving direction, >= 2 points
   int sim_index = -1;        // the simulator's index of this lane on its edge; -1: its index in EdgeShape::lanes
+  // It leads into the next edge of the chain. False where the route turns off it at a junction (a straight-on
+  // lane where the route turns left): the lane ends at the end of its edge like a dropped lane, even where
+  // the next edge has a lane in line with it.
+  bool continues = true;
 };
 
 struct EdgeShape {
@@ -96,8 +101,9 @@ class Road {
   int firstLane(double s) const;
   int lastLane(double s) const;
   bool laneExists(double s, int lane) const;
-  // How far ahead of s `lane` goes on [m]: to its last point before it ends, 0 when it does not exist at
-  // s, +inf when it runs to the end of an open road or round a closed one.
+  // How far ahead of s `lane` goes on [m]: to its last point before it ends (where the next edge has no
+  // such lane, or where it does not continue into the next edge), 0 when it does not exist at s, +inf when
+  // it runs to the end of an open road or round a closed one.
   double laneRunAhead(double s, int lane) const;
 
   // Lateral offset of the centre of `lane` from the reference line at s [m] (0 for the reference lane):
@@ -116,7 +122,8 @@ class Road {
   // Eq. (3): Gamma <= 0 on the road; Gamma is the signed lateral distance outside the paved strip [m].
   double boundary(const Vec2& p) const;
   double boundaryAt(double s, double d) const;
-  // The paved strip at s, and the narrowest one over [s_from, s_to] (a body's length along the road).
+  // The paved strip at s, and the narrowest one over [s_from, s_to] (a body's length along the road); wider
+  // than the lanes across a turn through a junction.
   Strip paved(double s) const;
   Strip pavedOver(double s_from, double s_to) const;
 
@@ -169,6 +176,13 @@ class Road {
   std::vector<int> edge_lane0_;  // road lane of each edge's lanes[0]
   std::vector<int> edge_section_;
   std::vector<Section> sections_;
+  bool uniform_ = true;
+  // lane_run_[e * lane_count_ + l]: how far road lane l runs on from the start of edge e's range (0 where e
+  // has no lane l, +inf where it never ends).
+  std::vector<double> lane_run_;
+  // The s ranges of the turns through junctions (curved, see junctionCurve in road.cpp), where the paved strip
+  // is wider than the lanes.
+  std::vector<std::pair<double, double>> junctions_;
   int lane_count_ = 0;
   int ref_lane_ = 0;  // the road lane the reference line follows
   double length_ = 0.0;
@@ -183,6 +197,10 @@ class Road {
   void lineUpLanes();
   std::vector<Vec2> referencePoints(int ref_lane, int edge) const;
   void buildSections();
+  void buildLaneRuns();
+  // kJunctionSlackM where [s_from, s_to] meets a turn through a junction, else 0.
+  double junctionSlack(double s_from, double s_to) const;
+  Strip pavedOverSections(double s_from, double s_to) const;
   // Added helpers. Index of the segment nearest to p (plain point-segment distance) among `count`
   // segments starting at `first` (wrapping on a closed road); squared distance in *dist2.
   int nearestSegment(const Vec2& p, int first, int count, double* dist2) const;

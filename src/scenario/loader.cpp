@@ -733,6 +733,20 @@ model::PlantMismatch parsePlant(const Field& f) {
   return p;
 }
 
+driver::RightOfWayParams parseRightOfWay(const Field& f) {
+  driver::RightOfWayParams p;
+  f.map({
+      boolean("enabled", p.enabled),
+      number("range_m", Range::positive().atMost(kMaxSensingRangeM), p.range_m),
+      number("comfort_decel_mps2", Range::positive().atMost(10.0), p.comfort_decel_mps2),
+      number("max_decel_mps2", Range::positive().atMost(15.0), p.max_decel_mps2),
+      number("time_gap_s", Range::nonNegative().atMost(30.0), p.time_gap_s),
+      number("start_accel_mps2", Range::positive().atMost(10.0), p.start_accel_mps2),
+      number("crossing_speed_mps", Range::positive().atMost(kMaxSpeed_mps), p.crossing_speed_mps),
+  });
+  return p;
+}
+
 EgoSpec parseEgo(const Field& f) {
   EgoSpec ego;
   const MapField m = f.map({
@@ -747,6 +761,7 @@ EgoSpec parseEgo(const Field& f) {
       // After the vehicle, whatever the order in the file: the driver's speeds are bounded by the vehicle's.
       key("driver", [&](const Field& v) { ego.driver = parseDriver(v, ego.vehicle.limits); }),
       key("plant", [&](const Field& v) { ego.plant = parsePlant(v); }),
+      key("right_of_way", [&](const Field& v) { ego.right_of_way = parseRightOfWay(v); }),
   });
   if (m.has("sumo_id")) {
     // The vehicle of the demand brings its start and its departure.
@@ -1359,6 +1374,11 @@ Scenario loadScenario(const std::filesystem::path& file) {
   return parseScenario(readInputFile(file, "a scenario"), file.string(), file.parent_path());
 }
 
+namespace {
+constexpr double kPassengerCarSteerDeg = 35.0;
+constexpr double kPassengerCarSteerRateDegS = 25.0;
+}  // namespace
+
 Scenario sumocfgScenario(const std::filesystem::path& config, const std::vector<std::string>& route,
                          const std::string& ego_id) {
   const std::string text = readInputFile(config, "a SUMO configuration");
@@ -1386,6 +1406,10 @@ Scenario sumocfgScenario(const std::filesystem::path& config, const std::vector<
   s.ego.start.s_m = 0.5 * s.ego.vehicle.geometry.length_m + 0.5;
   s.ego.start.speed_mps = 0.0;
   s.ego.driver.name = "pf";
+  // A SUMO user's net turns at junctions: the ego steers like a passenger car there, not with the paper's
+  // 15 deg of a highway model (a 10 m turning radius, wider than a right turn of most junctions).
+  s.ego.vehicle.limits.max_steer_rad = kPassengerCarSteerDeg * M_PI / 180.0;
+  s.ego.vehicle.limits.max_steer_rate_rad_s = kPassengerCarSteerRateDegS * M_PI / 180.0;
   s.ego.sumo_id = ego_id;
   s.ego.sumo_id_key = "--ego-id";
   s.sumo.config = config;

@@ -13,6 +13,7 @@
 
 #include "control/nmpc_params.hpp"
 #include "driver/lanekeep.hpp"
+#include "driver/right_of_way.hpp"
 #include "model/plant.hpp"
 #include "model/vehicle_model.hpp"
 #include "planner/pf/pf_params.hpp"
@@ -61,6 +62,9 @@ struct EgoSpec {
   model::VehicleParams vehicle;
   DriverParams driver;
   model::PlantMismatch plant;  // the real vehicle vs the planner's model; none by default
+  // Junctions: red lights, yield and stop signs hold the ego at the stop line (every driver but `sumo`,
+  // whose own junction model decides).
+  driver::RightOfWayParams right_of_way;
 };
 
 enum class EventAction {

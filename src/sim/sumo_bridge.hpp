@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "driver/right_of_way.hpp"
 #include "geometry/box.hpp"
 #include "model/vehicle_model.hpp"
 #include "road/road.hpp"
@@ -110,6 +111,13 @@ class SumoBridge {
   virtual void handEgoToSumo(const scenario::SumoDriverParams& params, const std::string& key) = 0;
   // The ego's rear-axle position, heading and speed as SUMO has them (x's steering angle is left as it is).
   virtual void readEgo(const road::Road& road, model::State& x, const model::VehicleGeometry& g) = 0;
+
+  // The junctions on the ego's route within range_m ahead of its front bumper at reference arc length s_m,
+  // nearest first (into `out`): for each, the link the route takes there from road lane `lane` (or from the
+  // nearest lane of that edge that leads on), its state now, and for a link without priority the vehicles
+  // that have right of way over it, on their incoming lanes and moving inside the junction.
+  virtual void junctionsAhead(const road::Road& road, double s_m, int lane, double range_m,
+                              std::vector<driver::JunctionApproach>& out) = 0;
 
   // Applies one scheduled event to an OV now. Returns false when the OV is not in the simulation.
   virtual bool applyEvent(const road::Road& road, const scenario::OvSpec& ov, const scenario::OvEvent& event) = 0;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -113,6 +114,8 @@ class BridgeImpl : public SumoBridge {
   void placeEgo(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) override;
   void handEgoToSumo(const scenario::SumoDriverParams& params, const std::string& key) override;
   void readEgo(const road::Road& road, model::State& x, const model::VehicleGeometry& g) override;
+  void junctionsAhead(const road::Road& road, double s_m, int lane, double range_m,
+                      std::vector<driver::JunctionApproach>& out) override;
   bool applyEvent(const road::Road& road, const scenario::OvSpec& ov, const scenario::OvEvent& event) override;
   void removeEgo() override;
   void raiseError() override;
@@ -147,6 +150,20 @@ class BridgeImpl : public SumoBridge {
   std::vector<std::pair<std::string, OvCache>> ov_cache_;
   std::vector<std::pair<std::string, double>> ov_cruise_speed_;
   std::vector<std::pair<std::string, double>> stopped_decel_;  // vehicles held by a stop event: their own decel
+  // The link from one of SUMO's lanes of the road's edge into the next edge, as the net has it (its state
+  // changes; it is read each time).
+  struct JunctionLink {
+    std::string from_lane;
+    std::string to_lane;
+    std::string id;  // "<from_lane> -> <to_lane>"
+    double length_m = 0.0;
+    std::vector<std::pair<std::string, double>> foe_lanes;  // incoming lanes with right of way, and their lengths
+    std::vector<std::string> internal_foes;                 // junction lanes that cross this link
+  };
+  // Per edge of circuit_ and SUMO lane index: the lane's link into the next edge (none: no link), made on first use.
+  std::vector<std::vector<std::optional<JunctionLink>>> junction_links_;
+  std::vector<std::vector<bool>> junction_links_known_;
+  const JunctionLink* junctionLink(int edge, int sim_lane);
   void extendEgoRoute(int current_edge_index);
   // Where SUMO has the ego in state x: its front bumper (SUMO's position of a vehicle), the road's edge and
   // the position along it there, and SUMO's index of the lane it is nearest to.
@@ -296,10 +313,29 @@ road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges, con
   }
   // Closed when the last edge leads into the first.
   const bool closed = edges.size() > 1 && leadsInto(edges.back(), edges.front());
+  // A lane continues where it links into a lane of the next edge that the ego may use: the route turns off
+  // the others (a straight-on lane where it turns left ends at the junction).
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    if (!closed && e + 1 == edges.size()) break;
+    const std::string& next = edges[(e + 1) % edges.size()];
+    for (road::LaneShape& ls : shapes[e].lanes) {
+      const std::string lane = edges[e] + "_" + std::to_string(ls.sim_index);
+      ls.continues = false;
+      for (const auto& link : detail::sumoCall("Lane.getLinks", [&] { return Api::Lane::getLinks(lane); })) {
+        if (detail::sumoCall("Lane.getEdgeID", [&] { return Api::Lane::getEdgeID(link.approachedLane); }) == next &&
+            detail::egoMayUse<Api>(link.approachedLane)) {
+          ls.continues = true;
+          break;
+        }
+      }
+    }
+  }
   try {
     road::Road road(std::move(shapes), closed);
     circuit_ = edges;
     closed_ = closed;
+    junction_links_.clear();
+    junction_links_known_.clear();
     road_lane_of_sim_.assign(edges.size(), {});
     edge_index_.clear();
     for (std::size_t e = 0; e < edges.size(); ++e) {
@@ -703,6 +739,90 @@ template <class Api>
 int BridgeImpl<Api>::simLaneOfVehicle(const road::Road& road, const std::string& id, int lane) const {
   const auto it = edge_index_.find(Api::Vehicle::getRoadID(id));
   return it == edge_index_.end() ? lane : simLane(road, it->second, lane);
+}
+
+template <class Api>
+const typename BridgeImpl<Api>::JunctionLink* BridgeImpl<Api>::junctionLink(int edge, int sim_lane) {
+  const std::size_t e = static_cast<std::size_t>(edge);
+  if (junction_links_.size() != circuit_.size()) {
+    junction_links_.assign(circuit_.size(), {});
+    junction_links_known_.assign(circuit_.size(), {});
+  }
+  std::vector<std::optional<JunctionLink>>& links = junction_links_[e];
+  std::vector<bool>& known = junction_links_known_[e];
+  const std::size_t i = static_cast<std::size_t>(sim_lane);
+  if (i >= known.size()) {
+    known.resize(i + 1, false);
+    links.resize(i + 1);
+  }
+  if (known[i]) return links[i] ? &*links[i] : nullptr;
+  known[i] = true;
+  const std::string& next = circuit_[(e + 1) % circuit_.size()];
+  const std::string from = circuit_[e] + "_" + std::to_string(sim_lane);
+  for (const auto& c : detail::sumoCall("Lane.getLinks", [&] { return Api::Lane::getLinks(from); })) {
+    if (detail::sumoCall("Lane.getEdgeID", [&] { return Api::Lane::getEdgeID(c.approachedLane); }) != next) continue;
+    JunctionLink* link = &links[i].emplace();
+    link->from_lane = from;
+    link->to_lane = c.approachedLane;
+    link->id = from + " -> " + c.approachedLane;
+    link->length_m = c.length;
+    for (const std::string& foe :
+         detail::sumoCall("Lane.getFoes", [&] { return Api::Lane::getFoes(from, c.approachedLane); })) {
+      link->foe_lanes.emplace_back(foe, detail::sumoCall("Lane.getLength", [&] { return Api::Lane::getLength(foe); }));
+    }
+    if (!c.approachedInternal.empty()) {
+      link->internal_foes =
+          detail::sumoCall("Lane.getInternalFoes", [&] { return Api::Lane::getInternalFoes(c.approachedInternal); });
+    }
+    break;
+  }
+  return links[i] ? &*links[i] : nullptr;
+}
+
+template <class Api>
+void BridgeImpl<Api>::junctionsAhead(const road::Road& road, double s_m, int lane, double range_m,
+                                     std::vector<driver::JunctionApproach>& out) {
+  out.clear();
+  const int n = static_cast<int>(circuit_.size());
+  int e = road.edgeAt(s_m);
+  for (int visited = 0; visited < n; ++visited, e = (e + 1) % n) {
+    if (!closed_ && e + 1 >= n) break;
+    const double distance = road.deltaS(road.sAt({(e + 1) % n, 0.0}), s_m);
+    if (distance > range_m) break;
+    // The ego's lane on that edge, else the nearest one that leads on.
+    const int first = road.firstLaneOfEdge(e);
+    const int count = static_cast<int>(road.edges()[static_cast<std::size_t>(e)].lanes.size());
+    const int own = std::clamp(lane, first, first + count - 1);
+    const JunctionLink* link = nullptr;
+    for (int k = 0; k < 2 * count && link == nullptr; ++k) {
+      const int l = own + (k % 2 == 0 ? k / 2 : -(k + 1) / 2);
+      if (l >= first && l < first + count) link = junctionLink(e, road.simLaneIndex(e, l));
+    }
+    if (link == nullptr) continue;
+    driver::JunctionApproach& j = out.emplace_back();
+    j.id = link->id;
+    j.distance_m = distance;
+    j.crossing_m = link->length_m;
+    j.state = 'M';
+    for (const auto& c : detail::sumoCall("Lane.getLinks", [&] { return Api::Lane::getLinks(link->from_lane); })) {
+      if (c.approachedLane == link->to_lane && !c.state.empty()) j.state = c.state.front();
+    }
+    if (j.state == 'G' || j.state == 'M' || j.state == 'O') continue;
+    const auto add_foes = [&](const std::string& on, double lane_length, bool inside) {
+      for (const std::string& id :
+           detail::sumoCall("Lane.getLastStepVehicleIDs", [&] { return Api::Lane::getLastStepVehicleIDs(on); })) {
+        if (id == ego_id_) continue;
+        detail::sumoCall(
+            [&] { return "reading " + id; },
+            [&] {
+              j.foes.push_back({inside ? 0.0 : std::max(lane_length - Api::Vehicle::getLanePosition(id), 0.0),
+                                Api::Vehicle::getSpeed(id), Api::Vehicle::getLength(id)});
+            });
+      }
+    };
+    for (const auto& [foe_lane, length] : link->foe_lanes) add_foes(foe_lane, length, false);
+    for (const std::string& internal : link->internal_foes) add_foes(internal, 0.0, true);
+  }
 }
 
 template <class Api>

@@ -438,6 +438,60 @@ TEST(VaryingLanes, ALaneDropEndsTheLeftLaneAndNarrowsTheRoad) {
   EXPECT_EQ(road.narrowestLaneWidth(2), 3.5);
 }
 
+TEST(VaryingLanes, ALaneTheRouteTurnsOffEndsAtItsEdgeThoughTheNextEdgeHasOneInLine) {
+  // Two lanes on three edges; the route turns left at the end of the first, so only its left lane leads on
+  // (lane 0 does not continue); on the second, both do.
+  std::vector<EdgeShape> edges = {straight("approach", 0, 200, {0, 3.5}), straight("after", 200, 400, {0, 3.5}),
+                                  straight("last", 400, 600, {0, 3.5})};
+  edges[0].lanes[0].continues = false;
+  const Road open(edges, false);
+  EXPECT_FALSE(open.uniform());
+  EXPECT_NEAR(open.laneRunAhead(50, 0), 150.0, 1e-9);
+  EXPECT_TRUE(std::isinf(open.laneRunAhead(50, 1)));
+  EXPECT_TRUE(open.laneExists(250, 0));  // the next edge's lane 0 is a lane of its own
+  EXPECT_TRUE(std::isinf(open.laneRunAhead(250, 0)));
+  // On a circuit of the three edges the same lane ends there every lap, and runs up to it from behind.
+  std::vector<EdgeShape> ring = edges;
+  ring[2].lanes = {
+      LaneShape{3.5, {Vec2(400, 0), Vec2(600, 0), Vec2(600, -200), Vec2(0, -200), Vec2(0, 0)}},
+      LaneShape{3.5, {Vec2(400, 3.5), Vec2(603.5, 3.5), Vec2(603.5, -203.5), Vec2(-3.5, -203.5), Vec2(-3.5, 0)}}};
+  const Road closed(ring, true);
+  EXPECT_FALSE(closed.uniform());
+  const double lap = closed.length();
+  const double end0 = closed.sAt({1, 0.0});
+  EXPECT_NEAR(closed.laneRunAhead(end0 - 30.0, 0), 30.0, 1.0);
+  EXPECT_NEAR(closed.laneRunAhead(end0 + 10.0, 0), lap - 10.0, 1.0);
+  EXPECT_TRUE(std::isinf(closed.laneRunAhead(end0 - 30.0, 1)));
+  // Every lane leading on: uniform, as before.
+  edges[0].lanes[0].continues = true;
+  EXPECT_TRUE(Road(edges, false).uniform());
+}
+
+TEST(VaryingLanes, ATurnThroughAJunctionIsCurvedAndPavedWider) {
+  // A left turn: east on edge a, then north on edge b, SUMO's junction gap of 12 m either way between.
+  const EdgeShape a{"a", 100.0, {LaneShape{3.5, {Vec2(0, 0), Vec2(100, 0)}}}};
+  const EdgeShape b{"b", 100.0, {LaneShape{3.5, {Vec2(112, 12), Vec2(112, 112)}}}};
+  const Road road({a, b}, false);
+  const double s_in = road.toFrenet(Vec2(100, 0)).s;
+  const double s_out = road.toFrenet(Vec2(112, 12)).s;
+  // Tangent to both lanes, close to the quarter circle of radius 12 (18.85 m), not the 17 m chord.
+  EXPECT_NEAR(s_out - s_in, 0.5 * M_PI * 12.0, 0.3);
+  EXPECT_NEAR(road.headingAt(0.5 * (s_in + s_out)), 0.25 * M_PI, 0.02);
+  EXPECT_NEAR(road.curvatureAt(0.5 * (s_in + s_out)), 1.0 / 12.0, 0.015);
+  EXPECT_NEAR(road.headingAt(s_out + 5.0), 0.5 * M_PI, 0.05);
+  // Paved 1.5 m wider either side across the turn only.
+  EXPECT_NEAR(road.paved(0.5 * (s_in + s_out)).right_m, -3.25, 1e-9);
+  EXPECT_NEAR(road.paved(50.0).right_m, -1.75, 1e-9);
+  EXPECT_NEAR(road.pavedOver(s_in - 5.0, s_in + 1.0).left_m, 3.25, 1e-9);
+  EXPECT_NEAR(road.pavedOver(s_out + 3.0, s_out + 8.0).left_m, 1.75, 1e-9);
+  EXPECT_LT(road.boundary(road.toWorld(0.5 * (s_in + s_out), -2.5).position), 0.0);
+  // A straight junction keeps its straight bridge and the lanes' own strip.
+  const EdgeShape c{"c", 100.0, {LaneShape{3.5, {Vec2(112, 0), Vec2(212, 0)}}}};
+  const Road straight_on({a, c}, false);
+  EXPECT_NEAR(straight_on.paved(106.0).right_m, -1.75, 1e-9);
+  EXPECT_NEAR(straight_on.length(), 212.0, 1e-9);
+}
+
 TEST(VaryingLanes, AMergeNumbersTheAccelerationLaneBelowTheMainLanes) {
   // Main road of 2 lanes (y = 0, 3.5); the merge edge adds an acceleration lane on the right (y = -3.5);
   // then 2 lanes again. The main lanes line up across both junctions: road lanes 1 and 2 throughout, the

@@ -486,11 +486,33 @@ TEST(ParseScenario, AMisspeltRequiredKeyIsUnknownNotMissing) {
   EXPECT_EQ(
       inputErrorOf([&] { parseScenario(head + "ego: {lnae: 0}\n", "x.yaml", "."); }),
       "x.yaml: ego.lnae: unknown key (allowed: lane, s_m, speed_mps, sensing_range_m, depart_s, sumo_id, vehicle, "
-      "driver, plant)");
+      "driver, plant, right_of_way)");
   // The same at the top level, where the required keys come after a value that is read.
   EXPECT_EQ(inputErrorOf([&] { parseScenario(head + "egoo: {lane: 0}\n", "x.yaml", "."); }),
             "x.yaml: egoo: unknown key (allowed: name, net, route, from, to, preferred_lane, step_s, duration_s, seed, "
             "ego, ovs, sumo, expectations, faults)");
+}
+
+TEST(ParseScenario, RightOfWayTakesItsDefaultsAndItsKeys) {
+  const std::string head = "name: t\nnet: n.xml\nduration_s: 60\n";
+  EXPECT_TRUE(parseScenario(kMinimal, "x.yaml", ".").ego.right_of_way.enabled);
+  const Scenario s = parseScenario(head +
+                                       "ego: {lane: 0, right_of_way: {enabled: false, range_m: 80, time_gap_s: 2.5, "
+                                       "comfort_decel_mps2: 2, max_decel_mps2: 5, start_accel_mps2: 1, "
+                                       "crossing_speed_mps: 6}}\n",
+                                   "x.yaml", ".");
+  const driver::RightOfWayParams& r = s.ego.right_of_way;
+  EXPECT_FALSE(r.enabled);
+  EXPECT_EQ(r.range_m, 80.0);
+  EXPECT_EQ(r.time_gap_s, 2.5);
+  EXPECT_EQ(r.comfort_decel_mps2, 2.0);
+  EXPECT_EQ(r.max_decel_mps2, 5.0);
+  EXPECT_EQ(r.start_accel_mps2, 1.0);
+  EXPECT_EQ(r.crossing_speed_mps, 6.0);
+  EXPECT_NE(inputErrorOf([&] {
+              parseScenario(head + "ego: {lane: 0, right_of_way: {time_gap_s: -1}}\n", "x.yaml", ".");
+            }).find("x.yaml: ego.right_of_way.time_gap_s:"),
+            std::string::npos);
 }
 
 TEST(ParseScenario, AKeyMissingFromItsActionIsRequiredAfterTheActionIsKnown) {

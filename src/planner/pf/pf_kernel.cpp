@@ -27,6 +27,14 @@ constexpr double kSteerFirstRad = 0.05;
 // keeping clear of an OV beside its path: here the particles steer round it and eq. (16), with its margin of
 // SafetyMargins::obstacle_m, removes those that come too close.
 constexpr double kOwnStripSlackM = 0.3;
+// The cap for tight curves: curves slower than this at the curve share of the lateral limit, sampled every
+// kCapStepM over the distance the call can cover plus kCapReachM, braked for at kCurveBrakeMps2.
+constexpr double kTightCurveMps = 10.0;
+constexpr double kTightCurveLatAccelMps2 = 2.0;  // a turn is taken at this (10-15 km/h for a right turn)
+constexpr double kCapStepM = 1.0;
+constexpr double kCapReachM = 60.0;
+constexpr double kCurveBrakeMps2 = 1.5;
+constexpr double kCapPreviewS = 1.0;  // the cap is read this far ahead of the particle (the jerk limit's lag)
 }  // namespace
 
 PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle)
@@ -208,6 +216,29 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
   const Idm idm(idm_params);
   const double v_free = idm_params.desired_speed_mps;
   const double curve_lat_accel = comfort.curve_share * lim.max_lat_accel_mps2;
+  // Tight curves ahead (a turn at a junction, to be taken below kTightCurveMps at curve_lat_accel): the speed
+  // a particle may have at each kCapStepM ahead of the root to take them at curve_lat_accel, braking for them
+  // at kCurveBrakeMps2 (a backward pass over the target lane's curvature). The look-ahead point alone missed
+  // turns shorter than the look-ahead; gentler curves keep to it only.
+  const double horizon_s = steps * dt;
+  const double reach = (in.x0[model::kVx] + lim.max_accel_mps2 * horizon_s) * horizon_s + kCapReachM;
+  const int n_cap = static_cast<int>(std::ceil(reach / kCapStepM)) + 1;
+  curve_cap_.assign(static_cast<std::size_t>(n_cap), kInf);
+  bool tight_ahead = false;
+  for (int j = 0; j < n_cap; ++j) {
+    const double kappa = std::abs(road.curvatureAtOffset(road.wrap(f0.s + j * kCapStepM), d_target));
+    if (kappa * kTightCurveMps * kTightCurveMps > curve_lat_accel) {
+      curve_cap_[static_cast<std::size_t>(j)] = std::sqrt(std::min(curve_lat_accel, kTightCurveLatAccelMps2) / kappa);
+      tight_ahead = true;
+    }
+  }
+  if (tight_ahead) {
+    for (int j = n_cap - 2; j >= 0; --j) {
+      const double behind = curve_cap_[static_cast<std::size_t>(j) + 1];
+      curve_cap_[static_cast<std::size_t>(j)] = std::min(
+          curve_cap_[static_cast<std::size_t>(j)], std::sqrt(behind * behind + 2.0 * kCurveBrakeMps2 * kCapStepM));
+    }
+  }
 
   for (int k = 0; k < steps; ++k) {
     const int k_now = std::min(in.k0 + k, obstacles.steps() - 1);
@@ -239,6 +270,12 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
         const double kappa = std::abs(road.curvatureAtOffset(fs + lookahead, d_target));
         double a = kappa * v_free * v_free > curve_lat_accel ? idm.freeRoad(v, std::sqrt(curve_lat_accel / kappa))
                                                              : idm.freeRoad(v);
+        if (tight_ahead) {
+          const int j =
+              std::clamp(static_cast<int>((road.deltaS(fs, f0.s) + kCapPreviewS * v) / kCapStepM), 0, n_cap - 1);
+          const double v_cap = curve_cap_[static_cast<std::size_t>(j)];
+          if (v_cap < v_free) a = std::min(a, idm.freeRoad(v, std::max(v_cap, 0.1)));
+        }
         const LateralStrip own_strip = bodyStrip(fd, half_w, kOwnStripSlackM);
         for (int o = 0; o < m; ++o) {
           const std::size_t oi = static_cast<std::size_t>(k_now) * m + o;
@@ -376,8 +413,8 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
       // weights favoured the followers that closed up fastest, and a follower's MMSE alternated between
       // closing up and falling back, cycle after cycle. A slow leader still costs what it costs against
       // v_target, so passing it keeps its reward.
-      const double speed_error = v_[i] <= v_allowed ? in.v_target_mps - v_[i]
-                                                    : (in.v_target_mps - v_allowed) + (v_[i] - v_allowed);
+      const double speed_error =
+          v_[i] <= v_allowed ? in.v_target_mps - v_[i] : (in.v_target_mps - v_allowed) + (v_[i] - v_allowed);
       dist_[i] = requirementDistance(speed_error, f2.d - d_target, gbuf_.data(), m) + e_accel * e_accel;
       min_dist = std::min(min_dist, dist_[i]);
     }

@@ -97,6 +97,7 @@ class PfKernel {
   std::vector<double> scratch_[kCarried];
   std::vector<int> lineage_;
   std::vector<double> gbuf_;
+  std::vector<double> curve_cap_;  // per call: the speed cap of tight curves ahead, every kCapStepM
 
   std::size_t idx(int k, int i) const { return static_cast<std::size_t>(k) * n_ + i; }
   void ensureCapacity(int steps, int m);

@@ -1,0 +1,94 @@
+// Junctions on real SUMO: a grid that SUMO's own tools made (tests/data/junctions/make.sh), with a traffic
+// light at B1, priority junctions elsewhere and random trips; the ego enters from the command line.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "integration/run_helpers.hpp"
+
+namespace pfdrive::test {
+namespace {
+
+// trace.csv's `hold` and `hold_m` cells, and the speed, per row.
+struct HoldRow {
+  std::string hold;
+  double hold_m = 0.0;
+  double v_mps = 0.0;
+};
+
+std::vector<HoldRow> holdRows(const RunOutput& r) {
+  std::ifstream in(r.out_dir / "trace.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+  std::vector<HoldRow> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    cells.resize(names.size());
+    HoldRow row;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == "hold") row.hold = cells[i];
+      if (names[i] == "hold_m" && !cells[i].empty()) row.hold_m = std::stod(cells[i]);
+      if (names[i] == "v_mps") row.v_mps = std::stod(cells[i]);
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+RunOutput runGrid(const std::string& route, double depart_s, int seed, const std::string& name,
+                  const std::string& extra = "") {
+  return runPfdrive("run --sumocfg " + testData("junctions/grid3.sumocfg") + " --ego-route \"" + route +
+                        "\" --ego-depart " + std::to_string(depart_s) + " --seed " + std::to_string(seed) +
+                        " --duration 200 -q " + extra,
+                    name);
+}
+
+TEST(Junctions, ThePfPlannerTurnsLeftAtTheLightAndRightAtAPriorityJunctionAndArrives) {
+  // Four edges: straight over A1, left at the light of B1 (a green that yields to the oncoming traffic),
+  // right at the priority junction B2, with the lane changes each turn needs (only one lane turns).
+  for (const int seed : {1, 2}) {
+    const RunOutput r = runGrid("A0A1 A1B1 B1B2 B2C2", 20.0, seed, "junction_turns_" + std::to_string(seed));
+    const auto m = readMetrics(r);
+    // SUMO's cars may still run into the ego where it waits (counted, not at its fault): the only
+    // expectation such a run may miss is no_collision.
+    ASSERT_TRUE(r.exit_code == 0 || (r.exit_code == 1 && m["expectations_failed"].size() == 1 &&
+                                     m["expectations_failed"][0].get<std::string>().starts_with("no_collision")))
+        << r.output;
+    EXPECT_EQ(m["status"], "arrived") << "seed " << seed;
+    EXPECT_EQ(m["collisions_ego_at_fault"], 0) << "seed " << seed;
+    EXPECT_EQ(m["road_departures"], 0) << "seed " << seed;
+  }
+}
+
+TEST(Junctions, ARedLightHoldsTheEgoShortOfTheStopLineUntilItTurnsGreen) {
+  // Entering at 20 s, the ego meets B1's light at red (its approach is green from 45 s of each 90).
+  const RunOutput r = runGrid("A1B1 B1C1", 20.0, 1, "junction_red");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(readMetrics(r)["status"], "arrived");
+  const std::vector<HoldRow> rows = holdRows(r);
+  int red = 0;
+  double slowest = 1e9;
+  for (const HoldRow& row : rows) {
+    if (row.hold != "red light") continue;
+    ++red;
+    slowest = std::min(slowest, row.v_mps);
+    EXPECT_GE(row.hold_m, 0.0);  // its front never past the line while held
+  }
+  EXPECT_GT(red, 200);      // held for more than 5 s ...
+  EXPECT_LT(slowest, 0.1);  // ... and standing
+  // Without the rules it does not stop for the light.
+  const RunOutput off = runPfdrive("run " + testData("junctions/grid3_no_rules.yaml") + " -q", "junction_red_off");
+  ASSERT_EQ(off.exit_code, 0) << off.output;
+  for (const HoldRow& row : holdRows(off)) EXPECT_TRUE(row.hold.empty());
+}
+
+}  // namespace
+}  // namespace pfdrive::test
