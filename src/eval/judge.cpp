@@ -23,7 +23,10 @@ void FaultJudge::observe(double t_s, const road::Road& road, const road::FrenetP
     const prediction::ObstacleState& o = ovs[i];
     const int lane = lanes[i];
     const auto [it, fresh] = lane_.try_emplace(o.id, lane);
-    if (!fresh && it->second != lane && lane == ego_lane) {
+    // Into the ego's lane since the last call, or there when first seen after the start: SUMO inserts a
+    // vehicle of its demand where its trip departs, in front of the ego as well.
+    const bool entered = fresh ? t_s > 0.0 : it->second != lane;
+    if (entered && lane == ego_lane) {
       const double ahead = road.deltaS(road.toFrenet(o.centre).s, ego_f.s);
       const double gap = ahead - ego_half_length_m - 0.5 * o.length_m;
       const double closing = ego_speed_mps - o.speed_mps;

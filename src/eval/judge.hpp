@@ -25,7 +25,8 @@ double timeToCollision(const planner::Leader& leader, double ego_speed_mps);
 // Who caused a contact, by the simple rule of the safety sweep. Not the ego when it was standing
 // (< 0.5 m/s); when the OV hit it from behind (the OV's centre behind the ego's rear bumper, in the ego's
 // frame, and the OV not slower than the ego); or when the OV cut in: it changed into the ego's lane ahead
-// of it less than kCutInWindow_s before the contact, with a time to collision below kCutInTtc_s then.
+// of it (or SUMO inserted it there) less than kCutInWindow_s before the contact, with a time to collision
+// below kCutInTtc_s then.
 class FaultJudge {
  public:
   // Notes the OVs that changed into the ego's lane (ego_lane, a simulator lane index like lanes[i]) ahead

@@ -127,6 +127,20 @@ TEST(FaultJudge, ACutInWithASmallTtcIsNotTheEgosFaultForFiveSeconds) {
   EXPECT_EQ(judge.notEgoFault(5.2, ego_box, 10.0, ov("cutter", 55.0, 1.75, 7.0)), "");  // 5.1 s later
 }
 
+TEST(FaultJudge, AVehicleSumoInsertsJustAheadInTheEgosLaneCountsAsACutIn) {
+  const road::Road road = test::stadiumRoad();
+  FaultJudge judge;
+  const road::FrenetPoint ego_f = road.toFrenet(geometry::Vec2(51.35, 1.75));
+  // Present from the start 6 m ahead: no cut-in; departing there later (first seen at 3 s): one.
+  judge.observe(0.0, road, ego_f, 1, 10.0, 2.25, {ov("there", 57.35, 1.75, 0.0)}, {1});
+  judge.observe(3.0, road, ego_f, 1, 10.0, 2.25, {ov("there", 57.35, 1.75, 0.0), ov("new", 57.35, 1.75, 0.0)},
+                {1, 1});
+  const geometry::OrientedBox ego_box{geometry::Vec2(51.35, 1.75), 0.0, 2.25, 0.9};
+  EXPECT_EQ(judge.notEgoFault(3.2, ego_box, 10.0, ov("there", 55.0, 1.75, 0.0)), "");
+  EXPECT_EQ(judge.notEgoFault(3.2, ego_box, 10.0, ov("new", 55.0, 1.75, 0.0)),
+            "cut in at t = 3.00 s with a TTC of 0.15 s");
+}
+
 TEST(IncidentWatch, UnscheduledDisappearancesAndJumpsAreIncidents) {
   MetricsRecorder r("s", "p", 1, 10.0, kDt);
   IncidentWatch watch;
