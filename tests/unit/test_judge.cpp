@@ -133,8 +133,7 @@ TEST(FaultJudge, AVehicleSumoInsertsJustAheadInTheEgosLaneCountsAsACutIn) {
   const road::FrenetPoint ego_f = road.toFrenet(geometry::Vec2(51.35, 1.75));
   // Present from the start 6 m ahead: no cut-in; departing there later (first seen at 3 s): one.
   judge.observe(0.0, road, ego_f, 1, 10.0, 2.25, {ov("there", 57.35, 1.75, 0.0)}, {1});
-  judge.observe(3.0, road, ego_f, 1, 10.0, 2.25, {ov("there", 57.35, 1.75, 0.0), ov("new", 57.35, 1.75, 0.0)},
-                {1, 1});
+  judge.observe(3.0, road, ego_f, 1, 10.0, 2.25, {ov("there", 57.35, 1.75, 0.0), ov("new", 57.35, 1.75, 0.0)}, {1, 1});
   const geometry::OrientedBox ego_box{geometry::Vec2(51.35, 1.75), 0.0, 2.25, 0.9};
   EXPECT_EQ(judge.notEgoFault(3.2, ego_box, 10.0, ov("there", 55.0, 1.75, 0.0)), "");
   EXPECT_EQ(judge.notEgoFault(3.2, ego_box, 10.0, ov("new", 55.0, 1.75, 0.0)),
