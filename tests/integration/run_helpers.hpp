@@ -131,6 +131,7 @@ inline nlohmann::json readMetrics(const RunOutput& r) {
 // trace.csv as columns by name.
 struct Trace {
   std::map<std::string, std::vector<double>> col;
+  std::map<std::string, std::vector<std::string>> text;  // the same cells as written (for text columns)
   std::size_t rows = 0;
   const std::vector<double>& operator[](const std::string& c) const { return col.at(c); }
 };
@@ -149,6 +150,7 @@ inline Trace readTrace(const RunOutput& r) {
     for (std::size_t i = 0; i < names.size(); ++i) {
       std::getline(ls, cell, ',');
       t.col[names[i]].push_back(cell.empty() ? std::nan("") : std::strtod(cell.c_str(), nullptr));
+      t.text[names[i]].push_back(cell);
     }
     ++t.rows;
   }

@@ -2,8 +2,7 @@
 // light at B1, priority junctions elsewhere and random trips; the ego enters from the command line.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -20,25 +19,10 @@ struct HoldRow {
 };
 
 std::vector<HoldRow> holdRows(const RunOutput& r) {
-  std::ifstream in(r.out_dir / "trace.csv");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
-  std::vector<HoldRow> rows;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
-    cells.resize(names.size());
-    HoldRow row;
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      if (names[i] == "hold") row.hold = cells[i];
-      if (names[i] == "hold_m" && !cells[i].empty()) row.hold_m = std::stod(cells[i]);
-      if (names[i] == "v_mps") row.v_mps = std::stod(cells[i]);
-    }
-    rows.push_back(row);
+  const Trace t = readTrace(r);
+  std::vector<HoldRow> rows(t.rows);
+  for (std::size_t i = 0; i < t.rows; ++i) {
+    rows[i] = {t.text.at("hold")[i], std::isnan(t["hold_m"][i]) ? 0.0 : t["hold_m"][i], t["v_mps"][i]};
   }
   return rows;
 }
