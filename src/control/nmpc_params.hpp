@@ -22,7 +22,7 @@ struct NmpcParams {
   // On the change of the input between successive intervals, and from the input applied last to u_0: a
   // tracker that re-solves every period from a noisy, lagging measurement otherwise moves its input to and
   // fro to chase the residuals.
-  double w_accel_change = 10.0;       // [1/(m/s^2)^2]
+  double w_accel_change = 15.0;       // [1/(m/s^2)^2]
   double w_steer_rate_change = 10.0;  // [1/(rad/s)^2]
   // The lateral acceleration the tracker may steer to (v^2 tan(delta) / L), below the vehicle's limit: the
   // plans keep the PF planner's comfort limit (3.8 m/s^2), and the tracker's corrections stay near it, with

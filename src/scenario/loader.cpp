@@ -625,6 +625,7 @@ planner::PfParams parsePf(const Field& f, const model::VehicleLimits& vehicle) {
       number("lateral_accel_fraction", Range::positive().atMost(1.0), p.lateral_accel_fraction),
       number("cost_sigma_preferred_lane_m", Range::positive(), p.cost_sigma_preferred_lane_m),
       number("cost_mode_change", Range::nonNegative(), p.cost_mode_change),
+      number("cost_overtake_preference", Range::nonNegative().atMost(1.0), p.cost_overtake_preference),
       // A weight, not a probability: the current mode's weight is multiplied by 1 + mode_keep_prob.
       number("mode_keep_prob", Range::nonNegative().atMost(10.0), p.mode_keep_prob),
       key("margins", [&](const Field& v) { p.margins = parseMargins(v, p.margins); }),

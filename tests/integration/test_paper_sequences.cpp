@@ -30,10 +30,12 @@ double fcdSpeedAt(const std::vector<std::pair<double, double>>& speeds, double t
 }
 
 TEST(PaperSequences, Fig3OvertakingTheStandstillOv) {
-  // Sec. V-A, Fig. 3: ov_a, ahead in the inner lane, brakes to standstill at t = 20 s (3 m/s^2 from
-  // 11 m/s: stopped by 23.7 s). The ego changes lane before reaching it, passes it while it stands, and
-  // changes back to the inner (preferred) lane.
-  const RunOutput r = runPfdrive("run " + scenario("overtaking_standstill.yaml") + " --duration 35", "paper_fig3");
+  // Sec. V-A, Fig. 3: the ego follows ov_a, ahead in the inner lane within 1 m/s of the ego's nominal speed
+  // (not worth passing), which brakes to standstill at t = 20 s (3 m/s^2 from 13.5 m/s: stopped by 24.5 s).
+  // The ego changes lane before reaching it, passes it while it stands, and changes back to the inner
+  // (preferred) lane.
+  const RunOutput r =
+      runPfdrive("run " + (kSourceRoot / "tests/data/scenarios/fig3_standstill.yaml").string(), "paper_fig3");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::vector<eval::Event> e = eval::readEventsCsv(r.out_dir / "events.csv");
   const std::string listing = slurp(r.out_dir / "events.csv");
@@ -51,6 +53,20 @@ TEST(PaperSequences, Fig3OvertakingTheStandstillOv) {
   const auto m = readMetrics(r);
   EXPECT_EQ(m["collisions"], 0);
   EXPECT_EQ(m["road_departures"], 0);
+}
+
+TEST(PaperSequences, AnOvThreeMetresPerSecondSlowerIsPassedWhileItDrives) {
+  // overtaking_standstill: ov_a drives at 11 m/s, 3 m/s below the ego's nominal speed, until its stop at
+  // t = 20 s. Following it costs ((14 - 11) / 1.5)^2 = 4 per second; the outer lane a quarter of
+  // (3.5 / 2)^2 while passing: the ego passes it before it stops.
+  const RunOutput r = runPfdrive("run " + scenario("overtaking_standstill.yaml") + " --duration 35", "paper_pass");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<eval::Event> e = eval::readEventsCsv(r.out_dir / "events.csv");
+  const std::string listing = slurp(r.out_dir / "events.csv");
+  const auto seq = eval::findInOrder(e, {{EventKind::kLaneChange, "ov_a", 1, 0}, {EventKind::kPassed, "ov_a"}});
+  ASSERT_TRUE(seq.has_value()) << listing;
+  EXPECT_LT(e[(*seq)[0]].t_s, 20.0) << listing;
+  EXPECT_EQ(readMetrics(r)["collisions"], 0);
 }
 
 TEST(PaperSequences, Fig4TrafficJamFollowsChangesLaneOvertakesAndReturns) {

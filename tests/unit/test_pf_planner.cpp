@@ -226,6 +226,64 @@ TEST_F(PfPlannerTest, SlowOvAheadInThePreferredLaneIsOvertakenInTheOtherLane) {
   EXPECT_LT(finalOffset(r.trajectory), 1.5);
 }
 
+// The cost C of one step for an ego in lane 0 at v_nom, the preferred lane 1 beside it, among `ovs`: with
+// no speed error and no gap term it is T_s times the preferred lane's term alone.
+class PassingCostTest : public PfPlannerTest {
+ protected:
+  double stageAmong(const std::vector<ObstacleState>& ovs) {
+    const auto s = sets(ovs);
+    ObstacleFrenet of;
+    of.build(road, s);
+    const TrajectoryCost cost(params, params.step_s, vehicle);
+    return cost.stage(egoAt(45, 0, params.nominal_speed_mps), 0, road, of, 1, params.nominal_speed_mps);
+  }
+};
+
+TEST_F(PassingCostTest, PreferredLaneWeighsLessWhileASlowerLeaderIsInIt) {
+  // (3.5 / 2)^2 T_s with the preferred lane free; cost_overtake_preference times that while an OV at
+  // 12 m/s leads in it 30 m ahead (reach: d_min 22 m + 3 s at 14 m/s = 64 m).
+  const double free = stageAmong({});
+  EXPECT_NEAR(free, params.step_s * std::pow(3.5 / params.cost_sigma_preferred_lane_m, 2), 1e-3);
+  EXPECT_NEAR(stageAmong({ov("slow", 75, 1, 12.0)}), params.cost_overtake_preference * free, 1e-6);
+}
+
+TEST_F(PassingCostTest, NoPassingWithoutASlowerVehicleAheadInThePreferredLaneWithinReach) {
+  const double free = stageAmong({});
+  EXPECT_NEAR(stageAmong({ov("as_fast", 75, 1, 13.5)}), free, 1e-6);  // not 1 m/s slower than v_nom
+  EXPECT_NEAR(stageAmong({ov("far", 45 + 80, 1, 6.0)}), free, 1e-6);  // beyond d_min + 3 s of driving
+  EXPECT_NEAR(stageAmong({ov("behind", 20, 1, 6.0)}), free, 1e-6);    // passed already
+  // A leader braking (predicted from its estimated deceleration): C prices the stop behind it, no pass.
+  ObstacleState braking = ov("braking", 75, 1, 12.0);
+  braking.accel_mps2 = -3.0;
+  EXPECT_NEAR(stageAmong({braking}), free, 1e-6);
+  // A box across both lanes (a stop wall) leads in every lane: there is nothing to pass.
+  ObstacleState wall = ov("wall", 75, 1, 0.0);
+  wall.centre.y() = 0.0;
+  wall.width_m = 8.0;
+  wall.length_m = 1.0;
+  EXPECT_NEAR(stageAmong({wall}), free, 1e-6);
+}
+
+TEST_F(PfPlannerTest, ALeaderTwoMetresPerSecondSlowerIsPassedAndFollowedWithoutThePassingWeight) {
+  // In the preferred lane at 12 m/s, 30 m behind a leader at 12 m/s, the outer lane free. Following costs
+  // ((14 - 12) / 1.5)^2 = 1.8 per second; the outer lane (3.5 / 2)^2 = 3.1 at full weight, which keeps the
+  // ego behind, and a quarter of that while passing, which takes it out.
+  const auto s = sets({ov("leader", 45 + 30, 1, 12.0)});
+  PfPlanner passing(params, vehicle, 4);
+  const PlanResult r = passing.plan(problem(egoAt(45, 1, 12.0), s));
+  EXPECT_EQ(r.status, PlanStatus::kOk);
+  EXPECT_EQ(r.mode, Mode::kChangeRight);
+  EXPECT_LT(finalOffset(r.trajectory), 1.5);
+
+  PfParams keep = params;
+  keep.cost_overtake_preference = 1.0;
+  PfPlanner following(keep, vehicle, 4);
+  const PlanResult f = following.plan(problem(egoAt(45, 1, 12.0), s));
+  EXPECT_EQ(f.status, PlanStatus::kOk);
+  EXPECT_NE(f.mode, Mode::kChangeRight);
+  EXPECT_GT(finalOffset(f.trajectory), 3.0);
+}
+
 // Three lanes, the middle one (1) preferred: on the bottom straight lane i runs along y = (i - 1) 3.5 and
 // its offset from the reference (lane 0) is 3.5 i.
 class PfPlannerThreeLanes : public PfPlannerTest {

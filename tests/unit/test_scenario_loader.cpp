@@ -106,6 +106,7 @@ ego:
       lateral_accel_fraction: 0.5
       cost_sigma_preferred_lane_m: 2.5
       cost_mode_change: 3
+      cost_overtake_preference: 0.5
       mode_keep_prob: 0.6
       margins: {road_m: 0.2, obstacle_m: 0.5}
       lane_entry: {enabled: false, ov_decel_mps2: 5, reaction_s: 0.5, commit_s: 1, follower_reaction_s: 0.8,
@@ -163,6 +164,7 @@ void expectSamePf(const planner::PfParams& a, const planner::PfParams& b) {
   EXPECT_DOUBLE_EQ(a.lateral_accel_fraction, b.lateral_accel_fraction);
   EXPECT_DOUBLE_EQ(a.cost_sigma_preferred_lane_m, b.cost_sigma_preferred_lane_m);
   EXPECT_DOUBLE_EQ(a.cost_mode_change, b.cost_mode_change);
+  EXPECT_DOUBLE_EQ(a.cost_overtake_preference, b.cost_overtake_preference);
   EXPECT_DOUBLE_EQ(a.mode_keep_prob, b.mode_keep_prob);
   EXPECT_DOUBLE_EQ(a.margins.road_m, b.margins.road_m);
   EXPECT_DOUBLE_EQ(a.margins.obstacle_m, b.margins.obstacle_m);
@@ -313,6 +315,7 @@ TEST(ParseScenario, FullScenarioSetsEveryPfAndPredictionField) {
   expected.lateral_accel_fraction = 0.5;
   expected.cost_sigma_preferred_lane_m = 2.5;
   expected.cost_mode_change = 3.0;
+  expected.cost_overtake_preference = 0.5;
   expected.mode_keep_prob = 0.6;
   expected.margins.road_m = 0.2;
   expected.margins.obstacle_m = 0.5;

@@ -58,14 +58,40 @@ double TrajectoryCost::laneEndUrgency(const road::Road& road, const road::Frenet
   return 1.0 + p_.cost_lane_end_weight * urgency;
 }
 
+bool TrajectoryCost::passingSlowerLeader(const road::Road& road, const road::FrenetPoint& f, double v, int kk,
+                                         const ObstacleFrenet& of, int preferred_lane, double v_nom) const {
+  constexpr double kSlowerByMps = 1.0;
+  constexpr double kReachTimeS = 3.0;
+  constexpr double kBrakingMps2 = 1.0;
+  const double reach = safetyDistance(v) + kReachTimeS * std::max(v, v_nom);
+  for (int o = 0; o < of.count; ++o) {
+    const std::size_t oi = static_cast<std::size_t>(kk) * of.count + o;
+    if (of.speed[oi] >= v_nom - kSlowerByMps) continue;
+    // A leader braking is no car to pass for speed (C prices the stop behind it as it is): one predicted
+    // slower at step kk (at least the next step) than now by more than kBrakingMps2 over the time between.
+    const int kb = std::min(std::max(kk, 1), of.steps - 1);
+    if (of.speed[o] - of.speed[static_cast<std::size_t>(kb) * of.count + o] > kBrakingMps2 * step_s_ * kb) continue;
+    const double ahead = road.deltaS(of.s[oi], f.s);
+    if (ahead <= 0.0 || ahead > reach) continue;
+    if (road.nearestLane(of.s[oi], of.d[oi]) != preferred_lane) continue;
+    if (2.0 * of.half_width[oi] >= road.laneWidth(of.s[oi], preferred_lane)) continue;
+    return true;
+  }
+  return false;
+}
+
 double TrajectoryCost::stage(const model::State& x, int k, const road::Road& road, const ObstacleFrenet& of,
                              int preferred_lane, double v_nom) const {
   const road::FrenetPoint f = road.toFrenet(egoBox(x, g_).centre);
   const double ev = (x[model::kVx] - v_nom) / p_.sigma_speed_mps;
   const double ed = (f.d - road.laneOffset(f.s, preferred_lane)) / p_.cost_sigma_preferred_lane_m;
-  double c = ev * ev + ed * ed * laneEndUrgency(road, f, x[model::kVx]);
+  double c = ev * ev;
+  double preference = 1.0;
   if (of.steps > 0) {
     const int kk = std::clamp(k, 0, of.steps - 1);
+    if (passingSlowerLeader(road, f, x[model::kVx], kk, of, preferred_lane, v_nom)) {
+      preference = p_.cost_overtake_preference;
+    }
     const double d_min = safetyDistance(x[model::kVx]);
     for (int o = 0; o < of.count; ++o) {
       const std::size_t oi = static_cast<std::size_t>(kk) * of.count + o;
@@ -75,6 +101,8 @@ double TrajectoryCost::stage(const model::State& x, int k, const road::Road& roa
       c += eg * eg;
     }
   }
+  // The lane-end urgency u_k - 1 comes on top of the (possibly scaled) preference.
+  c += ed * ed * (preference + laneEndUrgency(road, f, x[model::kVx]) - 1.0);
   return step_s_ * c;
 }
 

@@ -7,6 +7,11 @@
 // with g of eq. (9) (safetyTermFrenet) and d_pref the preferred lane's centre. u_k = 1 + w (1 - run / need)
 // while the ego's lane ends within need = laneRunNeeded(v) (run: how far it goes on), else 1: out of a lane
 // that is running out (an acceleration lane, a lane drop) the preferred lane weighs up to 1 + w times more.
+// While an OV slower than v_nom - 1 leads the ego in the preferred lane, within d_min + 3 s of driving, the
+// preferred lane's term is scaled by cost_overtake_preference (keep to the preferred lane except to pass; not
+// past a leader that brakes):
+// with a scale of 1 the ego follows any leader that costs less than being out of the lane, (3.5 / 2)^2 =
+// 3.1 per second against ((v_nom - v_lead) / 1.5)^2, which holds it behind a leader 2.6 m/s slower.
 #include <vector>
 
 #include "model/vehicle_model.hpp"
@@ -28,6 +33,7 @@ struct CostParams {
   double cost_sigma_preferred_lane_m = 2.0;  // C only: deviation from the preferred lane's centre
   double cost_mode_change = 2.0;             // C only: added once per change of mode along a branch
   double cost_lane_end_weight = 10.0;        // C only: w of u_k above
+  double cost_overtake_preference = 0.25;    // C only: the preferred lane's weight while passing a slower leader
 };
 
 // Per-OV quantities along the road at each step of the obstacle sets, computed once per cycle.
@@ -67,6 +73,11 @@ class TrajectoryCost {
 
   // u_k above, for the body centre at f moving at v.
   double laneEndUrgency(const road::Road& road, const road::FrenetPoint& f, double v) const;
+  // Whether a leader slower than v_nom - 1 is in the preferred lane ahead of the body centre at f (moving at
+  // v) at obstacle step kk, within d_min + 3 s of driving at max(v, v_nom). A leader braking harder than
+  // 1 m/s^2 there, or a box as wide as a lane (a stop wall across the road), is no vehicle to pass.
+  bool passingSlowerLeader(const road::Road& road, const road::FrenetPoint& f, double v, int kk,
+                           const ObstacleFrenet& of, int preferred_lane, double v_nom) const;
 
  private:
   CostParams p_;
