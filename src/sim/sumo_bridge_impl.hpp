@@ -157,9 +157,25 @@ class BridgeImpl : public SumoBridge {
     std::string to_lane;
     std::string id;  // "<from_lane> -> <to_lane>"
     double length_m = 0.0;
-    std::vector<std::pair<std::string, double>> foe_lanes;  // incoming lanes with right of way, and their lengths
-    std::vector<std::string> internal_foes;                 // junction lanes that cross this link
+    // The incoming lanes with right of way over it and, back to kFoeLookBackM from the junction, the lanes
+    // (and junction lanes) that lead into them: a foe on one is (length - its position + beyond) away.
+    struct FoeLane {
+      std::string lane;
+      double length_m = 0.0;
+      double beyond_m = 0.0;  // from the lane's end to the junction's stop line
+    };
+    std::vector<FoeLane> foe_lanes;
+    std::vector<std::string> internal_foes;  // junction lanes that cross this link
   };
+  // How far back from a junction the foes on its incoming lanes are looked for: on a net of short edges
+  // (OSM) the incoming lane alone is a few metres, and a foe on the edge before it arrives within seconds.
+  static constexpr double kFoeLookBackM = 100.0;
+  // SUMO's lanes by the lane each of their links leads into (with the junction lane it goes through),
+  // made on first use.
+  std::unordered_map<std::string, std::vector<std::pair<std::string, std::string>>> incoming_;
+  bool incoming_known_ = false;
+  const std::vector<std::pair<std::string, std::string>>& incomingLanes(const std::string& lane);
+  void addFoeLanes(JunctionLink& link, const std::string& lane, double beyond_m, int depth);
   // Per edge of circuit_ and SUMO lane index: the lane's link into the next edge (none: no link), made on first use.
   std::vector<std::vector<std::optional<JunctionLink>>> junction_links_;
   std::vector<std::vector<bool>> junction_links_known_;
@@ -768,7 +784,7 @@ const typename BridgeImpl<Api>::JunctionLink* BridgeImpl<Api>::junctionLink(int 
     link->length_m = c.length;
     for (const std::string& foe :
          detail::sumoCall("Lane.getFoes", [&] { return Api::Lane::getFoes(from, c.approachedLane); })) {
-      link->foe_lanes.emplace_back(foe, detail::sumoCall("Lane.getLength", [&] { return Api::Lane::getLength(foe); }));
+      addFoeLanes(*link, foe, 0.0, 0);
     }
     if (!c.approachedInternal.empty()) {
       link->internal_foes =
@@ -777,6 +793,45 @@ const typename BridgeImpl<Api>::JunctionLink* BridgeImpl<Api>::junctionLink(int 
     break;
   }
   return links[i] ? &*links[i] : nullptr;
+}
+
+template <class Api>
+const std::vector<std::pair<std::string, std::string>>& BridgeImpl<Api>::incomingLanes(const std::string& lane) {
+  if (!incoming_known_) {
+    incoming_known_ = true;
+    for (const std::string& edge : detail::sumoCall("Edge.getIDList", [] { return Api::Edge::getIDList(); })) {
+      if (!edge.empty() && edge[0] == ':') continue;
+      const int lanes = detail::sumoCall("Edge.getLaneNumber", [&] { return Api::Edge::getLaneNumber(edge); });
+      for (int i = 0; i < lanes; ++i) {
+        const std::string from = edge + "_" + std::to_string(i);
+        for (const auto& c : detail::sumoCall("Lane.getLinks", [&] { return Api::Lane::getLinks(from); })) {
+          incoming_[c.approachedLane].emplace_back(from, c.approachedInternal);
+        }
+      }
+    }
+  }
+  static const std::vector<std::pair<std::string, std::string>> kNone;
+  const auto it = incoming_.find(lane);
+  return it == incoming_.end() ? kNone : it->second;
+}
+
+template <class Api>
+void BridgeImpl<Api>::addFoeLanes(JunctionLink& link, const std::string& lane, double beyond_m, int depth) {
+  constexpr int kMaxDepth = 8;
+  const double length = detail::sumoCall("Lane.getLength", [&] { return Api::Lane::getLength(lane); });
+  link.foe_lanes.push_back({lane, length, beyond_m});
+  const double reach = beyond_m + length;
+  if (reach >= kFoeLookBackM || depth >= kMaxDepth) return;
+  // A copy: the look-up may build the map.
+  const std::vector<std::pair<std::string, std::string>> upstream = incomingLanes(lane);
+  for (const auto& [from, via] : upstream) {
+    double via_length = 0.0;
+    if (!via.empty()) {
+      via_length = detail::sumoCall("Lane.getLength", [&] { return Api::Lane::getLength(via); });
+      link.foe_lanes.push_back({via, via_length, reach});
+    }
+    addFoeLanes(link, from, reach + via_length, depth + 1);
+  }
 }
 
 template <class Api>
@@ -808,20 +863,20 @@ void BridgeImpl<Api>::junctionsAhead(const road::Road& road, double s_m, int lan
       if (c.approachedLane == link->to_lane && !c.state.empty()) j.state = c.state.front();
     }
     if (j.state == 'G' || j.state == 'M' || j.state == 'O') continue;
-    const auto add_foes = [&](const std::string& on, double lane_length, bool inside) {
+    const auto add_foes = [&](const std::string& on, double lane_length, double beyond, bool inside) {
       for (const std::string& id :
            detail::sumoCall("Lane.getLastStepVehicleIDs", [&] { return Api::Lane::getLastStepVehicleIDs(on); })) {
         if (id == ego_id_) continue;
         detail::sumoCall(
             [&] { return "reading " + id; },
             [&] {
-              j.foes.push_back({inside ? 0.0 : std::max(lane_length - Api::Vehicle::getLanePosition(id), 0.0),
+              j.foes.push_back({inside ? 0.0 : std::max(lane_length - Api::Vehicle::getLanePosition(id), 0.0) + beyond,
                                 Api::Vehicle::getSpeed(id), Api::Vehicle::getLength(id)});
             });
       }
     };
-    for (const auto& [foe_lane, length] : link->foe_lanes) add_foes(foe_lane, length, false);
-    for (const std::string& internal : link->internal_foes) add_foes(internal, 0.0, true);
+    for (const auto& foe : link->foe_lanes) add_foes(foe.lane, foe.length_m, foe.beyond_m, false);
+    for (const std::string& internal : link->internal_foes) add_foes(internal, 0.0, 0.0, true);
   }
 }
 

@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <regex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "integration/run_helpers.hpp"
@@ -72,6 +76,48 @@ TEST(Junctions, ARedLightHoldsTheEgoShortOfTheStopLineUntilItTurnsGreen) {
   const RunOutput off = runPfdrive("run " + testData("junctions/grid3_no_rules.yaml") + " -q", "junction_red_off");
   ASSERT_EQ(off.exit_code, 0) << off.output;
   for (const HoldRow& row : holdRows(off)) EXPECT_TRUE(row.hold.empty());
+}
+
+// The hardest braking of any vehicle but the ego in fcd.xml, from its speeds step to step [m/s^2, <= 0].
+double hardestOvBraking(const RunOutput& r) {
+  std::ifstream in(r.out_dir / "fcd.xml");
+  const std::regex ts(R"re(<timestep time="([0-9.]+)")re");
+  const std::regex veh(R"re(<vehicle id="([^"]+)"[^>]* speed="([0-9.\-]+)")re");
+  std::map<std::string, std::pair<double, double>> last;  // id -> (time, speed)
+  double time = 0.0, hardest = 0.0;
+  std::smatch m;
+  for (std::string line; std::getline(in, line);) {
+    if (std::regex_search(line, m, ts)) {
+      time = std::stod(m[1]);
+    } else if (std::regex_search(line, m, veh) && m[1] != "ego") {
+      const double v = std::stod(m[2]);
+      const auto it = last.find(m[1]);
+      if (it != last.end() && time > it->second.first) {
+        hardest = std::min(hardest, (v - it->second.second) / (time - it->second.first));
+      }
+      last[m[1]] = {time, v};
+    }
+  }
+  return hardest;
+}
+
+TEST(Junctions, FoesOnTheEdgesBeforeAShortIncomingLaneAreYieldedTo) {
+  // The ego crosses a major street whose lanes into the junction are 9 m long (junctions 30 m apart),
+  // with a car every 9 s each way at 13.9 m/s. Seen on the incoming lane alone, a foe was a second from the
+  // junction when it first counted: the ego pulled out in front of cars that then braked at SUMO's
+  // emergency deceleration (9 m/s^2). With the foes on the lanes before it, back to 100 m, the ego waits
+  // for a gap, and no car brakes harder than SUMO's ordinary 4.5 m/s^2.
+  for (const int seed : {1, 2}) {
+    const RunOutput r =
+        runPfdrive("run --sumocfg " + testData("junctions/cross_short.sumocfg") +
+                       " --ego-route \"A2B2 B2C2\" --ego-depart 20 --duration 150 -q --seed " + std::to_string(seed),
+                   "junction_short_lanes_" + std::to_string(seed));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto m = readMetrics(r);
+    EXPECT_EQ(m["status"], "arrived") << "seed " << seed;
+    EXPECT_EQ(m["collisions"], 0) << "seed " << seed;
+    EXPECT_GT(hardestOvBraking(r), -4.6) << "seed " << seed;
+  }
 }
 
 }  // namespace

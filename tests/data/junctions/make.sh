@@ -10,3 +10,8 @@ netgenerate --grid --grid.number 3 --grid.length 150 --default.lanenumber 2 --de
   --tls.set B1 --no-turnarounds true --output-file grid3.net.xml --no-warnings true
 python3 "$SUMO_HOME/tools/randomTrips.py" -n grid3.net.xml -o grid3.trips.xml -p 2.5 -e 600 \
   --seed 7 --fringe-factor 5
+# A minor street (row 2, 150 m blocks) across a major one (column B) whose junctions are 30 m apart, so that
+# the major street's lanes between them are 9 m: the foes on it come from the edges before.
+netgenerate --grid --grid.x-number 3 --grid.y-number 5 --grid.x-length 150 --grid.y-length 30 \
+  --default.lanenumber 2 --default.speed 13.89 --no-turnarounds true --output-file cross_short.net.xml \
+  --no-warnings true
