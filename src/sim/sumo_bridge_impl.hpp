@@ -824,13 +824,14 @@ void BridgeImpl<Api>::addFoeLanes(JunctionLink& link, const std::string& lane, d
   if (reach >= kFoeLookBackM || depth >= kMaxDepth) return;
   // A copy: the look-up may build the map.
   const std::vector<std::pair<std::string, std::string>> upstream = incomingLanes(lane);
-  for (const auto& [from, via] : upstream) {
+  for (const auto& entry : upstream) {
+    const std::string& via = entry.second;
     double via_length = 0.0;
     if (!via.empty()) {
       via_length = detail::sumoCall("Lane.getLength", [&] { return Api::Lane::getLength(via); });
       link.foe_lanes.push_back({via, via_length, reach});
     }
-    addFoeLanes(link, from, reach + via_length, depth + 1);
+    addFoeLanes(link, entry.first, reach + via_length, depth + 1);
   }
 }
 
