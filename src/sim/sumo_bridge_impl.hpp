@@ -822,9 +822,7 @@ void BridgeImpl<Api>::addFoeLanes(JunctionLink& link, const std::string& lane, d
   link.foe_lanes.push_back({lane, length, beyond_m});
   const double reach = beyond_m + length;
   if (reach >= kFoeLookBackM || depth >= kMaxDepth) return;
-  // A copy: the look-up may build the map.
-  const std::vector<std::pair<std::string, std::string>> upstream = incomingLanes(lane);
-  for (const auto& entry : upstream) {
+  for (const auto& entry : incomingLanes(lane)) {
     const std::string& via = entry.second;
     double via_length = 0.0;
     if (!via.empty()) {

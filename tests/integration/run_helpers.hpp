@@ -164,13 +164,12 @@ struct FcdRecord {
   std::string lane;
 };
 
-// Vehicle `id` at each SUMO time step of fcd.xml (one <vehicle .../> line per vehicle and step).
-inline std::vector<FcdRecord> fcdRecords(const RunOutput& r, const std::string& id) {
+// Every vehicle at each SUMO time step of fcd.xml (one <vehicle .../> line per vehicle and step), by id.
+inline std::map<std::string, std::vector<FcdRecord>> fcdRecordsById(const RunOutput& r) {
   std::ifstream in(r.out_dir / "fcd.xml");
-  std::vector<FcdRecord> out;
+  std::map<std::string, std::vector<FcdRecord>> out;
   const std::regex ts(R"(<timestep time="([0-9.]+)\")");
-  const std::regex veh("<vehicle id=\"" + std::regex_replace(id, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
-                       "\"[^>]* speed=\"([0-9.\\-]+)\"");
+  const std::regex veh(R"re(<vehicle id="([^"]+)"[^>]* speed="([0-9.\-]+)")re");
   const std::regex lane(R"( lane="([^"]*)\")");
   double time = 0.0;
   std::smatch m;
@@ -178,12 +177,20 @@ inline std::vector<FcdRecord> fcdRecords(const RunOutput& r, const std::string& 
     if (std::regex_search(line, m, ts)) {
       time = std::stod(m[1]);
     } else if (std::regex_search(line, m, veh)) {
-      FcdRecord rec{time, std::stod(m[1]), ""};
+      std::vector<FcdRecord>& records = out[m[1]];
+      FcdRecord rec{time, std::stod(m[2]), ""};
       if (std::regex_search(line, m, lane)) rec.lane = m[1];
-      out.push_back(std::move(rec));
+      records.push_back(std::move(rec));
     }
   }
   return out;
+}
+
+// Vehicle `id` at each SUMO time step of fcd.xml.
+inline std::vector<FcdRecord> fcdRecords(const RunOutput& r, const std::string& id) {
+  std::map<std::string, std::vector<FcdRecord>> all = fcdRecordsById(r);
+  const auto it = all.find(id);
+  return it == all.end() ? std::vector<FcdRecord>{} : std::move(it->second);
 }
 
 // Speed of vehicle `id` at each SUMO time step of fcd.xml: (time, speed).

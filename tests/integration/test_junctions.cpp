@@ -3,9 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <map>
-#include <regex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -80,22 +77,12 @@ TEST(Junctions, ARedLightHoldsTheEgoShortOfTheStopLineUntilItTurnsGreen) {
 
 // The hardest braking of any vehicle but the ego in fcd.xml, from its speeds step to step [m/s^2, <= 0].
 double hardestOvBraking(const RunOutput& r) {
-  std::ifstream in(r.out_dir / "fcd.xml");
-  const std::regex ts(R"re(<timestep time="([0-9.]+)")re");
-  const std::regex veh(R"re(<vehicle id="([^"]+)"[^>]* speed="([0-9.\-]+)")re");
-  std::map<std::string, std::pair<double, double>> last;  // id -> (time, speed)
-  double time = 0.0, hardest = 0.0;
-  std::smatch m;
-  for (std::string line; std::getline(in, line);) {
-    if (std::regex_search(line, m, ts)) {
-      time = std::stod(m[1]);
-    } else if (std::regex_search(line, m, veh) && m[1] != "ego") {
-      const double v = std::stod(m[2]);
-      const auto it = last.find(m[1]);
-      if (it != last.end() && time > it->second.first) {
-        hardest = std::min(hardest, (v - it->second.second) / (time - it->second.first));
-      }
-      last[m[1]] = {time, v};
+  double hardest = 0.0;
+  for (const auto& [id, records] : fcdRecordsById(r)) {
+    if (id == "ego") continue;
+    for (std::size_t i = 1; i < records.size(); ++i) {
+      const double dt = records[i].time - records[i - 1].time;
+      if (dt > 0.0) hardest = std::min(hardest, (records[i].speed - records[i - 1].speed) / dt);
     }
   }
   return hardest;
