@@ -19,13 +19,15 @@
 // q_k = p(y_k | x_k) q_k-1: the weights stay the likelihood of the requirements. Sampling the inputs
 // blindly in the box (2) wastes almost every particle on a road 7 m wide.
 //
-// Memory: particles are struct-of-arrays over N, histories are (T+1) x N, all sized once in Workspace
-// and reused; a call allocates nothing.
+// Memory: particles are struct-of-arrays over N (particles.hpp), histories are (T+1) x N, all sized once and
+// reused; a call allocates nothing.
 #include <random>
 #include <vector>
 
 #include "model/vehicle_model.hpp"
 #include "planner/common/cost.hpp"
+#include "planner/pf/fast_noise.hpp"
+#include "planner/pf/particles.hpp"
 #include "planner/pf/pf_params.hpp"
 #include "planner/planner.hpp"
 #include "prediction/prediction.hpp"
@@ -77,6 +79,8 @@ class PfKernel {
   double requirementDistance(double speed_error, double lateral_error, const double* g, int m) const;
 
  private:
+  struct CallContext;  // what a call fixes before its first step (pf_kernel.cpp)
+
   PfParams p_;
   model::VehicleParams vehicle_;
   double lateral_reserve_mps2_;
@@ -84,24 +88,39 @@ class PfKernel {
   int n_ = 0;
   int cap_steps_ = 0;
   int last_steps_ = 0;
-  // Current particles (struct-of-arrays): state, cos/sin of the heading, the body centre's road frame
-  // (s, d, normal), the last step's acceleration, the proposal noise on a and delta_dot (in units of sigma),
-  // weight, and the last step's requirement distance.
-  std::vector<double> px_, py_, psi_, v_, delta_, cos_, sin_, fs_, fd_, fnx_, fny_, a_, na_, ndd_, w_, dist_;
-  static constexpr int kCarried = 14;  // arrays that resampling copies
-  std::vector<int> hint_;
-  // Histories [k * n + i] and ancestors.
-  std::vector<double> hx_, hy_, hpsi_, hv_, hdelta_, ha_, hdd_;
+  Particles particles_;
+  Particles scratch_;  // resampling's gather target
+  // Per step, not resampled: the input each particle applies and the speed its leader allows (from the
+  // proposal), its weight, and its requirement distance.
+  std::vector<double> ua_, udd_, v_allowed_, w_, dist_;
+  // Histories [k * n + i] of what plots and the MMSE read (rear axle, inputs), and the ancestors.
+  std::vector<double> hx_, hy_, ha_, hdd_;
   std::vector<int> anc_;
   std::vector<int> scratch_idx_;
-  std::vector<double> scratch_[kCarried];
-  std::vector<int> lineage_;
   std::vector<double> gbuf_;
   std::vector<double> curve_cap_;  // per call: the speed cap of tight curves ahead, every kCapStepM
 
   std::size_t idx(int k, int i) const { return static_cast<std::size_t>(k) * n_ + i; }
   void ensureCapacity(int steps, int m);
+
+  // Algorithm 2's stages. Each loops over the particles.
+  CallContext setUp(const PfCallInput& in, const road::Road& road, int steps);
+  void initialise(const PfCallInput& in, const CallContext& c, FastNoise& noise);
+  // Eq. (14): each particle's input from the feedback law and the correlated noise.
+  void propose(const PfCallInput& in, const CallContext& c, int k, const road::Road& road, const ObstacleFrenet& of,
+               int m, FastNoise& noise);
+  // Eq. (1): the model step, the heading's cos and sin, the histories, the body centre's road frame.
+  void propagate(const CallContext& c, int k, const road::Road& road);
+  // Eqs. (15)-(16): the requirement distance of each live particle, zero weight on violation; returns the
+  // smallest distance (infinite when none is left).
+  double weigh(const PfCallInput& in, const CallContext& c, int k, const road::Road& road,
+               const prediction::ObstacleSets& obstacles, const ObstacleFrenet& of, int m);
+  // Algorithm 2, lines 8-16: the weights normalised (false when they all vanished), resampled at N_eff <=
+  // gamma N; the ancestors of step k + 1.
+  bool normaliseAndResample(double min_dist, int k, PfCallResult& out, std::mt19937_64& rng);
   void resample(std::mt19937_64& rng);
+  // Eq. (17): the MMSE input sequence, simulated through the model.
+  void mmse(const PfCallInput& in, int steps, PfCallResult& out) const;
 };
 
 }  // namespace pfdrive::planner

@@ -1,0 +1,52 @@
+#pragma once
+// The particles of Algorithm 2: struct-of-arrays over N, every field declared once in Particles::Field.
+// Sizing and resampling loop over the fields, so a field added here is resampled with the others.
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace pfdrive::planner {
+
+struct Particles {
+  enum Field : int {
+    kX,               // rear axle [m]
+    kY,               // rear axle [m]
+    kPsi,             // heading [rad]
+    kV,               // speed [m/s]
+    kDelta,           // steering angle [rad]
+    kCosPsi,          // cos of the heading
+    kSinPsi,          // sin of the heading
+    kS,               // the body centre's arc length along the road [m]
+    kD,               // the body centre's offset across the road [m]
+    kNx,              // the road's normal at s (unit, x)
+    kNy,              // the road's normal at s (unit, y)
+    kAccel,           // the last step's acceleration [m/s^2]
+    kNoiseAccel,      // the proposal noise on a, in units of sigma_accel (AR(1) across steps)
+    kNoiseSteerRate,  // the proposal noise on delta_dot, in units of sigma_steer_rate
+    kFieldCount
+  };
+
+  std::array<std::vector<double>, kFieldCount> field;
+  std::vector<int> road_hint;  // the road's cell of the last Frenet search (road::Road::toFrenet)
+
+  void resize(int n) {
+    for (auto& f : field) f.resize(static_cast<std::size_t>(n));
+    road_hint.resize(static_cast<std::size_t>(n));
+  }
+  int size() const { return static_cast<int>(road_hint.size()); }
+  double* operator[](Field f) { return field[f].data(); }
+  const double* operator[](Field f) const { return field[f].data(); }
+
+  // this[i] = this[from[i]] for every field, through `scratch` (of the same size).
+  void gather(const int* from, Particles& scratch) {
+    const std::size_t n = road_hint.size();
+    for (int f = 0; f < kFieldCount; ++f) {
+      for (std::size_t i = 0; i < n; ++i) scratch.field[f][i] = field[f][static_cast<std::size_t>(from[i])];
+    }
+    for (std::size_t i = 0; i < n; ++i) scratch.road_hint[i] = road_hint[static_cast<std::size_t>(from[i])];
+    field.swap(scratch.field);
+    road_hint.swap(scratch.road_hint);
+  }
+};
+
+}  // namespace pfdrive::planner
