@@ -14,6 +14,8 @@ A run directory (written by `pfdrive run`) gives:
                     with the ego's lane changes and the OVs' speed changes and stops marked.
 A bench directory (results.csv and runs/) gives:
   bench_summary.png per scenario and planner: mean speed, min gap, collisions, lane changes, plan time p50.
+  budget_curves.png of a budget sweep (bench --budgets): per scenario, success rate, cost C and min TTC
+                    against the compute time per cycle, one line per planner through its budgets.
 
 Inputs: trace.csv (required), fcd.xml (required), plans.csv and particles.csv (optional), scenario.yaml
 (optional: vehicle size), the SUMO net (--net, a *.net.xml in DIR, the net named in fcd.xml's header, or
@@ -705,6 +707,9 @@ def plot_bench(path, results_path):
     rows, total = read_bench_results(results_path)
     if not rows:
         raise InputError(f"{results_path}: no finished runs")
+    for r in rows:  # a budget sweep: each budget a planner of its own here
+        if r.get("run_budget"):
+            r["run_planner"] = f"{r['run_planner']} @ {r['run_budget']}"
     scenarios = sorted({r["run_scenario"] for r in rows})
     planners = sorted({r["run_planner"] for r in rows})
     colors = plt.get_cmap("tab10")
@@ -741,6 +746,69 @@ def plot_bench(path, results_path):
     legend_ax.text(0.5, 0.08, f"{len(rows)} runs plotted, {total - len(rows)} failed runs left out\n"
                    "bar = mean, whisker = min..max", ha="center", transform=legend_ax.transAxes)
     fig.suptitle(f"Bench summary: {results_path.parent.name}", fontsize=FONT_SIZE + 2)
+    save(fig, path)
+
+
+def run_success(row):
+    """As summary.md counts it: expectations met (exit 0), no collision, no road departure."""
+    return row.get("outcome") == "ok" and row.get("collisions") in ("0", "0.0") and \
+        row.get("road_departures") in ("0", "0.0")
+
+
+def has_budget_sweep(results_path):
+    rows, _ = read_bench_results(results_path)
+    return any(r.get("run_budget") for r in rows)
+
+
+def plot_budgets(path, results_path):
+    """The anytime curves of a budget sweep (`pfdrive bench --budgets`): per scenario (a row) the success
+    rate, the mean cost C of the chosen plans and the min TTC against the mean compute time per planning
+    cycle, one line per planner through its budgets (mean over seeds; the budget written at each point)."""
+    rows, total = read_bench_results(results_path)
+    rows = [r for r in rows if r.get("run_budget") and r.get("plan_time_ms_mean")]
+    if not rows:
+        raise InputError(f"{results_path}: no finished run of a budget sweep")
+    scenarios = sorted({r["run_scenario"] for r in rows})
+    planners = sorted({r["run_planner"] for r in rows})
+    colors = plt.get_cmap("tab10")
+    panels = [("success rate [%]", None), ("cost C of the plans (mean)", "plan_cost_mean"),
+              ("min TTC [s]", "ttc_min_s")]
+    fig, axes = plt.subplots(len(scenarios), 3, figsize=(FIG_WIDTH_IN * 1.3, 3.6 * len(scenarios)), squeeze=False)
+    for s_i, scenario in enumerate(scenarios):
+        for p_i, planner in enumerate(planners):
+            mine = [r for r in rows if r["run_scenario"] == scenario and r["run_planner"] == planner]
+            budgets = sorted({float(r["run_budget"]) for r in mine})
+            if not budgets:
+                continue
+            points = []
+            for b in budgets:
+                runs = [r for r in mine if float(r["run_budget"]) == b]
+                t = np.nanmean([bench_value(r, "plan_time_ms_mean", results_path) for r in runs])
+                success = 100.0 * sum(run_success(r) for r in runs) / len(runs)
+                cost = np.array([bench_value(r, "plan_cost_mean", results_path) for r in runs])
+                ttc = np.array([bench_value(r, "ttc_min_s", results_path) for r in runs])
+                points.append((b, t, success, np.nanmean(cost) if np.isfinite(cost).any() else math.nan,
+                               np.nanmin(ttc) if np.isfinite(ttc).any() else math.nan))
+            pts = np.array(points)
+            for c_i, (label, _) in enumerate(panels):
+                ax = axes[s_i][c_i]
+                ax.plot(pts[:, 1], pts[:, 2 + c_i], "o-", color=colors(p_i), label=planner)
+                for b, t, v in zip(pts[:, 0], pts[:, 1], pts[:, 2 + c_i]):
+                    if np.isfinite(v):
+                        ax.annotate(f"{b:g}", (t, v), xytext=(3, 3), textcoords="offset points",
+                                    fontsize=FONT_SIZE - 3, color=colors(p_i))
+        for c_i, (label, _) in enumerate(panels):
+            ax = axes[s_i][c_i]
+            ax.set_xscale("log")
+            ax.set_xlabel("compute time per cycle [ms] (mean)")
+            ax.set_ylabel(label)
+            ax.set_title(f"{scenario}: {label.split(' [')[0]}", fontsize=FONT_SIZE)
+            ax.grid(alpha=0.3, which="both")
+        axes[s_i][0].set_ylim(-5, 105)
+        axes[s_i][0].legend(fontsize=FONT_SIZE - 2, title="planner (budget at each point)",
+                            title_fontsize=FONT_SIZE - 2)
+    fig.suptitle(f"Planners across compute budgets: {results_path.parent.name} ({len(rows)} runs, "
+                 f"{total - len(rows)} left out: failed or not budgeted)", fontsize=FONT_SIZE + 1)
     save(fig, path)
 
 
@@ -798,6 +866,8 @@ def main(argv=None):
         out.mkdir(parents=True, exist_ok=True)
         if (args.dir / "results.csv").is_file() and (args.dir / "runs").is_dir():
             plot_bench(out / "bench_summary.png", args.dir / "results.csv")
+            if has_budget_sweep(args.dir / "results.csv"):
+                plot_budgets(out / "budget_curves.png", args.dir / "results.csv")
         else:
             plot_run(args, out)
     except InputError as e:

@@ -73,11 +73,12 @@ add_custom_command(OUTPUT ${EMBED_CPP}
 
 # The closed loop and the command line.
 add_library(pfdrive_app app/runner.cpp app/closed_loop.cpp app/drivers.cpp app/fault_injection.cpp app/live_view.cpp
-  app/bench.cpp app/sweep.cpp ${EMBED_CPP})
+  app/bench.cpp app/ompl_log.cpp app/sweep.cpp ${EMBED_CPP})
 target_link_libraries(pfdrive_app PUBLIC pfdrive_core pfdrive_scenario pfdrive_driver pfdrive_eval pfdrive_sim
   pfdrive_baselines pfdrive_control
   PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)
 target_compile_options(pfdrive_app PRIVATE ${PFDRIVE_WARNINGS})
+target_compile_definitions(pfdrive_app PUBLIC PFDRIVE_VERSION="${PROJECT_VERSION}")
 
 add_executable(pfdrive app/main.cpp ${PFDRIVE_SANITIZER_SOURCES})
 target_link_libraries(pfdrive PRIVATE pfdrive_app CLI11::CLI11 spdlog::spdlog

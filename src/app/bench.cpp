@@ -16,8 +16,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/ompl_log.hpp"
 #include "app/runner.hpp"
 #include "common/errors.hpp"
+#include "planner/registry.hpp"
 
 namespace pfdrive::app {
 
@@ -89,13 +91,13 @@ std::string meanStd(const std::vector<double>& v, int digits) {
   return buf;
 }
 
-using Group = std::pair<std::string, std::string>;  // scenario, planner
+using Group = std::pair<std::string, std::string>;  // scenario, planner (with "@ <budget>" in a budget sweep)
 
 // The records by scenario and planner, groups in first-seen order.
 std::vector<std::pair<Group, std::vector<const BenchRecord*>>> byGroup(const std::vector<BenchRecord>& records) {
   std::vector<std::pair<Group, std::vector<const BenchRecord*>>> groups;
   for (const BenchRecord& r : records) {
-    const Group key{r.scenario, r.planner};
+    const Group key{r.scenario, r.budget ? r.planner + " @ " + budgetLabel(*r.budget) : r.planner};
     auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == key; });
     if (it == groups.end()) it = groups.insert(groups.end(), {key, {}});
     it->second.push_back(&r);
@@ -123,12 +125,12 @@ void writeResultsCsv(const std::vector<BenchRecord>& records, const fs::path& ou
     }
   }
   std::ofstream csv(out_dir / "results.csv");
-  csv << "run_id,run_scenario,run_planner,run_seed,exit_code,outcome";
+  csv << "run_id,run_scenario,run_planner,run_seed,run_budget,exit_code,outcome";
   for (const auto& c : columns) csv << ',' << csvCell(c);
   csv << '\n';
   for (const BenchRecord& r : records) {
     csv << csvCell(r.id) << ',' << csvCell(r.scenario) << ',' << csvCell(r.planner) << ',' << r.seed << ','
-        << r.exit_code << ',' << r.outcome;
+        << (r.budget ? budgetLabel(*r.budget) : "") << ',' << r.exit_code << ',' << r.outcome;
     std::map<std::string, std::string> f(r.fields.begin(), r.fields.end());
     for (const auto& c : columns) csv << ',' << csvCell(f.count(c) ? f[c] : "");
     csv << '\n';
@@ -223,7 +225,7 @@ std::vector<BenchRecord> collect(const std::vector<fs::path>& dirs) {
     }
   }
   std::sort(out.begin(), out.end(), [](const BenchRecord& a, const BenchRecord& b) {
-    return std::tie(a.scenario, a.planner, a.seed) < std::tie(b.scenario, b.planner, b.seed);
+    return std::tie(a.scenario, a.planner, a.budget, a.seed) < std::tie(b.scenario, b.planner, b.budget, b.seed);
   });
   return out;
 }
@@ -239,6 +241,8 @@ pid_t launch(const BenchOptions& o, const BenchRun& r, const fs::path& run_dir) 
     args.insert(args.end(), {"--duration", buf});
   }
   if (o.budget) args.insert(args.end(), {"--budget", *o.budget});
+  if (r.budget)
+    args.insert(args.end(), {r.budget_is_calls ? "--budget-calls" : "--budget-wall-s", budgetLabel(*r.budget)});
   if (o.controller) args.insert(args.end(), {"--controller", *o.controller});
   if (!o.runner.empty()) args.insert(args.begin(), o.runner.string());
   const pid_t pid = fork();
@@ -282,6 +286,7 @@ std::optional<BenchRecord> readBenchRecord(const fs::path& run_dir) {
   r.scenario = done.value("scenario", "");
   r.planner = done.value("planner", "");
   r.seed = done.value("seed", 0ULL);
+  if (done.contains("budget") && done["budget"].is_number()) r.budget = done["budget"].get<double>();
   r.exit_code = done.value("exit_code", -1);
   r.signal = done.value("signal", 0);
   r.wall_s = done.value("wall_s", 0.0);
@@ -409,6 +414,24 @@ std::vector<std::uint64_t> parseSeeds(const std::string& text) {
   return seeds;
 }
 
+std::vector<double> parseBudgets(const std::string& text) {
+  std::vector<double> budgets;
+  std::stringstream ss(text);
+  for (std::string part; std::getline(ss, part, ',');) {
+    char* end = nullptr;
+    const double b = std::strtod(part.c_str(), &end);
+    if (part.empty() || end != part.c_str() + part.size() || !std::isfinite(b) || b <= 0.0) {
+      throw InputError("--budgets: \"" + text + "\" is not a comma-separated list of positive numbers");
+    }
+    if (std::find(budgets.begin(), budgets.end(), b) != budgets.end()) {
+      throw InputError("--budgets: " + part + " is listed twice");
+    }
+    budgets.push_back(b);
+  }
+  if (budgets.empty()) throw InputError("--budgets: no budget given");
+  return budgets;
+}
+
 std::pair<int, int> parseShard(const std::string& text) {
   int k = 0, n = 0;
   char extra = 0;
@@ -418,12 +441,34 @@ std::pair<int, int> parseShard(const std::string& text) {
   return {k - 1, n};
 }
 
+std::string budgetLabel(double budget) {
+  char buf[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof(buf), "%.*g", digits, budget);
+    if (std::strtod(buf, nullptr) == budget) break;
+  }
+  return buf;
+}
+
 std::vector<BenchRun> planRuns(const BenchOptions& o) {
   std::vector<BenchRun> all;
-  for (const fs::path& sc : o.scenarios) {
+  for (std::size_t i = 0; i < o.scenarios.size(); ++i) {
+    const fs::path& sc = o.scenarios[i];
+    const bool calls = i >= o.budget_counts_calls.size() || o.budget_counts_calls[i];
     for (const std::string& p : o.planners) {
-      for (std::uint64_t seed : o.seeds) {
-        all.push_back({scenarioStem(sc) + "__" + p + "__seed" + std::to_string(seed), sc, p, seed});
+      const planner::PlannerInfo* info = planner::findPlanner(p);
+      if (o.budgets.empty() || (info != nullptr && !info->budgeted)) {
+        for (std::uint64_t seed : o.seeds) {
+          all.push_back(
+              {scenarioStem(sc) + "__" + p + "__seed" + std::to_string(seed), sc, p, seed, std::nullopt, true});
+        }
+        continue;
+      }
+      for (double b : o.budgets) {
+        for (std::uint64_t seed : o.seeds) {
+          all.push_back({scenarioStem(sc) + "__" + p + "__budget" + budgetLabel(b) + "__seed" + std::to_string(seed),
+                         sc, p, seed, b, calls});
+        }
       }
     }
   }
@@ -462,12 +507,41 @@ eval::JunitSuite junitSuite(const std::vector<BenchRecord>& records, const std::
   return suite;
 }
 
+// The setup block of the OMPL log: what the runs were.
+std::string benchSetup(const std::vector<BenchRecord>& records, const BenchOptions& o) {
+  std::vector<std::string> scenarios, planners, budgets;
+  std::vector<std::uint64_t> seeds;
+  const auto add = [](auto& list, const auto& v) {
+    if (std::find(list.begin(), list.end(), v) == list.end()) list.push_back(v);
+  };
+  for (const BenchRecord& r : records) {
+    add(scenarios, r.scenario);
+    add(planners, r.planner);
+    add(seeds, r.seed);
+    if (r.budget) add(budgets, budgetLabel(*r.budget));
+  }
+  const auto join = [](const auto& list) {
+    std::ostringstream s;
+    for (std::size_t i = 0; i < list.size(); ++i) s << (i > 0 ? " " : "") << list[i];
+    return s.str();
+  };
+  std::ostringstream s;
+  s << "pfdrive bench: " << records.size() << " runs\nscenarios: " << join(scenarios)
+    << "\nplanners: " << join(planners) << "\nseeds: " << join(seeds)
+    << "\nbudgets per cycle: " << (budgets.empty() ? "each scenario's" : join(budgets))
+    << "\nbudget mode: " << o.budget.value_or("each scenario's") << "\n";
+  if (o.duration_s) s << "duration: " << *o.duration_s << " s\n";
+  return s.str();
+}
+
 // Writes results.csv, summary.md and the JUnit file, says on stderr what went wrong, returns the exit code.
 int finishBench(const std::vector<BenchRecord>& records, const std::vector<BenchRun>& planned, const BenchOptions& o,
                 const fs::path& runs_dir) {
   const std::vector<std::string> gate =
       o.min_score ? scoreGateFailures(records, *o.min_score) : std::vector<std::string>{};
   writeResults(records, o.out_dir, o.write_summary, o.min_score, gate);
+  writeOmplBenchmarkLog(records, "pfdrive_bench_" + fs::absolute(o.out_dir).lexically_normal().filename().string(),
+                        benchSetup(records, o), o.out_dir / "ompl_benchmark.log");
   if (o.junit) eval::writeJunit(*o.junit, junitSuite(records, planned, o, runs_dir));
   int failed = 0, missed = 0;
   for (const BenchRecord& r : records) {
@@ -547,6 +621,7 @@ int runBench(const BenchOptions& o) {
     d["scenario_file"] = r->scenario.string();
     d["planner"] = r->planner;
     d["seed"] = r->seed;
+    if (r->budget) d["budget"] = *r->budget;
     d["exit_code"] = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     if (WIFSIGNALED(status)) d["signal"] = WTERMSIG(status);
     d["wall_s"] = std::chrono::duration<double>(Clock::now() - started).count();

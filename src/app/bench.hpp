@@ -22,6 +22,10 @@ struct BenchOptions {
   std::filesystem::path out_dir = "bench";
   std::optional<double> duration_s;
   std::optional<std::string> budget;
+  // The budget sweep: every run once per value, in the unit of the run's budget mode (calls per cycle when
+  // deterministic, delta-t [s] in real time). Empty: the scenario's budget.
+  std::vector<double> budgets;
+  std::vector<bool> budget_counts_calls;  // per scenario: its runs' budget mode is deterministic (default: yes)
   std::optional<std::string> controller;
   int shard_index = 0;  // 0-based K-1 of --shard K/N
   int shard_count = 1;
@@ -36,16 +40,19 @@ struct BenchOptions {
 
 // One planned run.
 struct BenchRun {
-  std::string id;  // <scenario>__<planner>__seed<N>
+  std::string id;  // <scenario>__<planner>__seed<N>, or <scenario>__<planner>__budget<B>__seed<N> in a sweep
   std::filesystem::path scenario;
   std::string planner;
   std::uint64_t seed = 0;
+  std::optional<double> budget;  // of the budget sweep
+  bool budget_is_calls = true;   // calls per cycle (deterministic), else delta-t [s] (real time)
 };
 
 // A finished run as the bench directory holds it: runs/<id>/done.json and metrics.json (+ timing.json).
 struct BenchRecord {
   std::string id, scenario, planner, outcome;  // outcome: ok | missed | failed
   std::uint64_t seed = 0;
+  std::optional<double> budget;  // of the budget sweep
   int exit_code = -1;
   int signal = 0;                                           // the signal that killed the run, 0 when none
   double wall_s = 0.0;                                      // the run process's wall-clock seconds (0 when unknown)
@@ -61,6 +68,9 @@ std::string scenarioStem(const std::filesystem::path& file);
 
 // The runs of the sweep in a fixed order, and the share of one shard (index % count == shard).
 std::vector<BenchRun> planRuns(const BenchOptions& o);
+
+// A budget as it appears in run ids, results.csv and the plots: the shortest decimal that reads back exactly.
+std::string budgetLabel(double budget);
 
 // The exit code of `bench` and `sweep`: kExitSimulatorFailure (3) when a run crashed, was killed or could
 // not run (its process did not exit 0 or 1 with a metrics.json, or it never finished), else
@@ -88,6 +98,8 @@ int mergeBench(const std::vector<std::filesystem::path>& dirs, const BenchOption
 
 // "1-20", "1,3,5-7" -> seeds. Throws InputError naming --seeds.
 std::vector<std::uint64_t> parseSeeds(const std::string& text);
+// "3,6,12" or "0.05,0.1" -> budgets, each positive and listed once. Throws InputError naming --budgets.
+std::vector<double> parseBudgets(const std::string& text);
 // "K/N" with 1 <= K <= N. Throws InputError naming --shard.
 std::pair<int, int> parseShard(const std::string& text);
 

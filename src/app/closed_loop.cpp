@@ -40,7 +40,7 @@ scenario::Scenario loadRequested(const RunOptions& options) {
   return scenario::parseScenario(e.scenario_yaml, "<embedded>/scenarios/" + e.scenario_name, ".");
 }
 
-// The scenario the options ask for, with --seed, --duration and --budget applied; the options checked.
+// The scenario the options ask for, with --seed, --duration and the budget applied; the options checked.
 scenario::Scenario configuredScenario(const RunOptions& options) {
   if (options.duration_s && !(std::isfinite(*options.duration_s) && *options.duration_s > 0.0 &&
                               *options.duration_s <= scenario::kMaxDurationS)) {
@@ -64,6 +64,8 @@ scenario::Scenario configuredScenario(const RunOptions& options) {
     scenario::checkRunWork(s, "--duration");
   }
   if (options.budget) s.ego.driver.pf.budget.kind = budgetOption(*options.budget);
+  if (options.budget_calls) scenario::overrideBudgetCalls(s, *options.budget_calls, "--budget-calls");
+  if (options.budget_wall_s) scenario::overrideBudgetWall(s, *options.budget_wall_s, "--budget-wall-s");
   if (!s.ego.sumo_id.empty() && options.ego_depart_s) {
     throw InputError("--ego-depart: not with " + s.ego.sumo_id_key +
                      " (the ego departs when SUMO departs that vehicle)");
@@ -232,8 +234,22 @@ std::string controllerFor(const RunOptions& options, const scenario::Scenario& s
   return controller;
 }
 
-eval::PlannerSummary summarize(const driver::PlannerStats& st) {
+eval::PlannerSummary summarize(const driver::PlannerStats& st, const planner::Budget& budget) {
   eval::PlannerSummary p;
+  for (const planner::BudgetModeInfo& mode : planner::kBudgetModes) {
+    if (mode.kind == budget.kind) p.budget_mode = std::string(mode.name);
+  }
+  p.budget_calls = budget.calls;
+  p.budget_wall_s = budget.wall_s;
+  double plan_time = 0.0;
+  for (double t : st.plan_time_ms) plan_time += t;
+  p.plan_time_mean_ms = st.plan_time_ms.empty() ? 0.0 : plan_time / static_cast<double>(st.plan_time_ms.size());
+  const driver::AnytimeCurve& a = st.anytime;
+  for (std::size_t j = 0; j < a.cycles.size(); ++j) {
+    const double n = a.cycles[j];
+    p.anytime.push_back({static_cast<int>(j) + 1, a.time_ms_sum[j] / n, a.found[j] / n,
+                         a.found[j] > 0 ? a.cost_sum[j] / a.found[j] : std::nan("")});
+  }
   p.planner_cycles = st.cycles;
   p.fallbacks = st.fallbacks;
   p.planner_failures = st.planner_failures;
@@ -603,7 +619,7 @@ eval::RunMetrics ClosedLoop::writeMetrics(const std::string& status, bool with_s
   m.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start_).count();
   if (with_ssm) m.ssm = eval::readSsm(sumo_.ssm_output);
   if (driver_.follower) {
-    m.planner_summary = summarize(driver_.follower->stats());
+    m.planner_summary = summarize(driver_.follower->stats(), s_.ego.driver.pf.budget);
     m.planner_summary->controller = driver_.follower->trackerName();
   }
   writeFileAtomically(out_dir_ / "metrics.json", eval::toJson(m, !repeatable_));

@@ -125,6 +125,8 @@ struct RunArgs {
   std::uint64_t seed = 0;
   double duration = 0.0;
   double ego_depart = 0.0;
+  double budget_calls = 0.0;
+  double budget_wall_s = 0.0;
 };
 
 void addRunCommand(CLI::App& app, RunArgs& a) {
@@ -157,6 +159,12 @@ void addRunCommand(CLI::App& app, RunArgs& a) {
   run->add_option("--budget", a.budget,
                   "Planner budget: " + pfdrive::describedNames(pfdrive::planner::kBudgetModes, " or ") +
                       " (default: the scenario's ego.driver.pf.budget.mode)");
+  run->add_option("--budget-calls", a.budget_calls,
+                  "Deterministic budget: Algorithm-2 calls (OMPL: calls x the planner's iterations per call) per "
+                  "cycle (default: the scenario's ego.driver.pf.budget.calls)");
+  run->add_option("--budget-wall-s", a.budget_wall_s,
+                  "Real-time budget: delta-t, the computation time per cycle [s] (default: the scenario's "
+                  "ego.driver.pf.budget.wall_s)");
   run->add_flag("--particles", a.ro.particles,
                 "Also write particles.csv: each cycle's particles of the PF call behind the chosen plan (large)");
   run->add_flag("--quiet,-q", a.ro.quiet, "Print no summary");
@@ -190,6 +198,8 @@ int runCommand(RunArgs& a) {
   if (a.command->count("--duration") > 0) ro.duration_s = a.duration;
   if (!a.out.empty()) ro.out_dir = a.out;
   if (!a.budget.empty()) ro.budget = a.budget;
+  if (a.command->count("--budget-calls") > 0) ro.budget_calls = a.budget_calls;
+  if (a.command->count("--budget-wall-s") > 0) ro.budget_wall_s = a.budget_wall_s;
   if (!a.controller.empty()) ro.controller = a.controller;
   if (!a.screenshot.empty()) ro.screenshot = std::filesystem::absolute(a.screenshot);
   const auto start = std::chrono::steady_clock::now();
@@ -220,7 +230,7 @@ struct BenchArgs {
   CLI::App* command = nullptr;
   pfdrive::app::BenchOptions bo;
   std::vector<std::string> scenarios, merge_dirs;
-  std::string planners = "pf,lanekeep", seeds = "1", shard, budget, controller, runner, junit;
+  std::string planners = "pf,lanekeep", seeds = "1", shard, budget, budgets, controller, runner, junit;
   std::string out = "bench";
   double duration = 0.0;
   double min_score = 0.0;
@@ -242,6 +252,11 @@ void addBenchCommand(CLI::App& app, BenchArgs& a) {
   bench->add_option("--duration", a.duration, "Simulated seconds of every run (default: each scenario's)");
   bench->add_option("--budget", a.budget,
                     pfdrive::planner::joinedNames(pfdrive::planner::kBudgetModes, " or ") + ", for every run");
+  bench->add_option("--budgets", a.budgets,
+                    "The budget sweep: every run once per budget of this comma-separated list, in the unit of its "
+                    "budget mode: Algorithm-2 calls per cycle when deterministic (OMPL planners: calls x their "
+                    "iterations per call), delta-t [s] in real time; results.csv gets a row per budget and "
+                    "`pfdrive plot` the anytime curves");
   bench->add_option("--controller", a.controller,
                     pfdrive::joinedNames(pfdrive::control::kControllers, " or ") + ", for every run");
   bench->add_option("--shard", a.shard, "K/N: run only the K-th of N slices of the sweep (cluster array jobs)");
@@ -277,9 +292,26 @@ int benchCommand(BenchArgs& a) {
     return pfdrive::app::mergeBench(dirs, bo);
   }
   if (a.scenarios.empty()) throw pfdrive::InputError("bench: name at least one scenario file");
+  if (!a.budget.empty()) {
+    pfdrive::app::budgetOption(a.budget);  // a mode of the table, before any run starts
+    bo.budget = a.budget;
+  }
+  if (a.command->count("--budgets") > 0) bo.budgets = pfdrive::app::parseBudgets(a.budgets);
   for (const auto& sc : a.scenarios) {
     if (!std::filesystem::is_regular_file(sc)) throw pfdrive::InputError(sc + ": cannot open file");
-    pfdrive::scenario::loadScenario(sc);  // a broken scenario is bad input (2) before any run starts
+    // A broken scenario is bad input (2) before any run starts; so is a budget it cannot take.
+    pfdrive::scenario::Scenario s = pfdrive::scenario::loadScenario(sc);
+    if (bo.budget) s.ego.driver.pf.budget.kind = pfdrive::app::budgetOption(*bo.budget);
+    const bool calls = s.ego.driver.pf.budget.kind == pfdrive::planner::Budget::Kind::kDeterministic;
+    for (double b : bo.budgets) {
+      const std::string option = "--budgets (" + sc + ", " + (calls ? "calls per cycle" : "delta-t") + ")";
+      if (calls) {
+        pfdrive::scenario::overrideBudgetCalls(s, b, option);
+      } else {
+        pfdrive::scenario::overrideBudgetWall(s, b, option);
+      }
+    }
+    bo.budget_counts_calls.push_back(calls);
     bo.scenarios.push_back(std::filesystem::absolute(sc));
   }
   bo.planners = parsePlanners(a.planners);
@@ -290,10 +322,6 @@ int benchCommand(BenchArgs& a) {
       throw pfdrive::InputError("--duration: must be a finite number > 0");
     }
     bo.duration_s = a.duration;
-  }
-  if (!a.budget.empty()) {
-    pfdrive::app::budgetOption(a.budget);  // a mode of the table, before any run starts
-    bo.budget = a.budget;
   }
   if (!a.controller.empty()) bo.controller = a.controller;
   bo.self = std::filesystem::read_symlink("/proc/self/exe");
@@ -377,7 +405,7 @@ int plotCommand(int argc, char** argv) {
 int main(int argc, char** argv) {
   CLI::App app{"pfdrive: particle-filter motion planning in closed loop with SUMO"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "pfdrive 0.1.0");
+  app.set_version_flag("--version", "pfdrive " PFDRIVE_VERSION);
   RunArgs run;
   addRunCommand(app, run);
   BenchArgs bench;

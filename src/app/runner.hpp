@@ -25,6 +25,8 @@ struct RunOptions {
   std::optional<std::filesystem::path> out_dir;  // default runs/<scenario>-<planner>-seed<N>
   std::optional<std::string> controller;         // "nmpc" or "feedforward": overrides ego.driver.controller
   std::optional<std::string> budget;             // a planner::kBudgetModes name: overrides ego.driver.pf.budget.mode
+  std::optional<double> budget_calls;            // overrides ego.driver.pf.budget.calls (a whole number)
+  std::optional<double> budget_wall_s;           // overrides ego.driver.pf.budget.wall_s [s]
   bool particles = false;                        // write particles.csv (the PF planner's particles of every cycle)
   bool quiet = false;
   bool gui = false;           // run in sumo-gui with the live view (plan and particles drawn every cycle)

@@ -1,6 +1,7 @@
 #include "driver/plan_follower.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "planner/common/lane_following.hpp"
 
@@ -21,6 +22,23 @@ bool usable(const planner::Trajectory& t, double t0_s) {
   return true;
 }
 }  // namespace
+
+void AnytimeCurve::add(const std::vector<planner::CostProgress>& progress) {
+  if (progress.size() > cycles.size()) {
+    time_ms_sum.resize(progress.size(), 0.0);
+    cycles.resize(progress.size(), 0);
+    cost_sum.resize(progress.size(), 0.0);
+    found.resize(progress.size(), 0);
+  }
+  for (std::size_t j = 0; j < progress.size(); ++j) {
+    time_ms_sum[j] += progress[j].elapsed_ms;
+    ++cycles[j];
+    if (std::isfinite(progress[j].best_cost)) {
+      cost_sum[j] += progress[j].best_cost;
+      ++found[j];
+    }
+  }
+}
 
 PlanFollower::PlanFollower(const road::Road& road, const model::VehicleParams& vehicle,
                            std::unique_ptr<planner::Planner> planner, const PlanSchedule& schedule,
@@ -75,6 +93,14 @@ void PlanFollower::cycle(const Observation& obs) {
   stats_.calls += r.diag.calls;
   stats_.plan_time_ms.push_back(r.diag.plan_time_ms);
   stats_.plan_cost.push_back(r.trajectory.cost);
+  if (r.diag.progress.empty()) {
+    // A planner without a curve: its plan at the end of the cycle.
+    const double cost =
+        r.status == planner::PlanStatus::kOk ? r.trajectory.cost : std::numeric_limits<double>::infinity();
+    stats_.anytime.add({{r.diag.plan_time_ms, cost}});
+  } else {
+    stats_.anytime.add(r.diag.progress);
+  }
   if (r.status != planner::PlanStatus::kOk) ++stats_.fallbacks;
   if (r.status == planner::PlanStatus::kKeptCommitted) ++stats_.kept_committed;
   if (r.status == planner::PlanStatus::kFallbackBrake) ++stats_.brake_fallbacks;

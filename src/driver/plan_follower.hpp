@@ -45,6 +45,16 @@ struct StepTracking {
   control::TrackOutput output;
 };
 
+// The anytime curve of a run: after the j-th call of a cycle, the mean over cycles of the time spent and of the
+// best cost found (over the cycles that had found a plan by then).
+struct AnytimeCurve {
+  std::vector<double> time_ms_sum;
+  std::vector<int> cycles;  // cycles with at least j + 1 calls
+  std::vector<double> cost_sum;
+  std::vector<int> found;  // of which had a plan after call j
+  void add(const std::vector<planner::CostProgress>& progress);
+};
+
 struct PlannerStats {
   int cycles = 0;
   int fallbacks = 0;         // cycles whose status was not kOk
@@ -55,6 +65,7 @@ struct PlannerStats {
   long calls = 0;  // Algorithm-2 calls (or planner iterations), summed over cycles
   std::vector<double> plan_time_ms;
   std::vector<double> plan_cost;  // the chosen trajectory's cost C, per cycle
+  AnytimeCurve anytime;
   long tracker_failures = 0;
   std::vector<double> track_time_ms;
 };

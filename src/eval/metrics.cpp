@@ -210,10 +210,23 @@ std::string timingJson(const RunMetrics& m) {
   j["real_time_factor"] = m.wall_time_s > 0.0 ? m.sim_time_s / m.wall_time_s : 0.0;
   if (m.planner_summary) {
     const PlannerSummary& p = *m.planner_summary;
-    j["plan_time_ms"] = {{"p50", p.plan_time_p50_ms}, {"p99", p.plan_time_p99_ms}, {"max", p.plan_time_max_ms}};
+    j["plan_time_ms"] = {{"p50", p.plan_time_p50_ms},
+                         {"p99", p.plan_time_p99_ms},
+                         {"max", p.plan_time_max_ms},
+                         {"mean", p.plan_time_mean_ms}};
     if (p.controller == control::controllerName(control::ControllerKind::kNmpc)) {
       j["nmpc_time_ms"] = {{"p50", p.track_time_p50_ms}, {"p99", p.track_time_p99_ms}, {"max", p.track_time_max_ms}};
     }
+    // The anytime curve, one list per field (the j-th entries are after the j-th call of a cycle).
+    nlohmann::ordered_json calls = nlohmann::ordered_json::array(), time = nlohmann::ordered_json::array(),
+                           found = nlohmann::ordered_json::array(), cost = nlohmann::ordered_json::array();
+    for (const PlannerSummary::AnytimePoint& a : p.anytime) {
+      calls.push_back(a.call);
+      time.push_back(a.time_ms);
+      found.push_back(a.found_share);
+      cost.push_back(std::isfinite(a.best_cost) ? nlohmann::ordered_json(a.best_cost) : nlohmann::ordered_json());
+    }
+    j["anytime"] = {{"call", calls}, {"time_ms", time}, {"found_share", found}, {"best_cost", cost}};
   }
   return j.dump(2) + "\n";
 }
@@ -292,8 +305,12 @@ void addPlannerJson(const RunMetrics& m, bool with_timing, Json& j) {
   j["planner_failures"] = p.planner_failures;
   j["early_cycles"] = p.early_cycles;
   if (with_timing) {
-    j["plan_time_ms"] = {{"p50", p.plan_time_p50_ms}, {"p99", p.plan_time_p99_ms}, {"max", p.plan_time_max_ms}};
+    j["plan_time_ms"] = {{"p50", p.plan_time_p50_ms},
+                         {"p99", p.plan_time_p99_ms},
+                         {"max", p.plan_time_max_ms},
+                         {"mean", p.plan_time_mean_ms}};
   }
+  j["budget"] = {{"mode", p.budget_mode}, {"calls", p.budget_calls}, {"wall_s", p.budget_wall_s}};
   j["pf_calls_per_cycle"] = {{"mean", p.calls_per_cycle_mean}};
   j["plan_cost"] = {{"mean", p.plan_cost_mean}};
   j["controller"] = p.controller;

@@ -66,6 +66,21 @@ struct PlannerSummary {
   double plan_time_p50_ms = 0.0;
   double plan_time_p99_ms = 0.0;
   double plan_time_max_ms = 0.0;
+  double plan_time_mean_ms = 0.0;  // the compute time per cycle
+  // The budget the planner had per cycle (all planners share it): its mode's name, calls (deterministic) and
+  // delta-t (real time).
+  std::string budget_mode;
+  int budget_calls = 0;
+  double budget_wall_s = 0.0;
+  // The anytime curve: after the j-th call of a cycle, the mean time spent, the share of cycles with a plan
+  // by then, and the mean best cost C over those.
+  struct AnytimePoint {
+    int call = 0;
+    double time_ms = 0.0;
+    double found_share = 0.0;
+    double best_cost = 0.0;  // NaN when no cycle had a plan
+  };
+  std::vector<AnytimePoint> anytime;
   double calls_per_cycle_mean = 0.0;
   double plan_cost_mean = 0.0;     // mean over cycles of the chosen trajectory's cost C
   std::string controller;          // feedforward or nmpc

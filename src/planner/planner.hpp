@@ -68,11 +68,20 @@ enum class PlanStatus {
 };
 const char* statusName(PlanStatus s);
 
+// The best plan a cycle has found so far, after one of its Algorithm-2 calls: the anytime curve.
+struct CostProgress {
+  double elapsed_ms = 0.0;  // wall-clock time since plan() began (measured only, never decided on)
+  double best_cost = 0.0;   // the cost C of the cheapest safe branch so far; +inf while there is none
+};
+
 struct PlanDiagnostics {
   int calls = 0;              // Algorithm-2 calls (or planner iterations) this cycle
   int calls_added = 0;        // of which gave an obstacle-free trajectory added to the tree
   int tree_nodes = 0;         // after the cycle
   double plan_time_ms = 0.0;  // wall-clock time of plan()
+  // After each call, for planners that report it (the PF planner); empty for the others, whose best cost is
+  // known at the end of the cycle only.
+  std::vector<CostProgress> progress;
 };
 
 // One particle of Algorithm 2 at step k (rear-axle position), for plots.

@@ -22,17 +22,18 @@ struct PlannerInfo {
   PlannerKind kind;
   std::string_view params;       // the scenario block that configures it
   std::string_view description;  // one line, for --help
+  bool budgeted = true;          // plans each cycle under the Budget (a bench's --budgets sweeps it)
 };
 
 inline constexpr std::array<PlannerInfo, 6> kPlanners = {{
     {"lanekeep", PlannerKind::kLaneKeep, "ego.driver.lanekeep",
-     "lane following with IDM car following; never overtakes"},
+     "lane following with IDM car following; never overtakes", false},
     {"pf", PlannerKind::kPf, "ego.driver.pf", "the particle-filter planner"},
     {"rrt", PlannerKind::kRrt, "ego.driver.pf", "OMPL's kinodynamic RRT on the PF planner's problem"},
     {"sst", PlannerKind::kSst, "ego.driver.pf", "OMPL's SST on the PF planner's problem"},
     {"rrtstar", PlannerKind::kRrtStar, "ego.driver.pf", "OMPL's RRT* path with a speed profile"},
     {"sumo", PlannerKind::kSumo, "ego.driver.sumo",
-     "SUMO's own car-following and lane-change models drive the ego, as any vehicle of SUMO's"},
+     "SUMO's own car-following and lane-change models drive the ego, as any vehicle of SUMO's", false},
 }};
 
 // The entry named `name`; nullptr when there is none.

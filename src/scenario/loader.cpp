@@ -421,6 +421,7 @@ constexpr double kMaxSensingRangeM = 10000.0;  // ego.sensing_range_m: beyond an
 constexpr double kMaxParticles = 10000.0;
 constexpr double kMaxCallsPerCycle = 10000.0;
 constexpr double kMaxParticleCallsPerCycle = 1e6;
+constexpr double kMaxBudgetWallS = 10.0;  // delta-t of a real-time cycle
 constexpr double kMaxStepsPerCall = 100.0;
 // And a whole run: the cycles of duration_s / exec_s at that work, at most about 3 hours.
 constexpr double kMaxParticleStepsPerRun = 3.6e10;
@@ -535,7 +536,7 @@ planner::Budget parseBudget(const Field& f, planner::Budget budget) {
             budget.kind = planner::findBudgetMode(mode.choice(planner::namesOf(planner::kBudgetModes)))->kind;
           }),
       integer("calls", Range::any().atLeast(1.0).atMost(kMaxCallsPerCycle), budget.calls),
-      number("wall_s", Range::positive().atMost(10.0), budget.wall_s),
+      number("wall_s", Range::positive().atMost(kMaxBudgetWallS), budget.wall_s),
   });
   return budget;
 }
@@ -582,6 +583,29 @@ void checkRunWork(const Scenario& s, const std::string& duration_key) {
       std::to_string(w.particles) + " x " + std::to_string(w.calls) + " x " + formatNumber(w.steps) + " x " +
       formatNumber(w.cycles) + " = " + formatNumber(w.total()) + " particle-steps, must be <= " +
       formatNumber(kMaxParticleStepsPerRun) + " (about 3 hours): shorten the run or lower the work of a cycle");
+}
+
+void overrideBudgetCalls(Scenario& s, double calls, const std::string& option) {
+  if (!(std::isfinite(calls) && calls == std::floor(calls) && calls >= 1.0 && calls <= kMaxCallsPerCycle)) {
+    throw InputError(option + ": must be a whole number of calls from 1 to " + formatNumber(kMaxCallsPerCycle) +
+                     ", got " + formatNumber(calls));
+  }
+  planner::PfParams& p = s.ego.driver.pf;
+  const double particle_calls = static_cast<double>(p.particles) * calls;
+  if (particle_calls > kMaxParticleCallsPerCycle) {
+    throw InputError(option + ": particles x calls must be <= " + formatNumber(kMaxParticleCallsPerCycle) + ", got " +
+                     std::to_string(p.particles) + " x " + formatNumber(calls) + " = " + formatNumber(particle_calls));
+  }
+  p.budget.calls = static_cast<int>(calls);
+  checkRunWork(s, option);
+}
+
+void overrideBudgetWall(Scenario& s, double wall_s, const std::string& option) {
+  if (!(std::isfinite(wall_s) && wall_s > 0.0 && wall_s <= kMaxBudgetWallS)) {
+    throw InputError(option + ": must be a number of seconds > 0 and <= " + formatNumber(kMaxBudgetWallS) + ", got " +
+                     formatNumber(wall_s));
+  }
+  s.ego.driver.pf.budget.wall_s = wall_s;
 }
 
 namespace {

@@ -33,6 +33,11 @@ double planningWork(const Scenario& s);
 // Throws InputError when that work is past what a run can do in about 3 hours; the message names
 // `duration_key` ("duration_s" in the file, or "--duration").
 void checkRunWork(const Scenario& s, const std::string& duration_key);
+// The command line's budget per cycle over the scenario's (ego.driver.pf.budget): calls within the bounds of
+// budget.calls, and particles x calls within a cycle's work; delta-t within budget.wall_s's. Then the run's
+// work (checkRunWork). Throws InputError naming `option`.
+void overrideBudgetCalls(Scenario& s, double calls, const std::string& option);
+void overrideBudgetWall(Scenario& s, double wall_s, const std::string& option);
 
 // Checks that need the net, called once the road is known: lane indices within `lane_count`, arc lengths
 // within the circuit length; no two vehicles overlapping at the start (nor an OV teleported onto the ego in

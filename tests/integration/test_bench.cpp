@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "run_helpers.hpp"
@@ -381,6 +382,158 @@ TEST(Bench, BrokenScenarioIsBadInputBeforeAnyRun) {
   EXPECT_EQ(c.exit_code, 2) << c.text;
   EXPECT_NE(c.text.find("duplicate_top_level_key.yaml"), std::string::npos) << c.text;
   EXPECT_FALSE(std::filesystem::exists(dir / "b/runs"));
+}
+
+// An OMPL benchmark log read the way OMPL's ompl_benchmark_statistics.py reads it (line by line: header,
+// "<n> planners", per planner its name, common properties, "<n> properties for each run" with their names and
+// types, "<n> runs" of "; "-terminated values, then either "." or a progress block and "."): {"planners":
+// [{"name", "properties": [[name, type]], "runs": [[values]], "progress": [[[values per sample]]]}], "enums":
+// {name: [values]}}, or {"parse_error": ...}.
+nlohmann::json parseOmplLog(const std::filesystem::path& file) {
+  const auto script = file.parent_path() / "parse_ompl_log.py";
+  std::ofstream(script) << R"(import json, sys
+lines = open(sys.argv[1]).read().split("\n")
+pos = 0
+def line():
+    global pos
+    pos += 1
+    return lines[pos - 1]
+def count(suffix):
+    l = line()
+    if not l.endswith(suffix):
+        raise ValueError("line %d: %r does not end in %r" % (pos, l, suffix))
+    return int(l.split()[0])
+try:
+    out = {"planners": [], "enums": {}}
+    if line().split()[1] != "version": raise ValueError("no version line")
+    out["experiment"] = line().split()[-1]
+    if not line().startswith("Running on"): raise ValueError("no host line")
+    if not line().startswith("Starting at"): raise ValueError("no date line")
+    for _ in range(2):
+        if line() != "<<<|": raise ValueError("line %d: no <<<|" % pos)
+        while not line().startswith("|>>>"): pass
+    out["seed"] = int(line().split()[0])
+    float(line().split()[0]); float(line().split()[0])
+    count("runs per planner"); float(line().split()[0])
+    for _ in range(int(line().split()[0])):
+        e = line().split("|")
+        out["enums"][e[0]] = e[1:]
+    for _ in range(count("planners")):
+        p = {"name": line(), "runs": [], "progress": []}
+        for _ in range(count("common properties")): line()
+        p["properties"] = [line().split() for _ in range(count("properties for each run"))]
+        for _ in range(count("runs")):
+            l = line()
+            if not l.endswith("; "): raise ValueError("line %d: a run line ends in '; '" % pos)
+            p["runs"].append(l.split("; ")[:-1])
+        nxt = line()
+        if nxt != ".":
+            names = [line().split() for _ in range(int(nxt.split()[0]))]
+            p["progress_properties"] = names
+            for _ in range(count("runs")):
+                p["progress"].append([s.split(",")[:-1] for s in line().split(";")[:-1]])
+            if line() != ".": raise ValueError("line %d: no '.' after the progress" % pos)
+        out["planners"].append(p)
+    print(json.dumps(out))
+except (ValueError, IndexError) as e:
+    print(json.dumps({"parse_error": str(e)}))
+)";
+  const CommandOutput c = runShell("python3 " + script.string() + " " + file.string(), "2>/dev/null");
+  if (c.exit_code != 0) return {{"parse_error", "python3 exited " + std::to_string(c.exit_code)}};
+  return nlohmann::json::parse(c.text);
+}
+
+// The budget sweep: pf and rrt once per budget, lanekeep (which plans nothing) once; every budgeted row has
+// its budget, its mean compute time per cycle and the anytime curve; the OMPL log has a planner per planner,
+// a run per scenario, seed and budget, and the PF planner's progress series one sample per call.
+TEST(Bench, BudgetSweepHasARowPerPlannerBudgetAndSeed) {
+  const auto dir = freshDir("bench_budgets");
+  ASSERT_EQ(shell(std::string(PFDRIVE_BINARY) + " bench " + kScenario +
+                  " --planners pf,rrt,lanekeep --seeds 1 --budgets 2,5 --duration 4 --jobs 2 --out " + dir.string()),
+            0);
+  const Csv csv = readCsv(dir / "results.csv");
+  ASSERT_EQ(csv.rows.size(), 5u);  // pf and rrt at 2 budgets, lanekeep once
+  std::map<std::string, std::vector<std::string>> row;
+  for (const auto& r : csv.rows) row[r[csv.col("run_id")]] = r;
+  for (const char* planner : {"pf", "rrt"}) {
+    for (const char* budget : {"2", "5"}) {
+      const std::string id = std::string("overtaking_standstill__") + planner + "__budget" + budget + "__seed1";
+      ASSERT_TRUE(row.count(id)) << id;
+      const auto& r = row[id];
+      EXPECT_EQ(r[csv.col("run_budget")], budget) << id;
+      EXPECT_EQ(r[csv.col("budget_calls")], budget) << id;
+      EXPECT_EQ(r[csv.col("budget_mode")], "deterministic") << id;
+      EXPECT_GT(std::stod(r[csv.col("plan_time_ms_mean")]), 0.0) << id;
+      EXPECT_FALSE(r[csv.col("plan_cost_mean")].empty()) << id;
+    }
+  }
+  // The PF planner's curve has a point per call; the baselines' one, at the end of the cycle.
+  EXPECT_EQ(row["overtaking_standstill__pf__budget5__seed1"][csv.col("anytime_call")], "1;2;3;4;5");
+  EXPECT_EQ(row["overtaking_standstill__rrt__budget5__seed1"][csv.col("anytime_call")], "1");
+  ASSERT_TRUE(row.count("overtaking_standstill__lanekeep__seed1"));
+  EXPECT_EQ(row["overtaking_standstill__lanekeep__seed1"][csv.col("run_budget")], "");
+  std::ifstream md(dir / "summary.md");
+  const std::string summary(std::istreambuf_iterator<char>(md), {});
+  EXPECT_NE(summary.find("| overtaking_standstill | pf @ 5 | 1 | 100 % |"), std::string::npos) << summary;
+
+  const nlohmann::json log = parseOmplLog(dir / "ompl_benchmark.log");
+  ASSERT_FALSE(log.contains("parse_error")) << log.dump();
+  EXPECT_EQ(log["enums"]["scenario"], nlohmann::json::array({"overtaking_standstill"}));
+  ASSERT_EQ(log["planners"].size(), 3u);
+  std::map<std::string, nlohmann::json> planners;
+  for (const auto& p : log["planners"]) planners[p["name"].get<std::string>()] = p;
+  for (const char* name : {"pf", "rrt", "lanekeep"}) {
+    ASSERT_TRUE(planners.count(name)) << name;
+    const nlohmann::json& p = planners[name];
+    EXPECT_EQ(p["runs"].size(), std::string(name) == "lanekeep" ? 1u : 2u) << name;
+    for (const auto& run : p["runs"]) EXPECT_EQ(run.size(), p["properties"].size()) << name;
+  }
+  const nlohmann::json& pf = planners["pf"];
+  std::vector<std::string> names;
+  for (const auto& prop : pf["properties"]) names.push_back(prop[0]);
+  for (const char* needed : {"time", "solved", "budget", "seed", "scenario", "cost"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), needed), names.end()) << needed;
+  }
+  ASSERT_EQ(pf["progress"].size(), 2u);
+  EXPECT_EQ(pf["progress"][0].size(), 2u);  // budget 2: two calls
+  EXPECT_EQ(pf["progress"][1].size(), 5u);
+  for (const auto& sample : pf["progress"][1]) EXPECT_EQ(sample.size(), 3u);  // time, best_cost, found_share
+
+  // `pfdrive plot` draws the anytime curves of the sweep beside the bench summary.
+  const CommandOutput plot =
+      runShell("python3 " + (kSourceRoot / "scripts/pfdrive_plot.py").string() + " " + dir.string());
+  ASSERT_EQ(plot.exit_code, 0) << plot.text;
+  for (const char* figure : {"bench_summary.png", "budget_curves.png"}) {
+    const PngInfo png = readPngHeader(dir / "plots" / figure);
+    EXPECT_TRUE(png.valid) << figure;
+    EXPECT_GE(png.width, 1000u) << figure;
+  }
+}
+
+TEST(Bench, RunBudgetOptionsOutsideTheirRangesAreBadInput) {
+  for (const char* option : {"--budget-calls 0", "--budget-calls 2.5", "--budget-calls 20000", "--budget-wall-s 0",
+                             "--budget-wall-s 11", "--budget-wall-s nan"}) {
+    const CommandOutput c = runShell(std::string(PFDRIVE_BINARY) + " run " + kScenario + " --duration 1 " + option +
+                                     " --out " + freshPath("bad_run_budget").string());
+    EXPECT_EQ(c.exit_code, 2) << option << ": " << c.text;
+    EXPECT_NE(c.text.find(std::string(option).substr(0, std::string(option).find(' '))), std::string::npos)
+        << option << ": " << c.text;
+  }
+}
+
+TEST(Bench, BadBudgetsAreBadInput) {
+  const std::string out = " --out " + freshPath("bad_budgets").string();
+  for (const char* budgets : {"2,x", "0", "2,2", "2.5", "20000"}) {
+    const CommandOutput c =
+        runShell(std::string(PFDRIVE_BINARY) + " bench " + kScenario + " --budgets " + budgets + out);
+    EXPECT_EQ(c.exit_code, 2) << budgets << ": " << c.text;
+    EXPECT_NE(c.text.find("--budgets"), std::string::npos) << budgets << ": " << c.text;
+  }
+  // Real time: delta-t in seconds.
+  const CommandOutput c =
+      runShell(std::string(PFDRIVE_BINARY) + " bench " + kScenario + " --budget realtime --budgets 0.05,11" + out);
+  EXPECT_EQ(c.exit_code, 2) << c.text;
+  EXPECT_NE(c.text.find("delta-t"), std::string::npos) << c.text;
 }
 
 TEST(Bench, BadSeedsAreBadInput) {

@@ -259,17 +259,20 @@ bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& can
   return true;
 }
 
+bool PfPlanner::reachesHorizon(const TreeNode& n, double horizon_end) const {
+  // The last step a call can reach (calls take whole steps of T_s up to the horizon's end).
+  const double last_step = std::floor(p_.horizon_s / p_.step_s + kEps) * p_.step_s;
+  return n.t_s >= horizon_end - p_.horizon_s + last_step - 0.5 * p_.step_s;
+}
+
 int PfPlanner::bestLeaf(double horizon_end) const {
   // The cheapest branch that reaches the horizon's end. A shorter branch (what survived re-rooting and
   // re-validation when no call succeeded) is no plan: past its end the tracker would be left with a frozen
   // reference, and the fallback handles that cycle instead.
-  // The last step a call can reach (calls take whole steps of T_s up to the horizon's end).
-  const double last_step = std::floor(p_.horizon_s / p_.step_s + kEps) * p_.step_s;
-  const double reach = horizon_end - p_.horizon_s + last_step - 0.5 * p_.step_s;
   int best = -1;
   for (int i = 1; i < tree_.size(); ++i) {
     const TreeNode& n = tree_.node(i);
-    if (n.t_s >= reach && (best < 0 || n.cost < tree_.node(best).cost)) best = i;
+    if (reachesHorizon(n, horizon_end) && (best < 0 || n.cost < tree_.node(best).cost)) best = i;
   }
   return best;
 }
@@ -286,7 +289,11 @@ PlanResult PfPlanner::plan(const PlanningProblem& problem) {
   call_particles_.clear();
   for (int i = 0; i < tree_.size(); ++i) tree_.node(i).call = -1;
 
-  // Lines 7-14: expand until the budget ends.
+  // Lines 7-14: expand until the budget ends. The best branch so far is followed for the anytime curve: a
+  // call that adds one adds it as its last node.
+  const double horizon_end = problem.t0_s + p_.horizon_s;
+  const int kept = bestLeaf(horizon_end);
+  double best_cost = kept > 0 ? tree_.node(kept).cost : std::numeric_limits<double>::infinity();
   std::vector<int> candidates;
   candidates.reserve(static_cast<std::size_t>(p_.max_tree_nodes));
   for (;;) {
@@ -296,11 +303,16 @@ PlanResult PfPlanner::plan(const PlanningProblem& problem) {
       break;
     }
     ++result.diag.calls;
-    if (expandOnce(problem, candidates)) ++result.diag.calls_added;
+    if (expandOnce(problem, candidates)) {
+      ++result.diag.calls_added;
+      const TreeNode& leaf = tree_.node(tree_.size() - 1);
+      if (reachesHorizon(leaf, horizon_end)) best_cost = std::min(best_cost, leaf.cost);
+    }
+    result.diag.progress.push_back({1e3 * elapsed(), best_cost});
   }
 
   // Line 15: the lowest-cost safe branch.
-  const int best = bestLeaf(problem.t0_s + p_.horizon_s);
+  const int best = bestLeaf(horizon_end);
   if (best > 0) {
     const std::vector<int> path = tree_.pathTo(best);
     Trajectory& t = result.trajectory;

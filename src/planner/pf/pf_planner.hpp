@@ -59,6 +59,8 @@ class PfPlanner final : public Planner {
   // The lane-entry rule for the body at obstacle step k, from the band `start` the trajectory began in.
   bool entryClear(const road::Road& road, const BodyFrenet& body, int k, const LateralStrip& start) const;
   bool expandOnce(const PlanningProblem& problem, std::vector<int>& candidates);
+  // Whether node n is at the horizon's last step (a branch to it is a whole plan).
+  bool reachesHorizon(const TreeNode& n, double horizon_end) const;
   int bestLeaf(double horizon_end) const;
 };
 
