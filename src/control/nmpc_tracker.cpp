@@ -1,9 +1,12 @@
 #include "control/nmpc_tracker.hpp"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -481,7 +484,25 @@ struct NmpcTracker::Impl {
   }
 };
 
+namespace {
+// MUMPS allocates its factorisation workspace anew at every solve and frees it after. Above glibc's default
+// mmap threshold (128 kB, raised dynamically to at most 32 MB) those blocks are mapped and unmapped each
+// time, and the page faults of the fresh mappings were ~20 % of a one-iteration warm solve (bench_nmpc,
+// BM_NmpcTrackWarm/10: 1.10 -> 0.87 ms). With the thresholds below they stay in the heap and are reused.
+// Process-wide, once; results do not change.
+void keepSolverMemoryMapped() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    constexpr int kMmapThresholdBytes = 64 << 20;
+    constexpr int kTrimThresholdBytes = 256 << 20;
+    mallopt(M_MMAP_THRESHOLD, kMmapThresholdBytes);
+    mallopt(M_TRIM_THRESHOLD, kTrimThresholdBytes);
+  });
+}
+}  // namespace
+
 NmpcTracker::NmpcTracker(const NmpcParams& params, const model::VehicleParams& vehicle) {
+  keepSolverMemoryMapped();
   if (params.horizon_steps < 1) throw std::invalid_argument("NmpcParams::horizon_steps must be >= 1");
   if (!(params.step_s > 0.0)) throw std::invalid_argument("NmpcParams::step_s must be > 0");
   if (!(params.control_period_s > 0.0)) throw std::invalid_argument("NmpcParams::control_period_s must be > 0");
