@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <thread>
 
 #include <spdlog/spdlog.h>
 
@@ -16,6 +17,8 @@
 namespace pfdrive::app {
 
 namespace {
+
+constexpr int kMaxThreads = 256;  // --threads
 
 constexpr double kTimeEps = 1e-9;
 constexpr double kStartBlockedMaxS = 60.0;  // how long the ego waits for SUMO's traffic to clear its start [s]
@@ -66,6 +69,10 @@ scenario::Scenario configuredScenario(const RunOptions& options) {
   if (options.budget) s.ego.driver.pf.budget.kind = budgetOption(*options.budget);
   if (options.budget_calls) scenario::overrideBudgetCalls(s, *options.budget_calls, "--budget-calls");
   if (options.budget_wall_s) scenario::overrideBudgetWall(s, *options.budget_wall_s, "--budget-wall-s");
+  if (options.threads && !(*options.threads >= 1 && *options.threads <= kMaxThreads)) {
+    throw InputError("--threads: must be from 1 to " + std::to_string(kMaxThreads) + ", got " +
+                     std::to_string(*options.threads));
+  }
   if (!s.ego.sumo_id.empty() && options.ego_depart_s) {
     throw InputError("--ego-depart: not with " + s.ego.sumo_id_key +
                      " (the ego departs when SUMO departs that vehicle)");
@@ -77,6 +84,12 @@ scenario::Scenario configuredScenario(const RunOptions& options) {
     throw InputError("--gui-delay: must be a finite number >= 0");
   }
   return s;
+}
+
+int planThreads(const RunOptions& options, const scenario::Scenario& s) {
+  if (options.threads) return *options.threads;
+  if (s.ego.driver.pf.budget.kind == planner::Budget::Kind::kDeterministic) return 1;
+  return static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
 }
 
 const planner::PlannerInfo& plannerFor(const RunOptions& options, const scenario::Scenario& s) {
@@ -302,7 +315,8 @@ ClosedLoop::ClosedLoop(const RunOptions& options)
       road_(circuitRoad(*bridge_, s_)),
       x_(startState(s_, road_)),
       // The live view draws the particles too; recording them changes no plan.
-      driver_(makeDriver(planner_, controllerFor(options, s_), s_, road_, options.particles || bridge_->hasGui())),
+      driver_(makeDriver(planner_, controllerFor(options, s_), s_, road_, options.particles || bridge_->hasGui(),
+                         planThreads(options, s_))),
       plans_(openPlanWriter()),
       view_(bridge_->hasGui() ? std::optional<LiveView>(std::in_place, *bridge_) : std::nullopt),
       plant_(s_.ego.vehicle, s_.ego.plant, x_, s_.seed ^ kPlantSeedSalt),

@@ -41,7 +41,7 @@ class SumoDriven final : public driver::Driver {
 }  // namespace
 
 DriverSetup makeDriver(const planner::PlannerInfo& info, const std::string& controller, const scenario::Scenario& s,
-                       const road::Road& road, bool record_particles) {
+                       const road::Road& road, bool record_particles, int threads) {
   switch (info.kind) {
     case planner::PlannerKind::kLaneKeep: {
       DriverSetup out;
@@ -51,6 +51,7 @@ DriverSetup makeDriver(const planner::PlannerInfo& info, const std::string& cont
     case planner::PlannerKind::kPf: {
       auto pf = std::make_unique<planner::PfPlanner>(s.ego.driver.pf, s.ego.vehicle, s.seed);
       pf->recordParticles(record_particles);
+      pf->setThreads(threads);
       return following(std::move(pf), controller, s, road);
     }
     case planner::PlannerKind::kRrt:

@@ -20,9 +20,10 @@ struct DriverSetup {
   bool sumo_drives = false;                  // the `sumo` driver: SUMO's models move the ego, not ours
 };
 
-// record_particles: the PF planner keeps each call's particles (particles.csv, the live view).
+// record_particles: the PF planner keeps each call's particles (particles.csv, the live view); threads: the
+// threads its waves of calls run on.
 DriverSetup makeDriver(const planner::PlannerInfo& info, const std::string& controller, const scenario::Scenario& s,
-                       const road::Road& road, bool record_particles);
+                       const road::Road& road, bool record_particles, int threads = 1);
 
 // The speed the ego is asked to keep [m/s] (the metrics' nominal speed): lanekeep's desired speed within
 // the vehicle's top speed, else the planner's v_nom.

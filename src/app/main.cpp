@@ -127,6 +127,7 @@ struct RunArgs {
   double ego_depart = 0.0;
   double budget_calls = 0.0;
   double budget_wall_s = 0.0;
+  int threads = 1;
 };
 
 void addRunCommand(CLI::App& app, RunArgs& a) {
@@ -165,6 +166,9 @@ void addRunCommand(CLI::App& app, RunArgs& a) {
   run->add_option("--budget-wall-s", a.budget_wall_s,
                   "Real-time budget: delta-t, the computation time per cycle [s] (default: the scenario's "
                   "ego.driver.pf.budget.wall_s)");
+  run->add_option("--threads", a.threads,
+                  "Threads of the PF planner's waves of Algorithm-2 calls (default: 1 with a deterministic budget, "
+                  "whose bytes are the same on any number; every core in real time)");
   run->add_flag("--particles", a.ro.particles,
                 "Also write particles.csv: each cycle's particles of the PF call behind the chosen plan (large)");
   run->add_flag("--quiet,-q", a.ro.quiet, "Print no summary");
@@ -200,6 +204,7 @@ int runCommand(RunArgs& a) {
   if (!a.budget.empty()) ro.budget = a.budget;
   if (a.command->count("--budget-calls") > 0) ro.budget_calls = a.budget_calls;
   if (a.command->count("--budget-wall-s") > 0) ro.budget_wall_s = a.budget_wall_s;
+  if (a.command->count("--threads") > 0) ro.threads = a.threads;
   if (!a.controller.empty()) ro.controller = a.controller;
   if (!a.screenshot.empty()) ro.screenshot = std::filesystem::absolute(a.screenshot);
   const auto start = std::chrono::steady_clock::now();

@@ -27,7 +27,10 @@ struct RunOptions {
   std::optional<std::string> budget;             // a planner::kBudgetModes name: overrides ego.driver.pf.budget.mode
   std::optional<double> budget_calls;            // overrides ego.driver.pf.budget.calls (a whole number)
   std::optional<double> budget_wall_s;           // overrides ego.driver.pf.budget.wall_s [s]
-  bool particles = false;                        // write particles.csv (the PF planner's particles of every cycle)
+  // The threads of the PF planner's waves of calls (PfParams::calls_per_wave); default 1 in deterministic mode
+  // (the bytes are the same on any number), every core in real time.
+  std::optional<int> threads;
+  bool particles = false;  // write particles.csv (the PF planner's particles of every cycle)
   bool quiet = false;
   bool gui = false;           // run in sumo-gui with the live view (plan and particles drawn every cycle)
   double gui_delay_ms = 0.0;  // sumo-gui's delay per simulated second [ms] (1000: about real time)

@@ -656,6 +656,7 @@ planner::PfParams parsePf(const Field& f, const model::VehicleLimits& vehicle) {
       key("lane_entry", [&](const Field& v) { p.lane_entry = parseLaneEntry(v, p.lane_entry); }),
       key("comfort", [&](const Field& v) { p.comfort = parseComfort(v, p.comfort); }),
       integer("max_tree_nodes", Range::any().atLeast(10.0).atMost(1000000.0), p.max_tree_nodes),
+      integer("calls_per_wave", Range::any().atLeast(1.0).atMost(kMaxCallsPerCycle), p.calls_per_wave),
   });
 
   const auto fromPreset = [&](double v) { return " (" + formatNumber(v) + ", the " + preset + " preset's value)"; };

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,43 @@ TEST_P(SameSeedSameBytes, TraceMetricsAndPlansRepeat) {
   }
   // Only timing.json may differ.
   EXPECT_TRUE(std::filesystem::exists(a.out_dir / "timing.json"));
+}
+
+// The PF planner's waves of calls (4 per wave) on 1 and on 2 threads, the second run while every core is
+// busy: the same bytes.
+TEST(PfLoop, SameBytesOnOneAndTwoThreads) {
+  std::string text = slurp(scenario("cut_in.yaml"));
+  const std::string net = "net: ../sumo_nets/";
+  const std::string driver = "    name: pf\n";
+  ASSERT_NE(text.find(net), std::string::npos);
+  ASSERT_NE(text.find(driver), std::string::npos);
+  text.replace(text.find(net), net.size(), "net: " + (kSourceRoot / "sumo_nets").string() + "/");
+  text.replace(text.find(driver), driver.size(), driver + "    pf:\n      calls_per_wave: 4\n");
+  const auto file = freshDir("threads_scenario") / "cut_in_waves.yaml";
+  std::ofstream(file) << text;
+  const std::string args = "run " + file.string() + " --planner pf --duration 20";
+  const RunOutput a = runPfdrive(args + " --threads 1", "threads_1");
+  RunOutput b;
+  {
+    const CpuHog hog;
+    b = runPfdrive(args + " --threads 2", "threads_2");
+  }
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  for (const char* f : {"trace.csv", "metrics.json", "plans.csv"}) {
+    const std::string bytes = slurp(a.out_dir / f);
+    EXPECT_GT(bytes.size(), 100u) << f;
+    EXPECT_EQ(bytes, slurp(b.out_dir / f)) << f;
+  }
+}
+
+TEST(PfLoop, ThreadsOutsideTheirRangeAreBadInput) {
+  for (const char* threads : {"0", "-1", "100000"}) {
+    const RunOutput r =
+        runPfdrive("run " + scenario("cut_in.yaml") + " --duration 1 --threads " + threads, "threads_bad");
+    EXPECT_EQ(r.exit_code, 2) << threads << ": " << r.output;
+    EXPECT_NE(r.output.find("--threads"), std::string::npos) << r.output;
+  }
 }
 
 // Every planner of the table (planner/registry.hpp): a name without a working factory fails here.

@@ -359,6 +359,57 @@ TEST_F(PfPlannerTest, SameSeedSamePlan) {
   for (std::size_t k = 0; k < ra.trajectory.x.size(); ++k) EXPECT_EQ(ra.trajectory.x[k], rb.trajectory.x[k]);
 }
 
+// Deterministic budget: the plans, their costs and the tree are the same on 1, 2 and 3 threads, cycle after
+// cycle (each call's random stream comes from the seed, the cycle and the call index; a wave's trajectories
+// enter the tree in call order), and different seeds give different plans.
+TEST_F(PfPlannerTest, SamePlansOnAnyNumberOfThreads) {
+  const auto s = sets({ov("slow", 70, 1, 6.0), ov("beside", 40, 0, 11.0)});
+  std::vector<std::vector<PlanResult>> runs;
+  PfParams waves = params;
+  waves.calls_per_wave = 4;  // 12 calls: 3 waves of 4
+  for (int threads : {1, 2, 3}) {
+    PfPlanner planner(waves, vehicle, 9);
+    planner.setThreads(threads);
+    ASSERT_EQ(planner.threads(), threads);
+    std::vector<PlanResult> cycles;
+    for (int cycle = 0; cycle < 4; ++cycle) {
+      PlanningProblem p = problem(egoAt(45 + 6.0 * cycle, 1, 10.0), s);
+      p.t0_s = 0.6 * cycle;
+      cycles.push_back(planner.plan(p));
+    }
+    runs.push_back(std::move(cycles));
+  }
+  for (std::size_t t = 1; t < runs.size(); ++t) {
+    for (std::size_t c = 0; c < runs[0].size(); ++c) {
+      const PlanResult& a = runs[0][c];
+      const PlanResult& b = runs[t][c];
+      EXPECT_EQ(a.diag.calls, b.diag.calls) << t << " " << c;
+      EXPECT_EQ(a.diag.calls_added, b.diag.calls_added) << t << " " << c;
+      EXPECT_EQ(a.diag.tree_nodes, b.diag.tree_nodes) << t << " " << c;
+      EXPECT_EQ(a.trajectory.cost, b.trajectory.cost) << t << " " << c;
+      ASSERT_EQ(a.trajectory.x.size(), b.trajectory.x.size());
+      for (std::size_t k = 0; k < a.trajectory.x.size(); ++k) EXPECT_EQ(a.trajectory.x[k], b.trajectory.x[k]);
+    }
+  }
+  PfPlanner other(waves, vehicle, 10);
+  const PlanResult r = other.plan(problem(egoAt(45, 1, 10.0), s));
+  EXPECT_NE(r.trajectory.cost, runs[0][0].trajectory.cost);
+}
+
+// The anytime curve: one point per call, the best cost never rising, and the last point the plan's cost.
+TEST_F(PfPlannerTest, ProgressHasOnePointPerCallEndingAtThePlansCost) {
+  const auto s = sets({ov("slow", 70, 1, 6.0)});
+  PfPlanner planner(params, vehicle, 3);
+  const PlanResult r = planner.plan(problem(egoAt(45, 1, 10.0), s));
+  ASSERT_EQ(r.status, PlanStatus::kOk);
+  ASSERT_EQ(static_cast<int>(r.diag.progress.size()), r.diag.calls);
+  for (std::size_t j = 1; j < r.diag.progress.size(); ++j) {
+    EXPECT_LE(r.diag.progress[j].best_cost, r.diag.progress[j - 1].best_cost) << j;
+    EXPECT_GE(r.diag.progress[j].elapsed_ms, r.diag.progress[j - 1].elapsed_ms) << j;
+  }
+  EXPECT_EQ(r.diag.progress.back().best_cost, r.trajectory.cost);
+}
+
 TEST(Tree, RerootDeletesExactlyTheNonDescendants) {
   //        0
   //      /   \

@@ -66,6 +66,12 @@ struct PfParams : RecedingHorizon, CostParams {
   SafetyMargins margins;
   LaneEntryRule lane_entry;  // entering an OV's path only where it could brake without a collision
   int max_tree_nodes = 6000;
+  // Algorithm 1's calls run in waves of this many (lines 8-10 for each from the tree as the wave found it,
+  // then lines 11-12 in call order): the calls of a wave run in parallel (PfPlanner::setThreads), and a
+  // deterministic run gives the same bytes on any number of threads. 1 is Algorithm 1 as the paper has it,
+  // each call starting from the tree its predecessor left; in real time a wave has at least one call per
+  // thread.
+  int calls_per_wave = 1;
 };
 
 // Table I of the paper at the Hamster's scale (1/18 of a car): N = 100, Delta-t = 0.6 s, delta-t = 0.1 s,

@@ -29,14 +29,35 @@ LaneOfState laneOfState(const road::Road& road, const model::State& x, const mod
 PfPlanner::PfPlanner(const PfParams& params, const model::VehicleParams& vehicle, std::uint64_t seed)
     : p_(params),
       vehicle_(planningVehicle(params, vehicle)),
-      kernel_(params, vehicle),
+      seed_(seed),
+      kernels_(1, PfKernel(params, vehicle)),
+      pool_(std::make_unique<ThreadPool>(1)),
       cost_(params, params.step_s, vehicle_),
-      rng_(seed),
       lateral_reserve_mps2_(lateralReserve(params, vehicle)) {}
+
+void PfPlanner::setThreads(int threads) {
+  threads = std::max(1, threads);
+  if (threads == pool_->threads()) return;
+  pool_ = std::make_unique<ThreadPool>(threads);
+  kernels_.resize(static_cast<std::size_t>(threads), kernels_.front());
+}
 
 void PfPlanner::clear() {
   tree_ = Tree();
   committed_ = Trajectory();
+  cycle_ = 0;
+}
+
+std::mt19937_64 PfPlanner::callStream(std::uint64_t call) const {
+  // splitmix64's finaliser over the three, so that neighbouring seeds, cycles and calls give unrelated
+  // streams.
+  auto mix = [](std::uint64_t z) {
+    z += 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  };
+  return std::mt19937_64(mix(mix(mix(seed_) ^ cycle_) ^ call));
 }
 
 int PfPlanner::horizonSteps() const { return static_cast<int>(std::lround(p_.horizon_s / p_.step_s)); }
@@ -154,7 +175,8 @@ void PfPlanner::revalidate(const PlanningProblem& problem) {
   }
 }
 
-bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& candidates) {
+void PfPlanner::select(const PlanningProblem& problem, std::vector<int>& candidates, std::mt19937_64& rng,
+                       Call& c) const {
   const road::Road& road = *problem.road;
   const TreeNode& root = tree_.node(Tree::kRoot);
   const LaneOfState root_lane = laneOfState(road, root.x, vehicle_.geometry);
@@ -167,88 +189,100 @@ bool PfPlanner::expandOnce(const PlanningProblem& problem, std::vector<int>& can
                                        laneWorthEntering(road, root_lane.s, rl, rl - 1, need_m),
                                        ends || blockedAhead(root.x, rl, road), problem.preferred_lane);
   std::discrete_distribution<int> pick_mode(probs.begin(), probs.end());
-  const Mode mode = static_cast<Mode>(pick_mode(rng_));
+  c.mode = static_cast<Mode>(pick_mode(rng));
   // Algorithm 2, line 1: a node consistent with the mode (the root, or a node of the same mode) with
   // at least two steps of horizon left.
   const double horizon_end = problem.t0_s + p_.horizon_s;
   candidates.clear();
   for (int i = 1; i < tree_.size(); ++i) {
     const TreeNode& n = tree_.node(i);
-    if (n.mode == mode && horizon_end - n.t_s >= 2.0 * p_.step_s - kEps) candidates.push_back(i);
+    if (n.mode == c.mode && horizon_end - n.t_s >= 2.0 * p_.step_s - kEps) candidates.push_back(i);
   }
   std::uniform_real_distribution<double> uni(0.0, 1.0);
-  int from = Tree::kRoot;
-  if (!candidates.empty() && uni(rng_) >= 0.5) {
-    from = candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng_)];
+  c.from = Tree::kRoot;
+  if (!candidates.empty() && uni(rng) >= 0.5) {
+    c.from = candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng)];
   }
-  const TreeNode start = tree_.node(from);
+  const TreeNode& start = tree_.node(c.from);
   const LaneOfState start_lane = laneOfState(road, start.x, vehicle_.geometry);
   const int lane = start_lane.lane;
-  int target = lane;
-  if (mode == start.mode && (mode == Mode::kChangeLeft || mode == Mode::kChangeRight)) {
-    target = start.target_lane;
-  } else if (mode == Mode::kChangeLeft) {
-    target = lane + 1;
-  } else if (mode == Mode::kChangeRight) {
-    target = lane - 1;
+  c.target = lane;
+  if (c.mode == start.mode && (c.mode == Mode::kChangeLeft || c.mode == Mode::kChangeRight)) {
+    c.target = start.target_lane;
+  } else if (c.mode == Mode::kChangeLeft) {
+    c.target = lane + 1;
+  } else if (c.mode == Mode::kChangeRight) {
+    c.target = lane - 1;
   }
-  if (!road.laneExists(start_lane.s, target)) return false;
+  if (!road.laneExists(start_lane.s, c.target)) return;
 
-  PfCallInput in;
+  PfCallInput& in = c.in;
   in.x0 = start.x;
   in.u0 = start.u_in;
   in.k0 = static_cast<int>(std::lround((start.t_s - problem.t0_s) / p_.step_s));
   in.steps = std::min(horizonSteps(), static_cast<int>(std::floor((horizon_end - start.t_s) / p_.step_s + kEps)));
-  in.mode = mode;
-  in.target_lane = target;
-  in.v_target_mps = mode == Mode::kStop ? 0.0 : problem.nominal_speed_mps;
-  if (in.steps < 1) return false;
-  const PfCallResult r = kernel_.run(in, road, *problem.obstacles, frenet_, rng_);
-  if (!r.ok) return false;
+  in.mode = c.mode;
+  in.target_lane = c.target;
+  in.v_target_mps = c.mode == Mode::kStop ? 0.0 : problem.nominal_speed_mps;
+  c.t0_s = start.t_s;
+  c.selected = in.steps >= 1;
+}
+
+void PfPlanner::run(const PlanningProblem& problem, PfKernel& kernel, std::mt19937_64& rng, Call& c) const {
+  const road::Road& road = *problem.road;
+  const PfCallInput& in = c.in;
+  c.result = kernel.run(in, road, *problem.obstacles, frenet_, rng);
+  const PfCallResult& r = c.result;
+  if (!r.ok) return;
   // Line 10: only an obstacle-free trajectory enters the tree.
   Trajectory t;
-  t.t0_s = start.t_s;
+  t.t0_s = c.t0_s;
   t.dt_s = p_.step_s;
   t.x = r.x;
   t.u = r.u;
-  if (!trajectoryIsSafe(t, road, *problem.obstacles, problem.t0_s, vehicle_, p_.margins)) return false;
-  const LateralStrip start_band = bodyBand(bodyFrenet(road, start.x, vehicle_.geometry), p_.margins.obstacle_m);
+  if (!trajectoryIsSafe(t, road, *problem.obstacles, problem.t0_s, vehicle_, p_.margins)) return;
+  const BodyFrenet start_body = bodyFrenet(road, in.x0, vehicle_.geometry);
+  const LateralStrip start_band = bodyBand(start_body, p_.margins.obstacle_m);
   // The MMSE trajectory is an average of the survivors: held to the same lateral-motion check of eq. (16)
   // and the lane-entry rule as each of them.
-  const double tolerance = startTolerance(road, start.x, vehicle_.geometry, p_.margins.road_m);
-  if (!keepsRoomBeforeLaneEnd(road, bodyFrenet(road, start.x, vehicle_.geometry),
-                              bodyFrenet(road, r.x.back(), vehicle_.geometry))) {
-    return false;
-  }
+  const double tolerance = startTolerance(road, in.x0, vehicle_.geometry, p_.margins.road_m);
+  if (!keepsRoomBeforeLaneEnd(road, start_body, bodyFrenet(road, r.x.back(), vehicle_.geometry))) return;
   for (int k = 1; k <= in.steps; ++k) {
     const BodyFrenet body = bodyFrenet(road, r.x[static_cast<std::size_t>(k)], vehicle_.geometry);
     if (!lateralMotionRecoverable(road, body, lateral_reserve_mps2_, p_.margins.road_m, tolerance) ||
         !entryClear(road, body, in.k0 + k, start_band)) {
-      return false;
+      return;
     }
   }
-  if (tree_.size() + in.steps > p_.max_tree_nodes) return false;
-  // Lines 11-12: vertices and edges.
-  const int call = static_cast<int>(call_particles_.size());
+  c.safe = true;
   if (record_particles_) {
-    std::vector<ParticlePoint> pts;
-    pts.reserve(static_cast<std::size_t>((kernel_.lastSteps() + 1) * kernel_.particles()));
-    for (int k = 0; k <= kernel_.lastSteps(); ++k) {
-      for (int i = 0; i < kernel_.particles(); ++i) {
-        pts.push_back({k, start.t_s + p_.step_s * k, kernel_.particleX(k, i), kernel_.particleY(k, i)});
+    c.particles.clear();
+    c.particles.reserve(static_cast<std::size_t>((kernel.lastSteps() + 1) * kernel.particles()));
+    for (int k = 0; k <= kernel.lastSteps(); ++k) {
+      for (int i = 0; i < kernel.particles(); ++i) {
+        c.particles.push_back({k, c.t0_s + p_.step_s * k, kernel.particleX(k, i), kernel.particleY(k, i)});
       }
     }
-    call_particles_.push_back(std::move(pts));
   }
-  int parent = from;
+}
+
+bool PfPlanner::add(const PlanningProblem& problem, Call& c) {
+  const PfCallInput& in = c.in;
+  if (!c.safe || tree_.size() + in.steps > p_.max_tree_nodes) return false;
+  // Lines 11-12: vertices and edges.
+  const int call = static_cast<int>(call_particles_.size());
+  if (record_particles_) call_particles_.push_back(std::move(c.particles));
+  const road::Road& road = *problem.road;
+  const PfCallResult& r = c.result;
+  int parent = c.from;
   for (int k = 0; k < in.steps; ++k) {
     TreeNode n;
     n.x = r.x[static_cast<std::size_t>(k + 1)];
-    n.t_s = start.t_s + p_.step_s * (k + 1);
+    n.t_s = c.t0_s + p_.step_s * (k + 1);
     n.parent = parent;
     n.u_in = r.u[static_cast<std::size_t>(k)];
-    n.mode = mode;
-    n.target_lane = target;
+    n.mode = c.mode;
+    n.target_lane = c.target;
     n.call = record_particles_ ? call : -1;
     const TreeNode& pn = tree_.node(parent);
     n.cost = pn.cost +
@@ -289,26 +323,47 @@ PlanResult PfPlanner::plan(const PlanningProblem& problem) {
   call_particles_.clear();
   for (int i = 0; i < tree_.size(); ++i) tree_.node(i).call = -1;
 
-  // Lines 7-14: expand until the budget ends. The best branch so far is followed for the anytime curve: a
-  // call that adds one adds it as its last node.
+  // Lines 7-14: expand until the budget ends, in waves of calls (PfParams::calls_per_wave). A wave's calls
+  // choose their start from the tree as the wave found it, run on the pool, and enter the tree in call
+  // order. The best branch so far is followed for the anytime curve: a call that adds one adds it as its
+  // last node.
   const double horizon_end = problem.t0_s + p_.horizon_s;
   const int kept = bestLeaf(horizon_end);
   double best_cost = kept > 0 ? tree_.node(kept).cost : std::numeric_limits<double>::infinity();
+  const bool deterministic = problem.budget.kind == Budget::Kind::kDeterministic;
+  const int wave_size = deterministic ? std::max(1, p_.calls_per_wave) : std::max(p_.calls_per_wave, threads());
   std::vector<int> candidates;
   candidates.reserve(static_cast<std::size_t>(p_.max_tree_nodes));
+  std::vector<Call> wave(static_cast<std::size_t>(wave_size));
+  std::vector<std::mt19937_64> streams(static_cast<std::size_t>(wave_size));
   for (;;) {
-    if (problem.budget.kind == Budget::Kind::kDeterministic) {
-      if (result.diag.calls >= problem.budget.calls) break;
+    int n = wave_size;
+    if (deterministic) {
+      n = std::min(n, problem.budget.calls - result.diag.calls);
+      if (n <= 0) break;
     } else if (elapsed() > problem.budget.wall_s) {
       break;
     }
-    ++result.diag.calls;
-    if (expandOnce(problem, candidates)) {
-      ++result.diag.calls_added;
-      const TreeNode& leaf = tree_.node(tree_.size() - 1);
-      if (reachesHorizon(leaf, horizon_end)) best_cost = std::min(best_cost, leaf.cost);
+    for (int i = 0; i < n; ++i) {
+      Call& c = wave[static_cast<std::size_t>(i)];
+      c = Call();
+      c.index = static_cast<std::uint64_t>(result.diag.calls + i);
+      streams[static_cast<std::size_t>(i)] = callStream(c.index);
+      select(problem, candidates, streams[static_cast<std::size_t>(i)], c);
     }
-    result.diag.progress.push_back({1e3 * elapsed(), best_cost});
+    pool_->parallelFor(n, [&](int i, int worker) {
+      Call& c = wave[static_cast<std::size_t>(i)];
+      if (c.selected) run(problem, kernels_[static_cast<std::size_t>(worker)], streams[static_cast<std::size_t>(i)], c);
+    });
+    for (int i = 0; i < n; ++i) {
+      ++result.diag.calls;
+      if (add(problem, wave[static_cast<std::size_t>(i)])) {
+        ++result.diag.calls_added;
+        const TreeNode& leaf = tree_.node(tree_.size() - 1);
+        if (reachesHorizon(leaf, horizon_end)) best_cost = std::min(best_cost, leaf.cost);
+      }
+      result.diag.progress.push_back({1e3 * elapsed(), best_cost});
+    }
   }
 
   // Line 15: the lowest-cost safe branch.
@@ -338,6 +393,7 @@ PlanResult PfPlanner::plan(const PlanningProblem& problem) {
   committed_ = result.trajectory;
   result.diag.tree_nodes = tree_.size();
   result.diag.plan_time_ms = 1e3 * elapsed();
+  ++cycle_;
   return result;
 }
 

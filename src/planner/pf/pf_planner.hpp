@@ -10,7 +10,11 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <random>
+#include <vector>
+
+#include "common/thread_pool.hpp"
 
 #include "planner/common/lane_following.hpp"
 #include "planner/pf/pf_kernel.hpp"
@@ -30,7 +34,11 @@ class PfPlanner final : public Planner {
   const Tree& tree() const { return tree_; }
   // Keep the particles of every call so that PlanResult::particles holds those of the chosen branch.
   void recordParticles(bool on) { record_particles_ = on; }
-  const PfKernel& kernel() const { return kernel_; }
+  // The threads a wave of calls runs on (1: the caller's only). A deterministic run gives the same plans
+  // on any number.
+  void setThreads(int threads);
+  int threads() const { return pool_->threads(); }
+  const PfKernel& kernel() const { return kernels_.front(); }
   const PfParams& params() const { return p_; }
 
   // Eq. (7): transition probabilities from `current` given the context; zero for modes that make no
@@ -40,13 +48,29 @@ class PfPlanner final : public Planner {
                                                    int preferred_lane) const;
 
  private:
+  // One call of Algorithm 1's loop (lines 8-10): where it starts, in which mode, and what it found.
+  struct Call {
+    std::uint64_t index = 0;  // in the cycle
+    int from = Tree::kRoot;
+    Mode mode = Mode::kStayLane;
+    int target = 0;
+    PfCallInput in;
+    double t0_s = 0.0;  // of the start node
+    bool selected = false;
+    bool safe = false;  // an obstacle-free MMSE trajectory, held to eq. (16)'s checks
+    PfCallResult result;
+    std::vector<ParticlePoint> particles;
+  };
+
   PfParams p_;
   model::VehicleParams vehicle_;
-  PfKernel kernel_;
+  std::uint64_t seed_;
+  std::uint64_t cycle_ = 0;        // plan() calls since construction or clear()
+  std::vector<PfKernel> kernels_;  // one per thread
+  std::unique_ptr<ThreadPool> pool_;
   TrajectoryCost cost_;
   Tree tree_;
   ObstacleFrenet frenet_;
-  std::mt19937_64 rng_;
   Trajectory committed_;  // the last plan handed out
   bool record_particles_ = false;
   double lateral_reserve_mps2_;  // the lateral acceleration the lateral-motion check of eq. (16) counts on
@@ -58,7 +82,14 @@ class PfPlanner final : public Planner {
   void revalidate(const PlanningProblem& problem);
   // The lane-entry rule for the body at obstacle step k, from the band `start` the trajectory began in.
   bool entryClear(const road::Road& road, const BodyFrenet& body, int k, const LateralStrip& start) const;
-  bool expandOnce(const PlanningProblem& problem, std::vector<int>& candidates);
+  // Each call's random stream: from the seed, the cycle and the call's index, whatever thread runs it.
+  std::mt19937_64 callStream(std::uint64_t call) const;
+  // Lines 8-9 and Algorithm 2's line 1 for one call, from the tree as it is.
+  void select(const PlanningProblem& problem, std::vector<int>& candidates, std::mt19937_64& rng, Call& c) const;
+  // Algorithm 2 and the checks of its MMSE trajectory (line 10), on `kernel`; reads the tree only.
+  void run(const PlanningProblem& problem, PfKernel& kernel, std::mt19937_64& rng, Call& c) const;
+  // Lines 11-12: a safe call's trajectory into the tree. False when it was not safe or the tree is full.
+  bool add(const PlanningProblem& problem, Call& c);
   // Whether node n is at the horizon's last step (a branch to it is a whole plan).
   bool reachesHorizon(const TreeNode& n, double horizon_end) const;
   int bestLeaf(double horizon_end) const;
