@@ -14,6 +14,7 @@ struct Particles {
     kPsi,             // heading [rad]
     kV,               // speed [m/s]
     kDelta,           // steering angle [rad]
+    kTanDelta,        // its tangent (the proposal's slip angle and eq. (16)'s lateral speed both need it)
     kCosPsi,          // cos of the heading
     kSinPsi,          // sin of the heading
     kS,               // the body centre's arc length along the road [m]

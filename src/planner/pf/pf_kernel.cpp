@@ -233,12 +233,14 @@ PfKernel::CallContext PfKernel::setUp(const PfCallInput& in, const road::Road& r
 
 void PfKernel::initialise(const PfCallInput& in, const CallContext& c, FastNoise& noise) {
   Particles& P = particles_;
+  const double tan_delta0 = std::tan(in.x0[model::kDelta]);
   for (int i = 0; i < n_; ++i) {
     P[Particles::kX][i] = in.x0[model::kPX];
     P[Particles::kY][i] = in.x0[model::kPY];
     P[Particles::kPsi][i] = in.x0[model::kPsi];
     P[Particles::kV][i] = in.x0[model::kVx];
     P[Particles::kDelta][i] = in.x0[model::kDelta];
+    P[Particles::kTanDelta][i] = tan_delta0;
     P[Particles::kCosPsi][i] = c.c0;
     P[Particles::kSinPsi][i] = c.s0;
     P[Particles::kS][i] = c.f0.s;
@@ -332,7 +334,7 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
     // centre's course is the heading turned by the slip angle beta, tan(beta) = c tan(delta) / L.
     const double delta_target = laneSteeringTargetFromNormal(
         road, {fs, fd, P[Particles::kNx][i], P[Particles::kNy][i]}, P[Particles::kCosPsi][i], P[Particles::kSinPsi][i],
-        c.slip_per_tan * std::tan(delta), c.d_target, lookahead, vehicle_.geometry.wheelbase_m);
+        c.slip_per_tan * P[Particles::kTanDelta][i], c.d_target, lookahead, vehicle_.geometry.wheelbase_m);
     const double dd_fb = p_.steer_gain_1_s * (delta_target - delta);
     // Pulling out of an ending lane at walking pace: the wheels turn before the car rolls on. Rolling with
     // them the wrong way took the few metres left of the lane before the car moved across.
@@ -379,6 +381,7 @@ void PfKernel::propagate(const CallContext& c, int k, const road::Road& road) {
     P[Particles::kPsi][i] = xn[model::kPsi];
     P[Particles::kV][i] = xn[model::kVx];
     P[Particles::kDelta][i] = xn[model::kDelta];
+    P[Particles::kTanDelta][i] = std::tan(xn[model::kDelta]);
     const double c2 = std::cos(xn[model::kPsi]);
     const double s2 = std::sin(xn[model::kPsi]);
     P[Particles::kCosPsi][i] = c2;
@@ -417,7 +420,6 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
     const double s2 = P[Particles::kSinPsi][i];
     const double nx = P[Particles::kNx][i];
     const double ny = P[Particles::kNy][i];
-    const double delta = P[Particles::kDelta][i];
     // Eq. (16): zero weight off the road (3) or inside the obstacle set (5).
     const double cos_h = c2 * ny - s2 * nx;  // cos and sin of the heading relative to the road
     const double sin_h = s2 * ny + c2 * nx;
@@ -427,7 +429,7 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
     // the side it needs): a particle whose lateral motion can no longer be stopped inside the edges is
     // lost as well. Without this, lane changes towards the outside of a curve survived at lateral speeds
     // of 3 m/s that no tracker (nor the brake fallback) could stop before the edge once it fell behind.
-    const double v_lat = v * (sin_h + c.slip_per_tan * std::tan(delta) * cos_h);
+    const double v_lat = v * (sin_h + c.slip_per_tan * P[Particles::kTanDelta][i] * cos_h);
     const BodyFrenet body_f{fs, fd, extent, c.half_l, v, v_lat, c.half_w, cos_h, sin_h};
     // ... and a body in a lane that ends ahead must still be able to stop before the end at half the braking
     // limit.
