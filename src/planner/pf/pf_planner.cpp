@@ -30,6 +30,7 @@ PfPlanner::PfPlanner(const PfParams& params, const model::VehicleParams& vehicle
     : p_(params),
       vehicle_(planningVehicle(params, vehicle)),
       seed_(seed),
+      rng_(seed),
       kernels_(1, PfKernel(params, vehicle)),
       pool_(std::make_unique<ThreadPool>(1)),
       cost_(params, params.step_s, vehicle_),
@@ -344,16 +345,19 @@ PlanResult PfPlanner::plan(const PlanningProblem& problem) {
     } else if (elapsed() > problem.budget.wall_s) {
       break;
     }
+    const auto engine = [&](int i) -> std::mt19937_64& {
+      return wave_size == 1 ? rng_ : streams[static_cast<std::size_t>(i)];
+    };
     for (int i = 0; i < n; ++i) {
       Call& c = wave[static_cast<std::size_t>(i)];
       c = Call();
       c.index = static_cast<std::uint64_t>(result.diag.calls + i);
-      streams[static_cast<std::size_t>(i)] = callStream(c.index);
-      select(problem, candidates, streams[static_cast<std::size_t>(i)], c);
+      if (wave_size > 1) streams[static_cast<std::size_t>(i)] = callStream(c.index);
+      select(problem, candidates, engine(i), c);
     }
     pool_->parallelFor(n, [&](int i, int worker) {
       Call& c = wave[static_cast<std::size_t>(i)];
-      if (c.selected) run(problem, kernels_[static_cast<std::size_t>(worker)], streams[static_cast<std::size_t>(i)], c);
+      if (c.selected) run(problem, kernels_[static_cast<std::size_t>(worker)], engine(i), c);
     });
     for (int i = 0; i < n; ++i) {
       ++result.diag.calls;

@@ -66,6 +66,7 @@ class PfPlanner final : public Planner {
   model::VehicleParams vehicle_;
   std::uint64_t seed_;
   std::uint64_t cycle_ = 0;        // plan() calls since construction or clear()
+  std::mt19937_64 rng_;            // the calls' engine in waves of one call
   std::vector<PfKernel> kernels_;  // one per thread
   std::unique_ptr<ThreadPool> pool_;
   TrajectoryCost cost_;
@@ -82,7 +83,8 @@ class PfPlanner final : public Planner {
   void revalidate(const PlanningProblem& problem);
   // The lane-entry rule for the body at obstacle step k, from the band `start` the trajectory began in.
   bool entryClear(const road::Road& road, const BodyFrenet& body, int k, const LateralStrip& start) const;
-  // Each call's random stream: from the seed, the cycle and the call's index, whatever thread runs it.
+  // Each call's random stream in waves of more than one call: from the seed, the cycle and the call's index,
+  // whatever thread runs it. Waves of one call (sequential, as the paper) draw from rng_ one after the other.
   std::mt19937_64 callStream(std::uint64_t call) const;
   // Lines 8-9 and Algorithm 2's line 1 for one call, from the tree as it is.
   void select(const PlanningProblem& problem, std::vector<int>& candidates, std::mt19937_64& rng, Call& c) const;
