@@ -14,6 +14,12 @@ constexpr double kEps = 1e-6;
 // A tree node matches the predicted state when it is this close (position, speed) at the same time.
 constexpr double kRerootDistanceM = 1.0;
 constexpr double kRerootSpeedMps = 1.0;
+// In real time a wave has this many calls per thread at least: fewer waves, fewer waits for the slowest
+// call of a wave (on 2 threads, 2 calls per wave gave 332 calls per 0.1 s cycle against 295 on one).
+constexpr int kRealTimeCallsPerThread = 4;
+// ... and it is begun only while delta-t leaves this share of the last wave's time: the cycle overruns
+// delta-t by at most about half a wave.
+constexpr double kRealTimeWaveGuard = 0.5;
 
 struct LaneOfState {
   int lane = 0;
@@ -332,17 +338,22 @@ PlanResult PfPlanner::plan(const PlanningProblem& problem) {
   const int kept = bestLeaf(horizon_end);
   double best_cost = kept > 0 ? tree_.node(kept).cost : std::numeric_limits<double>::infinity();
   const bool deterministic = problem.budget.kind == Budget::Kind::kDeterministic;
-  const int wave_size = deterministic ? std::max(1, p_.calls_per_wave) : std::max(p_.calls_per_wave, threads());
+  const int wave_size = deterministic || threads() == 1
+                            ? std::max(1, p_.calls_per_wave)
+                            : std::max(p_.calls_per_wave, kRealTimeCallsPerThread * threads());
   std::vector<int> candidates;
   candidates.reserve(static_cast<std::size_t>(p_.max_tree_nodes));
   std::vector<Call> wave(static_cast<std::size_t>(wave_size));
   std::vector<std::mt19937_64> streams(static_cast<std::size_t>(wave_size));
+  double last_wave_s = 0.0;  // real time: how long the last wave took
   for (;;) {
     int n = wave_size;
+    const double wave_start_s = elapsed();
     if (deterministic) {
       n = std::min(n, problem.budget.calls - result.diag.calls);
       if (n <= 0) break;
-    } else if (elapsed() > problem.budget.wall_s) {
+    } else if (wave_start_s + (wave_size > 1 ? kRealTimeWaveGuard * last_wave_s : 0.0) > problem.budget.wall_s) {
+      // Real time: a wave of several calls is begun only while delta-t leaves room for half of it.
       break;
     }
     const auto engine = [&](int i) -> std::mt19937_64& {
@@ -368,6 +379,7 @@ PlanResult PfPlanner::plan(const PlanningProblem& problem) {
       }
       result.diag.progress.push_back({1e3 * elapsed(), best_cost});
     }
+    last_wave_s = elapsed() - wave_start_s;
   }
 
   // Line 15: the lowest-cost safe branch.
