@@ -59,14 +59,6 @@ std::string csvCell(const std::string& s) {
   return q + "\"";
 }
 
-double num(const json& m, const char* key) {
-  if (!m.is_object() || !m.contains(key) || !m[key].is_number()) return std::nan("");
-  return m[key].get<double>();
-}
-double numPath(const json& m, const char* a, const char* b) {
-  if (!m.is_object() || !m.contains(a) || !m[a].is_object()) return std::nan("");
-  return num(m[a], b);
-}
 // A flag m[a][b] as 1 or 0, NaN where it is missing.
 double flagPath(const json& m, const char* a, const char* b) {
   if (!m.is_object() || !m.contains(a) || !m[a].is_object() || !m[a].contains(b) || !m[a][b].is_boolean()) {
@@ -109,7 +101,7 @@ std::vector<std::pair<Group, std::vector<const BenchRecord*>>> byGroup(const std
 std::vector<double> scores(const std::vector<const BenchRecord*>& rs) {
   std::vector<double> v;
   for (const BenchRecord* r : rs) {
-    const double s = r->outcome == "failed" ? std::nan("") : num(r->metrics, "score");
+    const double s = r->outcome == "failed" ? std::nan("") : metricNumber(r->metrics, "score");
     if (std::isfinite(s)) v.push_back(s);
   }
   return v;
@@ -147,22 +139,21 @@ void writeSummaryRow(std::ostream& md, const Group& key, const std::vector<const
       continue;
     }
     const json& m = r->metrics;
-    const bool ok = num(m, "collisions") == 0 && num(m, "road_departures") == 0 && m.value("expectations_met", false);
-    success += ok ? 1 : 0;
-    coll.push_back(num(m, "collisions"));
-    gap.push_back(num(m, "min_gap_m"));
-    speed.push_back(num(m, "mean_speed_mps"));
-    dist.push_back(num(m, "distance_m"));
-    lc.push_back(num(m, "lane_changes"));
-    fb.push_back(num(m, "fallbacks"));
-    p50.push_back(numPath(m, "plan_time_ms", "p50"));
-    p99.push_back(numPath(m, "plan_time_ms", "p99"));
-    cost.push_back(numPath(m, "plan_cost", "mean"));
-    ttc.push_back(numPath(m, "ttc", "min_s"));
-    lat.push_back(numPath(m, "comfort", "lat_accel_max_abs_mps2"));
-    jerk.push_back(numPath(m, "comfort", "lon_jerk_max_abs_mps3"));
+    success += succeeded(*r) ? 1 : 0;
+    coll.push_back(metricNumber(m, "collisions"));
+    gap.push_back(metricNumber(m, "min_gap_m"));
+    speed.push_back(metricNumber(m, "mean_speed_mps"));
+    dist.push_back(metricNumber(m, "distance_m"));
+    lc.push_back(metricNumber(m, "lane_changes"));
+    fb.push_back(metricNumber(m, "fallbacks"));
+    p50.push_back(metricNumber(m, "plan_time_ms", "p50"));
+    p99.push_back(metricNumber(m, "plan_time_ms", "p99"));
+    cost.push_back(metricNumber(m, "plan_cost", "mean"));
+    ttc.push_back(metricNumber(m, "ttc", "min_s"));
+    lat.push_back(metricNumber(m, "comfort", "lat_accel_max_abs_mps2"));
+    jerk.push_back(metricNumber(m, "comfort", "lon_jerk_max_abs_mps3"));
     comfortable.push_back(flagPath(m, "comfort", "comfortable"));
-    exceptions.push_back(num(m, "comfort_exceptions"));
+    exceptions.push_back(metricNumber(m, "comfort_exceptions"));
   }
   const int ran = static_cast<int>(rs.size()) - failed;
   char rate[32];
@@ -262,6 +253,22 @@ pid_t launch(const BenchOptions& o, const BenchRun& r, const fs::path& run_dir) 
 
 }  // namespace
 
+double metricNumber(const json& m, const char* key) {
+  if (!m.is_object() || !m.contains(key) || !m[key].is_number()) return std::nan("");
+  return m[key].get<double>();
+}
+
+double metricNumber(const json& m, const char* object, const char* key) {
+  if (!m.is_object() || !m.contains(object) || !m[object].is_object()) return std::nan("");
+  return metricNumber(m[object], key);
+}
+
+bool succeeded(const BenchRecord& r) {
+  const json& m = r.metrics;
+  return r.outcome != "failed" && metricNumber(m, "collisions") == 0 && metricNumber(m, "road_departures") == 0 &&
+         m.value("expectations_met", false);
+}
+
 std::string scenarioStem(const fs::path& file) {
   std::string s = file.filename().string();
   for (const std::string ext : {".yaml", ".yml"}) {
@@ -309,7 +316,8 @@ std::optional<BenchRecord> readBenchRecord(const fs::path& run_dir) {
     }
   }
   // Bench directories written before done.json had wall_s: the run's own figure.
-  if (!(r.wall_s > 0.0)) r.wall_s = std::isfinite(num(r.metrics, "wall_time_s")) ? num(r.metrics, "wall_time_s") : 0.0;
+  if (!(r.wall_s > 0.0))
+    r.wall_s = std::isfinite(metricNumber(r.metrics, "wall_time_s")) ? metricNumber(r.metrics, "wall_time_s") : 0.0;
   const bool ran = (r.exit_code == 0 || r.exit_code == 1) && r.metrics.is_object();
   r.outcome = !ran ? "failed" : (r.exit_code == 0 ? "ok" : "missed");
   return r;
@@ -326,16 +334,16 @@ void fillFromMetrics(eval::RunReport& report, const json& m) {
     }
   }
   const auto count = [&](const char* key) {
-    const double v = num(m, key);
+    const double v = metricNumber(m, key);
     return std::isfinite(v) ? static_cast<int>(v) : 0;
   };
   report.collisions = count("collisions");
   report.collisions_ego_at_fault = count("collisions_ego_at_fault");
   report.road_departures = count("road_departures");
-  report.mean_speed_mps = std::isfinite(num(m, "mean_speed_mps")) ? num(m, "mean_speed_mps") : 0.0;
-  const double ttc = numPath(m, "ttc", "min_s");  // null: never closing on a leader
+  report.mean_speed_mps = std::isfinite(metricNumber(m, "mean_speed_mps")) ? metricNumber(m, "mean_speed_mps") : 0.0;
+  const double ttc = metricNumber(m, "ttc", "min_s");  // null: never closing on a leader
   report.min_ttc_s = std::isfinite(ttc) ? ttc : std::numeric_limits<double>::infinity();
-  const double score = num(m, "score");
+  const double score = metricNumber(m, "score");
   report.score = std::isfinite(score) ? std::optional<double>(score) : std::nullopt;
 }
 

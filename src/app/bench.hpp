@@ -63,6 +63,13 @@ struct BenchRecord {
 // Nothing when the run has not finished.
 std::optional<BenchRecord> readBenchRecord(const std::filesystem::path& run_dir);
 
+// metrics.json's number m[key] (or m[object][key]); NaN where it is missing or no number.
+double metricNumber(const nlohmann::ordered_json& m, const char* key);
+double metricNumber(const nlohmann::ordered_json& m, const char* object, const char* key);
+// A run's success, as summary.md counts it: it ran, met its expectations, with no collision and no road
+// departure.
+bool succeeded(const BenchRecord& r);
+
 // A scenario's name in a bench: its file name without .yaml (run ids, results.csv, JUnit classnames).
 std::string scenarioStem(const std::filesystem::path& file);
 

@@ -28,15 +28,6 @@ std::string value(double v) {
   return buf;
 }
 
-double at(const json& m, std::initializer_list<const char*> path) {
-  const json* j = &m;
-  for (const char* key : path) {
-    if (!j->is_object() || !j->contains(key)) return std::nan("");
-    j = &(*j)[key];
-  }
-  return j->is_number() ? j->get<double>() : std::nan("");
-}
-
 // Words of a name joined by '_': the log splits lines on spaces, and the statistics script's SQL takes the
 // names as they are.
 std::string token(const std::string& s) {
@@ -87,25 +78,22 @@ constexpr Property kRunProperties[] = {
 };
 
 std::vector<std::string> runValues(const BenchRecord& r, int scenario_index) {
-  const json& m = r.metrics;
-  const bool ran = r.outcome != "failed";
   const int outcome =
       static_cast<int>(std::find(std::begin(kOutcomes), std::end(kOutcomes), r.outcome) - std::begin(kOutcomes));
-  const bool solved =
-      ran && at(m, {"collisions"}) == 0 && at(m, {"road_departures"}) == 0 && m.value("expectations_met", false);
+  const json& m = r.metrics;
   return {std::to_string(scenario_index),
           std::to_string(r.seed),
           r.budget ? value(*r.budget) : "",
           std::to_string(outcome),
-          solved ? "1" : "0",
-          value(at(m, {"plan_time_ms", "mean"}) * 1e-3),
-          value(at(m, {"plan_cost", "mean"})),
-          value(at(m, {"ttc", "min_s"})),
-          value(at(m, {"mean_speed_mps"})),
-          value(at(m, {"collisions"})),
-          value(at(m, {"road_departures"})),
-          value(at(m, {"fallbacks"})),
-          value(at(m, {"score"})),
+          succeeded(r) ? "1" : "0",
+          value(metricNumber(m, "plan_time_ms", "mean") * 1e-3),
+          value(metricNumber(m, "plan_cost", "mean")),
+          value(metricNumber(m, "ttc", "min_s")),
+          value(metricNumber(m, "mean_speed_mps")),
+          value(metricNumber(m, "collisions")),
+          value(metricNumber(m, "road_departures")),
+          value(metricNumber(m, "fallbacks")),
+          value(metricNumber(m, "score")),
           value(r.wall_s)};
 }
 
