@@ -541,14 +541,19 @@ planner::Budget parseBudget(const Field& f, planner::Budget budget) {
   return budget;
 }
 
+// What is wrong with `particles` x `calls` Algorithm-2 calls per cycle, "calls_name" naming the calls in the
+// message; empty when it is within kMaxParticleCallsPerCycle.
+std::string particleCallsProblem(int particles, double calls, const std::string& calls_name) {
+  const double particle_calls = static_cast<double>(particles) * calls;
+  if (particle_calls <= kMaxParticleCallsPerCycle) return {};
+  return "particles x " + calls_name + " must be <= " + formatNumber(kMaxParticleCallsPerCycle) + ", got " +
+         std::to_string(particles) + " x " + formatNumber(calls) + " = " + formatNumber(particle_calls);
+}
+
 // The work of one cycle, from keys that may each be within their own range (see kMaxParticleCallsPerCycle).
 void checkPfWork(const MapField& m, const planner::PfParams& p) {
-  const double particle_calls = static_cast<double>(p.particles) * p.budget.calls;
-  if (particle_calls > kMaxParticleCallsPerCycle) {
-    m.fail("particles", "particles x budget.calls must be <= " + formatNumber(kMaxParticleCallsPerCycle) + ", got " +
-                            std::to_string(p.particles) + " x " + std::to_string(p.budget.calls) + " = " +
-                            formatNumber(particle_calls));
-  }
+  const std::string calls = particleCallsProblem(p.particles, p.budget.calls, "budget.calls");
+  if (!calls.empty()) m.fail("particles", calls);
   const double steps = p.horizon_s / p.step_s;
   if (steps > kMaxStepsPerCall) {
     m.fail("horizon_s", "horizon_s / step_s must be <= " + formatNumber(kMaxStepsPerCall) + " steps, got " +
@@ -591,11 +596,8 @@ void overrideBudgetCalls(Scenario& s, double calls, const std::string& option) {
                      ", got " + formatNumber(calls));
   }
   planner::PfParams& p = s.ego.driver.pf;
-  const double particle_calls = static_cast<double>(p.particles) * calls;
-  if (particle_calls > kMaxParticleCallsPerCycle) {
-    throw InputError(option + ": particles x calls must be <= " + formatNumber(kMaxParticleCallsPerCycle) + ", got " +
-                     std::to_string(p.particles) + " x " + formatNumber(calls) + " = " + formatNumber(particle_calls));
-  }
+  const std::string problem = particleCallsProblem(p.particles, calls, "calls");
+  if (!problem.empty()) throw InputError(option + ": " + problem);
   p.budget.calls = static_cast<int>(calls);
   checkRunWork(s, option);
 }
