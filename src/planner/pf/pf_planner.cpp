@@ -362,8 +362,8 @@ PlanResult PfPlanner::plan(const PlanningProblem& problem) {
     for (int i = 0; i < n; ++i) {
       Call& c = wave[static_cast<std::size_t>(i)];
       c = Call();
-      c.index = static_cast<std::uint64_t>(result.diag.calls + i);
-      if (wave_size > 1) streams[static_cast<std::size_t>(i)] = callStream(c.index);
+      if (wave_size > 1)
+        streams[static_cast<std::size_t>(i)] = callStream(static_cast<std::uint64_t>(result.diag.calls + i));
       select(problem, candidates, engine(i), c);
     }
     pool_->parallelFor(n, [&](int i, int worker) {

@@ -50,7 +50,6 @@ class PfPlanner final : public Planner {
  private:
   // One call of Algorithm 1's loop (lines 8-10): where it starts, in which mode, and what it found.
   struct Call {
-    std::uint64_t index = 0;  // in the cycle
     int from = Tree::kRoot;
     Mode mode = Mode::kStayLane;
     int target = 0;
