@@ -13,6 +13,7 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -25,6 +26,14 @@ namespace pfdrive::test {
 
 inline const std::filesystem::path kSourceRoot = PFDRIVE_SOURCE_ROOT;
 inline const std::filesystem::path kTestData = PFDRIVE_TEST_DATA;
+
+// A scenario's text whose net is named relative to its folder ("../sumo_nets/...", or from deeper), with that
+// path made absolute: for a copy of the scenario written to another folder. Throws when it names none.
+inline std::string withAbsoluteNets(const std::string& text) {
+  static const std::regex kRelative(R"((\.\./)+sumo_nets)");
+  if (!std::regex_search(text, kRelative)) throw std::runtime_error("no ../sumo_nets path in the scenario text");
+  return std::regex_replace(text, kRelative, (kSourceRoot / "sumo_nets").string());
+}
 
 struct RunOutput {
   int exit_code = -1;

@@ -77,10 +77,7 @@ print(json.dumps(out))
 
 // The scenario of the tests with an expectation no run can meet (a mean speed of 30 m/s, not 3), in dir.
 std::filesystem::path unreachableScenario(const std::filesystem::path& dir) {
-  std::string text = slurp(kScenario);
-  const std::string net = "net: ../sumo_nets";
-  EXPECT_NE(text.find(net), std::string::npos);
-  text.replace(text.find(net), net.size(), "net: " + (kSourceRoot / "sumo_nets").string());
+  std::string text = withAbsoluteNets(slurp(kScenario));
   const std::string key = "min_mean_speed_mps: 3\n";
   EXPECT_NE(text.find(key), std::string::npos);
   text.replace(text.find(key), key.size(), "min_mean_speed_mps: 30\n");

@@ -86,10 +86,7 @@ TEST(Cli, MissedExpectationExitsOne) {
   // The stop_behind scenario cannot reach a mean speed of 30 m/s: expectation missed, exit 1.
   const auto dir = freshDir("expect_fail");
   const auto file = dir / "fast.yaml";
-  std::ifstream in(data("scenarios/stop_behind.yaml"));
-  std::string text(std::istreambuf_iterator<char>(in), {});
-  text.replace(text.find("net: ../../../sumo_nets"), std::string("net: ../../../sumo_nets").size(),
-               "net: " + (kSourceRoot / "sumo_nets").string());
+  std::string text = withAbsoluteNets(slurp(data("scenarios/stop_behind.yaml")));
   text += "  min_mean_speed_mps: 30\n";
   std::ofstream(file) << text;
   const RunOutput r = runPfdrive("run " + file.string() + " --duration 5", "expect_fail_run");

@@ -58,10 +58,9 @@ TEST(OpenRoutes, FromAndToLetSumoFindTheRoute) {
   // Backwards there is none: bad input naming the key, exit 2.
   const auto dir = freshDir("open_from_to_back");
   const std::string back = (dir / "back.yaml").string();
-  std::string text = slurp(testData("scenarios/open_from_to.yaml"));
+  std::string text = withAbsoluteNets(slurp(testData("scenarios/open_from_to.yaml")));
   text.replace(text.find("from: in\n"), 9, "from: out\n");
   text.replace(text.find("to: out\n"), 8, "to: in\n");
-  text.replace(text.find("../../../sumo_nets"), 18, (kSourceRoot / "sumo_nets").string());
   std::ofstream(back) << text;
   const CommandOutput bad =
       runShell(std::string(PFDRIVE_BINARY) + " run -q " + back + " --out " + (dir / "run").string());

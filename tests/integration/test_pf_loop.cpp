@@ -77,12 +77,9 @@ TEST_P(SameSeedSameBytes, TraceMetricsAndPlansRepeat) {
 // The PF planner's waves of calls (4 per wave) on 1 and on 2 threads, the second run while every core is
 // busy: the same bytes.
 TEST(PfLoop, SameBytesOnOneAndTwoThreads) {
-  std::string text = slurp(scenario("cut_in.yaml"));
-  const std::string net = "net: ../sumo_nets/";
+  std::string text = withAbsoluteNets(slurp(scenario("cut_in.yaml")));
   const std::string driver = "    name: pf\n";
-  ASSERT_NE(text.find(net), std::string::npos);
   ASSERT_NE(text.find(driver), std::string::npos);
-  text.replace(text.find(net), net.size(), "net: " + (kSourceRoot / "sumo_nets").string() + "/");
   text.replace(text.find(driver), driver.size(), driver + "    pf:\n      calls_per_wave: 4\n");
   const auto file = freshDir("threads_scenario") / "cut_in_waves.yaml";
   std::ofstream(file) << text;
