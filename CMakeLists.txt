@@ -38,11 +38,16 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(xsimd 8 REQUIRED)
 
 # OMPL ships no imported target; wrap its variables once so baselines/ links a target like the rest.
 add_library(pfdrive_ompl_dep INTERFACE)
 target_include_directories(pfdrive_ompl_dep SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(pfdrive_ompl_dep INTERFACE ${OMPL_LIBRARIES})
+# Debian's xsimd target lists xtl, header-only and optional, as a library to link (-lxtl): take its headers only.
+add_library(pfdrive_xsimd_dep INTERFACE)
+get_target_property(PFDRIVE_XSIMD_INCLUDE_DIRS xsimd INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(pfdrive_xsimd_dep SYSTEM INTERFACE ${PFDRIVE_XSIMD_INCLUDE_DIRS})
 
 set(PFDRIVE_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 set(SUMO_HOME_DIR /usr/share/sumo)

@@ -22,7 +22,8 @@ std::vector<prediction::ObstacleState> traffic(int m) {
   return ovs;
 }
 
-void BM_PfCall(benchmark::State& state) {
+// Algorithm 2 with `arithmetic`'s data-parallel stages (pf_lanes.hpp).
+void pfCall(benchmark::State& state, planner::PfArithmetic arithmetic) {
   const int n = static_cast<int>(state.range(0));
   const int m = static_cast<int>(state.range(1));
   const road::Road road = test::stadiumRoad();
@@ -33,7 +34,8 @@ void BM_PfCall(benchmark::State& state) {
   const prediction::ObstacleSets sets = prediction::predict(road, traffic(m), params.step_s, steps + 1);
   planner::ObstacleFrenet of;
   of.build(road, sets);
-  planner::PfKernel kernel(params, vehicle);
+  planner::PfKernel kernel(params, vehicle, arithmetic);
+  state.SetLabel(kernel.arithmetic());
   planner::PfCallInput in;
   in.x0 << 40.0, 1.75, 0.0, 11.0, 0.0;
   in.steps = steps;
@@ -50,7 +52,11 @@ void BM_PfCall(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(n) * steps * 1e-9,
                          benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
+// The kernel in use (SIMD, the widest instruction set of the CPU) and its scalar reference, in one run.
+void BM_PfCall(benchmark::State& state) { pfCall(state, planner::PfArithmetic::kSimd); }
+void BM_PfCallScalar(benchmark::State& state) { pfCall(state, planner::PfArithmetic::kScalar); }
 BENCHMARK(BM_PfCall)->ArgsProduct({{100, 1000, 10000}, {0, 2, 8}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PfCallScalar)->ArgsProduct({{100, 1000, 10000}, {0, 2, 8}})->Unit(benchmark::kMicrosecond);
 
 // One whole planning cycle (Algorithm 1) with the default deterministic budget.
 void BM_PfPlanCycle(benchmark::State& state) {

@@ -15,7 +15,7 @@ packages=(
   cmake g++ make pkg-config
   sumo sumo-tools
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  coinor-libipopt-dev libeigen3-dev
+  coinor-libipopt-dev libeigen3-dev libxsimd-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev python3-matplotlib
   xvfb xauth

@@ -27,13 +27,24 @@ add_library(pfdrive_planner_common
 target_link_libraries(pfdrive_planner_common PUBLIC pfdrive_core)
 target_compile_options(pfdrive_planner_common PRIVATE ${PFDRIVE_WARNINGS})
 
-# The particle-filter planner (Algorithms 1 and 2), on the common part. Eigen only.
+# The particle-filter planner (Algorithms 1 and 2), on the common part. Eigen and xsimd.
+# Its data-parallel stages (planner/pf/pf_lanes.hpp) are built for the scalar reference and, on x86-64, for
+# SSE2 and AVX2 batches (xsimd), chosen at run time. No FMA anywhere: every instruction set gives the same bits.
+set(PFDRIVE_PF_LANES planner/pf/pf_lanes.cpp planner/pf/pf_lanes_scalar.cpp)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  list(APPEND PFDRIVE_PF_LANES planner/pf/pf_lanes_sse2.cpp planner/pf/pf_lanes_avx2.cpp)
+endif()
+set_source_files_properties(${PFDRIVE_PF_LANES} PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(planner/pf/pf_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-mavx2;-mno-fma")
+endif()
 add_library(pfdrive_planner
   planner/pf/pf_params.cpp
   planner/pf/pf_kernel.cpp
+  ${PFDRIVE_PF_LANES}
   planner/pf/tree.cpp
   planner/pf/pf_planner.cpp)
-target_link_libraries(pfdrive_planner PUBLIC pfdrive_planner_common)
+target_link_libraries(pfdrive_planner PUBLIC pfdrive_planner_common PRIVATE pfdrive_xsimd_dep)
 target_compile_options(pfdrive_planner PRIVATE ${PFDRIVE_WARNINGS})
 
 # The NMPC tracker: the only code that includes Ipopt.

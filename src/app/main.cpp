@@ -22,6 +22,7 @@
 #include "common/errors.hpp"
 #include "control/controllers.hpp"
 #include "eval/junit.hpp"
+#include "planner/pf/pf_lanes.hpp"
 #include "planner/registry.hpp"
 #include "scenario/loader.hpp"
 
@@ -430,6 +431,10 @@ int main(int argc, char** argv) {
   }
 
   spdlog::set_pattern("pfdrive: %l: %v");
+  if (const std::string problem = pfdrive::planner::lanes::simdEnvironmentProblem(); !problem.empty()) {
+    spdlog::error("{}", problem);
+    return pfdrive::app::kExitBadInput;
+  }
   if (bench.command->parsed()) return withExitCodes([&] { return benchCommand(bench); });
   if (sweep.command->parsed()) return withExitCodes([&] { return sweepCommand(sweep); });
   return withExitCodes([&] { return runCommand(run); });

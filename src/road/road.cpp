@@ -589,12 +589,20 @@ double Road::curvatureAt(double s) const {
   return (1.0 - f) * kappa_grid_[j] + f * kappa_grid_[j + 1];
 }
 
-double Road::offsetScale(double s, double d) const {
+namespace {
+// 1 - kappa d, the ratio of arc lengths at offset d to the reference line's, kept above a tenth.
+double offsetScaleOf(double kappa, double d) {
   constexpr double kMinScale = 0.1;
-  return std::max(kMinScale, 1.0 - curvatureAt(s) * d);
+  return std::max(kMinScale, 1.0 - kappa * d);
 }
+}  // namespace
 
-double Road::curvatureAtOffset(double s, double d) const { return curvatureAt(s) / offsetScale(s, d); }
+double Road::offsetScale(double s, double d) const { return offsetScaleOf(curvatureAt(s), d); }
+
+double Road::curvatureAtOffset(double s, double d) const {
+  const double kappa = curvatureAt(s);
+  return kappa / offsetScaleOf(kappa, d);
+}
 
 double Road::laneCurvature(double s, int lane) const { return curvatureAtOffset(s, laneOffset(s, lane)); }
 
@@ -797,6 +805,7 @@ double Road::wrap(double s) const {
   if (!closed_) {
     return std::clamp(s, 0.0, length_);
   }
+  if (s >= 0.0 && s < length_) return s;  // what fmod gives, without its division
   double r = std::fmod(s, length_);
   if (r < 0.0) {
     r += length_;

@@ -99,6 +99,28 @@ TEST(PfLoop, SameBytesOnOneAndTwoThreads) {
   }
 }
 
+// The PF kernel's SIMD stages on SSE2 (every x86-64 CPU) and on the widest instruction set of this CPU: the
+// same bytes, so a deterministic run repeats on machines with and without AVX2.
+TEST(PfLoop, SameBytesOnSse2AndOnTheWidestInstructionSet) {
+  const std::string args = "run " + scenario("cut_in.yaml") + " --planner pf --duration 20";
+  const RunOutput a = runPfdrive(args, "simd_widest");
+  const RunOutput b = runPfdrive(args, "simd_sse2", "env PFDRIVE_SIMD=sse2");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  for (const char* f : {"trace.csv", "metrics.json", "plans.csv"}) {
+    const std::string bytes = slurp(a.out_dir / f);
+    EXPECT_GT(bytes.size(), 100u) << f;
+    EXPECT_EQ(bytes, slurp(b.out_dir / f)) << f;
+  }
+}
+
+TEST(PfLoop, AnUnknownInstructionSetIsBadInput) {
+  const RunOutput r =
+      runPfdrive("run " + scenario("cut_in.yaml") + " --duration 1", "simd_bad", "env PFDRIVE_SIMD=avx9");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("PFDRIVE_SIMD: 'avx9'"), std::string::npos) << r.output;
+}
+
 TEST(PfLoop, ThreadsOutsideTheirRangeAreBadInput) {
   for (const char* threads : {"0", "-1", "100000"}) {
     const RunOutput r =

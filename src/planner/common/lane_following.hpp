@@ -28,26 +28,35 @@ double laneSteeringTarget(const road::Road& road, const road::FrenetPoint& body,
 double bodySlipAngle(const model::State& x, const model::VehicleGeometry& g);
 
 // The same law for the PF proposal's hot loop, from what a particle carries: the road frame at the body centre
-// (`body`, its normal (nx, ny) giving the road heading), cos and sin of the heading psi, tan(beta) of the slip
-// angle, the lane's offset d_lane [m]. No trigonometry of s: the course error's cosine and sine come from the
-// normal, sin(alpha) from the angle-difference identity. Agrees with laneSteeringTarget to rounding
-// (test_lane_following.cpp).
+// (offset d, the normal (nx, ny) giving the road heading), cos and sin of the heading psi, tan(beta) of the
+// slip angle, the lane's offset d_lane [m] and its curvature kappa_lane at the particle's s [1/m]. No
+// trigonometry of s: the course error's cosine and sine come from the normal, sin(alpha) from the
+// angle-difference identity. Over a double or a SIMD batch of particles (common/lanes.hpp). Agrees with
+// laneSteeringTarget to rounding (test_lane_following.cpp).
+template <typename V>
+V laneSteeringTargetFromNormal(const V& d, const V& nx, const V& ny, const V& cos_psi, const V& sin_psi,
+                               const V& tan_beta, double d_lane, const V& lookahead_m, const V& kappa_lane,
+                               double wheelbase_m) {
+  using std::atan;
+  using std::sqrt;
+  // Heading relative to the road, then turned by beta: the body centre's course relative to the road.
+  const V cos_head = cos_psi * ny - sin_psi * nx;
+  const V sin_head = sin_psi * ny + cos_psi * nx;
+  const V cos_beta = 1.0 / sqrt(1.0 + tan_beta * tan_beta);
+  const V sin_beta = tan_beta * cos_beta;
+  const V cos_rel = cos_head * cos_beta - sin_head * sin_beta;
+  const V sin_rel = sin_head * cos_beta + cos_head * sin_beta;
+  // alpha = atan2(d_lane - d, L_d) - course error.
+  const V to_lane = d_lane - d;
+  const V inv_hyp = 1.0 / sqrt(to_lane * to_lane + lookahead_m * lookahead_m);
+  const V sin_alpha = (to_lane * cos_rel - lookahead_m * sin_rel) * inv_hyp;
+  return atan(wheelbase_m * kappa_lane) + atan(2.0 * wheelbase_m * sin_alpha / lookahead_m);
+}
 inline double laneSteeringTargetFromNormal(const road::Road& road, const road::FrenetPoint& body, double cos_psi,
                                            double sin_psi, double tan_beta, double d_lane, double lookahead_m,
                                            double wheelbase_m) {
-  // Heading relative to the road, then turned by beta: the body centre's course relative to the road.
-  const double cos_head = cos_psi * body.ny - sin_psi * body.nx;
-  const double sin_head = sin_psi * body.ny + cos_psi * body.nx;
-  const double cos_beta = 1.0 / std::sqrt(1.0 + tan_beta * tan_beta);
-  const double sin_beta = tan_beta * cos_beta;
-  const double cos_rel = cos_head * cos_beta - sin_head * sin_beta;
-  const double sin_rel = sin_head * cos_beta + cos_head * sin_beta;
-  // alpha = atan2(d_lane - d, L_d) - course error.
-  const double to_lane = d_lane - body.d;
-  const double inv_hyp = 1.0 / std::sqrt(to_lane * to_lane + lookahead_m * lookahead_m);
-  const double sin_alpha = (to_lane * cos_rel - lookahead_m * sin_rel) * inv_hyp;
-  const double kappa = road.curvatureAtOffset(body.s, d_lane);
-  return std::atan(wheelbase_m * kappa) + std::atan(2.0 * wheelbase_m * sin_alpha / lookahead_m);
+  return laneSteeringTargetFromNormal<double>(body.d, body.nx, body.ny, cos_psi, sin_psi, tan_beta, d_lane, lookahead_m,
+                                              road.curvatureAtOffset(body.s, d_lane), wheelbase_m);
 }
 
 // The lane to keep at arc length s for a driver who wants `wanted`: `wanted` when it exists at s and runs

@@ -1,6 +1,7 @@
 #pragma once
 // The particles of Algorithm 2: struct-of-arrays over N, every field declared once in Particles::Field.
-// Sizing and resampling loop over the fields, so a field added here is resampled with the others.
+// Sizing and resampling loop over the fields, so a field added here is resampled with the others. The fields
+// are padded to whole SIMD blocks (pf_lanes.hpp); the padding is computed on and never read.
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -30,8 +31,8 @@ struct Particles {
   std::array<std::vector<double>, kFieldCount> field;
   std::vector<int> road_hint;  // the road's cell of the last Frenet search (road::Road::toFrenet)
 
-  void resize(int n) {
-    for (auto& f : field) f.resize(static_cast<std::size_t>(n));
+  void resize(int n, int lanes) {
+    for (auto& f : field) f.resize(static_cast<std::size_t>(lanes));
     road_hint.resize(static_cast<std::size_t>(n));
   }
   int size() const { return static_cast<int>(road_hint.size()); }

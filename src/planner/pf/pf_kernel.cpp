@@ -37,15 +37,23 @@ constexpr double kCurveBrakeMps2 = 1.5;
 constexpr double kCapPreviewS = 1.0;  // the cap is read this far ahead of the particle (the jerk limit's lag)
 }  // namespace
 
-PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle)
+PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle, PfArithmetic arithmetic)
     : p_(params),
       vehicle_(planningVehicle(params, vehicle)),
       lateral_reserve_mps2_(lateralReserve(params, vehicle)),
       cost_(params, params.step_s, vehicle_),
-      n_(std::max(1, params.particles)) {
-  particles_.resize(n_);
-  scratch_.resize(n_);
-  for (auto* a : {&ua_, &udd_, &v_allowed_, &w_, &dist_}) a->resize(n_);
+      lanes_(&lanes::laneKernels(arithmetic)),
+      n_(std::max(1, params.particles)),
+      lanes_n_(lanes::paddedLanes(n_)) {
+  particles_.resize(n_, lanes_n_);
+  scratch_.resize(n_, lanes_n_);
+  for (auto* a : {&ua_, &udd_, &v_allowed_, &a_fb_, &lookahead_, &kappa_lane_, &steer_first_, &innov_accel_,
+                  &innov_steer_, &body_x_, &body_y_}) {
+    a->resize(static_cast<std::size_t>(lanes_n_));
+  }
+  // The padding never survives: weight 0, distance infinite.
+  w_.assign(static_cast<std::size_t>(lanes_n_), 0.0);
+  dist_.assign(static_cast<std::size_t>(lanes_n_), kInf);
   scratch_idx_.resize(n_);
   ensureCapacity(static_cast<int>(std::ceil(params.horizon_s / params.step_s)) + 1, 8);
 }
@@ -53,7 +61,7 @@ PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle)
 void PfKernel::ensureCapacity(int steps, int m) {
   if (steps > cap_steps_) {
     cap_steps_ = steps;
-    const std::size_t n = static_cast<std::size_t>(steps + 1) * n_;
+    const std::size_t n = static_cast<std::size_t>(steps + 1) * lanes_n_;
     for (auto* h : {&hx_, &hy_, &ha_, &hdd_}) h->resize(n);
     anc_.resize(n);
   }
@@ -89,7 +97,7 @@ void PfKernel::resample(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> uni(0.0, 1.0 / n_);
   systematicResample(w_.data(), n_, uni(rng), scratch_idx_.data());
   particles_.gather(scratch_idx_.data(), scratch_);
-  std::fill(w_.begin(), w_.end(), 1.0 / n_);
+  std::fill(w_.begin(), w_.begin() + n_, 1.0 / n_);
 }
 
 // What a call fixes before its first step: the vehicle's dimensions and limits, the comfort limits of the
@@ -234,7 +242,7 @@ PfKernel::CallContext PfKernel::setUp(const PfCallInput& in, const road::Road& r
 void PfKernel::initialise(const PfCallInput& in, const CallContext& c, FastNoise& noise) {
   Particles& P = particles_;
   const double tan_delta0 = std::tan(in.x0[model::kDelta]);
-  for (int i = 0; i < n_; ++i) {
+  for (int i = 0; i < lanes_n_; ++i) {
     P[Particles::kX][i] = in.x0[model::kPX];
     P[Particles::kY][i] = in.x0[model::kPY];
     P[Particles::kPsi][i] = in.x0[model::kPsi];
@@ -248,6 +256,9 @@ void PfKernel::initialise(const PfCallInput& in, const CallContext& c, FastNoise
     P[Particles::kNx][i] = c.f0.nx;
     P[Particles::kNy][i] = c.f0.ny;
     P[Particles::kAccel][i] = in.u0[model::kAccel];
+    P[Particles::kNoiseAccel][i] = 0.0;
+    P[Particles::kNoiseSteerRate][i] = 0.0;
+    if (i >= n_) continue;
     P[Particles::kNoiseAccel][i] = noise.normal();
     P[Particles::kNoiseSteerRate][i] = noise.normal();
     P.road_hint[static_cast<std::size_t>(i)] = c.hint0;
@@ -262,14 +273,12 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
                        const ObstacleFrenet& of, int m, FastNoise& noise) {
   Particles& P = particles_;
   const model::VehicleLimits& lim = vehicle_.limits;
-  const RideComfort& comfort = p_.comfort;
   const Idm& idm = c.idm;
   const int k_now = std::min(in.k0 + k, of.steps - 1);
   for (int i = 0; i < n_; ++i) {
     const double v = P[Particles::kV][i];
     const double fs = P[Particles::kS][i];
     const double fd = P[Particles::kD][i];
-    const double delta = P[Particles::kDelta][i];
 
     double lookahead = p_.lookahead_min_m + p_.lookahead_time_s * v;
     const bool leaving_ending_lane = c.ending_end_s < c.target_end_s && c.ending_strip.reaches(fd, c.half_w);
@@ -329,72 +338,101 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
       }
       a_fb = a;
     }
-    // Lateral feedback: the lane steering law of common/lane_following.hpp towards the target lane's centre
-    // (its curvature as feed-forward plus pure pursuit), in its form without trigonometry of s. The body
-    // centre's course is the heading turned by the slip angle beta, tan(beta) = c tan(delta) / L.
-    const double delta_target = laneSteeringTargetFromNormal(
-        road, {fs, fd, P[Particles::kNx][i], P[Particles::kNy][i]}, P[Particles::kCosPsi][i], P[Particles::kSinPsi][i],
-        c.slip_per_tan * P[Particles::kTanDelta][i], c.d_target, lookahead, vehicle_.geometry.wheelbase_m);
-    const double dd_fb = p_.steer_gain_1_s * (delta_target - delta);
-    // Pulling out of an ending lane at walking pace: the wheels turn before the car rolls on. Rolling with
-    // them the wrong way took the few metres left of the lane before the car moved across.
-    if (leaving_ending_lane && v < kSteerFirstBelowMps && std::abs(delta_target - delta) > kSteerFirstRad) {
-      a_fb = std::min(a_fb, 0.0);
-    }
-
-    double& na = P[Particles::kNoiseAccel][i];
-    double& ndd = P[Particles::kNoiseSteerRate][i];
-    na = c.rho * na + c.innovation * noise.normal();
-    ndd = c.rho * ndd + c.innovation * noise.normal();
-    // Mode S brakes: its noise never pushes a standing car forward (the plans' mean crept a few mm/s, into the
-    // end of a lane in a long wait there).
-    const double a_noisy = a_fb + p_.sigma_accel_mps2 * na;
-    const double a_wanted = in.mode == Mode::kStop ? std::min(a_noisy, 0.0) : a_noisy;
-    const double dd_cap = c.lat_jerk_l / std::max(v * v, 1e-6);
-    // A stop eases off the brake as the car comes to rest, at the jerk limit: a >= -sqrt(2 j v) reaches
-    // a = 0 with v = 0 (the brake released at rest at full deceleration was a jolt of 2-3 m/s^3).
-    const double a_stop_floor = -std::sqrt(2.0 * comfort.max_jerk_mps3 * v);
-    const double a_prev = P[Particles::kAccel][i];
-    model::Input u_raw;
-    u_raw << std::max(a_prev + std::clamp(a_wanted - a_prev, -c.max_accel_step, c.max_accel_step), a_stop_floor),
-        std::clamp(dd_fb + p_.sigma_steer_rate_rad_s * ndd, -dd_cap, dd_cap);
-    model::State x;
-    x << P[Particles::kX][i], P[Particles::kY][i], P[Particles::kPsi][i], v, delta;
-    const model::Input u = model::clampInput(x, u_raw, c.dt, vehicle_);
-    P[Particles::kAccel][i] = u[model::kAccel];
-    ua_[i] = u[model::kAccel];
-    udd_[i] = u[model::kSteerRate];
+    a_fb_[i] = a_fb;
+    lookahead_[i] = lookahead;
+    // The target lane's curvature at the particle: the feed-forward of the lane steering law.
+    kappa_lane_[i] = road.curvatureAtOffset(fs, c.d_target);
+    steer_first_[i] = leaving_ending_lane ? 1.0 : 0.0;
     v_allowed_[i] = v_allowed;
+    innov_accel_[i] = noise.normal();
+    innov_steer_[i] = noise.normal();
   }
+  proposeLanes(in, c);
+}
+
+void PfKernel::proposeLanes(const PfCallInput& in, const CallContext& c) {
+  Particles& P = particles_;
+  const model::VehicleLimits& lim = vehicle_.limits;
+  const RideComfort& comfort = p_.comfort;
+  lanes::ProposeLanes a{};
+  a.v = P[Particles::kV];
+  a.delta = P[Particles::kDelta];
+  a.tan_delta = P[Particles::kTanDelta];
+  a.cos_psi = P[Particles::kCosPsi];
+  a.sin_psi = P[Particles::kSinPsi];
+  a.nx = P[Particles::kNx];
+  a.ny = P[Particles::kNy];
+  a.d = P[Particles::kD];
+  a.a_fb = a_fb_.data();
+  a.lookahead = lookahead_.data();
+  a.kappa_lane = kappa_lane_.data();
+  a.steer_first = steer_first_.data();
+  a.innov_accel = innov_accel_.data();
+  a.innov_steer = innov_steer_.data();
+  a.noise_accel = P[Particles::kNoiseAccel];
+  a.noise_steer = P[Particles::kNoiseSteerRate];
+  a.accel = P[Particles::kAccel];
+  a.ua = ua_.data();
+  a.udd = udd_.data();
+  // Lateral feedback: the lane steering law of common/lane_following.hpp towards the target lane's centre (its
+  // curvature as feed-forward plus pure pursuit), in its form without trigonometry of s. The body centre's
+  // course is the heading turned by the slip angle beta, tan(beta) = c tan(delta) / L.
+  a.slip_per_tan = c.slip_per_tan;
+  a.d_target = c.d_target;
+  a.wheelbase = vehicle_.geometry.wheelbase_m;
+  a.steer_gain = p_.steer_gain_1_s;
+  // Pulling out of an ending lane at walking pace: the wheels turn before the car rolls on. Rolling with them
+  // the wrong way took the few metres left of the lane before the car moved across.
+  a.steer_first_below_mps = kSteerFirstBelowMps;
+  a.steer_first_rad = kSteerFirstRad;
+  a.rho = c.rho;
+  a.innovation = c.innovation;
+  a.sigma_accel = p_.sigma_accel_mps2;
+  a.sigma_steer_rate = p_.sigma_steer_rate_rad_s;
+  a.max_accel_step = c.max_accel_step;
+  a.lat_jerk_l = c.lat_jerk_l;
+  a.max_jerk = comfort.max_jerk_mps3;
+  // Mode S brakes: its noise never pushes a standing car forward (the plans' mean crept a few mm/s, into the
+  // end of a lane in a long wait there).
+  a.stop_mode = in.mode == Mode::kStop;
+  a.dt = c.dt;
+  a.max_decel = lim.max_decel_mps2;
+  a.max_accel = lim.max_accel_mps2;
+  a.max_speed = lim.max_speed_mps;
+  a.max_steer_rate = lim.max_steer_rate_rad_s;
+  a.max_steer = lim.max_steer_rad;
+  a.max_lat_accel = lim.max_lat_accel_mps2;
+  lanes_->propose(a, lanes_n_);
 }
 
 void PfKernel::propagate(const CallContext& c, int k, const road::Road& road) {
   Particles& P = particles_;
+  const std::size_t h = idx(k + 1, 0);
+  lanes::PropagateLanes a{};
+  a.x = P[Particles::kX];
+  a.y = P[Particles::kY];
+  a.psi = P[Particles::kPsi];
+  a.v = P[Particles::kV];
+  a.delta = P[Particles::kDelta];
+  a.tan_delta = P[Particles::kTanDelta];
+  a.cos_psi = P[Particles::kCosPsi];
+  a.sin_psi = P[Particles::kSinPsi];
+  a.ua = ua_.data();
+  a.udd = udd_.data();
+  a.hx = hx_.data() + h;
+  a.hy = hy_.data() + h;
+  a.ha = ha_.data() + h;
+  a.hdd = hdd_.data() + h;
+  a.body_x = body_x_.data();
+  a.body_y = body_y_.data();
+  a.dt = c.dt;
+  a.wheelbase = vehicle_.geometry.wheelbase_m;
+  a.c_off = c.c_off;
+  lanes_->propagate(a, lanes_n_);
+  // The body centre's road frame, kept for the next step's feedback: from the particle's last cell.
   for (int i = 0; i < n_; ++i) {
-    model::State x;
-    x << P[Particles::kX][i], P[Particles::kY][i], P[Particles::kPsi][i], P[Particles::kV][i], P[Particles::kDelta][i];
-    model::Input u;
-    u << ua_[i], udd_[i];
-    const model::State xn = model::step(x, u, c.dt, vehicle_);
-    P[Particles::kX][i] = xn[model::kPX];
-    P[Particles::kY][i] = xn[model::kPY];
-    P[Particles::kPsi][i] = xn[model::kPsi];
-    P[Particles::kV][i] = xn[model::kVx];
-    P[Particles::kDelta][i] = xn[model::kDelta];
-    P[Particles::kTanDelta][i] = std::tan(xn[model::kDelta]);
-    const double c2 = std::cos(xn[model::kPsi]);
-    const double s2 = std::sin(xn[model::kPsi]);
-    P[Particles::kCosPsi][i] = c2;
-    P[Particles::kSinPsi][i] = s2;
-    const std::size_t h = idx(k + 1, i);
-    hx_[h] = xn[model::kPX];
-    hy_[h] = xn[model::kPY];
-    ha_[h] = ua_[i];
-    hdd_[h] = udd_[i];
-    // The body centre's road frame, kept for the next step's feedback.
     const road::FrenetPoint f2 =
-        road.toFrenet(geometry::Vec2(xn[model::kPX] + c.c_off * c2, xn[model::kPY] + c.c_off * s2),
-                      &P.road_hint[static_cast<std::size_t>(i)]);
+        road.toFrenet(geometry::Vec2(body_x_[i], body_y_[i]), &P.road_hint[static_cast<std::size_t>(i)]);
     P[Particles::kS][i] = f2.s;
     P[Particles::kD][i] = f2.d;
     P[Particles::kNx][i] = f2.nx;
@@ -482,11 +520,10 @@ bool PfKernel::normaliseAndResample(double min_dist, int k, PfCallResult& out, s
   // Lines 8-11: terminate when every weight is zero, else normalise. The likelihoods are taken relative to
   // the best one so that exp() cannot underflow for all of them at once.
   if (min_dist == kInf) return false;
+  lanes_->reweigh({w_.data(), dist_.data(), min_dist}, lanes_n_);
+  // Summed in particle order: the same bits whatever the SIMD width.
   double sum = 0.0;
-  for (int i = 0; i < n_; ++i) {
-    w_[i] = dist_[i] == kInf ? 0.0 : w_[i] * std::exp(-0.5 * (dist_[i] - min_dist));
-    sum += w_[i];
-  }
+  for (int i = 0; i < n_; ++i) sum += w_[i];
   if (!(sum > 0.0)) return false;
   double sum_sq = 0.0;
   for (int i = 0; i < n_; ++i) {

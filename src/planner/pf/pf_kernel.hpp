@@ -21,6 +21,10 @@
 //
 // Memory: particles are struct-of-arrays over N (particles.hpp), histories are (T+1) x N, all sized once and
 // reused; a call allocates nothing.
+//
+// Each step is a scalar pass for what reads the road and the OVs (the feedback law's car following and
+// look-ahead, the Frenet frame, the checks of eq. (16)) and data-parallel passes for the arithmetic
+// (pf_lanes.hpp): the rest of the proposal, the model step, the weight update.
 #include <random>
 #include <vector>
 
@@ -28,6 +32,7 @@
 #include "planner/common/cost.hpp"
 #include "planner/pf/fast_noise.hpp"
 #include "planner/pf/particles.hpp"
+#include "planner/pf/pf_lanes.hpp"
 #include "planner/pf/pf_params.hpp"
 #include "planner/planner.hpp"
 #include "prediction/prediction.hpp"
@@ -61,8 +66,11 @@ void systematicResample(const double* weights, int n, double u0, int* out_indice
 
 class PfKernel {
  public:
-  // `vehicle` is the vehicle itself: the kernel plans with planningVehicle(params, vehicle).
-  PfKernel(const PfParams& params, const model::VehicleParams& vehicle);
+  // `vehicle` is the vehicle itself: the kernel plans with planningVehicle(params, vehicle). `arithmetic`: SIMD,
+  // or the scalar reference (pf_lanes.hpp).
+  PfKernel(const PfParams& params, const model::VehicleParams& vehicle, PfArithmetic arithmetic = PfArithmetic::kSimd);
+  // The instruction set of the data-parallel stages ("scalar", "sse2", "avx2").
+  const char* arithmetic() const { return lanes_->isa; }
 
   // Runs Algorithm 2. `obstacles` and `frenet` describe the same S_k.
   PfCallResult run(const PfCallInput& in, const road::Road& road, const prediction::ObstacleSets& obstacles,
@@ -73,6 +81,8 @@ class PfKernel {
   double particleX(int k, int i) const { return hx_[idx(k, i)]; }
   double particleY(int k, int i) const { return hy_[idx(k, i)]; }
   int particles() const { return n_; }
+  // The normalised weight of particle i at the end of the last call (0: it did not survive).
+  double weight(int i) const { return w_[static_cast<std::size_t>(i)]; }
 
   // The likelihood of the requirements (eqs. (10)-(11)), exposed for tests.
   // speed_error = v_x - v_nom, lateral_error = p_e, g = g_1..g_M.
@@ -85,7 +95,9 @@ class PfKernel {
   model::VehicleParams vehicle_;
   double lateral_reserve_mps2_;
   TrajectoryCost cost_;
+  const lanes::LaneKernels* lanes_;
   int n_ = 0;
+  int lanes_n_ = 0;  // n_ padded to whole SIMD blocks: the length of every array below
   int cap_steps_ = 0;
   int last_steps_ = 0;
   Particles particles_;
@@ -93,6 +105,10 @@ class PfKernel {
   // Per step, not resampled: the input each particle applies and the speed its leader allows (from the
   // proposal), its weight, and its requirement distance.
   std::vector<double> ua_, udd_, v_allowed_, w_, dist_;
+  // The proposal's scalar pass to its data-parallel one: the longitudinal feedback, the look-ahead, the target
+  // lane's curvature, whether the particle steers before it rolls, the noise innovations. The model step's to
+  // the Frenet pass: the body centre.
+  std::vector<double> a_fb_, lookahead_, kappa_lane_, steer_first_, innov_accel_, innov_steer_, body_x_, body_y_;
   // Histories [k * n + i] of what plots and the MMSE read (rear axle, inputs), and the ancestors.
   std::vector<double> hx_, hy_, ha_, hdd_;
   std::vector<int> anc_;
@@ -100,7 +116,7 @@ class PfKernel {
   std::vector<double> gbuf_;
   std::vector<double> curve_cap_;  // per call: the speed cap of tight curves ahead, every kCapStepM
 
-  std::size_t idx(int k, int i) const { return static_cast<std::size_t>(k) * n_ + i; }
+  std::size_t idx(int k, int i) const { return static_cast<std::size_t>(k) * lanes_n_ + i; }
   void ensureCapacity(int steps, int m);
 
   // Algorithm 2's stages. Each loops over the particles.
@@ -111,6 +127,8 @@ class PfKernel {
                int m, FastNoise& noise);
   // Eq. (1): the model step, the heading's cos and sin, the histories, the body centre's road frame.
   void propagate(const CallContext& c, int k, const road::Road& road);
+  // The proposal's arithmetic after its scalar pass (pf_lanes.hpp).
+  void proposeLanes(const PfCallInput& in, const CallContext& c);
   // Eqs. (15)-(16): the requirement distance of each live particle, zero weight on violation; returns the
   // smallest distance (infinite when none is left).
   double weigh(const PfCallInput& in, const CallContext& c, int k, const road::Road& road,

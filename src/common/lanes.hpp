@@ -1,0 +1,68 @@
+#pragma once
+// Arithmetic written once for one double and for a SIMD batch of doubles (xsimd::batch<double, Arch>).
+//
+// min, max and clamp are std::min, std::max and std::clamp exactly (the same operand chosen on ties, signed
+// zeros and NaN), so that code over doubles gives the bits it gave with the std functions. The functions of a
+// batch come from xsimd and are found by argument-dependent lookup; those of a double from <cmath>:
+//   using std::sqrt; ... sqrt(x)
+// in a template over V picks the right one. Over a batch, the arithmetic has no fused multiply-add (the
+// translation units that instantiate it enable no FMA), so that every instruction set gives the same bits.
+#include <cmath>
+
+#include <xsimd/xsimd.hpp>
+
+namespace pfdrive::lanes {
+
+inline double select(bool c, double a, double b) { return c ? a : b; }
+template <typename B, typename M>
+B select(const M& c, const B& a, const B& b) {
+  return xsimd::select(c, a, b);
+}
+
+template <typename V>
+V minV(const V& a, const V& b) {
+  return select(b < a, b, a);
+}
+template <typename V>
+V maxV(const V& a, const V& b) {
+  return select(a < b, b, a);
+}
+template <typename V>
+V clampV(const V& x, const V& lo, const V& hi) {
+  return select(x < lo, lo, select(hi < x, hi, x));
+}
+// x where it is finite, else `fallback`.
+template <typename V>
+V finiteOr(const V& x, const V& fallback) {
+  return select((x - x) == V(0.0), x, fallback);
+}
+
+inline void sincosV(double x, double* s, double* c) {
+  *s = std::sin(x);
+  *c = std::cos(x);
+}
+template <typename B>
+void sincosV(const B& x, B* s, B* c) {
+  const auto r = xsimd::sincos(x);
+  *s = r.first;
+  *c = r.second;
+}
+
+// Loads and stores of `width` consecutive doubles.
+template <typename V>
+struct Io;
+template <>
+struct Io<double> {
+  static constexpr int width = 1;
+  static double load(const double* p) { return *p; }
+  static void store(double* p, double v) { *p = v; }
+};
+template <typename A>
+struct Io<xsimd::batch<double, A>> {
+  using B = xsimd::batch<double, A>;
+  static constexpr int width = static_cast<int>(B::size);
+  static B load(const double* p) { return B::load_unaligned(p); }
+  static void store(double* p, const B& v) { v.store_unaligned(p); }
+};
+
+}  // namespace pfdrive::lanes

@@ -1,0 +1,114 @@
+#pragma once
+// The data-parallel stages of Algorithm 2: the arithmetic of a step that needs no road and no OV, over every
+// particle in SIMD lanes. The proposal's inputs from the feedback law and the noise (eq. (14)), clamped to
+// the box (2); the model step (eq. (1)) with the heading's cos and sin; the weight update of eq. (15).
+//
+// Written once (pf_lanes_impl.hpp) and built three times: over one double with <cmath> (the scalar reference,
+// PfArithmetic::kScalar), and over xsimd batches for SSE2 (2 lanes, every x86-64 machine) and AVX2 (4 lanes),
+// chosen at run time. Neither batch build uses fused multiply-adds, and xsimd's functions compute the same
+// operations whatever the width, so SSE2 and AVX2 give the same bits (test_pf_lanes.cpp): a deterministic run
+// repeats on every x86-64 machine. The scalar reference agrees with them to the rounding of libm against
+// xsimd's sin, cos, tan, atan and exp (a few ulp).
+//
+// Arrays are of `lanes` entries, a multiple of kLaneBlock; entries beyond the particles are computed and never
+// read.
+#include <string>
+
+namespace pfdrive::planner {
+
+// How Algorithm 2's arithmetic runs: the scalar reference, or SIMD with the widest instruction set the CPU has
+// (kSimd), or one of them by name.
+enum class PfArithmetic { kScalar, kSimd, kSse2, kAvx2 };
+
+namespace lanes {
+
+// Every lane array is sized to a multiple of this (the widest batch).
+constexpr int kLaneBlock = 4;
+inline int paddedLanes(int n) { return (n + kLaneBlock - 1) / kLaneBlock * kLaneBlock; }
+
+// The proposal's last part, after the scalar pass that reads the road and the OVs (PfKernel::propose).
+struct ProposeLanes {
+  // Per particle, read.
+  const double* v;
+  const double* delta;
+  const double* tan_delta;
+  const double* cos_psi;
+  const double* sin_psi;
+  const double* nx;
+  const double* ny;
+  const double* d;
+  const double* a_fb;         // the longitudinal feedback [m/s^2]
+  const double* lookahead;    // pure pursuit's look-ahead [m]
+  const double* kappa_lane;   // the target lane's curvature at the particle [1/m]
+  const double* steer_first;  // 1 where the particle pulls out of an ending lane (it steers before it rolls)
+  const double* innov_accel;  // this step's standard normal innovations of the noise
+  const double* innov_steer;
+  // Per particle, read and written: the AR(1) noise, the acceleration.
+  double* noise_accel;
+  double* noise_steer;
+  double* accel;
+  // Per particle, written: the input.
+  double* ua;
+  double* udd;
+  // Constants of the call.
+  double slip_per_tan, d_target, wheelbase, steer_gain;
+  double steer_first_below_mps, steer_first_rad;
+  double rho, innovation, sigma_accel, sigma_steer_rate;
+  double max_accel_step, lat_jerk_l, max_jerk;
+  bool stop_mode;
+  double dt;
+  double max_decel, max_accel, max_speed, max_steer_rate, max_steer, max_lat_accel;
+};
+
+// Eq. (1) for every particle, its heading's cos and sin, tan(delta), the step's histories and the body
+// centre (for the Frenet pass that follows).
+struct PropagateLanes {
+  double* x;
+  double* y;
+  double* psi;
+  double* v;
+  double* delta;
+  double* tan_delta;
+  double* cos_psi;
+  double* sin_psi;
+  const double* ua;
+  const double* udd;
+  double* hx;  // the histories' row of step k + 1
+  double* hy;
+  double* ha;
+  double* hdd;
+  double* body_x;
+  double* body_y;
+  double dt, wheelbase, c_off;
+};
+
+// Eq. (15): w <- w exp(-(dist - min_dist) / 2), and 0 where dist is infinite.
+struct ReweighLanes {
+  double* w;
+  const double* dist;
+  double min_dist;
+};
+
+struct LaneKernels {
+  const char* isa;
+  int width;
+  void (*propose)(const ProposeLanes&, int lanes);
+  void (*propagate)(const PropagateLanes&, int lanes);
+  void (*reweigh)(const ReweighLanes&, int lanes);
+};
+
+// The kernels of `a`; kSimd resolves to AVX2 where the CPU has it, else SSE2. PFDRIVE_SIMD=scalar|sse2|avx2 in
+// the environment overrides kSimd (for comparisons; an instruction set the CPU lacks is refused).
+const LaneKernels& laneKernels(PfArithmetic a);
+// What is wrong with PFDRIVE_SIMD, or "" (unset, or a build this CPU runs).
+std::string simdEnvironmentProblem();
+// Whether this build and this CPU run `a`.
+bool arithmeticAvailable(PfArithmetic a);
+
+// The three builds (pf_lanes_scalar.cpp, pf_lanes_sse2.cpp, pf_lanes_avx2.cpp).
+const LaneKernels& scalarLaneKernels();
+const LaneKernels* sse2LaneKernels();  // null where the build has none
+const LaneKernels* avx2LaneKernels();
+
+}  // namespace lanes
+}  // namespace pfdrive::planner

@@ -1,0 +1,153 @@
+#pragma once
+// The stages of pf_lanes.hpp over V: double (with <cmath>) or an xsimd batch. Included by one translation unit
+// per build, each of which instantiates them in an unnamed namespace: the AVX2 build's code cannot stand in
+// for another's at link time.
+//
+// Each stage is the scalar code it replaces, operation for operation (PfKernel::propose, model::step,
+// model::clampInput, model::steerLimit): over doubles it gives the same bits.
+#include <cmath>
+#include <limits>
+
+#include "common/lanes.hpp"
+#include "planner/common/lane_following.hpp"
+#include "planner/pf/pf_lanes.hpp"
+
+namespace pfdrive::planner::lanes {
+namespace {
+
+template <typename V>
+void proposeLanes(const ProposeLanes& a, int lanes) {
+  using pfdrive::lanes::clampV;
+  using pfdrive::lanes::finiteOr;
+  using pfdrive::lanes::maxV;
+  using pfdrive::lanes::minV;
+  using pfdrive::lanes::select;
+  using std::abs;
+  using std::atan;
+  using std::sqrt;
+  using Io = pfdrive::lanes::Io<V>;
+  const V zero(0.0);
+  for (int i = 0; i < lanes; i += Io::width) {
+    const V v = Io::load(a.v + i);
+    const V delta = Io::load(a.delta + i);
+    // Lateral feedback: the lane steering law towards the target lane's centre (lane_following.hpp).
+    const V delta_target = laneSteeringTargetFromNormal<V>(
+        Io::load(a.d + i), Io::load(a.nx + i), Io::load(a.ny + i), Io::load(a.cos_psi + i), Io::load(a.sin_psi + i),
+        a.slip_per_tan * Io::load(a.tan_delta + i), a.d_target, Io::load(a.lookahead + i), Io::load(a.kappa_lane + i),
+        a.wheelbase);
+    const V dd_fb = a.steer_gain * (delta_target - delta);
+    // Pulling out of an ending lane at walking pace: the wheels turn before the car rolls on.
+    V a_fb = Io::load(a.a_fb + i);
+    const auto hold = (Io::load(a.steer_first + i) != zero) && (v < V(a.steer_first_below_mps)) &&
+                      (abs(delta_target - delta) > V(a.steer_first_rad));
+    a_fb = select(hold, minV(a_fb, zero), a_fb);
+
+    const V na = a.rho * Io::load(a.noise_accel + i) + a.innovation * Io::load(a.innov_accel + i);
+    const V ndd = a.rho * Io::load(a.noise_steer + i) + a.innovation * Io::load(a.innov_steer + i);
+    Io::store(a.noise_accel + i, na);
+    Io::store(a.noise_steer + i, ndd);
+    // Mode S brakes: its noise never pushes a standing car forward.
+    const V a_noisy = a_fb + a.sigma_accel * na;
+    const V a_wanted = a.stop_mode ? minV(a_noisy, zero) : a_noisy;
+    const V dd_cap = a.lat_jerk_l / maxV(v * v, V(1e-6));
+    // A stop eases off the brake as the car comes to rest, at the jerk limit.
+    const V a_stop_floor = -sqrt(2.0 * a.max_jerk * v);
+    const V a_prev = Io::load(a.accel + i);
+    const V raw_a = maxV(a_prev + clampV(a_wanted - a_prev, V(-a.max_accel_step), V(a.max_accel_step)), a_stop_floor);
+    const V raw_dd = clampV(dd_fb + a.sigma_steer_rate * ndd, -dd_cap, dd_cap);
+
+    // model::clampInput with dt > 0: the box (2), 0 <= v <= max_speed and |delta| <= steerLimit at the end of
+    // the step.
+    const double dt = a.dt;
+    V a_lo = minV(maxV(V(-a.max_decel), -v / dt), V(a.max_accel));
+    V a_hi = maxV(a_lo, minV(V(a.max_accel), (a.max_speed - v) / dt));
+    const V a_req = clampV(finiteOr(raw_a, zero), a_lo, a_hi);
+    // model::steerLimit at the larger of the speeds the step starts and ends with.
+    const V v_end = maxV(v, v + a_req * dt);
+    const V v_sq = v_end * v_end;
+    const V max_steer =
+        select(v_sq <= V(1e-9), V(a.max_steer), minV(V(a.max_steer), atan(a.max_lat_accel * a.wheelbase / v_sq)));
+    V rate_lo = minV(maxV(V(-a.max_steer_rate), (-max_steer - delta) / dt), V(a.max_steer_rate));
+    V rate_hi = maxV(rate_lo, minV(V(a.max_steer_rate), (max_steer - delta) / dt));
+    a_lo = minV(a_lo, a_hi);
+    rate_lo = minV(rate_lo, rate_hi);
+    const V u_a = clampV(finiteOr(raw_a, zero), a_lo, a_hi);
+    const V u_dd = clampV(finiteOr(raw_dd, zero), rate_lo, rate_hi);
+    Io::store(a.accel + i, u_a);
+    Io::store(a.ua + i, u_a);
+    Io::store(a.udd + i, u_dd);
+  }
+}
+
+template <typename V>
+void propagateLanes(const PropagateLanes& a, int lanes) {
+  using pfdrive::lanes::select;
+  using pfdrive::lanes::sincosV;
+  using std::abs;
+  using std::sin;
+  using std::tan;
+  using Io = pfdrive::lanes::Io<V>;
+  const double h = a.dt;
+  for (int i = 0; i < lanes; i += Io::width) {
+    const V ua = Io::load(a.ua + i);
+    const V udd = Io::load(a.udd + i);
+    const V v = Io::load(a.v + i);
+    const V delta = Io::load(a.delta + i);
+    const V psi = Io::load(a.psi + i);
+    // model::step: the arc of the mid-step curvature.
+    const V v_mid = v + 0.5 * h * ua;
+    const V delta_mid = delta + 0.5 * h * udd;
+    const V ds = v_mid * h;
+    const V dpsi = ds * tan(delta_mid) / a.wheelbase;
+    const V half = 0.5 * dpsi;
+    const V sinc = select(abs(half) < V(1e-4), 1.0 - half * half / 6.0, sin(half) / half);
+    const V chord = ds * sinc;
+    V sin_heading;
+    V cos_heading;
+    sincosV(psi + 0.5 * dpsi, &sin_heading, &cos_heading);
+    const V x2 = Io::load(a.x + i) + chord * cos_heading;
+    const V y2 = Io::load(a.y + i) + chord * sin_heading;
+    const V psi2 = psi + dpsi;
+    const V delta2 = delta + h * udd;
+    Io::store(a.x + i, x2);
+    Io::store(a.y + i, y2);
+    Io::store(a.psi + i, psi2);
+    Io::store(a.v + i, v + h * ua);
+    Io::store(a.delta + i, delta2);
+    Io::store(a.tan_delta + i, tan(delta2));
+    V s2;
+    V c2;
+    sincosV(psi2, &s2, &c2);
+    Io::store(a.cos_psi + i, c2);
+    Io::store(a.sin_psi + i, s2);
+    Io::store(a.hx + i, x2);
+    Io::store(a.hy + i, y2);
+    Io::store(a.ha + i, ua);
+    Io::store(a.hdd + i, udd);
+    Io::store(a.body_x + i, x2 + a.c_off * c2);
+    Io::store(a.body_y + i, y2 + a.c_off * s2);
+  }
+}
+
+template <typename V>
+void reweighLanes(const ReweighLanes& a, int lanes) {
+  using pfdrive::lanes::select;
+  using std::exp;
+  using Io = pfdrive::lanes::Io<V>;
+  const V inf(std::numeric_limits<double>::infinity());
+  for (int i = 0; i < lanes; i += Io::width) {
+    const V dist = Io::load(a.dist + i);
+    const V w = Io::load(a.w + i);
+    Io::store(a.w + i, select(dist == inf, V(0.0), w * exp(-0.5 * (dist - a.min_dist))));
+  }
+}
+
+// The kernels of one build over V, named `isa`.
+template <typename V>
+LaneKernels makeLaneKernels(const char* isa) {
+  return {isa, pfdrive::lanes::Io<V>::width, &proposeLanes<V>, &propagateLanes<V>, &reweighLanes<V>};
+}
+
+}  // namespace
+
+}  // namespace pfdrive::planner::lanes

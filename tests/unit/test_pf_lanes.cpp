@@ -1,0 +1,290 @@
+// Algorithm 2's data-parallel stages (planner/pf/pf_lanes.hpp): SSE2 and AVX2 give the same bits, the scalar
+// reference agrees with them to libm's rounding, and the kernel on either finds the same survivors and MMSE.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "model/vehicle_model.hpp"
+#include "planner/pf/pf_kernel.hpp"
+#include "planner/pf/pf_lanes.hpp"
+#include "planning_scene.hpp"
+
+namespace pfdrive::planner {
+namespace {
+
+using prediction::ObstacleState;
+
+// Particles in every state the kernel meets and beyond: standing to fast, full lock, headings all round, far
+// off the road.
+struct LaneInputs {
+  explicit LaneInputs(int n, std::uint64_t seed) : n(n) {
+    std::mt19937_64 rng(seed);
+    auto uni = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    for (auto* a :
+         {&x,           &y,           &psi,         &v,      &delta,     &tan_delta,  &cos_psi,     &sin_psi,
+          &nx,          &ny,          &d,           &a_fb,   &lookahead, &kappa_lane, &steer_first, &innov_accel,
+          &innov_steer, &noise_accel, &noise_steer, &accel,  &ua,        &udd,        &hx,          &hy,
+          &ha,          &hdd,         &body_x,      &body_y, &w,         &dist}) {
+      a->resize(static_cast<std::size_t>(n));
+    }
+    for (int i = 0; i < n; ++i) {
+      x[i] = uni(-500.0, 500.0);
+      y[i] = uni(-500.0, 500.0);
+      psi[i] = uni(-20.0, 20.0);
+      v[i] = i % 7 == 0 ? 0.0 : uni(0.0, 30.0);
+      delta[i] = uni(-0.6, 0.6);
+      tan_delta[i] = std::tan(delta[i]);
+      cos_psi[i] = std::cos(psi[i]);
+      sin_psi[i] = std::sin(psi[i]);
+      const double road_heading = uni(-3.2, 3.2);
+      nx[i] = -std::sin(road_heading);
+      ny[i] = std::cos(road_heading);
+      d[i] = uni(-8.0, 8.0);
+      a_fb[i] = i % 11 == 0 ? -8.0 : uni(-4.0, 3.0);
+      lookahead[i] = uni(3.0, 40.0);
+      kappa_lane[i] = i % 5 == 0 ? 0.0 : uni(-0.2, 0.2);
+      steer_first[i] = i % 3 == 0 ? 1.0 : 0.0;
+      innov_accel[i] = uni(-3.4, 3.4);
+      innov_steer[i] = uni(-3.4, 3.4);
+      noise_accel[i] = uni(-3.0, 3.0);
+      noise_steer[i] = uni(-3.0, 3.0);
+      accel[i] = uni(-6.0, 3.0);
+      ua[i] = uni(-6.0, 3.0);
+      udd[i] = uni(-0.5, 0.5);
+      w[i] = uni(0.0, 1.0);
+      dist[i] = i % 4 == 0 ? std::numeric_limits<double>::infinity() : uni(0.0, 1500.0);
+    }
+  }
+  int n;
+  std::vector<double> x, y, psi, v, delta, tan_delta, cos_psi, sin_psi, nx, ny, d, a_fb, lookahead, kappa_lane,
+      steer_first, innov_accel, innov_steer, noise_accel, noise_steer, accel, ua, udd, hx, hy, ha, hdd, body_x, body_y,
+      w, dist;
+
+  // Every stage once, in the kernel's order, with `k`.
+  void run(const lanes::LaneKernels& k, bool stop_mode) {
+    const model::VehicleParams vehicle;
+    lanes::ProposeLanes p{};
+    p.v = v.data();
+    p.delta = delta.data();
+    p.tan_delta = tan_delta.data();
+    p.cos_psi = cos_psi.data();
+    p.sin_psi = sin_psi.data();
+    p.nx = nx.data();
+    p.ny = ny.data();
+    p.d = d.data();
+    p.a_fb = a_fb.data();
+    p.lookahead = lookahead.data();
+    p.kappa_lane = kappa_lane.data();
+    p.steer_first = steer_first.data();
+    p.innov_accel = innov_accel.data();
+    p.innov_steer = innov_steer.data();
+    p.noise_accel = noise_accel.data();
+    p.noise_steer = noise_steer.data();
+    p.accel = accel.data();
+    p.ua = ua.data();
+    p.udd = udd.data();
+    p.slip_per_tan = 0.5;
+    p.d_target = 3.5;
+    p.wheelbase = vehicle.geometry.wheelbase_m;
+    p.steer_gain = 2.5;
+    p.steer_first_below_mps = 3.0;
+    p.steer_first_rad = 0.05;
+    p.rho = 0.9;
+    p.innovation = std::sqrt(1.0 - 0.81);
+    p.sigma_accel = 0.5;
+    p.sigma_steer_rate = 0.05;
+    p.max_accel_step = 0.5;
+    p.lat_jerk_l = 2.7;
+    p.max_jerk = 2.0;
+    p.stop_mode = stop_mode;
+    p.dt = 0.25;
+    p.max_decel = vehicle.limits.max_decel_mps2;
+    p.max_accel = vehicle.limits.max_accel_mps2;
+    p.max_speed = vehicle.limits.max_speed_mps;
+    p.max_steer_rate = vehicle.limits.max_steer_rate_rad_s;
+    p.max_steer = vehicle.limits.max_steer_rad;
+    p.max_lat_accel = vehicle.limits.max_lat_accel_mps2;
+    k.propose(p, n);
+    lanes::PropagateLanes g{x.data(),
+                            y.data(),
+                            psi.data(),
+                            v.data(),
+                            delta.data(),
+                            tan_delta.data(),
+                            cos_psi.data(),
+                            sin_psi.data(),
+                            ua.data(),
+                            udd.data(),
+                            hx.data(),
+                            hy.data(),
+                            ha.data(),
+                            hdd.data(),
+                            body_x.data(),
+                            body_y.data(),
+                            0.25,
+                            vehicle.geometry.wheelbase_m,
+                            1.35};
+    k.propagate(g, n);
+    k.reweigh({w.data(), dist.data(), 12.5}, n);
+  }
+  std::vector<const std::vector<double>*> outputs() const {
+    return {&x,     &y,  &psi, &v,  &delta, &tan_delta, &cos_psi, &sin_psi, &noise_accel, &noise_steer,
+            &accel, &ua, &udd, &hx, &hy,    &ha,        &hdd,     &body_x,  &body_y,      &w};
+  }
+};
+
+constexpr int kLanes = 4096;  // a multiple of lanes::kLaneBlock
+
+TEST(PfLanes, Sse2AndAvx2GiveTheSameBits) {
+  if (!lanes::arithmeticAvailable(PfArithmetic::kSse2) || !lanes::arithmeticAvailable(PfArithmetic::kAvx2)) {
+    GTEST_SKIP() << "this build or CPU lacks SSE2 or AVX2";
+  }
+  for (const bool stop_mode : {false, true}) {
+    LaneInputs a(kLanes, 7);
+    LaneInputs b(kLanes, 7);
+    for (int step = 0; step < 5; ++step) {
+      a.run(lanes::laneKernels(PfArithmetic::kSse2), stop_mode);
+      b.run(lanes::laneKernels(PfArithmetic::kAvx2), stop_mode);
+    }
+    const auto oa = a.outputs();
+    const auto ob = b.outputs();
+    for (std::size_t f = 0; f < oa.size(); ++f) {
+      EXPECT_EQ(std::memcmp(oa[f]->data(), ob[f]->data(), sizeof(double) * kLanes), 0) << "output " << f;
+    }
+  }
+}
+
+TEST(PfLanes, SimdAgreesWithTheScalarReferenceToRounding) {
+  for (const bool stop_mode : {false, true}) {
+    LaneInputs ref(kLanes, 11);
+    LaneInputs simd(kLanes, 11);
+    ref.run(lanes::laneKernels(PfArithmetic::kScalar), stop_mode);
+    simd.run(lanes::laneKernels(PfArithmetic::kSimd), stop_mode);
+    const auto o_ref = ref.outputs();
+    const auto o_simd = simd.outputs();
+    for (std::size_t f = 0; f < o_ref.size(); ++f) {
+      for (int i = 0; i < kLanes; ++i) {
+        const double r = (*o_ref[f])[i];
+        const double s = (*o_simd[f])[i];
+        ASSERT_NEAR(s, r, 1e-12 * std::max(1.0, std::abs(r))) << "output " << f << " lane " << i;
+      }
+    }
+  }
+}
+
+TEST(PfLanes, TheScalarModelStepIsModelStepBitForBit) {
+  LaneInputs in(kLanes, 3);
+  const LaneInputs before = in;
+  const model::VehicleParams vehicle;
+  in.run(lanes::laneKernels(PfArithmetic::kScalar), false);
+  for (int i = 0; i < kLanes; ++i) {
+    model::State x;
+    x << before.x[i], before.y[i], before.psi[i], before.v[i], before.delta[i];
+    model::Input u;
+    u << in.ua[i], in.udd[i];
+    // The proposal's input is model::clampInput of the raw input, itself inside the box.
+    ASSERT_EQ(model::clampInput(x, u, 0.25, vehicle), u) << "lane " << i;
+    const model::State xn = model::step(x, u, 0.25, vehicle.geometry.wheelbase_m);
+    ASSERT_EQ(in.x[i], xn[model::kPX]) << "lane " << i;
+    ASSERT_EQ(in.y[i], xn[model::kPY]) << "lane " << i;
+    ASSERT_EQ(in.psi[i], xn[model::kPsi]) << "lane " << i;
+    ASSERT_EQ(in.v[i], xn[model::kVx]) << "lane " << i;
+    ASSERT_EQ(in.delta[i], xn[model::kDelta]) << "lane " << i;
+  }
+}
+
+class PfKernelArithmeticTest : public ::testing::Test, protected test::PlanningScene {
+ protected:
+  PfCallResult runWith(PfKernel& kernel, const PfCallInput& in, const std::vector<ObstacleState>& ovs,
+                       std::uint64_t seed) {
+    const auto s = sets(ovs);
+    ObstacleFrenet of;
+    of.build(road, s);
+    std::mt19937_64 rng(seed);
+    return kernel.run(in, road, s, of, rng);
+  }
+};
+
+TEST_F(PfKernelArithmeticTest, SimdAndScalarFindTheSameSurvivorsAndMmse) {
+  // Particle counts on and off the SIMD blocks; free road, a lane change past a slower OV, a stop behind a
+  // standing one.
+  struct Case {
+    Mode mode;
+    int target_lane;
+    double v0;
+    std::vector<ObstacleState> ovs;
+  };
+  const std::vector<Case> cases = {
+      {Mode::kStayLane, 1, 12.0, {}},
+      {Mode::kChangeRight, 0, 10.0, {ov("slow", 70.0, 1, 5.0), ov("behind", 15.0, 0, 11.0)}},
+      {Mode::kChangeLeft, 1, 10.0, {ov("a", 70.0, 0, 4.0), ov("b", 110.0, 1, 9.0), ov("c", 0.0, 1, 12.0)}},
+      {Mode::kStop, 1, 8.0, {ov("standing", 75.0, 1, 0.0)}},
+  };
+  int compared = 0;
+  for (const int n : {37, 100, 250}) {
+    params.particles = n;
+    PfKernel scalar(params, vehicle, PfArithmetic::kScalar);
+    PfKernel simd(params, vehicle, PfArithmetic::kSimd);
+    EXPECT_STREQ(scalar.arithmetic(), "scalar");
+    for (const Case& c : cases) {
+      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        PfCallInput in;
+        in.x0 = egoAt(45.0, c.mode == Mode::kChangeLeft ? 0 : 1, c.v0);
+        in.steps = 17;
+        in.mode = c.mode;
+        in.target_lane = c.target_lane;
+        in.v_target_mps = c.mode == Mode::kStop ? 0.0 : params.nominal_speed_mps;
+        const PfCallResult r = runWith(scalar, in, c.ovs, seed);
+        const PfCallResult s = runWith(simd, in, c.ovs, seed);
+        ASSERT_EQ(r.ok, s.ok) << "n " << n << " seed " << seed;
+        ASSERT_EQ(r.steps_done, s.steps_done);
+        EXPECT_EQ(r.resamples, s.resamples);
+        for (int i = 0; i < n; ++i) {
+          ASSERT_EQ(scalar.weight(i) > 0.0, simd.weight(i) > 0.0) << "particle " << i << " n " << n;
+          EXPECT_NEAR(scalar.weight(i), simd.weight(i), 1e-9);
+        }
+        ASSERT_EQ(r.u.size(), s.u.size());
+        for (std::size_t k = 0; k < r.u.size(); ++k) {
+          EXPECT_NEAR(r.u[k][model::kAccel], s.u[k][model::kAccel], 1e-9) << "step " << k;
+          EXPECT_NEAR(r.u[k][model::kSteerRate], s.u[k][model::kSteerRate], 1e-9) << "step " << k;
+        }
+        compared += r.ok ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GE(compared, 30);  // of 36: most calls find a plan, so the comparison covers whole horizons
+}
+
+TEST_F(PfKernelArithmeticTest, Sse2AndAvx2KernelsGiveTheSameBits) {
+  if (!lanes::arithmeticAvailable(PfArithmetic::kSse2) || !lanes::arithmeticAvailable(PfArithmetic::kAvx2)) {
+    GTEST_SKIP() << "this build or CPU lacks SSE2 or AVX2";
+  }
+  params.particles = 101;
+  PfKernel sse2(params, vehicle, PfArithmetic::kSse2);
+  PfKernel avx2(params, vehicle, PfArithmetic::kAvx2);
+  PfCallInput in;
+  in.x0 = egoAt(45.0, 1, 10.0);
+  in.steps = 17;
+  in.mode = Mode::kChangeRight;
+  in.target_lane = 0;
+  in.v_target_mps = params.nominal_speed_mps;
+  const std::vector<ObstacleState> ovs = {ov("slow", 70.0, 1, 5.0), ov("behind", 15.0, 0, 11.0)};
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const PfCallResult a = runWith(sse2, in, ovs, seed);
+    const PfCallResult b = runWith(avx2, in, ovs, seed);
+    ASSERT_TRUE(a.ok);
+    ASSERT_EQ(a.ok, b.ok);
+    ASSERT_EQ(a.u.size(), b.u.size());
+    for (std::size_t k = 0; k < a.u.size(); ++k) {
+      EXPECT_EQ(a.u[k], b.u[k]) << "seed " << seed << " step " << k;
+      EXPECT_EQ(a.x[k + 1], b.x[k + 1]);
+    }
+    for (int i = 0; i < params.particles; ++i) EXPECT_EQ(sse2.weight(i), avx2.weight(i));
+  }
+}
+
+}  // namespace
+}  // namespace pfdrive::planner
