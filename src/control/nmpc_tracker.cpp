@@ -17,6 +17,17 @@
 
 #include "control/nmpc_transcription.hpp"
 
+// Ipopt's clocks, for its timing statistics and its max_cpu_time test. Ipopt 3.11 reads its CPU and system time
+// (getrusage, a system call) at the start and end of every timed task, dozens of times per iteration: a fifth
+// of a closed-loop run's wall time went there. This executable's definitions take the place of libipopt's,
+// and no clock is read: the statistics are not used, and max_cpu_time (set to 1e6 s below) decides nothing. The
+// real-time budget of a solve is kept by intermediate_callback with its own clock.
+namespace Ipopt {
+Number CpuTime() { return 0.0; }
+Number SysTime() { return 0.0; }
+Number WallclockTime() { return 0.0; }
+}  // namespace Ipopt
+
 namespace pfdrive::control {
 
 const char* trackStatusName(TrackStatus s) {
