@@ -30,14 +30,18 @@ target_compile_options(pfdrive_planner_common PRIVATE ${PFDRIVE_WARNINGS})
 # The particle-filter planner (Algorithms 1 and 2), on the common part. Eigen and xsimd.
 # Its data-parallel stages (planner/pf/pf_lanes.hpp) are built for the scalar reference and, on x86-64, for
 # SSE2 and AVX2 batches (xsimd), chosen at run time. No FMA anywhere: every instruction set gives the same bits.
+# The AVX2 build is an object library of its own, so that a test can list what it defines (tests/CMakeLists.txt):
+# code of no instruction set compiled with AVX2 could replace the baseline build's at link time.
 set(PFDRIVE_PF_LANES planner/pf/pf_lanes.cpp planner/pf/pf_lanes_scalar.cpp)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  list(APPEND PFDRIVE_PF_LANES planner/pf/pf_lanes_sse2.cpp planner/pf/pf_lanes_avx2.cpp)
+  list(APPEND PFDRIVE_PF_LANES planner/pf/pf_lanes_sse2.cpp)
+  add_library(pfdrive_pf_lanes_avx2 OBJECT planner/pf/pf_lanes_avx2.cpp)
+  target_link_libraries(pfdrive_pf_lanes_avx2 PRIVATE pfdrive_planner_common pfdrive_xsimd_dep)
+  target_compile_options(pfdrive_pf_lanes_avx2 PRIVATE ${PFDRIVE_WARNINGS} -ffp-contract=off -mavx2 -mno-fma)
+  list(APPEND PFDRIVE_PF_LANES $<TARGET_OBJECTS:pfdrive_pf_lanes_avx2>)
 endif()
-set_source_files_properties(${PFDRIVE_PF_LANES} PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set_source_files_properties(planner/pf/pf_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-mavx2;-mno-fma")
-endif()
+set_source_files_properties(planner/pf/pf_lanes.cpp planner/pf/pf_lanes_scalar.cpp planner/pf/pf_lanes_sse2.cpp
+  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 add_library(pfdrive_planner
   planner/pf/pf_params.cpp
   planner/pf/pf_kernel.cpp

@@ -11,6 +11,12 @@ target_compile_definitions(pfdrive_unit_tests PRIVATE
 target_include_directories(pfdrive_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(pfdrive_unit_tests DISCOVERY_TIMEOUT 60)
 
+# The AVX2 build of the PF kernel's lanes defines only AVX2 code (src/CMakeLists.txt).
+if(TARGET pfdrive_pf_lanes_avx2)
+  add_test(NAME PfLanes.Avx2BuildDefinesOnlyAvx2Code
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_avx2_symbols.sh $<TARGET_OBJECTS:pfdrive_pf_lanes_avx2>)
+endif()
+
 # Integration tests: the real pfdrive binary on real headless SUMO.
 file(GLOB INTEGRATION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp)
 add_executable(pfdrive_integration_tests ${INTEGRATION_TEST_SOURCES} ${PFDRIVE_SANITIZER_SOURCES})

@@ -3,21 +3,17 @@
 //
 // min, max and clamp are std::min, std::max and std::clamp exactly (the same operand chosen on ties, signed
 // zeros and NaN), so that code over doubles gives the bits it gave with the std functions. The functions of a
-// batch come from xsimd and are found by argument-dependent lookup; those of a double from <cmath>:
-//   using std::sqrt; ... sqrt(x)
-// in a template over V picks the right one. Over a batch, the arithmetic has no fused multiply-add (the
+// batch come from xsimd and are found by argument-dependent lookup, select and sincos too; those of a double
+// from <cmath> and from here:
+//   using std::sqrt; using pfdrive::lanes::select; ... sqrt(x), select(c, a, b)
+// in a template over V picks the right one. This header needs no xsimd: the code that instantiates a template
+// over a batch includes it (planner/pf/pf_lanes_impl.hpp). Over a batch, the arithmetic has no fused multiply-add (the
 // translation units that instantiate it enable no FMA), so that every instruction set gives the same bits.
 #include <cmath>
-
-#include <xsimd/xsimd.hpp>
 
 namespace pfdrive::lanes {
 
 inline double select(bool c, double a, double b) { return c ? a : b; }
-template <typename B, typename M>
-B select(const M& c, const B& a, const B& b) {
-  return xsimd::select(c, a, b);
-}
 
 template <typename V>
 V minV(const V& a, const V& b) {
@@ -43,7 +39,7 @@ inline void sincosV(double x, double* s, double* c) {
 }
 template <typename B>
 void sincosV(const B& x, B* s, B* c) {
-  const auto r = xsimd::sincos(x);
+  const auto r = sincos(x);  // xsimd's, by argument-dependent lookup
   *s = r.first;
   *c = r.second;
 }
@@ -56,13 +52,6 @@ struct Io<double> {
   static constexpr int width = 1;
   static double load(const double* p) { return *p; }
   static void store(double* p, double v) { *p = v; }
-};
-template <typename A>
-struct Io<xsimd::batch<double, A>> {
-  using B = xsimd::batch<double, A>;
-  static constexpr int width = static_cast<int>(B::size);
-  static B load(const double* p) { return B::load_unaligned(p); }
-  static void store(double* p, const B& v) { v.store_unaligned(p); }
 };
 
 }  // namespace pfdrive::lanes

@@ -485,43 +485,26 @@ int Road::walkToCell(const Vec2& p, int i, bool* inside) const {
   return i;
 }
 
-FrenetPoint Road::solveInCell(const Vec2& p, int i) const {
-  // Solve p = a + t e + d n(t), n(t) ~ na + t dn, for t: cross(q - t e, na + t dn) = 0 is the quadratic
-  // A t^2 + B t + C = 0 below, with f(0) = C >= 0 >= f(1) inside the cell: one root in [0, 1]. Outside
-  // (beyond the ends of an open road) t is clamped.
+Road::CellFrame Road::cellFrame(int i) const {
   const Segment& g = ref_[i];
   const Vec2 e = g.b - g.a;
-  const Vec2 q = p - g.a;
   const Vec2 dn = g.nb - g.na;
-  const double qa = -cross(e, dn);
-  const double qb = cross(q, dn) - cross(e, g.na);
-  const double qc = cross(q, g.na);
-  double t = 0.0;
-  // Numerically stable roots: r1 = h / A, r2 = C / h with h = -(B + sign(B) sqrt(disc)) / 2. On a
-  // straight segment A = 0 and r2 = -C / B is the plain projection.
-  const double disc = std::max(0.0, qb * qb - 4.0 * qa * qc);
-  const double h = -0.5 * (qb + std::copysign(std::sqrt(disc), qb));
-  if (h != 0.0) {
-    const double r2 = qc / h;
-    const double r1 = qa != 0.0 ? h / qa : r2;
-    auto outside = [](double r) { return r < 0.0 ? -r : (r > 1.0 ? r - 1.0 : 0.0); };
-    t = outside(r1) < outside(r2) ? r1 : r2;
-  }
-  t = std::clamp(t, 0.0, 1.0);
-  const Vec2 foot = g.a + t * e;
-  const Vec2 normal = (g.na + t * dn).normalized();
-  FrenetPoint f;
-  f.s = g.s0 + t * g.len;
-  if (closed_ && f.s >= length_) {
-    f.s -= length_;
-  }
-  f.d = (p - foot).dot(normal);
-  f.nx = normal.x();
-  f.ny = normal.y();
-  return f;
+  return {g.a.x(), g.a.y(), e.x(), e.y(), g.na.x(), g.na.y(), dn.x(), dn.y(), g.s0, g.len};
+}
+
+FrenetPoint Road::solveInCell(const Vec2& p, int i) const {
+  const FrenetOf<double> f = solveInCellFrame<double>(p.x(), p.y(), cellFrame(i), closed_, length_);
+  return {f.s, f.d, f.nx, f.ny};
 }
 
 FrenetPoint Road::toFrenet(const Vec2& p, int* hint) const {
+  int cell = hint != nullptr ? *hint : -1;
+  const int i = cellOf(p, &cell);
+  if (hint != nullptr) *hint = i;
+  return solveInCell(p, i);
+}
+
+int Road::cellOf(const Vec2& p, int* hint) const {
   const int n = static_cast<int>(ref_.size());
   bool inside = false;
   int i = -1;
@@ -555,10 +538,8 @@ FrenetPoint Road::toFrenet(const Vec2& p, int* hint) const {
     double d2 = 0.0;
     i = walkToCell(p, nearestSegment(p, 0, n, &d2), &inside);
   }
-  if (hint != nullptr) {
-    *hint = i;
-  }
-  return solveInCell(p, i);
+  *hint = i;
+  return i;
 }
 
 void Road::frameAt(int i, double s, Vec2* point, Vec2* normal) const {
@@ -580,29 +561,6 @@ Pose Road::toWorld(double s, double d) const {
 }
 
 double Road::headingAt(double s) const { return toWorld(s, 0.0).heading_rad; }
-
-double Road::curvatureAt(double s) const {
-  const double x = wrap(s) / kappa_ds_;
-  const int last = static_cast<int>(kappa_grid_.size()) - 2;
-  const int j = std::clamp(static_cast<int>(x), 0, last);
-  const double f = std::clamp(x - j, 0.0, 1.0);
-  return (1.0 - f) * kappa_grid_[j] + f * kappa_grid_[j + 1];
-}
-
-namespace {
-// 1 - kappa d, the ratio of arc lengths at offset d to the reference line's, kept above a tenth.
-double offsetScaleOf(double kappa, double d) {
-  constexpr double kMinScale = 0.1;
-  return std::max(kMinScale, 1.0 - kappa * d);
-}
-}  // namespace
-
-double Road::offsetScale(double s, double d) const { return offsetScaleOf(curvatureAt(s), d); }
-
-double Road::curvatureAtOffset(double s, double d) const {
-  const double kappa = curvatureAt(s);
-  return kappa / offsetScaleOf(kappa, d);
-}
 
 double Road::laneCurvature(double s, int lane) const { return curvatureAtOffset(s, laneOffset(s, lane)); }
 
@@ -799,31 +757,6 @@ int Road::laneOfSimIndex(int edge, int sim_index) const {
 
 int Road::firstLaneOfEdge(int edge) const {
   return edge_lane0_[std::clamp(edge, 0, static_cast<int>(edges_.size()) - 1)];
-}
-
-double Road::wrap(double s) const {
-  if (!closed_) {
-    return std::clamp(s, 0.0, length_);
-  }
-  if (s >= 0.0 && s < length_) return s;  // what fmod gives, without its division
-  double r = std::fmod(s, length_);
-  if (r < 0.0) {
-    r += length_;
-  }
-  return r >= length_ ? 0.0 : r;  // -tiny + length rounds to length
-}
-
-double Road::deltaS(double s_to, double s_from) const {
-  const double ds = s_to - s_from;
-  if (!closed_) {
-    return ds;
-  }
-  // Both are usually within [0, length): one correction at most, no division.
-  const double half = 0.5 * length_;
-  if (ds > -half && ds <= half) return ds;
-  if (ds > half && ds <= length_ + half) return ds - length_;
-  if (ds > -length_ - half && ds <= -half) return ds + length_;
-  return std::remainder(ds, length_);
 }
 
 int Road::segmentAt(double s) const {

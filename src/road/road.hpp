@@ -12,11 +12,14 @@
 // that exists on every edge (lane 0 on a road of one lane count), continued by a parallel offset of a
 // neighbouring lane where it is missing, and with kinks too sharp for the paved strip rounded; d is
 // positive to the left of it. Nothing here knows SUMO: src/sim fills EdgeShape from libsumo.
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "geometry/box.hpp"
+#include "road/cell_solve.hpp"
 
 namespace pfdrive::road {
 
@@ -82,6 +85,11 @@ class Road {
   // vertices are the bisectors of the neighbouring segments' normals, blended linearly in between
   // (see road.cpp), so toWorld(toFrenet(p)) == p within |d| < the radius of curvature.
   FrenetPoint toFrenet(const Vec2& p, int* hint = nullptr) const;
+  // toFrenet in two parts, for points solved many at a time (the PF kernel's particles, road/cell_solve.hpp):
+  // the segment whose cell holds p, searched from *hint as toFrenet does (*hint becomes it), and its cell.
+  int cellOf(const Vec2& p, int* hint) const;
+  using CellFrame = CellFrameOf<double>;
+  CellFrame cellFrame(int i) const;
   // Inverse of toFrenet: the point at (s, d) and the heading of the reference line there. The heading
   // is continuous in s: the mean of the two segment headings at a vertex, interpolated in between.
   Pose toWorld(double s, double d) const;
@@ -188,6 +196,8 @@ class Road {
   double length_ = 0.0;
   std::vector<double> kappa_grid_;  // added: smoothed curvature sampled every kappa_ds_ of s [1/m]
   double kappa_ds_ = 1.0;
+  // 1 - kappa d, the ratio of arc lengths at offset d to the reference line's, kept above a tenth.
+  static double offsetScaleOf(double kappa, double d);
 
   int segmentAt(double s) const;
   const Section& sectionAt(double s) const;
@@ -212,5 +222,51 @@ class Road {
   // Point on the reference and unit left normal of segment i at arc length s (clamped to the segment).
   void frameAt(int i, double s, Vec2* point, Vec2* normal) const;
 };
+
+// The hot ones inline: every particle of the PF kernel asks them at every step.
+inline double Road::wrap(double s) const {
+  if (!closed_) {
+    return std::clamp(s, 0.0, length_);
+  }
+  if (s >= 0.0 && s < length_) return s;  // what fmod gives, without its division
+  double r = std::fmod(s, length_);
+  if (r < 0.0) {
+    r += length_;
+  }
+  return r >= length_ ? 0.0 : r;  // -tiny + length rounds to length
+}
+
+inline double Road::deltaS(double s_to, double s_from) const {
+  const double ds = s_to - s_from;
+  if (!closed_) {
+    return ds;
+  }
+  // Both are usually within [0, length): one correction at most, no division.
+  const double half = 0.5 * length_;
+  if (ds > -half && ds <= half) return ds;
+  if (ds > half && ds <= length_ + half) return ds - length_;
+  if (ds > -length_ - half && ds <= -half) return ds + length_;
+  return std::remainder(ds, length_);
+}
+
+inline double Road::curvatureAt(double s) const {
+  const double x = wrap(s) / kappa_ds_;
+  const int last = static_cast<int>(kappa_grid_.size()) - 2;
+  const int j = std::clamp(static_cast<int>(x), 0, last);
+  const double f = std::clamp(x - j, 0.0, 1.0);
+  return (1.0 - f) * kappa_grid_[j] + f * kappa_grid_[j + 1];
+}
+
+inline double Road::offsetScaleOf(double kappa, double d) {
+  constexpr double kMinScale = 0.1;
+  return std::max(kMinScale, 1.0 - kappa * d);
+}
+
+inline double Road::offsetScale(double s, double d) const { return offsetScaleOf(curvatureAt(s), d); }
+
+inline double Road::curvatureAtOffset(double s, double d) const {
+  const double kappa = curvatureAt(s);
+  return kappa / offsetScaleOf(kappa, d);
+}
 
 }  // namespace pfdrive::road

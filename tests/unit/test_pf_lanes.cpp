@@ -2,6 +2,7 @@
 // reference agrees with them to libm's rounding, and the kernel on either finds the same survivors and MMSE.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -193,6 +194,49 @@ TEST(PfLanes, TheScalarModelStepIsModelStepBitForBit) {
     ASSERT_EQ(in.psi[i], xn[model::kPsi]) << "lane " << i;
     ASSERT_EQ(in.v[i], xn[model::kVx]) << "lane " << i;
     ASSERT_EQ(in.delta[i], xn[model::kDelta]) << "lane " << i;
+  }
+}
+
+// The Frenet solve uses no function but sqrt: every build gives Road::toFrenet's bits, on and off the road.
+TEST(PfLanes, TheFrenetSolveInCellsIsToFrenetBitForBit) {
+  const road::Road road = test::stadiumRoad();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> along(0.0, road.length());
+  std::uniform_real_distribution<double> across(-12.0, 15.0);
+  std::vector<double> px(kLanes), py(kLanes), s(kLanes), d(kLanes), nx(kLanes), ny(kLanes);
+  std::array<std::vector<double>, 10> cell;
+  for (auto& c : cell) c.resize(kLanes);
+  std::vector<road::FrenetPoint> want(kLanes);
+  for (int i = 0; i < kLanes; ++i) {
+    const road::Pose pose = road.toWorld(along(rng), across(rng));
+    px[i] = pose.position.x();
+    py[i] = pose.position.y();
+    int hint = -1;
+    const int c = road.cellOf(pose.position, &hint);
+    const road::Road::CellFrame g = road.cellFrame(c);
+    const double frame[10] = {g.ax, g.ay, g.ex, g.ey, g.nax, g.nay, g.dnx, g.dny, g.s0, g.len};
+    for (int f = 0; f < 10; ++f) cell[f][i] = frame[f];
+    want[i] = road.toFrenet(pose.position);
+  }
+  for (const PfArithmetic a : {PfArithmetic::kScalar, PfArithmetic::kSse2, PfArithmetic::kAvx2}) {
+    if (!lanes::arithmeticAvailable(a)) continue;
+    lanes::FrenetLanes f{};
+    f.px = px.data();
+    f.py = py.data();
+    for (int c = 0; c < 10; ++c) f.cell[c] = cell[c].data();
+    f.s = s.data();
+    f.d = d.data();
+    f.nx = nx.data();
+    f.ny = ny.data();
+    f.closed = road.closed();
+    f.length = road.length();
+    lanes::laneKernels(a).frenet(f, kLanes);
+    for (int i = 0; i < kLanes; ++i) {
+      ASSERT_EQ(s[i], want[i].s) << lanes::laneKernels(a).isa << " point " << i;
+      ASSERT_EQ(d[i], want[i].d) << lanes::laneKernels(a).isa << " point " << i;
+      ASSERT_EQ(nx[i], want[i].nx);
+      ASSERT_EQ(ny[i], want[i].ny);
+    }
   }
 }
 

@@ -51,6 +51,7 @@ PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle, 
                   &innov_steer_, &body_x_, &body_y_}) {
     a->resize(static_cast<std::size_t>(lanes_n_));
   }
+  for (auto& a : cell_) a.resize(static_cast<std::size_t>(lanes_n_));
   // The padding never survives: weight 0, distance infinite.
   w_.assign(static_cast<std::size_t>(lanes_n_), 0.0);
   dist_.assign(static_cast<std::size_t>(lanes_n_), kInf);
@@ -66,6 +67,7 @@ void PfKernel::ensureCapacity(int steps, int m) {
     anc_.resize(n);
   }
   if (static_cast<int>(gbuf_.size()) < m) gbuf_.resize(m);
+  if (static_cast<int>(eq_gap_.size()) < m) eq_gap_.resize(m);
 }
 
 double PfKernel::requirementDistance(double speed_error, double lateral_error, const double* g, int m) const {
@@ -275,6 +277,10 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
   const model::VehicleLimits& lim = vehicle_.limits;
   const Idm& idm = c.idm;
   const int k_now = std::min(in.k0 + k, of.steps - 1);
+  // The gap at which the IDM follows each OV in equilibrium: the OV's alone, the same for every particle.
+  for (int o = 0; o < m; ++o) {
+    eq_gap_[o] = idm.equilibriumGap(std::max(of.speed[static_cast<std::size_t>(k_now) * m + o], 0.0));
+  }
   for (int i = 0; i < n_; ++i) {
     const double v = P[Particles::kV][i];
     const double fs = P[Particles::kS][i];
@@ -320,7 +326,7 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
         a -= idm.interaction(s_star, lead->gap_m);
         if (in_target && p_.safety_headway_s > 0.0) {
           const double v_lead = std::max(of.speed[oi], 0.0);
-          const double room = std::max(lead->gap_m - idm.equilibriumGap(v_lead), 0.0);
+          const double room = std::max(lead->gap_m - eq_gap_[o], 0.0);
           v_allowed = std::min(v_allowed, v_lead + room / p_.safety_headway_s);
         }
       }
@@ -429,15 +435,28 @@ void PfKernel::propagate(const CallContext& c, int k, const road::Road& road) {
   a.wheelbase = vehicle_.geometry.wheelbase_m;
   a.c_off = c.c_off;
   lanes_->propagate(a, lanes_n_);
-  // The body centre's road frame, kept for the next step's feedback: from the particle's last cell.
+  // The body centre's road frame, kept for the next step's feedback: each particle's cell, searched from its
+  // last one, then the solve in the cells for all at once. The padding solves in the first particle's cell.
   for (int i = 0; i < n_; ++i) {
-    const road::FrenetPoint f2 =
-        road.toFrenet(geometry::Vec2(body_x_[i], body_y_[i]), &P.road_hint[static_cast<std::size_t>(i)]);
-    P[Particles::kS][i] = f2.s;
-    P[Particles::kD][i] = f2.d;
-    P[Particles::kNx][i] = f2.nx;
-    P[Particles::kNy][i] = f2.ny;
+    const int cell = road.cellOf(geometry::Vec2(body_x_[i], body_y_[i]), &P.road_hint[static_cast<std::size_t>(i)]);
+    const road::Road::CellFrame g = road.cellFrame(cell);
+    const double frame[10] = {g.ax, g.ay, g.ex, g.ey, g.nax, g.nay, g.dnx, g.dny, g.s0, g.len};
+    for (int c = 0; c < 10; ++c) cell_[c][i] = frame[c];
   }
+  for (int i = n_; i < lanes_n_; ++i) {
+    for (auto& c : cell_) c[i] = c[0];
+  }
+  lanes::FrenetLanes f{};
+  f.px = body_x_.data();
+  f.py = body_y_.data();
+  for (int c = 0; c < 10; ++c) f.cell[c] = cell_[c].data();
+  f.s = P[Particles::kS];
+  f.d = P[Particles::kD];
+  f.nx = P[Particles::kNx];
+  f.ny = P[Particles::kNy];
+  f.closed = road.closed();
+  f.length = road.length();
+  lanes_->frenet(f, lanes_n_);
 }
 
 double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const road::Road& road,

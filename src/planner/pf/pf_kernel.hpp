@@ -25,6 +25,7 @@
 // Each step is a scalar pass for what reads the road and the OVs (the feedback law's car following and
 // look-ahead, the Frenet frame, the checks of eq. (16)) and data-parallel passes for the arithmetic
 // (pf_lanes.hpp): the rest of the proposal, the model step, the weight update.
+#include <array>
 #include <random>
 #include <vector>
 
@@ -109,11 +110,14 @@ class PfKernel {
   // lane's curvature, whether the particle steers before it rolls, the noise innovations. The model step's to
   // the Frenet pass: the body centre.
   std::vector<double> a_fb_, lookahead_, kappa_lane_, steer_first_, innov_accel_, innov_steer_, body_x_, body_y_;
+  // The cell search's to the Frenet solve: each particle's cell (road::CellFrameOf, field by field).
+  std::array<std::vector<double>, 10> cell_;
   // Histories [k * n + i] of what plots and the MMSE read (rear axle, inputs), and the ancestors.
   std::vector<double> hx_, hy_, ha_, hdd_;
   std::vector<int> anc_;
   std::vector<int> scratch_idx_;
   std::vector<double> gbuf_;
+  std::vector<double> eq_gap_;     // per step and OV: Idm::equilibriumGap behind it
   std::vector<double> curve_cap_;  // per call: the speed cap of tight curves ahead, every kCapStepM
 
   std::size_t idx(int k, int i) const { return static_cast<std::size_t>(k) * lanes_n_ + i; }

@@ -82,6 +82,20 @@ struct PropagateLanes {
   double dt, wheelbase, c_off;
 };
 
+// The body centres' Frenet points, each in the cell of the road's reference line that holds it
+// (road/cell_solve.hpp): the cells' frames gathered per particle by the kernel's scalar cell search.
+struct FrenetLanes {
+  const double* px;
+  const double* py;
+  const double* cell[10];  // ax, ay, ex, ey, nax, nay, dnx, dny, s0, len (road::CellFrameOf)
+  double* s;
+  double* d;
+  double* nx;
+  double* ny;
+  bool closed;
+  double length;
+};
+
 // Eq. (15): w <- w exp(-(dist - min_dist) / 2), and 0 where dist is infinite.
 struct ReweighLanes {
   double* w;
@@ -94,6 +108,7 @@ struct LaneKernels {
   int width;
   void (*propose)(const ProposeLanes&, int lanes);
   void (*propagate)(const PropagateLanes&, int lanes);
+  void (*frenet)(const FrenetLanes&, int lanes);
   void (*reweigh)(const ReweighLanes&, int lanes);
 };
 

@@ -8,9 +8,22 @@
 #include <cmath>
 #include <limits>
 
+#include <xsimd/xsimd.hpp>
+
 #include "common/lanes.hpp"
 #include "planner/common/lane_following.hpp"
 #include "planner/pf/pf_lanes.hpp"
+#include "road/cell_solve.hpp"
+
+namespace pfdrive::lanes {
+template <typename A>
+struct Io<xsimd::batch<double, A>> {
+  using B = xsimd::batch<double, A>;
+  static constexpr int width = static_cast<int>(B::size);
+  static B load(const double* p) { return B::load_unaligned(p); }
+  static void store(double* p, const B& v) { v.store_unaligned(p); }
+};
+}  // namespace pfdrive::lanes
 
 namespace pfdrive::planner::lanes {
 namespace {
@@ -130,6 +143,23 @@ void propagateLanes(const PropagateLanes& a, int lanes) {
 }
 
 template <typename V>
+void frenetLanes(const FrenetLanes& a, int lanes) {
+  using Io = pfdrive::lanes::Io<V>;
+  for (int i = 0; i < lanes; i += Io::width) {
+    const road::CellFrameOf<V> g{Io::load(a.cell[0] + i), Io::load(a.cell[1] + i), Io::load(a.cell[2] + i),
+                                 Io::load(a.cell[3] + i), Io::load(a.cell[4] + i), Io::load(a.cell[5] + i),
+                                 Io::load(a.cell[6] + i), Io::load(a.cell[7] + i), Io::load(a.cell[8] + i),
+                                 Io::load(a.cell[9] + i)};
+    const road::FrenetOf<V> f =
+        road::solveInCellFrame<V>(Io::load(a.px + i), Io::load(a.py + i), g, a.closed, a.length);
+    Io::store(a.s + i, f.s);
+    Io::store(a.d + i, f.d);
+    Io::store(a.nx + i, f.nx);
+    Io::store(a.ny + i, f.ny);
+  }
+}
+
+template <typename V>
 void reweighLanes(const ReweighLanes& a, int lanes) {
   using pfdrive::lanes::select;
   using std::exp;
@@ -145,7 +175,7 @@ void reweighLanes(const ReweighLanes& a, int lanes) {
 // The kernels of one build over V, named `isa`.
 template <typename V>
 LaneKernels makeLaneKernels(const char* isa) {
-  return {isa, pfdrive::lanes::Io<V>::width, &proposeLanes<V>, &propagateLanes<V>, &reweighLanes<V>};
+  return {isa, pfdrive::lanes::Io<V>::width, &proposeLanes<V>, &propagateLanes<V>, &frenetLanes<V>, &reweighLanes<V>};
 }
 
 }  // namespace
