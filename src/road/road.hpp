@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "geometry/box.hpp"
-#include "road/cell_solve.hpp"
+#include "road/road_lanes.hpp"
 
 namespace pfdrive::road {
 
@@ -85,7 +85,7 @@ class Road {
   // vertices are the bisectors of the neighbouring segments' normals, blended linearly in between
   // (see road.cpp), so toWorld(toFrenet(p)) == p within |d| < the radius of curvature.
   FrenetPoint toFrenet(const Vec2& p, int* hint = nullptr) const;
-  // toFrenet in two parts, for points solved many at a time (the PF kernel's particles, road/cell_solve.hpp):
+  // toFrenet in two parts, for points solved many at a time (the PF kernel's particles, road/road_lanes.hpp):
   // the segment whose cell holds p, searched from *hint as toFrenet does (*hint becomes it), and its cell.
   int cellOf(const Vec2& p, int* hint) const;
   using CellFrame = CellFrameOf<double>;
@@ -102,6 +102,8 @@ class Road {
   // Both keep 1 - kappa d >= 0.1, i.e. d at most 90 % of the way to the centre of curvature.
   double offsetScale(double s, double d) const;
   double curvatureAtOffset(double s, double d) const;
+  // What curvatureAt interpolates (road/road_lanes.hpp: for look-ups of many points at once).
+  CurvatureGrid curvatureGrid() const;
   // curvatureAtOffset at the centre of `lane` [1/m].
   double laneCurvature(double s, int lane) const;
 
@@ -196,8 +198,6 @@ class Road {
   double length_ = 0.0;
   std::vector<double> kappa_grid_;  // added: smoothed curvature sampled every kappa_ds_ of s [1/m]
   double kappa_ds_ = 1.0;
-  // 1 - kappa d, the ratio of arc lengths at offset d to the reference line's, kept above a tenth.
-  static double offsetScaleOf(double kappa, double d);
 
   int segmentAt(double s) const;
   const Section& sectionAt(double s) const;
@@ -224,17 +224,7 @@ class Road {
 };
 
 // The hot ones inline: every particle of the PF kernel asks them at every step.
-inline double Road::wrap(double s) const {
-  if (!closed_) {
-    return std::clamp(s, 0.0, length_);
-  }
-  if (s >= 0.0 && s < length_) return s;  // what fmod gives, without its division
-  double r = std::fmod(s, length_);
-  if (r < 0.0) {
-    r += length_;
-  }
-  return r >= length_ ? 0.0 : r;  // -tiny + length rounds to length
-}
+inline double Road::wrap(double s) const { return wrapOf(s, closed_, length_); }
 
 inline double Road::deltaS(double s_to, double s_from) const {
   const double ds = s_to - s_from;
@@ -249,24 +239,14 @@ inline double Road::deltaS(double s_to, double s_from) const {
   return std::remainder(ds, length_);
 }
 
-inline double Road::curvatureAt(double s) const {
-  const double x = wrap(s) / kappa_ds_;
-  const int last = static_cast<int>(kappa_grid_.size()) - 2;
-  const int j = std::clamp(static_cast<int>(x), 0, last);
-  const double f = std::clamp(x - j, 0.0, 1.0);
-  return (1.0 - f) * kappa_grid_[j] + f * kappa_grid_[j + 1];
+inline CurvatureGrid Road::curvatureGrid() const {
+  return {kappa_grid_.data(), static_cast<int>(kappa_grid_.size()), kappa_ds_, closed_, length_};
 }
 
-inline double Road::offsetScaleOf(double kappa, double d) {
-  constexpr double kMinScale = 0.1;
-  return std::max(kMinScale, 1.0 - kappa * d);
-}
+inline double Road::curvatureAt(double s) const { return curvatureAtOf(s, curvatureGrid()); }
 
 inline double Road::offsetScale(double s, double d) const { return offsetScaleOf(curvatureAt(s), d); }
 
-inline double Road::curvatureAtOffset(double s, double d) const {
-  const double kappa = curvatureAt(s);
-  return kappa / offsetScaleOf(kappa, d);
-}
+inline double Road::curvatureAtOffset(double s, double d) const { return curvatureAtOffsetOf(s, d, curvatureGrid()); }
 
 }  // namespace pfdrive::road

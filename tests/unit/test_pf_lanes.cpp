@@ -24,13 +24,16 @@ struct LaneInputs {
   explicit LaneInputs(int n, std::uint64_t seed) : n(n) {
     std::mt19937_64 rng(seed);
     auto uni = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
-    for (auto* a :
-         {&x,           &y,           &psi,         &v,      &delta,     &tan_delta,  &cos_psi,     &sin_psi,
-          &nx,          &ny,          &d,           &a_fb,   &lookahead, &kappa_lane, &steer_first, &innov_accel,
-          &innov_steer, &noise_accel, &noise_steer, &accel,  &ua,        &udd,        &hx,          &hy,
-          &ha,          &hdd,         &body_x,      &body_y, &w,         &dist}) {
+    for (auto* a : {&x,           &y,           &psi,    &v,       &delta,     &tan_delta,   &cos_psi,     &sin_psi,
+                    &nx,          &ny,          &d,      &a_fb,    &lookahead, &s,           &kappa_ahead, &cos_rel,
+                    &sin_rel,     &extent,      &v_lat,  &band_lo, &band_hi,   &steer_first, &innov_accel, &innov_steer,
+                    &noise_accel, &noise_steer, &accel,  &ua,      &udd,       &hx,          &hy,          &ha,
+                    &hdd,         &body_x,      &body_y, &w,       &dist}) {
       a->resize(static_cast<std::size_t>(n));
     }
+    kappa_grid.resize(501);
+    for (double& k : kappa_grid) k = uni(-0.2, 0.2);
+    grid = {kappa_grid.data(), static_cast<int>(kappa_grid.size()), 1.0, true, 500.0};
     for (int i = 0; i < n; ++i) {
       x[i] = uni(-500.0, 500.0);
       y[i] = uni(-500.0, 500.0);
@@ -46,7 +49,8 @@ struct LaneInputs {
       d[i] = uni(-8.0, 8.0);
       a_fb[i] = i % 11 == 0 ? -8.0 : uni(-4.0, 3.0);
       lookahead[i] = uni(3.0, 40.0);
-      kappa_lane[i] = i % 5 == 0 ? 0.0 : uni(-0.2, 0.2);
+      // On the road, and beyond its ends either way (wrapped round the closed grid below).
+      s[i] = i % 9 == 0 ? uni(-700.0, 1700.0) : uni(0.0, 500.0);
       steer_first[i] = i % 3 == 0 ? 1.0 : 0.0;
       innov_accel[i] = uni(-3.4, 3.4);
       innov_steer[i] = uni(-3.4, 3.4);
@@ -60,9 +64,11 @@ struct LaneInputs {
     }
   }
   int n;
-  std::vector<double> x, y, psi, v, delta, tan_delta, cos_psi, sin_psi, nx, ny, d, a_fb, lookahead, kappa_lane,
-      steer_first, innov_accel, innov_steer, noise_accel, noise_steer, accel, ua, udd, hx, hy, ha, hdd, body_x, body_y,
-      w, dist;
+  std::vector<double> kappa_grid;
+  road::CurvatureGrid grid;
+  std::vector<double> s, kappa_ahead, cos_rel, sin_rel, extent, v_lat, band_lo, band_hi;
+  std::vector<double> x, y, psi, v, delta, tan_delta, cos_psi, sin_psi, nx, ny, d, a_fb, lookahead, steer_first,
+      innov_accel, innov_steer, noise_accel, noise_steer, accel, ua, udd, hx, hy, ha, hdd, body_x, body_y, w, dist;
 
   // Every stage once, in the kernel's order, with `k`.
   void run(const lanes::LaneKernels& k, bool stop_mode) {
@@ -75,10 +81,11 @@ struct LaneInputs {
     p.sin_psi = sin_psi.data();
     p.nx = nx.data();
     p.ny = ny.data();
+    p.s = s.data();
     p.d = d.data();
+    p.curvature = grid;
     p.a_fb = a_fb.data();
     p.lookahead = lookahead.data();
-    p.kappa_lane = kappa_lane.data();
     p.steer_first = steer_first.data();
     p.innov_accel = innov_accel.data();
     p.innov_steer = innov_steer.data();
@@ -108,6 +115,8 @@ struct LaneInputs {
     p.max_steer_rate = vehicle.limits.max_steer_rate_rad_s;
     p.max_steer = vehicle.limits.max_steer_rad;
     p.max_lat_accel = vehicle.limits.max_lat_accel_mps2;
+    lanes::PreviewLanes pre{v.data(), s.data(), lookahead.data(), kappa_ahead.data(), grid, 8.0, 0.5, 3.5};
+    k.preview(pre, n);
     k.propose(p, n);
     lanes::PropagateLanes g{x.data(),
                             y.data(),
@@ -129,11 +138,33 @@ struct LaneInputs {
                             vehicle.geometry.wheelbase_m,
                             1.35};
     k.propagate(g, n);
+    lanes::BodyLanes b{v.data(),
+                       s.data(),
+                       d.data(),
+                       cos_psi.data(),
+                       sin_psi.data(),
+                       nx.data(),
+                       ny.data(),
+                       tan_delta.data(),
+                       cos_rel.data(),
+                       sin_rel.data(),
+                       extent.data(),
+                       v_lat.data(),
+                       band_lo.data(),
+                       band_hi.data(),
+                       grid,
+                       2.25,
+                       0.9,
+                       0.5,
+                       2.4};
+    k.body(b, n);
     k.reweigh({w.data(), dist.data(), 12.5}, n);
   }
   std::vector<const std::vector<double>*> outputs() const {
-    return {&x,     &y,  &psi, &v,  &delta, &tan_delta, &cos_psi, &sin_psi, &noise_accel, &noise_steer,
-            &accel, &ua, &udd, &hx, &hy,    &ha,        &hdd,     &body_x,  &body_y,      &w};
+    return {&x,           &y,           &psi,         &v,      &delta,  &tan_delta, &cos_psi,
+            &sin_psi,     &noise_accel, &noise_steer, &accel,  &ua,     &udd,       &hx,
+            &hy,          &ha,          &hdd,         &body_x, &body_y, &w,         &lookahead,
+            &kappa_ahead, &cos_rel,     &sin_rel,     &extent, &v_lat,  &band_lo,   &band_hi};
   }
 };
 

@@ -48,14 +48,12 @@ BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model
 
 bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m,
                               double tolerance_m) {
-  const double v_lat = body.lateral_speed_mps;
-  const double v2_kappa = body.speed_mps * body.speed_mps * road.curvatureAtOffset(body.s_m, body.d_m);
-  const double reserve = std::max(0.1, lat_accel_mps2 + (v_lat < 0.0 ? -v2_kappa : v2_kappa));
-  const double drift = v_lat * std::abs(v_lat) / (2.0 * reserve);
-  const double lo = body.d_m - body.half_extent_m + std::min(0.0, drift);
-  const double hi = body.d_m + body.half_extent_m + std::max(0.0, drift);
-  const road::Strip paved = road.pavedOver(body.s_m - body.half_length_m, body.s_m + body.half_length_m);
-  return std::max(paved.right_m + margin_m - lo, hi - (paved.left_m - margin_m)) <= std::max(0.0, tolerance_m);
+  double lo = 0.0;
+  double hi = 0.0;
+  lateralStopBand(body.d_m, body.half_extent_m, body.speed_mps, body.lateral_speed_mps,
+                  road.curvatureAtOffset(body.s_m, body.d_m), lat_accel_mps2, &lo, &hi);
+  return bandOnRoad(lo, hi, road.pavedOver(body.s_m - body.half_length_m, body.s_m + body.half_length_m), margin_m,
+                    tolerance_m);
 }
 
 bool stopsBeforeLaneEnds(const road::Road& road, const BodyFrenet& body, double decel_mps2, double room_m) {

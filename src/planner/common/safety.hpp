@@ -2,7 +2,9 @@
 // Checks shared by every planner: the road constraint (3) and the obstacle set (5) for one ego state at
 // one step, a whole trajectory, and the safe fallback (brake in lane).
 #include <algorithm>
+#include <cmath>
 
+#include "common/lanes.hpp"
 #include "geometry/box.hpp"
 #include "model/vehicle_model.hpp"
 #include "planner/planner.hpp"
@@ -73,6 +75,26 @@ BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model
 // further towards the side it moves to.
 bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m,
                               double tolerance_m = 0.0);
+// Its two parts. The band across the road [*lo, *hi] the body (offset d, half extent, speed, lateral speed) covers
+// until its lateral motion stops, kappa the road's curvature at d; over a double or a SIMD batch (common/lanes.hpp).
+template <typename V>
+void lateralStopBand(const V& d, const V& half_extent, const V& speed, const V& v_lat, const V& kappa,
+                     double lat_accel_mps2, V* lo, V* hi) {
+  using pfdrive::lanes::maxV;
+  using pfdrive::lanes::minV;
+  using pfdrive::lanes::select;
+  using std::abs;
+  const V zero(0.0);
+  const V v2_kappa = speed * speed * kappa;
+  const V reserve = maxV(V(0.1), lat_accel_mps2 + select(v_lat < zero, -v2_kappa, v2_kappa));
+  const V drift = v_lat * abs(v_lat) / (2.0 * reserve);
+  *lo = d - half_extent + minV(zero, drift);
+  *hi = d + half_extent + maxV(zero, drift);
+}
+// ... and whether that band stays margin_m inside the paved strip (up to tolerance_m beyond it).
+inline bool bandOnRoad(double lo, double hi, const road::Strip& paved, double margin_m, double tolerance_m) {
+  return std::max(paved.right_m + margin_m - lo, hi - (paved.left_m - margin_m)) <= std::max(0.0, tolerance_m);
+}
 
 // True when `body` can stop at decel_mps2 with each of its corners room_m short of the end of the lane the
 // corner is in, where that lane ends ahead (a lane drop, an acceleration lane). Keeps a car in an ending

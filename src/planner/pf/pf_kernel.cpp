@@ -47,8 +47,8 @@ PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle, 
       lanes_n_(lanes::paddedLanes(n_)) {
   particles_.resize(n_, lanes_n_);
   scratch_.resize(n_, lanes_n_);
-  for (auto* a : {&ua_, &udd_, &v_allowed_, &a_fb_, &lookahead_, &kappa_lane_, &steer_first_, &innov_accel_,
-                  &innov_steer_, &body_x_, &body_y_}) {
+  for (auto* a : {&ua_, &udd_, &v_allowed_, &a_fb_, &lookahead_, &kappa_ahead_, &steer_first_, &innov_accel_,
+                  &innov_steer_, &body_x_, &body_y_, &cos_rel_, &sin_rel_, &extent_, &v_lat_, &band_lo_, &band_hi_}) {
     a->resize(static_cast<std::size_t>(lanes_n_));
   }
   for (auto& a : cell_) a.resize(static_cast<std::size_t>(lanes_n_));
@@ -281,15 +281,28 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
   for (int o = 0; o < m; ++o) {
     eq_gap_[o] = idm.equilibriumGap(std::max(of.speed[static_cast<std::size_t>(k_now) * m + o], 0.0));
   }
+  // The look-ahead of the open road and the target lane's curvature there, for every particle at once.
+  lanes::PreviewLanes preview{};
+  preview.v = P[Particles::kV];
+  preview.s = P[Particles::kS];
+  preview.lookahead = lookahead_.data();
+  preview.kappa_ahead = kappa_ahead_.data();
+  preview.curvature = road.curvatureGrid();
+  preview.lookahead_min = p_.lookahead_min_m;
+  preview.lookahead_time = p_.lookahead_time_s;
+  preview.d_target = c.d_target;
+  lanes_->preview(preview, lanes_n_);
   for (int i = 0; i < n_; ++i) {
     const double v = P[Particles::kV][i];
     const double fs = P[Particles::kS][i];
     const double fd = P[Particles::kD][i];
 
-    double lookahead = p_.lookahead_min_m + p_.lookahead_time_s * v;
+    double lookahead = lookahead_[i];
+    double kappa_ahead = kappa_ahead_[i];
     const bool leaving_ending_lane = c.ending_end_s < c.target_end_s && c.ending_strip.reaches(fd, c.half_w);
     if (leaving_ending_lane) {
       lookahead = std::min(lookahead, std::max(kEndLookaheadMinM, road.deltaS(c.ending_end_s, fs) - c.half_l));
+      kappa_ahead = std::abs(road.curvatureAtOffset(fs + lookahead, c.d_target));
     }
     // Longitudinal feedback: the IDM of common/lane_following.hpp towards v_target.
     double a_fb;
@@ -304,7 +317,7 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
       // curve's comfortable speed at the look-ahead point. While changing lanes an OV that leads it only
       // in its own strip counts at close range (no headway): the particle is meant to steer round it, and
       // eq. (16) removes those that cannot.
-      const double kappa = std::abs(road.curvatureAtOffset(fs + lookahead, c.d_target));
+      const double kappa = kappa_ahead;
       double a = kappa * c.v_free * c.v_free > c.curve_lat_accel ? idm.freeRoad(v, std::sqrt(c.curve_lat_accel / kappa))
                                                                  : idm.freeRoad(v);
       if (c.tight_ahead) {
@@ -346,17 +359,15 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
     }
     a_fb_[i] = a_fb;
     lookahead_[i] = lookahead;
-    // The target lane's curvature at the particle: the feed-forward of the lane steering law.
-    kappa_lane_[i] = road.curvatureAtOffset(fs, c.d_target);
     steer_first_[i] = leaving_ending_lane ? 1.0 : 0.0;
     v_allowed_[i] = v_allowed;
     innov_accel_[i] = noise.normal();
     innov_steer_[i] = noise.normal();
   }
-  proposeLanes(in, c);
+  proposeLanes(in, c, road);
 }
 
-void PfKernel::proposeLanes(const PfCallInput& in, const CallContext& c) {
+void PfKernel::proposeLanes(const PfCallInput& in, const CallContext& c, const road::Road& road) {
   Particles& P = particles_;
   const model::VehicleLimits& lim = vehicle_.limits;
   const RideComfort& comfort = p_.comfort;
@@ -368,10 +379,11 @@ void PfKernel::proposeLanes(const PfCallInput& in, const CallContext& c) {
   a.sin_psi = P[Particles::kSinPsi];
   a.nx = P[Particles::kNx];
   a.ny = P[Particles::kNy];
+  a.s = P[Particles::kS];
   a.d = P[Particles::kD];
   a.a_fb = a_fb_.data();
   a.lookahead = lookahead_.data();
-  a.kappa_lane = kappa_lane_.data();
+  a.curvature = road.curvatureGrid();
   a.steer_first = steer_first_.data();
   a.innov_accel = innov_accel_.data();
   a.innov_steer = innov_steer_.data();
@@ -464,6 +476,34 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
   const Particles& P = particles_;
   const model::VehicleLimits& lim = vehicle_.limits;
   const int k_next = std::min(in.k0 + k + 1, obstacles.steps() - 1);
+  // Eq. (16): zero weight off the road (3) or inside the obstacle set (5). For every particle at once: its
+  // heading relative to the road, its body's extent across the road, its lateral speed, and where the body
+  // would come to rest across the road if it steered back now at lateral_accel_fraction of the
+  // lateral-acceleration limit (what the curve leaves of it, v^2 kappa, on the side it needs): a particle whose
+  // lateral motion can no longer be stopped inside the edges is lost as well. Without this, lane changes towards
+  // the outside of a curve survived at lateral speeds of 3 m/s that no tracker (nor the brake fallback) could
+  // stop before the edge once it fell behind.
+  lanes::BodyLanes b{};
+  b.v = P[Particles::kV];
+  b.s = P[Particles::kS];
+  b.d = P[Particles::kD];
+  b.cos_psi = P[Particles::kCosPsi];
+  b.sin_psi = P[Particles::kSinPsi];
+  b.nx = P[Particles::kNx];
+  b.ny = P[Particles::kNy];
+  b.tan_delta = P[Particles::kTanDelta];
+  b.cos_rel = cos_rel_.data();
+  b.sin_rel = sin_rel_.data();
+  b.extent = extent_.data();
+  b.v_lat = v_lat_.data();
+  b.band_lo = band_lo_.data();
+  b.band_hi = band_hi_.data();
+  b.curvature = road.curvatureGrid();
+  b.half_l = c.half_l;
+  b.half_w = c.half_w;
+  b.slip_per_tan = c.slip_per_tan;
+  b.lat_reserve = lateral_reserve_mps2_;
+  lanes_->body(b, lanes_n_);
   double min_dist = kInf;
   for (int i = 0; i < n_; ++i) {
     if (w_[i] <= 0.0) {
@@ -475,24 +515,12 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
     const double fd = P[Particles::kD][i];
     const double c2 = P[Particles::kCosPsi][i];
     const double s2 = P[Particles::kSinPsi][i];
-    const double nx = P[Particles::kNx][i];
-    const double ny = P[Particles::kNy][i];
-    // Eq. (16): zero weight off the road (3) or inside the obstacle set (5).
-    const double cos_h = c2 * ny - s2 * nx;  // cos and sin of the heading relative to the road
-    const double sin_h = s2 * ny + c2 * nx;
-    const double extent = acrossRoadExtent(c.half_l, c.half_w, cos_h, sin_h);
-    // ... and where the body would come to rest across the road if it steered back now at
-    // lateral_accel_fraction of the lateral-acceleration limit (what the curve leaves of it, v^2 kappa, on
-    // the side it needs): a particle whose lateral motion can no longer be stopped inside the edges is
-    // lost as well. Without this, lane changes towards the outside of a curve survived at lateral speeds
-    // of 3 m/s that no tracker (nor the brake fallback) could stop before the edge once it fell behind.
-    const double v_lat = v * (sin_h + c.slip_per_tan * P[Particles::kTanDelta][i] * cos_h);
-    const BodyFrenet body_f{fs, fd, extent, c.half_l, v, v_lat, c.half_w, cos_h, sin_h};
-    // ... and a body in a lane that ends ahead must still be able to stop before the end at half the braking
-    // limit.
-    bool violated =
-        !lateralMotionRecoverable(road, body_f, lateral_reserve_mps2_, p_.margins.road_m, c.road_tolerance) ||
-        !stopsBeforeLaneEnds(road, body_f, 0.5 * lim.max_decel_mps2, p_.margins.road_m);
+    const BodyFrenet body_f{fs, fd, extent_[i], c.half_l, v, v_lat_[i], c.half_w, cos_rel_[i], sin_rel_[i]};
+    // The band it covers on the road (lateralMotionRecoverable), and a body in a lane that ends ahead must still
+    // be able to stop before the end at half the braking limit.
+    bool violated = !bandOnRoad(band_lo_[i], band_hi_[i], road.pavedOver(fs - c.half_l, fs + c.half_l),
+                                p_.margins.road_m, c.road_tolerance) ||
+                    !stopsBeforeLaneEnds(road, body_f, 0.5 * lim.max_decel_mps2, p_.margins.road_m);
     const geometry::OrientedBox body{
         geometry::Vec2(P[Particles::kX][i] + c.c_off * c2, P[Particles::kY][i] + c.c_off * s2), P[Particles::kPsi][i],
         c.half_l, c.half_w};

@@ -109,7 +109,9 @@ class PfKernel {
   // The proposal's scalar pass to its data-parallel one: the longitudinal feedback, the look-ahead, the target
   // lane's curvature, whether the particle steers before it rolls, the noise innovations. The model step's to
   // the Frenet pass: the body centre.
-  std::vector<double> a_fb_, lookahead_, kappa_lane_, steer_first_, innov_accel_, innov_steer_, body_x_, body_y_;
+  std::vector<double> a_fb_, lookahead_, kappa_ahead_, steer_first_, innov_accel_, innov_steer_, body_x_, body_y_;
+  // The body's pass to eq. (16)'s scalar one (pf_lanes.hpp, BodyLanes).
+  std::vector<double> cos_rel_, sin_rel_, extent_, v_lat_, band_lo_, band_hi_;
   // The cell search's to the Frenet solve: each particle's cell (road::CellFrameOf, field by field).
   std::array<std::vector<double>, 10> cell_;
   // Histories [k * n + i] of what plots and the MMSE read (rear axle, inputs), and the ancestors.
@@ -132,7 +134,7 @@ class PfKernel {
   // Eq. (1): the model step, the heading's cos and sin, the histories, the body centre's road frame.
   void propagate(const CallContext& c, int k, const road::Road& road);
   // The proposal's arithmetic after its scalar pass (pf_lanes.hpp).
-  void proposeLanes(const PfCallInput& in, const CallContext& c);
+  void proposeLanes(const PfCallInput& in, const CallContext& c, const road::Road& road);
   // Eqs. (15)-(16): the requirement distance of each live particle, zero weight on violation; returns the
   // smallest distance (infinite when none is left).
   double weigh(const PfCallInput& in, const CallContext& c, int k, const road::Road& road,

@@ -14,6 +14,8 @@
 // read.
 #include <string>
 
+#include "road/road_lanes.hpp"
+
 namespace pfdrive::planner {
 
 // How Algorithm 2's arithmetic runs: the scalar reference, or SIMD with the widest instruction set the CPU has
@@ -36,10 +38,10 @@ struct ProposeLanes {
   const double* sin_psi;
   const double* nx;
   const double* ny;
+  const double* s;
   const double* d;
   const double* a_fb;         // the longitudinal feedback [m/s^2]
   const double* lookahead;    // pure pursuit's look-ahead [m]
-  const double* kappa_lane;   // the target lane's curvature at the particle [1/m]
   const double* steer_first;  // 1 where the particle pulls out of an ending lane (it steers before it rolls)
   const double* innov_accel;  // this step's standard normal innovations of the noise
   const double* innov_steer;
@@ -51,6 +53,7 @@ struct ProposeLanes {
   double* ua;
   double* udd;
   // Constants of the call.
+  road::CurvatureGrid curvature;  // the road's: the lane steering law's feed-forward is the target lane's at s
   double slip_per_tan, d_target, wheelbase, steer_gain;
   double steer_first_below_mps, steer_first_rad;
   double rho, innovation, sigma_accel, sigma_steer_rate;
@@ -58,6 +61,39 @@ struct ProposeLanes {
   bool stop_mode;
   double dt;
   double max_decel, max_accel, max_speed, max_steer_rate, max_steer, max_lat_accel;
+};
+
+// Before the proposal's scalar pass: the look-ahead of the open road (lookahead_min + lookahead_time v) and the
+// target lane's curvature |kappa| there, for the car following's curve speed.
+struct PreviewLanes {
+  const double* v;
+  const double* s;
+  double* lookahead;
+  double* kappa_ahead;
+  road::CurvatureGrid curvature;
+  double lookahead_min, lookahead_time, d_target;
+};
+
+// Before eq. (16)'s scalar pass: each particle's heading relative to the road (cos, sin), its body's half
+// extent across the road, its body centre's lateral speed, and the band across the road it covers until that
+// motion stops (planner/common/safety.hpp, lateralStopBand).
+struct BodyLanes {
+  const double* v;
+  const double* s;
+  const double* d;
+  const double* cos_psi;
+  const double* sin_psi;
+  const double* nx;
+  const double* ny;
+  const double* tan_delta;
+  double* cos_rel;
+  double* sin_rel;
+  double* extent;
+  double* v_lat;
+  double* band_lo;
+  double* band_hi;
+  road::CurvatureGrid curvature;
+  double half_l, half_w, slip_per_tan, lat_reserve;
 };
 
 // Eq. (1) for every particle, its heading's cos and sin, tan(delta), the step's histories and the body
@@ -83,7 +119,7 @@ struct PropagateLanes {
 };
 
 // The body centres' Frenet points, each in the cell of the road's reference line that holds it
-// (road/cell_solve.hpp): the cells' frames gathered per particle by the kernel's scalar cell search.
+// (road/road_lanes.hpp): the cells' frames gathered per particle by the kernel's scalar cell search.
 struct FrenetLanes {
   const double* px;
   const double* py;
@@ -106,9 +142,11 @@ struct ReweighLanes {
 struct LaneKernels {
   const char* isa;
   int width;
+  void (*preview)(const PreviewLanes&, int lanes);
   void (*propose)(const ProposeLanes&, int lanes);
   void (*propagate)(const PropagateLanes&, int lanes);
   void (*frenet)(const FrenetLanes&, int lanes);
+  void (*body)(const BodyLanes&, int lanes);
   void (*reweigh)(const ReweighLanes&, int lanes);
 };
 

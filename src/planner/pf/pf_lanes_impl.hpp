@@ -7,13 +7,15 @@
 // model::clampInput, model::steerLimit): over doubles it gives the same bits.
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <xsimd/xsimd.hpp>
 
 #include "common/lanes.hpp"
 #include "planner/common/lane_following.hpp"
+#include "planner/common/safety.hpp"
 #include "planner/pf/pf_lanes.hpp"
-#include "road/cell_solve.hpp"
+#include "road/road_lanes.hpp"
 
 namespace pfdrive::lanes {
 template <typename A>
@@ -23,10 +25,73 @@ struct Io<xsimd::batch<double, A>> {
   static B load(const double* p) { return B::load_unaligned(p); }
   static void store(double* p, const B& v) { v.store_unaligned(p); }
 };
+// The curvature grid's index for a batch (road/road_lanes.hpp: ScalarGridIndex for a double).
+template <typename V>
+struct GridIndex {
+  using Index = double;
+  static std::pair<double, int> split(double x, int last) { return road::ScalarGridIndex::split(x, last); }
+  static double gather(const double* base, int j) { return base[j]; }
+};
+template <typename A>
+struct GridIndex<xsimd::batch<double, A>> {
+  using B = xsimd::batch<double, A>;
+  using I = xsimd::batch<xsimd::as_integer_t<double>, A>;
+  static std::pair<B, I> split(const B& x, int last) {
+    const I j = xsimd::clip(xsimd::to_int(x), I(0), I(last));
+    return {xsimd::to_float(j), j};
+  }
+  static B gather(const double* base, const I& j) { return B::gather(base, j); }
+};
+
 }  // namespace pfdrive::lanes
 
 namespace pfdrive::planner::lanes {
 namespace {
+
+template <typename V>
+V curvatureAtOffset(const V& s, const V& d, const road::CurvatureGrid& g) {
+  return road::curvatureAtOffsetOf<V, pfdrive::lanes::GridIndex<V>>(s, d, g);
+}
+
+template <typename V>
+void previewLanes(const PreviewLanes& a, int lanes) {
+  using std::abs;
+  using Io = pfdrive::lanes::Io<V>;
+  for (int i = 0; i < lanes; i += Io::width) {
+    const V lookahead = a.lookahead_min + a.lookahead_time * Io::load(a.v + i);
+    Io::store(a.lookahead + i, lookahead);
+    Io::store(a.kappa_ahead + i, abs(curvatureAtOffset(Io::load(a.s + i) + lookahead, V(a.d_target), a.curvature)));
+  }
+}
+
+template <typename V>
+void bodyLanes(const BodyLanes& a, int lanes) {
+  using pfdrive::lanes::select;
+  using Io = pfdrive::lanes::Io<V>;
+  const V zero(0.0);
+  for (int i = 0; i < lanes; i += Io::width) {
+    const V c2 = Io::load(a.cos_psi + i);
+    const V s2 = Io::load(a.sin_psi + i);
+    const V nx = Io::load(a.nx + i);
+    const V ny = Io::load(a.ny + i);
+    const V v = Io::load(a.v + i);
+    const V d = Io::load(a.d + i);
+    // cos and sin of the heading relative to the road, and planner::acrossRoadExtent.
+    const V cos_h = c2 * ny - s2 * nx;
+    const V sin_h = s2 * ny + c2 * nx;
+    const V extent = a.half_w * select(cos_h < zero, -cos_h, cos_h) + a.half_l * select(sin_h < zero, -sin_h, sin_h);
+    const V v_lat = v * (sin_h + a.slip_per_tan * Io::load(a.tan_delta + i) * cos_h);
+    V lo;
+    V hi;
+    lateralStopBand(d, extent, v, v_lat, curvatureAtOffset(Io::load(a.s + i), d, a.curvature), a.lat_reserve, &lo, &hi);
+    Io::store(a.cos_rel + i, cos_h);
+    Io::store(a.sin_rel + i, sin_h);
+    Io::store(a.extent + i, extent);
+    Io::store(a.v_lat + i, v_lat);
+    Io::store(a.band_lo + i, lo);
+    Io::store(a.band_hi + i, hi);
+  }
+}
 
 template <typename V>
 void proposeLanes(const ProposeLanes& a, int lanes) {
@@ -46,8 +111,8 @@ void proposeLanes(const ProposeLanes& a, int lanes) {
     // Lateral feedback: the lane steering law towards the target lane's centre (lane_following.hpp).
     const V delta_target = laneSteeringTargetFromNormal<V>(
         Io::load(a.d + i), Io::load(a.nx + i), Io::load(a.ny + i), Io::load(a.cos_psi + i), Io::load(a.sin_psi + i),
-        a.slip_per_tan * Io::load(a.tan_delta + i), a.d_target, Io::load(a.lookahead + i), Io::load(a.kappa_lane + i),
-        a.wheelbase);
+        a.slip_per_tan * Io::load(a.tan_delta + i), a.d_target, Io::load(a.lookahead + i),
+        curvatureAtOffset(Io::load(a.s + i), V(a.d_target), a.curvature), a.wheelbase);
     const V dd_fb = a.steer_gain * (delta_target - delta);
     // Pulling out of an ending lane at walking pace: the wheels turn before the car rolls on.
     V a_fb = Io::load(a.a_fb + i);
@@ -175,7 +240,14 @@ void reweighLanes(const ReweighLanes& a, int lanes) {
 // The kernels of one build over V, named `isa`.
 template <typename V>
 LaneKernels makeLaneKernels(const char* isa) {
-  return {isa, pfdrive::lanes::Io<V>::width, &proposeLanes<V>, &propagateLanes<V>, &frenetLanes<V>, &reweighLanes<V>};
+  return {isa,
+          pfdrive::lanes::Io<V>::width,
+          &previewLanes<V>,
+          &proposeLanes<V>,
+          &propagateLanes<V>,
+          &frenetLanes<V>,
+          &bodyLanes<V>,
+          &reweighLanes<V>};
 }
 
 }  // namespace
