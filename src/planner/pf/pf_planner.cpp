@@ -14,11 +14,12 @@ constexpr double kEps = 1e-6;
 // A tree node matches the predicted state when it is this close (position, speed) at the same time.
 constexpr double kRerootDistanceM = 1.0;
 constexpr double kRerootSpeedMps = 1.0;
-// In real time a wave has this many calls per thread at least: fewer waves, fewer waits for the slowest
-// call of a wave (on 2 threads, 2 calls per wave gave 332 calls per 0.1 s cycle against 295 on one).
-constexpr int kRealTimeCallsPerThread = 4;
-// ... and it is begun only while delta-t leaves this share of the last wave's time: the cycle overruns
-// delta-t by at most about half a wave.
+// In real time a wave has this many calls per thread at most: fewer waves, fewer waits for the slowest call of
+// a wave (on 2 threads, 2 calls per wave gave 332 calls per 0.1 s cycle against 295 on one; 4 per thread 943,
+// 8 per thread 982, on the traffic jam's first 60 s).
+constexpr int kRealTimeCallsPerThread = 16;
+// ... and it shrinks to the rounds (one call per thread) that delta-t leaves room for at the last wave's pace,
+// the last of them counted when this share of it fits: the cycle overruns delta-t by about half a round.
 constexpr double kRealTimeWaveGuard = 0.5;
 
 struct LaneOfState {
@@ -345,16 +346,20 @@ PlanResult PfPlanner::plan(const PlanningProblem& problem) {
   candidates.reserve(static_cast<std::size_t>(p_.max_tree_nodes));
   std::vector<Call> wave(static_cast<std::size_t>(wave_size));
   std::vector<std::mt19937_64> streams(static_cast<std::size_t>(wave_size));
-  double last_wave_s = 0.0;  // real time: how long the last wave took
+  double round_s = 0.0;  // real time: how long a round of the last wave took (one call per thread)
   for (;;) {
     int n = wave_size;
     const double wave_start_s = elapsed();
     if (deterministic) {
       n = std::min(n, problem.budget.calls - result.diag.calls);
       if (n <= 0) break;
-    } else if (wave_start_s + (wave_size > 1 ? kRealTimeWaveGuard * last_wave_s : 0.0) > problem.budget.wall_s) {
-      // Real time: a wave of several calls is begun only while delta-t leaves room for half of it.
+    } else if (wave_start_s > problem.budget.wall_s) {
       break;
+    } else if (wave_size > 1 && round_s > 0.0) {
+      // Real time: as many rounds as delta-t leaves room for, the last one when half of it fits.
+      const int rounds = static_cast<int>((problem.budget.wall_s - wave_start_s) / round_s + kRealTimeWaveGuard);
+      if (rounds <= 0) break;
+      n = std::min(n, rounds * threads());
     }
     const auto engine = [&](int i) -> std::mt19937_64& {
       return wave_size == 1 ? rng_ : streams[static_cast<std::size_t>(i)];
@@ -379,7 +384,7 @@ PlanResult PfPlanner::plan(const PlanningProblem& problem) {
       }
       result.diag.progress.push_back({1e3 * elapsed(), best_cost});
     }
-    last_wave_s = elapsed() - wave_start_s;
+    round_s = (elapsed() - wave_start_s) / ((n + threads() - 1) / threads());
   }
 
   // Line 15: the lowest-cost safe branch.
