@@ -32,17 +32,6 @@ void ObstacleFrenet::build(const road::Road& road, const prediction::ObstacleSet
   }
 }
 
-double safetyTerm(double distance_m, double d_min_m) {
-  // Eq. (9) with f the identity: zero beyond d_min, growing linearly as the gap closes.
-  return distance_m > d_min_m ? 0.0 : d_min_m - distance_m;
-}
-
-double safetyTermFrenet(double gs_m, double gd_m, double d_min_long_m, double d_min_lat_m) {
-  const double longitudinal = gd_m < d_min_lat_m ? safetyTerm(gs_m, d_min_long_m) : 0.0;
-  const double lateral = gs_m < 0.0 ? safetyTerm(gd_m, d_min_lat_m) : 0.0;
-  return std::max(longitudinal, lateral);
-}
-
 TrajectoryCost::TrajectoryCost(const CostParams& params, double step_s, const model::VehicleParams& vehicle)
     : p_(params), step_s_(step_s), g_(vehicle.geometry) {}
 

@@ -14,6 +14,7 @@
 // 3.1 per second against ((v_nom - v_lead) / 1.5)^2, which holds it behind a leader 2.6 m/s slower.
 #include <vector>
 
+#include "common/lanes.hpp"
 #include "model/vehicle_model.hpp"
 #include "planner/common/lane_following.hpp"
 #include "planner/planner.hpp"
@@ -51,11 +52,29 @@ struct ObstacleFrenet {
 };
 
 // g of eq. (9): 0 beyond d_min, d_min - d inside.
-double safetyTerm(double distance_m, double d_min_m);
+// Over a double or a SIMD batch (common/lanes.hpp).
+template <typename V>
+V safetyTerm(const V& distance_m, const V& d_min_m) {
+  using pfdrive::lanes::select;
+  // Eq. (9) with f the identity: zero beyond d_min, growing linearly as the gap closes.
+  return select(distance_m > d_min_m, V(0.0), d_min_m - distance_m);
+}
+inline double safetyTerm(double distance_m, double d_min_m) { return safetyTerm<double>(distance_m, d_min_m); }
 // g for one OV from the separations of the two boxes along the road (gs) and across it (gd), both
 // bumper to bumper (negative when they overlap in that direction): an OV in the ego's strip must be
 // d_min_long away along the road, one beside it (overlapping along the road) d_min_lat across it.
-double safetyTermFrenet(double gs_m, double gd_m, double d_min_long_m, double d_min_lat_m);
+template <typename V>
+V safetyTermFrenet(const V& gs_m, const V& gd_m, const V& d_min_long_m, double d_min_lat_m) {
+  using pfdrive::lanes::maxV;
+  using pfdrive::lanes::select;
+  const V zero(0.0);
+  const V longitudinal = select(gd_m < V(d_min_lat_m), safetyTerm<V>(gs_m, d_min_long_m), zero);
+  const V lateral = select(gs_m < zero, safetyTerm<V>(gd_m, V(d_min_lat_m)), zero);
+  return maxV(longitudinal, lateral);
+}
+inline double safetyTermFrenet(double gs_m, double gd_m, double d_min_long_m, double d_min_lat_m) {
+  return safetyTermFrenet<double>(gs_m, gd_m, d_min_long_m, d_min_lat_m);
+}
 
 class TrajectoryCost {
  public:

@@ -41,7 +41,6 @@ PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle, 
     : p_(params),
       vehicle_(planningVehicle(params, vehicle)),
       lateral_reserve_mps2_(lateralReserve(params, vehicle)),
-      cost_(params, params.step_s, vehicle_),
       lanes_(&lanes::laneKernels(arithmetic)),
       n_(std::max(1, params.particles)),
       lanes_n_(lanes::paddedLanes(n_)) {
@@ -66,7 +65,7 @@ void PfKernel::ensureCapacity(int steps, int m) {
     for (auto* h : {&hx_, &hy_, &ha_, &hdd_}) h->resize(n);
     anc_.resize(n);
   }
-  if (static_cast<int>(gbuf_.size()) < m) gbuf_.resize(m);
+  if (near_.size() < static_cast<std::size_t>(m) * lanes_n_) near_.resize(static_cast<std::size_t>(m) * lanes_n_);
   if (static_cast<int>(eq_gap_.size()) < m) eq_gap_.resize(m);
 }
 
@@ -504,6 +503,44 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
   b.slip_per_tan = c.slip_per_tan;
   b.lat_reserve = lateral_reserve_mps2_;
   lanes_->body(b, lanes_n_);
+  // Eq. (10) for every particle at once (pf_lanes.hpp): the speed requirement is v_target, except that speed
+  // above what the gap to a leader allows counts twice, once as what is missing to v_target and once as the
+  // excess. Against v_target alone the weights favoured the followers that closed up fastest, and a
+  // follower's MMSE alternated between closing up and falling back, cycle after cycle. A slow leader still
+  // costs what it costs against v_target, so passing it keeps its reward. Each OV's g of eq. (9) from the
+  // separations of the two boxes along and across the road; the comfort term on the acceleration.
+  const std::size_t row = static_cast<std::size_t>(k_next) * m;
+  lanes::RequirementLanes q{};
+  q.v = P[Particles::kV];
+  q.s = P[Particles::kS];
+  q.d = P[Particles::kD];
+  q.accel = P[Particles::kAccel];
+  q.v_allowed = v_allowed_.data();
+  q.dist = dist_.data();
+  q.near = near_.data();
+  q.ov_s = of.s.data() + row;
+  q.ov_d = of.d.data() + row;
+  q.ov_half_length = of.half_length.data() + row;
+  q.ov_half_width = of.half_width.data() + row;
+  q.m = m;
+  q.closed = road.closed();
+  q.length = road.length();
+  q.half_l = c.half_l;
+  q.half_w = c.half_w;
+  q.v_target = in.v_target_mps;
+  q.d_target = c.d_target;
+  q.sigma_speed = p_.sigma_speed_mps;
+  q.sigma_lateral = p_.sigma_lateral_m;
+  q.sigma_gap = p_.sigma_gap_m;
+  q.sigma_comfort_accel = p_.sigma_comfort_accel_mps2;
+  q.safety_distance = p_.safety_distance_m;
+  q.safety_headway = p_.safety_headway_s;
+  q.safety_lateral = p_.safety_lateral_m;
+  q.near_s = c.half_l + of.reach_m + p_.margins.obstacle_m + 1.0;
+  q.near_d = c.half_l + of.reach_m + p_.margins.obstacle_m;
+  lanes_->requirement(q, lanes_n_);
+  for (int i = n_; i < lanes_n_; ++i) dist_[i] = kInf;  // the padding never survives
+
   double min_dist = kInf;
   for (int i = 0; i < n_; ++i) {
     if (w_[i] <= 0.0) {
@@ -521,21 +558,15 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
     bool violated = !bandOnRoad(band_lo_[i], band_hi_[i], road.pavedOver(fs - c.half_l, fs + c.half_l),
                                 p_.margins.road_m, c.road_tolerance) ||
                     !stopsBeforeLaneEnds(road, body_f, 0.5 * lim.max_decel_mps2, p_.margins.road_m);
-    const geometry::OrientedBox body{
-        geometry::Vec2(P[Particles::kX][i] + c.c_off * c2, P[Particles::kY][i] + c.c_off * s2), P[Particles::kPsi][i],
-        c.half_l, c.half_w};
-    const double d_min = cost_.safetyDistance(v);
-    for (int o = 0; o < m && !violated; ++o) {
-      const std::size_t oi = static_cast<std::size_t>(k_next) * m + o;
-      const double ds = road.deltaS(of.s[oi], fs);
-      const double dd = of.d[oi] - fd;
-      // Along-road separation of the two boxes, for eq. (9).
-      const double gs = std::abs(ds) - c.half_l - of.half_length[oi];
-      const double gd = std::abs(dd) - c.half_w - of.half_width[oi];
-      gbuf_[o] = safetyTermFrenet(gs, gd, d_min, p_.safety_lateral_m);
-      if (std::abs(ds) < c.half_l + of.reach_m + p_.margins.obstacle_m + 1.0 &&
-          std::abs(dd) < c.half_l + of.reach_m + p_.margins.obstacle_m) {
-        violated = geometry::overlaps(body.inflated(p_.margins.obstacle_m), obstacles.at(k_next, o));
+    // ... and the box test against each OV near enough.
+    if (!violated) {
+      const geometry::OrientedBox body{
+          geometry::Vec2(P[Particles::kX][i] + c.c_off * c2, P[Particles::kY][i] + c.c_off * s2), P[Particles::kPsi][i],
+          c.half_l, c.half_w};
+      for (int o = 0; o < m && !violated; ++o) {
+        if (near_[static_cast<std::size_t>(o) * lanes_n_ + i] != 0.0) {
+          violated = geometry::overlaps(body.inflated(p_.margins.obstacle_m), obstacles.at(k_next, o));
+        }
       }
     }
     // ... and the lane-entry rule (common/lane_entry.hpp): no move into the band of an OV ahead that could
@@ -547,17 +578,7 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
       dist_[i] = kInf;
       continue;
     }
-    const double v_allowed = v_allowed_[i];
     // Eq. (15) with the proposal equal to the transition density: q_k = p(y_k | x_k) q_k-1.
-    const double e_accel =
-        p_.sigma_comfort_accel_mps2 > 0.0 ? P[Particles::kAccel][i] / p_.sigma_comfort_accel_mps2 : 0.0;
-    // The speed requirement: v_target, except that speed above what the gap to a leader allows counts
-    // twice, once as what is missing to v_target and once as the excess. Against v_target alone the
-    // weights favoured the followers that closed up fastest, and a follower's MMSE alternated between
-    // closing up and falling back, cycle after cycle. A slow leader still costs what it costs against
-    // v_target, so passing it keeps its reward.
-    const double speed_error = v <= v_allowed ? in.v_target_mps - v : (in.v_target_mps - v_allowed) + (v - v_allowed);
-    dist_[i] = requirementDistance(speed_error, fd - c.d_target, gbuf_.data(), m) + e_accel * e_accel;
     min_dist = std::min(min_dist, dist_[i]);
   }
   return min_dist;

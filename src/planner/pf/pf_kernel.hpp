@@ -95,7 +95,6 @@ class PfKernel {
   PfParams p_;
   model::VehicleParams vehicle_;
   double lateral_reserve_mps2_;
-  TrajectoryCost cost_;
   const lanes::LaneKernels* lanes_;
   int n_ = 0;
   int lanes_n_ = 0;  // n_ padded to whole SIMD blocks: the length of every array below
@@ -118,7 +117,7 @@ class PfKernel {
   std::vector<double> hx_, hy_, ha_, hdd_;
   std::vector<int> anc_;
   std::vector<int> scratch_idx_;
-  std::vector<double> gbuf_;
+  std::vector<double> near_;       // [o * lanes + i]: OV o near enough to particle i for the box test
   std::vector<double> eq_gap_;     // per step and OV: Idm::equilibriumGap behind it
   std::vector<double> curve_cap_;  // per call: the speed cap of tight curves ahead, every kCapStepM
 

@@ -132,6 +132,30 @@ struct FrenetLanes {
   double length;
 };
 
+// The requirement distance of eq. (10) for every particle (the speed and lateral terms, each OV's g of eq. (9),
+// the comfort term), and which OVs come near enough for the box test of eq. (16) (near[o * lanes + i]).
+struct RequirementLanes {
+  const double* v;
+  const double* s;
+  const double* d;
+  const double* accel;
+  const double* v_allowed;
+  double* dist;
+  double* near;  // 1 or 0
+  // The OVs at the step (ObstacleFrenet's row): arc length, offset, half length and width.
+  const double* ov_s;
+  const double* ov_d;
+  const double* ov_half_length;
+  const double* ov_half_width;
+  int m;
+  bool closed;
+  double length;
+  double half_l, half_w, v_target, d_target;
+  double sigma_speed, sigma_lateral, sigma_gap, sigma_comfort_accel;
+  double safety_distance, safety_headway, safety_lateral;
+  double near_s, near_d;  // |ds| and |dd| below these: the box test
+};
+
 // Eq. (15): w <- w exp(-(dist - min_dist) / 2), and 0 where dist is infinite.
 struct ReweighLanes {
   double* w;
@@ -147,6 +171,7 @@ struct LaneKernels {
   void (*propagate)(const PropagateLanes&, int lanes);
   void (*frenet)(const FrenetLanes&, int lanes);
   void (*body)(const BodyLanes&, int lanes);
+  void (*requirement)(const RequirementLanes&, int lanes);
   void (*reweigh)(const ReweighLanes&, int lanes);
 };
 

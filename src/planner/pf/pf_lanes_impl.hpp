@@ -12,6 +12,7 @@
 #include <xsimd/xsimd.hpp>
 
 #include "common/lanes.hpp"
+#include "planner/common/cost.hpp"
 #include "planner/common/lane_following.hpp"
 #include "planner/common/safety.hpp"
 #include "planner/pf/pf_lanes.hpp"
@@ -224,6 +225,55 @@ void frenetLanes(const FrenetLanes& a, int lanes) {
   }
 }
 
+// Road::deltaS.
+template <typename V>
+V deltaS(const V& s_to, const V& s_from, bool closed, double length) {
+  using pfdrive::lanes::select;
+  using std::remainder;
+  const V ds = s_to - s_from;
+  if (!closed) return ds;
+  const double half = 0.5 * length;
+  const auto mid = ds > V(-half) && ds <= V(half);
+  const auto above = ds > V(half) && ds <= V(length + half);
+  const auto below = ds > V(-length - half) && ds <= V(-half);
+  return select(mid, ds, select(above, ds - length, select(below, ds + length, remainder(ds, V(length)))));
+}
+
+template <typename V>
+void requirementLanes(const RequirementLanes& a, int lanes) {
+  using pfdrive::lanes::maxV;
+  using pfdrive::lanes::select;
+  using std::abs;
+  using Io = pfdrive::lanes::Io<V>;
+  const V zero(0.0);
+  for (int i = 0; i < lanes; i += Io::width) {
+    const V v = Io::load(a.v + i);
+    const V fs = Io::load(a.s + i);
+    const V fd = Io::load(a.d + i);
+    const V v_allowed = Io::load(a.v_allowed + i);
+    // The speed requirement: v_target, and the excess above what the gap to a leader allows counted twice.
+    const V speed_error = select(v <= v_allowed, a.v_target - v, (a.v_target - v_allowed) + (v - v_allowed));
+    const V ev = speed_error / a.sigma_speed;
+    const V ed = (fd - a.d_target) / a.sigma_lateral;
+    V sum = ev * ev + ed * ed;
+    // TrajectoryCost::safetyDistance.
+    const V d_min = a.safety_distance + a.safety_headway * maxV(v, zero);
+    for (int o = 0; o < a.m; ++o) {
+      const V ds = deltaS(V(a.ov_s[o]), fs, a.closed, a.length);
+      const V dd = a.ov_d[o] - fd;
+      // Along-road separation of the two boxes, for eq. (9).
+      const V gs = abs(ds) - a.half_l - a.ov_half_length[o];
+      const V gd = abs(dd) - a.half_w - a.ov_half_width[o];
+      const V eg = safetyTermFrenet<V>(gs, gd, d_min, a.safety_lateral) / a.sigma_gap;
+      sum += eg * eg;
+      Io::store(a.near + static_cast<std::size_t>(o) * lanes + i,
+                select(abs(ds) < V(a.near_s) && abs(dd) < V(a.near_d), V(1.0), zero));
+    }
+    const V e_accel = a.sigma_comfort_accel > 0.0 ? Io::load(a.accel + i) / a.sigma_comfort_accel : zero;
+    Io::store(a.dist + i, sum + e_accel * e_accel);
+  }
+}
+
 template <typename V>
 void reweighLanes(const ReweighLanes& a, int lanes) {
   using pfdrive::lanes::select;
@@ -247,6 +297,7 @@ LaneKernels makeLaneKernels(const char* isa) {
           &propagateLanes<V>,
           &frenetLanes<V>,
           &bodyLanes<V>,
+          &requirementLanes<V>,
           &reweighLanes<V>};
 }
 
