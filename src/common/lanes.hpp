@@ -33,6 +33,13 @@ V finiteOr(const V& x, const V& fallback) {
   return select((x - x) == V(0.0), x, fallback);
 }
 
+// (x / sigma)^2: a requirement's term of a Mahalanobis distance with a diagonal covariance.
+template <typename V>
+V squaredOver(const V& x, double sigma) {
+  const V r = x / sigma;
+  return r * r;
+}
+
 inline void sincosV(double x, double* s, double* c) {
   *s = std::sin(x);
   *c = std::cos(x);

@@ -18,6 +18,8 @@
 
 #include <Eigen/Core>
 
+#include "common/lanes.hpp"
+
 namespace pfdrive::model {
 
 inline constexpr int kStateDim = 5;
@@ -74,25 +76,42 @@ T sinc(const T& x) {
   return sin(x) / x;
 }
 
+// One step of the model, the state's components apart, with u = (a, dd) held over dt [s]: over T (double, an
+// autodiff scalar) or a SIMD batch of states (planner/pf/pf_lanes_impl.hpp), whose sinc(x) and the heading's
+// sine and cosine (sincos_of(x, &s, &c)) the caller brings. Pure; does not apply limits (see clampInput).
+template <typename T, typename Sinc, typename SinCos>
+void arcStep(T& px, T& py, T& psi, T& v, T& delta, const T& a, const T& dd, double dt, double wheelbase_m, Sinc sinc_of,
+             SinCos sincos_of) {
+  using std::tan;
+  const T h(dt);
+  const T v_mid = v + T(0.5) * h * a;
+  const T delta_mid = delta + T(0.5) * h * dd;
+  const T ds = v_mid * h;  // exact distance for linear vx
+  const T dpsi = ds * tan(delta_mid) / T(wheelbase_m);
+  const T chord = ds * sinc_of(T(0.5) * dpsi);
+  T sin_heading;
+  T cos_heading;
+  sincos_of(psi + T(0.5) * dpsi, &sin_heading, &cos_heading);
+  px = px + chord * cos_heading;
+  py = py + chord * sin_heading;
+  psi = psi + dpsi;
+  v = v + h * a;
+  delta = delta + h * dd;
+}
+
 // One step of the model with u held over dt [s]. Pure; does not apply limits (see clampInput).
 template <typename T>
 StateT<T> step(const StateT<T>& x, const InputT<T>& u, double dt, double wheelbase_m) {
-  using std::cos;
-  using std::sin;
-  using std::tan;
-  const T h(dt);
-  const T v_mid = x[kVx] + T(0.5) * h * u[kAccel];
-  const T delta_mid = x[kDelta] + T(0.5) * h * u[kSteerRate];
-  const T ds = v_mid * h;  // exact distance for linear vx
-  const T dpsi = ds * tan(delta_mid) / T(wheelbase_m);
-  const T chord = ds * sinc<T>(T(0.5) * dpsi);
-  const T heading = x[kPsi] + T(0.5) * dpsi;
-  StateT<T> next;
-  next[kPX] = x[kPX] + chord * cos(heading);
-  next[kPY] = x[kPY] + chord * sin(heading);
-  next[kPsi] = x[kPsi] + dpsi;
-  next[kVx] = x[kVx] + h * u[kAccel];
-  next[kDelta] = x[kDelta] + h * u[kSteerRate];
+  StateT<T> next = x;
+  arcStep<T>(
+      next[kPX], next[kPY], next[kPsi], next[kVx], next[kDelta], u[kAccel], u[kSteerRate], dt, wheelbase_m,
+      [](const T& z) { return sinc<T>(z); },
+      [](const T& z, T* s, T* c) {
+        using std::cos;
+        using std::sin;
+        *s = sin(z);
+        *c = cos(z);
+      });
   return next;
 }
 
@@ -100,13 +119,49 @@ inline State step(const State& x, const Input& u, double dt, const VehicleParams
   return step<double>(x, u, dt, p.geometry.wheelbase_m);
 }
 
-// The steering limit at speed v [rad]: max_steer, or less where the lateral-acceleration limit binds.
-double steerLimit(double v, const VehicleLimits& limits, double wheelbase_m);
+// The steering limit at speed v [rad]: max_steer, or less where the lateral-acceleration limit binds. Over a
+// double or a SIMD batch (common/lanes.hpp).
+template <typename V>
+V steerLimitOf(const V& v, const VehicleLimits& limits, double wheelbase_m) {
+  using lanes::minV;
+  using lanes::select;
+  using std::atan;
+  const V v_sq = v * v;
+  return select(v_sq <= V(1e-9), V(limits.max_steer_rad),
+                minV(V(limits.max_steer_rad), atan(limits.max_lat_accel_mps2 * wheelbase_m / v_sq)));
+}
+inline double steerLimit(double v, const VehicleLimits& limits, double wheelbase_m) {
+  return steerLimitOf(v, limits, wheelbase_m);
+}
 inline double steerLimit(double v, const VehicleParams& p) { return steerLimit(v, p.limits, p.geometry.wheelbase_m); }
 
 // Projects u onto the admissible set over one step from x: the box (2), and the rates that keep
 // |delta| <= steerLimit(v) and 0 <= vx <= max_speed at the end of the step. Non-finite entries become 0.
 Input clampInput(const State& x, const Input& u, double dt, const VehicleParams& p);
+// The same for dt > 0, the components apart, over a double or a SIMD batch: the input (*a, *dd) from speed v and
+// steering angle delta.
+template <typename V>
+void clampInputOf(const V& v, const V& delta, V* a, V* dd, double dt, const VehicleLimits& limits, double wheelbase_m) {
+  using lanes::clampV;
+  using lanes::finiteOr;
+  using lanes::maxV;
+  using lanes::minV;
+  const V zero(0.0);
+  // Keep vx in [0, max_speed] and delta in [-max_steer, max_steer] at the end of the step. A state already
+  // outside a limit is steered back as fast as the box allows: the raised lower bounds are capped at the box's
+  // upper limits (else v < 0 or delta < -max would demand more than the box).
+  V a_lo = minV(maxV(V(-limits.max_decel_mps2), -v / dt), V(limits.max_accel_mps2));
+  V a_hi = maxV(a_lo, minV(V(limits.max_accel_mps2), (limits.max_speed_mps - v) / dt));
+  // The steering limit at the speed the step ends with at the most (the tighter one).
+  const V a_req = clampV(finiteOr(*a, zero), a_lo, a_hi);
+  const V max_steer = steerLimitOf(maxV(v, v + a_req * dt), limits, wheelbase_m);
+  V rate_lo = minV(maxV(V(-limits.max_steer_rate_rad_s), (-max_steer - delta) / dt), V(limits.max_steer_rate_rad_s));
+  V rate_hi = maxV(rate_lo, minV(V(limits.max_steer_rate_rad_s), (max_steer - delta) / dt));
+  a_lo = minV(a_lo, a_hi);
+  rate_lo = minV(rate_lo, rate_hi);
+  *a = clampV(finiteOr(*a, zero), a_lo, a_hi);
+  *dd = clampV(finiteOr(*dd, zero), rate_lo, rate_hi);
+}
 
 // True when every entry of x is finite and x is within the state limits (with a small tolerance).
 bool isAdmissible(const State& x, const VehicleParams& p);

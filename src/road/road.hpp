@@ -226,18 +226,7 @@ class Road {
 // The hot ones inline: every particle of the PF kernel asks them at every step.
 inline double Road::wrap(double s) const { return wrapOf(s, closed_, length_); }
 
-inline double Road::deltaS(double s_to, double s_from) const {
-  const double ds = s_to - s_from;
-  if (!closed_) {
-    return ds;
-  }
-  // Both are usually within [0, length): one correction at most, no division.
-  const double half = 0.5 * length_;
-  if (ds > -half && ds <= half) return ds;
-  if (ds > half && ds <= length_ + half) return ds - length_;
-  if (ds > -length_ - half && ds <= -half) return ds + length_;
-  return std::remainder(ds, length_);
-}
+inline double Road::deltaS(double s_to, double s_from) const { return deltaSOf(s_to, s_from, closed_, length_); }
 
 inline CurvatureGrid Road::curvatureGrid() const {
   return {kappa_grid_.data(), static_cast<int>(kappa_grid_.size()), kappa_ds_, closed_, length_};

@@ -90,6 +90,28 @@ V wrapOf(const V& s, bool closed, double length) {
   return select(s >= zero && s < len, s, r);
 }
 
+// Road::deltaS: signed s_to - s_from, the shortest way round on a closed road.
+template <typename V>
+V deltaSOf(const V& s_to, const V& s_from, bool closed, double length) {
+  using pfdrive::lanes::select;
+  using std::remainder;
+  const V ds = s_to - s_from;
+  if (!closed) return ds;
+  // Both are usually within [0, length): one correction at most, no division.
+  const double half = 0.5 * length;
+  if constexpr (std::is_same_v<V, double>) {
+    if (ds > -half && ds <= half) return ds;
+    if (ds > half && ds <= length + half) return ds - length;
+    if (ds > -length - half && ds <= -half) return ds + length;
+    return remainder(ds, length);
+  } else {
+    const auto mid = ds > V(-half) && ds <= V(half);
+    const auto above = ds > V(half) && ds <= V(length + half);
+    const auto below = ds > V(-length - half) && ds <= V(-half);
+    return select(mid, ds, select(above, ds - length, select(below, ds + length, remainder(ds, V(length)))));
+  }
+}
+
 // How the grid is indexed: at j = clamp(int(x), 0, last) as a double and as an index, and gathered at an index.
 // This one for a double; the PF kernel's SIMD builds bring their own (planner/pf/pf_lanes_impl.hpp).
 struct ScalarGridIndex {

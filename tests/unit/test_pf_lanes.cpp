@@ -109,12 +109,7 @@ struct LaneInputs {
     p.max_jerk = 2.0;
     p.stop_mode = stop_mode;
     p.dt = 0.25;
-    p.max_decel = vehicle.limits.max_decel_mps2;
-    p.max_accel = vehicle.limits.max_accel_mps2;
-    p.max_speed = vehicle.limits.max_speed_mps;
-    p.max_steer_rate = vehicle.limits.max_steer_rate_rad_s;
-    p.max_steer = vehicle.limits.max_steer_rad;
-    p.max_lat_accel = vehicle.limits.max_lat_accel_mps2;
+    p.limits = vehicle.limits;
     lanes::PreviewLanes pre{v.data(), s.data(), lookahead.data(), kappa_ahead.data(), grid, 8.0, 0.5, 3.5};
     k.preview(pre, n);
     k.propose(p, n);

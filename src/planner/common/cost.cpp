@@ -35,10 +35,6 @@ void ObstacleFrenet::build(const road::Road& road, const prediction::ObstacleSet
 TrajectoryCost::TrajectoryCost(const CostParams& params, double step_s, const model::VehicleParams& vehicle)
     : p_(params), step_s_(step_s), g_(vehicle.geometry) {}
 
-double TrajectoryCost::safetyDistance(double v) const {
-  return p_.safety_distance_m + p_.safety_headway_s * std::max(v, 0.0);
-}
-
 double TrajectoryCost::laneEndUrgency(const road::Road& road, const road::FrenetPoint& f, double v) const {
   if (road.uniform()) return 1.0;
   const double need = laneRunNeeded(v);

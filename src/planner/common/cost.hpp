@@ -52,7 +52,13 @@ struct ObstacleFrenet {
 };
 
 // g of eq. (9): 0 beyond d_min, d_min - d inside.
-// Over a double or a SIMD batch (common/lanes.hpp).
+// d_min of eq. (9) at speed v: distance_m + headway_s v (v no less than 0). Over a double or a SIMD batch
+// (common/lanes.hpp), as the two below.
+template <typename V>
+V safetyDistanceOf(const V& v, double distance_m, double headway_s) {
+  return distance_m + headway_s * lanes::maxV(v, V(0.0));
+}
+
 template <typename V>
 V safetyTerm(const V& distance_m, const V& d_min_m) {
   using pfdrive::lanes::select;
@@ -87,7 +93,7 @@ class TrajectoryCost {
   double total(const Trajectory& t, int k0, const road::Road& road, const ObstacleFrenet& of, int preferred_lane,
                double v_nom) const;
   // d_min of eq. (9) at speed v: safety_distance + safety_headway * v.
-  double safetyDistance(double v) const;
+  double safetyDistance(double v) const { return safetyDistanceOf(v, p_.safety_distance_m, p_.safety_headway_s); }
   double modeChangeCost() const { return p_.cost_mode_change; }
 
   // u_k above, for the body centre at f moving at v.

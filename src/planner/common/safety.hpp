@@ -49,8 +49,11 @@ inline double startTolerance(const road::Road& road, const model::State& x, cons
 
 // Half the extent across the road of a body of half length half_l and half width half_w whose heading
 // makes angle (cos_rel, sin_rel) with the road.
-inline double acrossRoadExtent(double half_l, double half_w, double cos_rel, double sin_rel) {
-  return half_w * (cos_rel < 0.0 ? -cos_rel : cos_rel) + half_l * (sin_rel < 0.0 ? -sin_rel : sin_rel);
+template <typename V>
+V acrossRoadExtent(double half_l, double half_w, const V& cos_rel, const V& sin_rel) {
+  using pfdrive::lanes::select;
+  const V zero(0.0);
+  return half_w * select(cos_rel < zero, -cos_rel, cos_rel) + half_l * select(sin_rel < zero, -sin_rel, sin_rel);
 }
 
 // The ego's body in the road frame: centre arc length and offset, half extent across the road (heading

@@ -70,13 +70,9 @@ void PfKernel::ensureCapacity(int steps, int m) {
 }
 
 double PfKernel::requirementDistance(double speed_error, double lateral_error, const double* g, int m) const {
-  const double ev = speed_error / p_.sigma_speed_mps;
-  const double ed = lateral_error / p_.sigma_lateral_m;
-  double sum = ev * ev + ed * ed;
-  for (int o = 0; o < m; ++o) {
-    const double eg = g[o] / p_.sigma_gap_m;
-    sum += eg * eg;
-  }
+  using pfdrive::lanes::squaredOver;
+  double sum = squaredOver(speed_error, p_.sigma_speed_mps) + squaredOver(lateral_error, p_.sigma_lateral_m);
+  for (int o = 0; o < m; ++o) sum += squaredOver(g[o], p_.sigma_gap_m);
   return sum;
 }
 
@@ -413,12 +409,7 @@ void PfKernel::proposeLanes(const PfCallInput& in, const CallContext& c, const r
   // end of a lane in a long wait there).
   a.stop_mode = in.mode == Mode::kStop;
   a.dt = c.dt;
-  a.max_decel = lim.max_decel_mps2;
-  a.max_accel = lim.max_accel_mps2;
-  a.max_speed = lim.max_speed_mps;
-  a.max_steer_rate = lim.max_steer_rate_rad_s;
-  a.max_steer = lim.max_steer_rad;
-  a.max_lat_accel = lim.max_lat_accel_mps2;
+  a.limits = lim;
   lanes_->propose(a, lanes_n_);
 }
 

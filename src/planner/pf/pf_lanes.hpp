@@ -14,6 +14,7 @@
 // read.
 #include <string>
 
+#include "model/vehicle_model.hpp"
 #include "road/road_lanes.hpp"
 
 namespace pfdrive::planner {
@@ -60,7 +61,7 @@ struct ProposeLanes {
   double max_accel_step, lat_jerk_l, max_jerk;
   bool stop_mode;
   double dt;
-  double max_decel, max_accel, max_speed, max_steer_rate, max_steer, max_lat_accel;
+  model::VehicleLimits limits;
 };
 
 // Before the proposal's scalar pass: the look-ahead of the open road (lookahead_min + lookahead_time v) and the

@@ -28,11 +28,7 @@ struct Io<xsimd::batch<double, A>> {
 };
 // The curvature grid's index for a batch (road/road_lanes.hpp: ScalarGridIndex for a double).
 template <typename V>
-struct GridIndex {
-  using Index = double;
-  static std::pair<double, int> split(double x, int last) { return road::ScalarGridIndex::split(x, last); }
-  static double gather(const double* base, int j) { return base[j]; }
-};
+struct GridIndex : road::ScalarGridIndex {};
 template <typename A>
 struct GridIndex<xsimd::batch<double, A>> {
   using B = xsimd::batch<double, A>;
@@ -67,9 +63,7 @@ void previewLanes(const PreviewLanes& a, int lanes) {
 
 template <typename V>
 void bodyLanes(const BodyLanes& a, int lanes) {
-  using pfdrive::lanes::select;
   using Io = pfdrive::lanes::Io<V>;
-  const V zero(0.0);
   for (int i = 0; i < lanes; i += Io::width) {
     const V c2 = Io::load(a.cos_psi + i);
     const V s2 = Io::load(a.sin_psi + i);
@@ -80,7 +74,7 @@ void bodyLanes(const BodyLanes& a, int lanes) {
     // cos and sin of the heading relative to the road, and planner::acrossRoadExtent.
     const V cos_h = c2 * ny - s2 * nx;
     const V sin_h = s2 * ny + c2 * nx;
-    const V extent = a.half_w * select(cos_h < zero, -cos_h, cos_h) + a.half_l * select(sin_h < zero, -sin_h, sin_h);
+    const V extent = acrossRoadExtent(a.half_l, a.half_w, cos_h, sin_h);
     const V v_lat = v * (sin_h + a.slip_per_tan * Io::load(a.tan_delta + i) * cos_h);
     V lo;
     V hi;
@@ -97,12 +91,10 @@ void bodyLanes(const BodyLanes& a, int lanes) {
 template <typename V>
 void proposeLanes(const ProposeLanes& a, int lanes) {
   using pfdrive::lanes::clampV;
-  using pfdrive::lanes::finiteOr;
   using pfdrive::lanes::maxV;
   using pfdrive::lanes::minV;
   using pfdrive::lanes::select;
   using std::abs;
-  using std::atan;
   using std::sqrt;
   using Io = pfdrive::lanes::Io<V>;
   const V zero(0.0);
@@ -132,26 +124,10 @@ void proposeLanes(const ProposeLanes& a, int lanes) {
     // A stop eases off the brake as the car comes to rest, at the jerk limit.
     const V a_stop_floor = -sqrt(2.0 * a.max_jerk * v);
     const V a_prev = Io::load(a.accel + i);
-    const V raw_a = maxV(a_prev + clampV(a_wanted - a_prev, V(-a.max_accel_step), V(a.max_accel_step)), a_stop_floor);
-    const V raw_dd = clampV(dd_fb + a.sigma_steer_rate * ndd, -dd_cap, dd_cap);
-
-    // model::clampInput with dt > 0: the box (2), 0 <= v <= max_speed and |delta| <= steerLimit at the end of
-    // the step.
-    const double dt = a.dt;
-    V a_lo = minV(maxV(V(-a.max_decel), -v / dt), V(a.max_accel));
-    V a_hi = maxV(a_lo, minV(V(a.max_accel), (a.max_speed - v) / dt));
-    const V a_req = clampV(finiteOr(raw_a, zero), a_lo, a_hi);
-    // model::steerLimit at the larger of the speeds the step starts and ends with.
-    const V v_end = maxV(v, v + a_req * dt);
-    const V v_sq = v_end * v_end;
-    const V max_steer =
-        select(v_sq <= V(1e-9), V(a.max_steer), minV(V(a.max_steer), atan(a.max_lat_accel * a.wheelbase / v_sq)));
-    V rate_lo = minV(maxV(V(-a.max_steer_rate), (-max_steer - delta) / dt), V(a.max_steer_rate));
-    V rate_hi = maxV(rate_lo, minV(V(a.max_steer_rate), (max_steer - delta) / dt));
-    a_lo = minV(a_lo, a_hi);
-    rate_lo = minV(rate_lo, rate_hi);
-    const V u_a = clampV(finiteOr(raw_a, zero), a_lo, a_hi);
-    const V u_dd = clampV(finiteOr(raw_dd, zero), rate_lo, rate_hi);
+    V u_a = maxV(a_prev + clampV(a_wanted - a_prev, V(-a.max_accel_step), V(a.max_accel_step)), a_stop_floor);
+    V u_dd = clampV(dd_fb + a.sigma_steer_rate * ndd, -dd_cap, dd_cap);
+    // model::clampInput: the box (2), 0 <= v <= max_speed and |delta| <= steerLimit at the end of the step.
+    model::clampInputOf(v, delta, &u_a, &u_dd, a.dt, a.limits, a.wheelbase);
     Io::store(a.accel + i, u_a);
     Io::store(a.ua + i, u_a);
     Io::store(a.udd + i, u_dd);
@@ -166,32 +142,22 @@ void propagateLanes(const PropagateLanes& a, int lanes) {
   using std::sin;
   using std::tan;
   using Io = pfdrive::lanes::Io<V>;
-  const double h = a.dt;
+  // model::sinc without its branch.
+  const auto sinc = [](const V& x) { return select(abs(x) < V(1e-4), 1.0 - x * x / 6.0, sin(x) / x); };
+  const auto sincos = [](const V& x, V* s, V* c) { sincosV(x, s, c); };
   for (int i = 0; i < lanes; i += Io::width) {
     const V ua = Io::load(a.ua + i);
     const V udd = Io::load(a.udd + i);
-    const V v = Io::load(a.v + i);
-    const V delta = Io::load(a.delta + i);
-    const V psi = Io::load(a.psi + i);
-    // model::step: the arc of the mid-step curvature.
-    const V v_mid = v + 0.5 * h * ua;
-    const V delta_mid = delta + 0.5 * h * udd;
-    const V ds = v_mid * h;
-    const V dpsi = ds * tan(delta_mid) / a.wheelbase;
-    const V half = 0.5 * dpsi;
-    const V sinc = select(abs(half) < V(1e-4), 1.0 - half * half / 6.0, sin(half) / half);
-    const V chord = ds * sinc;
-    V sin_heading;
-    V cos_heading;
-    sincosV(psi + 0.5 * dpsi, &sin_heading, &cos_heading);
-    const V x2 = Io::load(a.x + i) + chord * cos_heading;
-    const V y2 = Io::load(a.y + i) + chord * sin_heading;
-    const V psi2 = psi + dpsi;
-    const V delta2 = delta + h * udd;
+    V x2 = Io::load(a.x + i);
+    V y2 = Io::load(a.y + i);
+    V psi2 = Io::load(a.psi + i);
+    V v2 = Io::load(a.v + i);
+    V delta2 = Io::load(a.delta + i);
+    model::arcStep<V>(x2, y2, psi2, v2, delta2, ua, udd, a.dt, a.wheelbase, sinc, sincos);
     Io::store(a.x + i, x2);
     Io::store(a.y + i, y2);
     Io::store(a.psi + i, psi2);
-    Io::store(a.v + i, v + h * ua);
+    Io::store(a.v + i, v2);
     Io::store(a.delta + i, delta2);
     Io::store(a.tan_delta + i, tan(delta2));
     V s2;
@@ -225,24 +191,10 @@ void frenetLanes(const FrenetLanes& a, int lanes) {
   }
 }
 
-// Road::deltaS.
-template <typename V>
-V deltaS(const V& s_to, const V& s_from, bool closed, double length) {
-  using pfdrive::lanes::select;
-  using std::remainder;
-  const V ds = s_to - s_from;
-  if (!closed) return ds;
-  const double half = 0.5 * length;
-  const auto mid = ds > V(-half) && ds <= V(half);
-  const auto above = ds > V(half) && ds <= V(length + half);
-  const auto below = ds > V(-length - half) && ds <= V(-half);
-  return select(mid, ds, select(above, ds - length, select(below, ds + length, remainder(ds, V(length)))));
-}
-
 template <typename V>
 void requirementLanes(const RequirementLanes& a, int lanes) {
-  using pfdrive::lanes::maxV;
   using pfdrive::lanes::select;
+  using pfdrive::lanes::squaredOver;
   using std::abs;
   using Io = pfdrive::lanes::Io<V>;
   const V zero(0.0);
@@ -253,19 +205,16 @@ void requirementLanes(const RequirementLanes& a, int lanes) {
     const V v_allowed = Io::load(a.v_allowed + i);
     // The speed requirement: v_target, and the excess above what the gap to a leader allows counted twice.
     const V speed_error = select(v <= v_allowed, a.v_target - v, (a.v_target - v_allowed) + (v - v_allowed));
-    const V ev = speed_error / a.sigma_speed;
-    const V ed = (fd - a.d_target) / a.sigma_lateral;
-    V sum = ev * ev + ed * ed;
-    // TrajectoryCost::safetyDistance.
-    const V d_min = a.safety_distance + a.safety_headway * maxV(v, zero);
+    // PfKernel::requirementDistance, each OV's term added as it is computed.
+    V sum = squaredOver(speed_error, a.sigma_speed) + squaredOver(V(fd - a.d_target), a.sigma_lateral);
+    const V d_min = safetyDistanceOf(v, a.safety_distance, a.safety_headway);
     for (int o = 0; o < a.m; ++o) {
-      const V ds = deltaS(V(a.ov_s[o]), fs, a.closed, a.length);
+      const V ds = road::deltaSOf(V(a.ov_s[o]), fs, a.closed, a.length);
       const V dd = a.ov_d[o] - fd;
       // Along-road separation of the two boxes, for eq. (9).
       const V gs = abs(ds) - a.half_l - a.ov_half_length[o];
       const V gd = abs(dd) - a.half_w - a.ov_half_width[o];
-      const V eg = safetyTermFrenet<V>(gs, gd, d_min, a.safety_lateral) / a.sigma_gap;
-      sum += eg * eg;
+      sum += squaredOver(safetyTermFrenet<V>(gs, gd, d_min, a.safety_lateral), a.sigma_gap);
       Io::store(a.near + static_cast<std::size_t>(o) * lanes + i,
                 select(abs(ds) < V(a.near_s) && abs(dd) < V(a.near_d), V(1.0), zero));
     }
