@@ -212,10 +212,7 @@ road::Road circuitRoad(sim::SumoBridge& bridge, scenario::Scenario& s) {
     }
   }
   if (departure) startAtDeparture(*departure, road, s);
-  if (road.laneCount() < 2) {
-    throw InputError(file + ": net: the road needs at least two lanes; " + s.net.string() + " has " +
-                     std::to_string(road.laneCount()));
-  }
+  if (!s.preferred_lane_given) s.preferred_lane = std::min(s.preferred_lane, road.laneCount() - 1);
   scenario::validateAgainstRoad(
       s, road.laneCount(), road.length(), [&road](int lane) { return road.narrowestLaneWidth(lane); },
       [&road](double s_m) { return std::pair<int, int>(road.firstLane(s_m), road.lastLane(s_m)); });

@@ -168,8 +168,11 @@ void roundKinks(std::vector<Vec2>* pts, std::vector<int>* owner, double min_radi
 
 constexpr double kJunctionTurnRad = 20.0 * M_PI / 180.0;  // a junction turning more than this is curved
 constexpr int kJunctionCurvePoints = 12;
-// A junction is paved beyond its lanes: across a turn the strip is this much wider on either side [m].
+// A junction is paved beyond its lanes: across a turn the strip is this much wider on either side [m], and the
+// extra width runs out linearly over kJunctionApronM before and after the junction (its rounded corners and the
+// sweep of a car's body that leaves a turn with some heading left to take out).
 constexpr double kJunctionSlackM = 1.5;
+constexpr double kJunctionApronM = 4.0;
 
 // The inner points of the curve through a junction from the end of lane shape `from` to the start of `to`,
 // where the two turn by more than kJunctionTurnRad (none elsewhere: the straight bridge). Where the lanes'
@@ -683,22 +686,41 @@ double Road::boundaryAt(double s, double d) const {
   return std::max(strip.right_m - d, d - strip.left_m);
 }
 
+double Road::junctionSlackAt(double s) const {
+  double slack = 0.0;
+  for (const auto& [a, b] : junctions_) {
+    // How far s lies outside [a, b] (round a closed road), and the slack that is left there.
+    const double to_a = closed_ ? deltaS(a, s) : a - s;
+    const double from_b = closed_ ? deltaS(s, b) : s - b;
+    const double outside = std::max({0.0, to_a, from_b});
+    slack = std::max(slack, kJunctionSlackM * std::clamp(1.0 - outside / kJunctionApronM, 0.0, 1.0));
+  }
+  return slack;
+}
+
 double Road::junctionSlack(double s_from, double s_to) const {
   if (junctions_.empty()) return 0.0;
-  const double from = wrap(s_from);
   const double span = std::max(0.0, s_to - s_from);
-  for (const auto& [a, b] : junctions_) {
-    // [from, from + span] meets [a, b] (round a closed road).
-    const double to_a = closed_ ? deltaS(a, from) : a - from;
-    const double to_b = closed_ ? deltaS(b, from) : b - from;
-    if (to_a <= span && to_b >= 0.0) return kJunctionSlackM;
+  // The slack is piecewise linear in s: its least over the span is at an end, where an apron runs out, or where
+  // the aprons of two junctions cross.
+  double least = std::min(junctionSlackAt(s_from), junctionSlackAt(s_from + span));
+  auto consider = [&](double s) {
+    const double into = closed_ ? deltaS(s, s_from) : s - s_from;
+    if (into > 0.0 && into < span) least = std::min(least, junctionSlackAt(s));
+  };
+  for (std::size_t j = 0; j < junctions_.size(); ++j) {
+    const auto& [a, b] = junctions_[j];
+    consider(a - kJunctionApronM);
+    consider(b + kJunctionApronM);
+    const double next_a = junctions_[(j + 1) % junctions_.size()].first;
+    consider(b + 0.5 * (closed_ ? deltaS(next_a, b) : next_a - b));
   }
-  return 0.0;
+  return least;
 }
 
 Strip Road::paved(double s) const {
   Strip strip = sectionAt(s).paved;
-  const double slack = junctionSlack(s, s);
+  const double slack = junctions_.empty() ? 0.0 : junctionSlackAt(s);
   return {strip.right_m - slack, strip.left_m + slack};
 }
 

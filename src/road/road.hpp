@@ -208,7 +208,10 @@ class Road {
   std::vector<Vec2> referencePoints(int ref_lane, int edge) const;
   void buildSections();
   void buildLaneRuns();
-  // kJunctionSlackM where [s_from, s_to] meets a turn through a junction, else 0.
+  // The extra width either side at s: kJunctionSlackM inside a turn through a junction, running out over its
+  // apron before and after it (road.cpp), else 0.
+  double junctionSlackAt(double s) const;
+  // The least of junctionSlackAt over [s_from, s_to]: the body over that span has that much everywhere.
   double junctionSlack(double s_from, double s_to) const;
   Strip pavedOverSections(double s_from, double s_to) const;
   // Added helpers. Index of the segment nearest to p (plain point-segment distance) among `count`

@@ -1071,7 +1071,11 @@ Scenario parseRoot(const Field& root, const std::string& display_name, const std
       key("route", [&](const Field& v) { s.route = parseRoute(v); }),
       key("from", [&](const Field& v) { s.route_from = v.text(); }),
       key("to", [&](const Field& v) { s.route_to = v.text(); }),
-      integer("preferred_lane", kLane, s.preferred_lane),
+      key("preferred_lane",
+          [&](const Field& v) {
+            s.preferred_lane = v.smallInteger(kLane);
+            s.preferred_lane_given = true;
+          }),
       // step_s before duration_s, which must last at least one step.
       key("step_s", [&](const Field& v) { s.step_s = parseStep(v); }),
       key("duration_s",

@@ -177,7 +177,8 @@ struct Scenario {
   // Instead of `route`: its first and last edge, with SUMO finding the edges between (both or neither).
   std::string route_from;
   std::string route_to;
-  int preferred_lane = 1;  // lane index the ego prefers (the inner lane of the circuit)
+  int preferred_lane = 1;             // lane index the ego prefers (the inner lane of the circuit)
+  bool preferred_lane_given = false;  // set in the file; if not, a road of one lane makes the default 0
   double duration_s = 60.0;
   double step_s = 0.025;
   std::uint64_t seed = 1;

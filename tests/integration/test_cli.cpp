@@ -58,10 +58,11 @@ TEST(Cli, CorruptNetIsBadInput) {
   EXPECT_NE(r.output.find("corrupt_net.yaml: net"), std::string::npos) << r.output;
 }
 
-TEST(Cli, NetWithOneLaneIsBadInput) {
+TEST(Cli, PreferredLaneTheOneLaneNetLacksIsBadInput) {
+  // Lane 1 does not exist on one lane; left out, preferred_lane is 0 there (OnOneLane... in test_closed_loop).
   const RunOutput r = runPfdrive("run " + data("scenarios/one_lane_net.yaml"), "one_lane");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("at least two lanes"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("one_lane_net.yaml: preferred_lane: lane 1 does not exist"), std::string::npos) << r.output;
 }
 
 TEST(Cli, LaneTheNetLacksIsBadInput) {

@@ -67,6 +67,26 @@ TEST(ClosedLoop, StopsBehindAnOvThatBrakesToStandstill) {
   EXPECT_GT(t["v_mps"][t.rows - 1], 3.0);
 }
 
+TEST(ClosedLoop, OnOneLaneThePfPlannerStopsBehindAndFollowsWithoutChangingLane) {
+  // A circuit of one lane (preferred_lane not given: lane 0): the leader stops from 10 m/s at 4 m/s^2 at
+  // t = 8 s and drives off at 16 s. Modes CLL and CLR have no lane to go to.
+  const RunOutput r = runPfdrive("run " + (kTestData / "scenarios/one_lane_stop.yaml").string(), "one_lane_stop");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto m = readMetrics(r);
+  EXPECT_EQ(m["collisions"], 0);
+  EXPECT_EQ(m["road_departures"], 0);
+  EXPECT_EQ(m["lane_changes"], 0);
+  EXPECT_GT(m["min_gap_m"].get<double>(), 2.0);
+  const Trace t = readTrace(r);
+  double slowest = 1e9;
+  for (std::size_t i = 0; i < t.rows; ++i) {
+    EXPECT_EQ(t["lane"][i], 0.0) << "t = " << t["t_s"][i];
+    if (t["t_s"][i] > 10.0 && t["t_s"][i] < 20.0) slowest = std::min(slowest, t["v_mps"][i]);
+  }
+  EXPECT_LT(slowest, 0.5);                 // it stood behind the leader ...
+  EXPECT_GT(t["v_mps"][t.rows - 1], 8.0);  // ... and follows it again
+}
+
 TEST(ClosedLoop, OvEventHappensAtItsScheduledTime) {
   const RunOutput r = runPfdrive("run " + (kTestData / "scenarios/stop_behind.yaml").string(), "event_time");
   ASSERT_EQ(r.exit_code, 0) << r.output;

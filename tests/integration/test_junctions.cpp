@@ -53,6 +53,21 @@ TEST(Junctions, ThePfPlannerTurnsLeftAtTheLightAndRightAtAPriorityJunctionAndArr
   }
 }
 
+TEST(Junctions, OnOneLaneEachWayThePfPlannerTurnsRightAndLeftAndArrives) {
+  // netgenerate's default of one lane each way (grid4x1): five edges, right at A1, left at B1, right at B2,
+  // left at C2, through SUMO's random trips. Each turn's exit leaves the body 0.7 m either side in its lane.
+  const RunOutput r =
+      runPfdrive("run --sumocfg " + testData("junctions/grid4x1.sumocfg") +
+                     " --ego-route \"A0A1 A1B1 B1B2 B2C2 C2C3\" --ego-depart 30 --seed 1 --duration 300 -q",
+                 "junction_one_lane");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto m = readMetrics(r);
+  EXPECT_EQ(m["status"], "arrived");
+  EXPECT_EQ(m["collisions"], 0);
+  EXPECT_EQ(m["road_departures"], 0);
+  EXPECT_EQ(m["lane_changes"], 0);
+}
+
 TEST(Junctions, ARedLightHoldsTheEgoShortOfTheStopLineUntilItTurnsGreen) {
   // Entering at 20 s, the ego meets B1's light at red (its approach is green from 45 s of each 90).
   const RunOutput r = runGrid("A1B1 B1C1", 20.0, 1, "junction_red");

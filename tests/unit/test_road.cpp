@@ -479,10 +479,17 @@ TEST(VaryingLanes, ATurnThroughAJunctionIsCurvedAndPavedWider) {
   EXPECT_NEAR(road.headingAt(0.5 * (s_in + s_out)), 0.25 * M_PI, 0.02);
   EXPECT_NEAR(road.curvatureAt(0.5 * (s_in + s_out)), 1.0 / 12.0, 0.015);
   EXPECT_NEAR(road.headingAt(s_out + 5.0), 0.5 * M_PI, 0.05);
-  // Paved 1.5 m wider either side across the turn only.
+  // Paved 1.5 m wider either side across the turn, the extra width running out over 4 m before and after it.
   EXPECT_NEAR(road.paved(0.5 * (s_in + s_out)).right_m, -3.25, 1e-9);
   EXPECT_NEAR(road.paved(50.0).right_m, -1.75, 1e-9);
-  EXPECT_NEAR(road.pavedOver(s_in - 5.0, s_in + 1.0).left_m, 3.25, 1e-9);
+  EXPECT_NEAR(road.paved(s_in - 2.0).left_m, 2.5, 1e-9);
+  EXPECT_NEAR(road.paved(s_out + 1.0).right_m, -2.875, 1e-9);
+  EXPECT_NEAR(road.paved(s_out + 4.0).left_m, 1.75, 1e-9);
+  // Over a span, the least of it: a body reaching out of the turn has what its end there has.
+  EXPECT_NEAR(road.pavedOver(s_in + 1.0, s_out - 1.0).left_m, 3.25, 1e-9);
+  EXPECT_NEAR(road.pavedOver(s_in - 1.0, s_in + 1.0).left_m, 2.875, 1e-9);
+  EXPECT_NEAR(road.pavedOver(s_out - 1.0, s_out + 2.0).left_m, 2.5, 1e-9);
+  EXPECT_NEAR(road.pavedOver(s_in - 5.0, s_in + 1.0).left_m, 1.75, 1e-9);
   EXPECT_NEAR(road.pavedOver(s_out + 3.0, s_out + 8.0).left_m, 1.75, 1e-9);
   EXPECT_LT(road.boundary(road.toWorld(0.5 * (s_in + s_out), -2.5).position), 0.0);
   // A straight junction keeps its straight bridge and the lanes' own strip.

@@ -74,14 +74,34 @@ BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model
 
 // True when the lateral motion of `body` can still be stopped with it `margin_m` inside the road edges (up
 // to `tolerance_m` beyond them, as onRoad) by steering back now at lateral acceleration lat_accel_mps2,
-// less what the curve takes (v^2 kappa, on the side it needs): the body drifts v_lat |v_lat| / (2 reserve)
-// further towards the side it moves to.
+// less what the curve takes (v^2 kappa, on the side it needs): the body (its bodyReach on the road's curve)
+// drifts v_lat |v_lat| / (2 reserve) further towards the side it moves to.
 bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m,
                               double tolerance_m = 0.0);
-// Its two parts. The band across the road [*lo, *hi] the body (offset d, half extent, speed, lateral speed) covers
-// until its lateral motion stops, kappa the road's curvature at d; over a double or a SIMD batch (common/lanes.hpp).
+// How far the body reaches across the road to the right and to the left of its centre (both positive): its
+// corners at heading (cos_rel, sin_rel) relative to the road, with the road curving away under its ends. A
+// straight body on a curve of curvature kappa stands out by kappa l^2 / 2 at an end l from its centre, on the
+// outside of the curve; kappa_front and kappa_rear are the road's curvature half a half length ahead of and behind
+// the centre. Without curvature either reach is acrossRoadExtent. Over a double or a SIMD batch.
 template <typename V>
-void lateralStopBand(const V& d, const V& half_extent, const V& speed, const V& v_lat, const V& kappa,
+void bodyReach(double half_l, double half_w, const V& cos_rel, const V& sin_rel, const V& kappa_front,
+               const V& kappa_rear, V* right, V* left) {
+  using pfdrive::lanes::maxV;
+  using pfdrive::lanes::minV;
+  using pfdrive::lanes::select;
+  const V zero(0.0);
+  const double bow = 0.5 * half_l * half_l;
+  const V front = half_l * sin_rel - bow * kappa_front;
+  const V rear = -half_l * sin_rel - bow * kappa_rear;
+  const V across = half_w * select(cos_rel < zero, -cos_rel, cos_rel);
+  *left = across + maxV(front, rear);
+  *right = across - minV(front, rear);
+}
+// lateralMotionRecoverable's two parts. The band across the road [*lo, *hi] the body (offset d, reaching `right`
+// and `left` of it, speed, lateral speed) covers until its lateral motion stops, kappa the road's curvature at d;
+// over a double or a SIMD batch (common/lanes.hpp).
+template <typename V>
+void lateralStopBand(const V& d, const V& right, const V& left, const V& speed, const V& v_lat, const V& kappa,
                      double lat_accel_mps2, V* lo, V* hi) {
   using pfdrive::lanes::maxV;
   using pfdrive::lanes::minV;
@@ -91,8 +111,8 @@ void lateralStopBand(const V& d, const V& half_extent, const V& speed, const V& 
   const V v2_kappa = speed * speed * kappa;
   const V reserve = maxV(V(0.1), lat_accel_mps2 + select(v_lat < zero, -v2_kappa, v2_kappa));
   const V drift = v_lat * abs(v_lat) / (2.0 * reserve);
-  *lo = d - half_extent + minV(zero, drift);
-  *hi = d + half_extent + maxV(zero, drift);
+  *lo = d - right + minV(zero, drift);
+  *hi = d + left + maxV(zero, drift);
 }
 // ... and whether that band stays margin_m inside the paved strip (up to tolerance_m beyond it).
 inline bool bandOnRoad(double lo, double hi, const road::Strip& paved, double margin_m, double tolerance_m) {

@@ -76,8 +76,8 @@ struct PreviewLanes {
 };
 
 // Before eq. (16)'s scalar pass: each particle's heading relative to the road (cos, sin), its body's half
-// extent across the road, its body centre's lateral speed, and the band across the road it covers until that
-// motion stops (planner/common/safety.hpp, lateralStopBand).
+// extent across the road, its body centre's lateral speed, and the band across the road it covers, on the road's
+// curve, until that motion stops (planner/common/safety.hpp, bodyReach and lateralStopBand).
 struct BodyLanes {
   const double* v;
   const double* s;

@@ -76,9 +76,14 @@ void bodyLanes(const BodyLanes& a, int lanes) {
     const V sin_h = s2 * ny + c2 * nx;
     const V extent = acrossRoadExtent(a.half_l, a.half_w, cos_h, sin_h);
     const V v_lat = v * (sin_h + a.slip_per_tan * Io::load(a.tan_delta + i) * cos_h);
+    const V s = Io::load(a.s + i);
+    V right;
+    V left;
+    bodyReach(a.half_l, a.half_w, cos_h, sin_h, curvatureAtOffset(s + 0.5 * a.half_l, d, a.curvature),
+              curvatureAtOffset(s - 0.5 * a.half_l, d, a.curvature), &right, &left);
     V lo;
     V hi;
-    lateralStopBand(d, extent, v, v_lat, curvatureAtOffset(Io::load(a.s + i), d, a.curvature), a.lat_reserve, &lo, &hi);
+    lateralStopBand(d, right, left, v, v_lat, curvatureAtOffset(s, d, a.curvature), a.lat_reserve, &lo, &hi);
     Io::store(a.cos_rel + i, cos_h);
     Io::store(a.sin_rel + i, sin_h);
     Io::store(a.extent + i, extent);

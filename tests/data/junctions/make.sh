@@ -15,3 +15,8 @@ python3 "$SUMO_HOME/tools/randomTrips.py" -n grid3.net.xml -o grid3.trips.xml -p
 netgenerate --grid --grid.x-number 3 --grid.y-number 5 --grid.x-length 150 --grid.y-length 30 \
   --default.lanenumber 2 --default.speed 13.89 --no-turnarounds true --output-file cross_short.net.xml \
   --no-warnings true
+# netgenerate's default of one lane each way: a 4x4 grid of 200 m blocks, priority junctions, a trip every 3 s.
+netgenerate --grid --grid.number 4 --grid.length 200 --default.lanenumber 1 --default.speed 13.89 \
+  --no-turnarounds true --output-file grid4x1.net.xml --no-warnings true
+python3 "$SUMO_HOME/tools/randomTrips.py" -n grid4x1.net.xml -o grid4x1.trips.xml -p 3 -e 600 \
+  --seed 11 --fringe-factor 5
