@@ -136,6 +136,9 @@ class Road {
   // than the lanes across a turn through a junction.
   Strip paved(double s) const;
   Strip pavedOver(double s_from, double s_to) const;
+  // The extra width either side at s: kJunctionSlackM inside a turn through a junction, running out over its
+  // apron before and after it (road.cpp), else 0.
+  double junctionSlackAt(double s) const;
 
   // The simulator's index of road lane `lane` on edge `edge` (-1 when the edge does not have it), and
   // the road lane of the simulator's lane `sim_index` on `edge` (-1 when the road does not have it).
@@ -208,9 +211,6 @@ class Road {
   std::vector<Vec2> referencePoints(int ref_lane, int edge) const;
   void buildSections();
   void buildLaneRuns();
-  // The extra width either side at s: kJunctionSlackM inside a turn through a junction, running out over its
-  // apron before and after it (road.cpp), else 0.
-  double junctionSlackAt(double s) const;
   // The least of junctionSlackAt over [s_from, s_to]: the body over that span has that much everywhere.
   double junctionSlack(double s_from, double s_to) const;
   Strip pavedOverSections(double s_from, double s_to) const;

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "support/test_dirs.hpp"
@@ -106,6 +107,16 @@ inline std::string lastLine(const std::string& text) {
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p);
   return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Two runs wrote the same trace.csv, metrics.json and (with_plans) plans.csv, each of more than 100 bytes.
+inline void expectSameOutputs(const RunOutput& a, const RunOutput& b, bool with_plans = true) {
+  for (const char* f : {"trace.csv", "metrics.json", "plans.csv"}) {
+    if (!with_plans && std::string(f) == "plans.csv") continue;
+    const std::string bytes = slurp(a.out_dir / f);
+    EXPECT_GT(bytes.size(), 100u) << f;
+    EXPECT_EQ(bytes, slurp(b.out_dir / f)) << f;
+  }
 }
 
 struct PngInfo {

@@ -54,18 +54,23 @@ TEST(Junctions, ThePfPlannerTurnsLeftAtTheLightAndRightAtAPriorityJunctionAndArr
 }
 
 TEST(Junctions, OnOneLaneEachWayThePfPlannerTurnsRightAndLeftAndArrives) {
-  // netgenerate's default of one lane each way (grid4x1): five edges, right at A1, left at B1, right at B2,
-  // left at C2, through SUMO's random trips. Each turn's exit leaves the body 0.7 m either side in its lane.
-  const RunOutput r =
-      runPfdrive("run --sumocfg " + testData("junctions/grid4x1.sumocfg") +
-                     " --ego-route \"A0A1 A1B1 B1B2 B2C2 C2C3\" --ego-depart 30 --seed 1 --duration 300 -q",
-                 "junction_one_lane");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto m = readMetrics(r);
-  EXPECT_EQ(m["status"], "arrived");
-  EXPECT_EQ(m["collisions"], 0);
-  EXPECT_EQ(m["road_departures"], 0);
-  EXPECT_EQ(m["lane_changes"], 0);
+  // netgenerate's default of one lane each way (grid4x1), through SUMO's random trips. Each turn's exit leaves
+  // the body 0.7 m either side in its lane. The first route turns right at A1, left at B1, right at B2, left
+  // at C2; on the second (left at C2, right at B2) the ego, seed 2, stood at the right turn's exit once it had
+  // slowed there, until a standing particle turned its wheels before it rolled on.
+  const std::vector<std::pair<std::string, int>> runs = {{"A0A1 A1B1 B1B2 B2C2 C2C3", 1}, {"C1C2 C2B2 B2B3", 2}};
+  for (const auto& [route, seed] : runs) {
+    const RunOutput r =
+        runPfdrive("run --sumocfg " + testData("junctions/grid4x1.sumocfg") + " --ego-route \"" + route +
+                       "\" --ego-depart 30 --seed " + std::to_string(seed) + " --duration 300 -q",
+                   "junction_one_lane_" + std::to_string(seed));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto m = readMetrics(r);
+    EXPECT_EQ(m["status"], "arrived") << route;
+    EXPECT_EQ(m["collisions"], 0) << route;
+    EXPECT_EQ(m["road_departures"], 0) << route;
+    EXPECT_EQ(m["lane_changes"], 0) << route;
+  }
 }
 
 TEST(Junctions, ARedLightHoldsTheEgoShortOfTheStopLineUntilItTurnsGreen) {

@@ -63,13 +63,7 @@ TEST_P(SameSeedSameBytes, TraceMetricsAndPlansRepeat) {
   }
   ASSERT_EQ(a.exit_code, 0) << a.output;
   ASSERT_EQ(b.exit_code, 0) << b.output;
-  for (const char* f : {"trace.csv", "metrics.json", "plans.csv"}) {
-    // lanekeep and sumo plan nothing.
-    if ((planner == "lanekeep" || planner == "sumo") && std::string(f) == "plans.csv") continue;
-    const std::string bytes = slurp(a.out_dir / f);
-    EXPECT_GT(bytes.size(), 100u) << f;
-    EXPECT_EQ(bytes, slurp(b.out_dir / f)) << f;
-  }
+  expectSameOutputs(a, b, planner != "lanekeep" && planner != "sumo");  // lanekeep and sumo plan nothing
   // Only timing.json may differ.
   EXPECT_TRUE(std::filesystem::exists(a.out_dir / "timing.json"));
 }
@@ -92,11 +86,7 @@ TEST(PfLoop, SameBytesOnOneAndTwoThreads) {
   }
   ASSERT_EQ(a.exit_code, 0) << a.output;
   ASSERT_EQ(b.exit_code, 0) << b.output;
-  for (const char* f : {"trace.csv", "metrics.json", "plans.csv"}) {
-    const std::string bytes = slurp(a.out_dir / f);
-    EXPECT_GT(bytes.size(), 100u) << f;
-    EXPECT_EQ(bytes, slurp(b.out_dir / f)) << f;
-  }
+  expectSameOutputs(a, b);
 }
 
 // The PF kernel's SIMD stages on SSE2 (every x86-64 CPU) and on the widest instruction set of this CPU: the
@@ -107,11 +97,7 @@ TEST(PfLoop, SameBytesOnSse2AndOnTheWidestInstructionSet) {
   const RunOutput b = runPfdrive(args, "simd_sse2", "env PFDRIVE_SIMD=sse2");
   ASSERT_EQ(a.exit_code, 0) << a.output;
   ASSERT_EQ(b.exit_code, 0) << b.output;
-  for (const char* f : {"trace.csv", "metrics.json", "plans.csv"}) {
-    const std::string bytes = slurp(a.out_dir / f);
-    EXPECT_GT(bytes.size(), 100u) << f;
-    EXPECT_EQ(bytes, slurp(b.out_dir / f)) << f;
-  }
+  expectSameOutputs(a, b);
 }
 
 TEST(PfLoop, AnUnknownInstructionSetIsBadInput) {

@@ -2,10 +2,13 @@
 // A planning problem on the synthetic stadium, shared by the planner tests. Lane 0's centre is the
 // reference (d = 0, y = -1.75 on the bottom straight), lane 1 (inner, preferred) is at d = 3.5
 // (y = +1.75); the bottom straight runs east.
+#include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "planner/common/safety.hpp"
+#include "planner/pf/pf_kernel.hpp"
 #include "planner/pf/pf_params.hpp"
 #include "planner/planner.hpp"
 #include "prediction/prediction.hpp"
@@ -30,6 +33,15 @@ struct PlanningScene {
   // S_k over the horizon, k = 0 .. T_f / T_s.
   prediction::ObstacleSets sets(const std::vector<prediction::ObstacleState>& ovs) const {
     return prediction::predict(road, ovs, params.step_s, static_cast<int>(params.horizon_s / params.step_s) + 1);
+  }
+  // Algorithm 2 from `in` among the OVs `ovs` (standing where they are given, or moving along their lanes).
+  planner::PfCallResult runAmong(planner::PfKernel& kernel, const planner::PfCallInput& in,
+                                 const std::vector<prediction::ObstacleState>& ovs, std::uint64_t seed) const {
+    const prediction::ObstacleSets s = sets(ovs);
+    planner::ObstacleFrenet of;
+    of.build(road, s);
+    std::mt19937_64 rng(seed);
+    return kernel.run(in, road, s, of, rng);
   }
   planner::PlanningProblem problem(const model::State& x, const prediction::ObstacleSets& s) const {
     planner::PlanningProblem p;

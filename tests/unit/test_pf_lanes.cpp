@@ -266,17 +266,7 @@ TEST(PfLanes, TheFrenetSolveInCellsIsToFrenetBitForBit) {
   }
 }
 
-class PfKernelArithmeticTest : public ::testing::Test, protected test::PlanningScene {
- protected:
-  PfCallResult runWith(PfKernel& kernel, const PfCallInput& in, const std::vector<ObstacleState>& ovs,
-                       std::uint64_t seed) {
-    const auto s = sets(ovs);
-    ObstacleFrenet of;
-    of.build(road, s);
-    std::mt19937_64 rng(seed);
-    return kernel.run(in, road, s, of, rng);
-  }
-};
+class PfKernelArithmeticTest : public ::testing::Test, protected test::PlanningScene {};
 
 TEST_F(PfKernelArithmeticTest, SimdAndScalarFindTheSameSurvivorsAndMmse) {
   // Particle counts on and off the SIMD blocks; free road, a lane change past a slower OV, a stop behind a
@@ -307,8 +297,8 @@ TEST_F(PfKernelArithmeticTest, SimdAndScalarFindTheSameSurvivorsAndMmse) {
         in.mode = c.mode;
         in.target_lane = c.target_lane;
         in.v_target_mps = c.mode == Mode::kStop ? 0.0 : params.nominal_speed_mps;
-        const PfCallResult r = runWith(scalar, in, c.ovs, seed);
-        const PfCallResult s = runWith(simd, in, c.ovs, seed);
+        const PfCallResult r = runAmong(scalar, in, c.ovs, seed);
+        const PfCallResult s = runAmong(simd, in, c.ovs, seed);
         ASSERT_EQ(r.ok, s.ok) << "n " << n << " seed " << seed;
         ASSERT_EQ(r.steps_done, s.steps_done);
         EXPECT_EQ(r.resamples, s.resamples);
@@ -343,8 +333,8 @@ TEST_F(PfKernelArithmeticTest, Sse2AndAvx2KernelsGiveTheSameBits) {
   in.v_target_mps = params.nominal_speed_mps;
   const std::vector<ObstacleState> ovs = {ov("slow", 70.0, 1, 5.0), ov("behind", 15.0, 0, 11.0)};
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-    const PfCallResult a = runWith(sse2, in, ovs, seed);
-    const PfCallResult b = runWith(avx2, in, ovs, seed);
+    const PfCallResult a = runAmong(sse2, in, ovs, seed);
+    const PfCallResult b = runAmong(avx2, in, ovs, seed);
     ASSERT_TRUE(a.ok);
     ASSERT_EQ(a.ok, b.ok);
     ASSERT_EQ(a.u.size(), b.u.size());

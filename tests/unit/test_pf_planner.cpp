@@ -19,15 +19,6 @@ using prediction::ObstacleState;
 // runs east along y = -1.75 (lane 0) and y = +1.75 (lane 1).
 class PfPlannerTest : public ::testing::Test, protected test::PlanningScene {
  protected:
-  // Algorithm 2 from `in` among the OVs `ovs` (standing where they are given, or moving along their lanes).
-  PfCallResult runAmong(PfKernel& kernel, const PfCallInput& in, const std::vector<ObstacleState>& ovs,
-                        std::uint64_t seed) {
-    const auto s = sets(ovs);
-    ObstacleFrenet of;
-    of.build(road, s);
-    std::mt19937_64 rng(seed);
-    return kernel.run(in, road, s, of, rng);
-  }
   // Algorithm 2 from `in` on the road without OVs.
   PfCallResult runOnFreeRoad(PfKernel& kernel, const PfCallInput& in, std::uint64_t seed) {
     return runAmong(kernel, in, {}, seed);

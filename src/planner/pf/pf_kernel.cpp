@@ -22,6 +22,7 @@ constexpr double kLaneEndBrakeMps2 = 1.2;
 constexpr double kEndLookaheadMinM = 3.0;
 constexpr double kSteerFirstBelowMps = 3.0;
 constexpr double kSteerFirstRad = 0.05;
+constexpr double kStandingMps = 0.5;
 // The slack of the particle's own strip in the car-following feedback [m]: an OV closer across the road than
 // this to the body leads it. Smaller than the OMPL tracker's (ompl_common.cpp), which has no other way of
 // keeping clear of an OV beside its path: here the particles steer round it and eq. (16), with its margin of
@@ -354,7 +355,7 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
     }
     a_fb_[i] = a_fb;
     lookahead_[i] = lookahead;
-    steer_first_[i] = leaving_ending_lane ? 1.0 : 0.0;
+    steer_first_[i] = leaving_ending_lane || (v < kStandingMps && road.junctionSlackAt(fs) > 0.0) ? 1.0 : 0.0;
     v_allowed_[i] = v_allowed;
     innov_accel_[i] = noise.normal();
     innov_steer_[i] = noise.normal();
