@@ -75,15 +75,14 @@ struct CurvatureGrid {
 // Road::wrap.
 template <typename V>
 V wrapOf(const V& s, bool closed, double length) {
+  using pfdrive::lanes::all;
   using pfdrive::lanes::clampV;
   using pfdrive::lanes::select;
   using std::fmod;
   const V len(length);
   if (!closed) return clampV(s, V(0.0), len);
-  if constexpr (std::is_same_v<V, double>) {
-    if (s >= 0.0 && s < length) return s;  // what fmod gives, without its division
-  }
   const V zero(0.0);
+  if (all(s >= zero && s < len)) return s;  // what fmod gives, without its division
   V r = fmod(s, len);
   r = select(r < zero, r + length, r);
   r = select(r >= len, zero, r);  // -tiny + length rounds to length

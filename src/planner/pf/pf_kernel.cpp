@@ -288,6 +288,7 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
   preview.lookahead_time = p_.lookahead_time_s;
   preview.d_target = c.d_target;
   lanes_->preview(preview, lanes_n_);
+  const bool turns = road.turnsAtJunctions();
   for (int i = 0; i < n_; ++i) {
     const double v = P[Particles::kV][i];
     const double fs = P[Particles::kS][i];
@@ -355,7 +356,7 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
     }
     a_fb_[i] = a_fb;
     lookahead_[i] = lookahead;
-    steer_first_[i] = leaving_ending_lane || (v < kStandingMps && road.junctionSlackAt(fs) > 0.0) ? 1.0 : 0.0;
+    steer_first_[i] = leaving_ending_lane || (v < kStandingMps && turns && road.junctionSlackAt(fs) > 0.0) ? 1.0 : 0.0;
     v_allowed_[i] = v_allowed;
     innov_accel_[i] = noise.normal();
     innov_steer_[i] = noise.normal();
