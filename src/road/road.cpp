@@ -720,7 +720,7 @@ double Road::junctionSlack(double s_from, double s_to) const {
 
 Strip Road::paved(double s) const {
   Strip strip = sectionAt(s).paved;
-  const double slack = junctions_.empty() ? 0.0 : junctionSlackAt(s);
+  const double slack = junctionSlackAt(s);
   return {strip.right_m - slack, strip.left_m + slack};
 }
 

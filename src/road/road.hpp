@@ -139,8 +139,6 @@ class Road {
   // The extra width either side at s: kJunctionSlackM inside a turn through a junction, running out over its
   // apron before and after it (road.cpp), else 0.
   double junctionSlackAt(double s) const;
-  // The route turns through a junction somewhere (junctionSlackAt is not 0 everywhere).
-  bool turnsAtJunctions() const { return !junctions_.empty(); }
 
   // The simulator's index of road lane `lane` on edge `edge` (-1 when the edge does not have it), and
   // the road lane of the simulator's lane `sim_index` on `edge` (-1 when the road does not have it).

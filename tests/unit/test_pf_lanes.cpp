@@ -266,6 +266,53 @@ TEST(PfLanes, TheFrenetSolveInCellsIsToFrenetBitForBit) {
   }
 }
 
+TEST(PfLanes, RequirementDistanceIsTheMahalanobisDistanceOfEq10) {
+  // A particle at 8 m/s against v_target 12 (nothing ahead caps it), 0.5 m off the target's centre, with two OVs:
+  // one far off (g = 0), one 9.5 m ahead in its strip, boxes 5 m apart against d_min = 8 m (g = 3).
+  // (4 / 2)^2 + (0.5 / 0.5)^2 + 0 + (3 / 1)^2 = 4 + 1 + 9 = 14, in every arithmetic.
+  const int lanes = lanes::paddedLanes(1);
+  std::vector<double> v(lanes, 8.0), s(lanes, 100.0), d(lanes, 0.5), accel(lanes, 0.0), v_allowed(lanes, 1e9);
+  std::vector<double> dist(lanes), near(2 * lanes);
+  const double ov_s[2] = {400.0, 109.5};
+  const double ov_d[2] = {0.0, 0.5};
+  const double ov_half_length[2] = {2.25, 2.25};
+  const double ov_half_width[2] = {0.9, 0.9};
+  lanes::RequirementLanes q{};
+  q.v = v.data();
+  q.s = s.data();
+  q.d = d.data();
+  q.accel = accel.data();
+  q.v_allowed = v_allowed.data();
+  q.dist = dist.data();
+  q.near = near.data();
+  q.ov_s = ov_s;
+  q.ov_d = ov_d;
+  q.ov_half_length = ov_half_length;
+  q.ov_half_width = ov_half_width;
+  q.m = 2;
+  q.closed = false;
+  q.length = 1000.0;
+  q.half_l = 2.25;
+  q.half_w = 0.9;
+  q.v_target = 12.0;
+  q.d_target = 0.0;
+  q.sigma_speed = 2.0;
+  q.sigma_lateral = 0.5;
+  q.sigma_gap = 1.0;
+  q.sigma_comfort_accel = 1.0;
+  q.safety_distance = 8.0;
+  q.safety_headway = 0.0;
+  q.safety_lateral = 1.0;
+  q.near_s = 10.0;
+  q.near_d = 3.0;
+  for (const PfArithmetic a : {PfArithmetic::kScalar, PfArithmetic::kSimd}) {
+    lanes::laneKernels(a).requirement(q, lanes);
+    EXPECT_DOUBLE_EQ(dist[0], 14.0) << lanes::laneKernels(a).isa;
+    EXPECT_EQ(near[0], 0.0);      // the far OV
+    EXPECT_EQ(near[lanes], 1.0);  // the one ahead
+  }
+}
+
 class PfKernelArithmeticTest : public ::testing::Test, protected test::PlanningScene {};
 
 TEST_F(PfKernelArithmeticTest, SimdAndScalarFindTheSameSurvivorsAndMmse) {

@@ -33,17 +33,6 @@ TEST(PfKernelTerms, SafetyTermIsZeroBeyondDminAndGrowsInside) {
   EXPECT_GT(safetyTerm(1.0, 8.0), safetyTerm(2.0, 8.0));
 }
 
-TEST(PfKernelTerms, RequirementDistanceIsTheMahalanobisDistanceOfEq10) {
-  PfParams p;
-  p.sigma_speed_mps = 2.0;
-  p.sigma_lateral_m = 0.5;
-  p.sigma_gap_m = 1.0;
-  const PfKernel k(p, model::VehicleParams{});
-  const double g[2] = {0.0, 3.0};
-  // (4 / 2)^2 + (0.5 / 0.5)^2 + 0 + (3 / 1)^2 = 4 + 1 + 9 = 14
-  EXPECT_DOUBLE_EQ(k.requirementDistance(4.0, 0.5, g, 2), 14.0);
-}
-
 TEST(PfKernelTerms, SystematicResamplingKeepsTheDistribution) {
   // Each index is drawn floor(N q) or ceil(N q) times, whatever the offset u0.
   const std::vector<double> q = {0.1, 0.2, 0.3, 0.4};

@@ -48,15 +48,10 @@ BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model
 
 bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m,
                               double tolerance_m) {
-  const double l = body.half_length_m;
-  double right = 0.0;
-  double left = 0.0;
-  bodyReach(l, body.half_width_m, body.cos_rel, body.sin_rel, road.curvatureAtOffset(body.s_m + 0.5 * l, body.d_m),
-            road.curvatureAtOffset(body.s_m - 0.5 * l, body.d_m), &right, &left);
   double lo = 0.0;
   double hi = 0.0;
-  lateralStopBand(body.d_m, right, left, body.speed_mps, body.lateral_speed_mps,
-                  road.curvatureAtOffset(body.s_m, body.d_m), lat_accel_mps2, &lo, &hi);
+  bodyStopBand(body.s_m, body.d_m, body.cos_rel, body.sin_rel, body.speed_mps, body.lateral_speed_mps,
+               body.half_length_m, body.half_width_m, road.curvatureGrid(), lat_accel_mps2, &lo, &hi);
   return bandOnRoad(lo, hi, road.pavedOver(body.s_m - body.half_length_m, body.s_m + body.half_length_m), margin_m,
                     tolerance_m);
 }

@@ -114,6 +114,19 @@ void lateralStopBand(const V& d, const V& right, const V& left, const V& speed, 
   *lo = d - right + minV(zero, drift);
   *hi = d + left + maxV(zero, drift);
 }
+// Both for a body centred at (s, d), its curvatures read from the road's grid (road/road_lanes.hpp; Index: how a
+// batch gathers from it): the band that lateralMotionRecoverable and the PF kernel's eq. (16) test.
+template <typename V, typename Index = road::ScalarGridIndex>
+void bodyStopBand(const V& s, const V& d, const V& cos_rel, const V& sin_rel, const V& speed, const V& v_lat,
+                  double half_l, double half_w, const road::CurvatureGrid& curvature, double lat_accel_mps2, V* lo,
+                  V* hi) {
+  V right;
+  V left;
+  bodyReach(half_l, half_w, cos_rel, sin_rel, road::curvatureAtOffsetOf<V, Index>(s + 0.5 * half_l, d, curvature),
+            road::curvatureAtOffsetOf<V, Index>(s - 0.5 * half_l, d, curvature), &right, &left);
+  lateralStopBand(d, right, left, speed, v_lat, road::curvatureAtOffsetOf<V, Index>(s, d, curvature), lat_accel_mps2,
+                  lo, hi);
+}
 // ... and whether that band stays margin_m inside the paved strip (up to tolerance_m beyond it).
 inline bool bandOnRoad(double lo, double hi, const road::Strip& paved, double margin_m, double tolerance_m) {
   return std::max(paved.right_m + margin_m - lo, hi - (paved.left_m - margin_m)) <= std::max(0.0, tolerance_m);

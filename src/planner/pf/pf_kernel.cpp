@@ -70,13 +70,6 @@ void PfKernel::ensureCapacity(int steps, int m) {
   if (static_cast<int>(eq_gap_.size()) < m) eq_gap_.resize(m);
 }
 
-double PfKernel::requirementDistance(double speed_error, double lateral_error, const double* g, int m) const {
-  using pfdrive::lanes::squaredOver;
-  double sum = squaredOver(speed_error, p_.sigma_speed_mps) + squaredOver(lateral_error, p_.sigma_lateral_m);
-  for (int o = 0; o < m; ++o) sum += squaredOver(g[o], p_.sigma_gap_m);
-  return sum;
-}
-
 void systematicResample(const double* weights, int n, double u0, int* out_indices) {
   double u = u0;
   double cum = weights[0];
@@ -288,7 +281,6 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
   preview.lookahead_time = p_.lookahead_time_s;
   preview.d_target = c.d_target;
   lanes_->preview(preview, lanes_n_);
-  const bool turns = road.turnsAtJunctions();
   for (int i = 0; i < n_; ++i) {
     const double v = P[Particles::kV][i];
     const double fs = P[Particles::kS][i];
@@ -356,7 +348,7 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
     }
     a_fb_[i] = a_fb;
     lookahead_[i] = lookahead;
-    steer_first_[i] = leaving_ending_lane || (v < kStandingMps && turns && road.junctionSlackAt(fs) > 0.0) ? 1.0 : 0.0;
+    steer_first_[i] = leaving_ending_lane || (v < kStandingMps && road.junctionSlackAt(fs) > 0.0) ? 1.0 : 0.0;
     v_allowed_[i] = v_allowed;
     innov_accel_[i] = noise.normal();
     innov_steer_[i] = noise.normal();

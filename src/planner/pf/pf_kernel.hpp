@@ -85,10 +85,6 @@ class PfKernel {
   // The normalised weight of particle i at the end of the last call (0: it did not survive).
   double weight(int i) const { return w_[static_cast<std::size_t>(i)]; }
 
-  // The likelihood of the requirements (eqs. (10)-(11)), exposed for tests.
-  // speed_error = v_x - v_nom, lateral_error = p_e, g = g_1..g_M.
-  double requirementDistance(double speed_error, double lateral_error, const double* g, int m) const;
-
  private:
   struct CallContext;  // what a call fixes before its first step (pf_kernel.cpp)
 

@@ -76,14 +76,10 @@ void bodyLanes(const BodyLanes& a, int lanes) {
     const V sin_h = s2 * ny + c2 * nx;
     const V extent = acrossRoadExtent(a.half_l, a.half_w, cos_h, sin_h);
     const V v_lat = v * (sin_h + a.slip_per_tan * Io::load(a.tan_delta + i) * cos_h);
-    const V s = Io::load(a.s + i);
-    V right;
-    V left;
-    bodyReach(a.half_l, a.half_w, cos_h, sin_h, curvatureAtOffset(s + 0.5 * a.half_l, d, a.curvature),
-              curvatureAtOffset(s - 0.5 * a.half_l, d, a.curvature), &right, &left);
     V lo;
     V hi;
-    lateralStopBand(d, right, left, v, v_lat, curvatureAtOffset(s, d, a.curvature), a.lat_reserve, &lo, &hi);
+    bodyStopBand<V, pfdrive::lanes::GridIndex<V>>(Io::load(a.s + i), d, cos_h, sin_h, v, v_lat, a.half_l, a.half_w,
+                                                  a.curvature, a.lat_reserve, &lo, &hi);
     Io::store(a.cos_rel + i, cos_h);
     Io::store(a.sin_rel + i, sin_h);
     Io::store(a.extent + i, extent);
@@ -210,7 +206,7 @@ void requirementLanes(const RequirementLanes& a, int lanes) {
     const V v_allowed = Io::load(a.v_allowed + i);
     // The speed requirement: v_target, and the excess above what the gap to a leader allows counted twice.
     const V speed_error = select(v <= v_allowed, a.v_target - v, (a.v_target - v_allowed) + (v - v_allowed));
-    // PfKernel::requirementDistance, each OV's term added as it is computed.
+    // The Mahalanobis distance of eq. (10) with a diagonal covariance, each OV's term added as it is computed.
     V sum = squaredOver(speed_error, a.sigma_speed) + squaredOver(V(fd - a.d_target), a.sigma_lateral);
     const V d_min = safetyDistanceOf(v, a.safety_distance, a.safety_headway);
     for (int o = 0; o < a.m; ++o) {
