@@ -213,6 +213,7 @@ road::Road circuitRoad(sim::SumoBridge& bridge, scenario::Scenario& s) {
   }
   if (departure) startAtDeparture(*departure, road, s);
   if (!s.preferred_lane_given) s.preferred_lane = std::min(s.preferred_lane, road.laneCount() - 1);
+  if (!s.ego_lane_given) s.ego.start.lane = road.firstLane(road.wrap(s.ego.start.s_m));
   scenario::validateAgainstRoad(
       s, road.laneCount(), road.length(), [&road](int lane) { return road.narrowestLaneWidth(lane); },
       [&road](double s_m) { return std::pair<int, int>(road.firstLane(s_m), road.lastLane(s_m)); });

@@ -141,7 +141,7 @@ void addRunCommand(CLI::App& app, RunArgs& a) {
                   "or in the place of --ego-id");
   run->add_option("--ego-route", a.ego_route,
                   "With --sumocfg: the ego's route, edges separated by spaces as in SUMO's edges attribute "
-                  "(\"E1 E2 E3\"); the ego starts at its beginning, standing, in lane 0");
+                  "(\"E1 E2 E3\"); the ego starts at its beginning, standing, in the rightmost lane there");
   run->add_option("--ego-id", a.ego_id,
                   "With --sumocfg, instead of --ego-route: a vehicle of the config's demand (a flow's are "
                   "\"<flow id>.<n>\"); the ego takes it over where and when SUMO departs it, and drives its route");

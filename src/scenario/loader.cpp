@@ -1434,7 +1434,7 @@ Scenario sumocfgScenario(const std::filesystem::path& config, const std::vector<
   s.route_key = "--ego-route";
   s.preferred_lane = 0;
   s.duration_s = 3600.0;
-  s.ego.start.lane = 0;
+  s.ego_lane_given = !ego_id.empty();  // a taken-over vehicle starts where SUMO departs it
   s.ego.start.s_m = 0.5 * s.ego.vehicle.geometry.length_m + 0.5;
   s.ego.start.speed_mps = 0.0;
   s.ego.driver.name = "pf";

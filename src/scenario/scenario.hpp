@@ -179,6 +179,7 @@ struct Scenario {
   std::string route_to;
   int preferred_lane = 1;             // lane index the ego prefers (the inner lane of the circuit)
   bool preferred_lane_given = false;  // set in the file; if not, a road of one lane makes the default 0
+  bool ego_lane_given = true;  // false for --ego-route: the ego starts on the rightmost lane there is at its start
   double duration_s = 60.0;
   double step_s = 0.025;
   std::uint64_t seed = 1;
