@@ -13,6 +13,10 @@ ObstacleSets::ObstacleSets(int steps, int count, double dt_s)
 
 namespace {
 
+constexpr double kMaxDriftRad = 0.35;  // 20 deg: a lane change at walking pace
+constexpr double kStandingMps = 0.1;   // below this, a car that does not speed up stands
+constexpr double kQueueGapM = 2.0;     // between cars standing in a queue (SUMO's minGap is 2.5 m)
+
 // Speed at t under constant acceleration a from v0, never below zero.
 double speedAt(double v0, double a, double t) { return std::max(0.0, v0 + a * t); }
 
@@ -36,50 +40,124 @@ double distanceAt(double v0, double a, double t) {
   return std::max(0.0, v0 * t_move + 0.5 * a * t_move * t_move);
 }
 
+// One OV dead-reckoned alone: its road frame now, and its arc length and speed at each step.
+struct Track {
+  road::FrenetPoint f0;
+  double d_lane = 0.0;
+  int lane = -1;       // the lane it keeps to (-1: off the road)
+  bool stays = false;  // stands and does not pull away
+  std::vector<double> s;
+  std::vector<double> v;
+};
+
+// A car behind another in its lane does not drive through it (SUMO's car following brakes for it): its arc
+// length stays behind the leader's, at the gap it has now if less than the standstill gap. Without this a car
+// approaching a standing queue at speed was predicted through the queue and into the ego at its head.
+void queueBehindLeaders(const road::Road& road, const std::vector<ObstacleState>& obstacles,
+                        std::vector<Track>& tracks) {
+  std::vector<int> order;
+  for (int o = 0; o < static_cast<int>(tracks.size()); ++o) {
+    if (tracks[o].lane >= 0) order.push_back(o);
+  }
+  // By lane, the front of each queue first, so that a leader's own cap reaches its followers.
+  std::sort(order.begin(), order.end(), [&tracks](int a, int b) {
+    if (tracks[a].lane != tracks[b].lane) return tracks[a].lane < tracks[b].lane;
+    return tracks[a].f0.s > tracks[b].f0.s || (tracks[a].f0.s == tracks[b].f0.s && a < b);
+  });
+  for (std::size_t j = 0; j < order.size(); ++j) {
+    const int follower = order[j];
+    const bool first_of_lane = j == 0 || tracks[order[j - 1]].lane != tracks[follower].lane;
+    int leader = -1;
+    double wrap = 0.0;
+    if (!first_of_lane) {
+      leader = order[j - 1];
+    } else if (road.closed()) {
+      // On a circuit the front car's leader is the last of its lane, a lap ahead.
+      std::size_t last = j;
+      while (last + 1 < order.size() && tracks[order[last + 1]].lane == tracks[follower].lane) ++last;
+      if (last != j) {
+        leader = order[last];
+        wrap = road.length();
+      }
+    }
+    if (leader < 0) continue;
+    Track& f = tracks[follower];
+    const Track& l = tracks[leader];
+    const double standstill_gap_m = 0.5 * (obstacles[leader].length_m + obstacles[follower].length_m) + kQueueGapM;
+    const double gap_m = std::min(standstill_gap_m, l.s.front() + wrap - f.s.front());
+    if (gap_m <= 0.0) continue;  // side by side: neither leads
+    for (std::size_t k = 0; k < f.s.size(); ++k) {
+      const double cap = l.s[k] + wrap - gap_m;
+      if (f.s[k] > cap) {
+        f.s[k] = cap;
+        f.v[k] = std::min(f.v[k], l.v[k]);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& obstacles, double dt_s, int steps,
                      const PredictionParams& params, double t_offset_s) {
   ObstacleSets sets(steps, static_cast<int>(obstacles.size()), dt_s);
   const double tau = params.lateral_time_constant_s;
+  std::vector<Track> tracks(static_cast<std::size_t>(sets.count()));
   for (int o = 0; o < sets.count(); ++o) {
     const ObstacleState& ov = obstacles[o];
-    const road::FrenetPoint f0 = road.toFrenet(ov.centre);
-    const double d_lane = road.laneOffset(f0.s, road.nearestLane(f0.s, f0.d));
-    const double v = ov.speed_mps;
+    Track& tr = tracks[o];
+    tr.f0 = road.toFrenet(ov.centre);
+    const int nearest = road.nearestLane(tr.f0.s, tr.f0.d);
+    tr.d_lane = road.laneOffset(tr.f0.s, nearest);
     // Off the road (on the main road beside an on-ramp, on a street that crosses ours): no lane of ours holds
     // it; it keeps its heading.
-    const bool on_road = road.laneAt(f0.s, f0.d) >= 0;
-    double s = f0.s;
+    tr.lane = road.laneAt(tr.f0.s, tr.f0.d) >= 0 ? nearest : -1;
+    // A car that stands and does not pull away moves neither along nor across: it keeps its measured box. Its
+    // offset from the lane centre (one waiting at the end of an on-ramp beside us) is not a lateral motion.
+    tr.stays = ov.speed_mps < kStandingMps && ov.accel_mps2 <= 0.0;
+    tr.s.resize(static_cast<std::size_t>(sets.steps()));
+    tr.v.resize(tr.s.size());
+    double s = tr.f0.s;
     double t_prev = 0.0;
     for (int k = 0; k < sets.steps(); ++k) {
       const double t = t_offset_s + k * dt_s;
-      s = advance(road, s, f0.d, d_lane, tau, t_prev, t - t_prev, v, ov.accel_mps2);
+      if (!tr.stays) s = advance(road, s, tr.f0.d, tr.d_lane, tau, t_prev, t - t_prev, ov.speed_mps, ov.accel_mps2);
       t_prev = t;
+      tr.s[k] = s;
+      tr.v[k] = tr.stays ? 0.0 : speedAt(ov.speed_mps, ov.accel_mps2, t);
+    }
+  }
+  queueBehindLeaders(road, obstacles, tracks);
+  for (int o = 0; o < sets.count(); ++o) {
+    const ObstacleState& ov = obstacles[o];
+    const Track& tr = tracks[o];
+    for (int k = 0; k < sets.steps(); ++k) {
+      const double t = t_offset_s + k * dt_s;
       // Lane keeping: d(t) = d_lane + (d0 - d_lane) exp(-t / tau); tau <= 0 means "already centred".
       const double decay = tau > 0.0 ? std::exp(-t / tau) : (t <= 0.0 ? 1.0 : 0.0);
-      const double d = d_lane + (f0.d - d_lane) * decay;
-      const double d_dot = tau > 0.0 ? -(f0.d - d_lane) * decay / tau : 0.0;
+      const double d = tr.d_lane + (tr.f0.d - tr.d_lane) * decay;
+      const double d_dot = tau > 0.0 ? -(tr.f0.d - tr.d_lane) * decay / tau : 0.0;
       geometry::OrientedBox& box = sets.at(k, o);
-      if (t <= 0.0) {
+      if (t <= 0.0 || tr.stays) {
         // The measured state itself, not its projection.
         box.centre = ov.centre;
         box.heading_rad = ov.heading_rad;
-      } else if (!on_road) {
-        box.centre = ov.centre + distanceAt(v, ov.accel_mps2, t) *
+      } else if (tr.lane < 0) {
+        box.centre = ov.centre + distanceAt(ov.speed_mps, ov.accel_mps2, t) *
                                      geometry::Vec2(std::cos(ov.heading_rad), std::sin(ov.heading_rad));
         box.heading_rad = ov.heading_rad;
       } else {
-        const road::Pose pose = road.toWorld(road.wrap(s), d);
+        const road::Pose pose = road.toWorld(road.wrap(tr.s[k]), d);
         box.centre = pose.position;
-        // Direction of travel: the road's heading plus the drift angle of the lateral motion.
-        box.heading_rad =
-            geometry::wrapAngle(pose.heading_rad + std::atan2(d_dot, std::max(speedAt(v, ov.accel_mps2, t), 0.1)));
+        // Direction of travel: the road's heading plus the drift angle of the lateral motion, at most a lane
+        // change's (a crawling car's drift does not turn its box across the road).
+        const double drift = std::atan2(d_dot, std::max(tr.v[k], 0.1));
+        box.heading_rad = geometry::wrapAngle(pose.heading_rad + std::clamp(drift, -kMaxDriftRad, kMaxDriftRad));
       }
       const double grow = params.growth_mps * t;
       box.half_length_m = 0.5 * ov.length_m + grow;
       box.half_width_m = 0.5 * ov.width_m + grow;
-      sets.speedAt(k, o) = speedAt(v, ov.accel_mps2, t);
+      sets.speedAt(k, o) = tr.v[k];
     }
   }
   return sets;

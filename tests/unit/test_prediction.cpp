@@ -153,6 +153,44 @@ TEST_F(Predict, SeveralObstaclesAndTheClosingPoint) {
   EXPECT_NEAR(sets.at(2, 1).heading_rad, 0.0, 1e-3);
 }
 
+TEST_F(Predict, AStandingOvKeepsItsMeasuredBoxAtEveryStep) {
+  // Standing 1.2 m right of lane 0's centre and turned 30 deg (one waiting at the end of an on-ramp beside
+  // the road): no lateral drift towards the lane centre, no box turned across the road.
+  const Vec2 centre(80.0, -2.95);
+  const ObstacleSets sets = predict(road, {ov("waiting", centre, 30.0 * kDeg, 0.0)}, 0.3, 17);
+  for (int k = 0; k < sets.steps(); ++k) {
+    EXPECT_NEAR((sets.at(k, 0).centre - centre).norm(), 0.0, 1e-12) << "k = " << k;
+    EXPECT_DOUBLE_EQ(sets.at(k, 0).heading_rad, 30.0 * kDeg);
+    EXPECT_DOUBLE_EQ(sets.speedAt(k, 0), 0.0);
+  }
+  // One that pulls away (accelerating) does move, and turns no more than a lane change's drift from the road.
+  std::vector<ObstacleState> pulling{ov("pulling", centre, 0.0, 0.0)};
+  pulling[0].accel_mps2 = 1.0;
+  const ObstacleSets moving = predict(road, pulling, 0.3, 17);
+  EXPECT_GT(moving.at(16, 0).centre.x(), centre.x() + 5.0);
+  for (int k = 1; k < moving.steps(); ++k) EXPECT_LE(std::abs(moving.at(k, 0).heading_rad), 0.35 + 1e-12);
+}
+
+TEST_F(Predict, ACarClosingOnAStandingQueueStopsBehindItsLastCar) {
+  // Lane 0 of the bottom straight: a queue of two standing cars, fronts at x = 122.25 and 115.75, and a car
+  // at 15 m/s 60 m behind. Alone it would be at 40 + 75 = 115 after 5 s, inside the queue's last car; behind
+  // it, it stops at 4.5 + 2 m from that car's centre.
+  const ObstacleSets sets =
+      predict(road,
+              {ov("tail", Vec2(113.5, -1.75), 0.0, 0.0), ov("closing", Vec2(40.0, -1.75), 0.0, 15.0),
+               ov("head", Vec2(120.0, -1.75), 0.0, 0.0), ov("beside", Vec2(60.0, 1.75), 0.0, 15.0)},
+              0.25, 21);
+  for (int k = 0; k < sets.steps(); ++k) {
+    EXPECT_LE(sets.at(k, 1).centre.x(), 113.5 - 6.5 + 1e-6) << "k = " << k;
+    EXPECT_LE(sets.speedAt(k, 1), 15.0);
+  }
+  EXPECT_NEAR(sets.at(20, 1).centre.x(), 107.0, 1e-6);
+  EXPECT_DOUBLE_EQ(sets.speedAt(20, 1), 0.0);
+  // Before it reaches the queue it drives on at its speed; the car in the other lane is not held.
+  EXPECT_NEAR(sets.at(8, 1).centre.x(), 70.0, 1e-9);
+  EXPECT_NEAR(sets.at(20, 3).centre.x(), 135.0, 1e-9);
+}
+
 TEST_F(Predict, NoObstacles) {
   const ObstacleSets sets = predict(road, {}, 0.1, 10);
   EXPECT_EQ(sets.count(), 0);
