@@ -66,30 +66,46 @@ void checkShapes(const std::vector<EdgeShape>& edges) {
 }
 
 // How far the lanes of `to` are shifted against those of `from` where the two meet: the k for which lane
-// i of `from` continues as lane i + k of `to`, the one whose pairs' ends and starts lie closest on
-// average (k = 0 first on a tie, then the smaller |k|).
+// i of `from` continues as lane i + k of `to`, the one whose pairs' ends and starts lie closest on average
+// (k = 0 first on a tie, then the smaller |k|). Where another k's pairs lie within kLinkTieM of that, SUMO's
+// links tell them apart: across a junction, the straight-on lane of three in the middle leads into the one
+// lane beyond (k = -1), whose start lies about as near the end of the right-turn lane (k = 0).
 int laneShift(const EdgeShape& from, const EdgeShape& to) {
+  constexpr double kLinkTieM = 1.0;
   const int n_from = static_cast<int>(from.lanes.size());
   const int n_to = static_cast<int>(to.lanes.size());
-  int best = 0;
-  double best_cost = std::numeric_limits<double>::infinity();
-  // Candidates by |k|, the negative one first: 0, -1, 1, -2, 2, ...
+  struct Candidate {
+    int k;
+    double cost;
+    int links;
+  };
+  std::vector<Candidate> candidates;
+  // By |k|, the negative one first: 0, -1, 1, -2, 2, ...
   for (int c = 0; c < 2 * std::max(n_from, n_to) - 1; ++c) {
     const int k = c % 2 == 1 ? -(c + 1) / 2 : c / 2;
     double sum = 0.0;
     int pairs = 0;
+    int links = 0;
     for (int i = 0; i < n_from; ++i) {
       const int j = i + k;
       if (j < 0 || j >= n_to) continue;
       sum += (from.lanes[i].centre.back() - to.lanes[j].centre.front()).norm();
       ++pairs;
+      const std::vector<int>& next = from.lanes[i].next_lanes;
+      links += static_cast<int>(std::count(next.begin(), next.end(), j));
     }
-    if (pairs > 0 && sum / pairs < best_cost - 1e-9) {
-      best_cost = sum / pairs;
-      best = k;
-    }
+    if (pairs > 0) candidates.push_back({k, sum / pairs, links});
   }
-  return best;
+  if (candidates.empty()) return 0;
+  const Candidate* nearest = &candidates.front();
+  for (const Candidate& c : candidates) {
+    if (c.cost < nearest->cost - 1e-9) nearest = &c;
+  }
+  const Candidate* best = nearest;
+  for (const Candidate& c : candidates) {
+    if (c.cost <= nearest->cost + kLinkTieM && c.links > best->links) best = &c;
+  }
+  return best->k;
 }
 
 // The polyline at lateral offset d (left positive) from `pts`, each point moved along its vertex's

@@ -33,6 +33,9 @@ struct LaneShape {
   // lane where the route turns left): the lane ends at the end of its edge like a dropped lane, even where
   // the next edge has a lane in line with it.
   bool continues = true;
+  // The lanes of the next edge it links into, as indices into that edge's `lanes` (empty: unknown, the lanes
+  // line up by their geometry alone).
+  std::vector<int> next_lanes;
 };
 
 struct EdgeShape {

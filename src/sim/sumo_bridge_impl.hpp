@@ -334,14 +334,20 @@ road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges, con
   for (std::size_t e = 0; e < edges.size(); ++e) {
     if (!closed && e + 1 == edges.size()) break;
     const std::string& next = edges[(e + 1) % edges.size()];
+    const std::vector<road::LaneShape>& next_lanes = shapes[(e + 1) % edges.size()].lanes;
     for (road::LaneShape& ls : shapes[e].lanes) {
       const std::string lane = edges[e] + "_" + std::to_string(ls.sim_index);
       ls.continues = false;
       for (const auto& link : detail::sumoCall("Lane.getLinks", [&] { return Api::Lane::getLinks(lane); })) {
-        if (detail::sumoCall("Lane.getEdgeID", [&] { return Api::Lane::getEdgeID(link.approachedLane); }) == next &&
-            detail::egoMayUse<Api>(link.approachedLane)) {
-          ls.continues = true;
-          break;
+        if (detail::sumoCall("Lane.getEdgeID", [&] { return Api::Lane::getEdgeID(link.approachedLane); }) != next ||
+            !detail::egoMayUse<Api>(link.approachedLane)) {
+          continue;
+        }
+        ls.continues = true;
+        for (std::size_t j = 0; j < next_lanes.size(); ++j) {
+          if (link.approachedLane == next + "_" + std::to_string(next_lanes[j].sim_index)) {
+            ls.next_lanes.push_back(static_cast<int>(j));
+          }
         }
       }
     }

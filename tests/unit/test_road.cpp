@@ -467,6 +467,36 @@ TEST(VaryingLanes, ALaneTheRouteTurnsOffEndsAtItsEdgeThoughTheNextEdgeHasOneInLi
   EXPECT_TRUE(Road(edges, false).uniform());
 }
 
+TEST(VaryingLanes, ThroughAJunctionTheLinksTellWhichLaneGoesOnWhereTheGeometryCannot) {
+  // Three lanes up to a junction 30 m wide, one lane beyond it, whose centre lies about as far from the end
+  // of the right-turn lane 0 (y = 0) as from that of the straight-on lane 1 (y = 3.2): at y = 1.5. SUMO's
+  // link leads lane 1 on; lanes 0 and 2 turn off.
+  std::vector<EdgeShape> edges = {straight("approach", 0, 200, {0, 3.2, 6.4}), straight("beyond", 230, 400, {1.5})};
+  edges[0].lanes[0].continues = false;
+  edges[0].lanes[2].continues = false;
+  edges[0].lanes[1].next_lanes = {0};
+  const Road linked(edges, false);
+  EXPECT_EQ(linked.firstLane(300), 1);
+  EXPECT_EQ(linked.lastLane(300), 1);
+  EXPECT_TRUE(std::isinf(linked.laneRunAhead(50, 1)));  // to the end of the route
+  // By its geometry alone (no links known) lane 0 would go on, and the straight-on lane would end at the
+  // junction.
+  edges[0].lanes[1].next_lanes.clear();
+  EXPECT_EQ(Road(edges, false).firstLane(300), 0);
+}
+
+TEST(VaryingLanes, WhereTheGeometryIsClearItOutweighsTheLinks) {
+  // Two lanes widen to three on the left (an OSM street): lane 1 runs straight on as lane 1, while SUMO
+  // links it diagonally into lane 2 (and lane 0 into lanes 0 and 1). The lanes line up by their geometry.
+  std::vector<EdgeShape> edges = {straight("two", 0, 200, {0, 3.2}), straight("three", 204, 400, {0, 3.2, 6.4})};
+  edges[0].lanes[0].next_lanes = {0, 1};
+  edges[0].lanes[1].next_lanes = {2};
+  const Road road(edges, false);
+  EXPECT_EQ(road.firstLane(300), 0);
+  EXPECT_EQ(road.lastLane(300), 2);
+  EXPECT_NEAR(road.laneOffset(300, 1), road.laneOffset(100, 1), 1e-9);
+}
+
 TEST(VaryingLanes, ATurnThroughAJunctionIsCurvedAndPavedWider) {
   // A left turn: east on edge a, then north on edge b, SUMO's junction gap of 12 m either way between.
   const EdgeShape a{"a", 100.0, {LaneShape{3.5, {Vec2(0, 0), Vec2(100, 0)}}}};
