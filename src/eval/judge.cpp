@@ -31,7 +31,8 @@ void FaultJudge::observe(double t_s, const road::Road& road, const road::FrenetP
       const double gap = ahead - ego_half_length_m - 0.5 * o.length_m;
       const double closing = ego_speed_mps - o.speed_mps;
       if (ahead > 0.0) {
-        cut_in_[o.id] = {t_s, closing > 0.0 ? std::max(gap, 0.0) / closing : std::numeric_limits<double>::infinity()};
+        cut_in_[o.id] = {t_s, closing > 0.0 ? std::max(gap, 0.0) / closing : std::numeric_limits<double>::infinity(),
+                         gap};
       }
     }
     it->second = lane;
@@ -54,8 +55,9 @@ std::string FaultJudge::notEgoFault(double t_s, const geometry::OrientedBox& ego
   if (behind_m > ego.half_length_m && ov.speed_mps >= ego_speed_mps) return "hit from behind";
   const auto c = cut_in_.find(ov.id);
   if (c != cut_in_.end() && c->second.unavoidableAt(t_s)) {
-    char why[96];
-    std::snprintf(why, sizeof(why), "cut in at t = %.2f s with a TTC of %.2f s", c->second.t_s, c->second.ttc_s);
+    char why[128];
+    std::snprintf(why, sizeof(why), "cut in at t = %.2f s, %.2f m ahead, with a TTC of %.2f s", c->second.t_s,
+                  std::max(c->second.gap_m, 0.0), c->second.ttc_s);
     return why;
   }
   return {};

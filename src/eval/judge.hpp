@@ -26,7 +26,7 @@ double timeToCollision(const planner::Leader& leader, double ego_speed_mps);
 // (< 0.5 m/s); when the OV hit it from behind (the OV's centre behind the ego's rear bumper, in the ego's
 // frame, and the OV not slower than the ego); or when the OV cut in: it changed into the ego's lane ahead
 // of it (or SUMO inserted it there) less than kCutInWindow_s before the contact, with a time to collision
-// below kCutInTtc_s then.
+// below kCutInTtc_s or less than kCutInGap_m between the bumpers then.
 class FaultJudge {
  public:
   // Notes the OVs that changed into the ego's lane (ego_lane, a simulator lane index like lanes[i]) ahead
@@ -46,11 +46,17 @@ class FaultJudge {
  private:
   static constexpr double kCutInWindow_s = 5.0;
   static constexpr double kCutInTtc_s = 2.0;
+  static constexpr double kCutInGap_m = 1.0;  // bumper to bumper: closer than anyone follows, faster or not
   struct CutIn {
     double t_s = 0.0;
     double ttc_s = 0.0;
-    // Within kCutInWindow_s of t_s, with a TTC below kCutInTtc_s: the ego could not have avoided it.
-    bool unavoidableAt(double now_s) const { return now_s - t_s < kCutInWindow_s && ttc_s < kCutInTtc_s; }
+    double gap_m = 0.0;
+    // Within kCutInWindow_s of t_s, with a TTC below kCutInTtc_s or a gap below kCutInGap_m (SUMO's lane
+    // change is instantaneous: a car pulling away from beside the ego lands right on its bumper): the ego
+    // could not have avoided it.
+    bool unavoidableAt(double now_s) const {
+      return now_s - t_s < kCutInWindow_s && (ttc_s < kCutInTtc_s || gap_m < kCutInGap_m);
+    }
   };
   std::map<std::string, int> lane_;  // simulator lane index of each OV at the last call
   std::map<std::string, CutIn> cut_in_;

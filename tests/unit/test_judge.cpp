@@ -123,8 +123,26 @@ TEST(FaultJudge, ACutInWithASmallTtcIsNotTheEgosFaultForFiveSeconds) {
   judge.observe(0.1, road, ego_f, 1, 10.0, 2.25, {ov("cutter", 57.35, 1.75, 7.0)}, {1});
   const geometry::OrientedBox ego_box{geometry::Vec2(51.35, 1.75), 0.0, 2.25, 0.9};
   EXPECT_EQ(judge.notEgoFault(2.0, ego_box, 10.0, ov("cutter", 55.0, 1.75, 7.0)),
-            "cut in at t = 0.10 s with a TTC of 0.50 s");
+            "cut in at t = 0.10 s, 1.50 m ahead, with a TTC of 0.50 s");
   EXPECT_EQ(judge.notEgoFault(5.2, ego_box, 10.0, ov("cutter", 55.0, 1.75, 7.0)), "");  // 5.1 s later
+}
+
+TEST(FaultJudge, AFasterCarLandingOnTheEgosBumperIsACutInThoughItsTtcIsInfinite) {
+  const road::Road road = test::stadiumRoad();
+  const road::FrenetPoint ego_f = road.toFrenet(geometry::Vec2(51.35, 1.75));
+  const geometry::OrientedBox ego_box{geometry::Vec2(51.35, 1.75), 0.0, 2.25, 0.9};
+  // Pulling away from beside the ego (6 m/s against its 1 m/s), SUMO's instantaneous lane change puts it
+  // 0.4 m ahead of the ego's bumper: the ego could not have kept clear of that.
+  FaultJudge close;
+  close.observe(0.0, road, ego_f, 1, 1.0, 2.25, {ov("cutter", 55.0, -1.75, 6.0)}, {0});
+  close.observe(0.1, road, ego_f, 1, 1.0, 2.25, {ov("cutter", 56.25, 1.75, 6.0)}, {1});
+  EXPECT_EQ(close.notEgoFault(0.2, ego_box, 1.0, ov("cutter", 56.25, 1.75, 6.0)),
+            "cut in at t = 0.10 s, 0.40 m ahead, with a TTC of inf s");
+  // 1.5 m ahead and faster: room enough; a contact after it is the ego's.
+  FaultJudge roomy;
+  roomy.observe(0.0, road, ego_f, 1, 1.0, 2.25, {ov("cutter", 55.0, -1.75, 6.0)}, {0});
+  roomy.observe(0.1, road, ego_f, 1, 1.0, 2.25, {ov("cutter", 57.35, 1.75, 6.0)}, {1});
+  EXPECT_EQ(roomy.notEgoFault(0.2, ego_box, 1.0, ov("cutter", 57.35, 1.75, 6.0)), "");
 }
 
 TEST(FaultJudge, AVehicleSumoInsertsJustAheadInTheEgosLaneCountsAsACutIn) {
@@ -137,7 +155,7 @@ TEST(FaultJudge, AVehicleSumoInsertsJustAheadInTheEgosLaneCountsAsACutIn) {
   const geometry::OrientedBox ego_box{geometry::Vec2(51.35, 1.75), 0.0, 2.25, 0.9};
   EXPECT_EQ(judge.notEgoFault(3.2, ego_box, 10.0, ov("there", 55.0, 1.75, 0.0)), "");
   EXPECT_EQ(judge.notEgoFault(3.2, ego_box, 10.0, ov("new", 55.0, 1.75, 0.0)),
-            "cut in at t = 3.00 s with a TTC of 0.15 s");
+            "cut in at t = 3.00 s, 1.50 m ahead, with a TTC of 0.15 s");
 }
 
 TEST(IncidentWatch, UnscheduledDisappearancesAndJumpsAreIncidents) {
