@@ -4,9 +4,11 @@
 // Each OV is dead-reckoned from its state at one instant: constant acceleration along the road (the
 // estimated one, 0 when unknown; a braking OV stops and stays), and a
 // lane-keeping lateral model that pulls its offset to the centre of its current lane with a first-order
-// response, d(t) = d_lane + (d0 - d_lane) exp(-t / tau). The predicted footprint at step k is an oriented
-// rectangle aligned with the predicted direction of travel. We check the ego at t_k against the boxes at
-// t_k (the planner knows when, not only where).
+// response, d(t) = d_lane + (d0 - d_lane) exp(-t / tau). A car that stands and does not pull away keeps its
+// measured box; a car behind another in its lane stays behind it (no car is predicted through the one it
+// follows); a crawling car's box turns at most a lane change's drift off the road. The predicted footprint at
+// step k is an oriented rectangle aligned with the predicted direction of travel. We check the ego at t_k
+// against the boxes at t_k (the planner knows when, not only where).
 #include <string>
 #include <vector>
 
