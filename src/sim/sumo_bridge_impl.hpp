@@ -329,27 +329,22 @@ road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges, con
   }
   // Closed when the last edge leads into the first.
   const bool closed = edges.size() > 1 && leadsInto(edges.back(), edges.front());
-  // A lane continues where it links into a lane of the next edge that the ego may use: the route turns off
-  // the others (a straight-on lane where it turns left ends at the junction).
+  // A lane continues where it links into a lane of the next edge that the ego may use (those are the next
+  // shape's lanes): the route turns off the others (a straight-on lane where it turns left ends at the
+  // junction). Which of them it links into lines the lanes up where their geometry cannot (road.cpp).
   for (std::size_t e = 0; e < edges.size(); ++e) {
     if (!closed && e + 1 == edges.size()) break;
-    const std::string& next = edges[(e + 1) % edges.size()];
-    const std::vector<road::LaneShape>& next_lanes = shapes[(e + 1) % edges.size()].lanes;
+    const road::EdgeShape& next = shapes[(e + 1) % edges.size()];
     for (road::LaneShape& ls : shapes[e].lanes) {
       const std::string lane = edges[e] + "_" + std::to_string(ls.sim_index);
-      ls.continues = false;
       for (const auto& link : detail::sumoCall("Lane.getLinks", [&] { return Api::Lane::getLinks(lane); })) {
-        if (detail::sumoCall("Lane.getEdgeID", [&] { return Api::Lane::getEdgeID(link.approachedLane); }) != next ||
-            !detail::egoMayUse<Api>(link.approachedLane)) {
-          continue;
-        }
-        ls.continues = true;
-        for (std::size_t j = 0; j < next_lanes.size(); ++j) {
-          if (link.approachedLane == next + "_" + std::to_string(next_lanes[j].sim_index)) {
+        for (std::size_t j = 0; j < next.lanes.size(); ++j) {
+          if (link.approachedLane == next.id + "_" + std::to_string(next.lanes[j].sim_index)) {
             ls.next_lanes.push_back(static_cast<int>(j));
           }
         }
       }
+      ls.continues = !ls.next_lanes.empty();
     }
   }
   try {
