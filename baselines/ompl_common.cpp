@@ -180,6 +180,7 @@ OmplPlannerBase::OmplPlannerBase(std::string name, const planner::PfParams& para
       op_(ompl),
       cost_(params, params.step_s, vehicle),
       seed_(seed),
+      top_speed_mps_(vehicle.limits.max_speed_mps),
       name_(std::move(name)),
       iterations_per_call_(iterations_per_call) {}
 
@@ -372,6 +373,8 @@ PlanResult OmplPlannerBase::plan(const planner::PlanningProblem& problem) {
   const auto t_start = std::chrono::steady_clock::now();
   PlanResult result;
   const road::Road& road = *problem.road;
+  // Sampled speeds, the tracker's and the goal's stay within the speed limit.
+  vehicle_.limits.max_speed_mps = std::min(top_speed_mps_, problem.speed_limit_mps);
   Context c;
   c.problem = &problem;
   c.road = &road;

@@ -176,12 +176,13 @@ class OmplPlannerBase : public planner::Planner {
   double profileTime(double v0, double v_nom, double dist) const;
 
   planner::PfParams p_;
-  model::VehicleParams vehicle_;
+  model::VehicleParams vehicle_;  // its top speed within the problem's speed limit, set at each plan()
   OmplParams op_;
   planner::TrajectoryCost cost_;
   std::uint64_t seed_;
 
  private:
+  double top_speed_mps_;  // the vehicle's own
   std::string name_;
   int iterations_per_call_;
   std::uint64_t cycle_ = 0;

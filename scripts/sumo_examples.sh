@@ -6,6 +6,7 @@
 # that SUMO's own cars and the ego get a green. Prints one line per case: arrived runs, collisions at the
 # ego's fault, all collisions, road departures, mean speed and the time to arrive.
 # Usage: scripts/sumo_examples.sh [PFDRIVE_BINARY] [SEEDS...]   (defaults: build/pfdrive, 1 2 3 4 5)
+# CASES=REGEX runs the cases whose name matches it only (e.g. CASES=ramp).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bin="$(realpath "${1:-$here/build/pfdrive}")"
@@ -67,6 +68,9 @@ cases=(
   "grid6|grid6_auto.sumocfg|leftRight.2"
   "corridor|corridor_auto.sumocfg|S10_0"
 )
+selected=()
+for c in "${cases[@]}"; do [[ "${c%%|*}" =~ ${CASES:-.} ]] && selected+=("$c"); done
+cases=("${selected[@]}")
 for i in "${!cases[@]}"; do
   IFS='|' read -r _ cfg ego <<<"${cases[$i]}"
   for s in "${seeds[@]}"; do echo "$i $cfg $ego $s"; done

@@ -66,6 +66,16 @@ scenario::Scenario configuredScenario(const RunOptions& options) {
     s.duration_s = *options.duration_s;
     scenario::checkRunWork(s, "--duration");
   }
+  if (options.ego_speed_mps) {
+    const double v = *options.ego_speed_mps;
+    const double top = s.ego.vehicle.limits.max_speed_mps;
+    if (!(std::isfinite(v) && v > 0.0 && v <= top)) {
+      throw InputError(
+          fmt::format("--ego-speed: must be above 0 and at most the ego's top speed {:g} m/s, got {:g}", top, v));
+    }
+    s.ego.driver.pf.nominal_speed_mps = v;
+    s.ego.driver.lanekeep.desired_speed_mps = v;
+  }
   if (options.budget) s.ego.driver.pf.budget.kind = budgetOption(*options.budget);
   if (options.budget_calls) scenario::overrideBudgetCalls(s, *options.budget_calls, "--budget-calls");
   if (options.budget_wall_s) scenario::overrideBudgetWall(s, *options.budget_wall_s, "--budget-wall-s");

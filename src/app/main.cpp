@@ -126,6 +126,7 @@ struct RunArgs {
   std::uint64_t seed = 0;
   double duration = 0.0;
   double ego_depart = 0.0;
+  double ego_speed = 0.0;
   double budget_calls = 0.0;
   double budget_wall_s = 0.0;
   int threads = 1;
@@ -147,6 +148,9 @@ void addRunCommand(CLI::App& app, RunArgs& a) {
                   "\"<flow id>.<n>\"); the ego takes it over where and when SUMO departs it, and drives its route");
   run->add_option("--ego-depart", a.ego_depart,
                   "SUMO's time at which the ego enters [s]; the traffic runs before (default: at once)");
+  run->add_option("--ego-speed", a.ego_speed,
+                  "The speed the ego is to keep [m/s], within the lanes' speed limits and its top speed "
+                  "(default: the planner's v_nom, 14 for pf)");
   run->add_option("--planner", a.planner,
                   "Ego planner/driver: " + pfdrive::describedNames(pfdrive::planner::kPlanners) +
                       " (default: the scenario's ego.driver.name)");
@@ -198,6 +202,7 @@ int runCommand(RunArgs& a) {
   }
   if (a.command->count("--ego-id") > 0) ro.ego_id = a.ego_id;
   if (a.command->count("--ego-depart") > 0) ro.ego_depart_s = a.ego_depart;
+  if (a.command->count("--ego-speed") > 0) ro.ego_speed_mps = a.ego_speed;
   if (!a.planner.empty()) ro.planner = a.planner;
   if (a.command->count("--seed") > 0) ro.seed = a.seed;
   if (a.command->count("--duration") > 0) ro.duration_s = a.duration;

@@ -18,6 +18,7 @@ struct RunOptions {
   std::optional<std::filesystem::path> sumocfg;
   std::optional<std::vector<std::string>> ego_route;  // --ego-route's edges, as given (maybe none)
   std::optional<std::string> ego_id;                  // --ego-id: instead of a route, the demand's vehicle to take over
+  std::optional<double> ego_speed_mps;                // the ego's v_nom (the lanekeep driver's desired speed) [m/s]
   std::optional<double> ego_depart_s;            // SUMO's time at which the ego enters (the traffic runs before) [s]
   std::optional<std::string> planner;            // overrides ego.driver.name: a planner::kPlanners name
   std::optional<std::uint64_t> seed;             // overrides seed

@@ -77,10 +77,14 @@ void PlanFollower::cycle(const Observation& obs) {
   problem.road = &road_;
   problem.obstacles = &sets;
   // Where the preferred lane ends ahead (or has not begun), the nearest one that goes on.
+  const road::FrenetPoint centre = road_.toFrenet(planner::egoBox(x, vehicle_.geometry).centre);
   problem.preferred_lane =
-      planner::continuingLane(road_, road_.toFrenet(planner::egoBox(x, vehicle_.geometry).centre).s, preferred_lane_,
-                              planner::laneRunNeeded(x[model::kVx]));
-  problem.nominal_speed_mps = nominal_speed_;
+      planner::continuingLane(road_, centre.s, preferred_lane_, planner::laneRunNeeded(x[model::kVx]));
+  // The speed limits of the ego's lane, where its front is and ahead, and v_nom within them.
+  problem.speed_limit_mps = planner::limitedSpeed(
+      road_, centre.s + 0.5 * vehicle_.geometry.length_m, road_.nearestLane(centre.s, centre.d),
+      vehicle_.limits.max_speed_mps, planner::kSpeedLimitDecelMps2, planner::kSpeedLimitLeadS * x[model::kVx]);
+  problem.nominal_speed_mps = std::min(nominal_speed_, problem.speed_limit_mps);
   problem.budget = budget_;
   planner::PlanResult r = planner_->plan(problem);
   if (!usable(r.trajectory, t0)) {

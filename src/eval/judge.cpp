@@ -126,6 +126,7 @@ StepSample StepJudge::measure(double t_s, const model::State& x, const std::vect
   s.lat_accel_mps2 = x[model::kVx] * x[model::kVx] * std::tan(x[model::kDelta]) / g_.wheelbase_m;
   s.lane_error_m = f_.d - road_.laneOffset(f_.s, ego_lane);
   s.in_preferred_lane = s.lane == preferred_lane_;
+  s.lane_speed_limit_mps = road_.speedLimit(f_.s + 0.5 * g_.length_m, ego_lane);  // of its front, as SUMO's
   s.emergency = faults_.recentCutIn(t_s);
   x_prev_ = x;
   return s;

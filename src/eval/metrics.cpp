@@ -67,7 +67,12 @@ void MetricsRecorder::add(const StepSample& s) {
       ++m_.steps_ttc_below_1_5_s;
     }
   }
-  if (s.speed_mps <= m_.speed_limit_mps) ++m_.steps_within_speed_limit;
+  if (s.speed_mps <= std::min(m_.speed_limit_mps, s.lane_speed_limit_mps + kSpeedToleranceMps)) {
+    ++m_.steps_within_speed_limit;
+  }
+  m_.max_over_lane_limit_mps = std::max(m_.max_over_lane_limit_mps, s.speed_mps - s.lane_speed_limit_mps);
+  limited_share_sum_ +=
+      s.lane_speed_limit_mps < m_.nominal_speed_mps ? s.lane_speed_limit_mps / m_.nominal_speed_mps : 1.0;
   // An emergency, and the recovery after it, is a comfort exception: one episode while the flagged steps
   // follow each other within kComfortRecoveryS.
   if (!s.emergency.empty()) {
@@ -111,8 +116,12 @@ RunMetrics MetricsRecorder::finish(const scenario::Expectations& e, double wall_
     ++n;
   }
   m.lane_rmse_m = n > 0 ? std::sqrt(sq / static_cast<double>(n)) : 0.0;
-  m.progress_ratio =
-      m.nominal_speed_mps > 0.0 && m.sim_time_s > 0.0 ? m.distance_m / (m.nominal_speed_mps * m.sim_time_s) : 0.0;
+  // Against v_nom where the lanes allow it, their limit where they do not (a share of exactly 1 on roads
+  // whose limits are all above v_nom).
+  const double limited_share = m.steps > 0 ? limited_share_sum_ / static_cast<double>(m.steps) : 1.0;
+  m.progress_ratio = m.nominal_speed_mps > 0.0 && m.sim_time_s > 0.0
+                         ? m.distance_m / (m.nominal_speed_mps * limited_share * m.sim_time_s)
+                         : 0.0;
   m.comfort = comfort_.summary();
   m.comfort_in_exceptions = comfort_.exceptions();
   m.comfort_total = comfort_.total();
@@ -364,6 +373,7 @@ std::string toJson(const RunMetrics& m, bool with_timing) {
   j["comfort_exceptions"] = m.comfort_exceptions.size();
   j["lane_keeping"] = {{"lateral_rmse_m", m.lane_rmse_m}, {"time_in_preferred_lane_s", m.time_in_preferred_lane_s}};
   j["progress_ratio"] = m.progress_ratio;
+  j["max_over_lane_limit_mps"] = m.max_over_lane_limit_mps;
   j["score"] = m.score;
   j["score_terms"] = scoreTermsJson(m);
   if (m.planner_summary) addPlannerJson(m, with_timing, j);

@@ -1,6 +1,7 @@
 #pragma once
 // Run metrics, accumulated step by step, and the expectations that turn them into the exit code.
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -31,6 +32,7 @@ struct StepSample {
   double steer_rate_rad_s = 0.0;                     // over the last step
   double lane_error_m = 0.0;                         // offset from the centre of the lane the ego is in
   bool in_preferred_lane = false;
+  double lane_speed_limit_mps = std::numeric_limits<double>::infinity();  // of the lane its front is in
   // Why the ego is in an emergency now (a brake fallback, a cut-in it could not have avoided); empty: none.
   // The comfort bounds are not held in one (ComfortException).
   std::string emergency;
@@ -178,12 +180,13 @@ struct RunMetrics {
   std::vector<ComfortException> comfort_exceptions;
   std::vector<std::string> comfort_exceeded;  // the bounds exceeded; empty: comfortable
   bool comfortable = true;
-  double speed_limit_mps = 0.0;       // nominal speed + kSpeedToleranceMps
-  long steps_within_speed_limit = 0;  // steps with speed <= speed_limit_mps
-  double lane_rmse_m = 0.0;           // to the lane centre, outside +-3 s of a lane change
+  double speed_limit_mps = 0.0;          // nominal speed + kSpeedToleranceMps
+  long steps_within_speed_limit = 0;     // steps with speed <= speed_limit_mps and the lane's limit + tolerance
+  double max_over_lane_limit_mps = 0.0;  // the most the ego's speed exceeded its lane's limit
+  double lane_rmse_m = 0.0;              // to the lane centre, outside +-3 s of a lane change
   double time_in_preferred_lane_s = 0.0;
   double nominal_speed_mps = 0.0;
-  double progress_ratio = 0.0;  // distance / (v_nom * sim_time)
+  double progress_ratio = 0.0;  // distance / (v_nom * sim_time), v_nom within the lanes' limits
   std::optional<SsmSummary> ssm;
   std::vector<RunIncident> incidents;
   std::vector<RunIncident> collision_log;  // each collision episode: when, with whom, whose fault
@@ -213,6 +216,7 @@ class MetricsRecorder {
   bool was_off_road_ = false;
   int last_lane_ = -1;
   double speed_sum_ = 0.0;
+  double limited_share_sum_ = 0.0;  // min(v_nom, lane limit) / v_nom summed over the steps
   bool any_ov_ = false;
   double step_s_ = 0.025;
   double last_accel_ = 0.0;

@@ -3,6 +3,7 @@
 // (ego state at plan start, road, predicted obstacle sets over the horizon, preferred lane, nominal speed,
 // budget), a result out (time-stamped states and inputs over the horizon, the chosen mode, a status,
 // diagnostics). A planner keeps what it learnt between cycles (the PF planner's tree); `clear()` forgets it.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,10 @@ struct PlanningProblem {
   const road::Road* road = nullptr;
   const prediction::ObstacleSets* obstacles = nullptr;  // S_k at t0 + k * obstacles->dt()
   int preferred_lane = 0;
-  double nominal_speed_mps = 10.0;
+  double nominal_speed_mps = 10.0;  // v_nom, within speed_limit_mps
+  // The lanes' speed limit for the ego here, lowered ahead of lower limits to brake for them in time
+  // (planner::limitedSpeed); +inf: none.
+  double speed_limit_mps = std::numeric_limits<double>::infinity();
   Budget budget;
 };
 

@@ -61,6 +61,10 @@ void checkShapes(const std::vector<EdgeShape>& edges) {
         throw std::invalid_argument("road: lane " + std::to_string(l) + " of edge '" + e.id +
                                     "' has no finite positive width");
       }
+      if (!(lane.max_speed_mps > 0.0)) {
+        throw std::invalid_argument("road: lane " + std::to_string(l) + " of edge '" + e.id +
+                                    "' has no positive speed limit");
+      }
     }
   }
 }
@@ -658,6 +662,12 @@ double Road::laneOffset(double s, int lane) const {
 double Road::laneWidth(double s, int lane) const {
   const Section& sec = sectionAt(s);
   return sec.width[std::clamp(lane - sec.first_lane, 0, static_cast<int>(sec.width.size()) - 1)];
+}
+
+double Road::speedLimit(double s, int lane) const {
+  const int e = edgeAt(s);
+  const std::vector<LaneShape>& lanes = edges_[e].lanes;
+  return lanes[std::clamp(lane - edge_lane0_[e], 0, static_cast<int>(lanes.size()) - 1)].max_speed_mps;
 }
 
 double Road::narrowestLaneWidth(int lane) const {

@@ -14,6 +14,7 @@
 // positive to the left of it. Nothing here knows SUMO: src/sim fills EdgeShape from libsumo.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,6 +37,7 @@ struct LaneShape {
   // The lanes of the next edge it links into, as indices into that edge's `lanes` (empty: unknown, the lanes
   // line up by their geometry alone).
   std::vector<int> next_lanes;
+  double max_speed_mps = std::numeric_limits<double>::infinity();  // the lane's speed limit
 };
 
 struct EdgeShape {
@@ -124,6 +126,8 @@ class Road {
   // here and in laneWidth.
   double laneOffset(double s, int lane) const;
   double laneWidth(double s, int lane) const;
+  // The speed limit of `lane` on the edge at s [m/s] (+inf: none); `lane` is clamped to the edge's lanes.
+  double speedLimit(double s, int lane) const;
   // The narrowest width of `lane` wherever it exists [m].
   double narrowestLaneWidth(int lane) const;
   // The lane at s whose strip contains offset d, or -1 when d is off the road. Strips split the paved

@@ -317,6 +317,7 @@ road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges, con
         ls.centre.emplace_back(p.x, p.y);
       }
       ls.sim_index = i;
+      ls.max_speed_mps = detail::sumoCall("Lane.getMaxSpeed", [&] { return Api::Lane::getMaxSpeed(lane); });
       if (es.lanes.empty()) {
         es.length_m = detail::sumoCall("Lane.getLength", [&] { return Api::Lane::getLength(lane); });
       } else if (es.lanes.back().sim_index != i - 1) {

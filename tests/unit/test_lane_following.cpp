@@ -165,5 +165,52 @@ TEST(LaneLeader, NearestAheadWhoseBoxReachesIntoTheStrip) {
   EXPECT_EQ(nearestLeader(road, 160.0, 2.25, laneStrip(road, 160.0, 1), ovs).index, -1);
 }
 
+// Straight edges along x, one lane of 3.5 m at y = 0, with the given speed limits.
+road::Road limitedRoad(const std::vector<std::pair<double, double>>& length_and_limit, bool closed = false) {
+  std::vector<road::EdgeShape> edges;
+  double x = 0.0;
+  for (const auto& [length, limit] : length_and_limit) {
+    road::EdgeShape e{"e" + std::to_string(edges.size()), length, {}};
+    road::LaneShape lane{3.5, {geometry::Vec2(x, 0.0), geometry::Vec2(x + length, 0.0)}};
+    lane.max_speed_mps = limit;
+    e.lanes.push_back(lane);
+    edges.push_back(e);
+    x += length;
+  }
+  return road::Road(edges, closed);
+}
+
+TEST(SpeedLimit, TheWishWithinTheLimitHereAndTheBrakingCurveToLowerOnesAhead) {
+  const road::Road road = limitedRoad({{300.0, 20.0}, {200.0, 8.0}, {300.0, 20.0}});
+  // Far from the zone: the wish, or the limit where that is lower.
+  EXPECT_EQ(limitedSpeed(road, 50.0, 0, 14.0, 1.0, 0.0), 14.0);
+  EXPECT_EQ(limitedSpeed(road, 50.0, 0, 25.0, 1.0, 0.0), 20.0);
+  // 50 m before it: sqrt(8^2 + 2 * 1 * 50) = 12.81; with a lead of 18 m, sqrt(64 + 64) = 11.31.
+  EXPECT_NEAR(limitedSpeed(road, 250.0, 0, 14.0, 1.0, 0.0), std::sqrt(164.0), 1e-12);
+  EXPECT_NEAR(limitedSpeed(road, 250.0, 0, 14.0, 1.0, 18.0), std::sqrt(128.0), 1e-12);
+  // Within the lead of it, and in it: its limit; past it, the wish again.
+  EXPECT_EQ(limitedSpeed(road, 290.0, 0, 14.0, 1.0, 18.0), 8.0);
+  EXPECT_EQ(limitedSpeed(road, 400.0, 0, 14.0, 1.0, 18.0), 8.0);
+  EXPECT_EQ(limitedSpeed(road, 510.0, 0, 14.0, 1.0, 18.0), 14.0);
+}
+
+TEST(SpeedLimit, OnACircuitTheZoneAheadRoundTheClosingPointCounts) {
+  // Three edges round a closed chain (the last one leads back into the first): the zone is the first edge.
+  std::vector<road::EdgeShape> edges;
+  const std::vector<std::pair<geometry::Vec2, geometry::Vec2>> sides = {
+      {{0, 0}, {300, 0}}, {{300, 0}, {300, 300}}, {{300, 300}, {0, 0}}};
+  for (std::size_t i = 0; i < sides.size(); ++i) {
+    road::EdgeShape e{"side" + std::to_string(i), (sides[i].second - sides[i].first).norm(), {}};
+    road::LaneShape lane{3.5, {sides[i].first, sides[i].second}};
+    if (i == 0) lane.max_speed_mps = 8.0;
+    e.lanes.push_back(lane);
+    edges.push_back(e);
+  }
+  const road::Road road(edges, true);
+  const double s = road.length() - 40.0;  // 40 m before the closing point
+  EXPECT_NEAR(limitedSpeed(road, s, 0, 14.0, 1.0, 0.0), std::sqrt(64.0 + 80.0), 0.05);
+  EXPECT_EQ(limitedSpeed(road, 100.0, 0, 14.0, 1.0, 0.0), 8.0);
+}
+
 }  // namespace
 }  // namespace pfdrive::planner

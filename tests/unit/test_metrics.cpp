@@ -320,6 +320,23 @@ TEST(Score, RecorderCountsSpeedLimitAndTtcSteps) {
   EXPECT_NEAR(m.time_ttc_below_1_5_s, 1.0, 1e-9);
 }
 
+TEST(Score, ALanesLimitBelowTheNominalSpeedHoldsTheSpeedTermAndTheProgressToIt) {
+  // Nominal 10 m/s; the second half of the run in a lane limited to 5 m/s. 100 steps at 5.5 m/s: within
+  // the tolerance of both. 50 more at 7 m/s in the zone: over its limit by 2 m/s, within the nominal's.
+  MetricsRecorder r("s", "p", 1, 10.0, kDt);
+  for (int i = 0; i < 150; ++i) {
+    StepSample s = sample((i + 1) * kDt, i < 100 ? 5.5 : 7.0);
+    s.ds_m = s.speed_mps * kDt;
+    if (i >= 50) s.lane_speed_limit_mps = 5.0;
+    r.add(s);
+  }
+  const RunMetrics m = r.finish({}, 0.0);
+  EXPECT_NEAR(m.score_terms.speed_limit, 100.0 / 150.0, 1e-12);
+  EXPECT_NEAR(m.max_over_lane_limit_mps, 2.0, 1e-12);
+  // Progress against 10 m/s for 50 steps and 5 m/s for 100: (50 * 5.5 + 50 * 5.5 + 50 * 7) / (50 * 10 + 100 * 5).
+  EXPECT_NEAR(m.progress_ratio, (100 * 5.5 + 50 * 7.0) / (50 * 10.0 + 100 * 5.0), 1e-9);
+}
+
 TEST(Metrics, ReadsSumoSsmOutput) {
   const auto file = pfdrive::test::freshPath("ssm_test.xml");
   std::ofstream(file) << R"(<SSMLog>

@@ -438,6 +438,23 @@ TEST(VaryingLanes, ALaneDropEndsTheLeftLaneAndNarrowsTheRoad) {
   EXPECT_EQ(road.narrowestLaneWidth(2), 3.5);
 }
 
+TEST(SpeedLimits, EachLaneHasItsEdgesLimitAndNoneIsUnlimited) {
+  EdgeShape fast = straight("fast", 0, 200, {0, 3.5});
+  EdgeShape zone = straight("zone", 200, 400, {0, 3.5});
+  zone.lanes[0].max_speed_mps = 8.0;
+  zone.lanes[1].max_speed_mps = 9.0;
+  const Road road({fast, zone}, false);
+  EXPECT_TRUE(std::isinf(road.speedLimit(100, 0)));
+  EXPECT_EQ(road.speedLimit(250, 0), 8.0);
+  EXPECT_EQ(road.speedLimit(250, 1), 9.0);
+  EXPECT_EQ(road.speedLimit(250, 5), 9.0);  // clamped to the edge's lanes
+  EXPECT_EQ(road.speedLimit(200, 0), 8.0);  // from where the edge starts
+  zone.lanes[1].max_speed_mps = 0.0;
+  EXPECT_THROW(Road({fast, zone}, false), std::invalid_argument);
+  zone.lanes[1].max_speed_mps = std::nan("");
+  EXPECT_THROW(Road({fast, zone}, false), std::invalid_argument);
+}
+
 TEST(VaryingLanes, ALaneTheRouteTurnsOffEndsAtItsEdgeThoughTheNextEdgeHasOneInLine) {
   // Two lanes on three edges; the route turns left at the end of the first, so only its left lane leads on
   // (lane 0 does not continue); on the second, both do.

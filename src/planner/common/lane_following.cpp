@@ -51,6 +51,25 @@ int continuingLane(const road::Road& road, double s, int wanted, double need_m) 
   return best;
 }
 
+double limitedSpeed(const road::Road& road, double s, int lane, double v_want, double decel_mps2, double lead_m) {
+  double v = std::min(v_want, road.speedLimit(s, lane));
+  const int edges = static_cast<int>(road.edges().size());
+  const int here = road.edgeAt(s);
+  const double reach = 0.5 * v_want * v_want / decel_mps2;
+  for (int i = 1; i < edges; ++i) {
+    const int e = road.closed() ? (here + i) % edges : here + i;
+    if (e >= edges) break;
+    const double start = road.sAt({e, 0.0});
+    double ahead = start - road.wrap(s);
+    if (road.closed() && ahead < 0.0) ahead += road.length();
+    if (ahead > reach + lead_m) break;
+    ahead -= lead_m;
+    const double limit = road.speedLimit(start, lane);
+    if (limit < v) v = std::min(v, std::sqrt(limit * limit + 2.0 * decel_mps2 * std::max(ahead, 0.0)));
+  }
+  return v;
+}
+
 bool laneWorthEntering(const road::Road& road, double s, int from, int to, double need_m) {
   const double run = road.laneRunAhead(s, to);
   return run > 0.0 && (run >= road.laneRunAhead(s, from) || run >= 3.0 * need_m);

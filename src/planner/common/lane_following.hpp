@@ -65,6 +65,15 @@ inline double laneSteeringTargetFromNormal(const road::Road& road, const road::F
 int continuingLane(const road::Road& road, double s, int wanted, double need_m);
 // How far ahead a lane must go on to be kept at speed v: fifteen seconds of driving, at least 200 m.
 inline double laneRunNeeded(double v_mps) { return std::max(200.0, 15.0 * v_mps); }
+// The speed to aim for with the front of the car at arc length s in `lane`, for a driver who wants v_want:
+// within the lane's speed limit there (SUMO's cars keep the limit of the lane their front is on), and slow
+// enough to come down to every lower limit ahead (of the same road lane, from the edge where it starts),
+// braking at decel_mps2 to reach it lead_m before [m/s].
+double limitedSpeed(const road::Road& road, double s, int lane, double v_want, double decel_mps2, double lead_m);
+// The braking for lower limits ahead [m/s^2], and how long before a limit it is to be reached [s]: the lag
+// of planning and tracking behind the target.
+inline constexpr double kSpeedLimitDecelMps2 = 1.0;
+inline constexpr double kSpeedLimitLeadS = 2.5;
 // A change from lane `from` into `to` at s leads somewhere: `to` exists at s and runs on at least as far
 // as `from`, or for three times need_m (an acceleration lane is not worth entering from the main road; a
 // third lane that ends in two kilometres is, for an overtaking).
@@ -141,6 +150,7 @@ class Idm {
       : p_(p),
         inv_v0_(1.0 / p.desired_speed_mps),
         two_sqrt_ab_(2.0 * std::sqrt(p.max_accel_mps2 * p.comfort_decel_mps2)) {}
+  double desiredSpeed() const { return p_.desired_speed_mps; }
   // a_max [1 - (v / v0)^delta], a negative v counted as 0 [m/s^2].
   double freeRoad(double v) const { return freeRoadRatio(std::max(v, 0.0) * inv_v0_); }
   // The same towards a desired speed of its own, v0 > 0 (a curve's, below the model's).
