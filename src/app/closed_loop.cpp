@@ -308,6 +308,7 @@ void toObstacle(const sim::OvObservation& o, prediction::ObstacleState& out) {
   out.length_m = o.length_m;
   out.width_m = o.width_m;
   out.accel_mps2 = 0.0;  // unknown here: the plan follower estimates it
+  out.on_other_link = o.on_other_link;
 }
 
 }  // namespace

@@ -109,9 +109,9 @@ ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& o
     tr.f0 = road.toFrenet(ov.centre);
     const int nearest = road.nearestLane(tr.f0.s, tr.f0.d);
     tr.d_lane = road.laneOffset(tr.f0.s, nearest);
-    // Off the road (on the main road beside an on-ramp, on a street that crosses ours): no lane of ours holds
-    // it; it keeps its heading.
-    tr.lane = road.laneAt(tr.f0.s, tr.f0.d) >= 0 ? nearest : -1;
+    // Off the road (on the main road beside an on-ramp, on a street that crosses ours), or in a junction on a
+    // link of its own: no lane of ours holds it; it keeps its heading.
+    tr.lane = road.laneAt(tr.f0.s, tr.f0.d) >= 0 && !ov.on_other_link ? nearest : -1;
     // A car that stands and does not pull away moves neither along nor across: it keeps its measured box. Its
     // offset from the lane centre (one waiting at the end of an on-ramp beside us) is not a lateral motion.
     tr.stays = ov.speed_mps < kStandingMps && ov.accel_mps2 <= 0.0;

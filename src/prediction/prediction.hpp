@@ -26,6 +26,9 @@ struct ObstacleState {
   double length_m = 4.5;
   double width_m = 1.8;
   double accel_mps2 = 0.0;  // estimated longitudinal acceleration; braking is predicted down to standstill
+  // In a junction on a link that is not our road's (crossing it, or going another way than our route): it does
+  // not follow our road there, whatever it overlaps of it.
+  bool on_other_link = false;
 
   // The body box now.
   geometry::OrientedBox box() const { return {centre, heading_rad, 0.5 * length_m, 0.5 * width_m}; }

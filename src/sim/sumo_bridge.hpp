@@ -50,7 +50,8 @@ struct OvObservation {
   geometry::Vec2 centre = geometry::Vec2::Zero();  // body-box centre, world frame [m]
   double heading_rad = 0.0;
   double speed_mps = 0.0;
-  int lane = -1;  // SUMO lane index, -1 when not on a lane
+  int lane = -1;               // SUMO lane index, -1 when not on a lane
+  bool on_other_link = false;  // on a junction's internal lane that is not on the road's links
   double length_m = 0.0;
   double width_m = 0.0;
 };

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -178,6 +179,7 @@ class BridgeImpl : public SumoBridge {
   void addFoeLanes(JunctionLink& link, const std::string& lane, double beyond_m, int depth);
   // Per edge of circuit_ and SUMO lane index: the lane's link into the next edge (none: no link), made on first use.
   std::vector<std::vector<std::optional<JunctionLink>>> junction_links_;
+  std::set<std::string> road_links_;  // the internal edges of the links from each road edge into the next
   std::vector<std::vector<bool>> junction_links_known_;
   const JunctionLink* junctionLink(int edge, int sim_lane);
   void extendEgoRoute(int current_edge_index);
@@ -333,6 +335,7 @@ road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges, con
   // A lane continues where it links into a lane of the next edge that the ego may use (those are the next
   // shape's lanes): the route turns off the others (a straight-on lane where it turns left ends at the
   // junction). Which of them it links into lines the lanes up where their geometry cannot (road.cpp).
+  std::set<std::string> links;
   for (std::size_t e = 0; e < edges.size(); ++e) {
     if (!closed && e + 1 == edges.size()) break;
     const road::EdgeShape& next = shapes[(e + 1) % edges.size()];
@@ -342,6 +345,14 @@ road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges, con
         for (std::size_t j = 0; j < next.lanes.size(); ++j) {
           if (link.approachedLane == next.id + "_" + std::to_string(next.lanes[j].sim_index)) {
             ls.next_lanes.push_back(static_cast<int>(j));
+            // Its internal lanes (one, or two where the junction has an internal stop), each on an internal
+            // edge "<lane's edge>_<index>".
+            std::string via = link.approachedInternal;
+            for (int hop = 0; hop < 4 && !via.empty() && via.front() == ':'; ++hop) {
+              links.insert(via.substr(0, via.rfind('_')));
+              const auto onward = detail::sumoCall("Lane.getLinks", [&] { return Api::Lane::getLinks(via); });
+              via = onward.empty() ? std::string() : onward.front().approachedLane;
+            }
           }
         }
       }
@@ -352,6 +363,7 @@ road::Road BridgeImpl<Api>::buildRoad(const std::vector<std::string>& edges, con
     road::Road road(std::move(shapes), closed);
     circuit_ = edges;
     closed_ = closed;
+    road_links_ = std::move(links);
     junction_links_.clear();
     junction_links_known_.clear();
     road_lane_of_sim_.assign(edges.size(), {});
@@ -728,8 +740,9 @@ void BridgeImpl<Api>::readTraffic(std::vector<OvObservation>& out) const {
     o.heading_rad =
         detail::fromNavigationalDeg(detail::subscribed<libsumo::TraCIDouble>(results, libsumo::VAR_ANGLE).value);
     o.speed_mps = detail::subscribed<libsumo::TraCIDouble>(results, libsumo::VAR_SPEED).value;
-    o.lane = roadLane(detail::subscribed<libsumo::TraCIString>(results, libsumo::VAR_ROAD_ID).value,
-                      detail::subscribed<libsumo::TraCIInt>(results, libsumo::VAR_LANE_INDEX).value);
+    const std::string& edge = detail::subscribed<libsumo::TraCIString>(results, libsumo::VAR_ROAD_ID).value;
+    o.lane = roadLane(edge, detail::subscribed<libsumo::TraCIInt>(results, libsumo::VAR_LANE_INDEX).value);
+    o.on_other_link = !edge.empty() && edge.front() == ':' && road_links_.count(edge) == 0;
     o.length_m = detail::subscribed<libsumo::TraCIDouble>(results, libsumo::VAR_LENGTH).value;
     o.width_m = detail::subscribed<libsumo::TraCIDouble>(results, libsumo::VAR_WIDTH).value;
     o.centre = detail::bodyCentre(p, o.heading_rad, o.length_m);

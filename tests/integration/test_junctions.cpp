@@ -57,13 +57,19 @@ TEST(Junctions, OnOneLaneEachWayThePfPlannerTurnsRightAndLeftAndArrives) {
   // netgenerate's default of one lane each way (grid4x1), through SUMO's random trips. Each turn's exit leaves
   // the body 0.7 m either side in its lane. The first route turns right at A1, left at B1, right at B2, left
   // at C2; on the second (left at C2, right at B2) the ego, seed 2, stood at the right turn's exit once it had
-  // slowed there, until a standing particle turned its wheels before it rolled on.
-  const std::vector<std::pair<std::string, int>> runs = {{"A0A1 A1B1 B1B2 B2C2 C2C3", 1}, {"C1C2 C2B2 B2B3", 2}};
+  // slowed there, until a standing particle turned its wheels before it rolled on. Seed 3 of the second stood
+  // at the left turn's exit behind a car that had gone straight on through C2 long before: predicted round our
+  // turn into the ego's back, until a car on a junction link that is not ours kept its own heading. On the
+  // third (right at B2, left at C2), seed 2 stood at the right turn's exit, its corner within 0.03 m of the
+  // margin of a lane that narrows past the junction, until slow particles steered back on a short look-ahead;
+  // then at the left turn's exit, as seed 3 of the second did.
+  const std::vector<std::pair<std::string, int>> runs = {
+      {"A0A1 A1B1 B1B2 B2C2 C2C3", 1}, {"C1C2 C2B2 B2B3", 2}, {"C1C2 C2B2 B2B3", 3}, {"B1B2 B2C2 C2C3", 2}};
   for (const auto& [route, seed] : runs) {
     const RunOutput r =
         runPfdrive("run --sumocfg " + testData("junctions/grid4x1.sumocfg") + " --ego-route \"" + route +
                        "\" --ego-depart 30 --seed " + std::to_string(seed) + " --duration 300 -q",
-                   "junction_one_lane_" + std::to_string(seed));
+                   "junction_one_lane_" + std::to_string(seed) + "_" + route.substr(0, 4));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const auto m = readMetrics(r);
     EXPECT_EQ(m["status"], "arrived") << route;

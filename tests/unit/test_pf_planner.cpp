@@ -330,6 +330,37 @@ TEST_F(PfPlannerTest, BlockedRoadInBothLanesFallsBack) {
   EXPECT_LT(r.trajectory.x.back()[model::kVx], 1e-9);
 }
 
+TEST_F(PfPlannerTest, AnOvNearerThanTheMarginLetsThePlanStayButNotComeNearer) {
+  // The ego stands in lane 0 with its left side 0.4 m from a car standing in lane 1, less than the 0.5 m
+  // margin: a plan may stay there or move away (the margin is what the start keeps, less 2 cm), where
+  // before every particle, the stop mode's too, met the inflated box at once and the plan was the brake
+  // fallback.
+  const double d = 3.5 - 0.4 - 1.8;  // the ego's body centre, left of lane 0's centre
+  model::State x = egoAt(40.0, 0, 0.0);
+  x[model::kPY] += d;
+  const auto s = sets({ov("beside", 41.0, 1, 0.0)});
+  const double margin = startObstacleMargin(s, x, vehicle.geometry, params.margins.obstacle_m);
+  EXPECT_GT(margin, 0.3);
+  EXPECT_LT(margin, 0.4 - kNearMarginSlackM + 1e-6);
+  EXPECT_TRUE(obstacleFree(s, 0, x, vehicle.geometry, margin));
+  EXPECT_FALSE(obstacleFree(s, 0, x, vehicle.geometry, params.margins.obstacle_m));
+  // Far from it, or in contact, the margin is the margin.
+  EXPECT_EQ(startObstacleMargin(sets({ov("far", 80.0, 1, 0.0)}), x, vehicle.geometry, 0.5), 0.5);
+  EXPECT_EQ(startObstacleMargin(sets({ov("touching", 41.0, 0, 0.0)}), x, vehicle.geometry, 0.5), 0.5);
+
+  PfPlanner planner(params, vehicle, 5);
+  planner::PlanningProblem pb = problem(x, s);
+  pb.preferred_lane = 0;
+  const PlanResult r = planner.plan(pb);
+  EXPECT_EQ(r.status, PlanStatus::kOk);
+  ASSERT_FALSE(r.trajectory.empty());
+  EXPECT_TRUE(trajectoryIsSafe(r.trajectory, road, s, 0.0, vehicle, [&] {
+    SafetyMargins m = params.margins;
+    m.obstacle_m = margin;
+    return m;
+  }()));
+}
+
 TEST_F(PfPlannerTest, SameSeedSamePlan) {
   const auto s = sets({ov("slow", 70, 1, 6.0)});
   PfPlanner a(params, vehicle, 9), b(params, vehicle, 9);

@@ -115,6 +115,20 @@ TEST_F(Predict, OvOnTheCurveFollowsTheCurve) {
   EXPECT_NEAR(std::atan2(r.y(), r.x()), a0 + 40.0 / 58.25, 2e-3);
 }
 
+TEST_F(Predict, AnOvOnAJunctionLinkOfItsOwnKeepsItsHeadingThoughItIsOnOurRoad) {
+  // The same start on the curve, but on a link that is not our road's (a car going straight on through a
+  // junction where our road turns): it goes on along its heading at its speed, not round our curve.
+  const Vec2 c(200, 60);
+  const double a0 = -57.5 * kDeg;
+  const Vec2 start = c + 58.25 * Vec2(std::cos(a0), std::sin(a0));
+  ObstacleState o = ov("straight_on", start, a0 + M_PI / 2, 10.0);
+  o.on_other_link = true;
+  const ObstacleSets sets = predict(road, {o}, 0.1, 41);
+  const Vec2 heading(std::cos(o.heading_rad), std::sin(o.heading_rad));
+  EXPECT_NEAR((sets.at(40, 0).centre - (start + 40.0 * heading)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(sets.at(40, 0).heading_rad, o.heading_rad, 1e-12);
+}
+
 TEST_F(Predict, TimeOffsetShiftsEveryStep) {
   // Observed at 10 m/s on the bottom straight; with an offset of 0.1 s, step k is at t = 0.1 + 0.5 k:
   // k = 0 is 1 m ahead, k = 2 is 11 m ahead.

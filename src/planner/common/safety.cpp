@@ -56,6 +56,25 @@ bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, do
                     tolerance_m);
 }
 
+double stopBandViolation(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m) {
+  double lo = 0.0;
+  double hi = 0.0;
+  bodyStopBand(body.s_m, body.d_m, body.cos_rel, body.sin_rel, body.speed_mps, body.lateral_speed_mps,
+               body.half_length_m, body.half_width_m, road.curvatureGrid(), lat_accel_mps2, &lo, &hi);
+  const road::Strip paved = road.pavedOver(body.s_m - body.half_length_m, body.s_m + body.half_length_m);
+  return std::max(paved.right_m + margin_m - lo, hi - (paved.left_m - margin_m));
+}
+
+double startBandTolerance(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
+                          double lat_accel_mps2, double margin_m) {
+  // At rest: what the body covers, not where its lateral motion would take it (that is for the plan to stop).
+  BodyFrenet at_rest = bodyFrenet(road, x, g);
+  at_rest.speed_mps = 0.0;
+  at_rest.lateral_speed_mps = 0.0;
+  return std::max(startTolerance(road, x, g, margin_m),
+                  stopBandViolation(road, at_rest, lat_accel_mps2, margin_m) + 1e-6);
+}
+
 bool stopsBeforeLaneEnds(const road::Road& road, const BodyFrenet& body, double decel_mps2, double room_m) {
   if (road.uniform()) return true;
   const double v = std::max(0.0, body.speed_mps);
@@ -82,6 +101,19 @@ bool keepsRoomBeforeLaneEnd(const road::Road& road, const BodyFrenet& start, con
   if (front_to_end >= kLaneEndRoomM) return true;
   const double start_to_end = road.deltaS(end.s_m + run, start.s_m) - start.half_length_m;
   return front_to_end >= start_to_end - kToleranceM;
+}
+
+double startObstacleMargin(const prediction::ObstacleSets& s, const model::State& x, const model::VehicleGeometry& g,
+                           double margin_m) {
+  if (obstacleFree(s, 0, x, g, margin_m) || !obstacleFree(s, 0, x, g, 0.0)) return margin_m;
+  // The largest margin that x keeps (a bisection: the inflated box's test is not a distance).
+  double lo = 0.0;
+  double hi = margin_m;
+  for (int i = 0; i < 20; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (obstacleFree(s, 0, x, g, mid) ? lo : hi) = mid;
+  }
+  return std::max(0.0, lo - kNearMarginSlackM);
 }
 
 bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& x, const model::VehicleGeometry& g,

@@ -78,6 +78,14 @@ BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model
 // drifts v_lat |v_lat| / (2 reserve) further towards the side it moves to.
 bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m,
                               double tolerance_m = 0.0);
+// How far that band is beyond the margin on either side [m] (<= 0 inside).
+double stopBandViolation(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m);
+// The tolerance of that test for a plan that starts at x: startTolerance, or the violation of x's band at
+// rest where that is more (the band is tested against the narrowest strip along the body, beyond which its
+// corners need not be), so that a start the test would refuse even standing may be planned on from but no
+// further out. Its lateral motion is not tolerated: a start drifting towards the edge must stop in time.
+double startBandTolerance(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
+                          double lat_accel_mps2, double margin_m);
 // How far the body reaches across the road to the right and to the left of its centre (both positive): its
 // corners at heading (cos_rel, sin_rel) relative to the road, with the road curving away under its ends. A
 // straight body on a curve of curvature kappa stands out by kappa l^2 / 2 at an end l from its centre, on the
@@ -150,6 +158,12 @@ bool keepsRoomBeforeLaneEnd(const road::Road& road, const BodyFrenet& start, con
 
 // Eq. (5) at step k: the body (grown by margin) overlaps no OV box of S_k. Steps past the prediction use
 // its last step.
+// The margin to the OVs for plans that start at x (obstacle sets at step 0): margin_m, or, where x itself is
+// nearer than that to an OV (but not in contact), the largest margin x keeps less kNearMarginSlackM, so that
+// the plans may stay as near to it as the ego is, or move away, but come no nearer.
+inline constexpr double kNearMarginSlackM = 0.02;
+double startObstacleMargin(const prediction::ObstacleSets& s, const model::State& x, const model::VehicleGeometry& g,
+                           double margin_m);
 bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& x, const model::VehicleGeometry& g,
                   double margin_m);
 

@@ -22,6 +22,14 @@ constexpr double kLaneEndBrakeMps2 = 1.2;
 constexpr double kEndLookaheadMinM = 3.0;
 constexpr double kSteerFirstBelowMps = 3.0;
 constexpr double kSteerFirstRad = 0.05;
+// A standing particle turns its wheels first also where its heading is this far off the road's (sin, 3 deg).
+constexpr double kSteerFirstSinRel = 0.05;
+// A call whose start's band of eq. (16) comes within kNearEdgeM of the margin: its particles below
+// kSteerFirstBelowMps steer back on a look-ahead of kSteerBackLookaheadM, and turn their wheels first. The
+// lane steering law's look-ahead (8 m at walking pace) takes a body that leaves a turn at an angle, its corner
+// at the edge of a lane that narrows past the junction, further out before it takes the heading in.
+constexpr double kNearEdgeM = 0.3;
+constexpr double kSteerBackLookaheadM = 1.5;
 constexpr double kStandingMps = 0.5;
 // The slack of the particle's own strip in the car-following feedback [m]: an OV closer across the road than
 // this to the body leads it. Smaller than the OMPL tracker's (ompl_common.cpp), which has no other way of
@@ -101,6 +109,8 @@ struct PfKernel::CallContext {
   double half_l = 0.0;
   double half_w = 0.0;
   double road_tolerance = 0.0;
+  bool near_edge = false;        // the start's band is within kNearEdgeM of the margin
+  double obstacle_margin = 0.0;  // eq. (16)'s margin to the OV boxes
   // The proposal noise, AR(1) across steps, and the comfort limits on how the inputs move.
   double rho = 0.0;
   double innovation = 1.0;
@@ -139,9 +149,12 @@ PfKernel::CallContext PfKernel::setUp(const PfCallInput& in, const road::Road& r
   c.slip_per_tan = c.c_off / g.wheelbase_m;
   c.half_l = 0.5 * g.length_m;
   c.half_w = 0.5 * g.width_m;
-  // Eq. (3) in the road frame: the body's lateral extent inside the edges less the margin; a start already
-  // beyond that may be left only inwards (the same tolerance as trajectoryIsSafe).
-  c.road_tolerance = startTolerance(road, in.x0, g, p_.margins.road_m);
+  // Eq. (3) in the road frame: the body's band across the road inside the edges less the margin; a start
+  // already beyond that may be left only inwards (the MMSE check's tolerance).
+  c.road_tolerance = startBandTolerance(road, in.x0, g, lateral_reserve_mps2_, p_.margins.road_m);
+  c.obstacle_margin = std::min(p_.margins.obstacle_m, in.obstacle_margin_m);
+  c.near_edge =
+      stopBandViolation(road, bodyFrenet(road, in.x0, g), lateral_reserve_mps2_, p_.margins.road_m) > -kNearEdgeM;
   const RideComfort& comfort = p_.comfort;
   c.rho = comfort.noise_correlation_s > 0.0 ? std::exp(-c.dt / comfort.noise_correlation_s) : 0.0;
   c.innovation = std::sqrt(1.0 - c.rho * c.rho);
@@ -293,6 +306,11 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
       lookahead = std::min(lookahead, std::max(kEndLookaheadMinM, road.deltaS(c.ending_end_s, fs) - c.half_l));
       kappa_ahead = std::abs(road.curvatureAtOffset(fs + lookahead, c.d_target));
     }
+    const bool steering_back = c.near_edge && v < kSteerFirstBelowMps;
+    if (steering_back) {
+      lookahead = std::min(lookahead, kSteerBackLookaheadM);
+      kappa_ahead = std::abs(road.curvatureAtOffset(fs + lookahead, c.d_target));
+    }
     // Longitudinal feedback: the IDM of common/lane_following.hpp towards v_target.
     double a_fb;
     // The speed its gap allows behind a leader in the target lane: v_lead + (gap - s_e(v_lead)) / headway, at
@@ -348,7 +366,12 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
     }
     a_fb_[i] = a_fb;
     lookahead_[i] = lookahead;
-    steer_first_[i] = leaving_ending_lane || (v < kStandingMps && road.junctionSlackAt(fs) > 0.0) ? 1.0 : 0.0;
+    // Its heading against the road's (tangent (ny, -nx)): sin(psi - theta).
+    const double sin_rel =
+        P[Particles::kSinPsi][i] * P[Particles::kNy][i] + P[Particles::kCosPsi][i] * P[Particles::kNx][i];
+    const bool standing_askew =
+        v < kStandingMps && (road.junctionSlackAt(fs) > 0.0 || std::abs(sin_rel) > kSteerFirstSinRel);
+    steer_first_[i] = leaving_ending_lane || steering_back || standing_askew ? 1.0 : 0.0;
     v_allowed_[i] = v_allowed;
     innov_accel_[i] = noise.normal();
     innov_steer_[i] = noise.normal();
@@ -550,7 +573,7 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
           c.half_l, c.half_w};
       for (int o = 0; o < m && !violated; ++o) {
         if (near_[static_cast<std::size_t>(o) * lanes_n_ + i] != 0.0) {
-          violated = geometry::overlaps(body.inflated(p_.margins.obstacle_m), obstacles.at(k_next, o));
+          violated = geometry::overlaps(body.inflated(c.obstacle_margin), obstacles.at(k_next, o));
         }
       }
     }

@@ -26,6 +26,7 @@
 // look-ahead, the Frenet frame, the checks of eq. (16)) and data-parallel passes for the arithmetic
 // (pf_lanes.hpp): the rest of the proposal, the model step, the weight update.
 #include <array>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -50,6 +51,8 @@ struct PfCallInput {
   Mode mode = Mode::kStayLane;
   int target_lane = 0;        // the lane the mode drives to
   double v_target_mps = 0.0;  // v_nom, or 0 for the stop mode
+  // Eq. (16)'s margin to the OV boxes, at most SafetyMargins::obstacle_m (startObstacleMargin).
+  double obstacle_margin_m = std::numeric_limits<double>::infinity();
 };
 
 struct PfCallResult {

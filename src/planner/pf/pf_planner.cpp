@@ -170,7 +170,7 @@ void PfPlanner::revalidate(const PlanningProblem& problem) {
     const TreeNode& n = tree_.node(i);
     const int k = static_cast<int>(std::lround((n.t_s - problem.t0_s) / p_.step_s));
     return onRoad(road, n.x, vehicle_.geometry, p_.margins.road_m, tolerance) &&
-           obstacleFree(s, k, n.x, vehicle_.geometry, p_.margins.obstacle_m) &&
+           obstacleFree(s, k, n.x, vehicle_.geometry, obstacle_margin_m_) &&
            entryClear(road, bodyFrenet(road, n.x, vehicle_.geometry), k, start_band);
   });
   // Re-price what was kept against the new obstacle sets: parents first.
@@ -232,6 +232,7 @@ void PfPlanner::select(const PlanningProblem& problem, std::vector<int>& candida
   in.mode = c.mode;
   in.target_lane = c.target;
   in.v_target_mps = c.mode == Mode::kStop ? 0.0 : problem.nominal_speed_mps;
+  in.obstacle_margin_m = obstacle_margin_m_;
   c.t0_s = start.t_s;
   c.selected = in.steps >= 1;
 }
@@ -248,12 +249,14 @@ void PfPlanner::run(const PlanningProblem& problem, PfKernel& kernel, std::mt199
   t.dt_s = p_.step_s;
   t.x = r.x;
   t.u = r.u;
-  if (!trajectoryIsSafe(t, road, *problem.obstacles, problem.t0_s, vehicle_, p_.margins)) return;
+  SafetyMargins margins = p_.margins;
+  margins.obstacle_m = obstacle_margin_m_;
+  if (!trajectoryIsSafe(t, road, *problem.obstacles, problem.t0_s, vehicle_, margins)) return;
   const BodyFrenet start_body = bodyFrenet(road, in.x0, vehicle_.geometry);
   const LateralStrip start_band = bodyBand(start_body, p_.margins.obstacle_m);
   // The MMSE trajectory is an average of the survivors: held to the same lateral-motion check of eq. (16)
   // and the lane-entry rule as each of them.
-  const double tolerance = startTolerance(road, in.x0, vehicle_.geometry, p_.margins.road_m);
+  const double tolerance = startBandTolerance(road, in.x0, vehicle_.geometry, lateral_reserve_mps2_, p_.margins.road_m);
   if (!keepsRoomBeforeLaneEnd(road, start_body, bodyFrenet(road, r.x.back(), vehicle_.geometry))) return;
   for (int k = 1; k <= in.steps; ++k) {
     const BodyFrenet body = bodyFrenet(road, r.x[static_cast<std::size_t>(k)], vehicle_.geometry);
@@ -326,7 +329,9 @@ PlanResult PfPlanner::plan(const PlanningProblem& problem) {
   const road::Road& road = *problem.road;
   frenet_.build(road, *problem.obstacles);
 
-  rerootAt(problem);    // lines 2-4
+  rerootAt(problem);  // lines 2-4
+  // The margin to the OVs of this cycle's plans: less than SafetyMargins::obstacle_m where an OV is nearer.
+  obstacle_margin_m_ = startObstacleMargin(*problem.obstacles, problem.start, vehicle_.geometry, p_.margins.obstacle_m);
   revalidate(problem);  // line 5
   call_particles_.clear();
   for (int i = 0; i < tree_.size(); ++i) tree_.node(i).call = -1;

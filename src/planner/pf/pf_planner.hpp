@@ -74,6 +74,8 @@ class PfPlanner final : public Planner {
   Trajectory committed_;  // the last plan handed out
   bool record_particles_ = false;
   double lateral_reserve_mps2_;  // the lateral acceleration the lateral-motion check of eq. (16) counts on
+  // This cycle's margin to the OVs: SafetyMargins::obstacle_m, or less where an OV is nearer to the ego now.
+  double obstacle_margin_m_ = 0.0;
   std::vector<std::vector<ParticlePoint>> call_particles_;  // this cycle's, per call
 
   int horizonSteps() const;
