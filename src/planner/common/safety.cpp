@@ -65,16 +65,6 @@ double stopBandViolation(const road::Road& road, const BodyFrenet& body, double 
   return std::max(paved.right_m + margin_m - lo, hi - (paved.left_m - margin_m));
 }
 
-double startBandTolerance(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
-                          double lat_accel_mps2, double margin_m) {
-  // At rest: what the body covers, not where its lateral motion would take it (that is for the plan to stop).
-  BodyFrenet at_rest = bodyFrenet(road, x, g);
-  at_rest.speed_mps = 0.0;
-  at_rest.lateral_speed_mps = 0.0;
-  return std::max(startTolerance(road, x, g, margin_m),
-                  stopBandViolation(road, at_rest, lat_accel_mps2, margin_m) + 1e-6);
-}
-
 bool stopsBeforeLaneEnds(const road::Road& road, const BodyFrenet& body, double decel_mps2, double room_m) {
   if (road.uniform()) return true;
   const double v = std::max(0.0, body.speed_mps);

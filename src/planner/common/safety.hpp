@@ -80,12 +80,6 @@ bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, do
                               double tolerance_m = 0.0);
 // How far that band is beyond the margin on either side [m] (<= 0 inside).
 double stopBandViolation(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m);
-// The tolerance of that test for a plan that starts at x: startTolerance, or the violation of x's band at
-// rest where that is more (the band is tested against the narrowest strip along the body, beyond which its
-// corners need not be), so that a start the test would refuse even standing may be planned on from but no
-// further out. Its lateral motion is not tolerated: a start drifting towards the edge must stop in time.
-double startBandTolerance(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
-                          double lat_accel_mps2, double margin_m);
 // How far the body reaches across the road to the right and to the left of its centre (both positive): its
 // corners at heading (cos_rel, sin_rel) relative to the road, with the road curving away under its ends. A
 // straight body on a curve of curvature kappa stands out by kappa l^2 / 2 at an end l from its centre, on the

@@ -25,9 +25,10 @@ constexpr double kSteerFirstRad = 0.05;
 // A standing particle turns its wheels first also where its heading is this far off the road's (sin, 3 deg).
 constexpr double kSteerFirstSinRel = 0.05;
 // A call whose start's band of eq. (16) comes within kNearEdgeM of the margin: its particles below
-// kSteerFirstBelowMps steer back on a look-ahead of kSteerBackLookaheadM, and turn their wheels first. The
-// lane steering law's look-ahead (8 m at walking pace) takes a body that leaves a turn at an angle, its corner
-// at the edge of a lane that narrows past the junction, further out before it takes the heading in.
+// kSteerFirstBelowMps in a turn through a junction or its apron steer back on a look-ahead of
+// kSteerBackLookaheadM, and turn their wheels first. The lane steering law's look-ahead (8 m at walking pace)
+// takes a body that leaves a turn at an angle, its corner at the edge of a lane that narrows past the junction,
+// further out before it takes the heading in.
 constexpr double kNearEdgeM = 0.3;
 constexpr double kSteerBackLookaheadM = 1.5;
 constexpr double kStandingMps = 0.5;
@@ -149,9 +150,9 @@ PfKernel::CallContext PfKernel::setUp(const PfCallInput& in, const road::Road& r
   c.slip_per_tan = c.c_off / g.wheelbase_m;
   c.half_l = 0.5 * g.length_m;
   c.half_w = 0.5 * g.width_m;
-  // Eq. (3) in the road frame: the body's band across the road inside the edges less the margin; a start
-  // already beyond that may be left only inwards (the MMSE check's tolerance).
-  c.road_tolerance = startBandTolerance(road, in.x0, g, lateral_reserve_mps2_, p_.margins.road_m);
+  // Eq. (3) in the road frame: the body's lateral extent inside the edges less the margin; a start already
+  // beyond that may be left only inwards (the same tolerance as trajectoryIsSafe).
+  c.road_tolerance = startTolerance(road, in.x0, g, p_.margins.road_m);
   c.obstacle_margin = std::min(p_.margins.obstacle_m, in.obstacle_margin_m);
   c.near_edge =
       stopBandViolation(road, bodyFrenet(road, in.x0, g), lateral_reserve_mps2_, p_.margins.road_m) > -kNearEdgeM;
@@ -306,7 +307,8 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
       lookahead = std::min(lookahead, std::max(kEndLookaheadMinM, road.deltaS(c.ending_end_s, fs) - c.half_l));
       kappa_ahead = std::abs(road.curvatureAtOffset(fs + lookahead, c.d_target));
     }
-    const bool steering_back = c.near_edge && v < kSteerFirstBelowMps;
+    const bool steering_back =
+        c.near_edge && v < kSteerFirstBelowMps && !leaving_ending_lane && road.junctionSlackAt(fs) > 0.0;
     if (steering_back) {
       lookahead = std::min(lookahead, kSteerBackLookaheadM);
       kappa_ahead = std::abs(road.curvatureAtOffset(fs + lookahead, c.d_target));

@@ -256,7 +256,7 @@ void PfPlanner::run(const PlanningProblem& problem, PfKernel& kernel, std::mt199
   const LateralStrip start_band = bodyBand(start_body, p_.margins.obstacle_m);
   // The MMSE trajectory is an average of the survivors: held to the same lateral-motion check of eq. (16)
   // and the lane-entry rule as each of them.
-  const double tolerance = startBandTolerance(road, in.x0, vehicle_.geometry, lateral_reserve_mps2_, p_.margins.road_m);
+  const double tolerance = startTolerance(road, in.x0, vehicle_.geometry, p_.margins.road_m);
   if (!keepsRoomBeforeLaneEnd(road, start_body, bodyFrenet(road, r.x.back(), vehicle_.geometry))) return;
   for (int k = 1; k <= in.steps; ++k) {
     const BodyFrenet body = bodyFrenet(road, r.x[static_cast<std::size_t>(k)], vehicle_.geometry);
