@@ -65,11 +65,13 @@ model::Input LaneKeep::act(const Observation& obs) {
   const double v0 =
       planner::limitedSpeed(road_, f_centre.s + 0.5 * g.length_m, road_.nearestLane(f_centre.s, f_centre.d),
                             idm_.desiredSpeed(), planner::kSpeedLimitDecelMps2, planner::kSpeedLimitLeadS * v);
-  double accel = leader.index >= 0 ? idmAccel(v, leader.gap_m, leader.speed_mps) : freeRoadAccel(v);
+  double accel = 0.0;
   if (v0 < idm_.desiredSpeed()) {
     // Towards the limit instead.
     accel = idm_.freeRoad(v, std::max(v0, 0.1));
     if (leader.index >= 0) accel -= idm_.interaction(idm_.desiredGap(v, leader.speed_mps), leader.gap_m);
+  } else {
+    accel = leader.index >= 0 ? idmAccel(v, leader.gap_m, leader.speed_mps) : freeRoadAccel(v);
   }
 
   model::Input u;

@@ -56,11 +56,12 @@ double limitedSpeed(const road::Road& road, double s, int lane, double v_want, d
   const int edges = static_cast<int>(road.edges().size());
   const int here = road.edgeAt(s);
   const double reach = 0.5 * v_want * v_want / decel_mps2;
+  const double s_here = road.wrap(s);
   for (int i = 1; i < edges; ++i) {
     const int e = road.closed() ? (here + i) % edges : here + i;
     if (e >= edges) break;
     const double start = road.sAt({e, 0.0});
-    double ahead = start - road.wrap(s);
+    double ahead = start - s_here;
     if (road.closed() && ahead < 0.0) ahead += road.length();
     if (ahead > reach + lead_m) break;
     ahead -= lead_m;

@@ -46,23 +46,17 @@ BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model
           sin_rel};
 }
 
-bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m,
-                              double tolerance_m) {
-  double lo = 0.0;
-  double hi = 0.0;
-  bodyStopBand(body.s_m, body.d_m, body.cos_rel, body.sin_rel, body.speed_mps, body.lateral_speed_mps,
-               body.half_length_m, body.half_width_m, road.curvatureGrid(), lat_accel_mps2, &lo, &hi);
-  return bandOnRoad(lo, hi, road.pavedOver(body.s_m - body.half_length_m, body.s_m + body.half_length_m), margin_m,
-                    tolerance_m);
-}
-
 double stopBandViolation(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m) {
   double lo = 0.0;
   double hi = 0.0;
   bodyStopBand(body.s_m, body.d_m, body.cos_rel, body.sin_rel, body.speed_mps, body.lateral_speed_mps,
                body.half_length_m, body.half_width_m, road.curvatureGrid(), lat_accel_mps2, &lo, &hi);
-  const road::Strip paved = road.pavedOver(body.s_m - body.half_length_m, body.s_m + body.half_length_m);
-  return std::max(paved.right_m + margin_m - lo, hi - (paved.left_m - margin_m));
+  return bandViolation(lo, hi, road.pavedOver(body.s_m - body.half_length_m, body.s_m + body.half_length_m), margin_m);
+}
+
+bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m,
+                              double tolerance_m) {
+  return stopBandViolation(road, body, lat_accel_mps2, margin_m) <= std::max(0.0, tolerance_m);
 }
 
 bool stopsBeforeLaneEnds(const road::Road& road, const BodyFrenet& body, double decel_mps2, double room_m) {

@@ -129,9 +129,13 @@ void bodyStopBand(const V& s, const V& d, const V& cos_rel, const V& sin_rel, co
   lateralStopBand(d, right, left, speed, v_lat, road::curvatureAtOffsetOf<V, Index>(s, d, curvature), lat_accel_mps2,
                   lo, hi);
 }
-// ... and whether that band stays margin_m inside the paved strip (up to tolerance_m beyond it).
+// ... how far that band is beyond the paved strip less margin_m on either side (<= 0 inside), and whether it
+// stays inside (up to tolerance_m beyond it).
+inline double bandViolation(double lo, double hi, const road::Strip& paved, double margin_m) {
+  return std::max(paved.right_m + margin_m - lo, hi - (paved.left_m - margin_m));
+}
 inline bool bandOnRoad(double lo, double hi, const road::Strip& paved, double margin_m, double tolerance_m) {
-  return std::max(paved.right_m + margin_m - lo, hi - (paved.left_m - margin_m)) <= std::max(0.0, tolerance_m);
+  return bandViolation(lo, hi, paved, margin_m) <= std::max(0.0, tolerance_m);
 }
 
 // True when `body` can stop at decel_mps2 with each of its corners room_m short of the end of the lane the
@@ -150,14 +154,14 @@ inline constexpr double kLaneEndRoomM = 15.0;
 // crept towards the end with every change it began and gave up, until no change was left possible.
 bool keepsRoomBeforeLaneEnd(const road::Road& road, const BodyFrenet& start, const BodyFrenet& end);
 
-// Eq. (5) at step k: the body (grown by margin) overlaps no OV box of S_k. Steps past the prediction use
-// its last step.
 // The margin to the OVs for plans that start at x (obstacle sets at step 0): margin_m, or, where x itself is
 // nearer than that to an OV (but not in contact), the largest margin x keeps less kNearMarginSlackM, so that
 // the plans may stay as near to it as the ego is, or move away, but come no nearer.
 inline constexpr double kNearMarginSlackM = 0.02;
 double startObstacleMargin(const prediction::ObstacleSets& s, const model::State& x, const model::VehicleGeometry& g,
                            double margin_m);
+// Eq. (5) at step k: the body (grown by margin) overlaps no OV box of S_k. Steps past the prediction use
+// its last step.
 bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& x, const model::VehicleGeometry& g,
                   double margin_m);
 
