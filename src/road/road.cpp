@@ -193,6 +193,9 @@ constexpr int kJunctionCurvePoints = 12;
 // sweep of a car's body that leaves a turn with some heading left to take out).
 constexpr double kJunctionSlackM = 1.5;
 constexpr double kJunctionApronM = 4.0;
+// The stretches of the road by which junctions are looked up, and the rounding of s they allow for [m].
+constexpr double kJunctionBinM = 4.0;
+constexpr double kJunctionBinSlackM = 1.0;
 
 // The inner points of the curve through a junction from the end of lane shape `from` to the start of `to`,
 // where the two turn by more than kJunctionTurnRad (none elsewhere: the straight bridge). Where the lanes'
@@ -375,6 +378,7 @@ Road::Road(std::vector<EdgeShape> edges, bool closed) : edges_(std::move(edges))
     if (junctionCurve(before, after).empty()) continue;
     junctions_.emplace_back(toFrenet(before.back()).s, toFrenet(after.front()).s);
   }
+  buildJunctionBins();
 }
 
 void Road::lineUpLanes() {
@@ -712,14 +716,87 @@ double Road::boundaryAt(double s, double d) const {
   return std::max(strip.right_m - d, d - strip.left_m);
 }
 
+std::array<double, 3> Road::junctionSlackPoints(std::size_t j) const {
+  const auto& [a, b] = junctions_[j];
+  const double next_a = junctions_[(j + 1) % junctions_.size()].first;
+  return {a - kJunctionApronM, b + kJunctionApronM, b + 0.5 * (closed_ ? deltaS(next_a, b) : next_a - b)};
+}
+
+int Road::junctionBinOf(double s) const {
+  const int n = static_cast<int>(junction_bin_start_.size()) - 1;
+  const double x = std::floor((closed_ ? wrap(s) : s) / kJunctionBinM);
+  return static_cast<int>(std::clamp(x, 0.0, static_cast<double>(n - 1)));
+}
+
+void Road::buildJunctionBins() {
+  junction_bin_start_.clear();
+  junction_bin_items_.clear();
+  if (junctions_.empty() || !(length_ > 0.0)) return;
+  const int n = std::max(1, static_cast<int>(std::ceil(length_ / kJunctionBinM)));
+  // junctionBinOf reads the count of stretches from here.
+  junction_bin_start_.assign(static_cast<std::size_t>(n) + 1, 0);
+  std::vector<std::vector<int>> bins(static_cast<std::size_t>(n));
+  // Junction j goes into every stretch that [lo, hi] (of s, beyond the ends of a closed road round it) touches,
+  // with kJunctionBinSlackM to spare either side for the rounding of s.
+  auto mark = [&](int j, double lo, double hi) {
+    lo -= kJunctionBinSlackM;
+    hi += kJunctionBinSlackM;
+    if (closed_ && hi - lo >= length_) {
+      for (auto& bin : bins) bin.push_back(j);
+      return;
+    }
+    auto range = [&](int first, int last) {
+      for (int i = first; i <= last; ++i) bins[static_cast<std::size_t>(i)].push_back(j);
+    };
+    if (!closed_) {
+      range(junctionBinOf(lo), junctionBinOf(hi));
+      return;
+    }
+    const double from = wrap(lo);
+    const double to = from + (hi - lo);
+    if (to < length_) {
+      range(junctionBinOf(from), junctionBinOf(to));
+    } else {
+      range(junctionBinOf(from), n - 1);
+      range(0, junctionBinOf(to - length_));
+    }
+  };
+  for (std::size_t j = 0; j < junctions_.size(); ++j) {
+    const auto& [a, b] = junctions_[j];
+    // Where its slack is above 0: within kJunctionApronM of [a, b].
+    const double ab = std::max(0.0, closed_ ? deltaS(b, a) : b - a);
+    mark(static_cast<int>(j), a - kJunctionApronM, a + ab + kJunctionApronM);
+    for (const double p : junctionSlackPoints(j)) mark(static_cast<int>(j), p, p);
+  }
+  for (int i = 0; i < n; ++i) {
+    auto& bin = bins[static_cast<std::size_t>(i)];
+    std::sort(bin.begin(), bin.end());
+    bin.erase(std::unique(bin.begin(), bin.end()), bin.end());
+    junction_bin_start_[static_cast<std::size_t>(i) + 1] =
+        junction_bin_start_[static_cast<std::size_t>(i)] + static_cast<int>(bin.size());
+    junction_bin_items_.insert(junction_bin_items_.end(), bin.begin(), bin.end());
+  }
+}
+
 double Road::junctionSlackAt(double s) const {
   double slack = 0.0;
-  for (const auto& [a, b] : junctions_) {
+  auto add = [&](std::size_t j) {
+    const auto& [a, b] = junctions_[j];
     // How far s lies outside [a, b] (round a closed road), and the slack that is left there.
     const double to_a = closed_ ? deltaS(a, s) : a - s;
     const double from_b = closed_ ? deltaS(s, b) : s - b;
     const double outside = std::max({0.0, to_a, from_b});
     slack = std::max(slack, kJunctionSlackM * std::clamp(1.0 - outside / kJunctionApronM, 0.0, 1.0));
+  };
+  if (junctions_.empty()) return slack;
+  if (!std::isfinite(s)) {
+    for (std::size_t j = 0; j < junctions_.size(); ++j) add(j);
+    return slack;
+  }
+  // The junctions of other stretches are more than their apron away: their slack is 0 here.
+  const int bin = junctionBinOf(s);
+  for (int i = junction_bin_start_[bin]; i < junction_bin_start_[bin + 1]; ++i) {
+    add(static_cast<std::size_t>(junction_bin_items_[i]));
   }
   return slack;
 }
@@ -730,16 +807,26 @@ double Road::junctionSlack(double s_from, double s_to) const {
   // The slack is piecewise linear in s: its least over the span is at an end, where an apron runs out, or where
   // the aprons of two junctions cross.
   double least = std::min(junctionSlackAt(s_from), junctionSlackAt(s_from + span));
-  auto consider = [&](double s) {
-    const double into = closed_ ? deltaS(s, s_from) : s - s_from;
-    if (into > 0.0 && into < span) least = std::min(least, junctionSlackAt(s));
+  auto consider = [&](std::size_t j) {
+    for (const double s : junctionSlackPoints(j)) {
+      const double into = closed_ ? deltaS(s, s_from) : s - s_from;
+      if (into > 0.0 && into < span) least = std::min(least, junctionSlackAt(s));
+    }
   };
-  for (std::size_t j = 0; j < junctions_.size(); ++j) {
-    const auto& [a, b] = junctions_[j];
-    consider(a - kJunctionApronM);
-    consider(b + kJunctionApronM);
-    const double next_a = junctions_[(j + 1) % junctions_.size()].first;
-    consider(b + 0.5 * (closed_ ? deltaS(next_a, b) : next_a - b));
+  const int n = static_cast<int>(junction_bin_start_.size()) - 1;
+  const double stretches = (span + 2.0 * kJunctionBinSlackM) / kJunctionBinM + 2.0;
+  if (!std::isfinite(s_from) || !(stretches < n)) {
+    for (std::size_t j = 0; j < junctions_.size(); ++j) consider(j);
+    return least;
+  }
+  // The points in the span are in the stretches it covers (the same junction twice changes no least).
+  const int first = junctionBinOf(s_from - kJunctionBinSlackM);
+  const int count = static_cast<int>(stretches);
+  for (int k = 0; k < count; ++k) {
+    const int bin = closed_ ? (first + k) % n : std::min(first + k, n - 1);
+    for (int i = junction_bin_start_[bin]; i < junction_bin_start_[bin + 1]; ++i) {
+      consider(static_cast<std::size_t>(junction_bin_items_[i]));
+    }
   }
   return least;
 }

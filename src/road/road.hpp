@@ -13,6 +13,7 @@
 // neighbouring lane where it is missing, and with kinks too sharp for the paved strip rounded; d is
 // positive to the left of it. Nothing here knows SUMO: src/sim fills EdgeShape from libsumo.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -203,6 +204,12 @@ class Road {
   // The s ranges of the turns through junctions (curved, see junctionCurve in road.cpp), where the paved strip
   // is wider than the lanes.
   std::vector<std::pair<double, double>> junctions_;
+  // The junctions by stretch of the road: stretch i (kJunctionBinM of s from i kJunctionBinM on) lists in
+  // junction_bin_items_[junction_bin_start_[i], junction_bin_start_[i + 1]) every junction whose slack reaches
+  // into it or whose points junctionSlack looks at lie in it (road.cpp), so that both read a few junctions
+  // instead of all of them.
+  std::vector<int> junction_bin_start_;
+  std::vector<int> junction_bin_items_;
   int lane_count_ = 0;
   int ref_lane_ = 0;  // the road lane the reference line follows
   double length_ = 0.0;
@@ -218,6 +225,12 @@ class Road {
   std::vector<Vec2> referencePoints(int ref_lane, int edge) const;
   void buildSections();
   void buildLaneRuns();
+  void buildJunctionBins();
+  // The stretch of junction_bin_start_ that holds s (wrapped on a closed road, clamped on an open one).
+  int junctionBinOf(double s) const;
+  // The points at which junctionSlack looks for junction j's least slack: its apron's ends and the middle of
+  // the gap to the next junction.
+  std::array<double, 3> junctionSlackPoints(std::size_t j) const;
   // The least of junctionSlackAt over [s_from, s_to]: the body over that span has that much everywhere.
   double junctionSlack(double s_from, double s_to) const;
   Strip pavedOverSections(double s_from, double s_to) const;

@@ -2,8 +2,13 @@
 // stadium of stadium.hpp (2 lanes of 3.5 m, 200 m straights, centre-line radius 60 m, 0.2 m gaps).
 #include "road/road.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -544,6 +549,95 @@ TEST(VaryingLanes, ATurnThroughAJunctionIsCurvedAndPavedWider) {
   const Road straight_on({a, c}, false);
   EXPECT_NEAR(straight_on.paved(106.0).right_m, -1.75, 1e-9);
   EXPECT_NEAR(straight_on.length(), 212.0, 1e-9);
+}
+
+// A chain of one-lane edges, each `length` long and turning by `turn` to the next across a junction gap of
+// `gap` (the gap's chord halfway round the turn); the last one leads back to the first where `turns` closes it.
+std::vector<EdgeShape> turningChain(const std::vector<double>& length, const std::vector<double>& turn, double gap) {
+  std::vector<EdgeShape> edges;
+  Vec2 p(0, 0);
+  double h = 0.0;
+  for (std::size_t i = 0; i < length.size(); ++i) {
+    const Vec2 u(std::cos(h), std::sin(h));
+    edges.push_back(
+        {"e" + std::to_string(i), length[i], {LaneShape{3.5, {p, p + 0.5 * length[i] * u, p + length[i] * u}}}});
+    p += length[i] * u + gap * Vec2(std::cos(h + 0.5 * turn[i]), std::sin(h + 0.5 * turn[i]));
+    h += turn[i];
+  }
+  return edges;
+}
+
+// junctionSlackAt and pavedOver over every junction, as the road defines them: the junctions are the turns from
+// each edge's last point to the next one's first (all of this chain's turns are curved).
+struct EveryJunction {
+  const Road& road;
+  std::vector<std::pair<double, double>> junctions;
+  EveryJunction(const Road& road, const std::vector<EdgeShape>& edges, bool closed) : road(road) {
+    for (std::size_t e = closed ? 0 : 1; e < edges.size(); ++e) {
+      const EdgeShape& before = edges[e == 0 ? edges.size() - 1 : e - 1];
+      junctions.emplace_back(road.toFrenet(before.lanes[0].centre.back()).s,
+                             road.toFrenet(edges[e].lanes[0].centre.front()).s);
+    }
+  }
+  double slackAt(double s) const {
+    double slack = 0.0;
+    for (const auto& [a, b] : junctions) {
+      const double to_a = road.closed() ? road.deltaS(a, s) : a - s;
+      const double from_b = road.closed() ? road.deltaS(s, b) : s - b;
+      slack = std::max(slack, 1.5 * std::clamp(1.0 - std::max({0.0, to_a, from_b}) / 4.0, 0.0, 1.0));
+    }
+    return slack;
+  }
+  double slackOver(double s_from, double s_to) const {
+    const double span = std::max(0.0, s_to - s_from);
+    double least = std::min(slackAt(s_from), slackAt(s_from + span));
+    auto consider = [&](double s) {
+      const double into = road.closed() ? road.deltaS(s, s_from) : s - s_from;
+      if (into > 0.0 && into < span) least = std::min(least, slackAt(s));
+    };
+    for (std::size_t j = 0; j < junctions.size(); ++j) {
+      const auto& [a, b] = junctions[j];
+      const double next_a = junctions[(j + 1) % junctions.size()].first;
+      consider(a - 4.0);
+      consider(b + 4.0);
+      consider(b + 0.5 * (road.closed() ? road.deltaS(next_a, b) : next_a - b));
+    }
+    return least;
+  }
+};
+
+TEST(VaryingLanes, TheJunctionsLookedUpByStretchGiveWhatEveryJunctionGives) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  // An open zigzag of 40 turns, edges 3 to 60 m long (aprons that overlap and gaps far longer than them), and a
+  // hexagon of 6 m sides closed round the wrap.
+  std::vector<double> length;
+  std::vector<double> turn;
+  for (int i = 0; i < 40; ++i) {
+    length.push_back(3.0 + 57.0 * uni(rng));
+    turn.push_back((i % 2 == 0 ? 1.0 : -1.0) * (0.5 + 1.0 * uni(rng)));
+  }
+  const std::vector<EdgeShape> zigzag = turningChain(length, turn, 9.0);
+  const std::vector<EdgeShape> hexagon =
+      turningChain(std::vector<double>(6, 6.0), std::vector<double>(6, M_PI / 3.0), 5.0);
+  for (const auto& [edges, closed] : {std::pair{zigzag, false}, std::pair{hexagon, true}}) {
+    const Road road(edges, closed);
+    const EveryJunction every(road, edges, closed);
+    ASSERT_EQ(every.junctions.size(), closed ? edges.size() : edges.size() - 1);
+    int slack_seen = 0;
+    for (int i = 0; i < 20000; ++i) {
+      const double s = -20.0 + (road.length() + 40.0) * uni(rng);
+      const double span = i % 50 == 0 ? 40.0 * uni(rng) : 6.0 * uni(rng);
+      ASSERT_EQ(road.junctionSlackAt(s), every.slackAt(s)) << "s " << s;
+      const double slack = every.slackOver(s, s + span);
+      const Strip strip = road.pavedOver(s, s + span);
+      // (The lanes' own strip is 1.75 m either side to the rounding of their geometry.)
+      ASSERT_NEAR(strip.left_m, 1.75 + slack, 1e-12) << "s " << s << " span " << span;
+      ASSERT_NEAR(strip.right_m, -1.75 - slack, 1e-12) << "s " << s << " span " << span;
+      slack_seen += slack > 0.0 ? 1 : 0;
+    }
+    EXPECT_GT(slack_seen, 2000);  // the junctions' slack is tried, not only the plain road's
+  }
 }
 
 TEST(VaryingLanes, AMergeNumbersTheAccelerationLaneBelowTheMainLanes) {
