@@ -29,9 +29,10 @@ target_compile_options(pfdrive_planner_common PRIVATE ${PFDRIVE_WARNINGS})
 
 # The particle-filter planner (Algorithms 1 and 2), on the common part. Eigen and xsimd.
 # Its data-parallel stages (planner/pf/pf_lanes.hpp) are built for the scalar reference and, on x86-64, for
-# SSE2 and AVX2 batches (xsimd), chosen at run time. No FMA anywhere: every instruction set gives the same bits.
-# The AVX2 build is an object library of its own, so that a test can list what it defines (tests/CMakeLists.txt):
-# code of no instruction set compiled with AVX2 could replace the baseline build's at link time.
+# SSE2, AVX2 and AVX-512 batches (xsimd), chosen at run time. No FMA anywhere: every instruction set gives the
+# same bits. The AVX2 and AVX-512 builds are object libraries of their own, so that a test can list what they
+# define (tests/CMakeLists.txt): code of no instruction set compiled with AVX2 could replace the baseline build's
+# at link time.
 set(PFDRIVE_PF_LANES planner/pf/pf_lanes.cpp planner/pf/pf_lanes_scalar.cpp)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   list(APPEND PFDRIVE_PF_LANES planner/pf/pf_lanes_sse2.cpp)
@@ -39,6 +40,16 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_link_libraries(pfdrive_pf_lanes_avx2 PRIVATE pfdrive_planner_common pfdrive_xsimd_dep)
   target_compile_options(pfdrive_pf_lanes_avx2 PRIVATE ${PFDRIVE_WARNINGS} -ffp-contract=off -mavx2 -mno-fma)
   list(APPEND PFDRIVE_PF_LANES $<TARGET_OBJECTS:pfdrive_pf_lanes_avx2>)
+  # Eigen (of the headers they include) keeps to its baseline build in both: the same alignment of its types as
+  # every other translation unit, and no code of its own in their instruction sets.
+  target_compile_definitions(pfdrive_pf_lanes_avx2 PRIVATE EIGEN_DONT_VECTORIZE)
+  add_library(pfdrive_pf_lanes_avx512 OBJECT planner/pf/pf_lanes_avx512.cpp)
+  target_link_libraries(pfdrive_pf_lanes_avx512 PRIVATE pfdrive_planner_common pfdrive_xsimd_dep)
+  # GCC 12 warns of the undefined vectors in its own AVX-512 headers (_mm512_undefined_pd; GCC bug 105593).
+  target_compile_options(pfdrive_pf_lanes_avx512 PRIVATE ${PFDRIVE_WARNINGS} -ffp-contract=off
+    -mavx512f -mavx512cd -mavx512dq -mavx512bw -mno-fma -Wno-uninitialized -Wno-maybe-uninitialized)
+  target_compile_definitions(pfdrive_pf_lanes_avx512 PRIVATE EIGEN_DONT_VECTORIZE)
+  list(APPEND PFDRIVE_PF_LANES $<TARGET_OBJECTS:pfdrive_pf_lanes_avx512>)
 endif()
 set_source_files_properties(planner/pf/pf_lanes.cpp planner/pf/pf_lanes_scalar.cpp planner/pf/pf_lanes_sse2.cpp
   PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

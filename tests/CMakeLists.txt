@@ -11,10 +11,15 @@ target_compile_definitions(pfdrive_unit_tests PRIVATE
 target_include_directories(pfdrive_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(pfdrive_unit_tests DISCOVERY_TIMEOUT 60)
 
-# The AVX2 build of the PF kernel's lanes defines only AVX2 code (src/CMakeLists.txt).
+# The AVX2 and AVX-512 builds of the PF kernel's lanes define only code of their instruction set
+# (src/CMakeLists.txt).
 if(TARGET pfdrive_pf_lanes_avx2)
   add_test(NAME PfLanes.Avx2BuildDefinesOnlyAvx2Code
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_avx2_symbols.sh $<TARGET_OBJECTS:pfdrive_pf_lanes_avx2>)
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_isa_symbols.sh avx2 $<TARGET_OBJECTS:pfdrive_pf_lanes_avx2>)
+endif()
+if(TARGET pfdrive_pf_lanes_avx512)
+  add_test(NAME PfLanes.Avx512BuildDefinesOnlyAvx512Code
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_isa_symbols.sh avx512 $<TARGET_OBJECTS:pfdrive_pf_lanes_avx512>)
 endif()
 
 # Integration tests: the real pfdrive binary on real headless SUMO.

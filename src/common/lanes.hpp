@@ -35,6 +35,14 @@ V finiteOr(const V& x, const V& fallback) {
   return select((x - x) == V(0.0), x, fallback);
 }
 
+// -x, with the sign of a zero flipped as well. Over a batch, xsimd's unary minus is 0 - x for AVX-512 (+0 for
+// x = 0) and a flip of the sign bit for SSE2 and AVX2 (-0): this is the sign flip for every build.
+inline double negV(double x) { return -x; }
+template <typename B>
+B negV(const B& x) {
+  return x ^ B(-0.0);
+}
+
 // (x / sigma)^2: a requirement's term of a Mahalanobis distance with a diagonal covariance.
 template <typename V>
 V squaredOver(const V& x, double sigma) {

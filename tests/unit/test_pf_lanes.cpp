@@ -1,4 +1,4 @@
-// Algorithm 2's data-parallel stages (planner/pf/pf_lanes.hpp): SSE2 and AVX2 give the same bits, the scalar
+// Algorithm 2's data-parallel stages (planner/pf/pf_lanes.hpp): SSE2, AVX2 and AVX-512 give the same bits, the scalar
 // reference agrees with them to libm's rounding, and the kernel on either finds the same survivors and MMSE.
 #include <gtest/gtest.h>
 
@@ -37,17 +37,18 @@ struct LaneInputs {
     for (int i = 0; i < n; ++i) {
       x[i] = uni(-500.0, 500.0);
       y[i] = uni(-500.0, 500.0);
-      psi[i] = uni(-20.0, 20.0);
+      // Exact zeros as well: their signs must match across the builds.
+      psi[i] = i % 17 == 0 ? 0.0 : uni(-20.0, 20.0);
       v[i] = i % 7 == 0 ? 0.0 : uni(0.0, 30.0);
-      delta[i] = uni(-0.6, 0.6);
+      delta[i] = i % 13 == 0 ? 0.0 : uni(-0.6, 0.6);
       tan_delta[i] = std::tan(delta[i]);
       cos_psi[i] = std::cos(psi[i]);
       sin_psi[i] = std::sin(psi[i]);
       const double road_heading = uni(-3.2, 3.2);
       nx[i] = -std::sin(road_heading);
       ny[i] = std::cos(road_heading);
-      d[i] = uni(-8.0, 8.0);
-      a_fb[i] = i % 11 == 0 ? -8.0 : uni(-4.0, 3.0);
+      d[i] = i % 19 == 0 ? 0.0 : uni(-8.0, 8.0);
+      a_fb[i] = i % 11 == 0 ? -8.0 : i % 23 == 0 ? 0.0 : uni(-4.0, 3.0);
       lookahead[i] = uni(3.0, 40.0);
       // On the road, and beyond its ends either way (wrapped round the closed grid below).
       s[i] = i % 9 == 0 ? uni(-700.0, 1700.0) : uni(0.0, 500.0);
@@ -165,16 +166,19 @@ struct LaneInputs {
 
 constexpr int kLanes = 4096;  // a multiple of lanes::kLaneBlock
 
-TEST(PfLanes, Sse2AndAvx2GiveTheSameBits) {
-  if (!lanes::arithmeticAvailable(PfArithmetic::kSse2) || !lanes::arithmeticAvailable(PfArithmetic::kAvx2)) {
-    GTEST_SKIP() << "this build or CPU lacks SSE2 or AVX2";
+// The wider builds give the SSE2 build's bits.
+class PfLanesWidthTest : public ::testing::TestWithParam<PfArithmetic> {};
+
+TEST_P(PfLanesWidthTest, GivesTheSse2BuildsBits) {
+  if (!lanes::arithmeticAvailable(PfArithmetic::kSse2) || !lanes::arithmeticAvailable(GetParam())) {
+    GTEST_SKIP() << "this build or CPU lacks SSE2 or " << (GetParam() == PfArithmetic::kAvx2 ? "AVX2" : "AVX-512");
   }
   for (const bool stop_mode : {false, true}) {
     LaneInputs a(kLanes, 7);
     LaneInputs b(kLanes, 7);
     for (int step = 0; step < 5; ++step) {
       a.run(lanes::laneKernels(PfArithmetic::kSse2), stop_mode);
-      b.run(lanes::laneKernels(PfArithmetic::kAvx2), stop_mode);
+      b.run(lanes::laneKernels(GetParam()), stop_mode);
     }
     const auto oa = a.outputs();
     const auto ob = b.outputs();
@@ -183,6 +187,9 @@ TEST(PfLanes, Sse2AndAvx2GiveTheSameBits) {
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Builds, PfLanesWidthTest, ::testing::Values(PfArithmetic::kAvx2, PfArithmetic::kAvx512),
+                         [](const auto& info) { return info.param == PfArithmetic::kAvx2 ? "Avx2" : "Avx512"; });
 
 TEST(PfLanes, SimdAgreesWithTheScalarReferenceToRounding) {
   for (const bool stop_mode : {false, true}) {
@@ -244,7 +251,8 @@ TEST(PfLanes, TheFrenetSolveInCellsIsToFrenetBitForBit) {
     for (int f = 0; f < 10; ++f) cell[f][i] = frame[f];
     want[i] = road.toFrenet(pose.position);
   }
-  for (const PfArithmetic a : {PfArithmetic::kScalar, PfArithmetic::kSse2, PfArithmetic::kAvx2}) {
+  for (const PfArithmetic a :
+       {PfArithmetic::kScalar, PfArithmetic::kSse2, PfArithmetic::kAvx2, PfArithmetic::kAvx512}) {
     if (!lanes::arithmeticAvailable(a)) continue;
     lanes::FrenetLanes f{};
     f.px = px.data();
@@ -365,13 +373,8 @@ TEST_F(PfKernelArithmeticTest, SimdAndScalarFindTheSameSurvivorsAndMmse) {
   EXPECT_GE(compared, 30);  // of 36: most calls find a plan, so the comparison covers whole horizons
 }
 
-TEST_F(PfKernelArithmeticTest, Sse2AndAvx2KernelsGiveTheSameBits) {
-  if (!lanes::arithmeticAvailable(PfArithmetic::kSse2) || !lanes::arithmeticAvailable(PfArithmetic::kAvx2)) {
-    GTEST_SKIP() << "this build or CPU lacks SSE2 or AVX2";
-  }
+TEST_F(PfKernelArithmeticTest, TheWiderBuildsKernelsGiveTheSse2KernelsBits) {
   params.particles = 101;
-  PfKernel sse2(params, vehicle, PfArithmetic::kSse2);
-  PfKernel avx2(params, vehicle, PfArithmetic::kAvx2);
   PfCallInput in;
   in.x0 = egoAt(45.0, 1, 10.0);
   in.steps = 17;
@@ -379,18 +382,26 @@ TEST_F(PfKernelArithmeticTest, Sse2AndAvx2KernelsGiveTheSameBits) {
   in.target_lane = 0;
   in.v_target_mps = params.nominal_speed_mps;
   const std::vector<ObstacleState> ovs = {ov("slow", 70.0, 1, 5.0), ov("behind", 15.0, 0, 11.0)};
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-    const PfCallResult a = runAmong(sse2, in, ovs, seed);
-    const PfCallResult b = runAmong(avx2, in, ovs, seed);
-    ASSERT_TRUE(a.ok);
-    ASSERT_EQ(a.ok, b.ok);
-    ASSERT_EQ(a.u.size(), b.u.size());
-    for (std::size_t k = 0; k < a.u.size(); ++k) {
-      EXPECT_EQ(a.u[k], b.u[k]) << "seed " << seed << " step " << k;
-      EXPECT_EQ(a.x[k + 1], b.x[k + 1]);
+  int compared = 0;
+  for (const PfArithmetic wide : {PfArithmetic::kAvx2, PfArithmetic::kAvx512}) {
+    if (!lanes::arithmeticAvailable(PfArithmetic::kSse2) || !lanes::arithmeticAvailable(wide)) continue;
+    PfKernel sse2(params, vehicle, PfArithmetic::kSse2);
+    PfKernel other(params, vehicle, wide);
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      const PfCallResult a = runAmong(sse2, in, ovs, seed);
+      const PfCallResult b = runAmong(other, in, ovs, seed);
+      ASSERT_TRUE(a.ok);
+      ASSERT_EQ(a.ok, b.ok) << other.arithmetic();
+      ASSERT_EQ(a.u.size(), b.u.size());
+      for (std::size_t k = 0; k < a.u.size(); ++k) {
+        EXPECT_EQ(a.u[k], b.u[k]) << other.arithmetic() << " seed " << seed << " step " << k;
+        EXPECT_EQ(a.x[k + 1], b.x[k + 1]);
+      }
+      for (int i = 0; i < params.particles; ++i) EXPECT_EQ(sse2.weight(i), other.weight(i));
     }
-    for (int i = 0; i < params.particles; ++i) EXPECT_EQ(sse2.weight(i), avx2.weight(i));
+    ++compared;
   }
+  if (compared == 0) GTEST_SKIP() << "this build or CPU lacks SSE2 or AVX2";
 }
 
 }  // namespace

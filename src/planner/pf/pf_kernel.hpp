@@ -73,7 +73,7 @@ class PfKernel {
   // `vehicle` is the vehicle itself: the kernel plans with planningVehicle(params, vehicle). `arithmetic`: SIMD,
   // or the scalar reference (pf_lanes.hpp).
   PfKernel(const PfParams& params, const model::VehicleParams& vehicle, PfArithmetic arithmetic = PfArithmetic::kSimd);
-  // The instruction set of the data-parallel stages ("scalar", "sse2", "avx2").
+  // The instruction set of the data-parallel stages ("scalar", "sse2", "avx2", "avx512").
   const char* arithmetic() const { return lanes_->isa; }
 
   // Runs Algorithm 2. `obstacles` and `frenet` describe the same S_k.

@@ -3,12 +3,12 @@
 // particle in SIMD lanes. The proposal's inputs from the feedback law and the noise (eq. (14)), clamped to
 // the box (2); the model step (eq. (1)) with the heading's cos and sin; the weight update of eq. (15).
 //
-// Written once (pf_lanes_impl.hpp) and built three times: over one double with <cmath> (the scalar reference,
-// PfArithmetic::kScalar), and over xsimd batches for SSE2 (2 lanes, every x86-64 machine) and AVX2 (4 lanes),
-// chosen at run time. Neither batch build uses fused multiply-adds, and xsimd's functions compute the same
-// operations whatever the width, so SSE2 and AVX2 give the same bits (test_pf_lanes.cpp): a deterministic run
-// repeats on every x86-64 machine. The scalar reference agrees with them to the rounding of libm against
-// xsimd's sin, cos, tan, atan and exp (a few ulp).
+// Written once (pf_lanes_impl.hpp) and built four times: over one double with <cmath> (the scalar reference,
+// PfArithmetic::kScalar), and over xsimd batches for SSE2 (2 lanes, every x86-64 machine), AVX2 (4 lanes) and
+// AVX-512 (8 lanes), chosen at run time. No batch build uses fused multiply-adds, and xsimd's functions compute
+// the same operations whatever the width, so SSE2, AVX2 and AVX-512 give the same bits (test_pf_lanes.cpp): a
+// deterministic run repeats on every x86-64 machine. The scalar reference agrees with them to the rounding of libm
+// against xsimd's sin, cos, tan, atan and exp (a few ulp).
 //
 // Arrays are of `lanes` entries, a multiple of kLaneBlock; entries beyond the particles are computed and never
 // read.
@@ -21,12 +21,12 @@ namespace pfdrive::planner {
 
 // How Algorithm 2's arithmetic runs: the scalar reference, or SIMD with the widest instruction set the CPU has
 // (kSimd), or one of them by name.
-enum class PfArithmetic { kScalar, kSimd, kSse2, kAvx2 };
+enum class PfArithmetic { kScalar, kSimd, kSse2, kAvx2, kAvx512 };
 
 namespace lanes {
 
 // Every lane array is sized to a multiple of this (the widest batch).
-constexpr int kLaneBlock = 4;
+constexpr int kLaneBlock = 8;
 inline int paddedLanes(int n) { return (n + kLaneBlock - 1) / kLaneBlock * kLaneBlock; }
 
 // The proposal's last part, after the scalar pass that reads the road and the OVs (PfKernel::propose).
@@ -176,18 +176,20 @@ struct LaneKernels {
   void (*reweigh)(const ReweighLanes&, int lanes);
 };
 
-// The kernels of `a`; kSimd resolves to AVX2 where the CPU has it, else SSE2. PFDRIVE_SIMD=scalar|sse2|avx2 in
-// the environment overrides kSimd (for comparisons; an instruction set the CPU lacks is refused).
+// The kernels of `a`; kSimd resolves to AVX-512 where the CPU has it (F, CD, DQ and BW), else AVX2, else SSE2.
+// PFDRIVE_SIMD=scalar|sse2|avx2|avx512 in the environment overrides kSimd (for comparisons; an instruction set the CPU
+// lacks is refused).
 const LaneKernels& laneKernels(PfArithmetic a);
 // What is wrong with PFDRIVE_SIMD, or "" (unset, or a build this CPU runs).
 std::string simdEnvironmentProblem();
 // Whether this build and this CPU run `a`.
 bool arithmeticAvailable(PfArithmetic a);
 
-// The three builds (pf_lanes_scalar.cpp, pf_lanes_sse2.cpp, pf_lanes_avx2.cpp).
+// The four builds (pf_lanes_scalar.cpp, pf_lanes_sse2.cpp, pf_lanes_avx2.cpp, pf_lanes_avx512.cpp).
 const LaneKernels& scalarLaneKernels();
 const LaneKernels* sse2LaneKernels();  // null where the build has none
 const LaneKernels* avx2LaneKernels();
+const LaneKernels* avx512LaneKernels();
 
 }  // namespace lanes
 }  // namespace pfdrive::planner

@@ -123,7 +123,7 @@ void proposeLanes(const ProposeLanes& a, int lanes) {
     const V a_wanted = a.stop_mode ? minV(a_noisy, zero) : a_noisy;
     const V dd_cap = a.lat_jerk_l / maxV(v * v, V(1e-6));
     // A stop eases off the brake as the car comes to rest, at the jerk limit.
-    const V a_stop_floor = -sqrt(2.0 * a.max_jerk * v);
+    const V a_stop_floor = pfdrive::lanes::negV(sqrt(2.0 * a.max_jerk * v));
     const V a_prev = Io::load(a.accel + i);
     V u_a = maxV(a_prev + clampV(a_wanted - a_prev, V(-a.max_accel_step), V(a.max_accel_step)), a_stop_floor);
     V u_dd = clampV(dd_fb + a.sigma_steer_rate * ndd, -dd_cap, dd_cap);
