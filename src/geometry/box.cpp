@@ -8,8 +8,6 @@ namespace pfdrive::geometry {
 
 namespace {
 
-Vec2 forward(const OrientedBox& b) { return {std::cos(b.heading_rad), std::sin(b.heading_rad)}; }
-
 // Half the extent of `b` projected on the unit axis `u`, given its unit axes f (forward) and l (left).
 double projectedRadius(const OrientedBox& b, const Vec2& f, const Vec2& l, const Vec2& u) {
   return b.half_length_m * std::abs(f.dot(u)) + b.half_width_m * std::abs(l.dot(u));
@@ -31,10 +29,12 @@ double wrapAngle(double a) {
 }
 
 std::array<Vec2, 4> OrientedBox::corners() const {
-  const Vec2 f = forward(*this) * half_length_m;
+  const Vec2 f = forward() * half_length_m;
   const Vec2 l = Vec2(-std::sin(heading_rad), std::cos(heading_rad)) * half_width_m;
   return {centre + f + l, centre - f + l, centre - f - l, centre + f - l};
 }
+
+Vec2 OrientedBox::forward() const { return {std::cos(heading_rad), std::sin(heading_rad)}; }
 
 OrientedBox OrientedBox::inflated(double margin_m) const {
   OrientedBox b = *this;
@@ -43,12 +43,12 @@ OrientedBox OrientedBox::inflated(double margin_m) const {
   return b;
 }
 
-bool overlaps(const OrientedBox& a, const OrientedBox& b) {
+bool overlaps(const OrientedBox& a, const OrientedBox& b) { return overlaps(a, a.forward(), b, b.forward()); }
+
+bool overlaps(const OrientedBox& a, const Vec2& fa, const OrientedBox& b, const Vec2& fb) {
   // Separating-axis theorem: two convex polygons are disjoint iff their projections are disjoint on one
   // of the edge normals; for two rectangles those are the four box axes. Touching (equal) counts as overlap.
-  const Vec2 fa = forward(a);
   const Vec2 la(-fa.y(), fa.x());
-  const Vec2 fb = forward(b);
   const Vec2 lb(-fb.y(), fb.x());
   const Vec2 c = b.centre - a.centre;
   for (const Vec2* u : {&fa, &la, &fb, &lb}) {

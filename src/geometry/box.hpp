@@ -23,10 +23,15 @@ struct OrientedBox {
   std::array<Vec2, 4> corners() const;
   // The same box grown by `margin_m` on every side.
   OrientedBox inflated(double margin_m) const;
+  // The unit vector along its heading: (cos, sin).
+  Vec2 forward() const;
 };
 
 // True when the two boxes share at least one point (separating-axis test).
 bool overlaps(const OrientedBox& a, const OrientedBox& b);
+// The same with each box's forward() given (the PF kernel tests one particle against several OVs, and every
+// particle against the same OV).
+bool overlaps(const OrientedBox& a, const Vec2& a_forward, const OrientedBox& b, const Vec2& b_forward);
 
 // Euclidean distance between the two boxes [m]; 0 when they overlap.
 double distance(const OrientedBox& a, const OrientedBox& b);

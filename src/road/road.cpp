@@ -837,7 +837,7 @@ Strip Road::paved(double s) const {
   return {strip.right_m - slack, strip.left_m + slack};
 }
 
-Strip Road::pavedOver(double s_from, double s_to) const {
+Strip Road::pavedOverJunctions(double s_from, double s_to) const {
   Strip strip = pavedOverSections(s_from, s_to);
   const double slack = junctionSlack(s_from, s_to);
   return {strip.right_m - slack, strip.left_m + slack};

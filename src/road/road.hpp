@@ -234,6 +234,8 @@ class Road {
   // The least of junctionSlackAt over [s_from, s_to]: the body over that span has that much everywhere.
   double junctionSlack(double s_from, double s_to) const;
   Strip pavedOverSections(double s_from, double s_to) const;
+  // pavedOver where the road has several sections or a junction.
+  Strip pavedOverJunctions(double s_from, double s_to) const;
   // Added helpers. Index of the segment nearest to p (plain point-segment distance) among `count`
   // segments starting at `first` (wrapping on a closed road); squared distance in *dist2.
   int nearestSegment(const Vec2& p, int first, int count, double* dist2) const;
@@ -253,6 +255,14 @@ inline double Road::deltaS(double s_to, double s_from) const { return deltaSOf(s
 
 inline CurvatureGrid Road::curvatureGrid() const {
   return {kappa_grid_.data(), static_cast<int>(kappa_grid_.size()), kappa_ds_, closed_, length_};
+}
+
+// One paved strip all along the road, without junctions: the same as the general case, without its calls (the PF
+// kernel asks for every particle at every step).
+inline Strip Road::pavedOver(double s_from, double s_to) const {
+  if (sections_.size() != 1 || !junctions_.empty()) return pavedOverJunctions(s_from, s_to);
+  const Strip& strip = sections_.front().paved;
+  return {strip.right_m - 0.0, strip.left_m + 0.0};
 }
 
 inline double Road::curvatureAt(double s) const { return curvatureAtOf(s, curvatureGrid()); }

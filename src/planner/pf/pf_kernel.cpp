@@ -77,6 +77,7 @@ void PfKernel::ensureCapacity(int steps, int m) {
   }
   if (near_.size() < static_cast<std::size_t>(m) * lanes_n_) near_.resize(static_cast<std::size_t>(m) * lanes_n_);
   if (static_cast<int>(eq_gap_.size()) < m) eq_gap_.resize(m);
+  if (static_cast<int>(ov_forward_.size()) < m) ov_forward_.resize(m);
 }
 
 void systematicResample(const double* weights, int n, double u0, int* out_indices) {
@@ -551,6 +552,7 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
   lanes_->requirement(q, lanes_n_);
   for (int i = n_; i < lanes_n_; ++i) dist_[i] = kInf;  // the padding never survives
 
+  for (int o = 0; o < m; ++o) ov_forward_[static_cast<std::size_t>(o)] = obstacles.at(k_next, o).forward();
   double min_dist = kInf;
   for (int i = 0; i < n_; ++i) {
     if (w_[i] <= 0.0) {
@@ -570,12 +572,16 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
                     !stopsBeforeLaneEnds(road, body_f, 0.5 * lim.max_decel_mps2, p_.margins.road_m);
     // ... and the box test against each OV near enough.
     if (!violated) {
-      const geometry::OrientedBox body{
-          geometry::Vec2(P[Particles::kX][i] + c.c_off * c2, P[Particles::kY][i] + c.c_off * s2), P[Particles::kPsi][i],
-          c.half_l, c.half_w};
+      const geometry::OrientedBox body =
+          geometry::OrientedBox{geometry::Vec2(P[Particles::kX][i] + c.c_off * c2, P[Particles::kY][i] + c.c_off * s2),
+                                P[Particles::kPsi][i], c.half_l, c.half_w}
+              .inflated(c.obstacle_margin);
+      std::optional<geometry::Vec2> forward;
       for (int o = 0; o < m && !violated; ++o) {
         if (near_[static_cast<std::size_t>(o) * lanes_n_ + i] != 0.0) {
-          violated = geometry::overlaps(body.inflated(c.obstacle_margin), obstacles.at(k_next, o));
+          if (!forward) forward = body.forward();
+          violated =
+              geometry::overlaps(body, *forward, obstacles.at(k_next, o), ov_forward_[static_cast<std::size_t>(o)]);
         }
       }
     }
