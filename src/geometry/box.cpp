@@ -34,15 +34,6 @@ std::array<Vec2, 4> OrientedBox::corners() const {
   return {centre + f + l, centre - f + l, centre - f - l, centre + f - l};
 }
 
-Vec2 OrientedBox::forward() const { return {std::cos(heading_rad), std::sin(heading_rad)}; }
-
-OrientedBox OrientedBox::inflated(double margin_m) const {
-  OrientedBox b = *this;
-  b.half_length_m = std::max(0.0, half_length_m + margin_m);
-  b.half_width_m = std::max(0.0, half_width_m + margin_m);
-  return b;
-}
-
 bool overlaps(const OrientedBox& a, const OrientedBox& b) { return overlaps(a, a.forward(), b, b.forward()); }
 
 bool overlaps(const OrientedBox& a, const Vec2& fa, const OrientedBox& b, const Vec2& fb) {

@@ -1,7 +1,9 @@
 #pragma once
 // Planar geometry shared by the road, the prediction, the planners and the evaluation:
 // oriented rectangles, their corners, overlap (separating axis) and box-to-box distance.
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include <Eigen/Core>
 
@@ -22,9 +24,14 @@ struct OrientedBox {
   // Corners counter-clockwise starting at front-left: FL, RL, RR, FR.
   std::array<Vec2, 4> corners() const;
   // The same box grown by `margin_m` on every side.
-  OrientedBox inflated(double margin_m) const;
+  OrientedBox inflated(double margin_m) const {
+    OrientedBox b = *this;
+    b.half_length_m = std::max(0.0, half_length_m + margin_m);
+    b.half_width_m = std::max(0.0, half_width_m + margin_m);
+    return b;
+  }
   // The unit vector along its heading: (cos, sin).
-  Vec2 forward() const;
+  Vec2 forward() const { return {std::cos(heading_rad), std::sin(heading_rad)}; }
 };
 
 // True when the two boxes share at least one point (separating-axis test).
