@@ -45,9 +45,11 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_definitions(pfdrive_pf_lanes_avx2 PRIVATE EIGEN_DONT_VECTORIZE)
   add_library(pfdrive_pf_lanes_avx512 OBJECT planner/pf/pf_lanes_avx512.cpp)
   target_link_libraries(pfdrive_pf_lanes_avx512 PRIVATE pfdrive_planner_common pfdrive_xsimd_dep)
-  # GCC 12 warns of the undefined vectors in its own AVX-512 headers (_mm512_undefined_pd; GCC bug 105593).
+  # AVX-512F has FMA instructions and clang drops it with -mno-fma: here nothing fuses because of
+  # -ffp-contract=off and xsimd 8's AVX-512 multiply-add, which is x * y + z. GCC 12 warns of the undefined
+  # vectors in its own AVX-512 headers (_mm512_undefined_pd; GCC bug 105593).
   target_compile_options(pfdrive_pf_lanes_avx512 PRIVATE ${PFDRIVE_WARNINGS} -ffp-contract=off
-    -mavx512f -mavx512cd -mavx512dq -mavx512bw -mno-fma -Wno-uninitialized -Wno-maybe-uninitialized)
+    -mavx512f -mavx512cd -mavx512dq -mavx512bw -Wno-uninitialized -Wno-maybe-uninitialized)
   target_compile_definitions(pfdrive_pf_lanes_avx512 PRIVATE EIGEN_DONT_VECTORIZE)
   list(APPEND PFDRIVE_PF_LANES $<TARGET_OBJECTS:pfdrive_pf_lanes_avx512>)
 endif()
