@@ -70,7 +70,16 @@ bool stopsBeforeLaneEnds(const road::Road& road, const BodyFrenet& body, double 
       const double s = body.s_m + along * l * body.cos_rel - across * w * body.sin_rel;
       const double d = body.d_m + along * l * body.sin_rel + across * w * body.cos_rel;
       const int lane = road.laneAt(s, d);
-      if (lane >= 0 && road.laneRunAhead(s, lane) < travel) return false;
+      if (lane < 0) continue;
+      const double run = road.laneRunAhead(s, lane);
+      if (run >= travel) continue;
+      // ... or, braking on its heading, it leaves the lane sideways into a neighbour room_m before the end.
+      const int next = body.sin_rel < 0.0 ? lane - 1 : lane + 1;
+      if (body.sin_rel != 0.0 && body.cos_rel > 0.0 && road.laneExists(s, next)) {
+        const double edge = 0.5 * (road.laneOffset(s, lane) + road.laneOffset(s, next));
+        if (std::abs(d - edge) * body.cos_rel / std::abs(body.sin_rel) + room_m <= run) continue;
+      }
+      return false;
     }
   }
   return true;
@@ -217,15 +226,24 @@ PlanResult fallbackPlan(const Trajectory& committed, const PlanningProblem& prob
   }
   // Brake: towards the nearest lane first, then the others, with a short then a long look-ahead, at full
   // then at half deceleration; the first that is safe, else the one that leaves the road least (full
-  // braking in the nearest lane when none does).
+  // braking in the nearest lane when none does). The others: those that run on at least as far as the
+  // nearest one first (a car braked into a lane that ends can be left waiting at its end for a gap), the
+  // nearer ones first among them.
   result.status = PlanStatus::kFallbackBrake;
   const road::Road& road = *problem.road;
   const road::FrenetPoint f = road.toFrenet(egoBox(problem.start, p.geometry).centre);
   const int nearest = road.nearestLane(f.s, f.d);
-  std::vector<int> lanes = {nearest};
+  const double nearest_run = road.laneRunAhead(f.s, nearest);
+  std::vector<int> lanes;
   for (int l = road.firstLane(f.s); l <= road.lastLane(f.s); ++l) {
     if (l != nearest) lanes.push_back(l);
   }
+  const auto ends_sooner = [&](int l) { return road.laneRunAhead(f.s, l) < nearest_run; };
+  std::stable_sort(lanes.begin(), lanes.end(), [&](int a, int b) {
+    if (ends_sooner(a) != ends_sooner(b)) return ends_sooner(b);
+    return std::abs(a - nearest) < std::abs(b - nearest);
+  });
+  lanes.insert(lanes.begin(), nearest);
   double best_violation = std::numeric_limits<double>::infinity();
   for (int lane : lanes) {
     for (double lookahead_s : {1.0, 2.0}) {

@@ -141,8 +141,10 @@ inline bool bandOnRoad(double lo, double hi, const road::Strip& paved, double ma
 // True when `body` can stop at decel_mps2 with each of its corners room_m short of the end of the lane the
 // corner is in, where that lane ends ahead (a lane drop, an acceleration lane). Keeps a car in an ending
 // lane slow enough to wait for a gap there instead of running out of lane alongside the traffic; a car
-// pulling out at an angle is held by the corners still in the lane (its rear), not by its whole width.
-// Always true on a road of one lane count.
+// pulling out at an angle is held by the corners still in the lane (its rear), not by its whole width, and a
+// corner that its heading takes out of the lane into a neighbouring one room_m before the end (straight on,
+// as it brakes) is out in time: a car almost out of the lane, its rear corner a few cm in it, was held as if
+// it had to stop in the lane. Always true on a road of one lane count.
 bool stopsBeforeLaneEnds(const road::Road& road, const BodyFrenet& body, double decel_mps2, double room_m);
 
 // Where a lane ends, the room a car needs to pull out of it from a standstill (a lane's width sideways at
