@@ -67,8 +67,10 @@ void PlanFollower::cycle(const Observation& obs) {
   // The obstacle sets S_k at t0 + k T_s, from what is seen now (and the accelerations estimated so far).
   const std::vector<prediction::ObstacleState> ovs = withAccelerations(obs);
   const int steps = static_cast<int>(std::lround(schedule_.horizon_s / schedule_.step_s)) + 1;
+  const prediction::EgoLeader ego{planner::egoBox(obs.ego, vehicle_.geometry).centre, obs.ego[model::kVx],
+                                  vehicle_.geometry.length_m, vehicle_.limits.max_decel_mps2};
   const prediction::ObstacleSets sets =
-      prediction::predict(road_, ovs, schedule_.step_s, steps, prediction_, schedule_.compute_s);
+      prediction::predict(road_, ovs, schedule_.step_s, steps, prediction_, schedule_.compute_s, ego);
 
   planner::PlanningProblem problem;
   problem.t0_s = t0;

@@ -96,10 +96,40 @@ void queueBehindLeaders(const road::Road& road, const std::vector<ObstacleState>
   }
 }
 
+// The nearest car behind the ego in the ego's lane stays behind the ego braking at its limit (EgoLeader);
+// queueBehindLeaders then keeps the cars behind it behind it.
+void followEgo(const road::Road& road, const EgoLeader& ego, double dt_s, double t_offset_s,
+               const std::vector<ObstacleState>& obstacles, std::vector<Track>& tracks) {
+  const road::FrenetPoint fe = road.toFrenet(ego.centre);
+  if (road.laneAt(fe.s, fe.d) < 0) return;
+  const int lane = road.nearestLane(fe.s, fe.d);
+  int follower = -1;
+  double behind_m = 0.0;  // centre to centre along the road
+  for (int o = 0; o < static_cast<int>(tracks.size()); ++o) {
+    if (tracks[o].lane != lane || tracks[o].stays) continue;
+    const double ds = road.deltaS(fe.s, tracks[o].f0.s);
+    if (ds > 0.0 && (follower < 0 || ds < behind_m)) {
+      follower = o;
+      behind_m = ds;
+    }
+  }
+  if (follower < 0) return;
+  Track& f = tracks[follower];
+  const double gap_m = std::min(0.5 * (ego.length_m + obstacles[follower].length_m) + kQueueGapM, behind_m);
+  for (std::size_t k = 0; k < f.s.size(); ++k) {
+    const double t = t_offset_s + static_cast<double>(k) * dt_s;
+    const double cap = f.f0.s + behind_m + distanceAt(ego.speed_mps, -ego.decel_mps2, t) - gap_m;
+    if (f.s[k] > cap) {
+      f.s[k] = cap;
+      f.v[k] = std::min(f.v[k], speedAt(ego.speed_mps, -ego.decel_mps2, t));
+    }
+  }
+}
+
 }  // namespace
 
 ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& obstacles, double dt_s, int steps,
-                     const PredictionParams& params, double t_offset_s) {
+                     const PredictionParams& params, double t_offset_s, const std::optional<EgoLeader>& ego) {
   ObstacleSets sets(steps, static_cast<int>(obstacles.size()), dt_s);
   const double tau = params.lateral_time_constant_s;
   std::vector<Track> tracks(static_cast<std::size_t>(sets.count()));
@@ -127,6 +157,7 @@ ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& o
       tr.v[k] = tr.stays ? 0.0 : speedAt(ov.speed_mps, ov.accel_mps2, t);
     }
   }
+  if (ego) followEgo(road, *ego, dt_s, t_offset_s, obstacles, tracks);
   queueBehindLeaders(road, obstacles, tracks);
   for (int o = 0; o < sets.count(); ++o) {
     const ObstacleState& ov = obstacles[o];

@@ -6,9 +6,11 @@
 // lane-keeping lateral model that pulls its offset to the centre of its current lane with a first-order
 // response, d(t) = d_lane + (d0 - d_lane) exp(-t / tau). A car that stands and does not pull away keeps its
 // measured box; a car behind another in its lane stays behind it (no car is predicted through the one it
-// follows); a crawling car's box turns at most a lane change's drift off the road. The predicted footprint at
+// follows), and the car behind the ego in its lane stays behind where the ego would be braking at its
+// limit; a crawling car's box turns at most a lane change's drift off the road. The predicted footprint at
 // step k is an oriented rectangle aligned with the predicted direction of travel. We check the ego at t_k
 // against the boxes at t_k (the planner knows when, not only where).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,17 @@ struct ObstacleState {
 
   // The body box now.
   geometry::OrientedBox box() const { return {centre, heading_rad, 0.5 * length_m, 0.5 * width_m}; }
+};
+
+// The ego as the leader of the car behind it in its lane: SUMO's car following brakes for it, so that car
+// is predicted to stay behind where the ego would be, braking at decel_mps2 from the observation on (at the
+// gap it has now if less than the standstill gap). Without it a car closing in from behind was
+// dead-reckoned through the ego, and every plan that slowed down (for a turn, a yield, a queue) died on it.
+struct EgoLeader {
+  geometry::Vec2 centre = geometry::Vec2::Zero();  // the ego's body centre, world frame [m]
+  double speed_mps = 0.0;
+  double length_m = 4.5;
+  double decel_mps2 = 3.6;  // the ego's braking limit
 };
 
 struct PredictionParams {
@@ -68,6 +81,7 @@ class ObstacleSets {
 // default offset 0, k = 0 is the observed state itself). The OV's speed is kept along its lane: on a
 // curve the reference arc length advances by v dt / (1 - kappa d).
 ObstacleSets predict(const road::Road& road, const std::vector<ObstacleState>& obstacles, double dt_s, int steps,
-                     const PredictionParams& params = {}, double t_offset_s = 0.0);
+                     const PredictionParams& params = {}, double t_offset_s = 0.0,
+                     const std::optional<EgoLeader>& ego = std::nullopt);
 
 }  // namespace pfdrive::prediction

@@ -84,14 +84,14 @@ TEST(Scenarios, DenseTrafficWithSumoLaneChangesIsSafeAndKeepsMoving) {
   const auto m = readMetrics(r);
   EXPECT_GT(m["mean_speed_mps"].get<double>(), 9.0);
   EXPECT_GT(m["min_gap_m"].get<double>(), 0.3);
-  // The traffic is really around the ego: it passed OVs, it had a leader in its lane closer than 25 m,
-  // and the OVs changed lanes by themselves (SUMO's model: fcd.xml shows each OV's lane).
+  // The traffic is really around the ego: it passed OVs, OVs came within 3 m of its body (beside it as
+  // either passed the other), and the OVs changed lanes by themselves (SUMO's model: fcd.xml shows each
+  // OV's lane).
   const std::vector<eval::Event> events = eval::readEventsCsv(r.out_dir / "events.csv");
   const auto passes =
       std::count_if(events.begin(), events.end(), [](const auto& e) { return e.kind == EventKind::kPassed; });
   EXPECT_GE(passes, 2);
-  const std::vector<eval::TraceSample> rows = eval::readTraceSamples(r.out_dir / "trace.csv");
-  EXPECT_TRUE(std::any_of(rows.begin(), rows.end(), [](const auto& s) { return s.lead_gap_m < 25.0; }));
+  EXPECT_LT(m["min_gap_m"].get<double>(), 3.0);
   EXPECT_GE(ovLaneChanges(r), 2);
 }
 

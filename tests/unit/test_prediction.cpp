@@ -205,6 +205,33 @@ TEST_F(Predict, ACarClosingOnAStandingQueueStopsBehindItsLastCar) {
   EXPECT_NEAR(sets.at(20, 3).centre.x(), 135.0, 1e-9);
 }
 
+TEST_F(Predict, TheCarBehindTheEgoInItsLaneStaysBehindTheEgoBrakingAtItsLimit) {
+  // Lane 0 of the bottom straight: the ego's centre at x = 60, 10 m/s, braking at up to 3.6 m/s^2 (at rest at
+  // 60 + 13.89 after 2.78 s). A car at 15 m/s 20 m behind it, another 15 m behind that one, one beside in
+  // lane 1 and one ahead at 5 m/s.
+  const std::vector<ObstacleState> ovs = {
+      ov("follower", Vec2(40.0, -1.75), 0.0, 15.0), ov("second", Vec2(25.0, -1.75), 0.0, 15.0),
+      ov("beside", Vec2(40.0, 1.75), 0.0, 15.0), ov("ahead", Vec2(80.0, -1.75), 0.0, 5.0)};
+  const EgoLeader ego{Vec2(60.0, -1.75), 10.0, 4.5, 3.6};
+  const ObstacleSets sets = predict(road, ovs, 0.25, 21, {}, 0.0, ego);
+  for (int k = 0; k < sets.steps(); ++k) {
+    const double t = 0.25 * k;
+    const double t_move = std::min(t, 10.0 / 3.6);
+    const double ego_x = 60.0 + 10.0 * t_move - 0.5 * 3.6 * t_move * t_move;
+    // 4.5 + 2 m behind, centre to centre; the car behind it stays as far behind it.
+    EXPECT_LE(sets.at(k, 0).centre.x(), ego_x - 6.5 + 1e-6) << "k = " << k;
+    EXPECT_LE(sets.at(k, 1).centre.x(), sets.at(k, 0).centre.x() - 6.5 + 1e-6) << "k = " << k;
+  }
+  EXPECT_NEAR(sets.at(20, 0).centre.x(), 60.0 + 100.0 / 7.2 - 6.5, 1e-6);
+  EXPECT_DOUBLE_EQ(sets.speedAt(20, 0), 0.0);
+  // Before it closes up it drives on at its speed; the cars beside and ahead are not held.
+  EXPECT_NEAR(sets.at(1, 0).centre.x(), 43.75, 1e-9);
+  EXPECT_NEAR(sets.at(20, 2).centre.x(), 115.0, 1e-9);
+  EXPECT_NEAR(sets.at(20, 3).centre.x(), 105.0, 1e-9);
+  // Without the ego it is predicted through it, to 6.5 m behind the car ahead.
+  EXPECT_NEAR(predict(road, ovs, 0.25, 21).at(20, 0).centre.x(), 105.0 - 6.5, 1e-9);
+}
+
 TEST_F(Predict, NoObstacles) {
   const ObstacleSets sets = predict(road, {}, 0.1, 10);
   EXPECT_EQ(sets.count(), 0);
