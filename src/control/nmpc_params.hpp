@@ -37,8 +37,12 @@ struct NmpcParams {
   // clock takes part in any decision, so a run does the same on any machine under any load.
   bool cpu_cap = false;
   double max_cpu_s = 0.01;  // [s], with cpu_cap
-  double tolerance = 1e-4;  // Ipopt tol (unscaled KKT error; constraint violation <= 1e-4 as well)
-  bool warm_start = true;   // shift the previous primal-dual solution into the next solve
+  // Ipopt tol: the KKT error, whose dual part decides (constraint violation and complementarity <= 1e-4
+  // apart from it). At 1e-3 a warm solve after a measured state 2 cm off takes 1.7 Newton iterations on
+  // the traffic jam, against 2.06 at 1e-4, with the same tracking errors (seeds 1-5); the step the second
+  // iteration would take is ~1e-4 in any variable.
+  double tolerance = 1e-3;
+  bool warm_start = true;  // shift the previous primal-dual solution into the next solve
 };
 
 }  // namespace pfdrive::control

@@ -252,7 +252,11 @@ struct NmpcTracker::Impl {
     check(o.SetIntegerValue("max_iter", p.max_iterations), "max_iter");
     // The time limit is kept by TrackingNlp::intermediate_callback.
     check(o.SetNumericValue("max_cpu_time", 1e6), "max_cpu_time");
+    // tol bounds the KKT error, in practice its dual part; the constraints and the complementarity keep
+    // Ipopt's own 1e-4, set here so that a change of tol leaves them.
     check(o.SetNumericValue("tol", p.tolerance), "tol");
+    check(o.SetNumericValue("constr_viol_tol", 1e-4), "constr_viol_tol");
+    check(o.SetNumericValue("compl_inf_tol", 1e-4), "compl_inf_tol");
     // Measured on the lane-change bench (bench_nmpc.cpp): the problem is already well scaled (unit-order
     // weights, SI units), and Ipopt's gradient scaling and MUMPS's own scaling/permutation cost ~20% of a
     // one-iteration solve without changing the iteration counts. Each MUMPS call has a large fixed cost
