@@ -4,3 +4,7 @@ if(BENCH_SOURCES)
   target_link_libraries(pfdrive_bench_kernels PRIVATE pfdrive_core pfdrive_planner pfdrive_control benchmark::benchmark benchmark::benchmark_main)
   target_include_directories(pfdrive_bench_kernels PRIVATE ${PFDRIVE_SOURCE_ROOT}/tests/unit)
 endif()
+# SUMO stepping alone, through libsumo with pfdrive's options: the reference of scripts/scale_bench.sh.
+add_executable(pfdrive_sumo_alone sumo_alone/main.cpp)
+target_link_libraries(pfdrive_sumo_alone PRIVATE pfdrive_sim)
+target_compile_options(pfdrive_sumo_alone PRIVATE ${PFDRIVE_WARNINGS})

@@ -3,7 +3,8 @@
 # N / 100 + 1 edges of 2 km holding N vehicles of SUMO's (one per 100 m of lane, inserted at t = 0 along
 # all but the last edge, which none leaves in the run: the traffic around the ego is the same for every
 # N), with the ego (PF + NMPC) on
-# it, against SUMO stepping the same net and demand alone (the sumo binary, same step). Prints, per N, the
+# it, against SUMO stepping the same net and demand alone (the sumo binary, same step; and through libsumo
+# with pfdrive's SUMO options, bench/sumo_alone, when it was built beside the binary). Prints, per N, the
 # vehicles in the network halfway, and the wall time per simulated second of each.
 # Usage: scripts/scale_bench.sh [PFDRIVE_BINARY] [N...]   (defaults: build/pfdrive, 100 500 2000)
 set -euo pipefail
@@ -17,7 +18,9 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 export SUMO_HOME="${SUMO_HOME:-/usr/share/sumo}"
 
-printf '%8s %14s %18s %22s %18s\n' vehicles "in net at 30s" "sumo alone [s/s]" "sumo + fcd.xml [s/s]" "with ego [s/s]"
+alone="$(dirname "$bin")/bench/pfdrive_sumo_alone"
+printf '%8s %14s %18s %22s %26s %18s\n' vehicles "in net at 30s" "sumo alone [s/s]" "sumo + fcd.xml [s/s]" \
+  "libsumo + fcd.xml [s/s]" "with ego [s/s]"
 for n in "${counts[@]}"; do
   edges=$(( (n + 99) / 100 + 1 ))
   {
@@ -62,6 +65,10 @@ CFG
   # The same with the fcd.xml of every vehicle that a run writes.
   sumo -c "$work/m$n.sumocfg" --no-step-log true --no-warnings true --fcd-output "$work/fcd$n.xml" >/dev/null
   t2=$(date +%s.%N)
+  # SUMO as pfdrive runs it, through libsumo, with the same fcd.xml and no ego.
+  lib=nan
+  [[ -x "$alone" ]] && lib=$("$alone" "$work/m$n.net.xml" "$work/m$n.sumocfg" "$duration" "$work/fcdlib$n.xml")
+  rm -f "$work/fcd$n.xml" "$work/fcdlib$n.xml"
   running=$(python3 -c "
 import xml.etree.ElementTree as ET
 for s in ET.parse('$work/s$n.xml').getroot():
@@ -70,5 +77,6 @@ for s in ET.parse('$work/s$n.xml').getroot():
   "$bin" run --sumocfg "$work/m$n.sumocfg" --ego-route "${route% }" --duration "$duration" \
     --out "$work/run$n" -q >/dev/null 2>&1 || true
   wall=$(python3 -c "import json; print(json.load(open('$work/run$n/timing.json'))['wall_time_s'])" 2>/dev/null || echo nan)
-  python3 -c "print('%8d %14s %18.4f %22.4f %18.4f' % ($n, '$running', ($t1 - $t0) / $duration, ($t2 - $t1) / $duration, float('$wall') / $duration))"
+  rm -f "$work/run$n/fcd.xml"
+  python3 -c "print('%8d %14s %18.4f %22.4f %26.4f %18.4f' % ($n, '$running', ($t1 - $t0) / $duration, ($t2 - $t1) / $duration, float('$lib'), float('$wall') / $duration))"
 done
