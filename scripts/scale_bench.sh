@@ -67,7 +67,9 @@ CFG
   t2=$(date +%s.%N)
   # SUMO as pfdrive runs it, through libsumo, with the same fcd.xml and no ego.
   lib=nan
-  [[ -x "$alone" ]] && lib=$("$alone" "$work/m$n.net.xml" "$work/m$n.sumocfg" "$duration" "$work/fcdlib$n.xml")
+  if [[ -x "$alone" ]]; then
+    lib=$("$alone" "$work/m$n.net.xml" "$work/m$n.sumocfg" "$duration" "$work/fcdlib$n.xml") || lib=nan
+  fi
   rm -f "$work/fcd$n.xml" "$work/fcdlib$n.xml"
   running=$(python3 -c "
 import xml.etree.ElementTree as ET

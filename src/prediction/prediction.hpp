@@ -43,8 +43,8 @@ struct ObstacleState {
 struct EgoLeader {
   geometry::Vec2 centre = geometry::Vec2::Zero();  // the ego's body centre, world frame [m]
   double speed_mps = 0.0;
-  double length_m = 4.5;
-  double decel_mps2 = 3.6;  // the ego's braking limit
+  double length_m = 0.0;    // the ego's length (model::VehicleGeometry)
+  double decel_mps2 = 0.0;  // the ego's braking limit (model::VehicleLimits)
 };
 
 struct PredictionParams {
