@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "common/lanes.hpp"
 #include "model/vehicle_model.hpp"
 #include "prediction/prediction.hpp"
 #include "road/road.hpp"
@@ -152,18 +153,13 @@ class Idm {
         two_sqrt_ab_(2.0 * std::sqrt(p.max_accel_mps2 * p.comfort_decel_mps2)) {}
   double desiredSpeed() const { return p_.desired_speed_mps; }
   // a_max [1 - (v / v0)^delta], a negative v counted as 0 [m/s^2].
-  double freeRoad(double v) const { return freeRoadRatio(std::max(v, 0.0) * inv_v0_); }
+  double freeRoad(double v) const { return freeRoadOf(v); }
   // The same towards a desired speed of its own, v0 > 0 (a curve's, below the model's).
-  double freeRoad(double v, double v0) const { return freeRoadRatio(std::max(v, 0.0) / v0); }
+  double freeRoad(double v, double v0) const { return freeRoadOf(v, v0); }
   // s* [m] behind a leader at lead_speed_mps.
-  double desiredGap(double v, double lead_speed_mps) const {
-    return p_.min_gap_m + std::max(0.0, v * p_.time_headway_s + v * (v - lead_speed_mps) / two_sqrt_ab_);
-  }
+  double desiredGap(double v, double lead_speed_mps) const { return desiredGapOf(v, lead_speed_mps); }
   // One leader's term a_max (s* / gap)^2 [m/s^2] for a desired gap s* and the gap.
-  double interaction(double desired_gap_m, double gap_m) const {
-    const double q = desired_gap_m / std::max(gap_m, 0.1);
-    return p_.max_accel_mps2 * q * q;
-  }
+  double interaction(double desired_gap_m, double gap_m) const { return interactionOf(desired_gap_m, gap_m); }
   // The gap at which it follows a leader at its own speed v in equilibrium, accel(v, gap, v) = 0 [m]; +inf
   // from v0 up.
   double equilibriumGap(double v) const {
@@ -175,14 +171,35 @@ class Idm {
     return freeRoad(v) - interaction(desiredGap(v, lead_speed_mps), gap_m);
   }
 
+  // The same over a double or a SIMD batch of them (common/lanes.hpp), with the same bits over a double.
+  template <typename V>
+  V freeRoadOf(const V& v) const {
+    return freeRoadRatio(pfdrive::lanes::maxV(v, V(0.0)) * inv_v0_);
+  }
+  template <typename V>
+  V freeRoadOf(const V& v, const V& v0) const {
+    return freeRoadRatio(pfdrive::lanes::maxV(v, V(0.0)) / v0);
+  }
+  template <typename V>
+  V desiredGapOf(const V& v, const V& lead_speed_mps) const {
+    return p_.min_gap_m + pfdrive::lanes::maxV(V(0.0), v * p_.time_headway_s + v * (v - lead_speed_mps) / two_sqrt_ab_);
+  }
+  template <typename V>
+  V interactionOf(const V& desired_gap_m, const V& gap_m) const {
+    const V q = desired_gap_m / pfdrive::lanes::maxV(gap_m, V(0.1));
+    return p_.max_accel_mps2 * q * q;
+  }
+
  private:
   IdmParams p_;
   double inv_v0_;       // 1 / v0
   double two_sqrt_ab_;  // 2 sqrt(a_max b)
 
   // a_max [1 - r^delta], r = v / v0.
-  double freeRoadRatio(double r) const {
-    return p_.max_accel_mps2 * (1.0 - (p_.accel_exponent == 4.0 ? (r * r) * (r * r) : std::pow(r, p_.accel_exponent)));
+  template <typename V>
+  V freeRoadRatio(const V& r) const {
+    using std::pow;
+    return p_.max_accel_mps2 * (1.0 - (p_.accel_exponent == 4.0 ? (r * r) * (r * r) : pow(r, V(p_.accel_exponent))));
   }
 };
 

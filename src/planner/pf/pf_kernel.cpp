@@ -61,6 +61,8 @@ PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle, 
     a->resize(static_cast<std::size_t>(lanes_n_));
   }
   for (auto& a : cell_) a.resize(static_cast<std::size_t>(lanes_n_));
+  even_.resize(static_cast<std::size_t>(lanes_n_));
+  for (int i = 0; i < lanes_n_; ++i) even_[static_cast<std::size_t>(i)] = i % 2 == 0 ? 1.0 : 0.0;
   // The padding never survives: weight 0, distance infinite.
   w_.assign(static_cast<std::size_t>(lanes_n_), 0.0);
   dist_.assign(static_cast<std::size_t>(lanes_n_), kInf);
@@ -278,7 +280,6 @@ void PfKernel::initialise(const PfCallInput& in, const CallContext& c, FastNoise
 void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const road::Road& road,
                        const ObstacleFrenet& of, int m, FastNoise& noise) {
   Particles& P = particles_;
-  const model::VehicleLimits& lim = vehicle_.limits;
   const Idm& idm = c.idm;
   const int k_now = std::min(in.k0 + k, of.steps - 1);
   // The gap at which the IDM follows each OV in equilibrium: the OV's alone, the same for every particle.
@@ -314,72 +315,82 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
       lookahead = std::min(lookahead, kSteerBackLookaheadM);
       kappa_ahead = std::abs(road.curvatureAtOffset(fs + lookahead, c.d_target));
     }
-    // Longitudinal feedback: the IDM of common/lane_following.hpp towards v_target.
-    double a_fb;
-    // The speed its gap allows behind a leader in the target lane: v_lead + (gap - s_e(v_lead)) / headway, at
-    // least v_lead, where s_e is the gap at which the IDM below follows that leader in equilibrium. Above
-    // it the speed requirement of the weights counts the excess against the particle (weigh()).
-    double v_allowed = in.v_target_mps;
-    if (in.mode == Mode::kStop) {
-      a_fb = -std::min(lim.max_decel_mps2, std::max(p_.speed_gain_1_s * v, 0.5 * v));
-    } else {
-      // The IDM behind every OV that leads the particle in the target lane, towards v_target or the
-      // curve's comfortable speed at the look-ahead point. While changing lanes an OV that leads it only
-      // in its own strip counts at close range (no headway): the particle is meant to steer round it, and
-      // eq. (16) removes those that cannot.
-      const double kappa = kappa_ahead;
-      double a = kappa * c.v_free * c.v_free > c.curve_lat_accel ? idm.freeRoad(v, std::sqrt(c.curve_lat_accel / kappa))
-                                                                 : idm.freeRoad(v);
-      if (c.tight_ahead) {
-        const int j =
-            std::clamp(static_cast<int>((road.deltaS(fs, c.f0.s) + kCapPreviewS * v) / kCapStepM), 0, c.n_cap - 1);
-        const double v_cap = curve_cap_[static_cast<std::size_t>(j)];
-        if (v_cap < c.v_free) a = std::min(a, idm.freeRoad(v, std::max(v_cap, 0.1)));
-      }
-      const LateralStrip own_strip = bodyStrip(fd, c.half_w, kOwnStripSlackM);
-      for (int o = 0; o < m; ++o) {
-        const std::size_t oi = static_cast<std::size_t>(k_now) * m + o;
-        const RoadBox ov = of.box(k_now, o);
-        const bool in_target = c.target_strip.reaches(ov.d_m, ov.half_width_m);
-        const std::optional<Lead> lead = leads(road, fs, c.half_l, in_target ? c.target_strip : own_strip, ov);
-        if (!lead) continue;
-        if (c.forced && in_target && lead->gap_m < 0.0 && i % 2 == 0) continue;
-        const bool close_only = c.changing && !in_target;
-        const double s_star = close_only ? 2.0 : idm.desiredGap(v, of.speed[oi]);
-        a -= idm.interaction(s_star, lead->gap_m);
-        if (in_target && p_.safety_headway_s > 0.0) {
-          const double v_lead = std::max(of.speed[oi], 0.0);
-          const double room = std::max(lead->gap_m - eq_gap_[o], 0.0);
-          v_allowed = std::min(v_allowed, v_lead + room / p_.safety_headway_s);
-        }
-      }
-      // Short of a lane's end by the room to pull out of the lane from a standstill: braking at what it takes
-      // to stop there once that is more than kLaneEndBrakeMps2. Not the IDM's braking behind a standing car,
-      // which begins far earlier (its desired gap) and takes most of an acceleration lane from the merge.
-      // A particle still pulling out of its ending lane brakes for that lane's very end instead.
-      double gap = std::isfinite(c.target_end_s) ? road.deltaS(c.target_end_s, fs) - c.half_l - kLaneEndRoomM : kInf;
-      if (c.start_lane != in.target_lane && std::isfinite(c.start_end_s) && c.start_strip.reaches(fd, c.half_w)) {
-        gap = std::min(gap, road.deltaS(c.start_end_s, fs) - c.half_l - p_.margins.road_m);
-      }
-      if (std::isfinite(gap)) {
-        const double needed = gap > 0.1 ? v * v / (2.0 * gap) : lim.max_decel_mps2;
-        if (needed > kLaneEndBrakeMps2) a = std::min(a, -needed);
-      }
-      a_fb = a;
-    }
-    a_fb_[i] = a_fb;
     lookahead_[i] = lookahead;
+    kappa_ahead_[i] = kappa_ahead;
     // Its heading against the road's (tangent (ny, -nx)): sin(psi - theta).
     const double sin_rel =
         P[Particles::kSinPsi][i] * P[Particles::kNy][i] + P[Particles::kCosPsi][i] * P[Particles::kNx][i];
     const bool standing_askew =
         v < kStandingMps && (road.junctionSlackAt(fs) > 0.0 || std::abs(sin_rel) > kSteerFirstSinRel);
     steer_first_[i] = leaving_ending_lane || steering_back || standing_askew ? 1.0 : 0.0;
-    v_allowed_[i] = v_allowed;
     innov_accel_[i] = noise.normal();
     innov_steer_[i] = noise.normal();
   }
+  follow(in, c, k_now, road, of, m);
   proposeLanes(in, c, road);
+}
+
+void PfKernel::follow(const PfCallInput& in, const CallContext& c, int k_now, const road::Road& road,
+                      const ObstacleFrenet& of, int m) {
+  const Particles& P = particles_;
+  const model::VehicleLimits& lim = vehicle_.limits;
+  const std::size_t row = static_cast<std::size_t>(k_now) * m;
+  lanes::FollowLanes a{};
+  a.v = P[Particles::kV];
+  a.s = P[Particles::kS];
+  a.d = P[Particles::kD];
+  a.kappa_ahead = kappa_ahead_.data();
+  a.even = even_.data();
+  a.a_fb = a_fb_.data();
+  a.v_allowed = v_allowed_.data();
+  a.ov_s = of.s.data() + row;
+  a.ov_d = of.d.data() + row;
+  a.ov_half_length = of.half_length.data() + row;
+  a.ov_half_width = of.half_width.data() + row;
+  a.ov_speed = of.speed.data() + row;
+  a.eq_gap = eq_gap_.data();
+  a.m = m;
+  a.idm = &c.idm;
+  // Mode S brakes at speed_gain v, at least v / 2 (1/s), up to the braking limit.
+  a.stop_mode = in.mode == Mode::kStop;
+  a.max_decel = lim.max_decel_mps2;
+  a.speed_gain = p_.speed_gain_1_s;
+  // Else the IDM behind every OV that leads the particle in the target lane, towards v_target or the curve's
+  // comfortable speed at the look-ahead point. While changing lanes an OV that leads it only in its own strip
+  // counts at close range (no headway): the particle is meant to steer round it, and eq. (16) removes those that
+  // cannot. The speed its gap allows behind a leader in the target lane is v_lead + (gap - s_e(v_lead)) /
+  // headway, at least v_lead, where s_e is the gap at which the IDM follows that leader in equilibrium. Above it
+  // the speed requirement of the weights counts the excess against the particle (weigh()).
+  a.v_target = in.v_target_mps;
+  a.v_free = c.v_free;
+  a.curve_lat_accel = c.curve_lat_accel;
+  a.tight_ahead = c.tight_ahead;
+  a.curve_cap = curve_cap_.data();
+  a.n_cap = c.n_cap;
+  a.s_root = c.f0.s;
+  a.cap_preview_s = kCapPreviewS;
+  a.cap_step = kCapStepM;
+  a.half_l = c.half_l;
+  a.half_w = c.half_w;
+  a.own_slack = kOwnStripSlackM;
+  a.target_strip = c.target_strip;
+  a.forced = c.forced;
+  a.changing = c.changing;
+  a.headway = p_.safety_headway_s;
+  // Short of a lane's end by the room to pull out of the lane from a standstill: braking at what it takes to stop
+  // there once that is more than kLaneEndBrakeMps2. Not the IDM's braking behind a standing car, which begins far
+  // earlier (its desired gap) and takes most of an acceleration lane from the merge. A particle still pulling out
+  // of its ending lane brakes for that lane's very end instead.
+  a.target_end_s = c.target_end_s;
+  a.start_end_active = c.start_lane != in.target_lane && std::isfinite(c.start_end_s);
+  a.start_end_s = c.start_end_s;
+  a.start_strip = c.start_strip;
+  a.lane_end_room = kLaneEndRoomM;
+  a.road_margin = p_.margins.road_m;
+  a.lane_end_brake = kLaneEndBrakeMps2;
+  a.closed = road.closed();
+  a.length = road.length();
+  lanes_->follow(a, lanes_n_);
 }
 
 void PfKernel::proposeLanes(const PfCallInput& in, const CallContext& c, const road::Road& road) {

@@ -104,9 +104,9 @@ class PfKernel {
   // Per step, not resampled: the input each particle applies and the speed its leader allows (from the
   // proposal), its weight, and its requirement distance.
   std::vector<double> ua_, udd_, v_allowed_, w_, dist_;
-  // The proposal's scalar pass to its data-parallel one: the longitudinal feedback, the look-ahead, the target
-  // lane's curvature, whether the particle steers before it rolls, the noise innovations. The model step's to
-  // the Frenet pass: the body centre.
+  // The proposal's scalar pass to its data-parallel ones: the look-ahead, the target lane's curvature there,
+  // whether the particle steers before it rolls, the noise innovations; the car following's to the rest: the
+  // longitudinal feedback. The model step's to the Frenet pass: the body centre.
   std::vector<double> a_fb_, lookahead_, kappa_ahead_, steer_first_, innov_accel_, innov_steer_, body_x_, body_y_;
   // The body's pass to eq. (16)'s scalar one (pf_lanes.hpp, BodyLanes).
   std::vector<double> cos_rel_, sin_rel_, extent_, v_lat_, band_lo_, band_hi_;
@@ -120,6 +120,7 @@ class PfKernel {
   std::vector<double> eq_gap_;              // per step and OV: Idm::equilibriumGap behind it
   std::vector<geometry::Vec2> ov_forward_;  // per step and OV: its box's forward()
   std::vector<double> curve_cap_;           // per call: the speed cap of tight curves ahead, every kCapStepM
+  std::vector<double> even_;                // 1 for the even particles, 0 for the odd ones
 
   std::size_t idx(int k, int i) const { return static_cast<std::size_t>(k) * lanes_n_ + i; }
   void ensureCapacity(int steps, int m);
@@ -132,7 +133,9 @@ class PfKernel {
                int m, FastNoise& noise);
   // Eq. (1): the model step, the heading's cos and sin, the histories, the body centre's road frame.
   void propagate(const CallContext& c, int k, const road::Road& road);
-  // The proposal's arithmetic after its scalar pass (pf_lanes.hpp).
+  // The proposal's car following at step k_now of the OVs, and its arithmetic after that (pf_lanes.hpp).
+  void follow(const PfCallInput& in, const CallContext& c, int k_now, const road::Road& road, const ObstacleFrenet& of,
+              int m);
   void proposeLanes(const PfCallInput& in, const CallContext& c, const road::Road& road);
   // Eqs. (15)-(16): the requirement distance of each live particle, zero weight on violation; returns the
   // smallest distance (infinite when none is left).

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "model/vehicle_model.hpp"
+#include "planner/common/lane_following.hpp"
 #include "road/road_lanes.hpp"
 
 namespace pfdrive::planner {
@@ -62,6 +63,53 @@ struct ProposeLanes {
   bool stop_mode;
   double dt;
   model::VehicleLimits limits;
+};
+
+// The proposal's longitudinal feedback (PfKernel::propose): the IDM towards v_target, or the comfortable speed of
+// the curve at the look-ahead point and of the tight curves ahead, behind every OV that leads the particle in the
+// target lane (in its own strip, at close range, while it changes lanes), braking for the end of its lane; and
+// the speed its gap to the leaders in the target lane allows. Mode S brakes.
+struct FollowLanes {
+  // Per particle, read.
+  const double* v;
+  const double* s;
+  const double* d;
+  const double* kappa_ahead;  // |kappa| of the target lane at the look-ahead point
+  const double* even;         // 1 for the even particles: where the change is forced they aim in front of an OV
+  // Per particle, written.
+  double* a_fb;
+  double* v_allowed;
+  // The OVs at the step (ObstacleFrenet's row) and the IDM's equilibrium gap behind each.
+  const double* ov_s;
+  const double* ov_d;
+  const double* ov_half_length;
+  const double* ov_half_width;
+  const double* ov_speed;
+  const double* eq_gap;
+  int m;
+  const Idm* idm;
+  bool stop_mode;
+  double max_decel, speed_gain;
+  double v_target, v_free, curve_lat_accel;
+  // The tight curves' cap: every cap_step along the road from s_root, read cap_preview_s ahead.
+  bool tight_ahead;
+  const double* curve_cap;
+  int n_cap;
+  double s_root, cap_preview_s, cap_step;
+  double half_l, half_w, own_slack;  // own_slack: the particle's own strip is its body widened by this
+  LateralStrip target_strip;
+  bool forced, changing;
+  double headway;
+  // The target lane's end (infinite where it runs on), and the start lane's where a particle still reaches
+  // into it (start_end_active): the car following stops lane_end_room, resp. road_margin, short of it, braking
+  // once that takes more than lane_end_brake.
+  double target_end_s;
+  bool start_end_active;
+  double start_end_s;
+  LateralStrip start_strip;
+  double lane_end_room, road_margin, lane_end_brake;
+  bool closed;
+  double length;
 };
 
 // Before the proposal's scalar pass: the look-ahead of the open road (lookahead_min + lookahead_time v) and the
@@ -168,6 +216,7 @@ struct LaneKernels {
   const char* isa;
   int width;
   void (*preview)(const PreviewLanes&, int lanes);
+  void (*follow)(const FollowLanes&, int lanes);
   void (*propose)(const ProposeLanes&, int lanes);
   void (*propagate)(const PropagateLanes&, int lanes);
   void (*frenet)(const FrenetLanes&, int lanes);

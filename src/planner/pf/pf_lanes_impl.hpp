@@ -62,6 +62,75 @@ void previewLanes(const PreviewLanes& a, int lanes) {
 }
 
 template <typename V>
+void followLanes(const FollowLanes& a, int lanes) {
+  using pfdrive::lanes::maxV;
+  using pfdrive::lanes::minV;
+  using pfdrive::lanes::negV;
+  using pfdrive::lanes::select;
+  using std::sqrt;
+  using Io = pfdrive::lanes::Io<V>;
+  using Index = pfdrive::lanes::GridIndex<V>;
+  using M = decltype(V(0.0) < V(0.0));
+  const V zero(0.0);
+  const V inf(std::numeric_limits<double>::infinity());
+  const Idm& idm = *a.idm;
+  for (int i = 0; i < lanes; i += Io::width) {
+    const V v = Io::load(a.v + i);
+    const V fs = Io::load(a.s + i);
+    const V fd = Io::load(a.d + i);
+    V v_allowed(a.v_target);
+    V acc;
+    if (a.stop_mode) {
+      acc = negV(minV(V(a.max_decel), maxV(a.speed_gain * v, 0.5 * v)));
+    } else {
+      const V kappa = Io::load(a.kappa_ahead + i);
+      acc = select(kappa * a.v_free * a.v_free > V(a.curve_lat_accel),
+                   idm.freeRoadOf<V>(v, sqrt(a.curve_lat_accel / kappa)), idm.freeRoadOf<V>(v));
+      if (a.tight_ahead) {
+        const V x = (road::deltaSOf(fs, V(a.s_root), a.closed, a.length) + a.cap_preview_s * v) / a.cap_step;
+        const V v_cap = Index::gather(a.curve_cap, Index::split(x, a.n_cap - 1).second);
+        acc = select(v_cap < V(a.v_free), minV(acc, idm.freeRoadOf<V>(v, maxV(v_cap, V(0.1)))), acc);
+      }
+      const V own_lo = fd - a.half_w - a.own_slack;
+      const V own_hi = fd + a.half_w + a.own_slack;
+      const M even = Io::load(a.even + i) != zero;
+      for (int o = 0; o < a.m; ++o) {
+        // planner::leads: the OV reaches into the target lane's strip, else the particle's own, and is ahead.
+        const bool in_target = a.target_strip.reaches(a.ov_d[o], a.ov_half_width[o]);
+        const M reach =
+            in_target ? M(true)
+                      : (V(a.ov_d[o] + a.ov_half_width[o]) >= own_lo) & (V(a.ov_d[o] - a.ov_half_width[o]) <= own_hi);
+        const V ahead = road::deltaSOf(V(a.ov_s[o]), fs, a.closed, a.length);
+        const V gap = ahead - a.half_l - a.ov_half_length[o];
+        M lead = reach & (ahead > zero);
+        if (a.forced && in_target) lead = lead & !((gap < zero) & even);
+        const V s_star = a.changing && !in_target ? V(2.0) : idm.desiredGapOf<V>(v, V(a.ov_speed[o]));
+        acc = select(lead, acc - idm.interactionOf<V>(s_star, gap), acc);
+        if (in_target && a.headway > 0.0) {
+          const double v_lead = std::max(a.ov_speed[o], 0.0);
+          const V room = maxV(gap - a.eq_gap[o], zero);
+          v_allowed = select(lead, minV(v_allowed, v_lead + room / a.headway), v_allowed);
+        }
+      }
+      // Short of the lane's end: braking at what it takes to stop there once that is more than lane_end_brake.
+      V gap = std::isfinite(a.target_end_s)
+                  ? road::deltaSOf(V(a.target_end_s), fs, a.closed, a.length) - a.half_l - a.lane_end_room
+                  : inf;
+      if (a.start_end_active) {
+        const M in_start = (fd + a.half_w >= V(a.start_strip.lo_m)) & (fd - a.half_w <= V(a.start_strip.hi_m));
+        gap =
+            select(in_start,
+                   minV(gap, road::deltaSOf(V(a.start_end_s), fs, a.closed, a.length) - a.half_l - a.road_margin), gap);
+      }
+      const V needed = select(gap > V(0.1), v * v / (2.0 * gap), V(a.max_decel));
+      acc = select(((gap - gap) == zero) & (needed > V(a.lane_end_brake)), minV(acc, negV(needed)), acc);
+    }
+    Io::store(a.a_fb + i, acc);
+    Io::store(a.v_allowed + i, v_allowed);
+  }
+}
+
+template <typename V>
 void bodyLanes(const BodyLanes& a, int lanes) {
   using Io = pfdrive::lanes::Io<V>;
   for (int i = 0; i < lanes; i += Io::width) {
@@ -243,6 +312,7 @@ LaneKernels makeLaneKernels(const char* isa) {
   return {isa,
           pfdrive::lanes::Io<V>::width,
           &previewLanes<V>,
+          &followLanes<V>,
           &proposeLanes<V>,
           &propagateLanes<V>,
           &frenetLanes<V>,
