@@ -62,6 +62,7 @@ PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle, 
   }
   for (auto& a : cell_) a.resize(static_cast<std::size_t>(lanes_n_));
   even_.resize(static_cast<std::size_t>(lanes_n_));
+  clear_.resize(static_cast<std::size_t>(lanes_n_));
   for (int i = 0; i < lanes_n_; ++i) even_[static_cast<std::size_t>(i)] = i % 2 == 0 ? 1.0 : 0.0;
   // The padding never survives: weight 0, distance infinite.
   w_.assign(static_cast<std::size_t>(lanes_n_), 0.0);
@@ -79,7 +80,7 @@ void PfKernel::ensureCapacity(int steps, int m) {
   }
   if (near_.size() < static_cast<std::size_t>(m) * lanes_n_) near_.resize(static_cast<std::size_t>(m) * lanes_n_);
   if (static_cast<int>(eq_gap_.size()) < m) eq_gap_.resize(m);
-  if (static_cast<int>(ov_forward_.size()) < m) ov_forward_.resize(m);
+  if (ov_box_.size() < 6 * static_cast<std::size_t>(m)) ov_box_.resize(6 * static_cast<std::size_t>(m));
 }
 
 void systematicResample(const double* weights, int n, double u0, int* out_indices) {
@@ -563,43 +564,73 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
   lanes_->requirement(q, lanes_n_);
   for (int i = n_; i < lanes_n_; ++i) dist_[i] = kInf;  // the padding never survives
 
-  for (int o = 0; o < m; ++o) ov_forward_[static_cast<std::size_t>(o)] = obstacles.at(k_next, o).forward();
+  // ... the body's box against the box of every OV near enough, and the lane-entry rule (common/lane_entry.hpp): no
+  // move into the band of an OV ahead that could brake harder than the ego can stop behind it, nor of one behind
+  // that would have no room to stop.
+  for (int o = 0; o < m; ++o) {
+    const geometry::OrientedBox box = obstacles.at(k_next, o);
+    const geometry::Vec2 forward = box.forward();
+    const double row_o[6] = {box.centre.x(), box.centre.y(),    forward.x(),
+                             forward.y(),    box.half_length_m, box.half_width_m};
+    for (int f = 0; f < 6; ++f) ov_box_[static_cast<std::size_t>(f) * m + o] = row_o[f];
+  }
+  const geometry::OrientedBox grown = geometry::OrientedBox{{}, 0.0, c.half_l, c.half_w}.inflated(c.obstacle_margin);
+  const LaneEntryRule& rule = p_.lane_entry;
+  const std::size_t kk = static_cast<std::size_t>(std::clamp(k_next, 0, std::max(of.steps - 1, 0))) * m;
+  const std::size_t kb =
+      static_cast<std::size_t>(std::clamp(k_next - std::max(0, c.k_commit), 0, std::max(of.steps - 1, 0))) * m;
+  lanes::ClearLanes x{};
+  x.x = P[Particles::kX];
+  x.y = P[Particles::kY];
+  x.cos_psi = P[Particles::kCosPsi];
+  x.sin_psi = P[Particles::kSinPsi];
+  x.s = P[Particles::kS];
+  x.d = P[Particles::kD];
+  x.extent = extent_.data();
+  x.v = P[Particles::kV];
+  x.near = near_.data();
+  x.clear = clear_.data();
+  x.ov_cx = ov_box_.data();
+  x.ov_cy = ov_box_.data() + m;
+  x.ov_fx = ov_box_.data() + 2 * m;
+  x.ov_fy = ov_box_.data() + 3 * m;
+  x.ov_half_length = ov_box_.data() + 4 * m;
+  x.ov_half_width = ov_box_.data() + 5 * m;
+  x.m = m;
+  x.c_off = c.c_off;
+  x.box_half_l = grown.half_length_m;
+  x.box_half_w = grown.half_width_m;
+  x.entry_rule = rule.enabled && of.steps > 0 && m > 0;
+  if (x.entry_rule) {
+    x.entry = {of.s.data() + kk,     of.d.data() + kk, of.half_length.data() + kk, of.half_width.data() + kk,
+               of.speed.data() + kk, of.s.data() + kb, of.speed.data() + kb,       m};
+  }
+  x.start_band = c.start_band;
+  x.half_l = c.half_l;
+  x.ego_decel = lim.max_decel_mps2;
+  x.entry_margin = p_.margins.obstacle_m;
+  x.rule = rule;
+  x.closed = road.closed();
+  x.length = road.length();
+  lanes_->clear(x, lanes_n_);
+
   double min_dist = kInf;
   for (int i = 0; i < n_; ++i) {
     if (w_[i] <= 0.0) {
       dist_[i] = kInf;
       continue;
     }
-    const double v = P[Particles::kV][i];
     const double fs = P[Particles::kS][i];
-    const double fd = P[Particles::kD][i];
-    const double c2 = P[Particles::kCosPsi][i];
-    const double s2 = P[Particles::kSinPsi][i];
-    const BodyFrenet body_f{fs, fd, extent_[i], c.half_l, v, v_lat_[i], c.half_w, cos_rel_[i], sin_rel_[i]};
     // The band it covers on the road (lateralMotionRecoverable), and a body in a lane that ends ahead must still
     // be able to stop before the end at half the braking limit.
-    bool violated = !bandOnRoad(band_lo_[i], band_hi_[i], road.pavedOver(fs - c.half_l, fs + c.half_l),
-                                p_.margins.road_m, c.road_tolerance) ||
-                    !stopsBeforeLaneEnds(road, body_f, 0.5 * lim.max_decel_mps2, p_.margins.road_m);
-    // ... and the box test against each OV near enough.
-    if (!violated) {
-      const geometry::OrientedBox body =
-          geometry::OrientedBox{geometry::Vec2(P[Particles::kX][i] + c.c_off * c2, P[Particles::kY][i] + c.c_off * s2),
-                                P[Particles::kPsi][i], c.half_l, c.half_w}
-              .inflated(c.obstacle_margin);
-      std::optional<geometry::Vec2> forward;
-      for (int o = 0; o < m && !violated; ++o) {
-        if (near_[static_cast<std::size_t>(o) * lanes_n_ + i] != 0.0) {
-          if (!forward) forward = body.forward();
-          violated =
-              geometry::overlaps(body, *forward, obstacles.at(k_next, o), ov_forward_[static_cast<std::size_t>(o)]);
-        }
-      }
-    }
-    // ... and the lane-entry rule (common/lane_entry.hpp): no move into the band of an OV ahead that could
-    // brake harder than the ego can stop behind it, nor of one behind that would have no room to stop.
-    violated = violated || !laneEntryClear(road, of, k_next, c.k_commit, body_f, c.start_band, lim.max_decel_mps2,
-                                           p_.margins.obstacle_m, p_.lane_entry);
+    const bool violated =
+        clear_[i] == 0.0 ||
+        !bandOnRoad(band_lo_[i], band_hi_[i], road.pavedOver(fs - c.half_l, fs + c.half_l), p_.margins.road_m,
+                    c.road_tolerance) ||
+        (!road.uniform() && !stopsBeforeLaneEnds(road,
+                                                 {fs, P[Particles::kD][i], extent_[i], c.half_l, P[Particles::kV][i],
+                                                  v_lat_[i], c.half_w, cos_rel_[i], sin_rel_[i]},
+                                                 0.5 * lim.max_decel_mps2, p_.margins.road_m));
     if (violated) {
       w_[i] = 0.0;
       dist_[i] = kInf;

@@ -116,11 +116,12 @@ class PfKernel {
   std::vector<double> hx_, hy_, ha_, hdd_;
   std::vector<int> anc_;
   std::vector<int> scratch_idx_;
-  std::vector<double> near_;                // [o * lanes + i]: OV o near enough to particle i for the box test
-  std::vector<double> eq_gap_;              // per step and OV: Idm::equilibriumGap behind it
-  std::vector<geometry::Vec2> ov_forward_;  // per step and OV: its box's forward()
-  std::vector<double> curve_cap_;           // per call: the speed cap of tight curves ahead, every kCapStepM
-  std::vector<double> even_;                // 1 for the even particles, 0 for the odd ones
+  std::vector<double> near_;       // [o * lanes + i]: OV o near enough to particle i for the box test
+  std::vector<double> eq_gap_;     // per step and OV: Idm::equilibriumGap behind it
+  std::vector<double> ov_box_;     // per step: the OV boxes' centre, forward(), half extents [f * m + o]
+  std::vector<double> clear_;      // per step and particle: 1 where eq. (16) finds it clear of the OVs
+  std::vector<double> curve_cap_;  // per call: the speed cap of tight curves ahead, every kCapStepM
+  std::vector<double> even_;       // 1 for the even particles, 0 for the odd ones
 
   std::size_t idx(int k, int i) const { return static_cast<std::size_t>(k) * lanes_n_ + i; }
   void ensureCapacity(int steps, int m);

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "model/vehicle_model.hpp"
+#include "planner/common/lane_entry.hpp"
 #include "planner/common/lane_following.hpp"
 #include "road/road_lanes.hpp"
 
@@ -205,6 +206,42 @@ struct RequirementLanes {
   double near_s, near_d;  // |ds| and |dd| below these: the box test
 };
 
+// Eq. (16)'s tests against the OVs for every particle: its body's box (grown by the margin) against the box of
+// every OV near enough (near[o * lanes + i], RequirementLanes), and the lane-entry rule (common/lane_entry.hpp).
+struct ClearLanes {
+  // Per particle, read: the rear axle, the heading's cos and sin, the body centre's road frame and half extent
+  // across the road, the speed.
+  const double* x;
+  const double* y;
+  const double* cos_psi;
+  const double* sin_psi;
+  const double* s;
+  const double* d;
+  const double* extent;
+  const double* v;
+  const double* near;
+  // Per particle, written: 1 where the body is clear of every OV, else 0.
+  double* clear;
+  // The OV boxes at the step: centre, unit forward vector, half length and width.
+  const double* ov_cx;
+  const double* ov_cy;
+  const double* ov_fx;
+  const double* ov_fy;
+  const double* ov_half_length;
+  const double* ov_half_width;
+  int m;
+  double c_off;                   // rear axle to body centre [m]
+  double box_half_l, box_half_w;  // the body's box, grown by the margin
+  // The lane-entry rule, where it is on and there are OVs (entry_rule).
+  bool entry_rule;
+  LaneEntryOvs entry;
+  LateralStrip start_band;
+  double half_l, ego_decel, entry_margin;
+  LaneEntryRule rule;
+  bool closed;
+  double length;
+};
+
 // Eq. (15): w <- w exp(-(dist - min_dist) / 2), and 0 where dist is infinite.
 struct ReweighLanes {
   double* w;
@@ -222,6 +259,7 @@ struct LaneKernels {
   void (*frenet)(const FrenetLanes&, int lanes);
   void (*body)(const BodyLanes&, int lanes);
   void (*requirement)(const RequirementLanes&, int lanes);
+  void (*clear)(const ClearLanes&, int lanes);
   void (*reweigh)(const ReweighLanes&, int lanes);
 };
 
