@@ -23,12 +23,12 @@ namespace pfdrive::road {
 
 namespace {
 
-constexpr double kMinSegment = 1e-6;        // points closer than this are merged [m]
-constexpr int kHintWindow = 8;              // segments searched either side of a hint
-constexpr double kHintFarSq = 10.0 * 10.0;  // hinted result farther than 10 m: search globally [m^2]
-constexpr int kMaxCellWalk = 8;             // neighbour steps from the nearest segment to the cell holding p
-constexpr double kCurvatureWindow = 5.0;    // s window the curvature is averaged over [m]
-constexpr double kCurvatureGrid = 0.5;      // spacing of the curvature samples [m]
+constexpr double kMinSegment = 1e-6;           // points closer than this are merged [m]
+constexpr int kHintWindow = 8;                 // segments searched either side of a hint
+constexpr double kHintFarSq = kCellHintFarSq;  // hinted result farther than 10 m: search globally [m^2]
+constexpr int kMaxCellWalk = 8;                // neighbour steps from the nearest segment to the cell holding p
+constexpr double kCurvatureWindow = 5.0;       // s window the curvature is averaged over [m]
+constexpr double kCurvatureGrid = 0.5;         // spacing of the curvature samples [m]
 
 double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
 Vec2 leftOf(const Vec2& u) { return {-u.y(), u.x()}; }
@@ -379,6 +379,20 @@ Road::Road(std::vector<EdgeShape> edges, bool closed) : edges_(std::move(edges))
     junctions_.emplace_back(toFrenet(before.back()).s, toFrenet(after.front()).s);
   }
   buildJunctionBins();
+  buildCellTable();
+}
+
+void Road::buildCellTable() {
+  const std::size_t n = ref_.size();
+  cell_table_.assign(static_cast<std::size_t>(CellTable::kFieldCount) * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Segment& g = ref_[i];
+    const CellFrame f = cellFrame(static_cast<int>(i));
+    const double row[CellTable::kFieldCount] = {f.ax,     f.ay,     f.ex,      f.ey,     f.nax,   f.nay,
+                                                f.dnx,    f.dny,    f.s0,      f.len,    g.b.x(), g.b.y(),
+                                                g.nb.x(), g.nb.y(), g.dir.x(), g.dir.y()};
+    for (int k = 0; k < CellTable::kFieldCount; ++k) cell_table_[static_cast<std::size_t>(k) * n + i] = row[k];
+  }
 }
 
 void Road::lineUpLanes() {

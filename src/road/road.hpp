@@ -96,6 +96,10 @@ class Road {
   int cellOf(const Vec2& p, int* hint) const;
   using CellFrame = CellFrameOf<double>;
   CellFrame cellFrame(int i) const;
+  // (s, d) of p in the frame of segment i: toFrenet once cellOf has found i.
+  FrenetPoint solveInCell(const Vec2& p, int i) const;
+  // Every segment's cellFrame and what cellOf tests of it, field by field; cellHoldsNear is that test.
+  CellTable cellTable() const { return {cell_table_.data(), static_cast<int>(ref_.size())}; }
   // Inverse of toFrenet: the point at (s, d) and the heading of the reference line there. The heading
   // is continuous in s: the mean of the two segment headings at a vertex, interpolated in between.
   Pose toWorld(double s, double d) const;
@@ -213,6 +217,7 @@ class Road {
   int lane_count_ = 0;
   int ref_lane_ = 0;  // the road lane the reference line follows
   double length_ = 0.0;
+  std::vector<double> cell_table_;  // cellTable()'s fields
   std::vector<double> kappa_grid_;  // added: smoothed curvature sampled every kappa_ds_ of s [1/m]
   double kappa_ds_ = 1.0;
 
@@ -226,6 +231,7 @@ class Road {
   void buildSections();
   void buildLaneRuns();
   void buildJunctionBins();
+  void buildCellTable();
   // The stretch of junction_bin_start_ that holds s (wrapped on a closed road, clamped on an open one).
   int junctionBinOf(double s) const;
   // The points at which junctionSlack looks for junction j's least slack: its apron's ends and the middle of
@@ -242,8 +248,6 @@ class Road {
   // From segment i, walk to the neighbour whose cell (the strip between its vertex normals) holds p;
   // *inside tells whether the walk ended in such a cell.
   int walkToCell(const Vec2& p, int i, bool* inside) const;
-  // (s, d) of p in the frame of segment i.
-  FrenetPoint solveInCell(const Vec2& p, int i) const;
   // Point on the reference and unit left normal of segment i at arc length s (clamped to the segment).
   void frameAt(int i, double s, Vec2* point, Vec2* normal) const;
 };

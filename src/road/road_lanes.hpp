@@ -17,10 +17,65 @@ struct CellFrameOf {
   V ax, ay, ex, ey, nax, nay, dnx, dny, s0, len;
 };
 
+// The cells of the reference line, field by field (Road::cellTable): what the cell search's first test
+// (Road::cellOf) and the Frenet solve read of each segment, for a batch of points in different cells.
+struct CellTable {
+  enum Field : int {
+    kAx,  // CellFrameOf's ten fields first, in its order
+    kAy,
+    kEx,
+    kEy,
+    kNax,
+    kNay,
+    kDnx,
+    kDny,
+    kS0,
+    kLen,
+    kBx,  // the segment's end point b = a + e
+    kBy,
+    kNbx,  // the unit normal at b
+    kNby,
+    kDirx,  // the unit direction e / len
+    kDiry,
+    kFieldCount
+  };
+  const double* data = nullptr;  // [f * count + i]
+  int count = 0;
+  const double* operator[](Field f) const { return data + static_cast<std::size_t>(f) * count; }
+};
+
 template <typename V>
 struct FrenetOf {
   V s, d, nx, ny;
 };
+
+// Road::cellOf from a hint accepts the hinted cell at once where it holds p and p lies within this of its segment
+// [m^2].
+inline constexpr double kCellHintFarSq = 10.0 * 10.0;
+
+// A cell's fields (CellTable) for a point or a batch of them: the frame of the solve, and what the cell test reads.
+template <typename V>
+struct CellOf {
+  CellFrameOf<V> frame;
+  V bx, by, nbx, nby, dirx, diry;
+};
+
+// That first test of Road::cellOf for the point (px, py) with hinted cell g: cross(p - a, na) >= 0 >= cross(p -
+// b, nb), and p within kCellHintFarSq of the segment. Where it holds, cellOf returns the hint.
+template <typename V>
+auto cellHoldsNear(const V& px, const V& py, const CellOf<V>& g) {
+  using pfdrive::lanes::clampV;
+  const V qx = px - g.frame.ax;
+  const V qy = py - g.frame.ay;
+  const V bx = px - g.bx;
+  const V by = py - g.by;
+  const auto behind = qx * g.frame.nay - qy * g.frame.nax < V(0.0);
+  const auto ahead = bx * g.nby - by * g.nbx > V(0.0);
+  const V u = clampV(qx * g.dirx + qy * g.diry, V(0.0), g.frame.len);
+  const V ex = qx - u * g.dirx;
+  const V ey = qy - u * g.diry;
+  return !(behind | ahead | (ex * ex + ey * ey > V(kCellHintFarSq)));
+}
 
 // Solves cross(q - t e, na + t dn) = 0 for t, the quadratic A t^2 + B t + C = 0, with f(0) = C >= 0 >= f(1)
 // inside the cell: one root in [0, 1]. Outside (beyond the ends of an open road) t is clamped. On a closed

@@ -230,46 +230,66 @@ TEST(PfLanes, TheScalarModelStepIsModelStepBitForBit) {
   }
 }
 
-// The Frenet solve uses no function but sqrt: every build gives Road::toFrenet's bits, on and off the road.
+// The Frenet solve uses no function but sqrt: every build gives Road::toFrenet's bits, on and off the road, with
+// the cells gathered (points all over the road) or broadcast (points in one cell). Where it says the cell still
+// holds the point, Road::cellOf from that hint keeps it.
 TEST(PfLanes, TheFrenetSolveInCellsIsToFrenetBitForBit) {
   const road::Road road = test::stadiumRoad();
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> along(0.0, road.length());
   std::uniform_real_distribution<double> across(-12.0, 15.0);
-  std::vector<double> px(kLanes), py(kLanes), s(kLanes), d(kLanes), nx(kLanes), ny(kLanes);
-  std::array<std::vector<double>, 10> cell;
-  for (auto& c : cell) c.resize(kLanes);
-  std::vector<road::FrenetPoint> want(kLanes);
-  for (int i = 0; i < kLanes; ++i) {
-    const road::Pose pose = road.toWorld(along(rng), across(rng));
-    px[i] = pose.position.x();
-    py[i] = pose.position.y();
-    int hint = -1;
-    const int c = road.cellOf(pose.position, &hint);
-    const road::Road::CellFrame g = road.cellFrame(c);
-    const double frame[10] = {g.ax, g.ay, g.ex, g.ey, g.nax, g.nay, g.dnx, g.dny, g.s0, g.len};
-    for (int f = 0; f < 10; ++f) cell[f][i] = frame[f];
-    want[i] = road.toFrenet(pose.position);
-  }
-  for (const PfArithmetic a :
-       {PfArithmetic::kScalar, PfArithmetic::kSse2, PfArithmetic::kAvx2, PfArithmetic::kAvx512}) {
-    if (!lanes::arithmeticAvailable(a)) continue;
-    lanes::FrenetLanes f{};
-    f.px = px.data();
-    f.py = py.data();
-    for (int c = 0; c < 10; ++c) f.cell[c] = cell[c].data();
-    f.s = s.data();
-    f.d = d.data();
-    f.nx = nx.data();
-    f.ny = ny.data();
-    f.closed = road.closed();
-    f.length = road.length();
-    lanes::laneKernels(a).frenet(f, kLanes);
+  std::uniform_real_distribution<double> nearby(-0.2, 0.2);
+  for (const bool one_cell : {false, true}) {
+    std::vector<double> px(kLanes), py(kLanes), cell(kLanes), held(kLanes), s(kLanes), d(kLanes), nx(kLanes),
+        ny(kLanes);
+    std::vector<road::FrenetPoint> want(kLanes);
+    const double s_one = along(rng);
     for (int i = 0; i < kLanes; ++i) {
-      ASSERT_EQ(s[i], want[i].s) << lanes::laneKernels(a).isa << " point " << i;
-      ASSERT_EQ(d[i], want[i].d) << lanes::laneKernels(a).isa << " point " << i;
-      ASSERT_EQ(nx[i], want[i].nx);
-      ASSERT_EQ(ny[i], want[i].ny);
+      const road::Pose pose =
+          one_cell ? road.toWorld(s_one + nearby(rng), across(rng)) : road.toWorld(along(rng), across(rng));
+      px[i] = pose.position.x();
+      py[i] = pose.position.y();
+      int hint = -1;
+      cell[i] = road.cellOf(pose.position, &hint);
+      want[i] = road.toFrenet(pose.position);
+    }
+    if (one_cell) std::fill(cell.begin(), cell.end(), cell[0]);
+    for (const PfArithmetic a :
+         {PfArithmetic::kScalar, PfArithmetic::kSse2, PfArithmetic::kAvx2, PfArithmetic::kAvx512}) {
+      if (!lanes::arithmeticAvailable(a)) continue;
+      lanes::FrenetLanes f{};
+      f.px = px.data();
+      f.py = py.data();
+      f.cell = cell.data();
+      f.table = road.cellTable();
+      f.held = held.data();
+      f.s = s.data();
+      f.d = d.data();
+      f.nx = nx.data();
+      f.ny = ny.data();
+      f.closed = road.closed();
+      f.length = road.length();
+      lanes::laneKernels(a).frenet(f, kLanes);
+      int held_count = 0;
+      for (int i = 0; i < kLanes; ++i) {
+        const geometry::Vec2 p(px[i], py[i]);
+        int hint = static_cast<int>(cell[i]);
+        const int found = road.cellOf(p, &hint);
+        if (held[i] == 0.0) continue;
+        ++held_count;
+        ASSERT_EQ(found, static_cast<int>(cell[i])) << lanes::laneKernels(a).isa << " point " << i;
+        const road::FrenetPoint in_cell = road.solveInCell(p, found);
+        ASSERT_EQ(s[i], in_cell.s) << lanes::laneKernels(a).isa << " point " << i;
+        ASSERT_EQ(d[i], in_cell.d) << lanes::laneKernels(a).isa << " point " << i;
+        ASSERT_EQ(nx[i], in_cell.nx);
+        ASSERT_EQ(ny[i], in_cell.ny);
+        if (!one_cell) {
+          ASSERT_EQ(s[i], want[i].s) << lanes::laneKernels(a).isa << " point " << i;
+          ASSERT_EQ(d[i], want[i].d) << lanes::laneKernels(a).isa << " point " << i;
+        }
+      }
+      // Most points lie within 10 m of the reference line, and so many in one cell as well.
+      EXPECT_GT(held_count, one_cell ? kLanes / 4 : kLanes / 2) << lanes::laneKernels(a).isa;
     }
   }
 }

@@ -25,29 +25,27 @@ struct Particles {
     kAccel,           // the last step's acceleration [m/s^2]
     kNoiseAccel,      // the proposal noise on a, in units of sigma_accel (AR(1) across steps)
     kNoiseSteerRate,  // the proposal noise on delta_dot, in units of sigma_steer_rate
+    kCell,            // the road's cell of the body centre (road::Road::cellOf), a whole number
     kFieldCount
   };
 
   std::array<std::vector<double>, kFieldCount> field;
-  std::vector<int> road_hint;  // the road's cell of the last Frenet search (road::Road::toFrenet)
+  int n = 0;  // the particles; the fields hold more, up to a whole SIMD block
 
-  void resize(int n, int lanes) {
+  void resize(int count, int lanes) {
     for (auto& f : field) f.resize(static_cast<std::size_t>(lanes));
-    road_hint.resize(static_cast<std::size_t>(n));
+    n = count;
   }
-  int size() const { return static_cast<int>(road_hint.size()); }
+  int size() const { return n; }
   double* operator[](Field f) { return field[f].data(); }
   const double* operator[](Field f) const { return field[f].data(); }
 
   // this[i] = this[from[i]] for every field, through `scratch` (of the same size).
   void gather(const int* from, Particles& scratch) {
-    const std::size_t n = road_hint.size();
     for (int f = 0; f < kFieldCount; ++f) {
-      for (std::size_t i = 0; i < n; ++i) scratch.field[f][i] = field[f][static_cast<std::size_t>(from[i])];
+      for (int i = 0; i < n; ++i) scratch.field[f][i] = field[f][static_cast<std::size_t>(from[i])];
     }
-    for (std::size_t i = 0; i < n; ++i) scratch.road_hint[i] = road_hint[static_cast<std::size_t>(from[i])];
     field.swap(scratch.field);
-    road_hint.swap(scratch.road_hint);
   }
 };
 

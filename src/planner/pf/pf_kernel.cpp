@@ -56,11 +56,11 @@ PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle, 
       lanes_n_(lanes::paddedLanes(n_)) {
   particles_.resize(n_, lanes_n_);
   scratch_.resize(n_, lanes_n_);
-  for (auto* a : {&ua_, &udd_, &v_allowed_, &a_fb_, &lookahead_, &kappa_ahead_, &steer_first_, &innov_accel_,
-                  &innov_steer_, &body_x_, &body_y_, &cos_rel_, &sin_rel_, &extent_, &v_lat_, &band_lo_, &band_hi_}) {
+  for (auto* a :
+       {&ua_, &udd_, &v_allowed_, &a_fb_, &lookahead_, &kappa_ahead_, &steer_first_, &innov_accel_, &innov_steer_,
+        &body_x_, &body_y_, &held_, &cos_rel_, &sin_rel_, &extent_, &v_lat_, &band_lo_, &band_hi_}) {
     a->resize(static_cast<std::size_t>(lanes_n_));
   }
-  for (auto& a : cell_) a.resize(static_cast<std::size_t>(lanes_n_));
   even_.resize(static_cast<std::size_t>(lanes_n_));
   clear_.resize(static_cast<std::size_t>(lanes_n_));
   for (int i = 0; i < lanes_n_; ++i) even_[static_cast<std::size_t>(i)] = i % 2 == 0 ? 1.0 : 0.0;
@@ -267,10 +267,10 @@ void PfKernel::initialise(const PfCallInput& in, const CallContext& c, FastNoise
     P[Particles::kAccel][i] = in.u0[model::kAccel];
     P[Particles::kNoiseAccel][i] = 0.0;
     P[Particles::kNoiseSteerRate][i] = 0.0;
+    P[Particles::kCell][i] = c.hint0;
     if (i >= n_) continue;
     P[Particles::kNoiseAccel][i] = noise.normal();
     P[Particles::kNoiseSteerRate][i] = noise.normal();
-    P.road_hint[static_cast<std::size_t>(i)] = c.hint0;
     w_[i] = 1.0 / n_;
     hx_[idx(0, i)] = in.x0[model::kPX];
     hy_[idx(0, i)] = in.x0[model::kPY];
@@ -469,21 +469,15 @@ void PfKernel::propagate(const CallContext& c, int k, const road::Road& road) {
   a.wheelbase = vehicle_.geometry.wheelbase_m;
   a.c_off = c.c_off;
   lanes_->propagate(a, lanes_n_);
-  // The body centre's road frame, kept for the next step's feedback: each particle's cell, searched from its
-  // last one, then the solve in the cells for all at once. The padding solves in the first particle's cell.
-  for (int i = 0; i < n_; ++i) {
-    const int cell = road.cellOf(geometry::Vec2(body_x_[i], body_y_[i]), &P.road_hint[static_cast<std::size_t>(i)]);
-    const road::Road::CellFrame g = road.cellFrame(cell);
-    const double frame[10] = {g.ax, g.ay, g.ex, g.ey, g.nax, g.nay, g.dnx, g.dny, g.s0, g.len};
-    for (int c = 0; c < 10; ++c) cell_[c][i] = frame[c];
-  }
-  for (int i = n_; i < lanes_n_; ++i) {
-    for (auto& c : cell_) c[i] = c[0];
-  }
+  // The body centre's road frame, kept for the next step's feedback: solved for all at once in each particle's
+  // last cell, then searched from there and solved again where that cell no longer holds it.
+  double* cell = P[Particles::kCell];
   lanes::FrenetLanes f{};
   f.px = body_x_.data();
   f.py = body_y_.data();
-  for (int c = 0; c < 10; ++c) f.cell[c] = cell_[c].data();
+  f.cell = cell;
+  f.table = road.cellTable();
+  f.held = held_.data();
   f.s = P[Particles::kS];
   f.d = P[Particles::kD];
   f.nx = P[Particles::kNx];
@@ -491,6 +485,17 @@ void PfKernel::propagate(const CallContext& c, int k, const road::Road& road) {
   f.closed = road.closed();
   f.length = road.length();
   lanes_->frenet(f, lanes_n_);
+  for (int i = 0; i < n_; ++i) {
+    if (held_[i] != 0.0) continue;
+    int hint = static_cast<int>(cell[i]);
+    const geometry::Vec2 p(body_x_[i], body_y_[i]);
+    cell[i] = road.cellOf(p, &hint);
+    const road::FrenetPoint fp = road.solveInCell(p, hint);
+    P[Particles::kS][i] = fp.s;
+    P[Particles::kD][i] = fp.d;
+    P[Particles::kNx][i] = fp.nx;
+    P[Particles::kNy][i] = fp.ny;
+  }
 }
 
 double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const road::Road& road,

@@ -110,8 +110,8 @@ class PfKernel {
   std::vector<double> a_fb_, lookahead_, kappa_ahead_, steer_first_, innov_accel_, innov_steer_, body_x_, body_y_;
   // The body's pass to eq. (16)'s scalar one (pf_lanes.hpp, BodyLanes).
   std::vector<double> cos_rel_, sin_rel_, extent_, v_lat_, band_lo_, band_hi_;
-  // The cell search's to the Frenet solve: each particle's cell (road::CellFrameOf, field by field).
-  std::array<std::vector<double>, 10> cell_;
+  // The cell test's to the cell search: 1 where the particle's last cell still holds it.
+  std::vector<double> held_;
   // Histories [k * n + i] of what plots and the MMSE read (rear axle, inputs), and the ancestors.
   std::vector<double> hx_, hy_, ha_, hdd_;
   std::vector<int> anc_;

@@ -168,12 +168,15 @@ struct PropagateLanes {
   double dt, wheelbase, c_off;
 };
 
-// The body centres' Frenet points, each in the cell of the road's reference line that holds it
-// (road/road_lanes.hpp): the cells' frames gathered per particle by the kernel's scalar cell search.
+// The body centres' Frenet points in the cells of the last step (road/road_lanes.hpp), and 1 in `held` where
+// that cell still holds the point (road::cellHoldsNear), so that Road::cellOf would keep it; the kernel searches
+// and solves the others.
 struct FrenetLanes {
   const double* px;
   const double* py;
-  const double* cell[10];  // ax, ay, ex, ey, nax, nay, dnx, dny, s0, len (road::CellFrameOf)
+  const double* cell;  // the road's cell index, a whole number
+  road::CellTable table;
+  double* held;
   double* s;
   double* d;
   double* nx;

@@ -5,8 +5,11 @@
 //
 // Each stage is the scalar code it replaces, operation for operation (PfKernel::propose, model::step,
 // model::clampInput, model::steerLimit): over doubles it gives the same bits.
+#include <immintrin.h>
+
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <utility>
 
 #include <xsimd/xsimd.hpp>
@@ -37,7 +40,17 @@ struct GridIndex<xsimd::batch<double, A>> {
     const I j = xsimd::clip(xsimd::to_int(x), I(0), I(last));
     return {xsimd::to_float(j), j};
   }
-  static B gather(const double* base, const I& j) { return B::gather(base, j); }
+  // The gather instructions where the build has them: xsimd 8's batch::gather falls back to one load per lane
+  // for every architecture.
+  static B gather(const double* base, const I& j) {
+    if constexpr (std::is_base_of_v<xsimd::avx512f, A>) {
+      return _mm512_i64gather_pd(j, base, sizeof(double));
+    } else if constexpr (std::is_base_of_v<xsimd::avx2, A>) {
+      return _mm256_i64gather_pd(base, j, sizeof(double));
+    } else {
+      return B::gather(base, j);
+    }
+  }
 };
 
 }  // namespace pfdrive::lanes
@@ -244,16 +257,49 @@ void propagateLanes(const PropagateLanes& a, int lanes) {
   }
 }
 
+// The fields of cells[i], ... of the road's table: broadcast where every lane has the same cell (particles from one
+// ancestor mostly do), else gathered.
+template <typename V>
+road::CellOf<V> loadCell(const road::CellTable& t, const double* cells, int i) {
+  using Index = pfdrive::lanes::GridIndex<V>;
+  using T = road::CellTable;
+  const V cell = pfdrive::lanes::Io<V>::load(cells + i);
+  const double first = cells[i];
+  using pfdrive::lanes::all;
+  if (all(cell == V(first))) {
+    const int j = road::ScalarGridIndex::split(first, t.count - 1).second;
+    const auto at = [&](T::Field f) { return V(t[f][j]); };
+    return {{at(T::kAx), at(T::kAy), at(T::kEx), at(T::kEy), at(T::kNax), at(T::kNay), at(T::kDnx), at(T::kDny),
+             at(T::kS0), at(T::kLen)},
+            at(T::kBx),
+            at(T::kBy),
+            at(T::kNbx),
+            at(T::kNby),
+            at(T::kDirx),
+            at(T::kDiry)};
+  }
+  const auto j = Index::split(cell, t.count - 1).second;
+  const auto at = [&](T::Field f) { return Index::gather(t[f], j); };
+  return {{at(T::kAx), at(T::kAy), at(T::kEx), at(T::kEy), at(T::kNax), at(T::kNay), at(T::kDnx), at(T::kDny),
+           at(T::kS0), at(T::kLen)},
+          at(T::kBx),
+          at(T::kBy),
+          at(T::kNbx),
+          at(T::kNby),
+          at(T::kDirx),
+          at(T::kDiry)};
+}
+
 template <typename V>
 void frenetLanes(const FrenetLanes& a, int lanes) {
+  using pfdrive::lanes::select;
   using Io = pfdrive::lanes::Io<V>;
   for (int i = 0; i < lanes; i += Io::width) {
-    const road::CellFrameOf<V> g{Io::load(a.cell[0] + i), Io::load(a.cell[1] + i), Io::load(a.cell[2] + i),
-                                 Io::load(a.cell[3] + i), Io::load(a.cell[4] + i), Io::load(a.cell[5] + i),
-                                 Io::load(a.cell[6] + i), Io::load(a.cell[7] + i), Io::load(a.cell[8] + i),
-                                 Io::load(a.cell[9] + i)};
-    const road::FrenetOf<V> f =
-        road::solveInCellFrame<V>(Io::load(a.px + i), Io::load(a.py + i), g, a.closed, a.length);
+    const road::CellOf<V> g = loadCell<V>(a.table, a.cell, i);
+    const V px = Io::load(a.px + i);
+    const V py = Io::load(a.py + i);
+    const road::FrenetOf<V> f = road::solveInCellFrame<V>(px, py, g.frame, a.closed, a.length);
+    Io::store(a.held + i, select(road::cellHoldsNear<V>(px, py, g), V(1.0), V(0.0)));
     Io::store(a.s + i, f.s);
     Io::store(a.d + i, f.d);
     Io::store(a.nx + i, f.nx);
