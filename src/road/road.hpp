@@ -148,6 +148,12 @@ class Road {
   // than the lanes across a turn through a junction.
   Strip paved(double s) const;
   Strip pavedOver(double s_from, double s_to) const;
+  // True, and the strip in *paved, where pavedOver is one strip all along the road (one section, no junction).
+  bool pavedEverywhere(Strip* paved) const {
+    if (sections_.size() != 1 || !junctions_.empty()) return false;
+    *paved = pavedOver(0.0, 0.0);
+    return true;
+  }
   // The extra width either side at s: kJunctionSlackM inside a turn through a junction, running out over its
   // apron before and after it (road.cpp), else 0.
   double junctionSlackAt(double s) const;

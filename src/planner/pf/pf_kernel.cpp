@@ -56,9 +56,9 @@ PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle, 
       lanes_n_(lanes::paddedLanes(n_)) {
   particles_.resize(n_, lanes_n_);
   scratch_.resize(n_, lanes_n_);
-  for (auto* a :
-       {&ua_, &udd_, &v_allowed_, &a_fb_, &lookahead_, &kappa_ahead_, &steer_first_, &innov_accel_, &innov_steer_,
-        &body_x_, &body_y_, &held_, &cos_rel_, &sin_rel_, &extent_, &v_lat_, &band_lo_, &band_hi_}) {
+  for (auto* a : {&ua_,          &udd_,         &v_allowed_, &a_fb_,   &lookahead_, &kappa_ahead_, &steer_first_,
+                  &innov_accel_, &innov_steer_, &body_x_,    &body_y_, &held_,      &paved_right_, &paved_left_,
+                  &cos_rel_,     &sin_rel_,     &extent_,    &v_lat_,  &band_lo_,   &band_hi_}) {
     a->resize(static_cast<std::size_t>(lanes_n_));
   }
   even_.resize(static_cast<std::size_t>(lanes_n_));
@@ -619,27 +619,37 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
   x.length = road.length();
   lanes_->clear(x, lanes_n_);
 
-  double min_dist = kInf;
-  for (int i = 0; i < n_; ++i) {
-    if (w_[i] <= 0.0) {
-      dist_[i] = kInf;
-      continue;
+  // The band it covers on the road (lateralMotionRecoverable), against one paved strip or each particle's own.
+  lanes::SurviveLanes v{};
+  v.band_lo = band_lo_.data();
+  v.band_hi = band_hi_.data();
+  v.clear = clear_.data();
+  v.w = w_.data();
+  v.dist = dist_.data();
+  v.margin = p_.margins.road_m;
+  v.tolerance = c.road_tolerance;
+  if (!road.pavedEverywhere(&v.paved)) {
+    for (int i = 0; i < n_; ++i) {
+      const double fs = P[Particles::kS][i];
+      const road::Strip paved = w_[i] > 0.0 ? road.pavedOver(fs - c.half_l, fs + c.half_l) : road::Strip{};
+      paved_right_[i] = paved.right_m;
+      paved_left_[i] = paved.left_m;
     }
-    const double fs = P[Particles::kS][i];
-    // The band it covers on the road (lateralMotionRecoverable), and a body in a lane that ends ahead must still
-    // be able to stop before the end at half the braking limit.
-    const bool violated =
-        clear_[i] == 0.0 ||
-        !bandOnRoad(band_lo_[i], band_hi_[i], road.pavedOver(fs - c.half_l, fs + c.half_l), p_.margins.road_m,
-                    c.road_tolerance) ||
-        (!road.uniform() && !stopsBeforeLaneEnds(road,
-                                                 {fs, P[Particles::kD][i], extent_[i], c.half_l, P[Particles::kV][i],
-                                                  v_lat_[i], c.half_w, cos_rel_[i], sin_rel_[i]},
-                                                 0.5 * lim.max_decel_mps2, p_.margins.road_m));
-    if (violated) {
+    v.paved_right = paved_right_.data();
+    v.paved_left = paved_left_.data();
+  }
+  lanes_->survive(v, lanes_n_);
+  // A body in a lane that ends ahead must still be able to stop before the end at half the braking limit.
+  double min_dist = kInf;
+  const bool lane_ends = !road.uniform();
+  for (int i = 0; i < n_; ++i) {
+    if (lane_ends && w_[i] > 0.0 &&
+        !stopsBeforeLaneEnds(road,
+                             {P[Particles::kS][i], P[Particles::kD][i], extent_[i], c.half_l, P[Particles::kV][i],
+                              v_lat_[i], c.half_w, cos_rel_[i], sin_rel_[i]},
+                             0.5 * lim.max_decel_mps2, p_.margins.road_m)) {
       w_[i] = 0.0;
       dist_[i] = kInf;
-      continue;
     }
     // Eq. (15) with the proposal equal to the transition density: q_k = p(y_k | x_k) q_k-1.
     min_dist = std::min(min_dist, dist_[i]);

@@ -112,6 +112,8 @@ class PfKernel {
   std::vector<double> cos_rel_, sin_rel_, extent_, v_lat_, band_lo_, band_hi_;
   // The cell test's to the cell search: 1 where the particle's last cell still holds it.
   std::vector<double> held_;
+  // Eq. (16)'s paved strip for each particle, where the road has more than one.
+  std::vector<double> paved_right_, paved_left_;
   // Histories [k * n + i] of what plots and the MMSE read (rear axle, inputs), and the ancestors.
   std::vector<double> hx_, hy_, ha_, hdd_;
   std::vector<int> anc_;

@@ -245,6 +245,22 @@ struct ClearLanes {
   double length;
 };
 
+// Eq. (16)'s verdict for every particle: zero weight (and an infinite distance) where ClearLanes found an OV in
+// the way, or where the band across the road it covers until its lateral motion stops (BodyLanes) leaves the paved
+// strip less the margin by more than the tolerance (planner::bandOnRoad). The strip is the same for every particle
+// (paved_right, paved_left null), or one per particle.
+struct SurviveLanes {
+  const double* band_lo;
+  const double* band_hi;
+  const double* clear;
+  const double* paved_right;
+  const double* paved_left;
+  double* w;
+  double* dist;
+  road::Strip paved;
+  double margin, tolerance;
+};
+
 // Eq. (15): w <- w exp(-(dist - min_dist) / 2), and 0 where dist is infinite.
 struct ReweighLanes {
   double* w;
@@ -263,6 +279,7 @@ struct LaneKernels {
   void (*body)(const BodyLanes&, int lanes);
   void (*requirement)(const RequirementLanes&, int lanes);
   void (*clear)(const ClearLanes&, int lanes);
+  void (*survive)(const SurviveLanes&, int lanes);
   void (*reweigh)(const ReweighLanes&, int lanes);
 };
 

@@ -382,6 +382,26 @@ void clearLanes(const ClearLanes& a, int lanes) {
 }
 
 template <typename V>
+void surviveLanes(const SurviveLanes& a, int lanes) {
+  using pfdrive::lanes::maxV;
+  using pfdrive::lanes::select;
+  using Io = pfdrive::lanes::Io<V>;
+  const V zero(0.0);
+  const V inf(std::numeric_limits<double>::infinity());
+  const double tolerance = std::max(0.0, a.tolerance);
+  for (int i = 0; i < lanes; i += Io::width) {
+    const V right = a.paved_right != nullptr ? Io::load(a.paved_right + i) : V(a.paved.right_m);
+    const V left = a.paved_left != nullptr ? Io::load(a.paved_left + i) : V(a.paved.left_m);
+    // planner::bandViolation and bandOnRoad.
+    const V violation = maxV(right + a.margin - Io::load(a.band_lo + i), Io::load(a.band_hi + i) - (left - a.margin));
+    const V w = Io::load(a.w + i);
+    const auto dead = (w <= zero) | (Io::load(a.clear + i) == zero) | !(violation <= V(tolerance));
+    Io::store(a.w + i, select(dead & (w > zero), zero, w));
+    Io::store(a.dist + i, select(dead, inf, Io::load(a.dist + i)));
+  }
+}
+
+template <typename V>
 void reweighLanes(const ReweighLanes& a, int lanes) {
   using pfdrive::lanes::select;
   using std::exp;
@@ -407,6 +427,7 @@ LaneKernels makeLaneKernels(const char* isa) {
           &bodyLanes<V>,
           &requirementLanes<V>,
           &clearLanes<V>,
+          &surviveLanes<V>,
           &reweighLanes<V>};
 }
 
