@@ -16,6 +16,8 @@ namespace pfdrive::lanes {
 inline double select(bool c, double a, double b) { return c ? a : b; }
 // True when the condition holds in every lane (xsimd::all over a batch's mask).
 inline bool all(bool c) { return c; }
+// True when it holds in some lane (xsimd::any).
+inline bool any(bool c) { return c; }
 
 template <typename V>
 V minV(const V& a, const V& b) {

@@ -57,6 +57,7 @@ template <typename V>
 auto laneEntryClearOf(const V& s, const V& d, const V& half_extent, const V& v, double half_length_m,
                       const LaneEntryOvs& ov, bool closed, double length, const LateralStrip& start,
                       double ego_decel_mps2, double margin_m, const LaneEntryRule& rule) {
+  using pfdrive::lanes::any;
   using pfdrive::lanes::maxV;
   using pfdrive::lanes::negV;
   using M = decltype(V(0.0) < V(0.0));
@@ -73,6 +74,7 @@ auto laneEntryClearOf(const V& s, const V& d, const V& half_extent, const V& v, 
     // Entering: the body reaches the OV's band now and did not at the start.
     if (start.reaches(ov.d[o], ov.half_width[o])) continue;
     const M entering = (V(ov.d[o] + ov.half_width[o]) >= lo) & (V(ov.d[o] - ov.half_width[o]) <= hi);
+    if (!any(entering)) continue;
     const V ds = road::deltaSOf(V(ov.s[o]), s, closed, length);
     const double lengths = half_length_m + ov.half_length[o] + margin_m;
     // In front of the OV: clear of it along the road, by what it needs to stop behind the ego braking at the

@@ -76,6 +76,7 @@ void previewLanes(const PreviewLanes& a, int lanes) {
 
 template <typename V>
 void followLanes(const FollowLanes& a, int lanes) {
+  using pfdrive::lanes::any;
   using pfdrive::lanes::maxV;
   using pfdrive::lanes::minV;
   using pfdrive::lanes::negV;
@@ -117,6 +118,7 @@ void followLanes(const FollowLanes& a, int lanes) {
         const V gap = ahead - a.half_l - a.ov_half_length[o];
         M lead = reach & (ahead > zero);
         if (a.forced && in_target) lead = lead & !((gap < zero) & even);
+        if (!any(lead)) continue;
         const V s_star = a.changing && !in_target ? V(2.0) : idm.desiredGapOf<V>(v, V(a.ov_speed[o]));
         acc = select(lead, acc - idm.interactionOf<V>(s_star, gap), acc);
         if (in_target && a.headway > 0.0) {
@@ -341,6 +343,7 @@ void requirementLanes(const RequirementLanes& a, int lanes) {
 
 template <typename V>
 void clearLanes(const ClearLanes& a, int lanes) {
+  using pfdrive::lanes::any;
   using pfdrive::lanes::negV;
   using pfdrive::lanes::select;
   using std::abs;
@@ -361,6 +364,8 @@ void clearLanes(const ClearLanes& a, int lanes) {
       const double bfy = a.ov_fy[o];
       const double blx = -bfy;
       const double bly = bfx;
+      const auto near = Io::load(a.near + static_cast<std::size_t>(o) * lanes + i) != zero;
+      if (!any(near)) continue;
       const V cx = a.ov_cx[o] - ax;
       const V cy = a.ov_cy[o] - ay;
       const auto separated = [&](const V& ux, const V& uy) {
@@ -370,7 +375,7 @@ void clearLanes(const ClearLanes& a, int lanes) {
         return abs(cx * ux + cy * uy) - radius_a - radius_b > zero;
       };
       const M apart = separated(fx, fy) | separated(lx, ly) | separated(V(bfx), V(bfy)) | separated(V(blx), V(bly));
-      clear = clear & !((Io::load(a.near + static_cast<std::size_t>(o) * lanes + i) != zero) & !apart);
+      clear = clear & !(near & !apart);
     }
     if (a.entry_rule) {
       clear = clear & laneEntryClearOf<V>(Io::load(a.s + i), Io::load(a.d + i), Io::load(a.extent + i),
