@@ -106,8 +106,9 @@ StepSample StepJudge::measure(double t_s, const model::State& x, const std::vect
   s.ds_m = road_.deltaS(f_.s, last_s_);
   last_s_ = f_.s;
   s.lane = road_.laneAt(f_.s, f_.d);
-  for (const geometry::Vec2& c : ego_box.corners()) {
-    s.off_road = s.off_road || road_.boundary(c) > 0.0;
+  const std::array<geometry::Vec2, 4> corners = ego_box.corners();
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    s.off_road = road_.boundary(corners[i], &corner_hints_[i]) > 0.0 || s.off_road;
   }
   contacts(ego_box, ovs, sumo_colliding, s);
   const int ego_lane = road_.nearestLane(f_.s, f_.d);

@@ -4,6 +4,7 @@
 // leader, the inputs of the comfort figures), and the incidents of OVs that vanish or jump. The loop hands
 // in the OVs as the driver sees them (prediction::ObstacleState) and, in the same order, the simulator's
 // lane index of each. Nothing here allocates per step once its containers have grown to the OV count.
+#include <array>
 #include <map>
 #include <set>
 #include <string>
@@ -111,6 +112,7 @@ class StepJudge {
   model::State x_prev_;
   double last_s_;
   int hint_ = -1;
+  std::array<int, 4> corner_hints_{-1, -1, -1, -1};  // the road cells of the ego box's corners
   FaultJudge faults_;
   road::FrenetPoint f_;
   int nearest_ = -1;

@@ -720,8 +720,8 @@ int Road::nearestLane(double s, double d) const {
   return sec.first_lane + best;
 }
 
-double Road::boundary(const Vec2& p) const {
-  const FrenetPoint f = toFrenet(p);
+double Road::boundary(const Vec2& p, int* hint) const {
+  const FrenetPoint f = toFrenet(p, hint);
   return boundaryAt(f.s, f.d);
 }
 

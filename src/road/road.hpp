@@ -141,8 +141,9 @@ class Road {
   // The lane at s whose centre is closest to d.
   int nearestLane(double s, double d) const;
 
-  // Eq. (3): Gamma <= 0 on the road; Gamma is the signed lateral distance outside the paved strip [m].
-  double boundary(const Vec2& p) const;
+  // Eq. (3): Gamma <= 0 on the road; Gamma is the signed lateral distance outside the paved strip [m]. `hint`
+  // (optional, in/out) as for toFrenet: for a point that moves, a corner of a car from step to step.
+  double boundary(const Vec2& p, int* hint = nullptr) const;
   double boundaryAt(double s, double d) const;
   // The paved strip at s, and the narrowest one over [s_from, s_to] (a body's length along the road); wider
   // than the lanes across a turn through a junction.

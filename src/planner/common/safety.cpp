@@ -14,15 +14,19 @@ geometry::OrientedBox egoBox(const model::State& x, const model::VehicleGeometry
   return {c, psi, 0.5 * g.length_m, 0.5 * g.width_m};
 }
 
-double roadViolation(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, double margin_m) {
+double roadViolation(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, double margin_m,
+                     CornerHints* hints) {
   double worst = -std::numeric_limits<double>::infinity();
-  for (const geometry::Vec2& c : egoBox(x, g).corners()) worst = std::max(worst, road.boundary(c) + margin_m);
+  const std::array<geometry::Vec2, 4> corners = egoBox(x, g).corners();
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    worst = std::max(worst, road.boundary(corners[i], hints != nullptr ? &(*hints)[i] : nullptr) + margin_m);
+  }
   return worst;
 }
 
 bool onRoad(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, double margin_m,
-            double tolerance_m) {
-  return roadViolation(road, x, g, margin_m) <= std::max(0.0, tolerance_m);
+            double tolerance_m, CornerHints* hints) {
+  return roadViolation(road, x, g, margin_m, hints) <= std::max(0.0, tolerance_m);
 }
 
 BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) {
@@ -149,9 +153,10 @@ bool trajectoryIsSafe(const Trajectory& t, const road::Road& road, const predict
   const int sub = std::max(1, m.substeps);
   // A start already beyond the margin (the plant is not the model) may be planned back from, never further.
   const double tolerance = t.x.empty() ? 0.0 : startTolerance(road, t.x.front(), p.geometry, m.road_m);
+  CornerHints hints = kNoCornerHints;
   for (std::size_t i = 0; i < t.x.size(); ++i) {
     const model::State& x = t.x[i];
-    if (!model::isAdmissible(x, p) || !onRoad(road, x, p.geometry, m.road_m, tolerance)) return false;
+    if (!model::isAdmissible(x, p) || !onRoad(road, x, p.geometry, m.road_m, tolerance, &hints)) return false;
     const double ti = t.t0_s + t.dt_s * static_cast<double>(i);
     if (!obstacleFreeAt(s, ti - obstacles_t0_s, x, p.geometry, m.obstacle_m)) return false;
     if (i + 1 == t.x.size() || i >= t.u.size()) continue;
@@ -159,7 +164,7 @@ bool trajectoryIsSafe(const Trajectory& t, const road::Road& road, const predict
     for (int j = 1; j < sub; ++j) {
       const double h = t.dt_s * j / sub;
       const model::State xj = model::step(x, t.u[i], h, p);
-      if (!onRoad(road, xj, p.geometry, m.road_m, tolerance) ||
+      if (!onRoad(road, xj, p.geometry, m.road_m, tolerance, &hints) ||
           !obstacleFreeAt(s, ti + h - obstacles_t0_s, xj, p.geometry, m.obstacle_m)) {
         return false;
       }
@@ -255,7 +260,8 @@ PlanResult fallbackPlan(const Trajectory& committed, const PlanningProblem& prob
         }
         // On the road every candidate ties at 0 and the first (full braking in the nearest lane) stays.
         double worst = 0.0;
-        for (const model::State& x : t.x) worst = std::max(worst, roadViolation(road, x, p.geometry, m.road_m));
+        CornerHints hints = kNoCornerHints;
+        for (const model::State& x : t.x) worst = std::max(worst, roadViolation(road, x, p.geometry, m.road_m, &hints));
         if (worst < best_violation) {
           best_violation = worst;
           result.trajectory = std::move(t);

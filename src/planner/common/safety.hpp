@@ -2,6 +2,7 @@
 // Checks shared by every planner: the road constraint (3) and the obstacle set (5) for one ego state at
 // one step, a whole trajectory, and the safe fallback (brake in lane).
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "common/lanes.hpp"
@@ -33,13 +34,20 @@ struct LaneEntryRule {
 // The ego's body box at state x.
 geometry::OrientedBox egoBox(const model::State& x, const model::VehicleGeometry& g);
 
-// How far the body's worst corner is beyond the road edge less the margin [m] (<= 0 on the road).
-double roadViolation(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, double margin_m);
+// The road's cells of the four corners of a body (road::Road::toFrenet's hints), carried from state to state
+// along a trajectory; -1 for none yet.
+using CornerHints = std::array<int, 4>;
+inline constexpr CornerHints kNoCornerHints{-1, -1, -1, -1};
+
+// How far the body's worst corner is beyond the road edge less the margin [m] (<= 0 on the road). `hints`
+// (optional, in/out): the corners' cells of the state before.
+double roadViolation(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, double margin_m,
+                     CornerHints* hints = nullptr);
 // Eq. (3) for the whole body: every corner at least margin inside the road. `tolerance_m` admits a
 // violation up to that much, so that an ego already off the road (mismatch, noise) may plan its way back
 // as long as it does not go further out.
 bool onRoad(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, double margin_m,
-            double tolerance_m = 0.0);
+            double tolerance_m = 0.0, CornerHints* hints = nullptr);
 // The tolerance for a trajectory that starts at x: how far x itself is beyond the margin (0 when it is on
 // the road), plus 1e-6, so that the start may be planned back from but never further out.
 inline double startTolerance(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
