@@ -66,8 +66,8 @@ bool TrajectoryCost::passingSlowerLeader(const road::Road& road, const road::Fre
 }
 
 double TrajectoryCost::stage(const model::State& x, int k, const road::Road& road, const ObstacleFrenet& of,
-                             int preferred_lane, double v_nom) const {
-  const road::FrenetPoint f = road.toFrenet(egoBox(x, g_).centre);
+                             int preferred_lane, double v_nom, int* hint) const {
+  const road::FrenetPoint f = road.toFrenet(egoBox(x, g_).centre, hint);
   const double ev = (x[model::kVx] - v_nom) / p_.sigma_speed_mps;
   const double ed = (f.d - road.laneOffset(f.s, preferred_lane)) / p_.cost_sigma_preferred_lane_m;
   double c = ev * ev;
@@ -94,8 +94,9 @@ double TrajectoryCost::stage(const model::State& x, int k, const road::Road& roa
 double TrajectoryCost::total(const Trajectory& t, int k0, const road::Road& road, const ObstacleFrenet& of,
                              int preferred_lane, double v_nom) const {
   double c = 0.0;
+  int hint = -1;
   for (std::size_t i = 1; i < t.x.size(); ++i) {
-    c += stage(t.x[i], k0 + static_cast<int>(i), road, of, preferred_lane, v_nom);
+    c += stage(t.x[i], k0 + static_cast<int>(i), road, of, preferred_lane, v_nom, &hint);
   }
   return c;
 }

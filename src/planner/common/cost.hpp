@@ -86,9 +86,10 @@ class TrajectoryCost {
  public:
   // step_s: T_s, the time one step of C stands for.
   TrajectoryCost(const CostParams& params, double step_s, const model::VehicleParams& vehicle);
-  // The term of step k: the ego at x, the OVs at step k of `of` (clamped to the last step).
+  // The term of step k: the ego at x, the OVs at step k of `of` (clamped to the last step). `hint` (optional,
+  // in/out) as for road::Road::toFrenet: along a trajectory, the cell of the state before.
   double stage(const model::State& x, int k, const road::Road& road, const ObstacleFrenet& of, int preferred_lane,
-               double v_nom) const;
+               double v_nom, int* hint = nullptr) const;
   // C of a whole trajectory whose state i is at obstacle step i + k0 (mode changes are not counted).
   double total(const Trajectory& t, int k0, const road::Road& road, const ObstacleFrenet& of, int preferred_lane,
                double v_nom) const;

@@ -29,9 +29,9 @@ bool onRoad(const road::Road& road, const model::State& x, const model::VehicleG
   return roadViolation(road, x, g, margin_m, hints) <= std::max(0.0, tolerance_m);
 }
 
-BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model::VehicleGeometry& g) {
+BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model::VehicleGeometry& g, int* hint) {
   const geometry::OrientedBox box = egoBox(x, g);
-  const road::FrenetPoint f = road.toFrenet(box.centre);
+  const road::FrenetPoint f = road.toFrenet(box.centre, hint);
   const double c = std::cos(box.heading_rad);
   const double s = std::sin(box.heading_rad);
   const double cos_rel = c * f.ny - s * f.nx;

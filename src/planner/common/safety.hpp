@@ -78,7 +78,9 @@ struct BodyFrenet {
   double sin_rel = 0.0;
 };
 // The body of the car in state x.
-BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model::VehicleGeometry& g);
+// `hint` (optional, in/out) as for road::Road::toFrenet: along a trajectory, the cell of the state before.
+BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model::VehicleGeometry& g,
+                      int* hint = nullptr);
 
 // True when the lateral motion of `body` can still be stopped with it `margin_m` inside the road edges (up
 // to `tolerance_m` beyond them, as onRoad) by steering back now at lateral acceleration lat_accel_mps2,

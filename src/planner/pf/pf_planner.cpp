@@ -165,20 +165,25 @@ void PfPlanner::revalidate(const PlanningProblem& problem) {
   const prediction::ObstacleSets& s = *problem.obstacles;
   tree_.node(Tree::kRoot).cost = 0.0;
   const double tolerance = startTolerance(road, problem.start, vehicle_.geometry, p_.margins.road_m);
-  const LateralStrip start_band = bodyBand(bodyFrenet(road, problem.start, vehicle_.geometry), p_.margins.obstacle_m);
+  // The road's cells are searched from those of the node before: the nodes of a call follow each other.
+  int hint = -1;
+  const LateralStrip start_band =
+      bodyBand(bodyFrenet(road, problem.start, vehicle_.geometry, &hint), p_.margins.obstacle_m);
+  CornerHints corners = kNoCornerHints;
   tree_.prune([&](int i) {
     const TreeNode& n = tree_.node(i);
     const int k = static_cast<int>(std::lround((n.t_s - problem.t0_s) / p_.step_s));
-    return onRoad(road, n.x, vehicle_.geometry, p_.margins.road_m, tolerance) &&
+    return onRoad(road, n.x, vehicle_.geometry, p_.margins.road_m, tolerance, &corners) &&
            obstacleFree(s, k, n.x, vehicle_.geometry, obstacle_margin_m_) &&
-           entryClear(road, bodyFrenet(road, n.x, vehicle_.geometry), k, start_band);
+           entryClear(road, bodyFrenet(road, n.x, vehicle_.geometry, &hint), k, start_band);
   });
   // Re-price what was kept against the new obstacle sets: parents first.
   for (int i = 1; i < tree_.size(); ++i) {
     TreeNode& n = tree_.node(i);
     const TreeNode& parent = tree_.node(n.parent);
     const int k = static_cast<int>(std::lround((n.t_s - problem.t0_s) / p_.step_s));
-    n.cost = parent.cost + cost_.stage(n.x, k, road, frenet_, problem.preferred_lane, problem.nominal_speed_mps) +
+    n.cost = parent.cost +
+             cost_.stage(n.x, k, road, frenet_, problem.preferred_lane, problem.nominal_speed_mps, &hint) +
              (n.mode != parent.mode ? cost_.modeChangeCost() : 0.0);
   }
 }
@@ -252,14 +257,16 @@ void PfPlanner::run(const PlanningProblem& problem, PfKernel& kernel, std::mt199
   SafetyMargins margins = p_.margins;
   margins.obstacle_m = obstacle_margin_m_;
   if (!trajectoryIsSafe(t, road, *problem.obstacles, problem.t0_s, vehicle_, margins)) return;
-  const BodyFrenet start_body = bodyFrenet(road, in.x0, vehicle_.geometry);
+  int hint = -1;
+  const BodyFrenet start_body = bodyFrenet(road, in.x0, vehicle_.geometry, &hint);
   const LateralStrip start_band = bodyBand(start_body, p_.margins.obstacle_m);
   // The MMSE trajectory is an average of the survivors: held to the same lateral-motion check of eq. (16)
   // and the lane-entry rule as each of them.
   const double tolerance = startTolerance(road, in.x0, vehicle_.geometry, p_.margins.road_m);
-  if (!keepsRoomBeforeLaneEnd(road, start_body, bodyFrenet(road, r.x.back(), vehicle_.geometry))) return;
+  int end_hint = hint;
+  if (!keepsRoomBeforeLaneEnd(road, start_body, bodyFrenet(road, r.x.back(), vehicle_.geometry, &end_hint))) return;
   for (int k = 1; k <= in.steps; ++k) {
-    const BodyFrenet body = bodyFrenet(road, r.x[static_cast<std::size_t>(k)], vehicle_.geometry);
+    const BodyFrenet body = bodyFrenet(road, r.x[static_cast<std::size_t>(k)], vehicle_.geometry, &hint);
     if (!lateralMotionRecoverable(road, body, lateral_reserve_mps2_, p_.margins.road_m, tolerance) ||
         !entryClear(road, body, in.k0 + k, start_band)) {
       return;
@@ -286,6 +293,7 @@ bool PfPlanner::add(const PlanningProblem& problem, Call& c) {
   const road::Road& road = *problem.road;
   const PfCallResult& r = c.result;
   int parent = c.from;
+  int hint = -1;
   for (int k = 0; k < in.steps; ++k) {
     TreeNode n;
     n.x = r.x[static_cast<std::size_t>(k + 1)];
@@ -297,7 +305,7 @@ bool PfPlanner::add(const PlanningProblem& problem, Call& c) {
     n.call = record_particles_ ? call : -1;
     const TreeNode& pn = tree_.node(parent);
     n.cost = pn.cost +
-             cost_.stage(n.x, in.k0 + k + 1, road, frenet_, problem.preferred_lane, problem.nominal_speed_mps) +
+             cost_.stage(n.x, in.k0 + k + 1, road, frenet_, problem.preferred_lane, problem.nominal_speed_mps, &hint) +
              (n.mode != pn.mode ? cost_.modeChangeCost() : 0.0);
     parent = tree_.add(n);
   }
