@@ -330,6 +330,49 @@ TEST_F(PfPlannerTest, BlockedRoadInBothLanesFallsBack) {
   EXPECT_LT(r.trajectory.x.back()[model::kVx], 1e-9);
 }
 
+// Eq. (5)'s test skips the separating axes for boxes whose circumscribed circles lie apart: its verdict is the
+// plain separating-axis test's, also for boxes that touch at a corner or are a hair apart.
+TEST_F(PfPlannerTest, ObstacleFreeIsTheSeparatingAxisTestOnEveryBox) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> along(30.0, 60.0);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int overlapping = 0;
+  int apart = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    model::State x = egoAt(45.0, 0, 5.0);
+    x[model::kPsi] = angle(rng);
+    const geometry::OrientedBox ego = egoBox(x, vehicle.geometry).inflated(0.5);
+    prediction::ObstacleSets s(1, 1, 0.1);
+    geometry::OrientedBox& b = s.at(0, 0);
+    b.heading_rad = angle(rng);
+    b.half_length_m = 1.0 + 2.0 * unit(rng);
+    b.half_width_m = 0.5 + unit(rng);
+    if (trial % 2 == 0) {
+      b.centre = geometry::Vec2(along(rng), ego.centre.y() + 20.0 * (unit(rng) - 0.5));
+    } else {
+      // Along a line through the ego's centre, to the first distance at which the boxes no longer overlap (by
+      // bisection): touching, within rounding.
+      const double dir = angle(rng);
+      const geometry::Vec2 u(std::cos(dir), std::sin(dir));
+      double lo = 0.0;
+      double hi = 20.0;
+      for (int i = 0; i < 60; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        b.centre = ego.centre + mid * u;
+        (geometry::overlaps(ego, b) ? lo : hi) = mid;
+      }
+      b.centre = ego.centre + (trial % 4 == 1 ? lo : hi) * u;
+    }
+    const bool sat = geometry::overlaps(ego, b);
+    (sat ? overlapping : apart) += 1;
+    ASSERT_EQ(obstacleFree(s, 0, x, vehicle.geometry, 0.5), !sat) << "trial " << trial;
+    ASSERT_EQ(obstacleFreeAt(s, 0.0, x, vehicle.geometry, 0.5), !sat) << "trial " << trial;
+  }
+  EXPECT_GT(overlapping, 1000);
+  EXPECT_GT(apart, 1000);
+}
+
 TEST_F(PfPlannerTest, AnOvNearerThanTheMarginLetsThePlanStayButNotComeNearer) {
   // The ego stands in lane 0 with its left side 0.4 m from a car standing in lane 1, less than the 0.5 m
   // margin: a plan may stay there or move away (the margin is what the start keeps, less 2 cm), where

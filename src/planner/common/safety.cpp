@@ -113,13 +113,25 @@ double startObstacleMargin(const prediction::ObstacleSets& s, const model::State
   return std::max(0.0, lo - kNearMarginSlackM);
 }
 
+namespace {
+// Two boxes whose circumscribed circles lie apart (with room for the rounding) cannot overlap: the
+// separating-axis test and its two sincos are skipped for them.
+bool circlesApart(const geometry::OrientedBox& a, double radius_a, const geometry::OrientedBox& b) {
+  const double reach = radius_a + std::hypot(b.half_length_m, b.half_width_m);
+  return (b.centre - a.centre).squaredNorm() > reach * reach * (1.0 + 1e-9) + 1e-9;
+}
+}  // namespace
+
 bool obstacleFree(const prediction::ObstacleSets& s, int k, const model::State& x, const model::VehicleGeometry& g,
                   double margin_m) {
   if (s.steps() == 0) return true;
   const int kk = std::clamp(k, 0, s.steps() - 1);
   const geometry::OrientedBox box = egoBox(x, g).inflated(margin_m);
+  const geometry::Vec2 forward = box.forward();
+  const double radius = std::hypot(box.half_length_m, box.half_width_m);
   for (int o = 0; o < s.count(); ++o) {
-    if (geometry::overlaps(box, s.at(kk, o))) return false;
+    const geometry::OrientedBox& b = s.at(kk, o);
+    if (!circlesApart(box, radius, b) && geometry::overlaps(box, forward, b, b.forward())) return false;
   }
   return true;
 }
@@ -132,15 +144,18 @@ bool obstacleFreeAt(const prediction::ObstacleSets& s, double t_rel_s, const mod
   const int k1 = std::min(k0 + 1, s.steps() - 1);
   const double a = kf - k0;
   const geometry::OrientedBox box = egoBox(x, g).inflated(margin_m);
+  const geometry::Vec2 forward = box.forward();
+  const double radius = std::hypot(box.half_length_m, box.half_width_m);
   for (int o = 0; o < s.count(); ++o) {
     const geometry::OrientedBox& b0 = s.at(k0, o);
     const geometry::OrientedBox& b1 = s.at(k1, o);
     geometry::OrientedBox b = b0;
     b.centre = (1.0 - a) * b0.centre + a * b1.centre;
-    b.heading_rad = b0.heading_rad + a * geometry::wrapAngle(b1.heading_rad - b0.heading_rad);
     b.half_length_m = std::max(b0.half_length_m, b1.half_length_m);
     b.half_width_m = std::max(b0.half_width_m, b1.half_width_m);
-    if (geometry::overlaps(box, b)) return false;
+    if (circlesApart(box, radius, b)) continue;
+    b.heading_rad = b0.heading_rad + a * geometry::wrapAngle(b1.heading_rad - b0.heading_rad);
+    if (geometry::overlaps(box, forward, b, b.forward())) return false;
   }
   return true;
 }
