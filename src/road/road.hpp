@@ -98,7 +98,7 @@ class Road {
   CellFrame cellFrame(int i) const;
   // (s, d) of p in the frame of segment i: toFrenet once cellOf has found i.
   FrenetPoint solveInCell(const Vec2& p, int i) const;
-  // Every segment's cellFrame and what cellOf tests of it, field by field; cellHoldsNear is that test.
+  // Every segment's cellFrame and what cellOf tests of it, field by field (road::cellTest).
   CellTable cellTable() const { return {cell_table_.data(), static_cast<int>(ref_.size())}; }
   // Inverse of toFrenet: the point at (s, d) and the heading of the reference line there. The heading
   // is continuous in s: the mean of the two segment headings at a vertex, interpolated in between.

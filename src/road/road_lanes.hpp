@@ -60,21 +60,27 @@ struct CellOf {
   V bx, by, nbx, nby, dirx, diry;
 };
 
-// That first test of Road::cellOf for the point (px, py) with hinted cell g: cross(p - a, na) >= 0 >= cross(p -
-// b, nb), and p within kCellHintFarSq of the segment. Where it holds, cellOf returns the hint.
+// Where the point (px, py) lies against cell g, as Road::cellOf tests it from a hint: behind the normal line at the
+// segment's start (cross(p - a, na) < 0), ahead of the one at its end (cross(p - b, nb) > 0), and farther than
+// kCellHintFarSq from the segment. Over a double or a batch (then each a mask).
 template <typename V>
-auto cellHoldsNear(const V& px, const V& py, const CellOf<V>& g) {
+struct CellTestOf {
+  decltype(V(0.0) < V(0.0)) behind, ahead, far;
+  // The cell holds the point, near enough: cellOf from this hint returns it.
+  auto holds() const { return !(behind | ahead | far); }
+};
+template <typename V>
+CellTestOf<V> cellTest(const V& px, const V& py, const CellOf<V>& g) {
   using pfdrive::lanes::clampV;
   const V qx = px - g.frame.ax;
   const V qy = py - g.frame.ay;
   const V bx = px - g.bx;
   const V by = py - g.by;
-  const auto behind = qx * g.frame.nay - qy * g.frame.nax < V(0.0);
-  const auto ahead = bx * g.nby - by * g.nbx > V(0.0);
   const V u = clampV(qx * g.dirx + qy * g.diry, V(0.0), g.frame.len);
   const V ex = qx - u * g.dirx;
   const V ey = qy - u * g.diry;
-  return !(behind | ahead | (ex * ex + ey * ey > V(kCellHintFarSq)));
+  return {qx * g.frame.nay - qy * g.frame.nax<V(0.0), bx * g.nby - by * g.nbx> V(0.0),
+          ex * ex + ey * ey > V(kCellHintFarSq)};
 }
 
 // Solves cross(q - t e, na + t dn) = 0 for t, the quadratic A t^2 + B t + C = 0, with f(0) = C >= 0 >= f(1)

@@ -231,16 +231,17 @@ TEST(PfLanes, TheScalarModelStepIsModelStepBitForBit) {
 }
 
 // The Frenet solve uses no function but sqrt: every build gives Road::toFrenet's bits, on and off the road, with
-// the cells gathered (points all over the road) or broadcast (points in one cell). Where it says the cell still
-// holds the point, Road::cellOf from that hint keeps it.
+// the cells gathered (points all over the road) or broadcast (points in one cell), from the cell that holds the
+// point or from the one before it. Where it says it found the cell, Road::cellOf from the hint finds the same.
 TEST(PfLanes, TheFrenetSolveInCellsIsToFrenetBitForBit) {
   const road::Road road = test::stadiumRoad();
+  const int cells = road.cellTable().count;
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> along(0.0, road.length());
   std::uniform_real_distribution<double> across(-12.0, 15.0);
   std::uniform_real_distribution<double> nearby(-0.2, 0.2);
   for (const bool one_cell : {false, true}) {
-    std::vector<double> px(kLanes), py(kLanes), cell(kLanes), held(kLanes), s(kLanes), d(kLanes), nx(kLanes),
+    std::vector<double> px(kLanes), py(kLanes), hint(kLanes), held(kLanes), s(kLanes), d(kLanes), nx(kLanes),
         ny(kLanes);
     std::vector<road::FrenetPoint> want(kLanes);
     const double s_one = along(rng);
@@ -249,14 +250,17 @@ TEST(PfLanes, TheFrenetSolveInCellsIsToFrenetBitForBit) {
           one_cell ? road.toWorld(s_one + nearby(rng), across(rng)) : road.toWorld(along(rng), across(rng));
       px[i] = pose.position.x();
       py[i] = pose.position.y();
-      int hint = -1;
-      cell[i] = road.cellOf(pose.position, &hint);
+      int found = -1;
+      const int c = road.cellOf(pose.position, &found);
+      // Every third point from the cell before: it has moved on since the last step.
+      hint[i] = i % 3 == 1 ? (c + cells - 1) % cells : c;
       want[i] = road.toFrenet(pose.position);
     }
-    if (one_cell) std::fill(cell.begin(), cell.end(), cell[0]);
+    if (one_cell) std::fill(hint.begin(), hint.end(), hint[0]);
     for (const PfArithmetic a :
          {PfArithmetic::kScalar, PfArithmetic::kSse2, PfArithmetic::kAvx2, PfArithmetic::kAvx512}) {
       if (!lanes::arithmeticAvailable(a)) continue;
+      std::vector<double> cell = hint;
       lanes::FrenetLanes f{};
       f.px = px.data();
       f.py = py.data();
@@ -271,12 +275,17 @@ TEST(PfLanes, TheFrenetSolveInCellsIsToFrenetBitForBit) {
       f.length = road.length();
       lanes::laneKernels(a).frenet(f, kLanes);
       int held_count = 0;
+      int moved_count = 0;
       for (int i = 0; i < kLanes; ++i) {
         const geometry::Vec2 p(px[i], py[i]);
-        int hint = static_cast<int>(cell[i]);
-        const int found = road.cellOf(p, &hint);
-        if (held[i] == 0.0) continue;
+        int from = static_cast<int>(hint[i]);
+        const int found = road.cellOf(p, &from);
+        if (held[i] == 0.0) {
+          ASSERT_EQ(cell[i], hint[i]) << lanes::laneKernels(a).isa << " point " << i;
+          continue;
+        }
         ++held_count;
+        moved_count += cell[i] != hint[i] ? 1 : 0;
         ASSERT_EQ(found, static_cast<int>(cell[i])) << lanes::laneKernels(a).isa << " point " << i;
         const road::FrenetPoint in_cell = road.solveInCell(p, found);
         ASSERT_EQ(s[i], in_cell.s) << lanes::laneKernels(a).isa << " point " << i;
@@ -288,8 +297,10 @@ TEST(PfLanes, TheFrenetSolveInCellsIsToFrenetBitForBit) {
           ASSERT_EQ(d[i], want[i].d) << lanes::laneKernels(a).isa << " point " << i;
         }
       }
-      // Most points lie within 10 m of the reference line, and so many in one cell as well.
+      // Most points lie within 10 m of the reference line, and so many in one cell as well; the points a cell
+      // ahead of their hint are found there.
       EXPECT_GT(held_count, one_cell ? kLanes / 4 : kLanes / 2) << lanes::laneKernels(a).isa;
+      if (!one_cell) EXPECT_GT(moved_count, kLanes / 6) << lanes::laneKernels(a).isa;
     }
   }
 }

@@ -168,13 +168,13 @@ struct PropagateLanes {
   double dt, wheelbase, c_off;
 };
 
-// The body centres' Frenet points in the cells of the last step (road/road_lanes.hpp), and 1 in `held` where
-// that cell still holds the point (road::cellHoldsNear), so that Road::cellOf would keep it; the kernel searches
-// and solves the others.
+// The body centres' Frenet points in the cells of the last step (road/road_lanes.hpp), or in the next cell where
+// the point has moved on into it; 1 in `held` where that is the cell Road::cellOf would find from the last one
+// (road::cellTest). The kernel searches and solves the others.
 struct FrenetLanes {
   const double* px;
   const double* py;
-  const double* cell;  // the road's cell index, a whole number
+  double* cell;  // the road's cell index, a whole number: the last step's, then this one's where held
   road::CellTable table;
   double* held;
   double* s;

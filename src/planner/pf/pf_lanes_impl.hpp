@@ -262,15 +262,11 @@ void propagateLanes(const PropagateLanes& a, int lanes) {
 // The fields of cells[i], ... of the road's table: broadcast where every lane has the same cell (particles from one
 // ancestor mostly do), else gathered.
 template <typename V>
-road::CellOf<V> loadCell(const road::CellTable& t, const double* cells, int i) {
+road::CellOf<V> loadCell(const road::CellTable& t, const V& cell, double first) {
   using Index = pfdrive::lanes::GridIndex<V>;
   using T = road::CellTable;
-  const V cell = pfdrive::lanes::Io<V>::load(cells + i);
-  const double first = cells[i];
   using pfdrive::lanes::all;
-  if (all(cell == V(first))) {
-    const int j = road::ScalarGridIndex::split(first, t.count - 1).second;
-    const auto at = [&](T::Field f) { return V(t[f][j]); };
+  const auto fields = [](const auto& at) -> road::CellOf<V> {
     return {{at(T::kAx), at(T::kAy), at(T::kEx), at(T::kEy), at(T::kNax), at(T::kNay), at(T::kDnx), at(T::kDny),
              at(T::kS0), at(T::kLen)},
             at(T::kBx),
@@ -279,29 +275,46 @@ road::CellOf<V> loadCell(const road::CellTable& t, const double* cells, int i) {
             at(T::kNby),
             at(T::kDirx),
             at(T::kDiry)};
+  };
+  if (all(cell == V(first))) {
+    const int j = road::ScalarGridIndex::split(first, t.count - 1).second;
+    return fields([&](T::Field f) { return V(t[f][j]); });
   }
   const auto j = Index::split(cell, t.count - 1).second;
-  const auto at = [&](T::Field f) { return Index::gather(t[f], j); };
-  return {{at(T::kAx), at(T::kAy), at(T::kEx), at(T::kEy), at(T::kNax), at(T::kNay), at(T::kDnx), at(T::kDny),
-           at(T::kS0), at(T::kLen)},
-          at(T::kBx),
-          at(T::kBy),
-          at(T::kNbx),
-          at(T::kNby),
-          at(T::kDirx),
-          at(T::kDiry)};
+  return fields([&](T::Field f) { return Index::gather(t[f], j); });
 }
 
 template <typename V>
 void frenetLanes(const FrenetLanes& a, int lanes) {
+  using pfdrive::lanes::all;
+  using pfdrive::lanes::any;
   using pfdrive::lanes::select;
   using Io = pfdrive::lanes::Io<V>;
+  const int last = a.table.count - 1;
   for (int i = 0; i < lanes; i += Io::width) {
-    const road::CellOf<V> g = loadCell<V>(a.table, a.cell, i);
     const V px = Io::load(a.px + i);
     const V py = Io::load(a.py + i);
-    const road::FrenetOf<V> f = road::solveInCellFrame<V>(px, py, g.frame, a.closed, a.length);
-    Io::store(a.held + i, select(road::cellHoldsNear<V>(px, py, g), V(1.0), V(0.0)));
+    V cell = Io::load(a.cell + i);
+    const road::CellOf<V> g = loadCell<V>(a.table, cell, a.cell[i]);
+    road::FrenetOf<V> f = road::solveInCellFrame<V>(px, py, g.frame, a.closed, a.length);
+    const road::CellTestOf<V> test = road::cellTest<V>(px, py, g);
+    auto held = test.holds();
+    // Road::walkToCell's first step from the hint: ahead of its cell and not behind it, on to the next one.
+    const V next = select(cell == V(last), V(a.closed ? 0.0 : last), cell + 1.0);
+    const auto moved = !held & test.ahead & !test.behind & (cell != next);
+    if (any(moved)) {
+      const road::CellOf<V> g_next = loadCell<V>(a.table, next, a.cell[i] + 1.0);
+      const auto use = moved & road::cellTest<V>(px, py, g_next).holds();
+      if (any(use)) {
+        const road::FrenetOf<V> f_next = road::solveInCellFrame<V>(px, py, g_next.frame, a.closed, a.length);
+        f = {select(use, f_next.s, f.s), select(use, f_next.d, f.d), select(use, f_next.nx, f.nx),
+             select(use, f_next.ny, f.ny)};
+        cell = select(use, next, cell);
+        held = held | use;
+      }
+    }
+    Io::store(a.cell + i, cell);
+    Io::store(a.held + i, select(held, V(1.0), V(0.0)));
     Io::store(a.s + i, f.s);
     Io::store(a.d + i, f.d);
     Io::store(a.nx + i, f.nx);
