@@ -68,6 +68,20 @@ target_compile_options(pfdrive_planner PRIVATE ${PFDRIVE_WARNINGS})
 add_library(pfdrive_control control/nmpc_tracker.cpp control/nmpc_transcription.cpp)
 target_link_libraries(pfdrive_control PUBLIC pfdrive_core pfdrive_planner PRIVATE PkgConfig::IPOPT)
 target_compile_options(pfdrive_control PRIVATE ${PFDRIVE_WARNINGS})
+# MUMPS 5.5's save-file size at every call, replaced by nmpc_tracker.cpp's (see there): only against the MUMPS of
+# that version (the header of the MUMPS that Ipopt links), and exported from every executable that links the
+# tracker so that libdmumps's calls reach it.
+option(PFDRIVE_MUMPS_NO_SAVE_SIZE "Skip MUMPS 5.5's save-file size computation at every call" ON)
+find_file(PFDRIVE_DMUMPS_HEADER dmumps_c.h PATHS /usr/include /usr/include/mumps_seq)
+set(PFDRIVE_MUMPS_VERSION "")
+if(PFDRIVE_DMUMPS_HEADER)
+  file(STRINGS "${PFDRIVE_DMUMPS_HEADER}" PFDRIVE_MUMPS_VERSION REGEX "^#define MUMPS_VERSION \"")
+endif()
+if(PFDRIVE_MUMPS_NO_SAVE_SIZE AND PFDRIVE_MUMPS_VERSION MATCHES "\"5\\.5\\.")
+  target_compile_definitions(pfdrive_control PUBLIC PFDRIVE_MUMPS_NO_SAVE_SIZE)
+  target_link_options(pfdrive_control INTERFACE
+    "LINKER:--export-dynamic-symbol=__dmumps_save_restore_MOD_dmumps_compute_memory_save")
+endif()
 
 # Ego drivers that act every step: lanekeep, and the plan follower that runs a planner.
 add_library(pfdrive_driver driver/lanekeep.cpp driver/plan_follower.cpp driver/right_of_way.cpp)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <ctime>
 #include <mutex>
 #include <sstream>
@@ -27,6 +28,20 @@ Number CpuTime() { return 0.0; }
 Number SysTime() { return 0.0; }
 Number WallclockTime() { return 0.0; }
 }  // namespace Ipopt
+
+// MUMPS 5.5 computes at the end of every analysis, factorisation and solve how large a file would be that saved
+// the instance (JOB=7), walking its whole structure with string compares: about 15 % of a warm solve here. Ipopt
+// never saves an instance, and the sizes (KEEP8(55:58), RINFO(7:8), RINFOG(17:18)) are read by nothing else. This
+// executable's definition takes the place of the library's (libdmumps calls it through its PLT; the link exports
+// it, src/CMakeLists.txt) and reports a size of 0. Only built against MUMPS 5.5, whose routine takes (id,
+// TOTAL_FILE_SIZE, TOTAL_STRUC_SIZE).
+#if defined(PFDRIVE_MUMPS_NO_SAVE_SIZE)
+extern "C" void __dmumps_save_restore_MOD_dmumps_compute_memory_save(void* /*id*/, std::int64_t* total_file_size,
+                                                                     std::int64_t* total_struc_size) {
+  *total_file_size = 0;
+  *total_struc_size = 0;
+}
+#endif
 
 namespace pfdrive::control {
 

@@ -1,6 +1,9 @@
 // NMPC tracker: exact derivatives of the transcription, closed-loop tracking, limits, fallback, warm start.
+#include <dlfcn.h>
+
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -267,6 +270,19 @@ TEST(NmpcTracker, ConvergesToAStraightLineFromALateralOffset) {
   EXPECT_EQ(s.solved, 200);
   EXPECT_EQ(tracker.failures(), 0);
 }
+
+#if defined(PFDRIVE_MUMPS_NO_SAVE_SIZE)
+// MUMPS's calls of its save-file size reach this executable's replacement (nmpc_tracker.cpp), not libdmumps's own,
+// and the solves above converge with it.
+TEST(NmpcTracker, MumpsSaveSizeIsThisExecutablesReplacement) {
+  void* found = dlsym(RTLD_DEFAULT, "__dmumps_save_restore_MOD_dmumps_compute_memory_save");
+  ASSERT_NE(found, nullptr);
+  Dl_info where{};
+  ASSERT_NE(dladdr(found, &where), 0);
+  ASSERT_NE(where.dli_fname, nullptr);
+  EXPECT_EQ(std::string(where.dli_fname).find("mumps"), std::string::npos) << where.dli_fname;
+}
+#endif
 
 TEST(NmpcTracker, AppliedInputsStayWithinTheLimits) {
   const model::VehicleParams vp;
