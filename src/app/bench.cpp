@@ -8,7 +8,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <set>
@@ -236,6 +238,11 @@ pid_t launch(const BenchOptions& o, const BenchRun& r, const fs::path& run_dir) 
     args.insert(args.end(), {r.budget_is_calls ? "--budget-calls" : "--budget-wall-s", budgetLabel(*r.budget)});
   if (o.controller) args.insert(args.end(), {"--controller", *o.controller});
   if (!o.runner.empty()) args.insert(args.begin(), o.runner.string());
+  const bool in_process = o.runner.empty() && o.in_process != nullptr;
+  // Nothing buffered here may be written twice, by the child as well.
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {
     const int out = ::open((run_dir / "stdout.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -245,6 +252,14 @@ pid_t launch(const BenchOptions& o, const BenchRun& r, const fs::path& run_dir) 
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
+    if (in_process) {
+      // This process is single-threaded (the bench only waits for its runs) and has no simulation: the child is
+      // the run's process as `self run ...` would have been, and leaves as it would.
+      const int code = o.in_process(static_cast<int>(args.size()), argv.data());
+      std::cout.flush();
+      std::cerr.flush();
+      std::exit(code);
+    }
     execv(argv[0], argv.data());
     _exit(127);
   }

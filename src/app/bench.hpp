@@ -30,9 +30,13 @@ struct BenchOptions {
   int shard_index = 0;  // 0-based K-1 of --shard K/N
   int shard_count = 1;
   bool quiet = false;
-  bool write_summary = true;                   // summary.md per scenario and planner (the sweep writes its own)
-  std::filesystem::path self;                  // the pfdrive binary to run
-  std::filesystem::path runner;                // optional wrapper: `runner self run ...`
+  bool write_summary = true;     // summary.md per scenario and planner (the sweep writes its own)
+  std::filesystem::path self;    // the pfdrive binary to run
+  std::filesystem::path runner;  // optional wrapper: `runner self run ...`
+  // pfdrive's command line (app/main.cpp), run in the forked child where there is no runner instead of starting
+  // `self` anew: the child has the libraries loaded and linked already (some 240 of them through libsumo, 0.15 s
+  // of start-up per run). Null: every run starts `self`.
+  int (*in_process)(int argc, char** argv) = nullptr;
   std::optional<std::filesystem::path> junit;  // JUnit XML: one test case per run
   std::string junit_suite = "pfdrive bench";   // the test suite's name in it
   std::optional<double> min_score;             // the score gate in [0, 1] (see benchExitCode)

@@ -411,9 +411,8 @@ int plotCommand(int argc, char** argv) {
   return pfdrive::app::kExitBadInput;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The command line: main's, and a bench's or sweep's runs' in the processes it forks (BenchOptions::in_process).
+int pfdriveMain(int argc, char** argv) {
   CLI::App app{"pfdrive: particle-filter motion planning in closed loop with SUMO"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "pfdrive " PFDRIVE_VERSION);
@@ -421,9 +420,11 @@ int main(int argc, char** argv) {
   addRunCommand(app, run);
   BenchArgs bench;
   bench.bo.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
+  bench.bo.in_process = &pfdriveMain;
   addBenchCommand(app, bench);
   SweepArgs sweep;
   sweep.so.bench.jobs = bench.bo.jobs;
+  sweep.so.bench.in_process = &pfdriveMain;
   addSweepCommand(app, sweep);
   addPlotCommand(app);
   if (argc >= 2 && std::string(argv[1]) == "plot") return plotCommand(argc, argv);
@@ -444,3 +445,7 @@ int main(int argc, char** argv) {
   if (sweep.command->parsed()) return withExitCodes([&] { return sweepCommand(sweep); });
   return withExitCodes([&] { return runCommand(run); });
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return pfdriveMain(argc, argv); }
