@@ -845,6 +845,9 @@ def parse_args(argv):
 def plot_run(args, out):
     run_dir = args.dir
     trace = read_trace(run_dir)
+    if not (run_dir / "fcd.xml").is_file():
+        raise InputError(f"{run_dir / 'fcd.xml'}: missing (runs made with --no-fcd, and a sweep's, have none: "
+                         "run the scenario again without it, or the sweep with --fcd)")
     fcd = read_fcd(run_dir / "fcd.xml")
     plans = read_optional_csv(run_dir / "plans.csv", PLAN_COLUMNS, ("mode",))
     particles = read_optional_csv(run_dir / "particles.csv", PARTICLE_COLUMNS)

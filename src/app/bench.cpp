@@ -237,6 +237,7 @@ pid_t launch(const BenchOptions& o, const BenchRun& r, const fs::path& run_dir) 
   if (r.budget)
     args.insert(args.end(), {r.budget_is_calls ? "--budget-calls" : "--budget-wall-s", budgetLabel(*r.budget)});
   if (o.controller) args.insert(args.end(), {"--controller", *o.controller});
+  if (!o.fcd) args.emplace_back("--no-fcd");
   if (!o.runner.empty()) args.insert(args.begin(), o.runner.string());
   const bool in_process = o.runner.empty() && o.in_process != nullptr;
   // Nothing buffered here may be written twice, by the child as well.

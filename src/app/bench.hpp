@@ -30,6 +30,7 @@ struct BenchOptions {
   int shard_index = 0;  // 0-based K-1 of --shard K/N
   int shard_count = 1;
   bool quiet = false;
+  bool fcd = true;               // runs write SUMO's fcd.xml (`run --no-fcd` where not)
   bool write_summary = true;     // summary.md per scenario and planner (the sweep writes its own)
   std::filesystem::path self;    // the pfdrive binary to run
   std::filesystem::path runner;  // optional wrapper: `runner self run ...`

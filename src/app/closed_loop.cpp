@@ -169,7 +169,7 @@ sim::SumoOptions sumoOptions(const RunOptions& options, const scenario::Scenario
   so.net_display = s.file.string() + ": net";
   so.step_s = s.step_s;
   so.seed = s.seed;
-  so.fcd_output = out_dir / "fcd.xml";
+  if (options.fcd) so.fcd_output = out_dir / "fcd.xml";
   so.log_file = out_dir / "sumo.log";
   so.ssm_output = out_dir / "ssm.xml";
   so.demand = s.sumo;

@@ -122,6 +122,7 @@ int withExitCodes(F&& subcommand) {
 struct RunArgs {
   CLI::App* command = nullptr;
   pfdrive::app::RunOptions ro;
+  bool no_fcd = false;
   std::string scenario, planner, out, controller, budget, screenshot, junit, sumocfg, ego_route, ego_id;
   std::uint64_t seed = 0;
   double duration = 0.0;
@@ -177,6 +178,7 @@ void addRunCommand(CLI::App& app, RunArgs& a) {
   run->add_flag("--particles", a.ro.particles,
                 "Also write particles.csv: each cycle's particles of the PF call behind the chosen plan (large)");
   run->add_flag("--quiet,-q", a.ro.quiet, "Print no summary");
+  run->add_flag("--no-fcd", a.no_fcd, "Do not have SUMO write fcd.xml (every vehicle, every step)");
   run->add_flag("--gui", a.ro.gui,
                 "Run in sumo-gui (needs an X display, e.g. xvfb-run) and draw each cycle's plan and particles");
   run->add_option("--gui-delay", a.ro.gui_delay_ms,
@@ -193,6 +195,7 @@ void addRunCommand(CLI::App& app, RunArgs& a) {
 
 int runCommand(RunArgs& a) {
   pfdrive::app::RunOptions& ro = a.ro;
+  ro.fcd = !a.no_fcd;
   if (!a.scenario.empty()) ro.scenario = a.scenario;
   if (!a.sumocfg.empty()) ro.sumocfg = a.sumocfg;
   if (a.command->count("--ego-route") > 0) {
@@ -240,6 +243,7 @@ int runCommand(RunArgs& a) {
 struct BenchArgs {
   CLI::App* command = nullptr;
   pfdrive::app::BenchOptions bo;
+  bool no_fcd = false;
   std::vector<std::string> scenarios, merge_dirs;
   std::string planners = "pf,lanekeep", seeds = "1", shard, budget, budgets, controller, runner, junit;
   std::string out = "bench";
@@ -276,6 +280,7 @@ void addBenchCommand(CLI::App& app, BenchArgs& a) {
                     "A wrapper each run is started under, given this pfdrive's path and "
                     "the run's arguments (like nice or valgrind)");
   bench->add_flag("--quiet,-q", a.bo.quiet, "No progress lines");
+  bench->add_flag("--no-fcd", a.no_fcd, "Runs without SUMO's fcd.xml");
   bench->add_option("--junit", a.junit,
                     "Also write JUnit XML for CI: one test case per run (classname the "
                     "scenario, name \"<planner> seed <N>\")");
@@ -290,6 +295,7 @@ void addBenchCommand(CLI::App& app, BenchArgs& a) {
 
 int benchCommand(BenchArgs& a) {
   pfdrive::app::BenchOptions& bo = a.bo;
+  bo.fcd = !a.no_fcd;
   bo.out_dir = a.out;
   if (!a.junit.empty()) bo.junit = a.junit;
   if (a.command->count("--min-score") > 0) {
@@ -368,6 +374,8 @@ void addSweepCommand(CLI::App& app, SweepArgs& a) {
   sweep->add_option("--out", a.out, "Sweep directory (default: sweep); finished runs in it are not redone");
   sweep->add_flag("--generate-only", a.so.generate_only, "Write the episodes, run nothing");
   sweep->add_flag("--quiet,-q", a.so.bench.quiet, "No progress lines");
+  sweep->add_flag("--fcd", a.so.bench.fcd,
+                  "Keep SUMO's fcd.xml of every run (default: none; an episode's YAML reruns it bit for bit)");
   sweep->add_option("--junit", a.junit,
                     "Also write JUnit XML for CI: one test case per episode and planner "
                     "(classname the episode, name \"<planner> seed <S>\")");

@@ -32,6 +32,7 @@ struct RunOptions {
   // (the bytes are the same on any number), every core in real time.
   std::optional<int> threads;
   bool particles = false;  // write particles.csv (the PF planner's particles of every cycle)
+  bool fcd = true;         // SUMO writes fcd.xml (every vehicle, every step)
   bool quiet = false;
   bool gui = false;           // run in sumo-gui with the live view (plan and particles drawn every cycle)
   double gui_delay_ms = 0.0;  // sumo-gui's delay per simulated second [ms] (1000: about real time)

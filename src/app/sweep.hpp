@@ -16,12 +16,13 @@ struct SweepOptions {
   bool generate_only = false;
   // How the episodes are run (planners, jobs, out_dir, controller, shard, quiet, self, junit): the bench's
   // options, whose scenarios and seeds the sweep sets (its episodes, `seed`). No summary.md: the sweep
-  // writes sweep.md.
+  // writes sweep.md. No fcd.xml unless asked (`--fcd`): each episode's YAML reruns it bit for bit.
   BenchOptions bench = [] {
     BenchOptions b;
     b.planners = {"pf"};
     b.out_dir = "sweep";
     b.write_summary = false;
+    b.fcd = false;
     b.junit_suite = "pfdrive sweep";
     return b;
   }();

@@ -25,6 +25,22 @@ TEST(Sweep, SmallSliceRunsAndReportsPerPlanner) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 6);
   for (const char* id : {"ep_0000__pf__seed1", "ep_0002__lanekeep__seed1"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / "a/runs" / id / "metrics.json")) << id;
+    // No fcd.xml unless asked for: the episode's YAML reruns it.
+    EXPECT_FALSE(std::filesystem::exists(dir / "a/runs" / id / "fcd.xml")) << id;
+  }
+  // With --fcd, every run keeps it; the run's other outputs are the same bytes, and so is the episode run on its
+  // own, by `pfdrive run`.
+  ASSERT_EQ(shell(std::string(PFDRIVE_BINARY) + " sweep --episodes 1 --duration 20 --planners pf --fcd --out " +
+                  (dir / "d").string()),
+            0);
+  const std::filesystem::path kept = dir / "d/runs/ep_0000__pf__seed1";
+  EXPECT_GT(std::filesystem::file_size(kept / "fcd.xml"), 1000u);
+  ASSERT_EQ(shell(std::string(PFDRIVE_BINARY) + " run " + (dir / "a/episodes/ep_0000.yaml").string() +
+                  " --duration 20 --seed 1 -q --out " + (dir / "alone").string()),
+            0);
+  for (const char* f : {"trace.csv", "plans.csv", "metrics.json", "events.csv"}) {
+    EXPECT_EQ(slurp(kept / f), slurp(dir / "a/runs/ep_0000__pf__seed1" / f)) << f;
+    EXPECT_EQ(slurp(kept / f), slurp(dir / "alone" / f)) << f;
   }
   // The same seed gives the same episodes; another seed others.
   ASSERT_EQ(shell(base + " --generate-only --out " + (dir / "b").string()), 0);
