@@ -58,13 +58,16 @@ void BM_PfCallScalar(benchmark::State& state) { pfCall(state, planner::PfArithme
 BENCHMARK(BM_PfCall)->ArgsProduct({{100, 1000, 10000}, {0, 2, 8}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PfCallScalar)->ArgsProduct({{100, 1000, 10000}, {0, 2, 8}})->Unit(benchmark::kMicrosecond);
 
-// One whole planning cycle (Algorithm 1) with the default deterministic budget.
+// One whole planning cycle (Algorithm 1) with the default deterministic budget: /1 as Algorithm 1 has it, one call
+// after the other (the default); /T in waves of T calls on T threads.
 void BM_PfPlanCycle(benchmark::State& state) {
   const road::Road road = test::stadiumRoad();
   model::VehicleParams vehicle;
-  const planner::PfParams params = planner::fullScalePreset();
+  planner::PfParams params = planner::fullScalePreset();
+  params.calls_per_wave = static_cast<int>(state.range(0));
   const prediction::ObstacleSets sets = prediction::predict(road, traffic(2), params.step_s, 18);
   planner::PfPlanner planner(params, vehicle, 1);
+  planner.setThreads(static_cast<int>(state.range(0)));
   planner::PlanningProblem p;
   p.start << 40.0, 1.75, 0.0, 11.0, 0.0;
   p.road = &road;
@@ -77,6 +80,6 @@ void BM_PfPlanCycle(benchmark::State& state) {
     benchmark::DoNotOptimize(planner.plan(p));
   }
 }
-BENCHMARK(BM_PfPlanCycle)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PfPlanCycle)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -22,9 +22,10 @@
 // Memory: particles are struct-of-arrays over N (particles.hpp), histories are (T+1) x N, all sized once and
 // reused; a call allocates nothing.
 //
-// Each step is a scalar pass for what reads the road and the OVs (the feedback law's car following and
-// look-ahead, the Frenet frame, the checks of eq. (16)) and data-parallel passes for the arithmetic
-// (pf_lanes.hpp): the rest of the proposal, the model step, the weight update.
+// Each step is data-parallel passes (pf_lanes.hpp) over the particles: the car following and the proposal, the model
+// step, the Frenet frame, eq. (10) and the checks of eq. (16), the weight update. Scalar passes remain for the noise
+// draws, for the look-ahead where a lane ends or a junction is near, for a particle whose road cell is neither its
+// last nor the next, and for eq. (16) where lanes end or the paved strip varies along the road.
 #include <array>
 #include <limits>
 #include <random>

@@ -1,7 +1,9 @@
 #pragma once
-// The data-parallel stages of Algorithm 2: the arithmetic of a step that needs no road and no OV, over every
-// particle in SIMD lanes. The proposal's inputs from the feedback law and the noise (eq. (14)), clamped to
-// the box (2); the model step (eq. (1)) with the heading's cos and sin; the weight update of eq. (15).
+// The data-parallel stages of Algorithm 2, over every particle in SIMD lanes: the proposal's car following behind
+// the OVs and its inputs from the feedback law and the noise (eq. (14)), clamped to the box (2); the model step
+// (eq. (1)) with the heading's cos and sin; the Frenet frame in the road's cells; the requirement distance of
+// eq. (10); eq. (16)'s box tests, lane-entry rule and paved band; the weight update of eq. (15). What stays scalar
+// reads the road where it is not one strip of lanes (lane ends, junctions) and draws the noise.
 //
 // Written once (pf_lanes_impl.hpp) and built four times: over one double with <cmath> (the scalar reference,
 // PfArithmetic::kScalar), and over xsimd batches for SSE2 (2 lanes, every x86-64 machine), AVX2 (4 lanes) and

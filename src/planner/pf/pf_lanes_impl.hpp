@@ -301,7 +301,7 @@ void frenetLanes(const FrenetLanes& a, int lanes) {
     auto held = test.holds();
     // Road::walkToCell's first step from the hint: ahead of its cell and not behind it, on to the next one.
     const V next = select(cell == V(last), V(a.closed ? 0.0 : last), cell + 1.0);
-    const auto moved = !held & test.ahead & !test.behind & (cell != next);
+    const auto moved = (!held) & test.ahead & (!test.behind) & (cell != next);
     if (any(moved)) {
       const road::CellOf<V> g_next = loadCell<V>(a.table, next, a.cell[i] + 1.0);
       const auto use = moved & road::cellTest<V>(px, py, g_next).holds();
