@@ -501,7 +501,6 @@ void PfKernel::propagate(const CallContext& c, int k, const road::Road& road) {
 double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const road::Road& road,
                        const prediction::ObstacleSets& obstacles, const ObstacleFrenet& of, int m) {
   const Particles& P = particles_;
-  const model::VehicleLimits& lim = vehicle_.limits;
   const int k_next = std::min(in.k0 + k + 1, obstacles.steps() - 1);
   // Eq. (16): zero weight off the road (3) or inside the obstacle set (5). For every particle at once: its
   // heading relative to the road, its body's extent across the road, its lateral speed, and where the body
@@ -569,8 +568,16 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
   lanes_->requirement(q, lanes_n_);
   for (int i = n_; i < lanes_n_; ++i) dist_[i] = kInf;  // the padding never survives
 
-  // ... the body's box against the box of every OV near enough, and the lane-entry rule (common/lane_entry.hpp): no
-  // move into the band of an OV ahead that could brake harder than the ego can stop behind it, nor of one behind
+  clearOfObstacles(c, k_next, road, obstacles, of, m);
+  return survivors(c, road);
+}
+
+void PfKernel::clearOfObstacles(const CallContext& c, int k_next, const road::Road& road,
+                                const prediction::ObstacleSets& obstacles, const ObstacleFrenet& of, int m) {
+  const Particles& P = particles_;
+  const model::VehicleLimits& lim = vehicle_.limits;
+  // Eq. (16): the body's box against the box of every OV near enough, and the lane-entry rule (common/lane_entry.hpp):
+  // no move into the band of an OV ahead that could brake harder than the ego can stop behind it, nor of one behind
   // that would have no room to stop.
   for (int o = 0; o < m; ++o) {
     const geometry::OrientedBox box = obstacles.at(k_next, o);
@@ -618,7 +625,11 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
   x.closed = road.closed();
   x.length = road.length();
   lanes_->clear(x, lanes_n_);
+}
 
+double PfKernel::survivors(const CallContext& c, const road::Road& road) {
+  const Particles& P = particles_;
+  const model::VehicleLimits& lim = vehicle_.limits;
   // The band it covers on the road (lateralMotionRecoverable), against one paved strip or each particle's own.
   lanes::SurviveLanes v{};
   v.band_lo = band_lo_.data();

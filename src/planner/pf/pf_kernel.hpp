@@ -145,6 +145,11 @@ class PfKernel {
   // smallest distance (infinite when none is left).
   double weigh(const PfCallInput& in, const CallContext& c, int k, const road::Road& road,
                const prediction::ObstacleSets& obstacles, const ObstacleFrenet& of, int m);
+  // Eq. (16) against the OVs at step k_next (the box tests and the lane-entry rule: clear_), and its verdict, the
+  // smallest distance of the survivors.
+  void clearOfObstacles(const CallContext& c, int k_next, const road::Road& road,
+                        const prediction::ObstacleSets& obstacles, const ObstacleFrenet& of, int m);
+  double survivors(const CallContext& c, const road::Road& road);
   // Algorithm 2, lines 8-16: the weights normalised (false when they all vanished), resampled at N_eff <=
   // gamma N; the ancestors of step k + 1.
   bool normaliseAndResample(double min_dist, int k, PfCallResult& out, std::mt19937_64& rng);
