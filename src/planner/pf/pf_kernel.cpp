@@ -586,7 +586,8 @@ void PfKernel::clearOfObstacles(const CallContext& c, int k_next, const road::Ro
                              forward.y(),    box.half_length_m, box.half_width_m};
     for (int f = 0; f < 6; ++f) ov_box_[static_cast<std::size_t>(f) * m + o] = row_o[f];
   }
-  const geometry::OrientedBox grown = geometry::OrientedBox{{}, 0.0, c.half_l, c.half_w}.inflated(c.obstacle_margin);
+  const geometry::OrientedBox grown =
+      geometry::OrientedBox{geometry::Vec2::Zero(), 0.0, c.half_l, c.half_w}.inflated(c.obstacle_margin);
   const LaneEntryRule& rule = p_.lane_entry;
   const std::size_t kk = static_cast<std::size_t>(std::clamp(k_next, 0, std::max(of.steps - 1, 0))) * m;
   const std::size_t kb =
