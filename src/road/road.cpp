@@ -23,12 +23,11 @@ namespace pfdrive::road {
 
 namespace {
 
-constexpr double kMinSegment = 1e-6;           // points closer than this are merged [m]
-constexpr int kHintWindow = 8;                 // segments searched either side of a hint
-constexpr double kHintFarSq = kCellHintFarSq;  // hinted result farther than 10 m: search globally [m^2]
-constexpr int kMaxCellWalk = 8;                // neighbour steps from the nearest segment to the cell holding p
-constexpr double kCurvatureWindow = 5.0;       // s window the curvature is averaged over [m]
-constexpr double kCurvatureGrid = 0.5;         // spacing of the curvature samples [m]
+constexpr double kMinSegment = 1e-6;      // points closer than this are merged [m]
+constexpr int kHintWindow = 8;            // segments searched either side of a hint
+constexpr int kMaxCellWalk = 8;           // neighbour steps from the nearest segment to the cell holding p
+constexpr double kCurvatureWindow = 5.0;  // s window the curvature is averaged over [m]
+constexpr double kCurvatureGrid = 0.5;    // spacing of the curvature samples [m]
 
 double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
 Vec2 leftOf(const Vec2& u) { return {-u.y(), u.x()}; }
@@ -386,11 +385,10 @@ void Road::buildCellTable() {
   const std::size_t n = ref_.size();
   cell_table_.assign(static_cast<std::size_t>(CellTable::kFieldCount) * n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    const Segment& g = ref_[i];
-    const CellFrame f = cellFrame(static_cast<int>(i));
-    const double row[CellTable::kFieldCount] = {f.ax,     f.ay,     f.ex,      f.ey,     f.nax,   f.nay,
-                                                f.dnx,    f.dny,    f.s0,      f.len,    g.b.x(), g.b.y(),
-                                                g.nb.x(), g.nb.y(), g.dir.x(), g.dir.y()};
+    const CellOf<double> c = cellFields(static_cast<int>(i));
+    const CellFrame& f = c.frame;
+    const double row[CellTable::kFieldCount] = {f.ax, f.ay,  f.ex, f.ey, f.nax, f.nay, f.dnx,  f.dny,
+                                                f.s0, f.len, c.bx, c.by, c.nbx, c.nby, c.dirx, c.diry};
     for (int k = 0; k < CellTable::kFieldCount; ++k) cell_table_[static_cast<std::size_t>(k) * n + i] = row[k];
   }
 }
@@ -496,33 +494,28 @@ int Road::nearestSegment(const Vec2& p, int first, int count, double* dist2) con
   return best;
 }
 
-int Road::walkToCell(const Vec2& p, int i, bool* inside) const {
+int Road::walkToCell(const Vec2& p, int i, CellTestOf<double>* last) const {
   const int n = static_cast<int>(ref_.size());
   // The cell of segment i is where cross(p - a, na) >= 0 (ahead of the normal line at a) and
-  // cross(p - b, nb) <= 0 (behind the one at b). Walk one way only, so it cannot cycle.
+  // cross(p - b, nb) <= 0 (behind the one at b): road::cellTest, the PF kernel's too. Walk one way only, so it
+  // cannot cycle.
   int walked = 0;
   for (int iter = 0; iter <= kMaxCellWalk; ++iter) {
-    const Segment& g = ref_[i];
-    const bool behind = cross(p - g.a, g.na) < 0.0;
-    const bool ahead = cross(p - g.b, g.nb) > 0.0;
-    if (!behind && !ahead) {
-      *inside = true;
-      return i;
-    }
+    *last = cellTest(p.x(), p.y(), cellFields(i));
+    if (!last->behind && !last->ahead) return i;
     if (iter == kMaxCellWalk) {
       break;
     }
-    if (behind && walked <= 0 && (closed_ || i > 0)) {
+    if (last->behind && walked <= 0 && (closed_ || i > 0)) {
       i = i > 0 ? i - 1 : n - 1;
       walked = -1;
-    } else if (ahead && walked >= 0 && (closed_ || i < n - 1)) {
+    } else if (last->ahead && walked >= 0 && (closed_ || i < n - 1)) {
       i = i < n - 1 ? i + 1 : 0;
       walked = 1;
     } else {
       break;
     }
   }
-  *inside = false;
   return i;
 }
 
@@ -531,6 +524,11 @@ Road::CellFrame Road::cellFrame(int i) const {
   const Vec2 e = g.b - g.a;
   const Vec2 dn = g.nb - g.na;
   return {g.a.x(), g.a.y(), e.x(), e.y(), g.na.x(), g.na.y(), dn.x(), dn.y(), g.s0, g.len};
+}
+
+CellOf<double> Road::cellFields(int i) const {
+  const Segment& g = ref_[i];
+  return {cellFrame(i), g.b.x(), g.b.y(), g.nb.x(), g.nb.y(), g.dir.x(), g.dir.y()};
 }
 
 FrenetPoint Road::solveInCell(const Vec2& p, int i) const {
@@ -547,16 +545,13 @@ FrenetPoint Road::toFrenet(const Vec2& p, int* hint) const {
 
 int Road::cellOf(const Vec2& p, int* hint) const {
   const int n = static_cast<int>(ref_.size());
-  bool inside = false;
+  CellTestOf<double> test{};
   int i = -1;
   if (hint != nullptr && *hint >= 0 && *hint < n) {
     // Fast path for a moving point: walk from the hinted segment to the cell holding p. The cell is a
-    // strip, unbounded across the road, so accept it only when p is within kHintFar of the segment.
-    i = walkToCell(p, *hint, &inside);
-    const Segment& g = ref_[i];
-    const Vec2 q = p - g.a;
-    const double t = std::clamp(q.dot(g.dir), 0.0, g.len);
-    if (!inside || (q - t * g.dir).squaredNorm() > kHintFarSq) {
+    // strip, unbounded across the road, so accept it only when p is within kCellHintFarSq of the segment.
+    i = walkToCell(p, *hint, &test);
+    if (!test.holds()) {
       // Local search either side of the hint, then the global one if the local best is far.
       int first = 0;
       int count = n;
@@ -572,12 +567,12 @@ int Road::cellOf(const Vec2& p, int* hint) const {
       }
       double d2 = 0.0;
       i = nearestSegment(p, first, count, &d2);
-      i = d2 > kHintFarSq && count < n ? -1 : walkToCell(p, i, &inside);
+      i = d2 > kCellHintFarSq && count < n ? -1 : walkToCell(p, i, &test);
     }
   }
   if (i < 0) {
     double d2 = 0.0;
-    i = walkToCell(p, nearestSegment(p, 0, n, &d2), &inside);
+    i = walkToCell(p, nearestSegment(p, 0, n, &d2), &test);
   }
   *hint = i;
   return i;

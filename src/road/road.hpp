@@ -252,9 +252,11 @@ class Road {
   // Added helpers. Index of the segment nearest to p (plain point-segment distance) among `count`
   // segments starting at `first` (wrapping on a closed road); squared distance in *dist2.
   int nearestSegment(const Vec2& p, int first, int count, double* dist2) const;
-  // From segment i, walk to the neighbour whose cell (the strip between its vertex normals) holds p;
-  // *inside tells whether the walk ended in such a cell.
-  int walkToCell(const Vec2& p, int i, bool* inside) const;
+  // From segment i, walk to the neighbour whose cell (the strip between its vertex normals) holds p; *last is
+  // the cell test of the one it ended in (whether it holds p, and whether p is far from it).
+  int walkToCell(const Vec2& p, int i, CellTestOf<double>* last) const;
+  // Segment i's fields of cellTable().
+  CellOf<double> cellFields(int i) const;
   // Point on the reference and unit left normal of segment i at arc length s (clamped to the segment).
   void frameAt(int i, double s, Vec2* point, Vec2* normal) const;
 };

@@ -79,8 +79,10 @@ CellTestOf<V> cellTest(const V& px, const V& py, const CellOf<V>& g) {
   const V u = clampV(qx * g.dirx + qy * g.diry, V(0.0), g.frame.len);
   const V ex = qx - u * g.dirx;
   const V ey = qy - u * g.diry;
-  return {qx * g.frame.nay - qy * g.frame.nax<V(0.0), bx * g.nby - by * g.nbx> V(0.0),
-          ex * ex + ey * ey > V(kCellHintFarSq)};
+  const auto behind = qx * g.frame.nay - qy * g.frame.nax < V(0.0);
+  const auto ahead = bx * g.nby - by * g.nbx > V(0.0);
+  const auto far = ex * ex + ey * ey > V(kCellHintFarSq);
+  return {behind, ahead, far};
 }
 
 // Solves cross(q - t e, na + t dn) = 0 for t, the quadratic A t^2 + B t + C = 0, with f(0) = C >= 0 >= f(1)
