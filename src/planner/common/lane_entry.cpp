@@ -4,13 +4,18 @@
 
 namespace pfdrive::planner {
 
-bool laneEntryClear(const road::Road& road, const ObstacleFrenet& of, int k, int k_commit, const BodyFrenet& body,
-                    const LateralStrip& start, double ego_decel_mps2, double margin_m, const LaneEntryRule& rule) {
-  if (!rule.enabled || of.steps == 0 || of.count == 0) return true;
+LaneEntryOvs laneEntryOvs(const ObstacleFrenet& of, int k, int k_commit, const LaneEntryRule& rule) {
+  if (!rule.enabled || of.steps == 0 || of.count == 0) return {};
   const std::size_t kk = static_cast<std::size_t>(std::clamp(k, 0, of.steps - 1)) * of.count;
   const std::size_t kb = static_cast<std::size_t>(std::clamp(k - std::max(0, k_commit), 0, of.steps - 1)) * of.count;
-  const LaneEntryOvs ov{of.s.data() + kk,     of.d.data() + kk, of.half_length.data() + kk, of.half_width.data() + kk,
-                        of.speed.data() + kk, of.s.data() + kb, of.speed.data() + kb,       of.count};
+  return {of.s.data() + kk,     of.d.data() + kk, of.half_length.data() + kk, of.half_width.data() + kk,
+          of.speed.data() + kk, of.s.data() + kb, of.speed.data() + kb,       of.count};
+}
+
+bool laneEntryClear(const road::Road& road, const ObstacleFrenet& of, int k, int k_commit, const BodyFrenet& body,
+                    const LateralStrip& start, double ego_decel_mps2, double margin_m, const LaneEntryRule& rule) {
+  const LaneEntryOvs ov = laneEntryOvs(of, k, k_commit, rule);
+  if (ov.count == 0) return true;
   return laneEntryClearOf<double>(body.s_m, body.d_m, body.half_extent_m, body.speed_mps, body.half_length_m, ov,
                                   road.closed(), road.length(), start, ego_decel_mps2, margin_m, rule);
 }

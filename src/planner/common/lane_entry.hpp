@@ -50,6 +50,9 @@ struct LaneEntryOvs {
   const double* speed_b;
   int count;
 };
+// Those rows of `of` for obstacle step k, the commit step k - k_commit (both clamped to its steps). Where the rule
+// has nothing to read (it is off, or there are no OVs or no steps), count is 0.
+LaneEntryOvs laneEntryOvs(const ObstacleFrenet& of, int k, int k_commit, const LaneEntryRule& rule);
 // The same for a body at (s, d) of half extent across the road half_extent and speed v (a double, or a SIMD batch
 // of bodies: common/lanes.hpp), half_length_m along it, on a road that is `closed` of `length`: true, or the mask
 // of the bodies, where it is clear. laneEntryClear is this over a double.

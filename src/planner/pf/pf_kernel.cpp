@@ -588,10 +588,6 @@ void PfKernel::clearOfObstacles(const CallContext& c, int k_next, const road::Ro
   }
   const geometry::OrientedBox grown =
       geometry::OrientedBox{geometry::Vec2::Zero(), 0.0, c.half_l, c.half_w}.inflated(c.obstacle_margin);
-  const LaneEntryRule& rule = p_.lane_entry;
-  const std::size_t kk = static_cast<std::size_t>(std::clamp(k_next, 0, std::max(of.steps - 1, 0))) * m;
-  const std::size_t kb =
-      static_cast<std::size_t>(std::clamp(k_next - std::max(0, c.k_commit), 0, std::max(of.steps - 1, 0))) * m;
   lanes::ClearLanes x{};
   x.x = P[Particles::kX];
   x.y = P[Particles::kY];
@@ -613,16 +609,12 @@ void PfKernel::clearOfObstacles(const CallContext& c, int k_next, const road::Ro
   x.c_off = c.c_off;
   x.box_half_l = grown.half_length_m;
   x.box_half_w = grown.half_width_m;
-  x.entry_rule = rule.enabled && of.steps > 0 && m > 0;
-  if (x.entry_rule) {
-    x.entry = {of.s.data() + kk,     of.d.data() + kk, of.half_length.data() + kk, of.half_width.data() + kk,
-               of.speed.data() + kk, of.s.data() + kb, of.speed.data() + kb,       m};
-  }
+  x.entry = laneEntryOvs(of, k_next, c.k_commit, p_.lane_entry);
   x.start_band = c.start_band;
   x.half_l = c.half_l;
   x.ego_decel = lim.max_decel_mps2;
   x.entry_margin = p_.margins.obstacle_m;
-  x.rule = rule;
+  x.rule = p_.lane_entry;
   x.closed = road.closed();
   x.length = road.length();
   lanes_->clear(x, lanes_n_);

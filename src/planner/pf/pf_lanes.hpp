@@ -237,8 +237,7 @@ struct ClearLanes {
   int m;
   double c_off;                   // rear axle to body centre [m]
   double box_half_l, box_half_w;  // the body's box, grown by the margin
-  // The lane-entry rule, where it is on and there are OVs (entry_rule).
-  bool entry_rule;
+  // The lane-entry rule's OVs (none where it is off: entry.count 0).
   LaneEntryOvs entry;
   LateralStrip start_band;
   double half_l, ego_decel, entry_margin;

@@ -390,7 +390,7 @@ void clearLanes(const ClearLanes& a, int lanes) {
       const M apart = separated(fx, fy) | separated(lx, ly) | separated(V(bfx), V(bfy)) | separated(V(blx), V(bly));
       clear = clear & !(near & !apart);
     }
-    if (a.entry_rule) {
+    if (a.entry.count > 0) {
       clear = clear & laneEntryClearOf<V>(Io::load(a.s + i), Io::load(a.d + i), Io::load(a.extent + i),
                                           Io::load(a.v + i), a.half_l, a.entry, a.closed, a.length, a.start_band,
                                           a.ego_decel, a.entry_margin, a.rule);
