@@ -6,15 +6,6 @@
 
 namespace pfdrive::geometry {
 
-namespace {
-
-// Half the extent of `b` projected on the unit axis `u`, given its unit axes f (forward) and l (left).
-double projectedRadius(const OrientedBox& b, const Vec2& f, const Vec2& l, const Vec2& u) {
-  return b.half_length_m * std::abs(f.dot(u)) + b.half_width_m * std::abs(l.dot(u));
-}
-
-}  // namespace
-
 double wrapAngle(double a) {
   // The common case, a within one turn of the interval, without a division.
   if (a > -M_PI && a <= M_PI) return a;
@@ -37,18 +28,8 @@ std::array<Vec2, 4> OrientedBox::corners() const {
 bool overlaps(const OrientedBox& a, const OrientedBox& b) { return overlaps(a, a.forward(), b, b.forward()); }
 
 bool overlaps(const OrientedBox& a, const Vec2& fa, const OrientedBox& b, const Vec2& fb) {
-  // Separating-axis theorem: two convex polygons are disjoint iff their projections are disjoint on one
-  // of the edge normals; for two rectangles those are the four box axes. Touching (equal) counts as overlap.
-  const Vec2 la(-fa.y(), fa.x());
-  const Vec2 lb(-fb.y(), fb.x());
-  const Vec2 c = b.centre - a.centre;
-  for (const Vec2* u : {&fa, &la, &fb, &lb}) {
-    const double gap = std::abs(c.dot(*u)) - projectedRadius(a, fa, la, *u) - projectedRadius(b, fb, lb, *u);
-    if (gap > 0.0) {
-      return false;
-    }
-  }
-  return true;
+  return overlapsOf<double>(a.centre.x(), a.centre.y(), fa.x(), fa.y(), a.half_length_m, a.half_width_m, b.centre.x(),
+                            b.centre.y(), fb.x(), fb.y(), b.half_length_m, b.half_width_m);
 }
 
 double distance(const OrientedBox& a, const OrientedBox& b) {

@@ -357,38 +357,22 @@ void requirementLanes(const RequirementLanes& a, int lanes) {
 template <typename V>
 void clearLanes(const ClearLanes& a, int lanes) {
   using pfdrive::lanes::any;
-  using pfdrive::lanes::negV;
   using pfdrive::lanes::select;
-  using std::abs;
   using Io = pfdrive::lanes::Io<V>;
   using M = decltype(V(0.0) < V(0.0));
   const V zero(0.0);
   for (int i = 0; i < lanes; i += Io::width) {
     const V fx = Io::load(a.cos_psi + i);
     const V fy = Io::load(a.sin_psi + i);
-    const V lx = negV(fy);
-    const V ly = fx;
     const V ax = Io::load(a.x + i) + a.c_off * fx;
     const V ay = Io::load(a.y + i) + a.c_off * fy;
     M clear(true);
     for (int o = 0; o < a.m; ++o) {
-      // geometry::overlaps: the separating-axis test on the four box axes, touching counts as overlap.
-      const double bfx = a.ov_fx[o];
-      const double bfy = a.ov_fy[o];
-      const double blx = -bfy;
-      const double bly = bfx;
       const auto near = Io::load(a.near + static_cast<std::size_t>(o) * lanes + i) != zero;
       if (!any(near)) continue;
-      const V cx = a.ov_cx[o] - ax;
-      const V cy = a.ov_cy[o] - ay;
-      const auto separated = [&](const V& ux, const V& uy) {
-        const V radius_a = a.box_half_l * abs(fx * ux + fy * uy) + a.box_half_w * abs(lx * ux + ly * uy);
-        const V radius_b =
-            a.ov_half_length[o] * abs(bfx * ux + bfy * uy) + a.ov_half_width[o] * abs(blx * ux + bly * uy);
-        return abs(cx * ux + cy * uy) - radius_a - radius_b > zero;
-      };
-      const M apart = separated(fx, fy) | separated(lx, ly) | separated(V(bfx), V(bfy)) | separated(V(blx), V(bly));
-      clear = clear & !(near & !apart);
+      clear =
+          clear & !(near & geometry::overlapsOf<V>(ax, ay, fx, fy, a.box_half_l, a.box_half_w, a.ov_cx[o], a.ov_cy[o],
+                                                   a.ov_fx[o], a.ov_fy[o], a.ov_half_length[o], a.ov_half_width[o]));
     }
     if (a.entry.count > 0) {
       clear = clear & laneEntryClearOf<V>(Io::load(a.s + i), Io::load(a.d + i), Io::load(a.extent + i),
