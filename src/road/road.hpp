@@ -150,11 +150,7 @@ class Road {
   Strip paved(double s) const;
   Strip pavedOver(double s_from, double s_to) const;
   // True, and the strip in *paved, where pavedOver is one strip all along the road (one section, no junction).
-  bool pavedEverywhere(Strip* paved) const {
-    if (sections_.size() != 1 || !junctions_.empty()) return false;
-    *paved = pavedOver(0.0, 0.0);
-    return true;
-  }
+  bool pavedEverywhere(Strip* paved) const;
   // The extra width either side at s: kJunctionSlackM inside a turn through a junction, running out over its
   // apron before and after it (road.cpp), else 0.
   double junctionSlackAt(double s) const;
@@ -272,10 +268,15 @@ inline CurvatureGrid Road::curvatureGrid() const {
 
 // One paved strip all along the road, without junctions: the same as the general case, without its calls (the PF
 // kernel asks for every particle at every step).
-inline Strip Road::pavedOver(double s_from, double s_to) const {
-  if (sections_.size() != 1 || !junctions_.empty()) return pavedOverJunctions(s_from, s_to);
+inline bool Road::pavedEverywhere(Strip* paved) const {
+  if (sections_.size() != 1 || !junctions_.empty()) return false;
   const Strip& strip = sections_.front().paved;
-  return {strip.right_m - 0.0, strip.left_m + 0.0};
+  *paved = {strip.right_m - 0.0, strip.left_m + 0.0};
+  return true;
+}
+inline Strip Road::pavedOver(double s_from, double s_to) const {
+  Strip paved;
+  return pavedEverywhere(&paved) ? paved : pavedOverJunctions(s_from, s_to);
 }
 
 inline double Road::curvatureAt(double s) const { return curvatureAtOf(s, curvatureGrid()); }
