@@ -566,7 +566,6 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
   q.near_s = c.half_l + of.reach_m + p_.margins.obstacle_m + 1.0;
   q.near_d = c.half_l + of.reach_m + p_.margins.obstacle_m;
   lanes_->requirement(q, lanes_n_);
-  for (int i = n_; i < lanes_n_; ++i) dist_[i] = kInf;  // the padding never survives
 
   clearOfObstacles(c, k_next, road, obstacles, of, m);
   return survivors(c, road);

@@ -248,7 +248,8 @@ struct ClearLanes {
 
 // Eq. (16)'s verdict for every particle: zero weight (and an infinite distance) where ClearLanes found an OV in
 // the way, or where the band across the road it covers until its lateral motion stops (BodyLanes) leaves the paved
-// strip less the margin by more than the tolerance (planner::bandOnRoad). The strip is the same for every particle
+// strip less the margin by more than the tolerance (planner::bandOnRoad); an infinite distance too where the weight
+// is zero already (the dead, and the padding, which never survives). The strip is the same for every particle
 // (paved_right, paved_left null), or one per particle.
 struct SurviveLanes {
   const double* band_lo;
