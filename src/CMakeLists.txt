@@ -65,22 +65,35 @@ target_link_libraries(pfdrive_planner PUBLIC pfdrive_planner_common PRIVATE pfdr
 target_compile_options(pfdrive_planner PRIVATE ${PFDRIVE_WARNINGS})
 
 # The NMPC tracker: the only code that includes Ipopt.
-add_library(pfdrive_control control/nmpc_tracker.cpp control/nmpc_transcription.cpp)
+add_library(pfdrive_control control/nmpc_tracker.cpp control/nmpc_transcription.cpp control/mumps_calls.cpp)
 target_link_libraries(pfdrive_control PUBLIC pfdrive_core pfdrive_planner PRIVATE PkgConfig::IPOPT)
 target_compile_options(pfdrive_control PRIVATE ${PFDRIVE_WARNINGS})
-# MUMPS 5.5's save-file size at every call, replaced by nmpc_tracker.cpp's (see there): only against the MUMPS of
-# that version (the header of the MUMPS that Ipopt links), and exported from every executable that links the
-# tracker so that libdmumps's calls reach it.
-option(PFDRIVE_MUMPS_NO_SAVE_SIZE "Skip MUMPS 5.5's save-file size computation at every call" ON)
+# Ipopt's calls of MUMPS, as mumps_calls.cpp takes them: both replacements below are linked into (--undefined: only
+# shared libraries call them) and exported from every executable that links the tracker, so that the libraries'
+# calls reach them.
 find_file(PFDRIVE_DMUMPS_HEADER dmumps_c.h PATHS /usr/include /usr/include/mumps_seq)
 set(PFDRIVE_MUMPS_VERSION "")
 if(PFDRIVE_DMUMPS_HEADER)
   file(STRINGS "${PFDRIVE_DMUMPS_HEADER}" PFDRIVE_MUMPS_VERSION REGEX "^#define MUMPS_VERSION \"")
 endif()
+# MUMPS 5.5's save-file size at every call: only against the MUMPS of that version (the header of the MUMPS that
+# Ipopt links).
+option(PFDRIVE_MUMPS_NO_SAVE_SIZE "Skip MUMPS 5.5's save-file size computation at every call" ON)
 if(PFDRIVE_MUMPS_NO_SAVE_SIZE AND PFDRIVE_MUMPS_VERSION MATCHES "\"5\\.5\\.")
   target_compile_definitions(pfdrive_control PUBLIC PFDRIVE_MUMPS_NO_SAVE_SIZE)
   target_link_options(pfdrive_control INTERFACE
+    "LINKER:--undefined=__dmumps_save_restore_MOD_dmumps_compute_memory_save"
     "LINKER:--export-dynamic-symbol=__dmumps_save_restore_MOD_dmumps_compute_memory_save")
+endif()
+# Ipopt's analysis of an unchanged matrix at every solve, answered with the last one: needs the MUMPS header for
+# the instance's layout (checked against the library's version at every instance's start).
+option(PFDRIVE_MUMPS_REUSE_ANALYSIS "Answer Ipopt's repeated MUMPS analyses of an unchanged matrix" ON)
+if(PFDRIVE_MUMPS_REUSE_ANALYSIS AND PFDRIVE_DMUMPS_HEADER)
+  get_filename_component(PFDRIVE_DMUMPS_INCLUDE_DIR "${PFDRIVE_DMUMPS_HEADER}" DIRECTORY)
+  target_include_directories(pfdrive_control SYSTEM PRIVATE "${PFDRIVE_DMUMPS_INCLUDE_DIR}")
+  target_compile_definitions(pfdrive_control PUBLIC PFDRIVE_MUMPS_REUSE_ANALYSIS)
+  target_link_libraries(pfdrive_control PRIVATE ${CMAKE_DL_LIBS})
+  target_link_options(pfdrive_control INTERFACE "LINKER:--undefined=dmumps_c" "LINKER:--export-dynamic-symbol=dmumps_c")
 endif()
 
 # Ego drivers that act every step: lanekeep, and the plan follower that runs a planner.

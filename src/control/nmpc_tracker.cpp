@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdint>
 #include <ctime>
 #include <mutex>
 #include <sstream>
@@ -28,20 +27,6 @@ Number CpuTime() { return 0.0; }
 Number SysTime() { return 0.0; }
 Number WallclockTime() { return 0.0; }
 }  // namespace Ipopt
-
-// MUMPS 5.5 computes at the end of every analysis, factorisation and solve how large a file would be that saved
-// the instance (JOB=7), walking its whole structure with string compares: about 15 % of a warm solve here. Ipopt
-// never saves an instance, and the sizes (KEEP8(55:58), RINFO(7:8), RINFOG(17:18)) are read by nothing else. This
-// executable's definition takes the place of the library's (libdmumps calls it through its PLT; the link exports
-// it, src/CMakeLists.txt) and reports a size of 0. Only built against MUMPS 5.5, whose routine takes (id,
-// TOTAL_FILE_SIZE, TOTAL_STRUC_SIZE).
-#if defined(PFDRIVE_MUMPS_NO_SAVE_SIZE)
-extern "C" void __dmumps_save_restore_MOD_dmumps_compute_memory_save(void* /*id*/, std::int64_t* total_file_size,
-                                                                     std::int64_t* total_struc_size) {
-  *total_file_size = 0;
-  *total_struc_size = 0;
-}
-#endif
 
 namespace pfdrive::control {
 
@@ -236,6 +221,7 @@ struct NmpcTracker::Impl {
   int slow_solves = 0;      // test hook: solves still to run slowly, burning slow_cpu_s per iteration
   double slow_cpu_s = 0.0;
   bool optimized_once = false;  // OptimizeTNLP has run: later solves use ReOptimizeTNLP
+  bool same_structure = false;  // a solve has iterated: later solves keep Ipopt's structures
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   Ipopt::SmartPtr<TrackingNlp> nlp;
   std::vector<model::State> x_ref;
@@ -473,6 +459,13 @@ struct NmpcTracker::Impl {
     }
     const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
     res.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
+    // Once a solve has iterated, its linear solver holds the matrices' structure, and later solves keep it
+    // (warm_start_same_structure): ~3 % of a closed-loop run. Set earlier, a solve would find no structure to
+    // keep. The solver's analysis is kept by mumps_calls.hpp.
+    if (!same_structure && res.iterations > 0) {
+      same_structure = true;
+      app->Options()->SetStringValue("warm_start_same_structure", "yes");
+    }
     return (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) && nlp->hasSolution() &&
            solution.allFinite();
   }

@@ -2,13 +2,21 @@
 #include <dlfcn.h>
 
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
+#if defined(PFDRIVE_MUMPS_REUSE_ANALYSIS)
+#include <dmumps_c.h>
+#endif
+
+#include "control/mumps_calls.hpp"
 #include "control/nmpc_tracker.hpp"
 #include "control/nmpc_transcription.hpp"
 #include "model/vehicle_model.hpp"
@@ -231,6 +239,7 @@ TEST(NmpcTranscription, SteeringBoundHoldsTheWheelsThroughTheLagAndAtTheCarsOwnS
 
 struct LoopSummary {
   State final_state;
+  std::vector<Input> applied;
   long solved = 0;
   bool inputs_within_limits = true;
   bool states_admissible = true;
@@ -246,6 +255,7 @@ LoopSummary runClosedLoop(NmpcTracker& tracker, State x, const planner::Trajecto
     const TrackResult r = tracker.solve(k * kPeriod, x, plan);
     s.solved += r.status == TrackStatus::kSolved;
     const Input& u = r.u;
+    s.applied.push_back(u);
     if (!u.allFinite() || u[model::kAccel] > lim.max_accel_mps2 + kTol ||
         u[model::kAccel] < -lim.max_decel_mps2 - kTol ||
         std::abs(u[model::kSteerRate]) > lim.max_steer_rate_rad_s + kTol) {
@@ -281,6 +291,117 @@ TEST(NmpcTracker, MumpsSaveSizeIsThisExecutablesReplacement) {
   ASSERT_NE(dladdr(found, &where), 0);
   ASSERT_NE(where.dli_fname, nullptr);
   EXPECT_EQ(std::string(where.dli_fname).find("mumps"), std::string::npos) << where.dli_fname;
+}
+#endif
+
+#if defined(PFDRIVE_MUMPS_REUSE_ANALYSIS)
+// Ipopt asks MUMPS for a new analysis at every solve; all but the first are answered with the last one
+// (mumps_calls.hpp), and the closed loop applies the same inputs, bit for bit, as with MUMPS's own analysis at
+// every solve.
+TEST(NmpcTracker, RepeatedMumpsAnalysesAreAnsweredWithTheLastOneAndChangeNothing) {
+  ASSERT_TRUE(mumps::analysisReuseBuilt());
+  const model::VehicleParams vp;
+  constexpr int kSteps = 120;
+  const auto loop = [&](bool reuse) {
+    mumps::setAnalysisReuse(reuse);
+    NmpcTracker tracker(NmpcParams{}, vp);
+    const mumps::AnalysisCounts before = mumps::analysisCounts();
+    LoopSummary s = runClosedLoop(tracker, makeState(0, 1.0, 0.05, 9, 0), straightPlan(11.0), kSteps, vp);
+    const mumps::AnalysisCounts after = mumps::analysisCounts();
+    mumps::setAnalysisReuse(true);
+    return std::tuple{s, after.run - before.run, after.reused - before.reused};
+  };
+  const auto [own, own_run, own_reused] = loop(false);
+  const auto [kept, kept_run, kept_reused] = loop(true);
+  EXPECT_GE(own_run, kSteps);
+  EXPECT_EQ(own_reused, 0);
+  EXPECT_LE(kept_run, 2);
+  EXPECT_GE(kept_reused, kSteps - 2);
+  EXPECT_EQ(kept.solved, kSteps);
+  EXPECT_EQ(kept.solved, own.solved);
+  ASSERT_EQ(kept.applied.size(), own.applied.size());
+  for (std::size_t k = 0; k < own.applied.size(); ++k) {
+    ASSERT_EQ(kept.applied[k], own.applied[k]) << "period " << k;
+  }
+  EXPECT_EQ(kept.final_state, own.final_state);
+}
+
+// The interposed dmumps_c on a matrix of its own: an analysis of the same entries is answered with the last one,
+// one of other entries or other controls is MUMPS's, and every solve is right.
+TEST(NmpcTracker, MumpsAnalysisIsKeptOnlyForTheSameEntriesAndControls) {
+  DMUMPS_STRUC_C id{};
+  id.sym = 2;  // symmetric, not necessarily definite
+  id.par = 1;
+  id.comm_fortran = -987654;  // MUMPS's USE_COMM_WORLD
+  id.job = -1;
+  dmumps_c(&id);
+  ASSERT_EQ(id.info[0], 0);
+  id.icntl[0] = -1;  // no output
+  id.icntl[1] = -1;
+  id.icntl[2] = -1;
+  id.icntl[3] = 0;
+  id.icntl[5] = 0;
+  id.icntl[7] = 0;
+  // [[4, 1, 0], [1, 3, 0], [0, 0, 2]], the lower triangle; then a second structure with the (3, 1) entry.
+  std::vector<MUMPS_INT> irn{1, 2, 2, 3}, jcn{1, 1, 2, 3};
+  std::vector<double> a{4.0, 1.0, 3.0, 2.0};
+  id.n = 3;
+  id.nz = 4;
+  id.irn = irn.data();
+  id.jcn = jcn.data();
+  id.a = a.data();
+  const auto analyse = [&] {
+    const mumps::AnalysisCounts before = mumps::analysisCounts();
+    id.job = 1;
+    dmumps_c(&id);
+    EXPECT_EQ(id.info[0], 0);
+    const mumps::AnalysisCounts after = mumps::analysisCounts();
+    return std::pair{after.run - before.run, after.reused - before.reused};
+  };
+  const auto solve = [&](std::vector<double> rhs) {
+    id.job = 2;
+    dmumps_c(&id);
+    EXPECT_EQ(id.info[0], 0);
+    id.rhs = rhs.data();
+    id.job = 3;
+    dmumps_c(&id);
+    EXPECT_EQ(id.info[0], 0);
+    return rhs;
+  };
+  EXPECT_EQ(analyse(), (std::pair<std::int64_t, std::int64_t>{1, 0}));
+  std::vector<double> x = solve({5.0, 4.0, 2.0});  // x = (1, 1, 1)
+  for (double v : x) EXPECT_NEAR(v, 1.0, 1e-14);
+  // The same entries in new arrays, new values: kept, and the factorisation is of the new values.
+  std::vector<MUMPS_INT> irn2 = irn, jcn2 = jcn;
+  id.irn = irn2.data();
+  id.jcn = jcn2.data();
+  a = {2.0, 0.0, 1.0, 4.0};
+  EXPECT_EQ(analyse(), (std::pair<std::int64_t, std::int64_t>{0, 1}));
+  x = solve({2.0, 3.0, 8.0});  // x = (1, 3, 2)
+  EXPECT_NEAR(x[0], 1.0, 1e-14);
+  EXPECT_NEAR(x[1], 3.0, 1e-14);
+  EXPECT_NEAR(x[2], 2.0, 1e-14);
+  // Another entry: MUMPS's own analysis.
+  irn2 = {1, 2, 2, 3, 3};
+  jcn2 = {1, 1, 2, 1, 3};
+  a = {4.0, 1.0, 3.0, 1.0, 2.0};
+  id.nz = 5;
+  id.irn = irn2.data();
+  id.jcn = jcn2.data();
+  id.a = a.data();
+  EXPECT_EQ(analyse(), (std::pair<std::int64_t, std::int64_t>{1, 0}));
+  x = solve({6.0, 4.0, 3.0});  // x = (1, 1, 1)
+  for (double v : x) EXPECT_NEAR(v, 1.0, 1e-14);
+  // Other controls (the memory margin): MUMPS's own again; then the same once more: kept.
+  id.icntl[13] += 10;
+  EXPECT_EQ(analyse(), (std::pair<std::int64_t, std::int64_t>{1, 0}));
+  EXPECT_EQ(analyse(), (std::pair<std::int64_t, std::int64_t>{0, 1}));
+  // A value-based permutation reads the values: never kept.
+  id.icntl[5] = 7;
+  EXPECT_EQ(analyse(), (std::pair<std::int64_t, std::int64_t>{1, 0}));
+  EXPECT_EQ(analyse(), (std::pair<std::int64_t, std::int64_t>{1, 0}));
+  id.job = -2;
+  dmumps_c(&id);
 }
 #endif
 
