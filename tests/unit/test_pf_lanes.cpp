@@ -324,10 +324,7 @@ TEST(PfLanes, RequirementDistanceIsTheMahalanobisDistanceOfEq10) {
   q.v_allowed = v_allowed.data();
   q.dist = dist.data();
   q.near = near.data();
-  q.ov_s = ov_s;
-  q.ov_d = ov_d;
-  q.ov_half_length = ov_half_length;
-  q.ov_half_width = ov_half_width;
+  q.ov = {ov_s, ov_d, ov_half_length, ov_half_width, nullptr};
   q.m = 2;
   q.closed = false;
   q.length = 1000.0;

@@ -83,6 +83,15 @@ void PfKernel::ensureCapacity(int steps, int m) {
   if (ov_box_.size() < 6 * static_cast<std::size_t>(m)) ov_box_.resize(6 * static_cast<std::size_t>(m));
 }
 
+namespace {
+// Step k's row of every OV, for the lane stages.
+lanes::OvRow ovRow(const ObstacleFrenet& of, int k) {
+  const std::size_t row = static_cast<std::size_t>(k) * of.count;
+  return {of.s.data() + row, of.d.data() + row, of.half_length.data() + row, of.half_width.data() + row,
+          of.speed.data() + row};
+}
+}  // namespace
+
 void systematicResample(const double* weights, int n, double u0, int* out_indices) {
   double u = u0;
   double cum = weights[0];
@@ -335,7 +344,6 @@ void PfKernel::follow(const PfCallInput& in, const CallContext& c, int k_now, co
                       const ObstacleFrenet& of, int m) {
   const Particles& P = particles_;
   const model::VehicleLimits& lim = vehicle_.limits;
-  const std::size_t row = static_cast<std::size_t>(k_now) * m;
   lanes::FollowLanes a{};
   a.v = P[Particles::kV];
   a.s = P[Particles::kS];
@@ -344,11 +352,7 @@ void PfKernel::follow(const PfCallInput& in, const CallContext& c, int k_now, co
   a.even = even_.data();
   a.a_fb = a_fb_.data();
   a.v_allowed = v_allowed_.data();
-  a.ov_s = of.s.data() + row;
-  a.ov_d = of.d.data() + row;
-  a.ov_half_length = of.half_length.data() + row;
-  a.ov_half_width = of.half_width.data() + row;
-  a.ov_speed = of.speed.data() + row;
+  a.ov = ovRow(of, k_now);
   a.eq_gap = eq_gap_.data();
   a.m = m;
   a.idm = &c.idm;
@@ -536,7 +540,6 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
   // follower's MMSE alternated between closing up and falling back, cycle after cycle. A slow leader still
   // costs what it costs against v_target, so passing it keeps its reward. Each OV's g of eq. (9) from the
   // separations of the two boxes along and across the road; the comfort term on the acceleration.
-  const std::size_t row = static_cast<std::size_t>(k_next) * m;
   lanes::RequirementLanes q{};
   q.v = P[Particles::kV];
   q.s = P[Particles::kS];
@@ -545,10 +548,7 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
   q.v_allowed = v_allowed_.data();
   q.dist = dist_.data();
   q.near = near_.data();
-  q.ov_s = of.s.data() + row;
-  q.ov_d = of.d.data() + row;
-  q.ov_half_length = of.half_length.data() + row;
-  q.ov_half_width = of.half_width.data() + row;
+  q.ov = ovRow(of, k_next);
   q.m = m;
   q.closed = road.closed();
   q.length = road.length();

@@ -110,19 +110,19 @@ void followLanes(const FollowLanes& a, int lanes) {
       const M even = Io::load(a.even + i) != zero;
       for (int o = 0; o < a.m; ++o) {
         // planner::leads: the OV reaches into the target lane's strip, else the particle's own, and is ahead.
-        const bool in_target = a.target_strip.reaches(a.ov_d[o], a.ov_half_width[o]);
+        const bool in_target = a.target_strip.reaches(a.ov.d[o], a.ov.half_width[o]);
         const M reach =
             in_target ? M(true)
-                      : (V(a.ov_d[o] + a.ov_half_width[o]) >= own_lo) & (V(a.ov_d[o] - a.ov_half_width[o]) <= own_hi);
-        const V ahead = road::deltaSOf(V(a.ov_s[o]), fs, a.closed, a.length);
-        const V gap = ahead - a.half_l - a.ov_half_length[o];
+                      : (V(a.ov.d[o] + a.ov.half_width[o]) >= own_lo) & (V(a.ov.d[o] - a.ov.half_width[o]) <= own_hi);
+        const V ahead = road::deltaSOf(V(a.ov.s[o]), fs, a.closed, a.length);
+        const V gap = ahead - a.half_l - a.ov.half_length[o];
         M lead = reach & (ahead > zero);
         if (a.forced && in_target) lead = lead & !((gap < zero) & even);
         if (!any(lead)) continue;
-        const V s_star = a.changing && !in_target ? V(2.0) : idm.desiredGapOf<V>(v, V(a.ov_speed[o]));
+        const V s_star = a.changing && !in_target ? V(2.0) : idm.desiredGapOf<V>(v, V(a.ov.speed[o]));
         acc = select(lead, acc - idm.interactionOf<V>(s_star, gap), acc);
         if (in_target && a.headway > 0.0) {
-          const double v_lead = std::max(a.ov_speed[o], 0.0);
+          const double v_lead = std::max(a.ov.speed[o], 0.0);
           const V room = maxV(gap - a.eq_gap[o], zero);
           v_allowed = select(lead, minV(v_allowed, v_lead + room / a.headway), v_allowed);
         }
@@ -340,11 +340,11 @@ void requirementLanes(const RequirementLanes& a, int lanes) {
     V sum = squaredOver(speed_error, a.sigma_speed) + squaredOver(V(fd - a.d_target), a.sigma_lateral);
     const V d_min = safetyDistanceOf(v, a.safety_distance, a.safety_headway);
     for (int o = 0; o < a.m; ++o) {
-      const V ds = road::deltaSOf(V(a.ov_s[o]), fs, a.closed, a.length);
-      const V dd = a.ov_d[o] - fd;
+      const V ds = road::deltaSOf(V(a.ov.s[o]), fs, a.closed, a.length);
+      const V dd = a.ov.d[o] - fd;
       // Along-road separation of the two boxes, for eq. (9).
-      const V gs = abs(ds) - a.half_l - a.ov_half_length[o];
-      const V gd = abs(dd) - a.half_w - a.ov_half_width[o];
+      const V gs = abs(ds) - a.half_l - a.ov.half_length[o];
+      const V gd = abs(dd) - a.half_w - a.ov.half_width[o];
       sum += squaredOver(safetyTermFrenet<V>(gs, gd, d_min, a.safety_lateral), a.sigma_gap);
       Io::store(a.near + static_cast<std::size_t>(o) * lanes + i,
                 select(abs(ds) < V(a.near_s) && abs(dd) < V(a.near_d), V(1.0), zero));
