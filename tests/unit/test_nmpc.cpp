@@ -326,6 +326,42 @@ TEST(NmpcTracker, RepeatedMumpsAnalysesAreAnsweredWithTheLastOneAndChangeNothing
   EXPECT_EQ(kept.final_state, own.final_state);
 }
 
+// Measured states that jump 6 m across the plan, 0.6 rad and down to 2 m/s every 0.5 s: Ipopt's restoration phase
+// runs (its own MUMPS instance), every solve still converges, and the inputs are those with MUMPS's own analysis
+// at every call.
+TEST(NmpcTracker, JumpsOfTheMeasuredStateConvergeAndAnalysisReuseChangesNothing) {
+  ASSERT_TRUE(mumps::analysisReuseBuilt());
+  const model::VehicleParams vp;
+  const auto loop = [&](bool reuse) {
+    mumps::setAnalysisReuse(reuse);
+    NmpcTracker tracker(NmpcParams{}, vp);
+    const planner::Trajectory plan = straightPlan(10.0);
+    State x = makeState(0, 0, 0, 10, 0);
+    std::vector<Input> applied;
+    long solved = 0;
+    for (int k = 0; k < 200; ++k) {
+      if (k % 20 == 10) {
+        x[model::kPY] += k % 40 == 10 ? 6.0 : -6.0;
+        x[model::kPsi] += 0.6;
+        x[model::kVx] = 2.0;
+      }
+      const TrackResult r = tracker.solve(k * kPeriod, x, plan);
+      solved += r.status == TrackStatus::kSolved;
+      applied.push_back(r.u);
+      x = model::step(x, r.u, kPeriod, vp);
+    }
+    mumps::setAnalysisReuse(true);
+    EXPECT_EQ(tracker.failures(), 0);
+    return std::pair{solved, applied};
+  };
+  const auto [own_solved, own] = loop(false);
+  const auto [kept_solved, kept] = loop(true);
+  EXPECT_EQ(own_solved, 200);
+  EXPECT_EQ(kept_solved, 200);
+  ASSERT_EQ(kept.size(), own.size());
+  for (std::size_t k = 0; k < own.size(); ++k) ASSERT_EQ(kept[k], own[k]) << "period " << k;
+}
+
 // The interposed dmumps_c on a matrix of its own: an analysis of the same entries is answered with the last one,
 // one of other entries or other controls is MUMPS's, and every solve is right.
 TEST(NmpcTracker, MumpsAnalysisIsKeptOnlyForTheSameEntriesAndControls) {
