@@ -155,6 +155,8 @@ bool answeredWithLastAnalysis(Registry& r, DMUMPS_STRUC_C& id) {
 }
 
 void afterCall(Registry& r, const DMUMPS_STRUC_C& id, MUMPS_INT job) {
+  // Factorisations and solves keep the analysis; any other job may change it.
+  if (job == kJobFactorisation || job == kJobSolve || job == kJobFactoriseAndSolve) return;
   const std::lock_guard lock(r.mutex);
   if (job == kJobEnd) {
     r.instances.erase(&id);
@@ -169,8 +171,6 @@ void afterCall(Registry& r, const DMUMPS_STRUC_C& id, MUMPS_INT job) {
   if (job == kJobAnalysis || job == kJobAnalyseAndFactorise || job == kJobAll) {
     r.run.fetch_add(1, std::memory_order_relaxed);
   }
-  // Factorisations and solves keep the analysis; any other job may change it.
-  if (job == kJobFactorisation || job == kJobSolve || job == kJobFactoriseAndSolve) return;
   const bool keep = job == kJobAnalysis && in.layout_known && id.info[0] == 0 && structureOnly(id);
   in.last = keep ? std::make_unique<Analysis>(id) : nullptr;
 }
