@@ -44,6 +44,18 @@ struct ObstacleFrenet {
   std::vector<double> s, d, speed, half_length, half_width;  // [k * count + o]
   double reach_m = 0.0;  // largest OV half-diagonal: beyond ego + this no box test is needed
   void build(const road::Road& road, const prediction::ObstacleSets& sets);
+  // Step k's row of every OV: [o] for o < count.
+  struct Row {
+    const double* s;  // arc length of the box centre [m]
+    const double* d;  // offset across the road [m]
+    const double* half_length;
+    const double* half_width;
+    const double* speed;  // [m/s]
+  };
+  Row row(int k) const {
+    const std::size_t i = static_cast<std::size_t>(k) * count;
+    return {s.data() + i, d.data() + i, half_length.data() + i, half_width.data() + i, speed.data() + i};
+  }
   // OV o's box at step k.
   RoadBox box(int k, int o) const {
     const std::size_t i = static_cast<std::size_t>(k) * count + o;

@@ -6,10 +6,9 @@ namespace pfdrive::planner {
 
 LaneEntryOvs laneEntryOvs(const ObstacleFrenet& of, int k, int k_commit, const LaneEntryRule& rule) {
   if (!rule.enabled || of.steps == 0 || of.count == 0) return {};
-  const std::size_t kk = static_cast<std::size_t>(std::clamp(k, 0, of.steps - 1)) * of.count;
-  const std::size_t kb = static_cast<std::size_t>(std::clamp(k - std::max(0, k_commit), 0, of.steps - 1)) * of.count;
-  return {of.s.data() + kk,     of.d.data() + kk, of.half_length.data() + kk, of.half_width.data() + kk,
-          of.speed.data() + kk, of.s.data() + kb, of.speed.data() + kb,       of.count};
+  const ObstacleFrenet::Row at = of.row(std::clamp(k, 0, of.steps - 1));
+  const ObstacleFrenet::Row commit = of.row(std::clamp(k - std::max(0, k_commit), 0, of.steps - 1));
+  return {at.s, at.d, at.half_length, at.half_width, at.speed, commit.s, commit.speed, of.count};
 }
 
 bool laneEntryClear(const road::Road& road, const ObstacleFrenet& of, int k, int k_commit, const BodyFrenet& body,

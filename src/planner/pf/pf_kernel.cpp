@@ -83,15 +83,6 @@ void PfKernel::ensureCapacity(int steps, int m) {
   if (ov_box_.size() < 6 * static_cast<std::size_t>(m)) ov_box_.resize(6 * static_cast<std::size_t>(m));
 }
 
-namespace {
-// Step k's row of every OV, for the lane stages.
-lanes::OvRow ovRow(const ObstacleFrenet& of, int k) {
-  const std::size_t row = static_cast<std::size_t>(k) * of.count;
-  return {of.s.data() + row, of.d.data() + row, of.half_length.data() + row, of.half_width.data() + row,
-          of.speed.data() + row};
-}
-}  // namespace
-
 void systematicResample(const double* weights, int n, double u0, int* out_indices) {
   double u = u0;
   double cum = weights[0];
@@ -352,7 +343,7 @@ void PfKernel::follow(const PfCallInput& in, const CallContext& c, int k_now, co
   a.even = even_.data();
   a.a_fb = a_fb_.data();
   a.v_allowed = v_allowed_.data();
-  a.ov = ovRow(of, k_now);
+  a.ov = of.row(k_now);
   a.eq_gap = eq_gap_.data();
   a.m = m;
   a.idm = &c.idm;
@@ -548,7 +539,7 @@ double PfKernel::weigh(const PfCallInput& in, const CallContext& c, int k, const
   q.v_allowed = v_allowed_.data();
   q.dist = dist_.data();
   q.near = near_.data();
-  q.ov = ovRow(of, k_next);
+  q.ov = of.row(k_next);
   q.m = m;
   q.closed = road.closed();
   q.length = road.length();

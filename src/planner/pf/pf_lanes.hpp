@@ -68,15 +68,6 @@ struct ProposeLanes {
   model::VehicleLimits limits;
 };
 
-// The OVs at one step, a row of ObstacleFrenet (planner/common/cost.hpp): [o] for o < m.
-struct OvRow {
-  const double* s;  // arc length of the box centre [m]
-  const double* d;  // offset across the road [m]
-  const double* half_length;
-  const double* half_width;
-  const double* speed;  // [m/s]
-};
-
 // The proposal's longitudinal feedback (PfKernel::propose): the IDM towards v_target, or the comfortable speed of
 // the curve at the look-ahead point and of the tight curves ahead, behind every OV that leads the particle in the
 // target lane (in its own strip, at close range, while it changes lanes), braking for the end of its lane; and
@@ -92,7 +83,7 @@ struct FollowLanes {
   double* a_fb;
   double* v_allowed;
   // The OVs at the step and the IDM's equilibrium gap behind each.
-  OvRow ov;
+  ObstacleFrenet::Row ov;
   const double* eq_gap;
   int m;
   const Idm* idm;
@@ -201,8 +192,8 @@ struct RequirementLanes {
   const double* accel;
   const double* v_allowed;
   double* dist;
-  double* near;  // 1 or 0
-  OvRow ov;      // the OVs at the step (their speeds unread)
+  double* near;            // 1 or 0
+  ObstacleFrenet::Row ov;  // the OVs at the step (their speeds unread)
   int m;
   bool closed;
   double length;
