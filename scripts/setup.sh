@@ -17,6 +17,7 @@ packages=(
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   coinor-libipopt-dev libeigen3-dev libxsimd-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
+  libblas3 liblapack3  # the NMPC's BLAS and LAPACK, the same on every machine (src/CMakeLists.txt)
   libgtest-dev libbenchmark-dev python3-matplotlib
   xvfb xauth
 )

@@ -65,9 +65,30 @@ target_link_libraries(pfdrive_planner PUBLIC pfdrive_planner_common PRIVATE pfdr
 target_compile_options(pfdrive_planner PRIVATE ${PFDRIVE_WARNINGS})
 
 # The NMPC tracker: the only code that includes Ipopt.
-add_library(pfdrive_control control/nmpc_tracker.cpp control/nmpc_transcription.cpp control/mumps_calls.cpp)
-target_link_libraries(pfdrive_control PUBLIC pfdrive_core pfdrive_planner PRIVATE PkgConfig::IPOPT)
+add_library(pfdrive_control control/nmpc_tracker.cpp control/nmpc_transcription.cpp control/mumps_calls.cpp
+  control/blas_libraries.cpp)
+target_link_libraries(pfdrive_control PUBLIC pfdrive_core pfdrive_planner PRIVATE PkgConfig::IPOPT ${CMAKE_DL_LIBS})
 target_compile_options(pfdrive_control PRIVATE ${PFDRIVE_WARNINGS})
+# Netlib's reference BLAS and LAPACK under MUMPS and Ipopt, whatever Debian's alternatives point libblas.so.3 and
+# liblapack.so.3 at (control/blas_libraries.hpp). Every executable that links the tracker needs both and looks
+# for them first in their own directories: a DT_RPATH, which comes before LD_LIBRARY_PATH and also serves the
+# shared libraries' own needs of libblas.so.3 and liblapack.so.3.
+find_library(PFDRIVE_REFERENCE_BLAS NAMES libblas.so.3 PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/blas
+  NO_DEFAULT_PATH)
+find_library(PFDRIVE_REFERENCE_LAPACK NAMES liblapack.so.3 PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/lapack
+  NO_DEFAULT_PATH)
+if(PFDRIVE_REFERENCE_BLAS AND PFDRIVE_REFERENCE_LAPACK)
+  get_filename_component(PFDRIVE_REFERENCE_BLAS_DIR "${PFDRIVE_REFERENCE_BLAS}" DIRECTORY)
+  get_filename_component(PFDRIVE_REFERENCE_LAPACK_DIR "${PFDRIVE_REFERENCE_LAPACK}" DIRECTORY)
+  target_compile_definitions(pfdrive_control PRIVATE PFDRIVE_REFERENCE_BLAS="${PFDRIVE_REFERENCE_BLAS}"
+    PFDRIVE_REFERENCE_LAPACK="${PFDRIVE_REFERENCE_LAPACK}")
+  target_link_options(pfdrive_control INTERFACE "LINKER:--no-as-needed" "LINKER:--disable-new-dtags"
+    "LINKER:-rpath,${PFDRIVE_REFERENCE_LAPACK_DIR}:${PFDRIVE_REFERENCE_BLAS_DIR}")
+  target_link_libraries(pfdrive_control PUBLIC "${PFDRIVE_REFERENCE_LAPACK}" "${PFDRIVE_REFERENCE_BLAS}")
+else()
+  message(WARNING "Netlib's reference BLAS or LAPACK not found (Debian: libblas3, liblapack3): the NMPC uses "
+    "whatever libblas.so.3 and liblapack.so.3 are, and deterministic bytes may differ from other machines'")
+endif()
 # Ipopt's calls of MUMPS, as mumps_calls.cpp takes them: both replacements below are linked into (--undefined: only
 # shared libraries call them) and exported from every executable that links the tracker, so that the libraries'
 # calls reach them.
@@ -92,7 +113,6 @@ if(PFDRIVE_MUMPS_REUSE_ANALYSIS AND PFDRIVE_DMUMPS_HEADER)
   get_filename_component(PFDRIVE_DMUMPS_INCLUDE_DIR "${PFDRIVE_DMUMPS_HEADER}" DIRECTORY)
   target_include_directories(pfdrive_control SYSTEM PRIVATE "${PFDRIVE_DMUMPS_INCLUDE_DIR}")
   target_compile_definitions(pfdrive_control PUBLIC PFDRIVE_MUMPS_REUSE_ANALYSIS)
-  target_link_libraries(pfdrive_control PRIVATE ${CMAKE_DL_LIBS})
   target_link_options(pfdrive_control INTERFACE "LINKER:--undefined=dmumps_c" "LINKER:--export-dynamic-symbol=dmumps_c")
 endif()
 

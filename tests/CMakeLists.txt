@@ -29,7 +29,8 @@ target_link_libraries(pfdrive_integration_tests PRIVATE pfdrive_core pfdrive_sce
   nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_definitions(pfdrive_integration_tests PRIVATE
   PFDRIVE_SOURCE_ROOT="${PFDRIVE_SOURCE_ROOT}" PFDRIVE_BINARY="$<TARGET_FILE:pfdrive>"
-  PFDRIVE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" PFDRIVE_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
+  PFDRIVE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" PFDRIVE_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out"
+  PFDRIVE_REFERENCE_BLAS="${PFDRIVE_REFERENCE_BLAS}")
 target_include_directories(pfdrive_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(pfdrive_integration_tests pfdrive)
 gtest_discover_tests(pfdrive_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)

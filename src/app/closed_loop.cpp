@@ -9,6 +9,7 @@
 
 #include "app/embedded.hpp"
 #include "common/errors.hpp"
+#include "control/blas_libraries.hpp"
 #include "control/controllers.hpp"
 #include "eval/events.hpp"
 #include "planner/common/safety.hpp"
@@ -23,6 +24,23 @@ constexpr int kMaxThreads = 256;  // --threads
 constexpr double kTimeEps = 1e-9;
 constexpr double kStartBlockedMaxS = 60.0;  // how long the ego waits for SUMO's traffic to clear its start [s]
 constexpr std::uint64_t kPlantSeedSalt = 0x5eed0f9a1a47ULL;  // the plant's noise: its own stream of the seed
+
+// A repeatable run gives another machine's bytes only on the same BLAS and LAPACK under the NMPC
+// (control/blas_libraries.hpp): said once per process when they are not the reference libraries.
+void warnUnlessReferenceLinearAlgebra() {
+  static const bool warned = [] {
+    const control::LinearAlgebraLibraries libs = control::linearAlgebraLibraries();
+    if (libs.reference) return false;
+    spdlog::warn(
+        "the NMPC runs on BLAS {} and LAPACK {}, not the reference libraries {} and {} (Debian: libblas3, "
+        "liblapack3): the bytes of this run may differ from another machine's",
+        libs.blas.empty() ? "(none)" : libs.blas, libs.lapack.empty() ? "(none)" : libs.lapack,
+        libs.reference_blas.empty() ? "(not found at build)" : libs.reference_blas,
+        libs.reference_lapack.empty() ? "(not found at build)" : libs.reference_lapack);
+    return true;
+  }();
+  (void)warned;
+}
 
 // Loads the scenario named by the options, or the embedded default (whose net is written to the run
 // directory once that is known).
@@ -340,6 +358,7 @@ ClosedLoop::ClosedLoop(const RunOptions& options)
   driver::RightOfWayParams rules = s_.ego.right_of_way;
   rules.ego_length_m = s_.ego.vehicle.geometry.length_m;
   right_of_way_ = driver::RightOfWay(rules);
+  if (repeatable_) warnUnlessReferenceLinearAlgebra();
   if (driver_.follower) {
     driver_.follower->onPlan([this](double t, const planner::PlanResult& r) {
       plans_->write(t, r);

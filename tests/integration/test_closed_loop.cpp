@@ -160,5 +160,31 @@ TEST(ClosedLoop, SameSeedGivesTheSameTrace) {
   EXPECT_EQ(slurp(a.out_dir / "trace.csv"), slurp(b.out_dir / "trace.csv"));
 }
 
+// Another libblas.so.3 on the library path (as Debian's alternatives or a user's LD_LIBRARY_PATH give one) is
+// not loaded: the NMPC runs on the reference BLAS the build pinned, with the same bytes. One forced on the
+// process (LD_PRELOAD) is named in a warning.
+TEST(ClosedLoop, DeterministicRunsKeepTheReferenceBlasOverTheLibraryPathAndSayWhenOneIsForced) {
+  const std::string reference = PFDRIVE_REFERENCE_BLAS;
+  ASSERT_FALSE(reference.empty()) << "the build found no reference BLAS (Debian: libblas3)";
+  const std::filesystem::path other = freshDir("other_blas");
+  std::filesystem::copy_file(reference, other / "libblas.so.3");
+  const std::string args = "run " + (kTestData / "scenarios/stop_behind.yaml").string() + " --duration 8";
+  const RunOutput pinned = runPfdrive(args, "blas_pinned");
+  const RunOutput path = runPfdrive(args, "blas_path", "env LD_LIBRARY_PATH=" + other.string());
+  const RunOutput forced =
+      runPfdrive(args, "blas_forced",
+                 // A sanitized pfdrive's runtime would refuse a library loaded before it.
+                 "env ASAN_OPTIONS=verify_asan_link_order=0 LD_PRELOAD=" + (other / "libblas.so.3").string());
+  ASSERT_EQ(pinned.exit_code, 0) << pinned.output;
+  ASSERT_EQ(path.exit_code, 0) << path.output;
+  ASSERT_EQ(forced.exit_code, 0) << forced.output;
+  EXPECT_EQ(pinned.output.find("not the reference libraries"), std::string::npos) << pinned.output;
+  EXPECT_EQ(path.output.find("not the reference libraries"), std::string::npos) << path.output;
+  EXPECT_EQ(slurp(pinned.out_dir / "metrics.json"), slurp(path.out_dir / "metrics.json"));
+  EXPECT_NE(forced.output.find("the NMPC runs on BLAS " + std::filesystem::canonical(other / "libblas.so.3").string()),
+            std::string::npos)
+      << forced.output;
+}
+
 }  // namespace
 }  // namespace pfdrive::test

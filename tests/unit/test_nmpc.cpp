@@ -16,6 +16,7 @@
 #include <dmumps_c.h>
 #endif
 
+#include "control/blas_libraries.hpp"
 #include "control/mumps_calls.hpp"
 #include "control/nmpc_tracker.hpp"
 #include "control/nmpc_transcription.hpp"
@@ -298,6 +299,17 @@ TEST(NmpcTracker, MumpsSaveSizeIsThisExecutablesReplacement) {
 // Ipopt asks MUMPS for a new analysis at every solve; all but the first are answered with the last one
 // (mumps_calls.hpp), and the closed loop applies the same inputs, bit for bit, as with MUMPS's own analysis at
 // every solve.
+// The build pins Netlib's reference BLAS and LAPACK (control/blas_libraries.hpp), and they are what MUMPS and
+// Ipopt call in this executable, whatever libblas.so.3 and liblapack.so.3 point at.
+TEST(NmpcTracker, RunsOnTheReferenceBlasAndLapackTheBuildPinned) {
+  const control::LinearAlgebraLibraries libs = control::linearAlgebraLibraries();
+  ASSERT_FALSE(libs.reference_blas.empty()) << "the build found no reference BLAS (Debian: libblas3)";
+  ASSERT_FALSE(libs.reference_lapack.empty()) << "the build found no reference LAPACK (Debian: liblapack3)";
+  EXPECT_EQ(libs.blas, libs.reference_blas);
+  EXPECT_EQ(libs.lapack, libs.reference_lapack);
+  EXPECT_TRUE(libs.reference);
+}
+
 TEST(NmpcTracker, RepeatedMumpsAnalysesAreAnsweredWithTheLastOneAndChangeNothing) {
   ASSERT_TRUE(mumps::analysisReuseBuilt());
   const model::VehicleParams vp;
