@@ -22,6 +22,7 @@
 #include "app/runner.hpp"
 #include "common/errors.hpp"
 #include "planner/registry.hpp"
+#include "sim/sumo_bridge.hpp"
 
 namespace pfdrive::app {
 
@@ -600,6 +601,7 @@ int finishBench(const std::vector<BenchRecord>& records, const std::vector<Bench
 }  // namespace
 
 int runBench(const BenchOptions& o) {
+  sim::shareLoadChecks();  // the runs forked from here check each net's load once between them
   const std::vector<BenchRun> runs = planRuns(o);
   const fs::path runs_dir = o.out_dir / "runs";
   fs::create_directories(runs_dir);

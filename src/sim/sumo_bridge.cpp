@@ -4,13 +4,19 @@
 #include <libsumo/libsumo.h>
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <csignal>
+#include <cstdint>
 #include <cstring>
+#include <functional>
+#include <new>
+#include <system_error>
 
 #include <cstdio>
 #include <cstdlib>
@@ -171,6 +177,58 @@ std::string failedAssertion(const std::string& printed) {
   return found;
 }
 
+// The keys of the SUMO inputs that a load check has seen load, in memory shared with the processes forked
+// after shareLoadChecks(); nullptr before. Slots are written once each (0: not yet); when it is full, checks
+// just run.
+struct LoadChecks {
+  static constexpr std::size_t kSlots = 1024;
+  std::atomic<std::uint64_t> used;
+  std::atomic<std::uint64_t> keys[kSlots];
+};
+static_assert(std::atomic<std::uint64_t>::is_always_lock_free, "shared between processes");
+LoadChecks* g_load_checks = nullptr;
+
+// What a load check reads: its command (seed aside: loading draws no random number) and the size and time of
+// every file SUMO is given. Never 0.
+std::uint64_t loadCheckKey(const std::vector<std::string>& cmd, const SumoOptions& options) {
+  std::string text;
+  for (std::size_t i = 0; i < cmd.size(); ++i) {
+    if (cmd[i] == "--seed") {
+      ++i;
+      continue;
+    }
+    text += cmd[i];
+    text += '\0';
+  }
+  const auto file = [&](const std::filesystem::path& p) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(p, ec);
+    const auto time = std::filesystem::last_write_time(p, ec);
+    text += p.string() + '\0' + std::to_string(ec ? 0 : size) + '\0' +
+            std::to_string(ec ? 0 : time.time_since_epoch().count()) + '\0';
+  };
+  file(options.net);
+  if (!options.demand.config.empty()) file(options.demand.config);
+  for (const std::filesystem::path& p : options.demand.routes) file(p);
+  for (const std::filesystem::path& p : options.demand.additional) file(p);
+  return std::hash<std::string>{}(text) | 1U;
+}
+
+bool seenLoading(std::uint64_t key) {
+  if (g_load_checks == nullptr) return false;
+  const std::uint64_t n = std::min<std::uint64_t>(g_load_checks->used.load(), LoadChecks::kSlots);
+  for (std::uint64_t i = 0; i < n; ++i) {
+    if (g_load_checks->keys[i].load() == key) return true;
+  }
+  return false;
+}
+
+void recordLoading(std::uint64_t key) {
+  if (g_load_checks == nullptr || seenLoading(key)) return;
+  const std::uint64_t slot = g_load_checks->used.fetch_add(1);
+  if (slot < LoadChecks::kSlots) g_load_checks->keys[slot].store(key);
+}
+
 // Debian's SUMO is built with assertions, and some broken nets fail one while SUMO loads them (a junction
 // whose request table does not match its logic fails NLJunctionControlBuilder::addLogicItem's), which
 // aborts the whole process. So libsumo loads the net once in a child process first, without outputs: a
@@ -185,6 +243,8 @@ void refuseNetsThatAbortSumo(const SumoOptions& options) {
   bare.log_file.clear();
   bare.ssm_output.clear();
   const std::vector<std::string> cmd = sumoCommand(bare);
+  const std::uint64_t key = loadCheckKey(cmd, options);
+  if (seenLoading(key)) return;
   int fds[2];
   if (pipe(fds) != 0) return;  // no child to try it in: the start will tell
   std::fflush(stdout);
@@ -224,6 +284,7 @@ void refuseNetsThatAbortSumo(const SumoOptions& options) {
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == kLoaded) recordLoading(key);
   if (WIFEXITED(status) && (WEXITSTATUS(status) == kLoaded || WEXITSTATUS(status) == kRefused)) return;
   const std::string reason = sumoReason(printed);
   const std::string assertion = failedAssertion(printed);
@@ -235,6 +296,13 @@ void refuseNetsThatAbortSumo(const SumoOptions& options) {
 }
 
 }  // namespace
+
+void shareLoadChecks() {
+  if (g_load_checks != nullptr) return;
+  void* p = mmap(nullptr, sizeof(LoadChecks), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED) return;  // each process checks for itself
+  g_load_checks = new (p) LoadChecks{};
+}
 
 std::vector<std::string> detail::sumoArguments(const SumoOptions& options) {
   std::vector<std::string> args = {"--net-file",

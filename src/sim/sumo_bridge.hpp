@@ -56,6 +56,11 @@ struct OvObservation {
   double width_m = 0.0;
 };
 
+// From now on, the processes this one forks share which SUMO inputs the start's load check (below) has seen
+// load: a bench's runs, forked from it, load a net that one of them has checked once, not twice. Without it
+// each process checks for itself. Call it before forking, from the only thread.
+void shareLoadChecks();
+
 class SumoBridge {
  public:
   // Starts SUMO on the net: headless, or sumo-gui when options.gui. Throws InputError when SUMO cannot load

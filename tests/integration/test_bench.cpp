@@ -381,6 +381,28 @@ TEST(Bench, BrokenScenarioIsBadInputBeforeAnyRun) {
   EXPECT_FALSE(std::filesystem::exists(dir / "b/runs"));
 }
 
+// A bench's runs share which nets have loaded (sim::shareLoadChecks): a net on which SUMO aborts is still
+// refused in every run that names it, after runs on a good net and after a run of its own.
+TEST(Bench, RunsThatShareLoadChecksStillRefuseANetOnWhichSumoAborts) {
+  const auto dir = freshDir("bench_shared_checks");
+  const std::string abort_net = (kTestData / "scenarios/junction_abort_net.yaml").string();
+  const int code = shell(std::string(PFDRIVE_BINARY) + " bench " + kScenario + " " + abort_net +
+                         " --planners lanekeep --seeds 1-2 --duration 2 --jobs 1 --out " + (dir / "b").string());
+  EXPECT_NE(code, 0);
+  const Csv csv = readCsv(dir / "b/results.csv");
+  ASSERT_EQ(csv.rows.size(), 4u);
+  for (const auto& r : csv.rows) {
+    const std::string id = r[csv.col("run_id")];
+    const bool broken = id.rfind("junction_abort_net", 0) == 0;
+    EXPECT_EQ(r[csv.col("outcome")], broken ? "failed" : "ok") << id;
+    if (!broken) continue;
+    std::ifstream err(dir / "b/runs" / id / "stderr.txt");
+    const std::string text(std::istreambuf_iterator<char>(err), {});
+    EXPECT_NE(text.find("SUMO cannot load the net"), std::string::npos) << id << ": " << text;
+    EXPECT_NE(text.find("it aborts"), std::string::npos) << id << ": " << text;
+  }
+}
+
 // An OMPL benchmark log read the way OMPL's ompl_benchmark_statistics.py reads it (line by line: header,
 // "<n> planners", per planner its name, common properties, "<n> properties for each run" with their names and
 // types, "<n> runs" of "; "-terminated values, then either "." or a progress block and "."): {"planners":
