@@ -44,6 +44,10 @@ constexpr MUMPS_INT kJobSolve = 3;
 constexpr MUMPS_INT kJobAnalyseAndFactorise = 4;
 constexpr MUMPS_INT kJobFactoriseAndSolve = 5;
 constexpr MUMPS_INT kJobAll = 6;
+// KEEP(1) and KEEP(28), 0-based: NEMIN, the analysis's amalgamation of the elimination tree, and the number
+// of nodes of the tree the analysis built.
+constexpr int kKeepNemin = 0;
+constexpr int kKeepTreeNodes = 27;
 
 template <class T, std::size_t K>
 std::vector<T> copyOf(const T (&a)[K]) {
@@ -78,6 +82,7 @@ bool structureOnly(const DMUMPS_STRUC_C& id) {
 struct Analysis {
   MUMPS_INT sym = 0, par = 0, n = 0, nz = 0;
   MUMPS_INT8 nnz = 0;
+  MUMPS_INT nemin = 0;
   std::vector<MUMPS_INT> irn, jcn, icntl, info, infog;
   std::vector<DMUMPS_REAL> cntl, rinfo, rinfog;
 
@@ -87,6 +92,7 @@ struct Analysis {
         n(id.n),
         nz(id.nz),
         nnz(id.nnz),
+        nemin(id.keep[kKeepNemin]),
         irn(id.irn, id.irn + entryCount(id)),
         jcn(id.jcn, id.jcn + entryCount(id)),
         icntl(copyOf(id.icntl)),
@@ -99,6 +105,7 @@ struct Analysis {
   // Would an analysis of `id` read what this one read?
   bool repeatedBy(const DMUMPS_STRUC_C& id) const {
     if (id.sym != sym || id.par != par || id.n != n || id.nz != nz || id.nnz != nnz) return false;
+    if (id.keep[kKeepNemin] != nemin) return false;
     const auto count = static_cast<std::size_t>(entryCount(id));
     return count == irn.size() && std::equal(irn.begin(), irn.end(), id.irn) &&
            std::equal(jcn.begin(), jcn.end(), id.jcn) && same(icntl, id.icntl) && same(cntl, id.cntl);
@@ -120,6 +127,8 @@ struct Registry {
   std::mutex mutex;
   std::unordered_map<const DMUMPS_STRUC_C*, Instance> instances;
   std::atomic<bool> reuse{true};
+  std::atomic<int> nemin{kNodeAmalgamation};
+  std::atomic<int> last_tree_nodes{0};
   std::atomic<std::int64_t> run{0};
   std::atomic<std::int64_t> reused{0};
 };
@@ -154,7 +163,7 @@ bool answeredWithLastAnalysis(Registry& r, DMUMPS_STRUC_C& id) {
   return true;
 }
 
-void afterCall(Registry& r, const DMUMPS_STRUC_C& id, MUMPS_INT job) {
+void afterCall(Registry& r, DMUMPS_STRUC_C& id, MUMPS_INT job) {
   // Factorisations and solves keep the analysis; any other job may change it.
   if (job == kJobFactorisation || job == kJobSolve || job == kJobFactoriseAndSolve) return;
   const std::lock_guard lock(r.mutex);
@@ -166,10 +175,13 @@ void afterCall(Registry& r, const DMUMPS_STRUC_C& id, MUMPS_INT job) {
   if (job == kJobInit) {
     in = Instance{};
     in.layout_known = std::strncmp(id.version_number, MUMPS_VERSION, sizeof(id.version_number)) == 0;
+    const int nemin = r.nemin.load(std::memory_order_relaxed);
+    if (in.layout_known && id.info[0] == 0 && nemin > 0) id.keep[kKeepNemin] = nemin;
     return;
   }
   if (job == kJobAnalysis || job == kJobAnalyseAndFactorise || job == kJobAll) {
     r.run.fetch_add(1, std::memory_order_relaxed);
+    if (in.layout_known && id.info[0] == 0) r.last_tree_nodes.store(id.keep[kKeepTreeNodes], std::memory_order_relaxed);
   }
   const bool keep = job == kJobAnalysis && in.layout_known && id.info[0] == 0 && structureOnly(id);
   in.last = keep ? std::make_unique<Analysis>(id) : nullptr;
@@ -181,8 +193,10 @@ bool analysisReuseBuilt() { return true; }
 
 AnalysisCounts analysisCounts() {
   const Registry& r = registry();
-  return {r.run.load(), r.reused.load()};
+  return {r.run.load(), r.reused.load(), r.last_tree_nodes.load()};
 }
+
+void setNodeAmalgamation(int nemin) { registry().nemin.store(std::max(nemin, 0)); }
 
 void setAnalysisReuse(bool on) { registry().reuse.store(on); }
 
@@ -206,6 +220,7 @@ namespace pfdrive::control::mumps {
 bool analysisReuseBuilt() { return false; }
 AnalysisCounts analysisCounts() { return {}; }
 void setAnalysisReuse(bool /*on*/) {}
+void setNodeAmalgamation(int /*nemin*/) {}
 }  // namespace pfdrive::control::mumps
 
 #endif

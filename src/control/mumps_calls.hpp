@@ -11,6 +11,12 @@
 // what the last analysis returned (INFO, INFOG, RINFO, RINFOG), and the instance goes on with the analysis it
 // holds, which is the one MUMPS would compute again: MUMPS documents repeated factorisations after one
 // analysis. Built when CMake finds the dmumps_c.h of the MUMPS that Ipopt links (PFDRIVE_MUMPS_REUSE_ANALYSIS).
+//
+// It also sets, in every new instance, how far MUMPS's analysis amalgamates the elimination tree: KEEP(1),
+// NEMIN: a node is merged into its parent while both eliminate fewer than NEMIN variables. With MUMPS's own
+// value, 5, the tracker's KKT matrix (120 x 120 at N = 10) gives a tree of 69 nodes of one or two pivots
+// each, and a factorisation is mostly MUMPS's work per node. At 10 the tree has 47 nodes and a warm solve is
+// faster at every horizon measured; from 14 on the fronts grow dense and slower (README, "NMPC tracker").
 #include <cstdint>
 
 namespace pfdrive::control::mumps {
@@ -19,12 +25,17 @@ namespace pfdrive::control::mumps {
 struct AnalysisCounts {
   std::int64_t run = 0;     // passed on to MUMPS
   std::int64_t reused = 0;  // answered with the instance's last analysis
+  int last_tree_nodes = 0;  // KEEP(28): the nodes of the elimination tree the last analysis run built
 };
+
+// NEMIN of the instances started from now on (KEEP(1)); 0 leaves MUMPS's own.
+constexpr int kNodeAmalgamation = 10;
 
 // True when this build interposes dmumps_c (else the functions below count nothing and switch nothing).
 bool analysisReuseBuilt();
 AnalysisCounts analysisCounts();
 // On by default. Off, every analysis is passed on: tests compare both ways bit for bit.
 void setAnalysisReuse(bool on);
+void setNodeAmalgamation(int nemin);
 
 }  // namespace pfdrive::control::mumps

@@ -1,6 +1,7 @@
 // NMPC tracker: exact derivatives of the transcription, closed-loop tracking, limits, fallback, warm start.
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -341,6 +342,35 @@ TEST(NmpcTracker, RepeatedMumpsAnalysesAreAnsweredWithTheLastOneAndChangeNothing
 // Measured states that jump 6 m across the plan, 0.6 rad and down to 2 m/s every 0.5 s: Ipopt's restoration phase
 // runs (its own MUMPS instance), every solve still converges, and the inputs are those with MUMPS's own analysis
 // at every call.
+// MUMPS's analysis amalgamates the tree of the KKT matrix more than its own default does (mumps_calls.hpp):
+// fewer nodes, every solve converges, and the inputs are those of MUMPS's own setting but for rounding.
+TEST(NmpcTracker, MumpsAmalgamatesTheKktTreeAndTracksAsWithItsOwnSetting) {
+  ASSERT_TRUE(mumps::analysisReuseBuilt());
+  const model::VehicleParams vp;
+  constexpr int kSteps = 120;
+  const auto loop = [&](int nemin) {
+    mumps::setNodeAmalgamation(nemin);
+    NmpcTracker tracker(NmpcParams{}, vp);
+    LoopSummary s = runClosedLoop(tracker, makeState(0, 1.0, 0.05, 9, 0), straightPlan(11.0), kSteps, vp);
+    mumps::setNodeAmalgamation(mumps::kNodeAmalgamation);
+    return std::pair{s, mumps::analysisCounts().last_tree_nodes};
+  };
+  const auto [own, own_nodes] = loop(0);
+  const auto [merged, merged_nodes] = loop(mumps::kNodeAmalgamation);
+  EXPECT_GT(own_nodes, 0);
+  EXPECT_LT(merged_nodes, own_nodes);  // 47 against 69 at N = 10
+  EXPECT_EQ(own.solved, kSteps);
+  EXPECT_EQ(merged.solved, kSteps);
+  EXPECT_TRUE(merged.inputs_within_limits);
+  ASSERT_EQ(merged.applied.size(), own.applied.size());
+  double max_diff = 0.0;
+  for (std::size_t k = 0; k < own.applied.size(); ++k) {
+    max_diff = std::max(max_diff, (merged.applied[k] - own.applied[k]).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(max_diff, 1e-9);  // 1.2e-14 measured
+  EXPECT_LT((merged.final_state - own.final_state).cwiseAbs().maxCoeff(), 1e-9);
+}
+
 TEST(NmpcTracker, JumpsOfTheMeasuredStateConvergeAndAnalysisReuseChangesNothing) {
   ASSERT_TRUE(mumps::analysisReuseBuilt());
   const model::VehicleParams vp;
