@@ -256,11 +256,14 @@ pid_t launch(const BenchOptions& o, const BenchRun& r, const fs::path& run_dir) 
     argv.push_back(nullptr);
     if (in_process) {
       // This process is single-threaded (the bench only waits for its runs) and has no simulation: the child is
-      // the run's process as `self run ...` would have been, and leaves as it would.
+      // the run's process as `self run ...` would have been.
       const int code = o.in_process(static_cast<int>(args.size()), argv.data());
       std::cout.flush();
       std::cerr.flush();
-      std::exit(code);
+      std::fflush(nullptr);
+      // The run has closed its outputs and SUMO's. What exit would still run are the handlers this process's
+      // libraries registered before the fork (their static objects' destructors): nothing of the run's.
+      _exit(code);
     }
     execv(argv[0], argv.data());
     _exit(127);
