@@ -188,24 +188,20 @@ struct LoadChecks {
 static_assert(std::atomic<std::uint64_t>::is_always_lock_free, "shared between processes");
 LoadChecks* g_load_checks = nullptr;
 
-// What a load check reads: its command (seed aside: loading draws no random number) and the size and time of
-// every file SUMO is given. Never 0.
+// What a load check reads: its command and the size and time of every file SUMO is given. Never 0.
 std::uint64_t loadCheckKey(const std::vector<std::string>& cmd, const SumoOptions& options) {
   std::string text;
-  for (std::size_t i = 0; i < cmd.size(); ++i) {
-    if (cmd[i] == "--seed") {
-      ++i;
-      continue;
-    }
-    text += cmd[i];
+  for (const std::string& arg : cmd) {
+    text += arg;
     text += '\0';
   }
   const auto file = [&](const std::filesystem::path& p) {
-    std::error_code ec;
-    const auto size = std::filesystem::file_size(p, ec);
-    const auto time = std::filesystem::last_write_time(p, ec);
-    text += p.string() + '\0' + std::to_string(ec ? 0 : size) + '\0' +
-            std::to_string(ec ? 0 : time.time_since_epoch().count()) + '\0';
+    std::error_code size_ec;
+    std::error_code time_ec;
+    const auto size = std::filesystem::file_size(p, size_ec);
+    const auto time = std::filesystem::last_write_time(p, time_ec);
+    text += p.string() + '\0' + std::to_string(size_ec ? 0 : size) + '\0' +
+            std::to_string(time_ec ? 0 : time.time_since_epoch().count()) + '\0';
   };
   file(options.net);
   if (!options.demand.config.empty()) file(options.demand.config);
