@@ -43,9 +43,13 @@ void pfCall(benchmark::State& state, planner::PfArithmetic arithmetic) {
   in.target_lane = 0;
   in.v_target_mps = params.nominal_speed_mps;
   std::mt19937_64 rng(1);
+  double resamples = 0.0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(kernel.run(in, road, sets, of, rng));
+    const planner::PfCallResult r = kernel.run(in, road, sets, of, rng);
+    resamples += r.resamples;
+    benchmark::DoNotOptimize(r);
   }
+  state.counters["resamples/call"] = benchmark::Counter(resamples, benchmark::Counter::kAvgIterations);
   state.counters["particle_steps/s"] =
       benchmark::Counter(static_cast<double>(n) * steps, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["ns/particle_step"] =

@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include "common/lane_math.hpp"
 #include "common/lanes.hpp"
 
 namespace pfdrive::model {
@@ -76,18 +77,29 @@ T sinc(const T& x) {
   return sin(x) / x;
 }
 
+// The distance and the heading change of one step with u = (a, dd) held over dt [s], from speed v and steering
+// angle delta, with tan_of the tangent.
+template <typename T, typename Tan>
+void arcIncrement(const T& v, const T& delta, const T& a, const T& dd, double dt, double wheelbase_m, Tan tan_of, T* ds,
+                  T* dpsi) {
+  const T h(dt);
+  const T v_mid = v + T(0.5) * h * a;
+  const T delta_mid = delta + T(0.5) * h * dd;
+  *ds = v_mid * h;  // exact distance for linear vx
+  *dpsi = *ds * tan_of(delta_mid) / T(wheelbase_m);
+}
+
 // One step of the model, the state's components apart, with u = (a, dd) held over dt [s]: over T (double, an
-// autodiff scalar) or a SIMD batch of states (planner/pf/pf_lanes_impl.hpp), whose sinc(x) and the heading's
-// sine and cosine (sincos_of(x, &s, &c)) the caller brings. Pure; does not apply limits (see clampInput).
+// autodiff scalar) or a SIMD batch of states, whose sinc(x) and the heading's sine and cosine (sincos_of(x, &s,
+// &c)) the caller brings. Pure; does not apply limits (see clampInput).
 template <typename T, typename Sinc, typename SinCos>
 void arcStep(T& px, T& py, T& psi, T& v, T& delta, const T& a, const T& dd, double dt, double wheelbase_m, Sinc sinc_of,
              SinCos sincos_of) {
   using std::tan;
-  const T h(dt);
-  const T v_mid = v + T(0.5) * h * a;
-  const T delta_mid = delta + T(0.5) * h * dd;
-  const T ds = v_mid * h;  // exact distance for linear vx
-  const T dpsi = ds * tan(delta_mid) / T(wheelbase_m);
+  T ds;
+  T dpsi;
+  arcIncrement(
+      v, delta, a, dd, dt, wheelbase_m, [](const T& x) { return tan(x); }, &ds, &dpsi);
   const T chord = ds * sinc_of(T(0.5) * dpsi);
   T sin_heading;
   T cos_heading;
@@ -95,8 +107,34 @@ void arcStep(T& px, T& py, T& psi, T& v, T& delta, const T& a, const T& dd, doub
   px = px + chord * cos_heading;
   py = py + chord * sin_heading;
   psi = psi + dpsi;
-  v = v + h * a;
-  delta = delta + h * dd;
+  v = v + T(dt) * a;
+  delta = delta + T(dt) * dd;
+}
+
+// The same step with the heading psi carried as its cosine and sine (cos_psi, sin_psi): turned by dpsi / 2 to the
+// chord's direction and again to the step's end, so that no trigonometric function of psi is computed;
+// common/lane_math.hpp's tan, sin and cos of the steering angle and of dpsi / 2. Over a double or a SIMD batch
+// (the PF kernel's propagation, planner/pf/pf_lanes_impl.hpp). The same step as arcStep to rounding.
+template <typename V>
+void arcStepTurning(V& px, V& py, V& cos_psi, V& sin_psi, V& v, V& delta, const V& a, const V& dd, double dt,
+                    double wheelbase_m) {
+  V ds;
+  V dpsi;
+  arcIncrement(
+      v, delta, a, dd, dt, wheelbase_m, [](const V& x) { return lanes::tanOf(x); }, &ds, &dpsi);
+  V sin_half;
+  V cos_half;
+  V sinc_half;
+  lanes::sinCosSinc(V(0.5) * dpsi, &sin_half, &cos_half, &sinc_half);
+  const V chord = ds * sinc_half;
+  const V cos_mid = cos_psi * cos_half - sin_psi * sin_half;
+  const V sin_mid = sin_psi * cos_half + cos_psi * sin_half;
+  px = px + chord * cos_mid;
+  py = py + chord * sin_mid;
+  cos_psi = cos_mid * cos_half - sin_mid * sin_half;
+  sin_psi = sin_mid * cos_half + cos_mid * sin_half;
+  v = v + V(dt) * a;
+  delta = delta + V(dt) * dd;
 }
 
 // One step of the model with u held over dt [s]. Pure; does not apply limits (see clampInput).
@@ -125,10 +163,9 @@ template <typename V>
 V steerLimitOf(const V& v, const VehicleLimits& limits, double wheelbase_m) {
   using lanes::minV;
   using lanes::select;
-  using std::atan;
   const V v_sq = v * v;
   return select(v_sq <= V(1e-9), V(limits.max_steer_rad),
-                minV(V(limits.max_steer_rad), atan(limits.max_lat_accel_mps2 * wheelbase_m / v_sq)));
+                minV(V(limits.max_steer_rad), lanes::atanOf(limits.max_lat_accel_mps2 * wheelbase_m / v_sq)));
 }
 inline double steerLimit(double v, const VehicleLimits& limits, double wheelbase_m) {
   return steerLimitOf(v, limits, wheelbase_m);

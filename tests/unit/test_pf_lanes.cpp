@@ -116,7 +116,6 @@ struct LaneInputs {
     k.propose(p, n);
     lanes::PropagateLanes g{x.data(),
                             y.data(),
-                            psi.data(),
                             v.data(),
                             delta.data(),
                             tan_delta.data(),
@@ -157,10 +156,9 @@ struct LaneInputs {
     k.reweigh({w.data(), dist.data(), 12.5}, n);
   }
   std::vector<const std::vector<double>*> outputs() const {
-    return {&x,           &y,           &psi,         &v,      &delta,  &tan_delta, &cos_psi,
-            &sin_psi,     &noise_accel, &noise_steer, &accel,  &ua,     &udd,       &hx,
-            &hy,          &ha,          &hdd,         &body_x, &body_y, &w,         &lookahead,
-            &kappa_ahead, &cos_rel,     &sin_rel,     &extent, &v_lat,  &band_lo,   &band_hi};
+    return {&x,     &y,         &v,           &delta,   &tan_delta, &cos_psi, &sin_psi, &noise_accel, &noise_steer,
+            &accel, &ua,        &udd,         &hx,      &hy,        &ha,      &hdd,     &body_x,      &body_y,
+            &w,     &lookahead, &kappa_ahead, &cos_rel, &sin_rel,   &extent,  &v_lat,   &band_lo,     &band_hi};
   }
 };
 
@@ -209,7 +207,10 @@ TEST(PfLanes, SimdAgreesWithTheScalarReferenceToRounding) {
   }
 }
 
-TEST(PfLanes, TheScalarModelStepIsModelStepBitForBit) {
+// The kernel's step is model::step with the heading carried as its cos and sin (model::arcStepTurning): the
+// input is model::clampInput's bit for bit, the speed and steering angle model::step's, the position and the
+// heading's cos and sin model::step's to rounding.
+TEST(PfLanes, TheScalarModelStepIsModelStepToRounding) {
   LaneInputs in(kLanes, 3);
   const LaneInputs before = in;
   const model::VehicleParams vehicle;
@@ -222,9 +223,11 @@ TEST(PfLanes, TheScalarModelStepIsModelStepBitForBit) {
     // The proposal's input is model::clampInput of the raw input, itself inside the box.
     ASSERT_EQ(model::clampInput(x, u, 0.25, vehicle), u) << "lane " << i;
     const model::State xn = model::step(x, u, 0.25, vehicle.geometry.wheelbase_m);
-    ASSERT_EQ(in.x[i], xn[model::kPX]) << "lane " << i;
-    ASSERT_EQ(in.y[i], xn[model::kPY]) << "lane " << i;
-    ASSERT_EQ(in.psi[i], xn[model::kPsi]) << "lane " << i;
+    ASSERT_NEAR(in.x[i], xn[model::kPX], 1e-12 * std::max(1.0, std::abs(xn[model::kPX]))) << "lane " << i;
+    ASSERT_NEAR(in.y[i], xn[model::kPY], 1e-12 * std::max(1.0, std::abs(xn[model::kPY]))) << "lane " << i;
+    ASSERT_NEAR(in.cos_psi[i], std::cos(xn[model::kPsi]), 1e-13) << "lane " << i;
+    ASSERT_NEAR(in.sin_psi[i], std::sin(xn[model::kPsi]), 1e-13) << "lane " << i;
+    ASSERT_NEAR(in.tan_delta[i], std::tan(xn[model::kDelta]), 1e-15) << "lane " << i;
     ASSERT_EQ(in.v[i], xn[model::kVx]) << "lane " << i;
     ASSERT_EQ(in.delta[i], xn[model::kDelta]) << "lane " << i;
   }

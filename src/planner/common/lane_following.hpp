@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "common/lane_math.hpp"
 #include "common/lanes.hpp"
 #include "model/vehicle_model.hpp"
 #include "prediction/prediction.hpp"
@@ -32,13 +33,12 @@ double bodySlipAngle(const model::State& x, const model::VehicleGeometry& g);
 // (offset d, the normal (nx, ny) giving the road heading), cos and sin of the heading psi, tan(beta) of the
 // slip angle, the lane's offset d_lane [m] and its curvature kappa_lane at the particle's s [1/m]. No
 // trigonometry of s: the course error's cosine and sine come from the normal, sin(alpha) from the
-// angle-difference identity. Over a double or a SIMD batch of particles (common/lanes.hpp). Agrees with
-// laneSteeringTarget to rounding (test_lane_following.cpp).
+// angle-difference identity, the arctangents common/lane_math.hpp's. Over a double or a SIMD batch of particles
+// (common/lanes.hpp). Agrees with laneSteeringTarget to rounding (test_lane_following.cpp).
 template <typename V>
 V laneSteeringTargetFromNormal(const V& d, const V& nx, const V& ny, const V& cos_psi, const V& sin_psi,
                                const V& tan_beta, double d_lane, const V& lookahead_m, const V& kappa_lane,
                                double wheelbase_m) {
-  using std::atan;
   using std::sqrt;
   // Heading relative to the road, then turned by beta: the body centre's course relative to the road.
   const V cos_head = cos_psi * ny - sin_psi * nx;
@@ -51,7 +51,7 @@ V laneSteeringTargetFromNormal(const V& d, const V& nx, const V& ny, const V& co
   const V to_lane = d_lane - d;
   const V inv_hyp = 1.0 / sqrt(to_lane * to_lane + lookahead_m * lookahead_m);
   const V sin_alpha = (to_lane * cos_rel - lookahead_m * sin_rel) * inv_hyp;
-  return atan(wheelbase_m * kappa_lane) + atan(2.0 * wheelbase_m * sin_alpha / lookahead_m);
+  return lanes::atanOf(wheelbase_m * kappa_lane) + lanes::atanOf(2.0 * wheelbase_m * sin_alpha / lookahead_m);
 }
 inline double laneSteeringTargetFromNormal(const road::Road& road, const road::FrenetPoint& body, double cos_psi,
                                            double sin_psi, double tan_beta, double d_lane, double lookahead_m,

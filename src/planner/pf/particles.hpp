@@ -12,11 +12,10 @@ struct Particles {
   enum Field : int {
     kX,               // rear axle [m]
     kY,               // rear axle [m]
-    kPsi,             // heading [rad]
     kV,               // speed [m/s]
     kDelta,           // steering angle [rad]
     kTanDelta,        // its tangent (the proposal's slip angle and eq. (16)'s lateral speed both need it)
-    kCosPsi,          // cos of the heading
+    kCosPsi,          // cos of the heading psi (the model step turns it with psi, model::arcStepTurning)
     kSinPsi,          // sin of the heading
     kS,               // the body centre's arc length along the road [m]
     kD,               // the body centre's offset across the road [m]
@@ -43,7 +42,9 @@ struct Particles {
   // this[i] = this[from[i]] for every field, through `scratch` (of the same size).
   void gather(const int* from, Particles& scratch) {
     for (int f = 0; f < kFieldCount; ++f) {
-      for (int i = 0; i < n; ++i) scratch.field[f][i] = field[f][static_cast<std::size_t>(from[i])];
+      const double* src = field[f].data();
+      double* dst = scratch.field[f].data();
+      for (int i = 0; i < n; ++i) dst[i] = src[from[i]];
     }
     field.swap(scratch.field);
   }

@@ -254,7 +254,6 @@ void PfKernel::initialise(const PfCallInput& in, const CallContext& c, FastNoise
   for (int i = 0; i < lanes_n_; ++i) {
     P[Particles::kX][i] = in.x0[model::kPX];
     P[Particles::kY][i] = in.x0[model::kPY];
-    P[Particles::kPsi][i] = in.x0[model::kPsi];
     P[Particles::kV][i] = in.x0[model::kVx];
     P[Particles::kDelta][i] = in.x0[model::kDelta];
     P[Particles::kTanDelta][i] = tan_delta0;
@@ -446,7 +445,6 @@ void PfKernel::propagate(const CallContext& c, int k, const road::Road& road) {
   lanes::PropagateLanes a{};
   a.x = P[Particles::kX];
   a.y = P[Particles::kY];
-  a.psi = P[Particles::kPsi];
   a.v = P[Particles::kV];
   a.delta = P[Particles::kDelta];
   a.tan_delta = P[Particles::kTanDelta];

@@ -9,8 +9,9 @@
 // PfArithmetic::kScalar), and over xsimd batches for SSE2 (2 lanes, every x86-64 machine), AVX2 (4 lanes) and
 // AVX-512 (8 lanes), chosen at run time. No batch build uses fused multiply-adds, and xsimd's functions compute
 // the same operations whatever the width, so SSE2, AVX2 and AVX-512 give the same bits (test_pf_lanes.cpp): a
-// deterministic run repeats on every x86-64 machine. The scalar reference agrees with them to the rounding of libm
-// against xsimd's sin, cos, tan, atan and exp (a few ulp).
+// deterministic run repeats on every x86-64 machine. The sin, cos, tan and atan of every build, the scalar
+// reference's too, are common/lane_math.hpp's; the scalar reference agrees with the batches to the rounding of
+// libm against xsimd's exp (a few ulp), and of libm against xsimd where an argument leaves lane_math's ranges.
 //
 // Arrays are of `lanes` entries, a multiple of kLaneBlock; entries beyond the particles are computed and never
 // read.
@@ -149,7 +150,6 @@ struct BodyLanes {
 struct PropagateLanes {
   double* x;
   double* y;
-  double* psi;
   double* v;
   double* delta;
   double* tan_delta;

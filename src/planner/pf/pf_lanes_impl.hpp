@@ -3,7 +3,7 @@
 // per build, each of which instantiates them in an unnamed namespace: the AVX2 build's code cannot stand in
 // for another's at link time.
 //
-// Each stage is the scalar code it replaces, operation for operation (PfKernel::propose, model::step,
+// Each stage is the scalar code it replaces, operation for operation (PfKernel::propose, model::arcStepTurning,
 // model::clampInput, model::steerLimit): over doubles it gives the same bits.
 #include <immintrin.h>
 
@@ -221,33 +221,22 @@ void proposeLanes(const ProposeLanes& a, int lanes) {
 
 template <typename V>
 void propagateLanes(const PropagateLanes& a, int lanes) {
-  using pfdrive::lanes::select;
-  using pfdrive::lanes::sincosV;
-  using std::abs;
-  using std::sin;
-  using std::tan;
   using Io = pfdrive::lanes::Io<V>;
-  // model::sinc without its branch.
-  const auto sinc = [](const V& x) { return select(abs(x) < V(1e-4), 1.0 - x * x / 6.0, sin(x) / x); };
-  const auto sincos = [](const V& x, V* s, V* c) { sincosV(x, s, c); };
   for (int i = 0; i < lanes; i += Io::width) {
     const V ua = Io::load(a.ua + i);
     const V udd = Io::load(a.udd + i);
     V x2 = Io::load(a.x + i);
     V y2 = Io::load(a.y + i);
-    V psi2 = Io::load(a.psi + i);
+    V c2 = Io::load(a.cos_psi + i);
+    V s2 = Io::load(a.sin_psi + i);
     V v2 = Io::load(a.v + i);
     V delta2 = Io::load(a.delta + i);
-    model::arcStep<V>(x2, y2, psi2, v2, delta2, ua, udd, a.dt, a.wheelbase, sinc, sincos);
+    model::arcStepTurning<V>(x2, y2, c2, s2, v2, delta2, ua, udd, a.dt, a.wheelbase);
     Io::store(a.x + i, x2);
     Io::store(a.y + i, y2);
-    Io::store(a.psi + i, psi2);
     Io::store(a.v + i, v2);
     Io::store(a.delta + i, delta2);
-    Io::store(a.tan_delta + i, tan(delta2));
-    V s2;
-    V c2;
-    sincosV(psi2, &s2, &c2);
+    Io::store(a.tan_delta + i, pfdrive::lanes::tanOf(delta2));
     Io::store(a.cos_psi + i, c2);
     Io::store(a.sin_psi + i, s2);
     Io::store(a.hx + i, x2);
