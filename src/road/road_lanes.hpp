@@ -182,6 +182,9 @@ struct ScalarGridIndex {
     return {static_cast<double>(j), j};
   }
   static double gather(const double* base, int j) { return base[j]; }
+  static double gatherNear(const double* base, int j, int /*count*/) { return base[j]; }
+  // base[j] and base[j + 1], for j <= last of an array of last + 2.
+  static std::pair<double, double> gatherPair(const double* base, int j, int /*last*/) { return {base[j], base[j + 1]}; }
 };
 
 // Road::curvatureAt and Road::curvatureAtOffset.
@@ -191,7 +194,8 @@ V curvatureAtOf(const V& s, const CurvatureGrid& g) {
   const V x = wrapOf(s, g.closed, g.length) / g.step;
   const auto [jv, j] = Index::split(x, g.size - 2);
   const V f = clampV(x - jv, V(0.0), V(1.0));
-  return (1.0 - f) * Index::gather(g.kappa, j) + f * Index::gather(g.kappa + 1, j);
+  const auto [k0, k1] = Index::gatherPair(g.kappa, j, g.size - 2);
+  return (1.0 - f) * k0 + f * k1;
 }
 // 1 - kappa d, the ratio of arc lengths at offset d to the reference line's, kept above a tenth.
 template <typename V>

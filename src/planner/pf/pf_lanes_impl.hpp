@@ -51,6 +51,24 @@ struct GridIndex<xsimd::batch<double, A>> {
       return B::gather(base, j);
     }
   }
+  // base[j] of an array of `count`. Where the lanes' indices lie within 8 of the least (particles near each other
+  // on the road), AVX-512 loads the 8 entries from there and permutes them into the lanes: the same values as the
+  // gather, which costs Zen's AVX-512 several times as much.
+  static B gatherNear(const double* base, const I& j, int count) {
+    if constexpr (std::is_base_of_v<xsimd::avx512f, A>) {
+      const __m512i first = _mm512_set1_epi64(_mm512_reduce_min_epi64(j));
+      const __m512i span = _mm512_sub_epi64(j, first);
+      const long long from = _mm512_cvtsi512_si32(first);
+      if (_mm512_cmplt_epu64_mask(span, _mm512_set1_epi64(8)) == 0xff && from + 8 <= count) {
+        return _mm512_permutexvar_pd(span, _mm512_loadu_pd(base + from));
+      }
+    }
+    return gather(base, j);
+  }
+  // base[j] and base[j + 1], for j <= last of an array of last + 2.
+  static std::pair<B, B> gatherPair(const double* base, const I& j, int last) {
+    return {gatherNear(base, j, last + 1), gatherNear(base + 1, j, last + 1)};
+  }
 };
 
 }  // namespace pfdrive::lanes
@@ -102,7 +120,7 @@ void followLanes(const FollowLanes& a, int lanes) {
                    idm.freeRoadOf<V>(v, sqrt(a.curve_lat_accel / kappa)), idm.freeRoadOf<V>(v));
       if (a.tight_ahead) {
         const V x = (road::deltaSOf(fs, V(a.s_root), a.closed, a.length) + a.cap_preview_s * v) / a.cap_step;
-        const V v_cap = Index::gather(a.curve_cap, Index::split(x, a.n_cap - 1).second);
+        const V v_cap = Index::gatherNear(a.curve_cap, Index::split(x, a.n_cap - 1).second, a.n_cap);
         acc = select(v_cap < V(a.v_free), minV(acc, idm.freeRoadOf<V>(v, maxV(v_cap, V(0.1)))), acc);
       }
       const V own_lo = fd - a.half_w - a.own_slack;
@@ -270,7 +288,7 @@ road::CellOf<V> loadCell(const road::CellTable& t, const V& cell, double first) 
     return fields([&](T::Field f) { return V(t[f][j]); });
   }
   const auto j = Index::split(cell, t.count - 1).second;
-  return fields([&](T::Field f) { return Index::gather(t[f], j); });
+  return fields([&](T::Field f) { return Index::gatherNear(t[f], j, t.count); });
 }
 
 template <typename V>
