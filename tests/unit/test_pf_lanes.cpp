@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "model/vehicle_model.hpp"
+#include "planner/pf/fast_noise.hpp"
 #include "planner/pf/pf_kernel.hpp"
 #include "planner/pf/pf_lanes.hpp"
 #include "planning_scene.hpp"
@@ -188,6 +189,55 @@ TEST_P(PfLanesWidthTest, GivesTheSse2BuildsBits) {
 
 INSTANTIATE_TEST_SUITE_P(Builds, PfLanesWidthTest, ::testing::Values(PfArithmetic::kAvx2, PfArithmetic::kAvx512),
                          [](const auto& info) { return info.param == PfArithmetic::kAvx2 ? "Avx2" : "Avx512"; });
+
+// The noise stage draws the same numbers in every build: particle i's two variates are the next two draws of
+// stream i mod 8, whatever the batch's width, and over many draws they have mean 0 and variance 1.
+TEST(PfLanes, EveryBuildDrawsTheSameNoiseForTheSameParticle) {
+  const int lanes = 1024;
+  std::vector<std::vector<double>> firsts;
+  for (const PfArithmetic a :
+       {PfArithmetic::kScalar, PfArithmetic::kSse2, PfArithmetic::kAvx2, PfArithmetic::kAvx512}) {
+    if (!lanes::arithmeticAvailable(a)) continue;
+    NoiseStreams streams;
+    streams.reseed(42);
+    std::vector<double> first(lanes);
+    std::vector<double> second(lanes);
+    std::vector<double> all;
+    for (int draw = 0; draw < 3; ++draw) {
+      lanes::laneKernels(a).noise({streams.state.data(), first.data(), second.data()}, lanes);
+      all.insert(all.end(), first.begin(), first.end());
+      all.insert(all.end(), second.begin(), second.end());
+    }
+    firsts.push_back(all);
+  }
+  // The scalar reference by hand: stream l's draws in particle order.
+  NoiseStreams by_hand;
+  by_hand.reseed(42);
+  std::vector<double> want;
+  for (int draw = 0; draw < 3; ++draw) {
+    std::vector<double> first(lanes);
+    std::vector<double> second(lanes);
+    for (int i = 0; i < lanes; ++i) {
+      std::uint64_t s[4];
+      for (int w = 0; w < 4; ++w) s[w] = by_hand.state[w * NoiseStreams::kStreams + i % NoiseStreams::kStreams];
+      first[i] = irwinHallNormal(asDouble(irwinHallBits(xoshiroNext(s))));
+      second[i] = irwinHallNormal(asDouble(irwinHallBits(xoshiroNext(s))));
+      for (int w = 0; w < 4; ++w) by_hand.state[w * NoiseStreams::kStreams + i % NoiseStreams::kStreams] = s[w];
+    }
+    want.insert(want.end(), first.begin(), first.end());
+    want.insert(want.end(), second.begin(), second.end());
+  }
+  ASSERT_GE(firsts.size(), 2u);
+  for (const auto& got : firsts) EXPECT_EQ(std::memcmp(got.data(), want.data(), sizeof(double) * want.size()), 0);
+  double mean = 0.0;
+  double square = 0.0;
+  for (const double x : want) {
+    mean += x / static_cast<double>(want.size());
+    square += x * x / static_cast<double>(want.size());
+  }
+  EXPECT_NEAR(mean, 0.0, 0.03);
+  EXPECT_NEAR(square - mean * mean, 1.0, 0.05);
+}
 
 TEST(PfLanes, SimdAgreesWithTheScalarReferenceToRounding) {
   for (const bool stop_mode : {false, true}) {

@@ -248,9 +248,10 @@ PfKernel::CallContext PfKernel::setUp(const PfCallInput& in, const road::Road& r
   return c;
 }
 
-void PfKernel::initialise(const PfCallInput& in, const CallContext& c, FastNoise& noise) {
+void PfKernel::initialise(const PfCallInput& in, const CallContext& c) {
   Particles& P = particles_;
   const double tan_delta0 = std::tan(in.x0[model::kDelta]);
+  lanes_->noise({noise_.state.data(), P[Particles::kNoiseAccel], P[Particles::kNoiseSteerRate]}, lanes_n_);
   for (int i = 0; i < lanes_n_; ++i) {
     P[Particles::kX][i] = in.x0[model::kPX];
     P[Particles::kY][i] = in.x0[model::kPY];
@@ -264,12 +265,8 @@ void PfKernel::initialise(const PfCallInput& in, const CallContext& c, FastNoise
     P[Particles::kNx][i] = c.f0.nx;
     P[Particles::kNy][i] = c.f0.ny;
     P[Particles::kAccel][i] = in.u0[model::kAccel];
-    P[Particles::kNoiseAccel][i] = 0.0;
-    P[Particles::kNoiseSteerRate][i] = 0.0;
     P[Particles::kCell][i] = c.hint0;
     if (i >= n_) continue;
-    P[Particles::kNoiseAccel][i] = noise.normal();
-    P[Particles::kNoiseSteerRate][i] = noise.normal();
     w_[i] = 1.0 / n_;
     hx_[idx(0, i)] = in.x0[model::kPX];
     hy_[idx(0, i)] = in.x0[model::kPY];
@@ -278,7 +275,7 @@ void PfKernel::initialise(const PfCallInput& in, const CallContext& c, FastNoise
 }
 
 void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const road::Road& road,
-                       const ObstacleFrenet& of, int m, FastNoise& noise) {
+                       const ObstacleFrenet& of, int m) {
   Particles& P = particles_;
   const Idm& idm = c.idm;
   const int k_now = std::min(in.k0 + k, of.steps - 1);
@@ -323,9 +320,8 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
     const bool standing_askew =
         v < kStandingMps && (road.junctionSlackAt(fs) > 0.0 || std::abs(sin_rel) > kSteerFirstSinRel);
     steer_first_[i] = leaving_ending_lane || steering_back || standing_askew ? 1.0 : 0.0;
-    innov_accel_[i] = noise.normal();
-    innov_steer_[i] = noise.normal();
   }
+  lanes_->noise({noise_.state.data(), innov_accel_.data(), innov_steer_.data()}, lanes_n_);
   follow(in, c, k_now, road, of, m);
   proposeLanes(in, c, road);
 }
@@ -704,12 +700,12 @@ PfCallResult PfKernel::run(const PfCallInput& in, const road::Road& road, const 
   const int m = obstacles.count();
   ensureCapacity(steps, m);
   last_steps_ = 0;
-  FastNoise noise(rng());
+  noise_.reseed(rng());
   const CallContext c = setUp(in, road, steps);
-  initialise(in, c, noise);
+  initialise(in, c);
   out.min_ess = n_;
   for (int k = 0; k < steps; ++k) {
-    propose(in, c, k, road, of, m, noise);
+    propose(in, c, k, road, of, m);
     propagate(c, k, road);
     const double min_dist = weigh(in, c, k, road, obstacles, of, m);
     last_steps_ = k + 1;

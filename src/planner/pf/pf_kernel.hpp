@@ -23,8 +23,8 @@
 // reused; a call allocates nothing.
 //
 // Each step is data-parallel passes (pf_lanes.hpp) over the particles: the car following and the proposal, the model
-// step, the Frenet frame, eq. (10) and the checks of eq. (16), the weight update. Scalar passes remain for the noise
-// draws, for the look-ahead where a lane ends or a junction is near, for a particle whose road cell is neither its
+// step, the Frenet frame, eq. (10) and the checks of eq. (16), the weight update, the noise draws. Scalar passes
+// remain for the look-ahead where a lane ends or a junction is near, for a particle whose road cell is neither its
 // last nor the next, and for eq. (16) where lanes end or the paved strip varies along the road.
 #include <array>
 #include <limits>
@@ -125,16 +125,17 @@ class PfKernel {
   std::vector<double> clear_;      // per step and particle: 1 where eq. (16) finds it clear of the OVs
   std::vector<double> curve_cap_;  // per call: the speed cap of tight curves ahead, every kCapStepM
   std::vector<double> even_;       // 1 for the even particles, 0 for the odd ones
+  NoiseStreams noise_;             // the proposal's noise, seeded at every call
 
   std::size_t idx(int k, int i) const { return static_cast<std::size_t>(k) * lanes_n_ + i; }
   void ensureCapacity(int steps, int m);
 
   // Algorithm 2's stages. Each loops over the particles.
   CallContext setUp(const PfCallInput& in, const road::Road& road, int steps);
-  void initialise(const PfCallInput& in, const CallContext& c, FastNoise& noise);
+  void initialise(const PfCallInput& in, const CallContext& c);
   // Eq. (14): each particle's input from the feedback law and the correlated noise.
   void propose(const PfCallInput& in, const CallContext& c, int k, const road::Road& road, const ObstacleFrenet& of,
-               int m, FastNoise& noise);
+               int m);
   // Eq. (1): the model step, the heading's cos and sin, the histories, the body centre's road frame.
   void propagate(const CallContext& c, int k, const road::Road& road);
   // The proposal's car following at step k_now of the OVs, and its arithmetic after that (pf_lanes.hpp).

@@ -3,7 +3,7 @@
 // the OVs and its inputs from the feedback law and the noise (eq. (14)), clamped to the box (2); the model step
 // (eq. (1)) with the heading's cos and sin; the Frenet frame in the road's cells; the requirement distance of
 // eq. (10); eq. (16)'s box tests, lane-entry rule and paved band; the weight update of eq. (15). What stays scalar
-// reads the road where it is not one strip of lanes (lane ends, junctions) and draws the noise.
+// reads the road where it is not one strip of lanes (lane ends, junctions).
 //
 // Written once (pf_lanes_impl.hpp) and built four times: over one double with <cmath> (the scalar reference,
 // PfArithmetic::kScalar), and over xsimd batches for SSE2 (2 lanes, every x86-64 machine), AVX2 (4 lanes) and
@@ -15,6 +15,7 @@
 //
 // Arrays are of `lanes` entries, a multiple of kLaneBlock; entries beyond the particles are computed and never
 // read.
+#include <cstdint>
 #include <string>
 
 #include "model/vehicle_model.hpp"
@@ -262,9 +263,18 @@ struct ReweighLanes {
   double min_dist;
 };
 
+// Two standard normal variates for every particle (planner/pf/fast_noise.hpp): particle i's from stream
+// i mod NoiseStreams::kStreams, the first into `first`, the second into `second`.
+struct NoiseLanes {
+  std::uint64_t* state;  // NoiseStreams::state
+  double* first;
+  double* second;
+};
+
 struct LaneKernels {
   const char* isa;
   int width;
+  void (*noise)(const NoiseLanes&, int lanes);
   void (*preview)(const PreviewLanes&, int lanes);
   void (*follow)(const FollowLanes&, int lanes);
   void (*propose)(const ProposeLanes&, int lanes);

@@ -18,6 +18,7 @@
 #include "planner/common/cost.hpp"
 #include "planner/common/lane_following.hpp"
 #include "planner/common/safety.hpp"
+#include "planner/pf/fast_noise.hpp"
 #include "planner/pf/pf_lanes.hpp"
 #include "road/road_lanes.hpp"
 
@@ -79,6 +80,43 @@ namespace {
 template <typename V>
 V curvatureAtOffset(const V& s, const V& d, const road::CurvatureGrid& g) {
   return road::curvatureAtOffsetOf<V, pfdrive::lanes::GridIndex<V>>(s, d, g);
+}
+
+// The unsigned 64-bit lanes that go with V, and their loads and stores.
+template <typename V>
+struct UintLanes {
+  using U = std::uint64_t;
+  static U load(const std::uint64_t* p) { return *p; }
+  static void store(std::uint64_t* p, U u) { *p = u; }
+  static double asV(U bits) { return asDouble(bits); }
+};
+template <typename A>
+struct UintLanes<xsimd::batch<double, A>> {
+  using U = xsimd::batch<std::uint64_t, A>;
+  static U load(const std::uint64_t* p) { return U::load_unaligned(p); }
+  static void store(std::uint64_t* p, const U& u) { u.store_unaligned(p); }
+  static xsimd::batch<double, A> asV(const U& bits) { return xsimd::bitwise_cast<xsimd::batch<double, A>>(bits); }
+};
+
+template <typename V>
+void noiseLanes(const NoiseLanes& a, int lanes) {
+  using Io = pfdrive::lanes::Io<V>;
+  using Uint = UintLanes<V>;
+  using U = typename Uint::U;
+  constexpr int kStreams = NoiseStreams::kStreams;
+  static_assert(kStreams % Io::width == 0 && kStreams == kLaneBlock);
+  // The streams of one batch at a time, kept in registers over the particles that draw from them.
+  for (int first = 0; first < kStreams; first += Io::width) {
+    std::uint64_t* st = a.state + first;
+    U s[4] = {Uint::load(st), Uint::load(st + kStreams), Uint::load(st + 2 * kStreams), Uint::load(st + 3 * kStreams)};
+    for (int i = first; i < lanes; i += kStreams) {
+      const U r1 = xoshiroNext(s);
+      const U r2 = xoshiroNext(s);
+      Io::store(a.first + i, irwinHallNormal(Uint::asV(irwinHallBits(r1))));
+      Io::store(a.second + i, irwinHallNormal(Uint::asV(irwinHallBits(r2))));
+    }
+    for (int w = 0; w < 4; ++w) Uint::store(st + w * kStreams, s[w]);
+  }
 }
 
 template <typename V>
@@ -428,6 +466,7 @@ template <typename V>
 LaneKernels makeLaneKernels(const char* isa) {
   return {isa,
           pfdrive::lanes::Io<V>::width,
+          &noiseLanes<V>,
           &previewLanes<V>,
           &followLanes<V>,
           &proposeLanes<V>,
