@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "planner/pf/pf_lanes.hpp"
+
 namespace pfdrive::planner {
 
 struct Particles {
@@ -39,13 +41,16 @@ struct Particles {
   double* operator[](Field f) { return field[f].data(); }
   const double* operator[](Field f) const { return field[f].data(); }
 
-  // this[i] = this[from[i]] for every field, through `scratch` (of the same size).
-  void gather(const int* from, Particles& scratch) {
+  // this[i] = this[from[i]] for every field and every entry (the padding too: from has as many), through
+  // `scratch` (of the same size), by `kernels`' copy.
+  void gather(const int* from, Particles& scratch, const lanes::LaneKernels& kernels) {
+    std::array<const double*, kFieldCount> src;
+    std::array<double*, kFieldCount> dst;
     for (int f = 0; f < kFieldCount; ++f) {
-      const double* src = field[f].data();
-      double* dst = scratch.field[f].data();
-      for (int i = 0; i < n; ++i) dst[i] = src[from[i]];
+      src[f] = field[f].data();
+      dst[f] = scratch.field[f].data();
     }
+    kernels.gather({from, src.data(), dst.data(), kFieldCount}, static_cast<int>(field[0].size()));
     field.swap(scratch.field);
   }
 };

@@ -67,7 +67,8 @@ PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle, 
   // The padding never survives: weight 0, distance infinite.
   w_.assign(static_cast<std::size_t>(lanes_n_), 0.0);
   dist_.assign(static_cast<std::size_t>(lanes_n_), kInf);
-  scratch_idx_.resize(n_);
+  // Resampling's indices, the padding's too: it copies the last particle.
+  scratch_idx_.assign(static_cast<std::size_t>(lanes_n_), n_ - 1);
   ensureCapacity(static_cast<int>(std::ceil(params.horizon_s / params.step_s)) + 1, 8);
 }
 
@@ -100,7 +101,7 @@ void systematicResample(const double* weights, int n, double u0, int* out_indice
 void PfKernel::resample(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> uni(0.0, 1.0 / n_);
   systematicResample(w_.data(), n_, uni(rng), scratch_idx_.data());
-  particles_.gather(scratch_idx_.data(), scratch_);
+  particles_.gather(scratch_idx_.data(), scratch_, *lanes_);
   std::fill(w_.begin(), w_.begin() + n_, 1.0 / n_);
 }
 

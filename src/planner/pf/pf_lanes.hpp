@@ -271,6 +271,15 @@ struct NoiseLanes {
   double* second;
 };
 
+// Resampling's copy of the particles (Particles::gather): dst[f][i] = src[f][from[i]] for every field f < fields
+// and every entry i < lanes, with from[i] < lanes.
+struct GatherLanes {
+  const int* from;
+  const double* const* src;
+  double* const* dst;
+  int fields;
+};
+
 struct LaneKernels {
   const char* isa;
   int width;
@@ -285,6 +294,7 @@ struct LaneKernels {
   void (*clear)(const ClearLanes&, int lanes);
   void (*survive)(const SurviveLanes&, int lanes);
   void (*reweigh)(const ReweighLanes&, int lanes);
+  void (*gather)(const GatherLanes&, int lanes);
 };
 
 // The kernels of `a`; kSimd resolves to AVX-512 where the CPU has it (F, CD, DQ and BW), else AVX2, else SSE2.

@@ -3,6 +3,9 @@
 // per build, each of which instantiates them in an unnamed namespace: the AVX2 build's code cannot stand in
 // for another's at link time.
 //
+// Every stage is flattened: the functions it calls are inlined into its loop, so that a batch's values stay in
+// registers across them (a call spills every vector register: 10 % of a call's time).
+//
 // Each stage is the scalar code it replaces, operation for operation (PfKernel::propose, model::arcStepTurning,
 // model::clampInput, model::steerLimit): over doubles it gives the same bits.
 #include <immintrin.h>
@@ -99,7 +102,7 @@ struct UintLanes<xsimd::batch<double, A>> {
 };
 
 template <typename V>
-void noiseLanes(const NoiseLanes& a, int lanes) {
+[[gnu::flatten]] void noiseLanes(const NoiseLanes& a, int lanes) {
   using Io = pfdrive::lanes::Io<V>;
   using Uint = UintLanes<V>;
   using U = typename Uint::U;
@@ -120,7 +123,7 @@ void noiseLanes(const NoiseLanes& a, int lanes) {
 }
 
 template <typename V>
-void previewLanes(const PreviewLanes& a, int lanes) {
+[[gnu::flatten]] void previewLanes(const PreviewLanes& a, int lanes) {
   using std::abs;
   using Io = pfdrive::lanes::Io<V>;
   for (int i = 0; i < lanes; i += Io::width) {
@@ -131,7 +134,7 @@ void previewLanes(const PreviewLanes& a, int lanes) {
 }
 
 template <typename V>
-void followLanes(const FollowLanes& a, int lanes) {
+[[gnu::flatten]] void followLanes(const FollowLanes& a, int lanes) {
   using pfdrive::lanes::any;
   using pfdrive::lanes::maxV;
   using pfdrive::lanes::minV;
@@ -202,7 +205,7 @@ void followLanes(const FollowLanes& a, int lanes) {
 }
 
 template <typename V>
-void bodyLanes(const BodyLanes& a, int lanes) {
+[[gnu::flatten]] void bodyLanes(const BodyLanes& a, int lanes) {
   using Io = pfdrive::lanes::Io<V>;
   for (int i = 0; i < lanes; i += Io::width) {
     const V c2 = Io::load(a.cos_psi + i);
@@ -230,7 +233,7 @@ void bodyLanes(const BodyLanes& a, int lanes) {
 }
 
 template <typename V>
-void proposeLanes(const ProposeLanes& a, int lanes) {
+[[gnu::flatten]] void proposeLanes(const ProposeLanes& a, int lanes) {
   using pfdrive::lanes::clampV;
   using pfdrive::lanes::maxV;
   using pfdrive::lanes::minV;
@@ -276,7 +279,7 @@ void proposeLanes(const ProposeLanes& a, int lanes) {
 }
 
 template <typename V>
-void propagateLanes(const PropagateLanes& a, int lanes) {
+[[gnu::flatten]] void propagateLanes(const PropagateLanes& a, int lanes) {
   using Io = pfdrive::lanes::Io<V>;
   for (int i = 0; i < lanes; i += Io::width) {
     const V ua = Io::load(a.ua + i);
@@ -330,7 +333,7 @@ road::CellOf<V> loadCell(const road::CellTable& t, const V& cell, double first) 
 }
 
 template <typename V>
-void frenetLanes(const FrenetLanes& a, int lanes) {
+[[gnu::flatten]] void frenetLanes(const FrenetLanes& a, int lanes) {
   using pfdrive::lanes::all;
   using pfdrive::lanes::any;
   using pfdrive::lanes::select;
@@ -368,7 +371,7 @@ void frenetLanes(const FrenetLanes& a, int lanes) {
 }
 
 template <typename V>
-void requirementLanes(const RequirementLanes& a, int lanes) {
+[[gnu::flatten]] void requirementLanes(const RequirementLanes& a, int lanes) {
   using pfdrive::lanes::select;
   using pfdrive::lanes::squaredOver;
   using std::abs;
@@ -400,7 +403,7 @@ void requirementLanes(const RequirementLanes& a, int lanes) {
 }
 
 template <typename V>
-void clearLanes(const ClearLanes& a, int lanes) {
+[[gnu::flatten]] void clearLanes(const ClearLanes& a, int lanes) {
   using pfdrive::lanes::any;
   using pfdrive::lanes::select;
   using Io = pfdrive::lanes::Io<V>;
@@ -429,7 +432,7 @@ void clearLanes(const ClearLanes& a, int lanes) {
 }
 
 template <typename V>
-void surviveLanes(const SurviveLanes& a, int lanes) {
+[[gnu::flatten]] void surviveLanes(const SurviveLanes& a, int lanes) {
   using pfdrive::lanes::maxV;
   using pfdrive::lanes::select;
   using Io = pfdrive::lanes::Io<V>;
@@ -449,7 +452,7 @@ void surviveLanes(const SurviveLanes& a, int lanes) {
 }
 
 template <typename V>
-void reweighLanes(const ReweighLanes& a, int lanes) {
+[[gnu::flatten]] void reweighLanes(const ReweighLanes& a, int lanes) {
   using pfdrive::lanes::select;
   using std::exp;
   using Io = pfdrive::lanes::Io<V>;
@@ -459,6 +462,48 @@ void reweighLanes(const ReweighLanes& a, int lanes) {
     const V w = Io::load(a.w + i);
     Io::store(a.w + i, select(dist == inf, V(0.0), w * exp(-0.5 * (dist - a.min_dist))));
   }
+}
+
+// Resampling's copy, entry by entry; AVX-512 copies a block of 8 whose sources lie within 16 entries (resampling's
+// indices ascend, and mostly repeat or step by one) with two loads and a two-source permute per field.
+template <typename V>
+struct FieldGather {
+  static void run(const GatherLanes& a, int lanes) {
+    for (int f = 0; f < a.fields; ++f) {
+      for (int i = 0; i < lanes; ++i) a.dst[f][i] = a.src[f][a.from[i]];
+    }
+  }
+};
+template <typename A>
+struct FieldGather<xsimd::batch<double, A>> {
+  static void run(const GatherLanes& a, int lanes) {
+    if constexpr (std::is_base_of_v<xsimd::avx512f, A>) {
+      if (lanes >= 16) {
+        for (int i = 0; i < lanes; i += 8) {
+          const __m512i j = _mm512_cvtepi32_epi64(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(a.from + i)));
+          const long long base = std::min<long long>(_mm512_reduce_min_epi64(j), lanes - 16);
+          const __m512i span = _mm512_sub_epi64(j, _mm512_set1_epi64(base));
+          if (_mm512_cmplt_epu64_mask(span, _mm512_set1_epi64(16)) == 0xff) {
+            for (int f = 0; f < a.fields; ++f) {
+              const double* src = a.src[f] + base;
+              _mm512_storeu_pd(a.dst[f] + i,
+                               _mm512_permutex2var_pd(_mm512_loadu_pd(src), span, _mm512_loadu_pd(src + 8)));
+            }
+          } else {
+            for (int f = 0; f < a.fields; ++f) {
+              for (int l = i; l < i + 8; ++l) a.dst[f][l] = a.src[f][a.from[l]];
+            }
+          }
+        }
+        return;
+      }
+    }
+    FieldGather<double>::run(a, lanes);
+  }
+};
+template <typename V>
+void gatherLanes(const GatherLanes& a, int lanes) {
+  FieldGather<V>::run(a, lanes);
 }
 
 // The kernels of one build over V, named `isa`.
@@ -476,7 +521,8 @@ LaneKernels makeLaneKernels(const char* isa) {
           &requirementLanes<V>,
           &clearLanes<V>,
           &surviveLanes<V>,
-          &reweighLanes<V>};
+          &reweighLanes<V>,
+          &gatherLanes<V>};
 }
 
 }  // namespace
