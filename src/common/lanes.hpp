@@ -19,17 +19,24 @@ inline bool all(bool c) { return c; }
 // True when it holds in some lane (xsimd::any).
 inline bool any(bool c) { return c; }
 
+// How minV and maxV compute over V: by select, or by an instruction with the same choice
+// (planner/pf/pf_lanes_impl.hpp specialises it for xsimd's batches).
+template <typename V>
+struct MinMaxOf {
+  static V min(const V& a, const V& b) { return select(b < a, b, a); }
+  static V max(const V& a, const V& b) { return select(a < b, b, a); }
+};
 template <typename V>
 V minV(const V& a, const V& b) {
-  return select(b < a, b, a);
+  return MinMaxOf<V>::min(a, b);
 }
 template <typename V>
 V maxV(const V& a, const V& b) {
-  return select(a < b, b, a);
+  return MinMaxOf<V>::max(a, b);
 }
 template <typename V>
 V clampV(const V& x, const V& lo, const V& hi) {
-  return select(x < lo, lo, select(hi < x, hi, x));
+  return select(x < lo, lo, minV(x, hi));
 }
 // x where it is finite, else `fallback`.
 template <typename V>

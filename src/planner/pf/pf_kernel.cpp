@@ -295,14 +295,21 @@ void PfKernel::propose(const PfCallInput& in, const CallContext& c, int k, const
   preview.lookahead_time = p_.lookahead_time_s;
   preview.d_target = c.d_target;
   lanes_->preview(preview, lanes_n_);
+  // A particle that leaves no ending lane, steers back from no edge and is not standing keeps the open road's
+  // look-ahead and rolls as it steers.
+  const bool ending_ahead = c.ending_end_s < c.target_end_s;
   for (int i = 0; i < n_; ++i) {
     const double v = P[Particles::kV][i];
+    if (!ending_ahead && !c.near_edge && !(v < kStandingMps)) {
+      steer_first_[i] = 0.0;
+      continue;
+    }
     const double fs = P[Particles::kS][i];
     const double fd = P[Particles::kD][i];
 
     double lookahead = lookahead_[i];
     double kappa_ahead = kappa_ahead_[i];
-    const bool leaving_ending_lane = c.ending_end_s < c.target_end_s && c.ending_strip.reaches(fd, c.half_w);
+    const bool leaving_ending_lane = ending_ahead && c.ending_strip.reaches(fd, c.half_w);
     if (leaving_ending_lane) {
       lookahead = std::min(lookahead, std::max(kEndLookaheadMinM, road.deltaS(c.ending_end_s, fs) - c.half_l));
       kappa_ahead = std::abs(road.curvatureAtOffset(fs + lookahead, c.d_target));
@@ -656,8 +663,9 @@ bool PfKernel::normaliseAndResample(double min_dist, int k, PfCallResult& out, s
   for (int i = 0; i < n_; ++i) sum += w_[i];
   if (!(sum > 0.0)) return false;
   double sum_sq = 0.0;
+  const double inv_sum = 1.0 / sum;
   for (int i = 0; i < n_; ++i) {
-    w_[i] /= sum;
+    w_[i] *= inv_sum;
     sum_sq += w_[i] * w_[i];
   }
   // Lines 12-16: resample when the effective sample size drops to gamma N.

@@ -33,6 +33,14 @@ struct Io<xsimd::batch<double, A>> {
   static B load(const double* p) { return B::load_unaligned(p); }
   static void store(double* p, const B& v) { v.store_unaligned(p); }
 };
+// std::min(a, b) is b < a ? b : a, and minpd(x, y) is x < y ? x : y: minpd(b, a), the same choice on ties, signed
+// zeros and NaN; std::max(a, b) is maxpd(b, a). One instruction instead of a compare and a blend.
+template <typename A>
+struct MinMaxOf<xsimd::batch<double, A>> {
+  using B = xsimd::batch<double, A>;
+  static B min(const B& a, const B& b) { return xsimd::min(b, a); }
+  static B max(const B& a, const B& b) { return xsimd::max(b, a); }
+};
 // The curvature grid's index for a batch (road/road_lanes.hpp: ScalarGridIndex for a double).
 template <typename V>
 struct GridIndex : road::ScalarGridIndex {};
