@@ -38,11 +38,11 @@ TEST(PfKernelTerms, SystematicResamplingKeepsTheDistribution) {
   const std::vector<double> q = {0.1, 0.2, 0.3, 0.4};
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> uni(0.0, 1.0 / 1000);
-  std::vector<int> idx(1000);
+  std::vector<int> idx(1000 + 8);
   for (int trial = 0; trial < 20; ++trial) {
     systematicResample(q.data(), 1000, uni(rng), idx.data());
     std::vector<int> count(4, 0);
-    for (int i : idx) ++count[i];
+    for (int i = 0; i < 1000; ++i) ++count[idx[i]];
     for (int j = 0; j < 4; ++j) EXPECT_NEAR(count[j], 1000 * q[j], 1.0) << "j = " << j;
   }
 }

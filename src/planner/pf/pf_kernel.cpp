@@ -67,8 +67,8 @@ PfKernel::PfKernel(const PfParams& params, const model::VehicleParams& vehicle, 
   // The padding never survives: weight 0, distance infinite.
   w_.assign(static_cast<std::size_t>(lanes_n_), 0.0);
   dist_.assign(static_cast<std::size_t>(lanes_n_), kInf);
-  // Resampling's indices, the padding's too: it copies the last particle.
-  scratch_idx_.assign(static_cast<std::size_t>(lanes_n_), n_ - 1);
+  // Resampling's indices, the padding's too (it copies the last particle), and systematicResample's slack.
+  scratch_idx_.assign(static_cast<std::size_t>(lanes_n_) + 8, n_ - 1);
   ensureCapacity(static_cast<int>(std::ceil(params.horizon_s / params.step_s)) + 1, 8);
 }
 
@@ -85,22 +85,28 @@ void PfKernel::ensureCapacity(int steps, int m) {
 }
 
 void systematicResample(const double* weights, int n, double u0, int* out_indices) {
-  double u = u0;
-  double cum = weights[0];
-  int j = 0;
-  for (int i = 0; i < n; ++i) {
-    while (u > cum && j < n - 1) {
-      ++j;
-      cum += weights[j];
-    }
-    out_indices[i] = j;
-    u += 1.0 / n;
+  // Pointer i (u0 + i/n) goes to the first j whose cumulative weight c_j reaches it: floor((c_j - u0) n) + 1
+  // pointers lie at or below c_j (every pointer left at the last j), so j's run of pointers starts where j - 1's
+  // ends. Each j writes itself over the next kRun entries from its run's start, which the next j overwrites from
+  // where its run starts: no branch on the weights but for the runs longer than kRun.
+  constexpr int kRun = 8;
+  double cum = 0.0;
+  int below = 0;  // the pointers at or below c_(j-1)
+  for (int j = 0; j < n; ++j) {
+    cum += weights[j];
+    const double x = (cum - u0) * n;
+    int k = x < 0.0 ? 0 : x >= n - 1 ? n : static_cast<int>(x) + 1;
+    k = j == n - 1 ? n : std::max(k, below);
+    for (int r = 0; r < kRun; ++r) out_indices[below + r] = j;
+    for (int r = below + kRun; r < k; ++r) out_indices[r] = j;
+    below = k;
   }
 }
 
 void PfKernel::resample(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> uni(0.0, 1.0 / n_);
   systematicResample(w_.data(), n_, uni(rng), scratch_idx_.data());
+  std::fill(scratch_idx_.begin() + n_, scratch_idx_.begin() + lanes_n_, n_ - 1);
   particles_.gather(scratch_idx_.data(), scratch_, *lanes_);
   std::fill(w_.begin(), w_.begin() + n_, 1.0 / n_);
 }

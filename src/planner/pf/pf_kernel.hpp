@@ -66,7 +66,8 @@ struct PfCallResult {
 };
 
 // Systematic resampling (Algorithm 2, line 14): N pointers u0 + i/N, u0 in [0, 1/N), into the cumulative
-// normalised weights. Each index j is drawn floor(N q_j) or ceil(N q_j) times.
+// normalised weights. Each index j is drawn floor(N q_j) or ceil(N q_j) times. out_indices has n + 8 entries (the
+// last 8 are scratch).
 void systematicResample(const double* weights, int n, double u0, int* out_indices);
 
 class PfKernel {
