@@ -187,7 +187,9 @@ void clampInputOf(const V& v, const V& delta, V* a, V* dd, double dt, const Vehi
   // Keep vx in [0, max_speed] and delta in [-max_steer, max_steer] at the end of the step. A state already
   // outside a limit is steered back as fast as the box allows: the raised lower bounds are capped at the box's
   // upper limits (else v < 0 or delta < -max would demand more than the box).
-  V a_lo = minV(maxV(V(-limits.max_decel_mps2), lanes::negV(v) / dt), V(limits.max_accel_mps2));
+  // -v / dt shortened by an ulp or two: rounding cannot take v + a dt below 0.
+  constexpr double kShorter = 1.0 - 0x1p-52;
+  V a_lo = minV(maxV(V(-limits.max_decel_mps2), lanes::negV(v) / dt * kShorter), V(limits.max_accel_mps2));
   V a_hi = maxV(a_lo, minV(V(limits.max_accel_mps2), (limits.max_speed_mps - v) / dt));
   // The steering limit at the speed the step ends with at the most (the tighter one).
   const V a_req = clampV(finiteOr(*a, zero), a_lo, a_hi);

@@ -183,6 +183,9 @@ struct ScalarGridIndex {
   }
   static double gather(const double* base, int j) { return base[j]; }
   static double gatherNear(const double* base, int j, int /*count*/) { return base[j]; }
+  struct Near {};
+  static Near near(int /*j*/, int /*count*/) { return {}; }
+  static double gatherAt(const double* base, int j, Near /*plan*/) { return base[j]; }
   // base[j] and base[j + 1], for j <= last of an array of last + 2.
   static std::pair<double, double> gatherPair(const double* base, int j, int /*last*/) {
     return {base[j], base[j + 1]};

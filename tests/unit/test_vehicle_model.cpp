@@ -120,6 +120,23 @@ TEST_F(ClampInput, InsideTheBoxIsUnchanged) {
   EXPECT_DOUBLE_EQ(u[kSteerRate], 0.1);
 }
 
+TEST_F(ClampInput, BrakingToAStandstillEndsTheStepAtZeroOrAboveNeverBelow) {
+  // The lower bound -v / dt, rounded, took v + a dt 1e-17 below 0 (and sqrt(v) to NaN) once in a few hundred
+  // stops at dt = 0.3 s: braking at random decelerations from random speeds until the car stands.
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> speed(0.0, 20.0);
+  std::uniform_real_distribution<double> decel(-4.0, 0.0);
+  for (const double step_s : {0.025, 0.1, 0.3, dt}) {
+    for (int i = 0; i < 2000; ++i) {
+      State x = makeState(0, 0, 0, speed(rng), 0);
+      for (int k = 0; k < 400 && x[kVx] > 0.0; ++k) {
+        x = step(x, clampInput(x, makeInput(decel(rng), 0), step_s, p), step_s, p);
+        ASSERT_GE(x[kVx], 0.0) << "dt " << step_s << " stop " << i << " step " << k;
+      }
+    }
+  }
+}
+
 TEST_F(ClampInput, AccelerationBox) {
   // mid-speed, so only the box (2) binds: a in [-3.6, 3.6]
   const State x = makeState(0, 0, 0, 10, 0);

@@ -84,6 +84,22 @@ void PfKernel::ensureCapacity(int steps, int m) {
   if (ov_box_.size() < 6 * static_cast<std::size_t>(m)) ov_box_.resize(6 * static_cast<std::size_t>(m));
 }
 
+namespace {
+// The sum of f(x[i]) over `lanes` entries (a multiple of kLaneBlock), in kLaneBlock partial sums of the entries
+// i mod kLaneBlock, those added pairwise.
+template <typename F>
+double blockSum(const double* x, int lanes, F f) {
+  std::array<double, lanes::kLaneBlock> acc{};
+  for (int i = 0; i < lanes; i += lanes::kLaneBlock) {
+    for (int l = 0; l < lanes::kLaneBlock; ++l) acc[l] += f(x[i + l]);
+  }
+  for (int width = lanes::kLaneBlock / 2; width > 0; width /= 2) {
+    for (int l = 0; l < width; ++l) acc[l] += acc[l + width];
+  }
+  return acc[0];
+}
+}  // namespace
+
 void systematicResample(const double* weights, int n, double u0, int* out_indices) {
   // Pointer i (u0 + i/n) goes to the first j whose cumulative weight c_j reaches it: floor((c_j - u0) n) + 1
   // pointers lie at or below c_j (every pointer left at the last j), so j's run of pointers starts where j - 1's
@@ -664,16 +680,13 @@ bool PfKernel::normaliseAndResample(double min_dist, int k, PfCallResult& out, s
   // the best one so that exp() cannot underflow for all of them at once.
   if (min_dist == kInf) return false;
   lanes_->reweigh({w_.data(), dist_.data(), min_dist}, lanes_n_);
-  // Summed in particle order: the same bits whatever the SIMD width.
-  double sum = 0.0;
-  for (int i = 0; i < n_; ++i) sum += w_[i];
+  // Over every lane (the padding's weights are 0), in kLaneBlock interleaved partial sums added up in one order: the
+  // same bits whatever the SIMD width, without a chain of N additions.
+  const double sum = blockSum(w_.data(), lanes_n_, [](double w) { return w; });
   if (!(sum > 0.0)) return false;
-  double sum_sq = 0.0;
   const double inv_sum = 1.0 / sum;
-  for (int i = 0; i < n_; ++i) {
-    w_[i] *= inv_sum;
-    sum_sq += w_[i] * w_[i];
-  }
+  for (int i = 0; i < lanes_n_; ++i) w_[i] *= inv_sum;
+  const double sum_sq = blockSum(w_.data(), lanes_n_, [](double w) { return w * w; });
   // Lines 12-16: resample when the effective sample size drops to gamma N.
   const double ess = 1.0 / sum_sq;
   out.min_ess = std::min(out.min_ess, ess);

@@ -63,23 +63,38 @@ struct GridIndex<xsimd::batch<double, A>> {
       return B::gather(base, j);
     }
   }
-  // base[j] of an array of `count`. Where the lanes' indices lie within 8 of the least (particles near each other
-  // on the road), AVX-512 loads the 8 entries from there and permutes them into the lanes: the same values as the
-  // gather, which costs Zen's AVX-512 several times as much.
-  static B gatherNear(const double* base, const I& j, int count) {
+  // Where the lanes' indices lie within 8 of the least (particles near each other on the road) and the 8 entries
+  // from there are inside the array of `count`, AVX-512 loads them and permutes them into the lanes: the same
+  // values as the gather, which costs Zen's AVX-512 several times as much. The plan for a set of indices, shared
+  // by the arrays read at them:
+  struct Near {
+    bool ok = false;
+    long long from = 0;
+    I span;
+  };
+  static Near near(const I& j, int count) {
+    Near p;
     if constexpr (std::is_base_of_v<xsimd::avx512f, A>) {
       const __m512i first = _mm512_set1_epi64(_mm512_reduce_min_epi64(j));
-      const __m512i span = _mm512_sub_epi64(j, first);
-      const long long from = _mm512_cvtsi512_si32(first);
-      if (_mm512_cmplt_epu64_mask(span, _mm512_set1_epi64(8)) == 0xff && from + 8 <= count) {
-        return _mm512_permutexvar_pd(span, _mm512_loadu_pd(base + from));
-      }
+      p.span = _mm512_sub_epi64(j, first);
+      p.from = _mm512_cvtsi512_si32(first);
+      p.ok = _mm512_cmplt_epu64_mask(p.span, _mm512_set1_epi64(8)) == 0xff && p.from + 8 <= count;
+    }
+    return p;
+  }
+  // base[j], by the plan.
+  static B gatherAt(const double* base, const I& j, const Near& p) {
+    if constexpr (std::is_base_of_v<xsimd::avx512f, A>) {
+      if (p.ok) return _mm512_permutexvar_pd(p.span, _mm512_loadu_pd(base + p.from));
     }
     return gather(base, j);
   }
+  // base[j] of an array of `count`.
+  static B gatherNear(const double* base, const I& j, int count) { return gatherAt(base, j, near(j, count)); }
   // base[j] and base[j + 1], for j <= last of an array of last + 2.
   static std::pair<B, B> gatherPair(const double* base, const I& j, int last) {
-    return {gatherNear(base, j, last + 1), gatherNear(base + 1, j, last + 1)};
+    const Near p = near(j, last + 1);
+    return {gatherAt(base, j, p), gatherAt(base + 1, j, p)};
   }
 };
 
@@ -337,7 +352,8 @@ road::CellOf<V> loadCell(const road::CellTable& t, const V& cell, double first) 
     return fields([&](T::Field f) { return V(t[f][j]); });
   }
   const auto j = Index::split(cell, t.count - 1).second;
-  return fields([&](T::Field f) { return Index::gatherNear(t[f], j, t.count); });
+  const auto plan = Index::near(j, t.count);
+  return fields([&](T::Field f) { return Index::gatherAt(t[f], j, plan); });
 }
 
 template <typename V>
