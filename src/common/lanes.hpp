@@ -52,10 +52,11 @@ B negV(const B& x) {
   return x ^ B(-0.0);
 }
 
-// (x / sigma)^2: a requirement's term of a Mahalanobis distance with a diagonal covariance.
+// (x / sigma)^2: a requirement's term of a Mahalanobis distance with a diagonal covariance (x times 1 / sigma: no
+// division of each lane).
 template <typename V>
 V squaredOver(const V& x, double sigma) {
-  const V r = x / sigma;
+  const V r = x * (1.0 / sigma);
   return r * r;
 }
 

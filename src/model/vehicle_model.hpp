@@ -189,13 +189,15 @@ void clampInputOf(const V& v, const V& delta, V* a, V* dd, double dt, const Vehi
   // upper limits (else v < 0 or delta < -max would demand more than the box).
   // -v / dt shortened by an ulp or two: rounding cannot take v + a dt below 0.
   constexpr double kShorter = 1.0 - 0x1p-52;
-  V a_lo = minV(maxV(V(-limits.max_decel_mps2), lanes::negV(v) / dt * kShorter), V(limits.max_accel_mps2));
-  V a_hi = maxV(a_lo, minV(V(limits.max_accel_mps2), (limits.max_speed_mps - v) / dt));
+  const double inv_dt = 1.0 / dt;
+  V a_lo = minV(maxV(V(-limits.max_decel_mps2), lanes::negV(v) * (inv_dt * kShorter)), V(limits.max_accel_mps2));
+  V a_hi = maxV(a_lo, minV(V(limits.max_accel_mps2), (limits.max_speed_mps - v) * inv_dt));
   // The steering limit at the speed the step ends with at the most (the tighter one).
   const V a_req = clampV(finiteOr(*a, zero), a_lo, a_hi);
   const V max_steer = steerLimitOf(maxV(v, v + a_req * dt), limits, wheelbase_m);
-  V rate_lo = minV(maxV(V(-limits.max_steer_rate_rad_s), (-max_steer - delta) / dt), V(limits.max_steer_rate_rad_s));
-  V rate_hi = maxV(rate_lo, minV(V(limits.max_steer_rate_rad_s), (max_steer - delta) / dt));
+  V rate_lo =
+      minV(maxV(V(-limits.max_steer_rate_rad_s), (-max_steer - delta) * inv_dt), V(limits.max_steer_rate_rad_s));
+  V rate_hi = maxV(rate_lo, minV(V(limits.max_steer_rate_rad_s), (max_steer - delta) * inv_dt));
   a_lo = minV(a_lo, a_hi);
   rate_lo = minV(rate_lo, rate_hi);
   *a = clampV(finiteOr(*a, zero), a_lo, a_hi);

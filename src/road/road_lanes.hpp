@@ -196,7 +196,7 @@ struct ScalarGridIndex {
 template <typename V, typename Index = ScalarGridIndex>
 V curvatureAtOf(const V& s, const CurvatureGrid& g) {
   using pfdrive::lanes::clampV;
-  const V x = wrapOf(s, g.closed, g.length) / g.step;
+  const V x = wrapOf(s, g.closed, g.length) * (1.0 / g.step);
   const auto [jv, j] = Index::split(x, g.size - 2);
   const V f = clampV(x - jv, V(0.0), V(1.0));
   const auto [k0, k1] = Index::gatherPair(g.kappa, j, g.size - 2);

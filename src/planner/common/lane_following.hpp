@@ -40,18 +40,18 @@ V laneSteeringTargetFromNormal(const V& d, const V& nx, const V& ny, const V& co
                                const V& tan_beta, double d_lane, const V& lookahead_m, const V& kappa_lane,
                                double wheelbase_m) {
   using std::sqrt;
-  // Heading relative to the road, then turned by beta: the body centre's course relative to the road.
+  // Heading relative to the road, then turned by beta: the body centre's course relative to the road, its cos
+  // and sin times 1 / cos(beta) = sqrt(1 + tan(beta)^2).
   const V cos_head = cos_psi * ny - sin_psi * nx;
   const V sin_head = sin_psi * ny + cos_psi * nx;
-  const V cos_beta = 1.0 / sqrt(1.0 + tan_beta * tan_beta);
-  const V sin_beta = tan_beta * cos_beta;
-  const V cos_rel = cos_head * cos_beta - sin_head * sin_beta;
-  const V sin_rel = sin_head * cos_beta + cos_head * sin_beta;
-  // alpha = atan2(d_lane - d, L_d) - course error.
+  const V cos_rel_scaled = cos_head - sin_head * tan_beta;
+  const V sin_rel_scaled = sin_head + cos_head * tan_beta;
+  // alpha = atan2(d_lane - d, L_d) - course error: sin(alpha) L_d is the cross product of the two directions over
+  // their lengths' product, one square root and one division for both.
   const V to_lane = d_lane - d;
-  const V inv_hyp = 1.0 / sqrt(to_lane * to_lane + lookahead_m * lookahead_m);
-  const V sin_alpha = (to_lane * cos_rel - lookahead_m * sin_rel) * inv_hyp;
-  return lanes::atanOf(wheelbase_m * kappa_lane) + lanes::atanOf(2.0 * wheelbase_m * sin_alpha / lookahead_m);
+  const V lengths = sqrt((1.0 + tan_beta * tan_beta) * (to_lane * to_lane + lookahead_m * lookahead_m));
+  const V cross = to_lane * cos_rel_scaled - lookahead_m * sin_rel_scaled;
+  return lanes::atanOf(wheelbase_m * kappa_lane) + lanes::atanOf(2.0 * wheelbase_m * cross / (lookahead_m * lengths));
 }
 inline double laneSteeringTargetFromNormal(const road::Road& road, const road::FrenetPoint& body, double cos_psi,
                                            double sin_psi, double tan_beta, double d_lane, double lookahead_m,

@@ -85,14 +85,16 @@ void PfKernel::ensureCapacity(int steps, int m) {
 }
 
 namespace {
-// The sum of f(x[i]) over `lanes` entries (a multiple of kLaneBlock), in kLaneBlock partial sums of the entries
-// i mod kLaneBlock, those added pairwise.
+// The sum of f(i) over i < n, in kLaneBlock partial sums of the entries i mod kLaneBlock, those added pairwise:
+// the same bits whatever the SIMD width, without a chain of n additions.
 template <typename F>
-double blockSum(const double* x, int lanes, F f) {
+double blockSum(int n, F f) {
   std::array<double, lanes::kLaneBlock> acc{};
-  for (int i = 0; i < lanes; i += lanes::kLaneBlock) {
-    for (int l = 0; l < lanes::kLaneBlock; ++l) acc[l] += f(x[i + l]);
+  int i = 0;
+  for (; i + lanes::kLaneBlock <= n; i += lanes::kLaneBlock) {
+    for (int l = 0; l < lanes::kLaneBlock; ++l) acc[l] += f(i + l);
   }
+  for (int l = 0; i + l < n; ++l) acc[l] += f(i + l);
   for (int width = lanes::kLaneBlock / 2; width > 0; width /= 2) {
     for (int l = 0; l < width; ++l) acc[l] += acc[l + width];
   }
@@ -680,13 +682,12 @@ bool PfKernel::normaliseAndResample(double min_dist, int k, PfCallResult& out, s
   // the best one so that exp() cannot underflow for all of them at once.
   if (min_dist == kInf) return false;
   lanes_->reweigh({w_.data(), dist_.data(), min_dist}, lanes_n_);
-  // Over every lane (the padding's weights are 0), in kLaneBlock interleaved partial sums added up in one order: the
-  // same bits whatever the SIMD width, without a chain of N additions.
-  const double sum = blockSum(w_.data(), lanes_n_, [](double w) { return w; });
+  const double* w = w_.data();
+  const double sum = blockSum(n_, [w](int i) { return w[i]; });
   if (!(sum > 0.0)) return false;
   const double inv_sum = 1.0 / sum;
-  for (int i = 0; i < lanes_n_; ++i) w_[i] *= inv_sum;
-  const double sum_sq = blockSum(w_.data(), lanes_n_, [](double w) { return w * w; });
+  for (int i = 0; i < n_; ++i) w_[i] *= inv_sum;
+  const double sum_sq = blockSum(n_, [w](int i) { return w[i] * w[i]; });
   // Lines 12-16: resample when the effective sample size drops to gamma N.
   const double ess = 1.0 / sum_sq;
   out.min_ess = std::min(out.min_ess, ess);

@@ -183,7 +183,7 @@ template <typename V>
       acc = select(kappa * a.v_free * a.v_free > V(a.curve_lat_accel),
                    idm.freeRoadOf<V>(v, sqrt(a.curve_lat_accel / kappa)), idm.freeRoadOf<V>(v));
       if (a.tight_ahead) {
-        const V x = (road::deltaSOf(fs, V(a.s_root), a.closed, a.length) + a.cap_preview_s * v) / a.cap_step;
+        const V x = (road::deltaSOf(fs, V(a.s_root), a.closed, a.length) + a.cap_preview_s * v) * (1.0 / a.cap_step);
         const V v_cap = Index::gatherNear(a.curve_cap, Index::split(x, a.n_cap - 1).second, a.n_cap);
         acc = select(v_cap < V(a.v_free), minV(acc, idm.freeRoadOf<V>(v, maxV(v_cap, V(0.1)))), acc);
       }
@@ -206,7 +206,7 @@ template <typename V>
         if (in_target && a.headway > 0.0) {
           const double v_lead = std::max(a.ov.speed[o], 0.0);
           const V room = maxV(gap - a.eq_gap[o], zero);
-          v_allowed = select(lead, minV(v_allowed, v_lead + room / a.headway), v_allowed);
+          v_allowed = select(lead, minV(v_allowed, v_lead + room * (1.0 / a.headway)), v_allowed);
         }
       }
       // Short of the lane's end: braking at what it takes to stop there once that is more than lane_end_brake.
@@ -421,7 +421,7 @@ template <typename V>
       Io::store(a.near + static_cast<std::size_t>(o) * lanes + i,
                 select(abs(ds) < V(a.near_s) && abs(dd) < V(a.near_d), V(1.0), zero));
     }
-    const V e_accel = a.sigma_comfort_accel > 0.0 ? Io::load(a.accel + i) / a.sigma_comfort_accel : zero;
+    const V e_accel = a.sigma_comfort_accel > 0.0 ? Io::load(a.accel + i) * (1.0 / a.sigma_comfort_accel) : zero;
     Io::store(a.dist + i, sum + e_accel * e_accel);
   }
 }
