@@ -170,7 +170,11 @@ V deltaSOf(const V& s_to, const V& s_from, bool closed, double length) {
     const auto mid = ds > V(-half) && ds <= V(half);
     const auto above = ds > V(half) && ds <= V(length + half);
     const auto below = ds > V(-length - half) && ds <= V(-half);
-    return select(mid, ds, select(above, ds - length, select(below, ds + length, remainder(ds, V(length)))));
+    using pfdrive::lanes::all;
+    const V near = select(mid, ds, select(above, ds - length, ds + length));
+    // remainder's division only where some lane needs it.
+    const auto one_round = mid || above || below;
+    return all(one_round) ? near : select(one_round, near, remainder(ds, V(length)));
   }
 }
 
