@@ -150,7 +150,7 @@ class Idm {
   explicit Idm(const IdmParams& p)
       : p_(p),
         inv_v0_(1.0 / p.desired_speed_mps),
-        two_sqrt_ab_(2.0 * std::sqrt(p.max_accel_mps2 * p.comfort_decel_mps2)) {}
+        inv_two_sqrt_ab_(1.0 / (2.0 * std::sqrt(p.max_accel_mps2 * p.comfort_decel_mps2))) {}
   double desiredSpeed() const { return p_.desired_speed_mps; }
   // a_max [1 - (v / v0)^delta], a negative v counted as 0 [m/s^2].
   double freeRoad(double v) const { return freeRoadOf(v); }
@@ -180,9 +180,15 @@ class Idm {
   V freeRoadOf(const V& v, const V& v0) const {
     return freeRoadRatio(pfdrive::lanes::maxV(v, V(0.0)) / v0);
   }
+  // The same from 1 / v0.
+  template <typename V>
+  V freeRoadOfInverse(const V& v, const V& inv_v0) const {
+    return freeRoadRatio(pfdrive::lanes::maxV(v, V(0.0)) * inv_v0);
+  }
   template <typename V>
   V desiredGapOf(const V& v, const V& lead_speed_mps) const {
-    return p_.min_gap_m + pfdrive::lanes::maxV(V(0.0), v * p_.time_headway_s + v * (v - lead_speed_mps) / two_sqrt_ab_);
+    return p_.min_gap_m +
+           pfdrive::lanes::maxV(V(0.0), v * p_.time_headway_s + v * (v - lead_speed_mps) * inv_two_sqrt_ab_);
   }
   template <typename V>
   V interactionOf(const V& desired_gap_m, const V& gap_m) const {
@@ -192,8 +198,8 @@ class Idm {
 
  private:
   IdmParams p_;
-  double inv_v0_;       // 1 / v0
-  double two_sqrt_ab_;  // 2 sqrt(a_max b)
+  double inv_v0_;           // 1 / v0
+  double inv_two_sqrt_ab_;  // 1 / (2 sqrt(a_max b))
 
   // a_max [1 - r^delta], r = v / v0.
   template <typename V>

@@ -181,7 +181,7 @@ template <typename V>
     } else {
       const V kappa = Io::load(a.kappa_ahead + i);
       acc = select(kappa * a.v_free * a.v_free > V(a.curve_lat_accel),
-                   idm.freeRoadOf<V>(v, sqrt(a.curve_lat_accel / kappa)), idm.freeRoadOf<V>(v));
+                   idm.freeRoadOfInverse<V>(v, sqrt(kappa * (1.0 / a.curve_lat_accel))), idm.freeRoadOf<V>(v));
       if (a.tight_ahead) {
         const V x = (road::deltaSOf(fs, V(a.s_root), a.closed, a.length) + a.cap_preview_s * v) * (1.0 / a.cap_step);
         const V v_cap = Index::gatherNear(a.curve_cap, Index::split(x, a.n_cap - 1).second, a.n_cap);
