@@ -113,13 +113,13 @@ FrenetOf<V> solveInCellFrame(const V& px, const V& py, const CellFrameOf<V>& g, 
   const V t = clampV(select(h != zero, select(out1 < out2, r1, r2), zero), zero, one);
   const V fx = g.ax + t * g.ex;
   const V fy = g.ay + t * g.ey;
-  // The normal at t, normalised as Eigen's normalized() does (left alone when zero).
+  // The normal at t, normalised (left alone when zero).
   const V mx = g.nax + t * g.dnx;
   const V my = g.nay + t * g.dny;
   const V m2 = mx * mx + my * my;
-  const V inv = sqrt(m2);
-  const V nx = select(m2 > zero, mx / inv, mx);
-  const V ny = select(m2 > zero, my / inv, my);
+  const V inv = 1.0 / sqrt(m2);
+  const V nx = select(m2 > zero, mx * inv, mx);
+  const V ny = select(m2 > zero, my * inv, my);
   V s = g.s0 + t * g.len;
   if (closed) s = select(s >= V(length), s - length, s);
   return {s, (px - fx) * nx + (py - fy) * ny, nx, ny};

@@ -69,7 +69,7 @@ auto laneEntryClearOf(const V& s, const V& d, const V& half_extent, const V& v, 
   const V lo = d - half_extent - margin_m;
   const V hi = d + half_extent + margin_m;
   const V v_e = maxV(zero, v);
-  const V ego_rest = v_e * v_e / (2.0 * std::max(ego_decel_mps2, 0.1));
+  const V ego_rest = v_e * v_e * (0.5 / std::max(ego_decel_mps2, 0.1));
   const V ego_stop = rule.reaction_s * v_e + ego_rest;
   const double b_o = std::max(rule.ov_decel_mps2, 0.1);
   const double b_f = std::max(rule.follower_decel_mps2, 0.1);
