@@ -660,21 +660,26 @@ double PfKernel::survivors(const CallContext& c, const road::Road& road) {
   }
   lanes_->survive(v, lanes_n_);
   // A body in a lane that ends ahead must still be able to stop before the end at half the braking limit.
-  double min_dist = kInf;
   const bool lane_ends = !road.uniform();
-  for (int i = 0; i < n_; ++i) {
-    if (lane_ends && w_[i] > 0.0 &&
-        !stopsBeforeLaneEnds(road,
-                             {P[Particles::kS][i], P[Particles::kD][i], extent_[i], c.half_l, P[Particles::kV][i],
-                              v_lat_[i], c.half_w, cos_rel_[i], sin_rel_[i]},
-                             0.5 * lim.max_decel_mps2, p_.margins.road_m)) {
+  for (int i = 0; i < n_ && lane_ends; ++i) {
+    if (w_[i] > 0.0 && !stopsBeforeLaneEnds(road,
+                                            {P[Particles::kS][i], P[Particles::kD][i], extent_[i], c.half_l,
+                                             P[Particles::kV][i], v_lat_[i], c.half_w, cos_rel_[i], sin_rel_[i]},
+                                            0.5 * lim.max_decel_mps2, p_.margins.road_m)) {
       w_[i] = 0.0;
       dist_[i] = kInf;
     }
-    // Eq. (15) with the proposal equal to the transition density: q_k = p(y_k | x_k) q_k-1.
-    min_dist = std::min(min_dist, dist_[i]);
   }
-  return min_dist;
+  // Eq. (15) with the proposal equal to the transition density: q_k = p(y_k | x_k) q_k-1. The least distance in
+  // kLaneBlock running minima: the same value as one, without its chain.
+  std::array<double, lanes::kLaneBlock> least;
+  least.fill(kInf);
+  int i = 0;
+  for (; i + lanes::kLaneBlock <= n_; i += lanes::kLaneBlock) {
+    for (int l = 0; l < lanes::kLaneBlock; ++l) least[l] = std::min(least[l], dist_[i + l]);
+  }
+  for (int l = 0; i + l < n_; ++l) least[l] = std::min(least[l], dist_[i + l]);
+  return *std::min_element(least.begin(), least.end());
 }
 
 bool PfKernel::normaliseAndResample(double min_dist, int k, PfCallResult& out, std::mt19937_64& rng) {
