@@ -34,16 +34,26 @@ TEST(PfKernelTerms, SafetyTermIsZeroBeyondDminAndGrowsInside) {
 }
 
 TEST(PfKernelTerms, SystematicResamplingKeepsTheDistribution) {
-  // Each index is drawn floor(N q) or ceil(N q) times, whatever the offset u0.
+  // N = 1000 weights, four of them not zero: each of those is drawn floor(N q) or ceil(N q) times, whatever the
+  // offset u0, and a particle of weight zero never.
+  const int n = 1000;
+  const std::vector<int> at = {0, 250, 600, n - 1};
   const std::vector<double> q = {0.1, 0.2, 0.3, 0.4};
+  std::vector<double> w(n, 0.0);
+  for (std::size_t j = 0; j < at.size(); ++j) w[static_cast<std::size_t>(at[j])] = q[j];
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> uni(0.0, 1.0 / 1000);
-  std::vector<int> idx(1000 + 8);
+  std::uniform_real_distribution<double> uni(0.0, 1.0 / n);
+  std::vector<int> idx(n + 8);
   for (int trial = 0; trial < 20; ++trial) {
-    systematicResample(q.data(), 1000, uni(rng), idx.data());
-    std::vector<int> count(4, 0);
-    for (int i = 0; i < 1000; ++i) ++count[idx[i]];
-    for (int j = 0; j < 4; ++j) EXPECT_NEAR(count[j], 1000 * q[j], 1.0) << "j = " << j;
+    systematicResample(w.data(), n, uni(rng), idx.data());
+    std::vector<int> count(n, 0);
+    for (int i = 0; i < n; ++i) ++count[static_cast<std::size_t>(idx[static_cast<std::size_t>(i)])];
+    int drawn = 0;
+    for (std::size_t j = 0; j < at.size(); ++j) {
+      EXPECT_NEAR(count[static_cast<std::size_t>(at[j])], n * q[j], 1.0) << "j = " << at[j];
+      drawn += count[static_cast<std::size_t>(at[j])];
+    }
+    EXPECT_EQ(drawn, n) << "a particle of weight zero was drawn";
   }
 }
 
