@@ -5,8 +5,8 @@
 // tan(33 deg). On those ranges they skip the range reduction of the general functions (xsimd's and libm's)
 // and its quadrant selects. A lane outside its range takes the general function instead (over a batch only when
 // some lane is outside it), so that every lane's result depends on its argument alone: the same bits whatever
-// the batch's width, and over a double the same bits as over a batch. Each is within about 1 ulp of libm on its
-// range (test_lane_math.cpp).
+// the batch's width, and over a double the same bits as over a batch. Each is within 2 ulp of libm on its range
+// (test_lane_math.cpp).
 #include <cmath>
 
 #include "common/lanes.hpp"

@@ -186,7 +186,6 @@ struct ScalarGridIndex {
     return {static_cast<double>(j), j};
   }
   static double gather(const double* base, int j) { return base[j]; }
-  static double gatherNear(const double* base, int j, int /*count*/) { return base[j]; }
   struct Near {};
   static Near near(int /*j*/, int /*count*/) { return {}; }
   static double gatherAt(const double* base, int j, Near /*plan*/) { return base[j]; }

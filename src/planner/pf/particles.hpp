@@ -17,7 +17,7 @@ struct Particles {
     kV,               // speed [m/s]
     kDelta,           // steering angle [rad]
     kTanDelta,        // its tangent (the proposal's slip angle and eq. (16)'s lateral speed both need it)
-    kCosPsi,          // cos of the heading psi (the model step turns it with psi, model::arcStepTurning)
+    kCosPsi,          // cos of the heading psi (turned by each step's heading change, model::arcStepTurning)
     kSinPsi,          // sin of the heading
     kS,               // the body centre's arc length along the road [m]
     kD,               // the body centre's offset across the road [m]

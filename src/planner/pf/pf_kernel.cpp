@@ -85,20 +85,25 @@ void PfKernel::ensureCapacity(int steps, int m) {
 }
 
 namespace {
-// The sum of f(i) over i < n, in kLaneBlock partial sums of the entries i mod kLaneBlock, those added pairwise:
-// the same bits whatever the SIMD width, without a chain of n additions.
-template <typename F>
-double blockSum(int n, F f) {
-  std::array<double, lanes::kLaneBlock> acc{};
+// combine(...combine(identity, f(0)), ..., f(n - 1)) in kLaneBlock partial results of the entries i mod kLaneBlock,
+// those combined pairwise: the same bits whatever the SIMD width, without a chain of n operations.
+template <typename F, typename Combine>
+double blockReduce(int n, double identity, F f, Combine combine) {
+  std::array<double, lanes::kLaneBlock> acc;
+  acc.fill(identity);
   int i = 0;
   for (; i + lanes::kLaneBlock <= n; i += lanes::kLaneBlock) {
-    for (int l = 0; l < lanes::kLaneBlock; ++l) acc[l] += f(i + l);
+    for (int l = 0; l < lanes::kLaneBlock; ++l) acc[l] = combine(acc[l], f(i + l));
   }
-  for (int l = 0; i + l < n; ++l) acc[l] += f(i + l);
+  for (int l = 0; i + l < n; ++l) acc[l] = combine(acc[l], f(i + l));
   for (int width = lanes::kLaneBlock / 2; width > 0; width /= 2) {
-    for (int l = 0; l < width; ++l) acc[l] += acc[l + width];
+    for (int l = 0; l < width; ++l) acc[l] = combine(acc[l], acc[l + width]);
   }
   return acc[0];
+}
+template <typename F>
+double blockSum(int n, F f) {
+  return blockReduce(n, 0.0, f, [](double a, double b) { return a + b; });
 }
 }  // namespace
 
@@ -672,14 +677,9 @@ double PfKernel::survivors(const CallContext& c, const road::Road& road) {
   }
   // Eq. (15) with the proposal equal to the transition density: q_k = p(y_k | x_k) q_k-1. The least distance in
   // kLaneBlock running minima: the same value as one, without its chain.
-  std::array<double, lanes::kLaneBlock> least;
-  least.fill(kInf);
-  int i = 0;
-  for (; i + lanes::kLaneBlock <= n_; i += lanes::kLaneBlock) {
-    for (int l = 0; l < lanes::kLaneBlock; ++l) least[l] = std::min(least[l], dist_[i + l]);
-  }
-  for (int l = 0; i + l < n_; ++l) least[l] = std::min(least[l], dist_[i + l]);
-  return *std::min_element(least.begin(), least.end());
+  const double* dist = dist_.data();
+  return blockReduce(
+      n_, kInf, [dist](int i) { return dist[i]; }, [](double a, double b) { return std::min(a, b); });
 }
 
 bool PfKernel::normaliseAndResample(double min_dist, int k, PfCallResult& out, std::mt19937_64& rng) {

@@ -89,8 +89,6 @@ struct GridIndex<xsimd::batch<double, A>> {
     }
     return gather(base, j);
   }
-  // base[j] of an array of `count`.
-  static B gatherNear(const double* base, const I& j, int count) { return gatherAt(base, j, near(j, count)); }
   // base[j] and base[j + 1], for j <= last of an array of last + 2.
   static std::pair<B, B> gatherPair(const double* base, const I& j, int last) {
     const Near p = near(j, last + 1);
@@ -184,7 +182,8 @@ template <typename V>
                    idm.freeRoadOfInverse<V>(v, sqrt(kappa * (1.0 / a.curve_lat_accel))), idm.freeRoadOf<V>(v));
       if (a.tight_ahead) {
         const V x = (road::deltaSOf(fs, V(a.s_root), a.closed, a.length) + a.cap_preview_s * v) * (1.0 / a.cap_step);
-        const V v_cap = Index::gatherNear(a.curve_cap, Index::split(x, a.n_cap - 1).second, a.n_cap);
+        const auto j = Index::split(x, a.n_cap - 1).second;
+        const V v_cap = Index::gatherAt(a.curve_cap, j, Index::near(j, a.n_cap));
         acc = select(v_cap < V(a.v_free), minV(acc, idm.freeRoadOf<V>(v, maxV(v_cap, V(0.1)))), acc);
       }
       const V own_lo = fd - a.half_w - a.own_slack;
