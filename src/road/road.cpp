@@ -871,6 +871,41 @@ Strip Road::pavedOverSections(double s_from, double s_to) const {
   return strip;
 }
 
+int Road::pavedPieces(double s_from, double s_to, PavedPiece* out, int capacity) const {
+  if (capacity <= 0) return 0;
+  const double slack = junctionSlack(s_from, s_to);
+  auto narrowed = [slack](const Strip& strip) { return Strip{strip.right_m - slack, strip.left_m + slack}; };
+  const int n = static_cast<int>(sections_.size());
+  if (n == 1) {
+    out[0] = {s_from, s_to, narrowed(sections_.front().paved)};
+    return 1;
+  }
+  // As pavedOverSections: the sections from the one that holds s_from, for as long as they cover the span.
+  const double from = wrap(s_from);
+  const double span = closed_ ? std::min(std::max(0.0, s_to - s_from), length_) : std::max(0.0, wrap(s_to) - from);
+  int k = edge_section_[edgeAt(from)];
+  double covered = edge_s0_[sections_[k].end_edge] - from;
+  int count = 1;
+  out[0] = {s_from, s_from + std::min(covered, span), narrowed(sections_[k].paved)};
+  for (int visited = 1; visited < n && covered < span; ++visited) {
+    if (k + 1 == n && !closed_) break;
+    k = (k + 1) % n;
+    const Section& next = sections_[k];
+    const double begin = covered;
+    covered += edge_s0_[next.end_edge] - edge_s0_[next.first_edge];
+    const Strip strip = narrowed(next.paved);
+    if (count == capacity) {
+      PavedPiece& last = out[count - 1];
+      last.paved = {std::max(last.paved.right_m, strip.right_m), std::min(last.paved.left_m, strip.left_m)};
+      last.s_to = s_from + std::min(covered, span);
+      continue;
+    }
+    out[count++] = {s_from + begin, s_from + std::min(covered, span), strip};
+  }
+  out[count - 1].s_to = std::max(out[count - 1].s_to, s_to);
+  return count;
+}
+
 namespace {
 
 // The simulator's index of lanes[local].

@@ -151,6 +151,16 @@ class Road {
   Strip pavedOver(double s_from, double s_to) const;
   // True, and the strip in *paved, where pavedOver is one strip all along the road (one section, no junction).
   bool pavedEverywhere(Strip* paved) const;
+  // [s_from, s_to] cut where the lane layout changes, in order: each piece's stretch (in the caller's s, unwrapped
+  // from s_from) and its strip, narrowed by the least junction slack over the whole span like pavedOver. At most
+  // `capacity` pieces: the last one returned covers the rest with the narrowest strip there. Their narrowest
+  // strip is pavedOver(s_from, s_to).
+  struct PavedPiece {
+    double s_from = 0.0;
+    double s_to = 0.0;
+    Strip paved;
+  };
+  int pavedPieces(double s_from, double s_to, PavedPiece* out, int capacity) const;
   // The extra width either side at s: kJunctionSlackM inside a turn through a junction, running out over its
   // apron before and after it (road.cpp), else 0.
   double junctionSlackAt(double s) const;

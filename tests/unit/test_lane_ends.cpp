@@ -59,6 +59,43 @@ TEST(LaneEnds, ACornerItsHeadingTakesIntoTheNextLaneBeforeTheEndIsOutInTime) {
   EXPECT_TRUE(stopsBeforeLaneEnds(road, body(280.0, 3.5, 0.0), kDecel, kRoom));
 }
 
+TEST(LaneEnds, ABodyPullingOutOverTheEndOfAnAccelerationLaneIsHeldToTheRoadPartByPart) {
+  // Two main lanes (y = 0, 3.5; the road's right edge at d = -1.75), with an acceleration lane on their right
+  // (y = -3.5) from s = 300 to 500. A car standing at 14 deg to the road, its centre 0.5 m before the end: its
+  // rear-right corner is over the acceleration lane, its front over the two lanes beyond the end.
+  auto straight = [](const char* id, double x0, double x1, std::vector<double> ys) {
+    EdgeShape e{id, x1 - x0, {}};
+    for (const double y : ys) e.lanes.push_back(LaneShape{3.5, {Vec2(x0, y), Vec2(x1, y)}});
+    return e;
+  };
+  const road::Road road({straight("main", 0, 300, {0, 3.5}), straight("merge", 300, 500, {-3.5, 0, 3.5}),
+                         straight("after", 500, 800, {0, 3.5})},
+                        false);
+  constexpr double kMargin = 0.2;
+  constexpr double kLatAccel = 2.0;
+  const double angle = 14.0 * M_PI / 180.0;
+  BodyFrenet b = body(499.5, -0.6, angle);
+  b.speed_mps = 0.0;
+  // Its side crosses s = 500 at d = -1.40, inside the edge less the margin (-1.55); its rear corner, at
+  // d = -2.05, is 3.2 m inside the acceleration lane's edge.
+  EXPECT_LT(stopBandViolation(road, b, kLatAccel, kMargin), 0.0);
+  // Against the narrowest strip under its length the rear corner would be 0.5 m beyond the edge.
+  double lo = 0.0;
+  double hi = 0.0;
+  bodyStopBand(b.s_m, b.d_m, b.cos_rel, b.sin_rel, 0.0, 0.0, b.half_length_m, b.half_width_m, road.curvatureGrid(),
+               kLatAccel, &lo, &hi);
+  EXPECT_NEAR(bandViolation(lo, hi, road.pavedOver(499.5 - 2.4, 499.5 + 2.4), kMargin), 0.504, 1e-3);
+  // 0.4 m further right the part beyond the end is over the edge (its side crosses s = 500 at d = -1.80).
+  EXPECT_NEAR(stopBandViolation(road, body(499.5, -1.0, angle), kLatAccel, kMargin), 0.253, 1e-3);
+  // The same on the left: a car pulling right out of the dropped left lane, mirrored.
+  const road::Road drop = laneDrop();
+  BodyFrenet m = body(299.5, 0.6, -angle);
+  m.speed_mps = 0.0;
+  EXPECT_LT(stopBandViolation(drop, m, kLatAccel, kMargin), 0.0);
+  m.d_m = 1.0;
+  EXPECT_NEAR(stopBandViolation(drop, m, kLatAccel, kMargin), 0.253, 1e-3);
+}
+
 TEST(LaneEnds, TheBrakeFallbackTakesALaneThatRunsOnBeforeOneThatEnds) {
   // Three lanes (y = -3.5, 0, 3.5) for 200 m, then the two left ones: the right lane ends. The ego at 12 m/s in
   // the middle lane with a car standing 20 m ahead of it there cannot stop in its lane; braking into either
@@ -86,6 +123,39 @@ TEST(LaneEnds, TheBrakeFallbackTakesALaneThatRunsOnBeforeOneThatEnds) {
   ASSERT_TRUE(trajectoryIsSafe(r.trajectory, road, sets, 0.0, p, margins));
   const road::FrenetPoint end = road.toFrenet(egoBox(r.trajectory.x.back(), p.geometry).centre);
   EXPECT_EQ(road.nearestLane(end.s, end.d), 2);
+}
+
+TEST(LaneEnds, ThePreviousPlanIsNotKeptWhereItEndsTooFastToStopBeforeItsLaneEnds) {
+  // The previous plan, replayed from the new start, runs straight on in lane 1, which ends at s = 300, and ends
+  // with the front 2 m before the end. At 5 m/s the car cannot stop in 2 m (3.5 m at the braking limit), so
+  // once the plan runs out it would leave the road: the fallback brakes now instead. At 2 m/s (0.6 m) the plan
+  // is kept.
+  const road::Road road = laneDrop();
+  const model::VehicleParams p;
+  const prediction::ObstacleSets sets = prediction::predict(road, {}, 0.3, 18);
+  const SafetyMargins margins;
+  for (const double v : {5.0, 2.0}) {
+    constexpr int kSteps = 12;
+    constexpr double kDt = 0.1;
+    Trajectory committed;
+    committed.t0_s = 0.0;
+    committed.dt_s = kDt;
+    model::State x;
+    x << 298.0 - 0.5 * p.geometry.length_m - p.geometry.centreOffset() - v * kSteps * kDt, 3.5, 0.0, v, 0.0;
+    committed.x.push_back(x);
+    for (int k = 0; k < kSteps; ++k) {
+      committed.u.push_back(model::Input::Zero());
+      committed.x.push_back(model::step(committed.x.back(), committed.u.back(), kDt, p));
+    }
+    ASSERT_TRUE(trajectoryIsSafe(committed, road, sets, 0.0, p, margins));
+    PlanningProblem problem;
+    problem.start = x;
+    problem.road = &road;
+    problem.obstacles = &sets;
+    const PlanResult r = fallbackPlan(committed, problem, p, margins, kDt, 17);
+    EXPECT_EQ(r.status, v > 3.0 ? PlanStatus::kFallbackBrake : PlanStatus::kKeptCommitted) << "v = " << v;
+    EXPECT_EQ(staysClearOfLaneEnds(committed, road, p, margins.road_m), v < 3.0) << "v = " << v;
+  }
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "road/road.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -663,6 +664,30 @@ TEST(VaryingLanes, AMergeNumbersTheAccelerationLaneBelowTheMainLanes) {
   EXPECT_EQ(road.simLaneIndex(1, 0), 0);
   EXPECT_EQ(road.laneOfSimIndex(2, 1), 2);
   EXPECT_EQ(road.laneOfSimIndex(2, 2), -1);
+}
+
+TEST(VaryingLanes, PavedPiecesCutABodysStretchWhereTheLaneLayoutChanges) {
+  const Road road({straight("main", 0, 300, {0, 3.5}), straight("merge", 300, 500, {-3.5, 0, 3.5}),
+                   straight("after", 500, 800, {0, 3.5})},
+                  false);
+  std::array<Road::PavedPiece, 4> pieces{};
+  ASSERT_EQ(road.pavedPieces(490, 510, pieces.data(), 4), 2);
+  EXPECT_NEAR(pieces[0].s_from, 490, 1e-9);
+  EXPECT_NEAR(pieces[0].s_to, 500, 1e-9);
+  EXPECT_NEAR(pieces[0].paved.right_m, -5.25, 1e-9);
+  EXPECT_NEAR(pieces[1].s_from, 500, 1e-9);
+  EXPECT_NEAR(pieces[1].s_to, 510, 1e-9);
+  EXPECT_NEAR(pieces[1].paved.right_m, -1.75, 1e-9);
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(pieces[i].paved.left_m, 5.25, 1e-9);
+  // Across both changes: three pieces; with room for one, the narrowest strip, pavedOver's.
+  EXPECT_EQ(road.pavedPieces(290, 510, pieces.data(), 4), 3);
+  ASSERT_EQ(road.pavedPieces(290, 510, pieces.data(), 1), 1);
+  EXPECT_NEAR(pieces[0].s_to, 510, 1e-9);
+  EXPECT_NEAR(pieces[0].paved.right_m, road.pavedOver(290, 510).right_m, 1e-12);
+  EXPECT_NEAR(pieces[0].paved.left_m, road.pavedOver(290, 510).left_m, 1e-12);
+  // Within one layout, one piece.
+  ASSERT_EQ(road.pavedPieces(350, 360, pieces.data(), 4), 1);
+  EXPECT_NEAR(pieces[0].paved.right_m, -5.25, 1e-9);
 }
 
 TEST(VaryingLanes, TheReferenceRunsParallelWhereItsLaneIsMissing) {

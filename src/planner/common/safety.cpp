@@ -1,6 +1,7 @@
 #include "planner/common/safety.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -50,12 +51,61 @@ BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model
           sin_rel};
 }
 
+road::Strip pavedUnderBody(const road::Road& road, double s, double d, double cos_rel, double sin_rel, double half_l,
+                           double half_w, double lo, double hi, double margin_m) {
+  const road::Strip narrowest = road.pavedOver(s - half_l, s + half_l);
+  if (bandViolation(lo, hi, narrowest, margin_m) <= 0.0) return narrowest;
+  // The corners in order round the box, so that corner j and j + 1 share a side.
+  std::array<double, 4> cs{};
+  std::array<double, 4> cd{};
+  const std::array<std::array<double, 2>, 4> signs{{{1.0, 1.0}, {1.0, -1.0}, {-1.0, -1.0}, {-1.0, 1.0}}};
+  for (std::size_t j = 0; j < 4; ++j) {
+    const double along = signs[j][0] * half_l;
+    const double across = signs[j][1] * half_w;
+    cs[j] = s + along * cos_rel - across * sin_rel;
+    cd[j] = d + along * sin_rel + across * cos_rel;
+  }
+  constexpr int kPieces = 8;
+  std::array<road::Road::PavedPiece, kPieces> pieces{};
+  const int n = road.pavedPieces(*std::min_element(cs.begin(), cs.end()), *std::max_element(cs.begin(), cs.end()),
+                                 pieces.data(), kPieces);
+  if (n <= 1) return narrowest;
+  const double body_lo = *std::min_element(cd.begin(), cd.end());
+  const double body_hi = *std::max_element(cd.begin(), cd.end());
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  road::Strip strip{-kInf, kInf};
+  for (int p = 0; p < n; ++p) {
+    const road::Road::PavedPiece& piece = pieces[p];
+    // The part of the box over [s_from, s_to]: its corners there and where its sides cross the two ends.
+    double part_lo = kInf;
+    double part_hi = -kInf;
+    auto take = [&](double dd) {
+      part_lo = std::min(part_lo, dd);
+      part_hi = std::max(part_hi, dd);
+    };
+    for (std::size_t j = 0; j < 4; ++j) {
+      if (cs[j] >= piece.s_from && cs[j] <= piece.s_to) take(cd[j]);
+      const std::size_t k = (j + 1) % 4;
+      for (const double end : {piece.s_from, piece.s_to}) {
+        if ((cs[j] - end) * (cs[k] - end) < 0.0) take(cd[j] + (end - cs[j]) / (cs[k] - cs[j]) * (cd[k] - cd[j]));
+      }
+    }
+    if (part_lo > part_hi) continue;
+    strip.right_m = std::max(strip.right_m, piece.paved.right_m - (part_lo - body_lo));
+    strip.left_m = std::min(strip.left_m, piece.paved.left_m + (body_hi - part_hi));
+  }
+  return strip.right_m == -kInf ? narrowest : strip;
+}
+
 double stopBandViolation(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m) {
   double lo = 0.0;
   double hi = 0.0;
   bodyStopBand(body.s_m, body.d_m, body.cos_rel, body.sin_rel, body.speed_mps, body.lateral_speed_mps,
                body.half_length_m, body.half_width_m, road.curvatureGrid(), lat_accel_mps2, &lo, &hi);
-  return bandViolation(lo, hi, road.pavedOver(body.s_m - body.half_length_m, body.s_m + body.half_length_m), margin_m);
+  return bandViolation(lo, hi,
+                       pavedUnderBody(road, body.s_m, body.d_m, body.cos_rel, body.sin_rel, body.half_length_m,
+                                      body.half_width_m, lo, hi, margin_m),
+                       margin_m);
 }
 
 bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m,
@@ -223,6 +273,16 @@ Trajectory brakeInLane(const road::Road& road, const model::State& start, double
   return brakeTowards(road, start, t0_s, dt_s, steps, p, lane, 1.0, p.limits.max_decel_mps2);
 }
 
+bool staysClearOfLaneEnds(const Trajectory& t, const road::Road& road, const model::VehicleParams& p, double room_m) {
+  if (road.uniform()) return true;
+  int hint = -1;
+  for (const model::State& x : t.x) {
+    if (!stopsBeforeLaneEnds(road, bodyFrenet(road, x, p.geometry, &hint), p.limits.max_decel_mps2, room_m))
+      return false;
+  }
+  return true;
+}
+
 PlanResult fallbackPlan(const Trajectory& committed, const PlanningProblem& problem, const model::VehicleParams& p,
                         const SafetyMargins& m, double dt_s, int steps) {
   constexpr double kEps = 1e-6;
@@ -239,7 +299,8 @@ PlanResult fallbackPlan(const Trajectory& committed, const PlanningProblem& prob
       kept.x.push_back(model::step(kept.x.back(), u, dt_s, p));
     }
   }
-  if (!kept.empty() && trajectoryIsSafe(kept, *problem.road, *problem.obstacles, problem.t0_s, p, m)) {
+  if (!kept.empty() && trajectoryIsSafe(kept, *problem.road, *problem.obstacles, problem.t0_s, p, m) &&
+      staysClearOfLaneEnds(kept, *problem.road, p, m.road_m)) {
     result.trajectory = std::move(kept);
     result.status = PlanStatus::kKeptCommitted;
     return result;

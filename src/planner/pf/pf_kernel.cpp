@@ -644,7 +644,8 @@ void PfKernel::clearOfObstacles(const CallContext& c, int k_next, const road::Ro
 double PfKernel::survivors(const CallContext& c, const road::Road& road) {
   const Particles& P = particles_;
   const model::VehicleLimits& lim = vehicle_.limits;
-  // The band it covers on the road (lateralMotionRecoverable), against one paved strip or each particle's own.
+  // The band it covers on the road (lateralMotionRecoverable), against one paved strip or each particle's own
+  // (pavedUnderBody).
   lanes::SurviveLanes v{};
   v.band_lo = band_lo_.data();
   v.band_hi = band_hi_.data();
@@ -656,7 +657,9 @@ double PfKernel::survivors(const CallContext& c, const road::Road& road) {
   if (!road.pavedEverywhere(&v.paved)) {
     for (int i = 0; i < n_; ++i) {
       const double fs = P[Particles::kS][i];
-      const road::Strip paved = w_[i] > 0.0 ? road.pavedOver(fs - c.half_l, fs + c.half_l) : road::Strip{};
+      const road::Strip paved = w_[i] > 0.0 ? pavedUnderBody(road, fs, P[Particles::kD][i], cos_rel_[i], sin_rel_[i],
+                                                             c.half_l, c.half_w, band_lo_[i], band_hi_[i], v.margin)
+                                            : road::Strip{};
       paved_right_[i] = paved.right_m;
       paved_left_[i] = paved.left_m;
     }
