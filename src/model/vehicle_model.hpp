@@ -14,6 +14,7 @@
 // and the position moves along the circular arc of the mid-step curvature, so a straight or a constant-
 // curvature step is exact. One function `step` serves the plant, the planner rollouts, the NMPC constraints
 // and the OMPL propagator; it is templated on the scalar so Eigen's AutoDiff can differentiate it.
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Core>
@@ -172,6 +173,45 @@ inline double steerLimit(double v, const VehicleLimits& limits, double wheelbase
 }
 inline double steerLimit(double v, const VehicleParams& p) { return steerLimit(v, p.limits, p.geometry.wheelbase_m); }
 
+// True where a steering rate dd over dt from delta, at speed v_end, keeps |delta| well below steerLimitOf(v_end)
+// at both ends of the step, and |dd| <= max_steer_rate (a NaN is not): there clampInputOf's rate bounds, whatever
+// the limit's last bits, hold dd, and the limit need not be computed. Without its division and atan: the reach
+// z (both angles' larger, grown by far more than the rounding) is below the limit where z <= 0.5 and v^2
+// tan(z) <= a_lat L, and tan(z) <= z + z^3 / 2 for 0 <= z <= 0.5.
+template <typename V>
+auto steerLimitIsFar(const V& v_end, const V& delta, const V& dd, double dt, const VehicleLimits& limits,
+                     double wheelbase_m) {
+  using lanes::maxV;
+  using std::abs;
+  constexpr double kGrow = 1.0 + 1e-6;
+  constexpr double kAbsolute = 1e-12;
+  constexpr double kShort = 1.0 - 1e-9;
+  const V reach = maxV(abs(delta), abs(delta + dd * dt)) * kGrow + kAbsolute;
+  const double reach_cap = std::min(0.5, limits.max_steer_rad * kShort);
+  const double lateral = limits.max_lat_accel_mps2 * wheelbase_m * kShort;
+  return (abs(dd) <= V(limits.max_steer_rate_rad_s)) & (reach <= V(reach_cap)) &
+         (v_end * v_end * (reach + 0.5 * (reach * reach * reach)) <= V(lateral));
+}
+
+// clampInputOf's steering rate: dd (0 where it is not finite) within the rates that keep |delta| <=
+// steerLimitOf(v_end) at the end of the step and |dd| <= max_steer_rate. A delta already beyond the limit is
+// steered back as fast as the rate allows. Where steerLimitIsFar, dd itself.
+template <typename V>
+V steerRateWithinLimit(const V& v_end, const V& delta, const V& dd, double dt, const VehicleLimits& limits,
+                       double wheelbase_m) {
+  using lanes::clampV;
+  using lanes::finiteOr;
+  using lanes::maxV;
+  using lanes::minV;
+  const double inv_dt = 1.0 / dt;
+  const V max_steer = steerLimitOf(v_end, limits, wheelbase_m);
+  V rate_lo =
+      minV(maxV(V(-limits.max_steer_rate_rad_s), (-max_steer - delta) * inv_dt), V(limits.max_steer_rate_rad_s));
+  const V rate_hi = maxV(rate_lo, minV(V(limits.max_steer_rate_rad_s), (max_steer - delta) * inv_dt));
+  rate_lo = minV(rate_lo, rate_hi);
+  return clampV(finiteOr(dd, V(0.0)), rate_lo, rate_hi);
+}
+
 // Projects u onto the admissible set over one step from x: the box (2), and the rates that keep
 // |delta| <= steerLimit(v) and 0 <= vx <= max_speed at the end of the step. Non-finite entries become 0.
 Input clampInput(const State& x, const Input& u, double dt, const VehicleParams& p);
@@ -179,6 +219,7 @@ Input clampInput(const State& x, const Input& u, double dt, const VehicleParams&
 // steering angle delta.
 template <typename V>
 void clampInputOf(const V& v, const V& delta, V* a, V* dd, double dt, const VehicleLimits& limits, double wheelbase_m) {
+  using lanes::all;
   using lanes::clampV;
   using lanes::finiteOr;
   using lanes::maxV;
@@ -194,14 +235,12 @@ void clampInputOf(const V& v, const V& delta, V* a, V* dd, double dt, const Vehi
   V a_hi = maxV(a_lo, minV(V(limits.max_accel_mps2), (limits.max_speed_mps - v) * inv_dt));
   // The steering limit at the speed the step ends with at the most (the tighter one).
   const V a_req = clampV(finiteOr(*a, zero), a_lo, a_hi);
-  const V max_steer = steerLimitOf(maxV(v, v + a_req * dt), limits, wheelbase_m);
-  V rate_lo =
-      minV(maxV(V(-limits.max_steer_rate_rad_s), (-max_steer - delta) * inv_dt), V(limits.max_steer_rate_rad_s));
-  V rate_hi = maxV(rate_lo, minV(V(limits.max_steer_rate_rad_s), (max_steer - delta) * inv_dt));
+  const V v_end = maxV(v, v + a_req * dt);
+  if (!all(steerLimitIsFar(v_end, delta, *dd, dt, limits, wheelbase_m))) {
+    *dd = steerRateWithinLimit(v_end, delta, *dd, dt, limits, wheelbase_m);
+  }
   a_lo = minV(a_lo, a_hi);
-  rate_lo = minV(rate_lo, rate_hi);
   *a = clampV(finiteOr(*a, zero), a_lo, a_hi);
-  *dd = clampV(finiteOr(*dd, zero), rate_lo, rate_hi);
 }
 
 // True when every entry of x is finite and x is within the state limits (with a small tolerance).

@@ -1,6 +1,7 @@
 // Kinematic single-track model: the discrete step and the input projection.
 #include "model/vehicle_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -135,6 +136,38 @@ TEST_F(ClampInput, BrakingToAStandstillEndsTheStepAtZeroOrAboveNeverBelow) {
       }
     }
   }
+}
+
+TEST_F(ClampInput, WhereTheSteeringLimitIsFarTheRateIsTheOneItsBoundsGive) {
+  // steerLimitIsFar lets clampInputOf skip the limit's atan: wherever it holds, the rate that the bounds of the
+  // exact limit give is dd itself, bit for bit. Speeds, angles and rates drawn up to and past the limits, so
+  // that both answers occur, near the edge too; at several step lengths.
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> speed(0.0, 25.0);
+  std::uniform_real_distribution<double> angle(-0.3, 0.3);
+  std::uniform_real_distribution<double> rate(-0.3, 0.3);
+  for (const double step_s : {0.025, 0.1, 0.3, dt}) {
+    int far = 0;
+    for (int i = 0; i < 200000; ++i) {
+      const double v = speed(rng);
+      const double delta = angle(rng);
+      const double dd = rate(rng);
+      if (!steerLimitIsFar(v, delta, dd, step_s, lim, p.geometry.wheelbase_m)) continue;
+      ++far;
+      ASSERT_EQ(steerRateWithinLimit(v, delta, dd, step_s, lim, p.geometry.wheelbase_m), dd)
+          << "v " << v << " delta " << delta << " dd " << dd << " dt " << step_s;
+      // And both ends of the step are within the limit.
+      const double end = std::abs(delta + dd * step_s);
+      ASSERT_LE(std::max(std::abs(delta), end), steerLimit(v, p));
+    }
+    EXPECT_GT(far, 20000) << "dt " << step_s;
+    EXPECT_LT(far, 180000) << "dt " << step_s;
+  }
+  // Near the limit it does not hold: 14 m/s, the limit atan(5 * 2.7 / 196) = 0.0687 rad.
+  const double limit = steerLimit(14.0, p);
+  EXPECT_FALSE(steerLimitIsFar(14.0, limit * (1.0 - 1e-7), 0.0, dt, lim, p.geometry.wheelbase_m));
+  EXPECT_TRUE(steerLimitIsFar(14.0, 0.95 * limit, 0.0, dt, lim, p.geometry.wheelbase_m));
+  EXPECT_FALSE(steerLimitIsFar(14.0, 0.0, std::nan(""), dt, lim, p.geometry.wheelbase_m));
 }
 
 TEST_F(ClampInput, AccelerationBox) {
