@@ -79,15 +79,21 @@ T sinc(const T& x) {
 }
 
 // The distance and the heading change of one step with u = (a, dd) held over dt [s], from speed v and steering
-// angle delta, with tan_of the tangent.
+// angle delta, with tan_of the tangent; divided by the wheelbase, or multiplied by its reciprocal where
+// `by_reciprocal` (the same to rounding, without a division).
 template <typename T, typename Tan>
 void arcIncrement(const T& v, const T& delta, const T& a, const T& dd, double dt, double wheelbase_m, Tan tan_of, T* ds,
-                  T* dpsi) {
+                  T* dpsi, bool by_reciprocal = false) {
   const T h(dt);
   const T v_mid = v + T(0.5) * h * a;
   const T delta_mid = delta + T(0.5) * h * dd;
   *ds = v_mid * h;  // exact distance for linear vx
-  *dpsi = *ds * tan_of(delta_mid) / T(wheelbase_m);
+  const T turn = *ds * tan_of(delta_mid);
+  if (by_reciprocal) {
+    *dpsi = turn * T(1.0 / wheelbase_m);
+  } else {
+    *dpsi = turn / T(wheelbase_m);
+  }
 }
 
 // One step of the model, the state's components apart, with u = (a, dd) held over dt [s]: over T (double, an
@@ -122,7 +128,7 @@ void arcStepTurning(V& px, V& py, V& cos_psi, V& sin_psi, V& v, V& delta, const 
   V ds;
   V dpsi;
   arcIncrement(
-      v, delta, a, dd, dt, wheelbase_m, [](const V& x) { return lanes::tanOf(x); }, &ds, &dpsi);
+      v, delta, a, dd, dt, wheelbase_m, [](const V& x) { return lanes::tanOf(x); }, &ds, &dpsi, true);
   V sin_half;
   V cos_half;
   V sinc_half;
