@@ -847,28 +847,9 @@ Strip Road::paved(double s) const {
 }
 
 Strip Road::pavedOverJunctions(double s_from, double s_to) const {
-  Strip strip = pavedOverSections(s_from, s_to);
-  const double slack = junctionSlack(s_from, s_to);
-  return {strip.right_m - slack, strip.left_m + slack};
-}
-
-Strip Road::pavedOverSections(double s_from, double s_to) const {
-  if (sections_.size() == 1) return sections_.front().paved;
-  const int n = static_cast<int>(sections_.size());
-  const double from = wrap(s_from);
-  const double span = closed_ ? std::min(std::max(0.0, s_to - s_from), length_) : std::max(0.0, wrap(s_to) - from);
-  int k = edge_section_[edgeAt(from)];
-  Strip strip = sections_[k].paved;
-  double covered = edge_s0_[sections_[k].end_edge] - from;
-  for (int visited = 1; visited < n && covered < span; ++visited) {
-    if (k + 1 == n && !closed_) break;
-    k = (k + 1) % n;
-    const Section& next = sections_[k];
-    strip.right_m = std::max(strip.right_m, next.paved.right_m);
-    strip.left_m = std::min(strip.left_m, next.paved.left_m);
-    covered += edge_s0_[next.end_edge] - edge_s0_[next.first_edge];
-  }
-  return strip;
+  PavedPiece whole;
+  pavedPieces(s_from, s_to, &whole, 1);
+  return whole.paved;
 }
 
 int Road::pavedPieces(double s_from, double s_to, PavedPiece* out, int capacity) const {
@@ -880,7 +861,7 @@ int Road::pavedPieces(double s_from, double s_to, PavedPiece* out, int capacity)
     out[0] = {s_from, s_to, narrowed(sections_.front().paved)};
     return 1;
   }
-  // As pavedOverSections: the sections from the one that holds s_from, for as long as they cover the span.
+  // The sections from the one that holds s_from, for as long as they cover the span.
   const double from = wrap(s_from);
   const double span = closed_ ? std::min(std::max(0.0, s_to - s_from), length_) : std::max(0.0, wrap(s_to) - from);
   int k = edge_section_[edgeAt(from)];

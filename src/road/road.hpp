@@ -252,8 +252,7 @@ class Road {
   std::array<double, 3> junctionSlackPoints(std::size_t j) const;
   // The least of junctionSlackAt over [s_from, s_to]: the body over that span has that much everywhere.
   double junctionSlack(double s_from, double s_to) const;
-  Strip pavedOverSections(double s_from, double s_to) const;
-  // pavedOver where the road has several sections or a junction.
+  // pavedOver where the road has several sections or a junction: pavedPieces' one piece.
   Strip pavedOverJunctions(double s_from, double s_to) const;
   // Added helpers. Index of the segment nearest to p (plain point-segment distance) among `count`
   // segments starting at `first` (wrapping on a closed road); squared distance in *dist2.

@@ -51,20 +51,32 @@ BodyFrenet bodyFrenet(const road::Road& road, const model::State& x, const model
           sin_rel};
 }
 
-road::Strip pavedUnderBody(const road::Road& road, double s, double d, double cos_rel, double sin_rel, double half_l,
-                           double half_w, double lo, double hi, double margin_m) {
-  const road::Strip narrowest = road.pavedOver(s - half_l, s + half_l);
-  if (bandViolation(lo, hi, narrowest, margin_m) <= 0.0) return narrowest;
-  // The corners in order round the box, so that corner j and j + 1 share a side.
-  std::array<double, 4> cs{};
-  std::array<double, 4> cd{};
-  const std::array<std::array<double, 2>, 4> signs{{{1.0, 1.0}, {1.0, -1.0}, {-1.0, -1.0}, {-1.0, 1.0}}};
+namespace {
+// The (s, d) of the body's four corners, in order round the box (corner j and j + 1 share a side): front left,
+// front right, rear right, rear left.
+struct BodyCorners {
+  std::array<double, 4> s;
+  std::array<double, 4> d;
+};
+BodyCorners bodyCorners(const BodyFrenet& body) {
+  constexpr std::array<std::array<double, 2>, 4> kSigns{{{1.0, 1.0}, {1.0, -1.0}, {-1.0, -1.0}, {-1.0, 1.0}}};
+  BodyCorners c{};
   for (std::size_t j = 0; j < 4; ++j) {
-    const double along = signs[j][0] * half_l;
-    const double across = signs[j][1] * half_w;
-    cs[j] = s + along * cos_rel - across * sin_rel;
-    cd[j] = d + along * sin_rel + across * cos_rel;
+    const double along = kSigns[j][0] * body.half_length_m;
+    const double across = kSigns[j][1] * body.half_width_m;
+    c.s[j] = body.s_m + along * body.cos_rel - across * body.sin_rel;
+    c.d[j] = body.d_m + along * body.sin_rel + across * body.cos_rel;
   }
+  return c;
+}
+}  // namespace
+
+road::Strip pavedUnderBody(const road::Road& road, const BodyFrenet& body, double lo, double hi, double margin_m) {
+  const road::Strip narrowest = road.pavedOver(body.s_m - body.half_length_m, body.s_m + body.half_length_m);
+  if (bandViolation(lo, hi, narrowest, margin_m) <= 0.0) return narrowest;
+  const BodyCorners corners = bodyCorners(body);
+  const std::array<double, 4>& cs = corners.s;
+  const std::array<double, 4>& cd = corners.d;
   constexpr int kPieces = 8;
   std::array<road::Road::PavedPiece, kPieces> pieces{};
   const int n = road.pavedPieces(*std::min_element(cs.begin(), cs.end()), *std::max_element(cs.begin(), cs.end()),
@@ -102,10 +114,7 @@ double stopBandViolation(const road::Road& road, const BodyFrenet& body, double 
   double hi = 0.0;
   bodyStopBand(body.s_m, body.d_m, body.cos_rel, body.sin_rel, body.speed_mps, body.lateral_speed_mps,
                body.half_length_m, body.half_width_m, road.curvatureGrid(), lat_accel_mps2, &lo, &hi);
-  return bandViolation(lo, hi,
-                       pavedUnderBody(road, body.s_m, body.d_m, body.cos_rel, body.sin_rel, body.half_length_m,
-                                      body.half_width_m, lo, hi, margin_m),
-                       margin_m);
+  return bandViolation(lo, hi, pavedUnderBody(road, body, lo, hi, margin_m), margin_m);
 }
 
 bool lateralMotionRecoverable(const road::Road& road, const BodyFrenet& body, double lat_accel_mps2, double margin_m,
@@ -117,24 +126,21 @@ bool stopsBeforeLaneEnds(const road::Road& road, const BodyFrenet& body, double 
   if (road.uniform()) return true;
   const double v = std::max(0.0, body.speed_mps);
   const double travel = v * v / (2.0 * std::max(decel_mps2, 0.1)) + room_m;
-  const double l = body.half_length_m;
-  const double w = body.half_width_m;
-  for (const double along : {1.0, -1.0}) {
-    for (const double across : {1.0, -1.0}) {
-      const double s = body.s_m + along * l * body.cos_rel - across * w * body.sin_rel;
-      const double d = body.d_m + along * l * body.sin_rel + across * w * body.cos_rel;
-      const int lane = road.laneAt(s, d);
-      if (lane < 0) continue;
-      const double run = road.laneRunAhead(s, lane);
-      if (run >= travel) continue;
-      // ... or, braking on its heading, it leaves the lane sideways into a neighbour room_m before the end.
-      const int next = body.sin_rel < 0.0 ? lane - 1 : lane + 1;
-      if (body.sin_rel != 0.0 && body.cos_rel > 0.0 && road.laneExists(s, next)) {
-        const double edge = 0.5 * (road.laneOffset(s, lane) + road.laneOffset(s, next));
-        if (std::abs(d - edge) * body.cos_rel / std::abs(body.sin_rel) + room_m <= run) continue;
-      }
-      return false;
+  const BodyCorners corners = bodyCorners(body);
+  for (std::size_t j = 0; j < 4; ++j) {
+    const double s = corners.s[j];
+    const double d = corners.d[j];
+    const int lane = road.laneAt(s, d);
+    if (lane < 0) continue;
+    const double run = road.laneRunAhead(s, lane);
+    if (run >= travel) continue;
+    // ... or, braking on its heading, it leaves the lane sideways into a neighbour room_m before the end.
+    const int next = body.sin_rel < 0.0 ? lane - 1 : lane + 1;
+    if (body.sin_rel != 0.0 && body.cos_rel > 0.0 && road.laneExists(s, next)) {
+      const double edge = 0.5 * (road.laneOffset(s, lane) + road.laneOffset(s, next));
+      if (std::abs(d - edge) * body.cos_rel / std::abs(body.sin_rel) + room_m <= run) continue;
     }
+    return false;
   }
   return true;
 }

@@ -147,15 +147,13 @@ inline double bandViolation(double lo, double hi, const road::Strip& paved, doub
 inline bool bandOnRoad(double lo, double hi, const road::Strip& paved, double margin_m, double tolerance_m) {
   return bandViolation(lo, hi, paved, margin_m) <= std::max(0.0, tolerance_m);
 }
-// The paved strip that the band [lo, hi] of a body centred at (s, d), turned by (cos_rel, sin_rel) to the road,
-// is held to: the narrowest over its length (Road::pavedOver) where the band is inside that, else, where the
-// lane layout changes under the body, each part of the body against the strip it is over. A car pulling out of
-// an acceleration lane at an angle has its rear corner, the band's edge, over the lane that ends and its front
-// over the road beyond the end: against the narrowest strip it could not move at all. The band's drift and
-// curvature terms (what it has beyond the straight body's extent) are kept for every part; bandViolation with
-// the strip returned is that part-wise test.
-road::Strip pavedUnderBody(const road::Road& road, double s, double d, double cos_rel, double sin_rel, double half_l,
-                           double half_w, double lo, double hi, double margin_m);
+// The paved strip that the band [lo, hi] of `body` is held to: the narrowest over its length (Road::pavedOver) where
+// the band is inside that, else, where the lane layout changes under the body, each part of the body against the strip
+// it is over. A car pulling out of an acceleration lane at an angle has its rear corner, the band's edge, over the lane
+// that ends and its front over the road beyond the end: against the narrowest strip it could not move at all. The
+// band's drift and curvature terms (what it has beyond the straight body's extent) are kept for every part;
+// bandViolation with the strip returned is that part-wise test.
+road::Strip pavedUnderBody(const road::Road& road, const BodyFrenet& body, double lo, double hi, double margin_m);
 
 // True when `body` can stop at decel_mps2 with each of its corners room_m short of the end of the lane the
 // corner is in, where that lane ends ahead (a lane drop, an acceleration lane). Keeps a car in an ending

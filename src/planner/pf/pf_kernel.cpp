@@ -654,12 +654,14 @@ double PfKernel::survivors(const CallContext& c, const road::Road& road) {
   v.dist = dist_.data();
   v.margin = p_.margins.road_m;
   v.tolerance = c.road_tolerance;
+  const auto body = [&](int i) -> BodyFrenet {
+    return {P[Particles::kS][i], P[Particles::kD][i], extent_[i], c.half_l, P[Particles::kV][i], v_lat_[i], c.half_w,
+            cos_rel_[i],         sin_rel_[i]};
+  };
   if (!road.pavedEverywhere(&v.paved)) {
     for (int i = 0; i < n_; ++i) {
-      const double fs = P[Particles::kS][i];
-      const road::Strip paved = w_[i] > 0.0 ? pavedUnderBody(road, fs, P[Particles::kD][i], cos_rel_[i], sin_rel_[i],
-                                                             c.half_l, c.half_w, band_lo_[i], band_hi_[i], v.margin)
-                                            : road::Strip{};
+      const road::Strip paved =
+          w_[i] > 0.0 ? pavedUnderBody(road, body(i), band_lo_[i], band_hi_[i], v.margin) : road::Strip{};
       paved_right_[i] = paved.right_m;
       paved_left_[i] = paved.left_m;
     }
@@ -670,10 +672,7 @@ double PfKernel::survivors(const CallContext& c, const road::Road& road) {
   // A body in a lane that ends ahead must still be able to stop before the end at half the braking limit.
   const bool lane_ends = !road.uniform();
   for (int i = 0; i < n_ && lane_ends; ++i) {
-    if (w_[i] > 0.0 && !stopsBeforeLaneEnds(road,
-                                            {P[Particles::kS][i], P[Particles::kD][i], extent_[i], c.half_l,
-                                             P[Particles::kV][i], v_lat_[i], c.half_w, cos_rel_[i], sin_rel_[i]},
-                                            0.5 * lim.max_decel_mps2, p_.margins.road_m)) {
+    if (w_[i] > 0.0 && !stopsBeforeLaneEnds(road, body(i), 0.5 * lim.max_decel_mps2, p_.margins.road_m)) {
       w_[i] = 0.0;
       dist_[i] = kInf;
     }
