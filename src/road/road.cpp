@@ -70,9 +70,11 @@ void checkShapes(const std::vector<EdgeShape>& edges) {
 
 // How far the lanes of `to` are shifted against those of `from` where the two meet: the k for which lane
 // i of `from` continues as lane i + k of `to`, the one whose pairs' ends and starts lie closest on average
-// (k = 0 first on a tie, then the smaller |k|). Where another k's pairs lie within kLinkTieM of that, SUMO's
-// links tell them apart: across a junction, the straight-on lane of three in the middle leads into the one
-// lane beyond (k = -1), whose start lies about as near the end of the right-turn lane (k = 0).
+// (k = 0 first on a tie, then the smaller |k|), among the k that SUMO links a pair of where any is. Where another
+// k's pairs lie within kLinkTieM of that, SUMO's links tell them apart: across a junction, the straight-on lane
+// of three in the middle leads into the one lane beyond (k = -1), whose start lies about as near the end of the
+// right-turn lane (k = 0). A partial left turn of 27 m from the right lane of two (netgenerate's random nets)
+// ends 2.2 m nearer the left lane, which SUMO links nowhere on the route.
 int laneShift(const EdgeShape& from, const EdgeShape& to) {
   constexpr double kLinkTieM = 1.0;
   const int n_from = static_cast<int>(from.lanes.size());
@@ -100,13 +102,16 @@ int laneShift(const EdgeShape& from, const EdgeShape& to) {
     if (pairs > 0) candidates.push_back({k, sum / pairs, links});
   }
   if (candidates.empty()) return 0;
-  const Candidate* nearest = &candidates.front();
+  // A shift that SUMO links no lane of is no continuation where another one it links is.
+  const bool linked = std::any_of(candidates.begin(), candidates.end(), [](const Candidate& c) { return c.links > 0; });
+  const auto counts = [linked](const Candidate& c) { return !linked || c.links > 0; };
+  const Candidate* nearest = nullptr;
   for (const Candidate& c : candidates) {
-    if (c.cost < nearest->cost - 1e-9) nearest = &c;
+    if (counts(c) && (nearest == nullptr || c.cost < nearest->cost - 1e-9)) nearest = &c;
   }
   const Candidate* best = nearest;
   for (const Candidate& c : candidates) {
-    if (c.cost <= nearest->cost + kLinkTieM && c.links > best->links) best = &c;
+    if (counts(c) && c.cost <= nearest->cost + kLinkTieM && c.links > best->links) best = &c;
   }
   return best->k;
 }

@@ -508,6 +508,24 @@ TEST(VaryingLanes, ThroughAJunctionTheLinksTellWhichLaneGoesOnWhereTheGeometryCa
   EXPECT_EQ(Road(edges, false).firstLane(300), 0);
 }
 
+TEST(VaryingLanes, ALaneSumoLinksNowhereOnTheRouteIsNoContinuationWhereverItEnds) {
+  // Two lanes, then one lane beyond a junction whose start lies 1.7 m nearer the end of the left lane (y = 3.2)
+  // than of the right one (y = 0): a partial left turn from the right lane, the one SUMO links (netgenerate's
+  // random nets). The left lane turns off elsewhere.
+  std::vector<EdgeShape> edges = {straight("two", 0, 200, {0, 3.2}), straight("one", 210, 400, {8.0})};
+  edges[0].lanes[0].next_lanes = {0};
+  edges[0].lanes[1].continues = false;
+  const Road linked(edges, false);
+  EXPECT_EQ(linked.firstLane(300), 0);
+  EXPECT_EQ(linked.lastLane(300), 0);
+  EXPECT_TRUE(std::isinf(linked.laneRunAhead(50, 0)));
+  EXPECT_LT(linked.laneRunAhead(50, 1), 151.0);  // at the junction (s counts along the bridge)
+  // By its geometry alone (no links known) the left lane goes on.
+  edges[0].lanes[0].next_lanes.clear();
+  edges[0].lanes[1].continues = true;
+  EXPECT_EQ(Road(edges, false).firstLane(300), 1);
+}
+
 TEST(VaryingLanes, WhereTheGeometryIsClearItOutweighsTheLinks) {
   // Two lanes widen to three on the left (an OSM street): lane 1 runs straight on as lane 1, while SUMO
   // links it diagonally into lane 2 (and lane 0 into lanes 0 and 1). The lanes line up by their geometry.
