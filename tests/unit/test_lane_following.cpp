@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "road/road.hpp"
 #include "stadium.hpp"
 
 namespace pfdrive::planner {
@@ -178,6 +180,37 @@ road::Road limitedRoad(const std::vector<std::pair<double, double>>& length_and_
     x += length;
   }
   return road::Road(edges, closed);
+}
+
+TEST(ContinuingLane, WhereEveryLaneEndsItIsTheOneNextToATurnLaneThatOpensAhead) {
+  // Two lanes for 300 m; then for 40 m a third lane opens on their left, the only one that the route's left
+  // turn leaves from (netgenerate's --turn-lanes); beyond the junction, one lane.
+  using road::EdgeShape;
+  using road::LaneShape;
+  using road::Vec2;
+  auto straight = [](const char* id, double x0, double x1, std::vector<double> ys) {
+    EdgeShape e{id, x1 - x0, {}};
+    for (const double y : ys) e.lanes.push_back(LaneShape{3.2, {Vec2(x0, y), Vec2(x1, y)}});
+    return e;
+  };
+  std::vector<EdgeShape> edges = {straight("approach", 0, 300, {0, 3.2}), straight("turn", 300, 340, {0, 3.2, 6.4}),
+                                  straight("after", 350, 600, {6.4})};
+  edges[0].lanes[0].next_lanes = {0};
+  edges[0].lanes[1].next_lanes = {1, 2};
+  edges[1].lanes[0].continues = false;
+  edges[1].lanes[1].continues = false;
+  edges[1].lanes[2].next_lanes = {0};
+  const road::Road road(edges, false);
+  ASSERT_EQ(road.lastLane(320), 2);
+  ASSERT_EQ(road.lastLane(200), 1);
+  constexpr double kNeed = 200.0;
+  // 140 m before the end of both lanes: the left one, next to where the turn lane opens.
+  EXPECT_EQ(continuingLane(road, 200.0, 0, kNeed), 1);
+  EXPECT_EQ(continuingLane(road, 200.0, 1, kNeed), 1);
+  // Where it has opened, the turn lane itself.
+  EXPECT_EQ(continuingLane(road, 310.0, 0, kNeed), 2);
+  // Far enough back, the lane wanted runs long enough.
+  EXPECT_EQ(continuingLane(road, 50.0, 0, kNeed), 0);
 }
 
 TEST(SpeedLimit, TheWishWithinTheLimitHereAndTheBrakingCurveToLowerOnesAhead) {

@@ -39,13 +39,28 @@ int continuingLane(const road::Road& road, double s, int wanted, double need_m) 
     if (long_a != long_b) return long_a;
     return long_a ? std::abs(a - wanted) < std::abs(b - wanted) : run_a > run_b;
   };
-  int best = road.firstLane(s);
+  const int first = road.firstLane(s);
+  const int last = road.lastLane(s);
+  int best = first;
   double best_run = road.laneRunAhead(s, best);
-  for (int lane = best + 1; lane <= road.lastLane(s); ++lane) {
+  for (int lane = best + 1; lane <= last; ++lane) {
     const double run = road.laneRunAhead(s, lane);
     if (better(lane, run, best, best_run)) {
       best = lane;
       best_run = run;
+    }
+  }
+  if (best_run >= need_m || !std::isfinite(best_run)) return best;
+  // Every lane here ends within need_m: a lane that opens ahead before they end and runs on farther (a turn
+  // lane beside them) is reached through the lane here next to it. With a left-turn lane of 40 m opening
+  // beside two lanes that go straight on, the ego kept to the right one until the turn lane was in sight,
+  // 30 m before the stop line, and had two changes to make in it behind a queue.
+  constexpr double kLookStepM = 5.0;
+  for (double ahead = kLookStepM; ahead < best_run; ahead += kLookStepM) {
+    const double s_ahead = road.closed() ? road.wrap(s + ahead) : s + ahead;
+    for (int lane = road.firstLane(s_ahead); lane <= road.lastLane(s_ahead); ++lane) {
+      if (lane >= first && lane <= last) continue;
+      if (ahead + road.laneRunAhead(s_ahead, lane) > best_run) return std::clamp(lane, first, last);
     }
   }
   return best;

@@ -62,7 +62,9 @@ inline double laneSteeringTargetFromNormal(const road::Road& road, const road::F
 
 // The lane to keep at arc length s for a driver who wants `wanted`: `wanted` when it exists at s and runs
 // on for at least need_m, else the lane nearest to it that does (the one running farthest when none does).
-// Where lanes end (a lane drop, the end of an acceleration lane), this is the lane to be in before.
+// Where lanes end (a lane drop, the end of an acceleration lane), this is the lane to be in before. Where every
+// lane at s ends within need_m and one that opens ahead before them runs on farther (a turn lane), the lane at
+// s next to it.
 int continuingLane(const road::Road& road, double s, int wanted, double need_m);
 // How far ahead a lane must go on to be kept at speed v: fifteen seconds of driving, at least 200 m.
 inline double laneRunNeeded(double v_mps) { return std::max(200.0, 15.0 * v_mps); }
