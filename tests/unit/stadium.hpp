@@ -54,4 +54,13 @@ inline road::Road stadiumRoad(int lanes = 2, double straight = 200, double radiu
   return road::Road(std::move(edges), /*closed=*/true);
 }
 
+// A straight edge along x from x0 to x1, its lanes lane_width wide with their centres at the given y (rightmost
+// first).
+inline road::EdgeShape straightEdge(const std::string& id, double x0, double x1, const std::vector<double>& ys,
+                                    double lane_width = 3.5) {
+  road::EdgeShape e{id, x1 - x0, {}};
+  for (const double y : ys) e.lanes.push_back(road::LaneShape{lane_width, {road::Vec2(x0, y), road::Vec2(x1, y)}});
+  return e;
+}
+
 }  // namespace pfdrive::test

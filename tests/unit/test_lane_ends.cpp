@@ -10,6 +10,7 @@
 #include "planner/planner.hpp"
 #include "prediction/prediction.hpp"
 #include "road/road.hpp"
+#include "stadium.hpp"
 
 namespace pfdrive::planner {
 namespace {
@@ -63,13 +64,9 @@ TEST(LaneEnds, ABodyPullingOutOverTheEndOfAnAccelerationLaneIsHeldToTheRoadPartB
   // Two main lanes (y = 0, 3.5; the road's right edge at d = -1.75), with an acceleration lane on their right
   // (y = -3.5) from s = 300 to 500. A car standing at 14 deg to the road, its centre 0.5 m before the end: its
   // rear-right corner is over the acceleration lane, its front over the two lanes beyond the end.
-  auto straight = [](const char* id, double x0, double x1, std::vector<double> ys) {
-    EdgeShape e{id, x1 - x0, {}};
-    for (const double y : ys) e.lanes.push_back(LaneShape{3.5, {Vec2(x0, y), Vec2(x1, y)}});
-    return e;
-  };
-  const road::Road road({straight("main", 0, 300, {0, 3.5}), straight("merge", 300, 500, {-3.5, 0, 3.5}),
-                         straight("after", 500, 800, {0, 3.5})},
+  using test::straightEdge;
+  const road::Road road({straightEdge("main", 0, 300, {0, 3.5}), straightEdge("merge", 300, 500, {-3.5, 0, 3.5}),
+                         straightEdge("after", 500, 800, {0, 3.5})},
                         false);
   constexpr double kMargin = 0.2;
   constexpr double kLatAccel = 2.0;

@@ -9,7 +9,6 @@
 
 #include <gtest/gtest.h>
 
-#include "road/road.hpp"
 #include "stadium.hpp"
 
 namespace pfdrive::planner {
@@ -185,16 +184,9 @@ road::Road limitedRoad(const std::vector<std::pair<double, double>>& length_and_
 TEST(ContinuingLane, WhereEveryLaneEndsItIsTheOneNextToATurnLaneThatOpensAhead) {
   // Two lanes for 300 m; then for 40 m a third lane opens on their left, the only one that the route's left
   // turn leaves from (netgenerate's --turn-lanes); beyond the junction, one lane.
-  using road::EdgeShape;
-  using road::LaneShape;
-  using road::Vec2;
-  auto straight = [](const char* id, double x0, double x1, std::vector<double> ys) {
-    EdgeShape e{id, x1 - x0, {}};
-    for (const double y : ys) e.lanes.push_back(LaneShape{3.2, {Vec2(x0, y), Vec2(x1, y)}});
-    return e;
-  };
-  std::vector<EdgeShape> edges = {straight("approach", 0, 300, {0, 3.2}), straight("turn", 300, 340, {0, 3.2, 6.4}),
-                                  straight("after", 350, 600, {6.4})};
+  std::vector<road::EdgeShape> edges = {test::straightEdge("approach", 0, 300, {0, 3.2}, 3.2),
+                                        test::straightEdge("turn", 300, 340, {0, 3.2, 6.4}, 3.2),
+                                        test::straightEdge("after", 350, 600, {6.4}, 3.2)};
   edges[0].lanes[0].next_lanes = {0};
   edges[0].lanes[1].next_lanes = {1, 2};
   edges[1].lanes[0].continues = false;

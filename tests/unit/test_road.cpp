@@ -410,15 +410,11 @@ TEST(RoadValidation, RejectsMalformedChains) {
 
 // --- Roads whose lanes vary ------------------------------------------------------------------------------
 // Straight edges along x, lanes of 3.5 m at the given y of their centres (rightmost first).
-EdgeShape straight(const std::string& id, double x0, double x1, std::vector<double> ys) {
-  EdgeShape e{id, x1 - x0, {}};
-  for (double y : ys) e.lanes.push_back(LaneShape{3.5, {Vec2(x0, y), Vec2(x1, y)}});
-  return e;
-}
+using test::straightEdge;
 
 TEST(VaryingLanes, ALaneDropEndsTheLeftLaneAndNarrowsTheRoad) {
   // 3 lanes for 200 m, then 2 (the left one ends), 300 m.
-  const Road road({straight("three", 0, 200, {0, 3.5, 7}), straight("two", 200, 500, {0, 3.5})}, false);
+  const Road road({straightEdge("three", 0, 200, {0, 3.5, 7}), straightEdge("two", 200, 500, {0, 3.5})}, false);
   EXPECT_EQ(road.laneCount(), 3);
   EXPECT_FALSE(road.uniform());
   EXPECT_EQ(road.firstLane(50), 0);
@@ -445,8 +441,8 @@ TEST(VaryingLanes, ALaneDropEndsTheLeftLaneAndNarrowsTheRoad) {
 }
 
 TEST(SpeedLimits, EachLaneHasItsEdgesLimitAndNoneIsUnlimited) {
-  EdgeShape fast = straight("fast", 0, 200, {0, 3.5});
-  EdgeShape zone = straight("zone", 200, 400, {0, 3.5});
+  EdgeShape fast = straightEdge("fast", 0, 200, {0, 3.5});
+  EdgeShape zone = straightEdge("zone", 200, 400, {0, 3.5});
   zone.lanes[0].max_speed_mps = 8.0;
   zone.lanes[1].max_speed_mps = 9.0;
   const Road road({fast, zone}, false);
@@ -464,8 +460,8 @@ TEST(SpeedLimits, EachLaneHasItsEdgesLimitAndNoneIsUnlimited) {
 TEST(VaryingLanes, ALaneTheRouteTurnsOffEndsAtItsEdgeThoughTheNextEdgeHasOneInLine) {
   // Two lanes on three edges; the route turns left at the end of the first, so only its left lane leads on
   // (lane 0 does not continue); on the second, both do.
-  std::vector<EdgeShape> edges = {straight("approach", 0, 200, {0, 3.5}), straight("after", 200, 400, {0, 3.5}),
-                                  straight("last", 400, 600, {0, 3.5})};
+  std::vector<EdgeShape> edges = {straightEdge("approach", 0, 200, {0, 3.5}), straightEdge("after", 200, 400, {0, 3.5}),
+                                  straightEdge("last", 400, 600, {0, 3.5})};
   edges[0].lanes[0].continues = false;
   const Road open(edges, false);
   EXPECT_FALSE(open.uniform());
@@ -494,7 +490,8 @@ TEST(VaryingLanes, ThroughAJunctionTheLinksTellWhichLaneGoesOnWhereTheGeometryCa
   // Three lanes up to a junction 30 m wide, one lane beyond it, whose centre lies about as far from the end
   // of the right-turn lane 0 (y = 0) as from that of the straight-on lane 1 (y = 3.2): at y = 1.5. SUMO's
   // link leads lane 1 on; lanes 0 and 2 turn off.
-  std::vector<EdgeShape> edges = {straight("approach", 0, 200, {0, 3.2, 6.4}), straight("beyond", 230, 400, {1.5})};
+  std::vector<EdgeShape> edges = {straightEdge("approach", 0, 200, {0, 3.2, 6.4}),
+                                  straightEdge("beyond", 230, 400, {1.5})};
   edges[0].lanes[0].continues = false;
   edges[0].lanes[2].continues = false;
   edges[0].lanes[1].next_lanes = {0};
@@ -512,7 +509,7 @@ TEST(VaryingLanes, ALaneSumoLinksNowhereOnTheRouteIsNoContinuationWhereverItEnds
   // Two lanes, then one lane beyond a junction whose start lies 1.7 m nearer the end of the left lane (y = 3.2)
   // than of the right one (y = 0): a partial left turn from the right lane, the one SUMO links (netgenerate's
   // random nets). The left lane turns off elsewhere.
-  std::vector<EdgeShape> edges = {straight("two", 0, 200, {0, 3.2}), straight("one", 210, 400, {8.0})};
+  std::vector<EdgeShape> edges = {straightEdge("two", 0, 200, {0, 3.2}), straightEdge("one", 210, 400, {8.0})};
   edges[0].lanes[0].next_lanes = {0};
   edges[0].lanes[1].continues = false;
   const Road linked(edges, false);
@@ -529,7 +526,8 @@ TEST(VaryingLanes, ALaneSumoLinksNowhereOnTheRouteIsNoContinuationWhereverItEnds
 TEST(VaryingLanes, WhereTheGeometryIsClearItOutweighsTheLinks) {
   // Two lanes widen to three on the left (an OSM street): lane 1 runs straight on as lane 1, while SUMO
   // links it diagonally into lane 2 (and lane 0 into lanes 0 and 1). The lanes line up by their geometry.
-  std::vector<EdgeShape> edges = {straight("two", 0, 200, {0, 3.2}), straight("three", 204, 400, {0, 3.2, 6.4})};
+  std::vector<EdgeShape> edges = {straightEdge("two", 0, 200, {0, 3.2}),
+                                  straightEdge("three", 204, 400, {0, 3.2, 6.4})};
   edges[0].lanes[0].next_lanes = {0, 1};
   edges[0].lanes[1].next_lanes = {2};
   const Road road(edges, false);
@@ -663,8 +661,8 @@ TEST(VaryingLanes, AMergeNumbersTheAccelerationLaneBelowTheMainLanes) {
   // Main road of 2 lanes (y = 0, 3.5); the merge edge adds an acceleration lane on the right (y = -3.5);
   // then 2 lanes again. The main lanes line up across both junctions: road lanes 1 and 2 throughout, the
   // acceleration lane is road lane 0, and the reference (lane 1, on every edge) is y = 0.
-  const Road road({straight("main", 0, 300, {0, 3.5}), straight("merge", 300, 500, {-3.5, 0, 3.5}),
-                   straight("after", 500, 800, {0, 3.5})},
+  const Road road({straightEdge("main", 0, 300, {0, 3.5}), straightEdge("merge", 300, 500, {-3.5, 0, 3.5}),
+                   straightEdge("after", 500, 800, {0, 3.5})},
                   false);
   EXPECT_EQ(road.laneCount(), 3);
   EXPECT_EQ(road.firstLane(100), 1);
@@ -685,8 +683,8 @@ TEST(VaryingLanes, AMergeNumbersTheAccelerationLaneBelowTheMainLanes) {
 }
 
 TEST(VaryingLanes, PavedPiecesCutABodysStretchWhereTheLaneLayoutChanges) {
-  const Road road({straight("main", 0, 300, {0, 3.5}), straight("merge", 300, 500, {-3.5, 0, 3.5}),
-                   straight("after", 500, 800, {0, 3.5})},
+  const Road road({straightEdge("main", 0, 300, {0, 3.5}), straightEdge("merge", 300, 500, {-3.5, 0, 3.5}),
+                   straightEdge("after", 500, 800, {0, 3.5})},
                   false);
   std::array<Road::PavedPiece, 4> pieces{};
   ASSERT_EQ(road.pavedPieces(490, 510, pieces.data(), 4), 2);
@@ -712,8 +710,8 @@ TEST(VaryingLanes, TheReferenceRunsParallelWhereItsLaneIsMissing) {
   // The ego's route from an on-ramp: the ramp's one lane becomes the acceleration lane, which ends. Lanes
   // 0 (ramp, acceleration lane) and 1 (the main road's right lane) each exist on two of three edges: the
   // reference follows lane 0 and goes on at its offset, 3.5 m right of lane 1, where it has ended.
-  const Road road({straight("ramp", 0, 300, {-3.5}), straight("merge", 300, 500, {-3.5, 0, 3.5}),
-                   straight("after", 500, 800, {0, 3.5})},
+  const Road road({straightEdge("ramp", 0, 300, {-3.5}), straightEdge("merge", 300, 500, {-3.5, 0, 3.5}),
+                   straightEdge("after", 500, 800, {0, 3.5})},
                   false);
   EXPECT_EQ(road.laneCount(), 3);
   EXPECT_NEAR(road.length(), 800.0, 1e-9);

@@ -50,7 +50,7 @@ int continuingLane(const road::Road& road, double s, int wanted, double need_m) 
       best_run = run;
     }
   }
-  if (best_run >= need_m || !std::isfinite(best_run)) return best;
+  if (best_run >= need_m) return best;
   // Every lane here ends within need_m: a lane that opens ahead before they end and runs on farther (a turn
   // lane beside them) is reached through the lane here next to it. With a left-turn lane of 40 m opening
   // beside two lanes that go straight on, the ego kept to the right one until the turn lane was in sight,
